@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.25)
+project(quatcam VERSION 0.1.0 DESCRIPTION "Headless quaternion-posed rendering" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUATCAM_WERROR "Treat warnings in quatcam's own code as errors" ON)
+option(QUATCAM_SANITIZE "Build library, executable and tests with ASan + UBSan" OFF)
+option(QUATCAM_BUILD_TESTS "Build the test suite" ON)
+option(QUATCAM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+
+# ---- dependencies (all from Debian 12 packages; scripts/setup.sh installs them) ----------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(assimp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(yaml-cpp REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# ---- warnings and sanitizers, scoped to our own targets ------------------------------------
+add_library(quatcam_warnings INTERFACE)
+target_compile_options(quatcam_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                       $<$<BOOL:${QUATCAM_WERROR}>:-Werror>)
+
+add_library(quatcam_sanitize INTERFACE)
+if(QUATCAM_SANITIZE)
+  target_compile_options(quatcam_sanitize INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(quatcam_sanitize INTERFACE -fsanitize=address,undefined)
+endif()
+
+# ---- shaders: every file in shaders/ becomes a string in a generated source ----------------
+file(GLOB QUATCAM_SHADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert"
+     "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag")
+set(QUATCAM_EMBEDDED_SHADERS "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp")
+add_custom_command(
+  OUTPUT "${QUATCAM_EMBEDDED_SHADERS}"
+  COMMAND "${CMAKE_COMMAND}" "-DOUTPUT=${QUATCAM_EMBEDDED_SHADERS}" "-DSHADERS=${QUATCAM_SHADERS}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake"
+  DEPENDS ${QUATCAM_SHADERS} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake"
+  COMMENT "Embedding shaders"
+  VERBATIM)
+
+configure_file(cmake/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/quatcam_version.h" @ONLY)
+
+# ---- the library: every module but cli -------------------------------------------------------
+file(GLOB QUATCAM_LIB_SOURCES CONFIGURE_DEPENDS
+     "${CMAKE_CURRENT_SOURCE_DIR}/src/math/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/anim/*.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/src/image/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.cpp")
+add_library(quatcam_lib STATIC ${QUATCAM_LIB_SOURCES} "${QUATCAM_EMBEDDED_SHADERS}")
+target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
+                           PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+target_link_libraries(quatcam_lib
+  PUBLIC Eigen3::Eigen quatcam_sanitize
+  PRIVATE quatcam_warnings assimp::assimp PNG::PNG PkgConfig::OSMESA yaml-cpp fmt::fmt)
+# Third-party headers are SYSTEM includes: their warnings never fail our build.
+set_target_properties(quatcam_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# ---- the executable ------------------------------------------------------------------------
+file(GLOB QUATCAM_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp")
+add_executable(quatcam ${QUATCAM_CLI_SOURCES})
+target_include_directories(quatcam PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
+target_link_libraries(quatcam PRIVATE quatcam_lib quatcam_warnings CLI11::CLI11 fmt::fmt
+                      nlohmann_json::nlohmann_json)
+install(TARGETS quatcam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# ---- tests and benchmarks --------------------------------------------------------------------
+if(QUATCAM_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(QUATCAM_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,41 @@
+# quatcam_add_golden_test(NAME SCENE GOLDEN [THRESHOLD T] [MAX_DIFFERING_FRACTION F]
+#                         [ARGS render-args...] [LABELS ...])
+#
+# Registers a CTest test that renders SCENE with `quatcam render` and compares frame 0 with the
+# golden PNG under a tolerance: THRESHOLD is the per-channel delta (0-255) still counted equal,
+# MAX_DIFFERING_FRACTION the share of pixels allowed beyond it. Give both a reason where you
+# call this: llvmpipe is deterministic on one machine but differs by a few levels between CPUs
+# and Mesa versions.
+#
+# On failure the test leaves actual.png, expected.png and diff.png in
+# <build>/golden/<NAME>/ and prints their paths and the figures.
+# To update goldens (after looking at the new image!):
+#   QUATCAM_UPDATE_GOLDENS=1 ctest --test-dir build -L golden -R <NAME>
+function(quatcam_add_golden_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SCENE;GOLDEN;THRESHOLD;MAX_DIFFERING_FRACTION"
+                        "ARGS;LABELS")
+  if(NOT arg_SCENE OR NOT arg_GOLDEN)
+    message(FATAL_ERROR "quatcam_add_golden_test(${name}): SCENE and GOLDEN are required")
+  endif()
+  if(NOT DEFINED arg_THRESHOLD)
+    set(arg_THRESHOLD 0)
+  endif()
+  if(NOT DEFINED arg_MAX_DIFFERING_FRACTION)
+    set(arg_MAX_DIFFERING_FRACTION 0)
+  endif()
+  if(TARGET quatcam)
+    set(exe "$<TARGET_FILE:quatcam>")
+  else()
+    set(exe "${QUATCAM_EXECUTABLE}")
+  endif()
+  string(REPLACE ";" "\\;" render_args "${arg_ARGS}")
+  add_test(NAME golden.${name}
+           COMMAND "${CMAKE_COMMAND}" "-DQUATCAM=${exe}" "-DNAME=${name}" "-DSCENE=${arg_SCENE}"
+                   "-DGOLDEN=${arg_GOLDEN}" "-DTHRESHOLD=${arg_THRESHOLD}"
+                   "-DMAX_DIFFERING_FRACTION=${arg_MAX_DIFFERING_FRACTION}"
+                   "-DRENDER_ARGS=${render_args}" "-DWORK_DIR=${CMAKE_BINARY_DIR}/golden/${name}"
+                   -P "${QUATCAM_GOLDEN_CHECK_SCRIPT}")
+  set_tests_properties(golden.${name} PROPERTIES LABELS "golden;${arg_LABELS}")
+endfunction()
+
+set(QUATCAM_GOLDEN_CHECK_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/golden_check.cmake")

@@ -1,0 +1,37 @@
+# Renders one scene and compares frame 0 with a golden image. Run by the tests that
+# quatcam_add_golden_test registers; see QuatcamGolden.cmake.
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+execute_process(COMMAND "${QUATCAM}" render "${SCENE}" -o "${WORK_DIR}/frames" --quiet ${RENDER_ARGS}
+                RESULT_VARIABLE render_result OUTPUT_QUIET ERROR_VARIABLE render_error)
+if(NOT render_result EQUAL 0)
+  message(FATAL_ERROR "quatcam render ${SCENE} failed (${render_result}): ${render_error}")
+endif()
+set(actual "${WORK_DIR}/actual.png")
+file(RENAME "${WORK_DIR}/frames/frame_0000.png" "${actual}")
+
+if(DEFINED ENV{QUATCAM_UPDATE_GOLDENS} AND NOT "$ENV{QUATCAM_UPDATE_GOLDENS}" STREQUAL "0")
+  get_filename_component(golden_dir "${GOLDEN}" DIRECTORY)
+  file(MAKE_DIRECTORY "${golden_dir}")
+  file(COPY_FILE "${actual}" "${GOLDEN}")
+  message(STATUS "updated golden ${GOLDEN}: look at it before committing")
+  return()
+endif()
+
+if(NOT EXISTS "${GOLDEN}")
+  message(FATAL_ERROR "golden image ${GOLDEN} does not exist; the render is at ${actual}. Create it "
+                      "with QUATCAM_UPDATE_GOLDENS=1 ctest -L golden -R ${NAME}")
+endif()
+execute_process(COMMAND "${QUATCAM}" compare "${actual}" "${GOLDEN}" --threshold "${THRESHOLD}"
+                        --max-differing-fraction "${MAX_DIFFERING_FRACTION}"
+                        --diff "${WORK_DIR}/diff.png"
+                RESULT_VARIABLE compare_result OUTPUT_VARIABLE figures ERROR_VARIABLE compare_error)
+string(STRIP "${figures}" figures)
+message(STATUS "${NAME}: ${figures}")
+if(NOT compare_result EQUAL 0)
+  file(COPY_FILE "${GOLDEN}" "${WORK_DIR}/expected.png")
+  message(FATAL_ERROR "${NAME} differs from its golden beyond tolerance (threshold ${THRESHOLD}, "
+                      "max differing fraction ${MAX_DIFFERING_FRACTION}): ${figures} ${compare_error}\n"
+                      "  actual:   ${actual}\n  expected: ${WORK_DIR}/expected.png\n"
+                      "  diff:     ${WORK_DIR}/diff.png")
+endif()

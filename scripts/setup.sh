@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Installs every build, runtime and test dependency of quatcam from Debian 12's packages.
+# Idempotent: packages already present are left alone. Runs as root or through sudo.
+set -euo pipefail
+
+packages=(
+  # build tools
+  build-essential g++ cmake pkg-config ninja-build git
+  # required libraries
+  libeigen3-dev libassimp-dev libosmesa6-dev libpng-dev
+  # libraries preferred to hand-written code
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libstb-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # real models used by the tests
+  assimp-testmodels glmark2-data
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "quatcam setup: all ${#packages[@]} packages already installed" >&2
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null 2>&1 || { echo "quatcam setup: error: not root and no sudo; install: ${missing[*]}" >&2; exit 2; }
+  sudo_cmd=(sudo)
+fi
+
+echo "quatcam setup: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -q
+"${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"

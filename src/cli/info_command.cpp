@@ -1,0 +1,123 @@
+// `quatcam info MODEL [--json]`: what assimp found in a model file.
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "scene/model.h"
+
+namespace quatcam::cli {
+namespace {
+
+struct InfoOptions {
+  std::string model_file;
+  bool json = false;
+};
+
+nlohmann::ordered_json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+nlohmann::ordered_json to_json(const scene::ModelInfo& info) {
+  nlohmann::ordered_json out;
+  out["file"] = info.file.string();
+  out["format"] = info.format;
+  out["nodes"] = info.nodes;
+  out["vertices"] = info.total_vertices;
+  out["triangles"] = info.total_triangles;
+  out["meshes"] = nlohmann::ordered_json::array();
+  for (const auto& m : info.meshes) {
+    out["meshes"].push_back({{"name", m.name}, {"vertices", m.vertices}, {"triangles", m.triangles},
+                             {"material", m.material_index}, {"normals", m.has_normals},
+                             {"vertex_colors", m.has_vertex_colors}, {"uv_channels", m.uv_channels}});
+  }
+  out["materials"] = nlohmann::ordered_json::array();
+  for (const auto& m : info.materials) {
+    out["materials"].push_back({{"name", m.name},
+                                {"base_color_linear", {m.base_color.x(), m.base_color.y(), m.base_color.z()}},
+                                {"textures", m.textures}});
+  }
+  out["embedded_textures"] = info.embedded_textures;
+  out["cameras"] = nlohmann::ordered_json::array();
+  for (const auto& c : info.cameras) {
+    out["cameras"].push_back({{"name", c.name}, {"fov_y_deg", c.fov_y_deg},
+                              {"horizontal_fov_deg", c.horizontal_fov_deg}, {"aspect", c.aspect},
+                              {"near", c.near_m}, {"far", c.far_m}});
+  }
+  out["lights"] = nlohmann::ordered_json::array();
+  for (const auto& l : info.lights) out["lights"].push_back({{"name", l.name}, {"type", l.type}});
+  out["animations"] = nlohmann::ordered_json::array();
+  for (const auto& a : info.animations) {
+    out["animations"].push_back({{"name", a.name}, {"duration_s", a.duration_s},
+                                 {"ticks_per_second", a.ticks_per_second}, {"channels", a.channels},
+                                 {"mesh_channels", a.mesh_channels}, {"morph_channels", a.morph_channels}});
+  }
+  if (info.bounds.isEmpty()) {
+    out["bounds"] = nullptr;
+  } else {
+    out["bounds"] = {{"min", vec3(info.bounds.min())}, {"max", vec3(info.bounds.max())},
+                     {"size", vec3(info.bounds.sizes())}};
+  }
+  return out;
+}
+
+void print_text(const scene::ModelInfo& info) {
+  fmt::print("{}: {}\n", info.file.string(), info.format.empty() ? "model" : info.format);
+  fmt::print("  nodes: {}\n", info.nodes);
+  fmt::print("  meshes: {} ({} vertices, {} triangles)\n", info.meshes.size(), info.total_vertices,
+             info.total_triangles);
+  for (const auto& m : info.meshes) {
+    fmt::print("    '{}': {} vertices, {} triangles, material {}{}{}\n", m.name, m.vertices,
+               m.triangles, m.material_index, m.has_normals ? "" : ", no normals",
+               m.has_vertex_colors ? ", vertex colours" : "");
+  }
+  fmt::print("  materials: {}\n", info.materials.size());
+  for (const auto& m : info.materials) {
+    fmt::print("    '{}': base colour (linear) [{:.4g}, {:.4g}, {:.4g}]{}\n", m.name, m.base_color.x(),
+               m.base_color.y(), m.base_color.z(),
+               m.textures.empty() ? "" : fmt::format(", textures: {}", fmt::join(m.textures, ", ")));
+  }
+  fmt::print("  embedded textures: {}\n", info.embedded_textures);
+  fmt::print("  cameras: {}\n", info.cameras.size());
+  for (const auto& c : info.cameras) {
+    fmt::print("    '{}': fov_y {:.4g} deg, aspect {:.4g}, near {:.4g}, far {:.4g}\n", c.name,
+               c.fov_y_deg, c.aspect, c.near_m, c.far_m);
+  }
+  fmt::print("  lights: {}\n", info.lights.size());
+  for (const auto& l : info.lights) fmt::print("    '{}': {}\n", l.name, l.type);
+  fmt::print("  animations: {}\n", info.animations.size());
+  for (const auto& a : info.animations) {
+    fmt::print("    '{}': {:.4g} s, {} channels\n", a.name, a.duration_s,
+               a.channels + a.mesh_channels + a.morph_channels);
+  }
+  if (info.bounds.isEmpty()) {
+    fmt::print("  bounds: none\n");
+  } else {
+    const auto& lo = info.bounds.min();
+    const auto& hi = info.bounds.max();
+    fmt::print("  bounds: min [{:.6g}, {:.6g}, {:.6g}], max [{:.6g}, {:.6g}, {:.6g}]\n", lo.x(),
+               lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
+  }
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_code) {
+  auto options = std::make_shared<InfoOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "info",
+      "Print what assimp finds in a model file: meshes, vertex and triangle counts, materials, "
+      "textures, cameras, lights, animations and the bounding box.");
+  cmd->add_option("model", options->model_file, "Model file (any format assimp reads)")->required();
+  cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
+  cmd->callback([options, &exit_code] {
+    const scene::ModelInfo info = scene::inspect_model(options->model_file);
+    if (options->json) {
+      fmt::print("{}\n", to_json(info).dump(2));
+    } else {
+      print_text(info);
+    }
+    exit_code = 0;
+  });
+}
+
+}  // namespace quatcam::cli

@@ -1,0 +1,65 @@
+// quatcam: render scenes headlessly, pose cameras and objects with quaternions.
+// The only place that turns exceptions into `quatcam: error: ...` and exit code 2.
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "cli/commands.h"
+#include "math/error.h"
+#include "quatcam_version.h"
+
+namespace {
+
+void print_error(const std::string& message) {
+  // One line: fold any newline of a driver's log so the error stays greppable.
+  std::string line = message;
+  for (char& c : line) {
+    if (c == '\n' || c == '\r') c = ' ';
+  }
+  fmt::print(stderr, "quatcam: error: {}\n", line);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"quatcam " QUATCAM_VERSION
+               ": render 3D scenes headlessly (OSMesa) and pose cameras and objects with "
+               "quaternions.\nExit codes: 0 success, 1 compare found differences beyond "
+               "tolerance, 2 bad input or any failure.",
+               "quatcam"};
+  app.set_version_flag("--version", "quatcam " QUATCAM_VERSION);
+  app.require_subcommand(1);
+  app.fallthrough();
+  quatcam::cli::GlobalFlags flags;
+  app.add_flag("-q,--quiet", flags.quiet, "No progress or informational output on stderr");
+  app.add_flag("-v,--verbose", flags.verbose,
+               "More diagnostics on stderr (GL_VERSION, GL_RENDERER, timings)");
+  int exit_code = 0;
+  quatcam::cli::add_render_command(app, flags, exit_code);
+  quatcam::cli::add_info_command(app, flags, exit_code);
+  quatcam::cli::add_compare_command(app, flags, exit_code);
+  quatcam::cli::add_quat_command(app, flags, exit_code);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    print_error(fmt::format("{} (see quatcam --help)", e.what()));
+    return 2;
+  } catch (const quatcam::Error& e) {
+    print_error(e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    print_error(fmt::format("unexpected failure: {}", e.what()));
+    return 2;
+  }
+  return exit_code;
+}

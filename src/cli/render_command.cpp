@@ -1,0 +1,139 @@
+// `quatcam render SCENE -o DIR`: renders every frame of a scene to DIR/frame_NNNN.png.
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include "anim/timeline.h"
+#include "cli/commands.h"
+#include "cli/output_folder.h"
+#include "image/png_io.h"
+#include "math/error.h"
+#include "math/quaternion.h"
+#include "quatcam_version.h"
+#include "render/context.h"
+#include "render/renderer.h"
+#include "scene/scene.h"
+
+namespace quatcam::cli {
+namespace {
+
+struct RenderOptions {
+  std::string scene_file;
+  std::string output_dir;
+  std::optional<int> width;
+  std::optional<int> height;
+  std::optional<int> samples;
+};
+
+/// A command-line override of a size; errors name the option.
+int checked_override(int value, const char* option, int minimum, int maximum) {
+  if (value < minimum || value > maximum) {
+    throw InputError(fmt::format("{} {} is outside {}…{}", option, value, minimum, maximum));
+  }
+  return value;
+}
+
+std::string format_g17(double v) { return fmt::format("{:.17g}", v); }
+
+std::vector<image::PngText> frame_text(const scene::Scene& scene, const render::ContextInfo& gl,
+                                       int frame, double t_s, const math::Pose& world_from_camera) {
+  const Eigen::Vector3d& p = world_from_camera.translation;
+  const Eigen::Quaterniond& q = world_from_camera.rotation;
+  // Only what is the same on every run of the same scene: no dates, no absolute paths.
+  return {
+      {"Software", "quatcam " QUATCAM_VERSION},
+      {"Source", gl.gl_renderer},
+      {"quatcam:scene", scene.file.string()},
+      {"quatcam:frame", std::to_string(frame)},
+      {"quatcam:time_s", format_g17(t_s)},
+      {"quatcam:camera_position", fmt::format("[{}, {}, {}]", format_g17(p.x()), format_g17(p.y()),
+                                              format_g17(p.z()))},
+      {"quatcam:camera_orientation_wxyz",
+       fmt::format("[{}, {}, {}, {}]", format_g17(q.w()), format_g17(q.x()), format_g17(q.y()),
+                   format_g17(q.z()))},
+      {"quatcam:camera_frame", "camera-to-world, OpenGL camera axes (looks along -Z, +Y up)"},
+  };
+}
+
+int run_render(const RenderOptions& options, const GlobalFlags& flags) {
+  using Clock = std::chrono::steady_clock;
+  const auto started = Clock::now();
+  const scene::Scene scene = scene::load_scene(options.scene_file);
+
+  render::RenderSize size{scene.render.width, scene.render.height, scene.render.samples};
+  if (options.width) size.width = checked_override(*options.width, "--width", 1, render::kMaxImageSide);
+  if (options.height) size.height = checked_override(*options.height, "--height", 1, render::kMaxImageSide);
+  if (options.samples) size.samples = checked_override(*options.samples, "--samples", 1, 1 << 16);
+  const anim::Timeline timeline = anim::make_timeline(scene.render.fps, scene.render.duration_s);
+
+  render::Context context;
+  const render::ContextInfo& gl = context.info();
+  if (flags.verbose) {
+    fmt::print(stderr, "quatcam: GL_VERSION {}\nquatcam: GL_RENDERER {}\nquatcam: GL_MAX_SAMPLES {}\n",
+               gl.gl_version, gl.gl_renderer, gl.max_samples);
+  }
+  if (size.samples > gl.max_samples) {
+    // Name where the request came from: the option, or the scene file's value.
+    const SourceLoc where = options.samples ? SourceLoc{} : scene.render.samples_loc;
+    throw InputError(where, fmt::format("{}samples {} exceeds GL_MAX_SAMPLES {} of this OpenGL "
+                                        "context ({}); expected 1…{}",
+                                        options.samples ? "--" : "", size.samples, gl.max_samples,
+                                        gl.gl_renderer, gl.max_samples));
+  }
+  render::check_render_size(size, gl);
+
+  const std::filesystem::path out_dir = prepare_output_folder(options.output_dir);
+  render::Renderer renderer(context);
+  const int digits = std::max(4, static_cast<int>(std::to_string(timeline.frame_count - 1).size()));
+  const bool progress = !flags.quiet && isatty(STDERR_FILENO);
+
+  for (int frame = 0; frame < timeline.frame_count; ++frame) {
+    const double t_s = anim::frame_time(timeline, frame);
+    const render::DrawList draw_list = scene::build_draw_list(scene, t_s, size.width, size.height);
+    const image::Image pixels = renderer.render(draw_list, size);
+    const std::filesystem::path file = out_dir / fmt::format("frame_{:0{}}.png", frame, digits);
+    image::write_png(file, pixels,
+                     frame_text(scene, gl, frame, t_s, scene::poses_at(scene, t_s).world_from_camera));
+    fmt::print("{}\n", file.string());
+    if (progress) {
+      const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+      const double fps = (frame + 1) / elapsed;
+      fmt::print(stderr, "\rquatcam: frame {}/{}, {:.1f} frames/s, {:.0f} s left   ", frame + 1,
+                 timeline.frame_count, fps, (timeline.frame_count - frame - 1) / fps);
+    }
+  }
+  if (progress) fmt::print(stderr, "\n");
+  if (flags.verbose) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    fmt::print(stderr, "quatcam: rendered {} frame(s) of {}x{} ({} samples) in {:.3f} s\n",
+               timeline.frame_count, size.width, size.height, size.samples, elapsed);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Render a scene file to PNG frames DIR/frame_0000.png, ... (one frame for a static scene). "
+      "Prints each written file's path on stdout.");
+  cmd->add_option("scene", options->scene_file, "Scene file (YAML or JSON)")->required();
+  cmd->add_option("-o,--output", options->output_dir, "Folder for the frames (created if missing)")
+      ->required();
+  cmd->add_option("--width", options->width, "Image width in pixels (overrides render.width)");
+  cmd->add_option("--height", options->height, "Image height in pixels (overrides render.height)");
+  cmd->add_option("--samples", options->samples,
+                  "Multisamples per pixel, 1 = no anti-aliasing (overrides render.samples; at "
+                  "most GL_MAX_SAMPLES, 4 on llvmpipe)");
+  cmd->callback([options, &flags, &exit_code] { exit_code = run_render(*options, flags); });
+}
+
+}  // namespace quatcam::cli

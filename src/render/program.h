@@ -1,0 +1,33 @@
+#pragma once
+// A linked GLSL program. Needs a current Context.
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+
+namespace quatcam::render {
+
+class Program {
+ public:
+  /// Compiles and links a vertex and a fragment shader. The names (shader file names) appear
+  /// in errors: throws quatcam::Error "cannot compile shader NAME: <driver's info log>" or
+  /// "cannot link program VERT + FRAG: <log>".
+  Program(std::string_view vertex_name, std::string_view vertex_source,
+          std::string_view fragment_name, std::string_view fragment_source);
+  /// Compiles the embedded shaders/ files `vertex_name` and `fragment_name`.
+  Program(std::string_view vertex_name, std::string_view fragment_name);
+  ~Program();
+  Program(const Program&) = delete;
+  Program& operator=(const Program&) = delete;
+
+  unsigned int id() const noexcept { return id_; }
+  /// Location of a uniform, -1 when the program has none of that name (GL's convention: then
+  /// setting it does nothing). Looked up once and cached.
+  int uniform(const std::string& name);
+
+ private:
+  unsigned int id_ = 0;
+  std::unordered_map<std::string, int> uniforms_;
+};
+
+}  // namespace quatcam::render

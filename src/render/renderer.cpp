@@ -1,0 +1,338 @@
+#include "render/renderer.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "math/error.h"
+#include "render/detail/gl.h"
+#include "render/program.h"
+
+namespace quatcam::render {
+namespace {
+
+// Interleaved vertex layout of the mesh buffers: position, normal, colour.
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float color[4];
+};
+
+struct GpuMesh {
+  std::weak_ptr<const Mesh> source;  // expired -> the mesh is gone, re-upload
+  GLuint vao = 0;
+  GLuint vbo = 0;
+  GLuint ibo = 0;
+  GLsizei index_count = 0;
+};
+
+void release(GpuMesh& gpu) {
+  if (gpu.ibo) glDeleteBuffers(1, &gpu.ibo);
+  if (gpu.vbo) glDeleteBuffers(1, &gpu.vbo);
+  if (gpu.vao) glDeleteVertexArrays(1, &gpu.vao);
+  gpu = GpuMesh{};
+}
+
+void check_mesh(const Mesh& mesh) {
+  const std::size_t n = mesh.positions.size();
+  if (mesh.normals.size() != n || (!mesh.colors.empty() && mesh.colors.size() != n) ||
+      mesh.indices.size() % 3 != 0) {
+    throw PreconditionError(
+        "Renderer::render",
+        fmt::format("mesh '{}': {} positions, {} normals, {} colours, {} indices", mesh.name, n,
+                    mesh.normals.size(), mesh.colors.size(), mesh.indices.size()));
+  }
+  for (std::uint32_t index : mesh.indices) {
+    if (index >= n) {
+      throw PreconditionError("Renderer::render",
+                              fmt::format("mesh '{}': index {} >= {} vertices", mesh.name, index, n));
+    }
+  }
+}
+
+GpuMesh upload(const std::shared_ptr<const Mesh>& mesh) {
+  check_mesh(*mesh);
+  std::vector<Vertex> vertices(mesh->positions.size());
+  for (std::size_t i = 0; i < vertices.size(); ++i) {
+    Vertex& v = vertices[i];
+    for (int k = 0; k < 3; ++k) {
+      v.position[k] = mesh->positions[i][k];
+      v.normal[k] = mesh->normals[i][k];
+    }
+    for (int k = 0; k < 4; ++k) v.color[k] = mesh->colors.empty() ? 1.0f : mesh->colors[i][k];
+  }
+  GpuMesh gpu;
+  gpu.source = mesh;
+  gpu.index_count = static_cast<GLsizei>(mesh->indices.size());
+  glGenVertexArrays(1, &gpu.vao);
+  glBindVertexArray(gpu.vao);
+  glGenBuffers(1, &gpu.vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(Vertex)),
+               vertices.data(), GL_STATIC_DRAW);
+  glGenBuffers(1, &gpu.ibo);
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER,
+               static_cast<GLsizeiptr>(mesh->indices.size() * sizeof(std::uint32_t)),
+               mesh->indices.data(), GL_STATIC_DRAW);
+  const auto stride = static_cast<GLsizei>(sizeof(Vertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(Vertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(Vertex, normal)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(Vertex, color)));
+  glBindVertexArray(0);
+  return gpu;
+}
+
+/// Framebuffers for one size: a multisampled one to draw in (when samples > 1) and a
+/// single-sample one to resolve into and read back. RGBA16F keeps linear light precise enough
+/// for 8-bit sRGB output (10-bit mantissa against sRGB's finest linear step near 0).
+struct Framebuffers {
+  RenderSize size{0, 0, 0};
+  GLuint draw_fbo = 0, draw_color = 0, draw_depth = 0;
+  GLuint resolve_fbo = 0, resolve_color = 0;
+};
+
+void release(Framebuffers& fb) {
+  const GLuint fbos[] = {fb.draw_fbo, fb.resolve_fbo};
+  const GLuint rbos[] = {fb.draw_color, fb.draw_depth, fb.resolve_color};
+  for (GLuint id : fbos)
+    if (id) glDeleteFramebuffers(1, &id);
+  for (GLuint id : rbos)
+    if (id) glDeleteRenderbuffers(1, &id);
+  fb = Framebuffers{};
+}
+
+void check_framebuffer(const char* what) {
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    throw Error(fmt::format("cannot set up the {} framebuffer: status 0x{:04x}", what, status));
+  }
+}
+
+Framebuffers make_framebuffers(const RenderSize& size) {
+  Framebuffers fb;
+  fb.size = size;
+  const int samples = size.samples > 1 ? size.samples : 0;
+  glGenFramebuffers(1, &fb.draw_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fb.draw_fbo);
+  glGenRenderbuffers(1, &fb.draw_color);
+  glBindRenderbuffer(GL_RENDERBUFFER, fb.draw_color);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA16F, size.width, size.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb.draw_color);
+  glGenRenderbuffers(1, &fb.draw_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, fb.draw_depth);
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_DEPTH_COMPONENT24, size.width,
+                                   size.height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fb.draw_depth);
+  check_framebuffer("multisampled drawing");
+  if (samples > 0) {
+    glGenFramebuffers(1, &fb.resolve_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, fb.resolve_fbo);
+    glGenRenderbuffers(1, &fb.resolve_color);
+    glBindRenderbuffer(GL_RENDERBUFFER, fb.resolve_color);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA16F, size.width, size.height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                              fb.resolve_color);
+    check_framebuffer("resolve");
+  }
+  return fb;
+}
+
+/// sRGB transfer function (IEC 61966-2-1) and rounding to 8 bits.
+std::uint8_t encode_srgb8(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  const float encoded = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
+}
+
+void check_gl(const char* what) {
+  const GLenum error = glGetError();
+  if (error != GL_NO_ERROR) throw Error(fmt::format("OpenGL error 0x{:04x} while {}", error, what));
+}
+
+Eigen::Matrix4f to_float(const Eigen::Matrix4d& m) { return m.cast<float>(); }
+
+}  // namespace
+
+struct Renderer::Impl {
+  Context* context = nullptr;
+  Program mesh_program{"mesh.vert", "mesh.frag"};
+  std::unordered_map<const Mesh*, GpuMesh> meshes;
+  Framebuffers framebuffers;
+  std::vector<float> readback;
+
+  ~Impl() {
+    for (auto& [key, gpu] : meshes) release(gpu);
+    release(framebuffers);
+  }
+
+  const GpuMesh& gpu_mesh(const std::shared_ptr<const Mesh>& mesh) {
+    auto it = meshes.find(mesh.get());
+    if (it != meshes.end() && it->second.source.lock() == mesh) return it->second;
+    if (it != meshes.end()) {
+      release(it->second);
+      meshes.erase(it);
+    }
+    return meshes.emplace(mesh.get(), upload(mesh)).first->second;
+  }
+};
+
+void check_render_size(const RenderSize& size, const ContextInfo& info) {
+  if (size.width < 1 || size.height < 1) {
+    throw InputError(fmt::format("image size {}x{} must be at least 1x1", size.width, size.height));
+  }
+  const int max_side = std::min(kMaxImageSide, info.max_renderbuffer_size > 0
+                                                   ? info.max_renderbuffer_size
+                                                   : kMaxImageSide);
+  if (size.width > max_side || size.height > max_side) {
+    throw InputError(fmt::format("image size {}x{} exceeds the limit of {} pixels per side",
+                                 size.width, size.height, max_side));
+  }
+  if (size.samples < 1) {
+    throw InputError(fmt::format("samples {} must be at least 1", size.samples));
+  }
+  if (size.samples > info.max_samples) {
+    throw InputError(fmt::format("samples {} exceeds GL_MAX_SAMPLES {} of this OpenGL context ({})",
+                                 size.samples, info.max_samples, info.gl_renderer));
+  }
+  const long long total = 1LL * size.width * size.height * size.samples;
+  if (total > kMaxFramebufferSamples) {
+    throw InputError(fmt::format(
+        "framebuffer of {}x{} pixels x {} samples = {} samples exceeds the limit of {}", size.width,
+        size.height, size.samples, total, kMaxFramebufferSamples));
+  }
+}
+
+Renderer::Renderer(Context& context) : impl_(std::make_unique<Impl>()) {
+  impl_->context = &context;
+}
+
+Renderer::~Renderer() = default;
+
+image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size) {
+  check_render_size(size, impl_->context->info());
+  if (static_cast<int>(draw_list.lights.size()) > kMaxLights) {
+    throw InputError(fmt::format("{} lights given; at most {} are supported",
+                                 draw_list.lights.size(), kMaxLights));
+  }
+  Framebuffers& fb = impl_->framebuffers;
+  if (fb.size.width != size.width || fb.size.height != size.height ||
+      fb.size.samples != size.samples) {
+    release(fb);
+    fb = make_framebuffers(size);
+  }
+
+  glBindFramebuffer(GL_FRAMEBUFFER, fb.draw_fbo);
+  glViewport(0, 0, size.width, size.height);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);  // two-sided shading in mesh.frag
+  if (size.samples > 1) glEnable(GL_MULTISAMPLE);
+  const Eigen::Vector3f& bg = draw_list.background;
+  // Transparent: clear to (0,0,0,0) so resolved colours are premultiplied by coverage, then
+  // divided by alpha on readback (PNG stores straight alpha).
+  if (draw_list.transparent_background) {
+    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+  } else {
+    glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
+  }
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  Program& program = impl_->mesh_program;
+  glUseProgram(program.id());
+  const Camera& camera = draw_list.camera;
+  const Eigen::Matrix4d clip_from_camera_m =
+      clip_from_camera(camera.intrinsics, size.width, size.height, camera.near_m, camera.far_m);
+  const Eigen::Matrix4d camera_from_world = camera.world_from_camera.inverse().matrix();
+  const Eigen::Vector3f eye = camera.world_from_camera.translation().cast<float>();
+  glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
+
+  const int light_count = static_cast<int>(draw_list.lights.size());
+  glUniform1i(program.uniform("u_light_count"), light_count);
+  for (int i = 0; i < light_count; ++i) {
+    const Light& light = draw_list.lights[static_cast<std::size_t>(i)];
+    const int type = light.type == Light::Type::directional ? 0
+                     : light.type == Light::Type::point     ? 1
+                                                            : 2;
+    const Eigen::Vector3f vec = (light.type == Light::Type::point ? light.position_world
+                                                                  : light.direction_world)
+                                    .cast<float>();
+    const Eigen::Vector3f radiance = light.color * light.intensity;
+    const std::string index = fmt::format("[{}]", i);
+    glUniform1i(program.uniform("u_light_type" + index), type);
+    glUniform3fv(program.uniform("u_light_vector" + index), 1, vec.data());
+    glUniform3fv(program.uniform("u_light_radiance" + index), 1, radiance.data());
+  }
+
+  for (const DrawItem& item : draw_list.items) {
+    if (!item.mesh || item.mesh->indices.empty()) continue;  // nothing to draw, by definition
+    const GpuMesh& gpu = impl_->gpu_mesh(item.mesh);
+    const Eigen::Matrix4d world_from_object = item.world_from_object.matrix();
+    const Eigen::Matrix4f clip_from_object =
+        to_float(clip_from_camera_m * camera_from_world * world_from_object);
+    const Eigen::Matrix3f normal_matrix =
+        item.world_from_object.linear().inverse().transpose().cast<float>();
+    const Eigen::Matrix4f world_from_object_f = to_float(world_from_object);
+    // Eigen matrices are column-major, as GL expects: no transpose.
+    glUniformMatrix4fv(program.uniform("u_clip_from_object"), 1, GL_FALSE, clip_from_object.data());
+    glUniformMatrix4fv(program.uniform("u_world_from_object"), 1, GL_FALSE,
+                       world_from_object_f.data());
+    glUniformMatrix3fv(program.uniform("u_normal_world_from_object"), 1, GL_FALSE,
+                       normal_matrix.data());
+    const Material& m = item.material;
+    glUniform3fv(program.uniform("u_base_color"), 1, m.base_color.data());
+    glUniform1f(program.uniform("u_roughness"), m.roughness);
+    glUniform1f(program.uniform("u_metallic"), m.metallic);
+    glUniform1i(program.uniform("u_unlit"), m.unlit ? 1 : 0);
+    glBindVertexArray(gpu.vao);
+    glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+  glBindVertexArray(0);
+  check_gl("drawing the frame");
+
+  GLuint read_fbo = fb.draw_fbo;
+  if (size.samples > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.draw_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fb.resolve_fbo);
+    glBlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    read_fbo = fb.resolve_fbo;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  const auto w = static_cast<std::size_t>(size.width);
+  const auto h = static_cast<std::size_t>(size.height);
+  impl_->readback.resize(w * h * 4);
+  glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_FLOAT, impl_->readback.data());
+  check_gl("reading the frame back");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+  const int channels = draw_list.transparent_background ? 4 : 3;
+  image::Image out(size.width, size.height, channels);
+  for (std::size_t y = 0; y < h; ++y) {
+    // GL rows run bottom to top; images top to bottom.
+    const float* src = impl_->readback.data() + (h - 1 - y) * w * 4;
+    std::uint8_t* dst = out.row(static_cast<int>(y));
+    for (std::size_t x = 0; x < w; ++x, src += 4, dst += channels) {
+      if (channels == 4) {
+        const float alpha = std::clamp(src[3], 0.0f, 1.0f);
+        const float inv = alpha > 0.0f ? 1.0f / alpha : 0.0f;
+        for (int c = 0; c < 3; ++c) dst[c] = encode_srgb8(src[c] * inv);
+        dst[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
+      } else {
+        for (int c = 0; c < 3; ++c) dst[c] = encode_srgb8(src[c]);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace quatcam::render

@@ -1,0 +1,43 @@
+#pragma once
+// Draws a DrawList into an image: multisampled framebuffer object with depth, resolved and read
+// back, linear light encoded as 8-bit sRGB.
+
+#include <memory>
+
+#include "image/image.h"
+#include "render/context.h"
+#include "render/draw_list.h"
+
+namespace quatcam::render {
+
+/// Largest width x height x samples (2^27 samples, about 1.6 GiB of framebuffer at 12 bytes
+/// per sample; kMaxImageSide in draw_list.h bounds each side). Larger requests are refused
+/// before any allocation, so a typo in a size never exhausts memory.
+inline constexpr long long kMaxFramebufferSamples = 1LL << 27;
+
+class Renderer {
+ public:
+  /// Compiles the embedded mesh shaders; throws quatcam::Error naming the shader and the log.
+  explicit Renderer(Context& context);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  /// Renders one frame. The result has 3 channels (RGB), or 4 (RGBA, straight alpha) when
+  /// draw_list.transparent_background is set; rows top first.
+  /// Throws InputError when size.samples exceeds the context's GL_MAX_SAMPLES (the message
+  /// names the maximum), or the size breaks kMaxImageSide / kMaxFramebufferSamples; throws
+  /// PreconditionError for a mesh whose arrays disagree in length, and quatcam::Error when GL
+  /// reports a failure.
+  image::Image render(const DrawList& draw_list, const RenderSize& size);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Checks a size against the limits above and the context's: throws InputError
+/// ("width 0 must be at least 1", "samples 8 exceeds GL_MAX_SAMPLES 4 of this OpenGL context").
+void check_render_size(const RenderSize& size, const ContextInfo& info);
+
+}  // namespace quatcam::render

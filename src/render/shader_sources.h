@@ -1,0 +1,21 @@
+#pragma once
+// The GLSL files of shaders/, compiled into the binary at build time by cmake/embed_shaders.cmake
+// so that an installed quatcam runs from any folder.
+
+#include <span>
+#include <string_view>
+
+namespace quatcam::render {
+
+struct EmbeddedShader {
+  const char* name;    ///< file name in shaders/, e.g. "mesh.frag"; used in error messages
+  const char* source;  ///< the file's text
+};
+
+/// Every shader of shaders/, sorted by name.
+std::span<const EmbeddedShader> embedded_shaders();
+
+/// The shader called `name`. Throws PreconditionError when there is none (a build defect).
+const EmbeddedShader& find_shader(std::string_view name);
+
+}  // namespace quatcam::render

@@ -1,0 +1,360 @@
+#include "scene/scene.h"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <numbers>
+#include <fstream>
+#include <set>
+
+#include "scene/detail/parse.h"
+#include "scene/detail/yaml_reader.h"
+#include "scene/primitives.h"
+
+namespace quatcam::scene {
+namespace {
+
+using detail::Map;
+using detail::Value;
+
+int parse_size(const Value& v, std::string_view what) {
+  const int n = v.as_int(what);
+  if (n < 1) v.fail(fmt::format("{} must be a positive number of pixels, got {}", what, n));
+  if (n > render::kMaxImageSide) v.fail(fmt::format("{} {} exceeds the limit of {} pixels per side", what, n, render::kMaxImageSide));
+  return n;
+}
+
+double positive(const Value& v, std::string_view what) {
+  const double x = v.as_double(what);
+  if (!(x > 0.0)) v.fail(fmt::format("{} must be positive, got {}", what, x));
+  return x;
+}
+
+void parse_render(const Value& value, RenderSettings& out) {
+  const Map map(value, "render", {"width", "height", "samples", "background", "fps", "duration"});
+  if (auto v = map.find("width")) {
+    out.width = parse_size(*v, "width");
+    out.width_loc = v->loc();
+  }
+  if (auto v = map.find("height")) {
+    out.height = parse_size(*v, "height");
+    out.height_loc = v->loc();
+  }
+  if (auto v = map.find("samples")) {
+    out.samples = v->as_int("samples");
+    out.samples_loc = v->loc();
+    if (out.samples < 1) v->fail(fmt::format("samples must be at least 1, got {}", out.samples));
+  }
+  if (auto v = map.find("background")) {
+    if (v->is_scalar() && v->node().Scalar() == "transparent") {
+      out.transparent = true;
+    } else {
+      out.background = detail::parse_color(*v, "background");
+    }
+  }
+  if (auto v = map.find("fps")) out.fps = positive(*v, "fps");
+  if (auto v = map.find("duration")) out.duration_s = positive(*v, "duration");
+}
+
+math::Pose parse_placement(const Map& map) {
+  math::Pose pose;
+  if (auto v = map.find("position")) pose.translation = v->as_vec3("position");
+  if (auto v = map.find("orientation")) pose.rotation = detail::parse_orientation(*v, pose.translation);
+  return pose;
+}
+
+void parse_camera(const Value& value, CameraSpec& out) {
+  const Map map(value, "camera", {"fov_y_deg", "intrinsics", "near", "far", "position", "orientation"});
+  if (map.has("fov_y_deg") && map.has("intrinsics")) {
+    map.get("intrinsics").fail("camera has both fov_y_deg and intrinsics; expected one of them");
+  }
+  if (auto v = map.find("fov_y_deg")) {
+    const double fov = v->as_double("fov_y_deg");
+    if (!(fov > 0.0 && fov < 180.0)) v->fail(fmt::format("fov_y_deg must be between 0 and 180 (exclusive), got {}", fov));
+    out.fov_y_deg = fov;
+  }
+  if (auto v = map.find("intrinsics")) {
+    const Map k(*v, "intrinsics", {"fx", "fy", "cx", "cy"});
+    render::Intrinsics intrinsics;
+    intrinsics.fx = positive(k.require("fx"), "fx");
+    intrinsics.fy = positive(k.require("fy"), "fy");
+    intrinsics.cx = k.require("cx").as_double("cx");
+    intrinsics.cy = k.require("cy").as_double("cy");
+    out.intrinsics = intrinsics;
+  }
+  if (!out.fov_y_deg && !out.intrinsics) out.fov_y_deg = kDefaultFovYDeg;
+  if (auto v = map.find("near")) out.near_m = positive(*v, "near");
+  if (auto v = map.find("far")) {
+    out.far_m = positive(*v, "far");
+    if (out.far_m <= out.near_m) v->fail(fmt::format("far ({}) must be greater than near ({})", out.far_m, out.near_m));
+  }
+  out.world_from_camera = parse_placement(map);
+}
+
+std::optional<Primitive> primitive_named(std::string_view name) {
+  if (name == "cube") return Primitive::cube;
+  if (name == "sphere") return Primitive::sphere;
+  if (name == "cylinder") return Primitive::cylinder;
+  if (name == "cone") return Primitive::cone;
+  if (name == "plane") return Primitive::plane;
+  return std::nullopt;
+}
+
+float unit_interval(const Value& v, std::string_view what) {
+  const double x = v.as_double(what);
+  if (x < 0.0 || x > 1.0) v.fail(fmt::format("{} must be within 0…1, got {}", what, x));
+  return static_cast<float>(x);
+}
+
+MaterialOverride parse_material(const Value& value) {
+  const Map map(value, "material", {"color", "roughness", "metallic", "unlit"});
+  MaterialOverride m;
+  if (auto v = map.find("color")) m.base_color = detail::parse_color(*v, "color");
+  if (auto v = map.find("roughness")) m.roughness = unit_interval(*v, "roughness");
+  if (auto v = map.find("metallic")) m.metallic = unit_interval(*v, "metallic");
+  if (auto v = map.find("unlit")) m.unlit = v->as_bool("unlit");
+  return m;
+}
+
+ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesystem::path& dir) {
+  const Map map(value, "object",
+                {"name", "model", "primitive", "position", "orientation", "scale", "material"});
+  ObjectSpec object;
+  object.loc = value.loc();
+  if (map.has("model") == map.has("primitive")) {
+    value.fail(map.has("model") ? "object has both model and primitive; expected one of them"
+                                : "object needs a model (a file) or a primitive (cube, sphere, "
+                                  "cylinder, cone, plane)");
+  }
+  if (auto v = map.find("model")) {
+    const std::string path = v->as_string("model");
+    if (path.empty()) v->fail("model path is empty");
+    object.source = dir / path;
+    object.model_loc = v->loc();
+  } else {
+    const Value primitive_value = map.get("primitive");
+    const std::string name = primitive_value.as_string("primitive");
+    const auto primitive = primitive_named(name);
+    if (!primitive) {
+      primitive_value.fail(fmt::format("unknown primitive '{}'{}", name,
+                         detail::suggestion(name, {"cube", "sphere", "cylinder", "cone", "plane"})));
+    }
+    object.source = *primitive;
+  }
+  object.name = map.has("name") ? map.get("name").as_string("name") : fmt::format("object_{}", index);
+  object.world_from_object = parse_placement(map);
+  if (auto v = map.find("scale")) {
+    if (v->is_sequence()) {
+      object.scale = v->as_vec3("scale");
+    } else {
+      object.scale = Eigen::Vector3d::Constant(v->as_double("scale"));
+    }
+    for (int i = 0; i < 3; ++i) {
+      if (object.scale[i] == 0.0) v->fail("scale must not be zero (a flat object has no volume to draw; use a plane)");
+    }
+  }
+  if (auto v = map.find("material")) object.material = parse_material(*v);
+  return object;
+}
+
+render::Light parse_light(const Value& value) {
+  const Map map(value, "light", {"type", "direction", "position", "color", "intensity"});
+  render::Light light;
+  const Value type_value = map.require("type");
+  const std::string type = type_value.as_string("type");
+  if (type == "directional") {
+    light.type = render::Light::Type::directional;
+    const Value d = map.require("direction");
+    light.direction_world = d.as_vec3("direction");
+    if (light.direction_world.norm() < 1e-12) d.fail("direction must not be zero");
+    light.direction_world.normalize();
+    if (map.has("position")) map.get("position").fail("a directional light has a direction, not a position");
+  } else if (type == "point") {
+    light.type = render::Light::Type::point;
+    light.position_world = map.require("position").as_vec3("position");
+    if (map.has("direction")) map.get("direction").fail("a point light has a position, not a direction");
+  } else if (type == "ambient") {
+    light.type = render::Light::Type::ambient;
+    if (map.has("direction")) map.get("direction").fail("an ambient light has no direction");
+    if (map.has("position")) map.get("position").fail("an ambient light has no position");
+  } else {
+    type_value.fail(fmt::format("unknown light type '{}'{}", type,
+                                detail::suggestion(type, {"directional", "point", "ambient"})));
+  }
+  if (auto v = map.find("color")) light.color = detail::parse_color(*v, "color");
+  if (auto v = map.find("intensity")) {
+    const double intensity = v->as_double("intensity");
+    if (intensity < 0.0) v->fail(fmt::format("intensity must not be negative, got {}", intensity));
+    light.intensity = static_cast<float>(intensity);
+  }
+  return light;
+}
+
+std::shared_ptr<const render::Mesh> primitive_mesh(Primitive p) {
+  // Built once per process: the meshes are immutable and shared by every scene.
+  static const auto cube = make_cube();
+  static const auto sphere = make_sphere();
+  static const auto cylinder = make_cylinder();
+  static const auto cone = make_cone();
+  static const auto plane = make_plane();
+  switch (p) {
+    case Primitive::cube: return cube;
+    case Primitive::sphere: return sphere;
+    case Primitive::cylinder: return cylinder;
+    case Primitive::cone: return cone;
+    case Primitive::plane: return plane;
+  }
+  throw PreconditionError("primitive_mesh", "unknown primitive");
+}
+
+render::Material apply(const MaterialOverride& o, render::Material m) {
+  if (o.base_color) m.base_color = *o.base_color;
+  if (o.roughness) m.roughness = *o.roughness;
+  if (o.metallic) m.metallic = *o.metallic;
+  if (o.unlit) m.unlit = *o.unlit;
+  return m;
+}
+
+}  // namespace
+
+Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb) {
+  Eigen::Vector3f out;
+  for (int c = 0; c < 3; ++c) {
+    const float v = srgb[c];
+    out[c] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+  }
+  return out;
+}
+
+Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
+  const std::string file_name = file.string();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
+                     fmt::format("malformed YAML/JSON: {}", e.msg));
+  }
+  const Value doc(root, &file_name);
+  if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "scene file is empty; expected a mapping with render, camera, objects, lights");
+  const Map map(doc, "the scene", {"render", "camera", "objects", "lights"});
+
+  Scene scene;
+  scene.file = file;
+  scene.render.background = srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
+  if (auto v = map.find("render")) parse_render(*v, scene.render);
+  if (auto v = map.find("camera")) {
+    parse_camera(*v, scene.camera);
+  } else {
+    scene.camera.fov_y_deg = kDefaultFovYDeg;
+    scene.camera.world_from_camera.translation = Eigen::Vector3d(0.0, 0.0, 5.0);
+  }
+  const std::filesystem::path dir = file.parent_path();
+  if (auto v = map.find("objects")) {
+    std::set<std::string> names;
+    std::size_t index = 0;
+    for (const Value& item : v->as_sequence("objects")) {
+      ObjectSpec object = parse_object(item, index++, dir);
+      if (!names.insert(object.name).second) {
+        item.fail(fmt::format("duplicate object name '{}'; names must be unique", object.name));
+      }
+      if (const auto* path = std::get_if<std::filesystem::path>(&object.source)) {
+        if (!scene.models.contains(*path)) scene.models.emplace(*path, load_model(*path, object.model_loc));
+      }
+      scene.objects.push_back(std::move(object));
+    }
+  }
+  if (auto v = map.find("lights")) {
+    const std::vector<Value> items = v->as_sequence("lights");
+    if (items.size() > static_cast<std::size_t>(render::kMaxLights)) {
+      v->fail(fmt::format("{} lights given; at most {} are supported", items.size(), render::kMaxLights));
+    }
+    for (const Value& item : items) scene.lights.push_back(parse_light(item));
+  }
+  return scene;
+}
+
+Scene load_scene(const std::filesystem::path& file) {
+  const std::string file_name = file.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw InputError(SourceLoc{file_name, 0, 0}, "cannot read scene file: no such file");
+  if (std::filesystem::is_directory(file, ec)) throw InputError(SourceLoc{file_name, 0, 0}, "cannot read scene file: it is a directory");
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(SourceLoc{file_name, 0, 0}, fmt::format("cannot read scene file: {}", std::strerror(errno)));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return parse_scene(text, file);
+}
+
+FramePoses poses_at(const Scene& scene, double /*t_s*/) {
+  FramePoses poses;
+  poses.world_from_camera = scene.camera.world_from_camera;
+  poses.world_from_object.reserve(scene.objects.size());
+  for (const ObjectSpec& object : scene.objects) poses.world_from_object.push_back(object.world_from_object);
+  return poses;
+}
+
+render::Intrinsics camera_intrinsics(const Scene& scene, int width, int height) {
+  if (scene.camera.intrinsics) {
+    const render::Intrinsics& k = *scene.camera.intrinsics;
+    const double sx = static_cast<double>(width) / scene.render.width;
+    const double sy = static_cast<double>(height) / scene.render.height;
+    return render::Intrinsics{k.fx * sx, k.fy * sy, (k.cx + 0.5) * sx - 0.5, (k.cy + 0.5) * sy - 0.5};
+  }
+  const double fov_y_deg = scene.camera.fov_y_deg.value_or(kDefaultFovYDeg);
+  return render::intrinsics_from_fov_y(fov_y_deg * std::numbers::pi / 180.0, width, height);
+}
+
+std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera) {
+  // Directions of travel in the OpenGL camera frame (the camera looks along -Z).
+  struct RigLight {
+    Eigen::Vector3d direction_camera;
+    float intensity;
+  };
+  const RigLight rig[] = {
+      {{0.55, -0.75, -0.45}, 2.8f},  // key: from above left, in front of the subject
+      {{-0.8, -0.1, -0.5}, 0.6f},    // fill: from the right, low
+      {{-0.1, -0.5, 1.0}, 0.9f},     // rim: from behind the subject, above
+  };
+  std::vector<render::Light> lights;
+  for (const RigLight& r : rig) {
+    render::Light light;
+    light.type = render::Light::Type::directional;
+    light.direction_world = world_from_camera.rotation * r.direction_camera.normalized();
+    light.intensity = r.intensity;
+    lights.push_back(light);
+  }
+  render::Light ambient;
+  ambient.type = render::Light::Type::ambient;
+  ambient.intensity = 0.06f;
+  lights.push_back(ambient);
+  return lights;
+}
+
+render::DrawList build_draw_list(const Scene& scene, double t_s, int width, int height) {
+  const FramePoses poses = poses_at(scene, t_s);
+  render::DrawList list;
+  list.camera.world_from_camera = poses.world_from_camera.isometry();
+  list.camera.intrinsics = camera_intrinsics(scene, width, height);
+  list.camera.near_m = scene.camera.near_m;
+  list.camera.far_m = scene.camera.far_m;
+  list.background = scene.render.background;
+  list.transparent_background = scene.render.transparent;
+  list.lights = scene.lights.empty() ? default_light_rig(poses.world_from_camera) : scene.lights;
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    const ObjectSpec& object = scene.objects[i];
+    Eigen::Affine3d world_from_object = poses.world_from_object[i].isometry() * Eigen::Scaling(object.scale);
+    if (const auto* primitive = std::get_if<Primitive>(&object.source)) {
+      list.items.push_back({primitive_mesh(*primitive), world_from_object, apply(object.material, render::Material{})});
+    } else {
+      const Model& model = *scene.models.at(std::get<std::filesystem::path>(object.source));
+      for (const ModelPart& part : model.parts) {
+        list.items.push_back({part.mesh, world_from_object * part.model_from_mesh, apply(object.material, part.material)});
+      }
+    }
+  }
+  return list;
+}
+
+}  // namespace quatcam::scene

@@ -1,0 +1,1 @@
+# Golden-image tests: registered below.
