@@ -1,0 +1,460 @@
+#include "image/png_io.h"
+
+#include <fmt/format.h>
+#include <png.h>
+
+#include <cerrno>
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+#include <ostream>
+#include <random>
+#include <system_error>
+
+#include "math/error.h"
+
+// libpng reports errors by longjmp. C++ and longjmp meet safely only where the jump skips no
+// object with a non-trivial destructor, so every libpng call that may fail runs inside one of
+// the small `*_c` functions below: each sets the jump target, holds only pointers and plain
+// structs, and turns a failure into `false` with the message copied into a PngFailure. The C++
+// functions around them own the memory, the FILE and the libpng structs through RAII guards,
+// and throw after the `*_c` function has returned normally.
+
+namespace quatcam::image {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Largest image the readers accept: 2^28 pixels (16384 x 16384) and 65535 per side. Above that a
+// PNG is refused with an InputError before any pixel memory is allocated, so a hostile header
+// cannot ask for terabytes.
+constexpr png_uint_32 kMaxReadSide = 65535;
+constexpr std::size_t kMaxReadPixels = std::size_t{1} << 28;
+
+// Filled by the libpng callbacks; trivially destructible, so it may live across setjmp.
+struct PngFailure {
+  char message[512] = {};
+  int saved_errno = 0;  // errno of a failed fwrite/fflush, 0 when libpng itself complained
+};
+
+void on_png_error(png_structp png, png_const_charp message) {
+  auto* failure = static_cast<PngFailure*>(png_get_error_ptr(png));
+  std::snprintf(failure->message, sizeof failure->message, "%s", message ? message : "unknown");
+  png_longjmp(png, 1);
+}
+
+// Warnings (an ancillary chunk with a bad CRC, an odd colour profile) do not stop reading; the
+// pixels are still what the file holds. They are dropped rather than printed: the library does
+// no logging.
+void on_png_warning(png_structp, png_const_charp) {}
+
+// ---- writing ---------------------------------------------------------------------------------
+
+struct WriteSink {
+  std::FILE* file = nullptr;
+  PngFailure* failure = nullptr;
+};
+
+void write_to_file(png_structp png, png_bytep data, std::size_t length) {
+  auto* sink = static_cast<WriteSink*>(png_get_io_ptr(png));
+  if (std::fwrite(data, 1, length, sink->file) != length) {
+    sink->failure->saved_errno = errno;
+    png_error(png, "write failed");
+  }
+}
+
+void flush_file(png_structp png) {
+  auto* sink = static_cast<WriteSink*>(png_get_io_ptr(png));
+  if (std::fflush(sink->file) != 0) {
+    sink->failure->saved_errno = errno;
+    png_error(png, "flush failed");
+  }
+}
+
+struct WriteJob {
+  png_uint_32 width;
+  png_uint_32 height;
+  int bit_depth;
+  int color_type;
+  png_bytepp rows;
+  png_textp text;
+  int text_count;
+  WriteSink* sink;
+};
+
+// No object with a destructor in this frame (see the note at the top).
+bool write_png_c(png_structp png, png_infop info, const WriteJob* job) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_write_fn(png, job->sink, write_to_file, flush_file);
+  png_set_IHDR(png, info, job->width, job->height, job->bit_depth, job->color_type,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // Fixed settings, so the bytes never depend on a library default: zlib level 6 (zlib's
+  // default) and libpng's adaptive choice among all five filters, which is deterministic.
+  png_set_compression_level(png, 6);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
+  if (job->text_count > 0) png_set_text(png, info, job->text, job->text_count);
+  png_write_info(png, info);
+  png_write_image(png, job->rows);
+  png_write_end(png, nullptr);
+  return true;
+}
+
+struct WriteStructGuard {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~WriteStructGuard() {
+    if (png) png_destroy_write_struct(&png, info ? &info : nullptr);
+  }
+};
+
+// Closes the temporary file and removes it unless the rename succeeded. Never throws.
+struct TempFileGuard {
+  std::FILE* file = nullptr;
+  fs::path path;
+  bool committed = false;
+  ~TempFileGuard() {
+    if (file) std::fclose(file);
+    if (!committed && !path.empty()) {
+      std::error_code ignored;
+      fs::remove(path, ignored);
+    }
+  }
+};
+
+bool is_ascii(const std::string& s) {
+  for (const char c : s)
+    if (static_cast<unsigned char>(c) >= 0x80) return false;
+  return true;
+}
+
+void check_text(const std::vector<PngText>& text) {
+  for (const auto& [key, value] : text) {
+    bool ok = !key.empty() && key.size() <= 79 && key.front() != ' ' && key.back() != ' ' &&
+              key.find("  ") == std::string::npos;
+    for (const char c : key) ok = ok && c >= 0x20 && c <= 0x7e;
+    if (!ok)
+      throw PreconditionError("write_png",
+                              fmt::format("text key '{}' must be 1..79 printable ASCII characters "
+                                          "without leading, trailing or double spaces",
+                                          key));
+    if (value.find('\0') != std::string::npos)
+      throw PreconditionError("write_png", fmt::format("text value for '{}' contains NUL", key));
+  }
+}
+
+std::string errno_text(int error) { return std::generic_category().message(error); }
+
+// A name in the target's folder that no one else uses: ".NAME.tmp-XXXXXXXXXXXXXXXX", opened with
+// "x" (exclusive create), retried on a clash. `temp` is set only once the file is ours, so the
+// guard that removes it never touches someone else's file.
+std::FILE* open_temp_file(const fs::path& target, fs::path& temp) {
+  thread_local std::mt19937_64 random{std::random_device{}()};
+  int error = 0;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const fs::path candidate = target.parent_path() /
+                               fmt::format(".{}.tmp-{:016x}", target.filename().string(), random());
+    errno = 0;
+    if (std::FILE* file = std::fopen(candidate.c_str(), "wbx")) {
+      temp = candidate;
+      return file;
+    }
+    error = errno;
+    if (error != EEXIST) break;
+  }
+  throw Error(fmt::format("cannot write '{}': cannot create a temporary file in its folder: {}",
+                          target.string(), errno_text(error)));
+}
+
+void write_png_bytes(const fs::path& path, int width, int height, int channels, int bit_depth,
+                     const std::uint8_t* bytes, const std::vector<PngText>& text) {
+  check_text(text);
+  if (!path.has_filename())
+    throw Error(fmt::format("cannot write '{}': not a file name", path.string()));
+
+  // png_text wants mutable char pointers; libpng only reads them.
+  std::vector<png_text> chunks(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    png_text& chunk = chunks[i];
+    std::memset(&chunk, 0, sizeof chunk);
+    chunk.compression = is_ascii(text[i].value) ? PNG_TEXT_COMPRESSION_NONE
+                                                : PNG_ITXT_COMPRESSION_NONE;
+    chunk.key = const_cast<char*>(text[i].key.c_str());
+    chunk.text = const_cast<char*>(text[i].value.c_str());
+    chunk.text_length = text[i].value.size();
+  }
+
+  const std::size_t row_bytes = static_cast<std::size_t>(width) *
+                                static_cast<std::size_t>(channels) *
+                                static_cast<std::size_t>(bit_depth / 8);
+  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
+  for (std::size_t y = 0; y < rows.size(); ++y)
+    rows[y] = const_cast<png_bytep>(bytes + y * row_bytes);
+
+  static constexpr int kColorTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
+                                        PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
+
+  TempFileGuard temp;
+  temp.file = open_temp_file(path, temp.path);
+
+  PngFailure failure;
+  WriteSink sink{temp.file, &failure};
+  WriteStructGuard png;
+  png.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, on_png_error, on_png_warning);
+  if (png.png) png.info = png_create_info_struct(png.png);
+  if (!png.png || !png.info)
+    throw Error(fmt::format("cannot write '{}': libpng could not start (out of memory)",
+                            path.string()));
+
+  const WriteJob job{static_cast<png_uint_32>(width),
+                     static_cast<png_uint_32>(height),
+                     bit_depth,
+                     kColorTypes[channels - 1],
+                     rows.data(),
+                     chunks.data(),
+                     static_cast<int>(chunks.size()),
+                     &sink};
+  if (!write_png_c(png.png, png.info, &job)) {
+    const std::string reason =
+        failure.saved_errno != 0 ? errno_text(failure.saved_errno) : std::string(failure.message);
+    throw Error(fmt::format("cannot write '{}': {}", path.string(), reason));
+  }
+
+  // Buffered data reaches the disk at fclose; a full disk shows up here.
+  std::FILE* file = temp.file;
+  temp.file = nullptr;
+  errno = 0;
+  if (std::fclose(file) != 0)
+    throw Error(fmt::format("cannot write '{}': {}", path.string(), errno_text(errno)));
+
+  std::error_code ec;
+  fs::rename(temp.path, path, ec);
+  if (ec)
+    throw Error(fmt::format("cannot write '{}': cannot rename the temporary file '{}' to it: {}",
+                            path.string(), temp.path.string(), ec.message()));
+  temp.committed = true;
+}
+
+void check_writable(const char* function, int width, int height, int channels,
+                    std::size_t samples) {
+  const std::size_t expected = detail::checked_sample_count(function, width, height, channels);
+  if (samples != expected)
+    throw PreconditionError(function, fmt::format("{}x{}x{} image holds {} samples, expected {}",
+                                                  width, height, channels, samples, expected));
+}
+
+// ---- reading ---------------------------------------------------------------------------------
+
+struct MemorySource {
+  const std::uint8_t* data = nullptr;
+  std::size_t size = 0;
+  std::size_t offset = 0;
+};
+
+void read_from_memory(png_structp png, png_bytep out, std::size_t length) {
+  auto* source = static_cast<MemorySource*>(png_get_io_ptr(png));
+  if (source->size - source->offset < length) png_error(png, "file ends early (truncated PNG)");
+  std::memcpy(out, source->data + source->offset, length);
+  source->offset += length;
+}
+
+struct HeaderInfo {
+  png_uint_32 width = 0;
+  png_uint_32 height = 0;
+  int channels = 0;   // after the transforms: 1..4
+  int bit_depth = 0;  // after the transforms: 8 or 16
+  std::size_t row_bytes = 0;
+};
+
+// No object with a destructor in this frame (see the note at the top).
+bool read_header_c(png_structp png, png_infop info, MemorySource* source, HeaderInfo* out) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_read_fn(png, source, read_from_memory);
+  png_set_user_limits(png, kMaxReadSide, kMaxReadSide);
+  png_read_info(png, info);
+  const int color_type = png_get_color_type(png, info);
+  const int bit_depth = png_get_bit_depth(png, info);
+  // Every format becomes grey, grey+alpha, RGB or RGBA of 8 or 16 bits.
+  if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (color_type == PNG_COLOR_TYPE_GRAY && bit_depth < 8) png_set_expand_gray_1_2_4_to_8(png);
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  out->width = png_get_image_width(png, info);
+  out->height = png_get_image_height(png, info);
+  out->channels = png_get_channels(png, info);
+  out->bit_depth = png_get_bit_depth(png, info);
+  out->row_bytes = png_get_rowbytes(png, info);
+  return true;
+}
+
+// No object with a destructor in this frame (see the note at the top).
+bool read_rows_c(png_structp png, png_infop info, png_bytepp rows) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_read_image(png, rows);
+  png_read_end(png, info);  // the same info: text after the image data joins the text before
+  return true;
+}
+
+struct ReadStructGuard {
+  png_structp png = nullptr;
+  png_infop info = nullptr;
+  ~ReadStructGuard() {
+    if (png) png_destroy_read_struct(&png, info ? &info : nullptr, nullptr);
+  }
+};
+
+struct Decoded {
+  int width = 0;
+  int height = 0;
+  int channels = 0;
+  int bit_depth = 0;               // 8 or 16
+  std::vector<std::uint8_t> bytes;  // rows packed, 16-bit samples big-endian as in the file
+  std::vector<PngText> text;
+};
+
+[[noreturn]] void throw_input(const fs::path& path, const std::string& message) {
+  throw InputError(SourceLoc{path.string(), 0, 0}, message);
+}
+
+std::vector<std::uint8_t> read_file(const fs::path& path) {
+  errno = 0;
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (!file) throw_input(path, fmt::format("cannot open PNG file: {}", errno_text(errno)));
+  std::vector<std::uint8_t> bytes;
+  std::uint8_t buffer[1 << 16];
+  std::size_t got = 0;
+  while ((got = std::fread(buffer, 1, sizeof buffer, file)) > 0)
+    bytes.insert(bytes.end(), buffer, buffer + got);
+  const bool failed = std::ferror(file) != 0;
+  const int error = errno;
+  std::fclose(file);
+  if (failed) throw_input(path, fmt::format("cannot read PNG file: {}", errno_text(error)));
+  return bytes;
+}
+
+std::string latin1_to_utf8(const char* text) {
+  std::string out;
+  for (const char* p = text; *p; ++p) {
+    const auto c = static_cast<unsigned char>(*p);
+    if (c < 0x80) {
+      out += static_cast<char>(c);
+    } else {
+      out += static_cast<char>(0xc0 | (c >> 6));
+      out += static_cast<char>(0x80 | (c & 0x3f));
+    }
+  }
+  return out;
+}
+
+Decoded decode(const fs::path& path) {
+  const std::vector<std::uint8_t> file = read_file(path);
+  if (file.size() < 8 || png_sig_cmp(file.data(), 0, 8) != 0)
+    throw_input(path, file.empty() ? "not a PNG file (the file is empty)"
+                                   : "not a PNG file (no PNG signature)");
+
+  PngFailure failure;
+  ReadStructGuard png;
+  png.png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &failure, on_png_error, on_png_warning);
+  if (png.png) png.info = png_create_info_struct(png.png);
+  if (!png.png || !png.info)
+    throw Error(fmt::format("cannot read '{}': libpng could not start (out of memory)",
+                            path.string()));
+
+  MemorySource source{file.data(), file.size(), 0};
+  HeaderInfo header;
+  if (!read_header_c(png.png, png.info, &source, &header))
+    throw_input(path, fmt::format("corrupt PNG: {}", failure.message));
+
+  const std::size_t pixels = std::size_t{header.width} * std::size_t{header.height};
+  if (pixels > kMaxReadPixels)
+    throw_input(path, fmt::format("PNG of {}x{} pixels is larger than the {} pixels accepted",
+                                  header.width, header.height, kMaxReadPixels));
+  const std::size_t expected_row_bytes = std::size_t{header.width} *
+                                         static_cast<std::size_t>(header.channels) *
+                                         static_cast<std::size_t>(header.bit_depth / 8);
+  if ((header.bit_depth != 8 && header.bit_depth != 16) || header.channels < 1 ||
+      header.channels > 4 || header.row_bytes != expected_row_bytes)
+    throw Error(fmt::format("reading '{}': libpng gave an unexpected layout ({} channels, {} bits)",
+                            path.string(), header.channels, header.bit_depth));
+
+  Decoded out;
+  out.width = static_cast<int>(header.width);
+  out.height = static_cast<int>(header.height);
+  out.channels = header.channels;
+  out.bit_depth = header.bit_depth;
+  out.bytes.resize(header.row_bytes * header.height);
+  std::vector<png_bytep> rows(header.height);
+  for (std::size_t y = 0; y < rows.size(); ++y) rows[y] = out.bytes.data() + y * header.row_bytes;
+  if (!read_rows_c(png.png, png.info, rows.data()))
+    throw_input(path, fmt::format("corrupt PNG: {}", failure.message));
+
+  png_textp text = nullptr;
+  int text_count = 0;
+  png_get_text(png.png, png.info, &text, &text_count);
+  for (int i = 0; i < text_count; ++i) {
+    const png_text& chunk = text[i];
+    const bool utf8 = chunk.compression == PNG_ITXT_COMPRESSION_NONE ||
+                      chunk.compression == PNG_ITXT_COMPRESSION_zTXt;
+    out.text.push_back({latin1_to_utf8(chunk.key),
+                        utf8 ? std::string(chunk.text ? chunk.text : "")
+                             : latin1_to_utf8(chunk.text ? chunk.text : "")});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::ostream& operator<<(std::ostream& out, const PngText& text) {
+  return out << fmt::format("{{\"{}\", \"{}\"}}", text.key, text.value);
+}
+
+void write_png(const fs::path& path, const Image& image, const std::vector<PngText>& text) {
+  check_writable("write_png", image.width, image.height, image.channels, image.pixels.size());
+  write_png_bytes(path, image.width, image.height, image.channels, 8, image.pixels.data(), text);
+}
+
+void write_png(const fs::path& path, const Image16& image, const std::vector<PngText>& text) {
+  check_writable("write_png", image.width, image.height, image.channels, image.pixels.size());
+  std::vector<std::uint8_t> bytes(image.pixels.size() * 2);
+  for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+    bytes[2 * i] = static_cast<std::uint8_t>(image.pixels[i] >> 8);  // PNG is big-endian
+    bytes[2 * i + 1] = static_cast<std::uint8_t>(image.pixels[i] & 0xff);
+  }
+  write_png_bytes(path, image.width, image.height, image.channels, 16, bytes.data(), text);
+}
+
+Image16 read_png16(const fs::path& path) {
+  const Decoded decoded = decode(path);
+  Image16 out(decoded.width, decoded.height, decoded.channels);
+  if (decoded.bit_depth == 16) {
+    for (std::size_t i = 0; i < out.pixels.size(); ++i)
+      out.pixels[i] =
+          static_cast<std::uint16_t>((decoded.bytes[2 * i] << 8) | decoded.bytes[2 * i + 1]);
+  } else {
+    for (std::size_t i = 0; i < out.pixels.size(); ++i)
+      out.pixels[i] = static_cast<std::uint16_t>(decoded.bytes[i] * 257);
+  }
+  return out;
+}
+
+Image read_png(const fs::path& path) {
+  Decoded decoded = decode(path);
+  if (decoded.bit_depth == 16) {
+    Image out(decoded.width, decoded.height, decoded.channels);
+    for (std::size_t i = 0; i < out.pixels.size(); ++i) {
+      const unsigned v16 = (unsigned{decoded.bytes[2 * i]} << 8) | decoded.bytes[2 * i + 1];
+      out.pixels[i] = static_cast<std::uint8_t>((v16 + 128u) / 257u);  // as to_image8
+    }
+    return out;
+  }
+  Image out;
+  out.width = decoded.width;
+  out.height = decoded.height;
+  out.channels = decoded.channels;
+  out.pixels = std::move(decoded.bytes);
+  return out;
+}
+
+std::vector<PngText> read_png_text(const fs::path& path) { return decode(path).text; }
+
+}  // namespace quatcam::image

@@ -1,0 +1,61 @@
+#pragma once
+// PNG files through libpng: an atomic, deterministic writer and readers for every PNG format.
+// libpng itself stays inside png_io.cpp.
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "image/image.h"
+
+namespace quatcam::image {
+
+/// One text chunk, e.g. {"Software", "quatcam 0.1.0"}. Both strings are UTF-8.
+struct PngText {
+  std::string key;
+  std::string value;
+
+  friend bool operator==(const PngText&, const PngText&) = default;
+};
+
+/// Prints {"key", "value"}.
+std::ostream& operator<<(std::ostream& out, const PngText& text);
+
+/// Writes an 8-bit PNG of image.channels channels (grey, grey+alpha, RGB, RGBA), non-interlaced,
+/// with one text chunk per entry of `text`, in order: tEXt when the value is ASCII, iTXt (UTF-8)
+/// otherwise. Keys must be 1..79 printable ASCII characters without leading, trailing or double
+/// spaces (the PNG rule, restricted to ASCII); values must not contain NUL.
+/// Whole or not at all: writes a temporary file in the same folder, then renames it over `path`;
+/// on any failure the temporary file is removed and nothing is left at `path` that was not
+/// there before. (Atomic against failures of this process, not against a power cut: no fsync.)
+/// Deterministic: no tIME chunk, fixed zlib level and filters, so the same image and text give
+/// a byte-identical file.
+/// Throws PreconditionError for an empty image or a bad key, quatcam::Error naming the path and
+/// the reason (errno text, or libpng's message) when the file cannot be written.
+void write_png(const std::filesystem::path& path, const Image& image,
+               const std::vector<PngText>& text = {});
+
+/// As write_png(path, const Image&, text), writing a 16-bit PNG.
+void write_png(const std::filesystem::path& path, const Image16& image,
+               const std::vector<PngText>& text = {});
+
+/// Reads any PNG into 8 bits per sample. The channels follow the file: grey 1, grey+alpha 2,
+/// RGB 3, RGBA 4; palette becomes RGB, or RGBA when it has a tRNS chunk; a tRNS chunk on grey
+/// or RGB adds an alpha channel. Grey of 1, 2 or 4 bits is scaled to 0..255 (1-bit 1 -> 255);
+/// 16-bit samples are rounded to nearest (v16 + 128) / 257, as to_image8 does. Interlaced files
+/// are de-interlaced. Sample values are as stored: no gamma or colour-profile conversion.
+/// Throws InputError naming the file for a missing or unreadable file, a file that is not a
+/// PNG, and a corrupt or truncated PNG (with libpng's message).
+Image read_png(const std::filesystem::path& path);
+
+/// Reads any PNG without losing precision, for comparison: channels as read_png gives them,
+/// 16-bit samples as stored, 8-bit (and smaller) samples widened exactly by v * 257
+/// (as to_image16 does). Throws as read_png does.
+Image16 read_png16(const std::filesystem::path& path);
+
+/// The text chunks of a PNG (tEXt, zTXt and iTXt, before and after the image data), in file
+/// order. tEXt and zTXt are Latin-1 in the file and returned as UTF-8. Throws as read_png does.
+std::vector<PngText> read_png_text(const std::filesystem::path& path);
+
+}  // namespace quatcam::image
