@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   # build tools
-  build-essential g++ cmake pkg-config ninja-build git
+  build-essential g++ cmake pkg-config
   # required libraries
   libeigen3-dev libassimp-dev libosmesa6-dev libpng-dev
   # libraries preferred to hand-written code

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Sets everything up and runs the whole test suite:
+#   1. the unit tests built with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/),
+#   2. every test (unit, render, golden, cli) of the Release build (build/), last, so the
+#      output ends with CTest's summary line.
+# Extra arguments go to the final ctest (e.g. -R golden).
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+jobs=${QUATCAM_JOBS:-$(nproc)}
+
+"$root/scripts/setup.sh"
+
+echo "== unit tests under ASan + UBSan (build-asan/)" >&2
+cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUATCAM_SANITIZE=ON \
+      -DQUATCAM_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$root/build-asan" -j"$jobs" --target math_tests anim_tests image_tests scene_tests
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
+LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0" \
+UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir "$root/build-asan" -L unit -j"$jobs" --output-on-failure
+
+echo "== whole suite, Release build (build/)" >&2
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build "$root/build" -j"$jobs"
+ctest --test-dir "$root/build" -j"$jobs" --output-on-failure "$@"

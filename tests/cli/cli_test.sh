@@ -1,0 +1,267 @@
+#!/usr/bin/env bash
+# Command-line tests of the real `quatcam` executable. Usage: cli_test.sh QUATCAM CASE
+# Each case is a function below; CTest registers one test per case (tests/cli/CMakeLists.txt).
+set -uo pipefail
+QUATCAM=$1
+CASE=$2
+ASSETS=$3
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+cd "$TMP" || exit 1
+
+fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
+
+# run ARGS...: runs quatcam, capturing stdout, stderr and the exit code.
+run() {
+  "$QUATCAM" "$@" >out.txt 2>err.txt
+  rc=$?
+}
+
+# expect_error CODE LOCATION_PREFIX MESSAGE_PART OUTDIR: exit code, one error line that starts
+# with "quatcam: error: LOCATION_PREFIX" and contains MESSAGE_PART, and no PNG in OUTDIR.
+expect_error() {
+  local code=$1 where=$2 part=$3 outdir=${4:-}
+  [ "$rc" -eq "$code" ] || fail "exit code $rc, expected $code; stderr: $(cat err.txt)"
+  [ "$(wc -l <err.txt)" -eq 1 ] || fail "expected one line on stderr, got: $(cat err.txt)"
+  grep -q "^quatcam: error: $where" err.txt || fail "stderr does not start with 'quatcam: error: $where': $(cat err.txt)"
+  grep -qF -- "$part" err.txt || fail "stderr lacks '$part': $(cat err.txt)"
+  [ ! -s out.txt ] || fail "stdout should be empty on error, got: $(cat out.txt)"
+  if [ -n "$outdir" ] && [ -d "$outdir" ]; then
+    [ -z "$(find "$outdir" -name '*.png' -o -name '*.tmp*' | head -n 1)" ] || fail "partial output left in $outdir: $(ls -A "$outdir")"
+  fi
+  echo "ok: $(cat err.txt)"
+}
+
+# A small valid scene; callers append or replace lines.
+write_scene() {
+  cat >"${1:-scene.yaml}" <<YAML
+render: {width: 64, height: 48, samples: 4}
+camera:
+  fov_y_deg: 45
+  position: [0, 0, 3]
+  orientation: {look_at: [0, 0, 0]}
+objects:
+  - {name: box, primitive: cube}
+YAML
+}
+
+png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'; }
+
+case_help() {
+  run --help
+  [ "$rc" -eq 0 ] || fail "--help exit $rc"
+  for word in render info compare quat --quiet --verbose; do grep -q -- "$word" out.txt || fail "--help lacks $word"; done
+  run render --help
+  [ "$rc" -eq 0 ] || fail "render --help exit $rc"
+  for word in --output --width --height --samples; do grep -q -- "$word" out.txt || fail "render --help lacks $word"; done
+  run info --help
+  grep -q -- "--json" out.txt || fail "info --help lacks --json"
+}
+
+case_usage_errors() {
+  run
+  expect_error 2 "" "subcommand"
+  run render
+  expect_error 2 "" "scene"
+  run render scene.yaml -o out --frobnicate
+  expect_error 2 "" "frobnicate"
+  run render scene.yaml -o out --width abc
+  expect_error 2 "" "width"
+}
+
+case_render_writes_frame_and_prints_its_path() {
+  write_scene
+  run render scene.yaml -o out
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(cat out.txt)" = "out/frame_0000.png" ] || fail "stdout: $(cat out.txt)"
+  [ -f out/frame_0000.png ] || fail "no frame written"
+  [ "$(png_size out/frame_0000.png)" = "64 48" ] || fail "size $(png_size out/frame_0000.png)"
+  [ -z "$(ls -A out | grep -v '^frame_0000.png$')" ] || fail "stray files: $(ls -A out)"
+  for key in "quatcam:frame" "quatcam:time_s" "quatcam:camera_orientation_wxyz" "Software" "llvmpipe"; do
+    grep -aq "$key" out/frame_0000.png || fail "PNG text lacks $key"
+  done
+}
+
+case_render_is_byte_identical_across_runs() {
+  write_scene
+  run render scene.yaml -o a --quiet
+  [ "$rc" -eq 0 ] || fail "first run: $(cat err.txt)"
+  run render scene.yaml -o b --quiet
+  cmp -s a/frame_0000.png b/frame_0000.png || fail "two renders of one scene differ"
+}
+
+case_render_overrides_size_and_samples() {
+  write_scene
+  run render scene.yaml -o out --width 100 --height 30 --samples 1
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(png_size out/frame_0000.png)" = "100 30" ] || fail "size $(png_size out/frame_0000.png)"
+}
+
+case_render_numbers_every_frame() {
+  write_scene
+  sed -i 's/samples: 4}/samples: 4, fps: 8, duration: 0.375}/' scene.yaml
+  run render scene.yaml -o out --quiet
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(ls out | tr '\n' ' ')" = "frame_0000.png frame_0001.png frame_0002.png " ] || fail "frames: $(ls out)"
+  grep -aq "quatcam:time_s.0.25" out/frame_0002.png || fail "frame 2 should be at t = 2/8 s"
+}
+
+case_verbose_reports_gl_version_and_quiet_is_silent() {
+  write_scene
+  run render scene.yaml -o out --verbose
+  grep -q "GL_VERSION .*Core Profile" err.txt || fail "no GL_VERSION: $(cat err.txt)"
+  grep -q "GL_RENDERER" err.txt || fail "no GL_RENDERER"
+  run render scene.yaml -o out --quiet
+  [ ! -s err.txt ] || fail "--quiet printed: $(cat err.txt)"
+}
+
+case_transparent_background_writes_rgba() {
+  write_scene
+  sed -i 's/samples: 4}/samples: 4, background: transparent}/' scene.yaml
+  run render scene.yaml -o out
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  # IHDR colour type (byte 25): 6 = RGBA, 2 = RGB.
+  [ "$(od -An -tu1 -j25 -N1 out/frame_0000.png | tr -d ' ')" = 6 ] || fail "not RGBA"
+}
+
+case_missing_scene_file() {
+  run render nope.yaml -o out
+  expect_error 2 "nope.yaml: " "no such file" out
+}
+
+case_malformed_yaml() {
+  printf 'render: {width: 64\ncamera: [\n' >bad.yaml
+  run render bad.yaml -o out
+  expect_error 2 "bad.yaml:[0-9]*:[0-9]*: " "malformed" out
+}
+
+case_unknown_key_suggests_nearest() {
+  write_scene
+  sed -i 's/  position: \[0, 0, 3\]/  positon: [0, 0, 3]/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:4:3: " "did you mean 'position'" out
+}
+
+case_wrong_type() {
+  write_scene
+  sed -i 's/width: 64/width: wide/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:1:18: " "expected an integer for width" out
+}
+
+case_zero_size() {
+  write_scene
+  sed -i 's/height: 48/height: 0/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:1:31: " "must be a positive number" out
+}
+
+case_size_beyond_limit() {
+  write_scene
+  sed -i 's/width: 64/width: 100000/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:1:18: " "16384" out
+}
+
+case_framebuffer_beyond_memory_limit() {
+  write_scene
+  run render scene.yaml -o out --width 16000 --height 16000
+  expect_error 2 "" "exceeds the limit" out
+}
+
+case_samples_beyond_gl_max() {
+  write_scene
+  sed -i 's/samples: 4/samples: 64/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:1:41: " "GL_MAX_SAMPLES" out
+}
+
+case_non_unit_quaternion() {
+  write_scene
+  echo '    orientation: {w: 1, x: 0.1, y: 0, z: 0}' >>scene.yaml
+  sed -i 's/  - {name: box, primitive: cube}/  - name: box\n    primitive: cube/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:9:18: " "norm" out
+}
+
+case_zero_quaternion() {
+  write_scene
+  sed -i 's/  - {name: box, primitive: cube}/  - {name: box, primitive: cube, orientation: {wxyz: [0, 0, 0, 0]}}/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:7:" "wxyz" out
+}
+
+case_nan_quaternion() {
+  write_scene
+  sed -i 's/  - {name: box, primitive: cube}/  - {name: box, primitive: cube, orientation: {w: .nan, x: 0, y: 0, z: 0}}/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:7:" "finite" out
+}
+
+case_look_at_target_equals_position() {
+  write_scene
+  sed -i 's/look_at: \[0, 0, 0\]/look_at: [0, 0, 3]/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:5:" "equals the position" out
+}
+
+case_look_at_up_parallel_to_view() {
+  write_scene
+  sed -i 's/look_at: \[0, 0, 0\]}/look_at: [0, 0, 0], up: [0, 0, 1]}/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:5:" "parallel" out
+}
+
+case_missing_model_file() {
+  write_scene
+  echo '  - {name: thing, model: models/missing.obj}' >>scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:8:26: " "no such file" out
+}
+
+case_unsupported_model_format() {
+  write_scene
+  echo 'not a model' >thing.xyz
+  echo '  - {name: thing, model: thing.xyz}' >>scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:8:26: " "unsupported model format '.xyz'" out
+}
+
+case_model_rejected_by_assimp() {
+  write_scene
+  printf 'solid broken\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0\n' >broken.stl
+  echo '  - {name: thing, model: broken.stl}' >>scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:8:26: " "assimp cannot load" out
+}
+
+case_output_folder_not_writable() {
+  write_scene
+  echo 'a file' >blocker
+  run render scene.yaml -o blocker/out
+  expect_error 2 "" "cannot create output folder 'blocker/out'"
+  [ "$(cat blocker)" = "a file" ] || fail "blocker changed"
+  run render scene.yaml -o blocker
+  expect_error 2 "" "it is a file"
+}
+
+case_info_describes_a_model() {
+  run info /usr/share/glmark2/models/bunny.obj
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  grep -q "69666 triangles" out.txt || fail "no triangle count: $(cat out.txt)"
+  grep -q "bounds: min \[-1, " out.txt || fail "no bounds: $(cat out.txt)"
+  run info --json /usr/share/assimp/models/glTF2/cameras/Cameras.gltf
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  grep -q '"cameras": \[' out.txt || fail "no cameras key"
+  grep -q '"fov_y_deg"' out.txt || fail "no camera fov"
+  run info nothing.glb
+  expect_error 2 "nothing.glb: " "no such file"
+}
+
+case_demo_scene_renders() {
+  run render "$ASSETS/demo/demo.yaml" -o demo --quiet
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(png_size demo/frame_0000.png)" = "640 480" ] || fail "size $(png_size demo/frame_0000.png)"
+}
+
+"case_$CASE"
