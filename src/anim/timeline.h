@@ -16,7 +16,7 @@ struct Timeline {
 /// fall before start + duration, i.e. ceil(duration * fps) frames (5 s at 24 fps: 120 frames,
 /// the last at 4.958 s). Without a duration (a static scene) one frame at start.
 /// Throws PreconditionError for fps or duration that are not positive and finite, or a frame
-/// count beyond 10 million (a day at 120 fps).
+/// count beyond 10 million (23 hours at 120 fps).
 Timeline make_timeline(double fps, std::optional<double> duration_s, double start_s = 0.0);
 
 /// t_i = start + i / fps. Throws PreconditionError for i outside [0, frame_count).

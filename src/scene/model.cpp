@@ -217,11 +217,13 @@ ModelInfo inspect_model(const std::filesystem::path& file) {
     const aiCamera& c = *ai->mCameras[i];
     ModelInfo::CameraInfo camera;
     camera.name = c.mName.C_Str();
-    // assimp stores the HALF horizontal field of view in mHorizontalFOV (radians).
-    camera.horizontal_fov_deg = 2.0 * c.mHorizontalFOV * 180.0 / M_PI;
+    // assimp documents mHorizontalFOV as HALF the horizontal angle, but assimp 5.2.5's glTF 2
+    // and Collada importers store the FULL angle (tests/scene/model_test.cpp checks both files'
+    // own yfov). Taken as the full angle here; issue-5 work corrects per format.
+    camera.horizontal_fov_deg = c.mHorizontalFOV * 180.0 / M_PI;
     camera.aspect = c.mAspect;
     if (c.mAspect > 0.0f) {
-      camera.fov_y_deg = 2.0 * std::atan(std::tan(c.mHorizontalFOV) / c.mAspect) * 180.0 / M_PI;
+      camera.fov_y_deg = 2.0 * std::atan(std::tan(0.5 * c.mHorizontalFOV) / c.mAspect) * 180.0 / M_PI;
     }
     camera.near_m = c.mClipPlaneNear;
     camera.far_m = c.mClipPlaneFar;

@@ -19,6 +19,9 @@ namespace {
 using detail::Map;
 using detail::Value;
 
+/// The most frames a scene may have (anim::make_timeline refuses more).
+constexpr double kMaxFrames = 1e7;
+
 int parse_size(const Value& v, std::string_view what) {
   const int n = v.as_int(what);
   if (n < 1) v.fail(fmt::format("{} must be a positive number of pixels, got {}", what, n));
@@ -55,7 +58,14 @@ void parse_render(const Value& value, RenderSettings& out) {
     }
   }
   if (auto v = map.find("fps")) out.fps = positive(*v, "fps");
-  if (auto v = map.find("duration")) out.duration_s = positive(*v, "duration");
+  if (auto v = map.find("duration")) {
+    out.duration_s = positive(*v, "duration");
+    // anim::make_timeline's limit, reported here where the user can see which value to change.
+    if (*out.duration_s * out.fps > kMaxFrames) {
+      v->fail(fmt::format("duration {} s at {} fps gives more than {} frames", *out.duration_s,
+                          out.fps, kMaxFrames));
+    }
+  }
 }
 
 math::Pose parse_placement(const Map& map) {
@@ -86,9 +96,11 @@ void parse_camera(const Value& value, CameraSpec& out) {
   }
   if (!out.fov_y_deg && !out.intrinsics) out.fov_y_deg = kDefaultFovYDeg;
   if (auto v = map.find("near")) out.near_m = positive(*v, "near");
-  if (auto v = map.find("far")) {
-    out.far_m = positive(*v, "far");
-    if (out.far_m <= out.near_m) v->fail(fmt::format("far ({}) must be greater than near ({})", out.far_m, out.near_m));
+  if (auto v = map.find("far")) out.far_m = positive(*v, "far");
+  if (out.far_m <= out.near_m) {
+    // Point at far when given, else at near (which then passed the default far of 100 m).
+    const Value where = map.has("far") ? map.get("far") : map.get("near");
+    where.fail(fmt::format("far ({}) must be greater than near ({})", out.far_m, out.near_m));
   }
   out.world_from_camera = parse_placement(map);
 }

@@ -13,7 +13,7 @@
 namespace quatcam::scene::detail {
 
 SourceLoc Value::loc() const {
-  const YAML::Mark mark = node_.Mark();
+  const YAML::Mark mark = where_ ? *where_ : node_.Mark();
   if (mark.is_null()) return SourceLoc{*file_, 0, 0};
   return SourceLoc{*file_, mark.line + 1, mark.column + 1};
 }
@@ -150,9 +150,10 @@ bool Map::has(std::string_view key) const { return find(key).has_value(); }
 std::optional<Value> Map::find(std::string_view key) const {
   for (std::size_t i = 0; i < keys_.size(); ++i) {
     if (keys_[i] == key) {
-      // A key with no value ("position:") has a null node without a mark: point at the key.
-      if (!value_nodes_[i].IsDefined() || value_nodes_[i].Mark().is_null())
-        return Value(key_nodes_[i], &self_.file());
+      // A key with no value ("position:") is null and marked at the next token: report it at
+      // the key, but keep it null so that "expected a number, got nothing" reads true.
+      if (!value_nodes_[i].IsDefined() || value_nodes_[i].IsNull())
+        return Value(value_nodes_[i], &self_.file(), key_nodes_[i].Mark());
       return Value(value_nodes_[i], &self_.file());
     }
   }

@@ -20,6 +20,10 @@ namespace quatcam::scene::detail {
 class Value {
  public:
   Value(YAML::Node node, const std::string* file) : node_(std::move(node)), file_(file) {}
+  /// A value reported at `where` instead of its own mark: a key without a value ("width:")
+  /// is null, and yaml-cpp gives a null the position of the next token, not of the key.
+  Value(YAML::Node node, const std::string* file, YAML::Mark where)
+      : node_(std::move(node)), file_(file), where_(where) {}
 
   const YAML::Node& node() const { return node_; }
   SourceLoc loc() const;
@@ -45,6 +49,7 @@ class Value {
  private:
   YAML::Node node_;
   const std::string* file_;
+  std::optional<YAML::Mark> where_;
 };
 
 /// A mapping whose keys are checked against a known set: an unknown key is an error that names
