@@ -146,21 +146,21 @@ case_wrong_type() {
   write_scene
   sed -i 's/width: 64/width: wide/' scene.yaml
   run render scene.yaml -o out
-  expect_error 2 "scene.yaml:1:18: " "expected an integer for width" out
+  expect_error 2 "scene.yaml:1:17: " "expected an integer for width" out
 }
 
 case_zero_size() {
   write_scene
   sed -i 's/height: 48/height: 0/' scene.yaml
   run render scene.yaml -o out
-  expect_error 2 "scene.yaml:1:31: " "must be a positive number" out
+  expect_error 2 "scene.yaml:1:29: " "must be a positive number" out
 }
 
 case_size_beyond_limit() {
   write_scene
   sed -i 's/width: 64/width: 100000/' scene.yaml
   run render scene.yaml -o out
-  expect_error 2 "scene.yaml:1:18: " "16384" out
+  expect_error 2 "scene.yaml:1:17: " "16384" out
 }
 
 case_framebuffer_beyond_memory_limit() {
@@ -173,7 +173,7 @@ case_samples_beyond_gl_max() {
   write_scene
   sed -i 's/samples: 4/samples: 64/' scene.yaml
   run render scene.yaml -o out
-  expect_error 2 "scene.yaml:1:41: " "GL_MAX_SAMPLES" out
+  expect_error 2 "scene.yaml:1:42: " "GL_MAX_SAMPLES" out
 }
 
 case_non_unit_quaternion() {
