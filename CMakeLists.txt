@@ -64,7 +64,8 @@ target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT
                            PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(quatcam_lib
   PUBLIC Eigen3::Eigen quatcam_sanitize
-  PRIVATE quatcam_warnings assimp::assimp PNG::PNG PkgConfig::OSMESA yaml-cpp fmt::fmt)
+  PRIVATE quatcam_warnings assimp::assimp PNG::PNG PkgConfig::OSMESA yaml-cpp fmt::fmt
+          nlohmann_json::nlohmann_json)
 # Third-party headers are SYSTEM includes: their warnings never fail our build.
 set_target_properties(quatcam_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -8,9 +8,9 @@
 #include <cstdio>
 #include <cstring>
 #include <ostream>
-#include <random>
 #include <system_error>
 
+#include "image/atomic_file.h"
 #include "math/error.h"
 
 // libpng reports errors by longjmp. C++ and longjmp meet safely only where the jump skips no
@@ -107,20 +107,6 @@ struct WriteStructGuard {
   }
 };
 
-// Closes the temporary file and removes it unless the rename succeeded. Never throws.
-struct TempFileGuard {
-  std::FILE* file = nullptr;
-  fs::path path;
-  bool committed = false;
-  ~TempFileGuard() {
-    if (file) std::fclose(file);
-    if (!committed && !path.empty()) {
-      std::error_code ignored;
-      fs::remove(path, ignored);
-    }
-  }
-};
-
 bool is_ascii(const std::string& s) {
   for (const char c : s)
     if (static_cast<unsigned char>(c) >= 0x80) return false;
@@ -144,32 +130,9 @@ void check_text(const std::vector<PngText>& text) {
 
 std::string errno_text(int error) { return std::generic_category().message(error); }
 
-// A name in the target's folder that no one else uses: ".NAME.tmp-XXXXXXXXXXXXXXXX", opened with
-// "x" (exclusive create), retried on a clash. `temp` is set only once the file is ours, so the
-// guard that removes it never touches someone else's file.
-std::FILE* open_temp_file(const fs::path& target, fs::path& temp) {
-  thread_local std::mt19937_64 random{std::random_device{}()};
-  int error = 0;
-  for (int attempt = 0; attempt < 100; ++attempt) {
-    const fs::path candidate = target.parent_path() /
-                               fmt::format(".{}.tmp-{:016x}", target.filename().string(), random());
-    errno = 0;
-    if (std::FILE* file = std::fopen(candidate.c_str(), "wbx")) {
-      temp = candidate;
-      return file;
-    }
-    error = errno;
-    if (error != EEXIST) break;
-  }
-  throw Error(fmt::format("cannot write '{}': cannot create a temporary file in its folder: {}",
-                          target.string(), errno_text(error)));
-}
-
 void write_png_bytes(const fs::path& path, int width, int height, int channels, int bit_depth,
                      const std::uint8_t* bytes, const std::vector<PngText>& text) {
   check_text(text);
-  if (!path.has_filename())
-    throw Error(fmt::format("cannot write '{}': not a file name", path.string()));
 
   // png_text wants mutable char pointers; libpng only reads them.
   std::vector<png_text> chunks(text.size());
@@ -193,11 +156,13 @@ void write_png_bytes(const fs::path& path, int width, int height, int channels, 
   static constexpr int kColorTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
                                         PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
 
-  TempFileGuard temp;
-  temp.file = open_temp_file(path, temp.path);
+  // Whole or not at all: libpng streams into a temporary file beside `path`, renamed over it by
+  // commit(); an exception on the way removes the temporary file (AtomicFile's destructor).
+  // Throws Error for a path without a file name or a folder where no file can be created.
+  AtomicFile out(path);
 
   PngFailure failure;
-  WriteSink sink{temp.file, &failure};
+  WriteSink sink{out.file(), &failure};
   WriteStructGuard png;
   png.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, on_png_error, on_png_warning);
   if (png.png) png.info = png_create_info_struct(png.png);
@@ -219,19 +184,7 @@ void write_png_bytes(const fs::path& path, int width, int height, int channels, 
     throw Error(fmt::format("cannot write '{}': {}", path.string(), reason));
   }
 
-  // Buffered data reaches the disk at fclose; a full disk shows up here.
-  std::FILE* file = temp.file;
-  temp.file = nullptr;
-  errno = 0;
-  if (std::fclose(file) != 0)
-    throw Error(fmt::format("cannot write '{}': {}", path.string(), errno_text(errno)));
-
-  std::error_code ec;
-  fs::rename(temp.path, path, ec);
-  if (ec)
-    throw Error(fmt::format("cannot write '{}': cannot rename the temporary file '{}' to it: {}",
-                            path.string(), temp.path.string(), ec.message()));
-  temp.committed = true;
+  out.commit();  // closes (a full disk shows up here) and renames; throws Error naming path
 }
 
 void check_writable(const char* function, int width, int height, int channels,

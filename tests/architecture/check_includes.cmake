@@ -15,7 +15,7 @@ set(thirdparty_anim   "Eigen/")
 set(posix "unistd.h;fcntl.h;sys/")   # system calls: every module but math (which does no I/O)
 set(thirdparty_image  "png.h;fmt/;${posix}")
 set(thirdparty_render "Eigen/;GL/;fmt/;${posix}")
-set(thirdparty_scene  "Eigen/;yaml-cpp/;assimp/;fmt/;${posix}")
+set(thirdparty_scene  "Eigen/;yaml-cpp/;assimp/;fmt/;nlohmann/;${posix}")
 set(thirdparty_cli    "Eigen/;CLI/;fmt/;nlohmann/;quatcam_version.h;${posix}")
 set(our_modules "math;anim;image;render;scene;cli")
 
