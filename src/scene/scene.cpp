@@ -9,6 +9,8 @@
 #include <fstream>
 #include <set>
 
+#include "math/rotation.h"
+#include "scene/detail/motion.h"
 #include "scene/detail/parse.h"
 #include "scene/detail/yaml_reader.h"
 #include "scene/primitives.h"
@@ -75,8 +77,18 @@ math::Pose parse_placement(const Map& map) {
   return pose;
 }
 
-void parse_camera(const Value& value, CameraSpec& out) {
-  const Map map(value, "camera", {"fov_y_deg", "intrinsics", "near", "far", "position", "orientation"});
+/// Names given by objects and targets, resolved once every object is known.
+struct PendingNames {
+  std::optional<detail::TargetName> camera_target;
+  std::vector<std::optional<detail::TargetName>> object_targets;
+  std::vector<std::optional<detail::TargetName>> parents;
+};
+
+void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& out,
+                  PendingNames& pending) {
+  const Map map(value, "camera",
+                {"fov_y_deg", "intrinsics", "near", "far", "position", "orientation", "keyframes",
+                 "interpolation", "euler_order", "constant_speed", "target", "up", "orbit"});
   if (map.has("fov_y_deg") && map.has("intrinsics")) {
     map.get("intrinsics").fail("camera has both fov_y_deg and intrinsics; expected one of them");
   }
@@ -103,6 +115,7 @@ void parse_camera(const Value& value, CameraSpec& out) {
     where.fail(fmt::format("far ({}) must be greater than near ({})", out.far_m, out.near_m));
   }
   out.world_from_camera = parse_placement(map);
+  out.motion = detail::parse_motion(map, out.world_from_camera, render.duration_s, pending.camera_target);
 }
 
 std::optional<Primitive> primitive_named(std::string_view name) {
@@ -130,9 +143,12 @@ MaterialOverride parse_material(const Value& value) {
   return m;
 }
 
-ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesystem::path& dir) {
+ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesystem::path& dir,
+                        const RenderSettings& render, PendingNames& pending) {
   const Map map(value, "object",
-                {"name", "model", "primitive", "position", "orientation", "scale", "material"});
+                {"name", "model", "primitive", "position", "orientation", "scale", "material",
+                 "parent", "keyframes", "interpolation", "euler_order", "constant_speed", "target",
+                 "up", "orbit"});
   ObjectSpec object;
   object.loc = value.loc();
   if (map.has("model") == map.has("primitive")) {
@@ -168,6 +184,11 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
     }
   }
   if (auto v = map.find("material")) object.material = parse_material(*v);
+  pending.object_targets.emplace_back();
+  object.motion = detail::parse_motion(map, object.world_from_object, render.duration_s,
+                                       pending.object_targets.back());
+  pending.parents.emplace_back();
+  if (auto v = map.find("parent")) pending.parents.back() = detail::TargetName{v->as_string("parent"), *v};
   return object;
 }
 
@@ -229,6 +250,56 @@ render::Material apply(const MaterialOverride& o, render::Material m) {
   return m;
 }
 
+std::size_t object_index(const Scene& scene, const detail::TargetName& name, std::string_view what) {
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (scene.objects[i].name == name.name) return i;
+  }
+  std::string names;
+  for (const ObjectSpec& o : scene.objects) names += (names.empty() ? "" : ", ") + o.name;
+  name.where.fail(fmt::format("{} '{}' names no object (objects: {})", what, name.name,
+                              names.empty() ? "none" : names));
+}
+
+void resolve_names(Scene& scene, const PendingNames& pending) {
+  if (pending.camera_target) {
+    scene.camera.motion.target->object = object_index(scene, *pending.camera_target, "target");
+  }
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (const auto& t = pending.object_targets[i]) {
+      const std::size_t target = object_index(scene, *t, "target");
+      if (target == i) t->where.fail(fmt::format("object '{}' cannot look at itself", t->name));
+      scene.objects[i].motion.target->object = target;
+    }
+    if (const auto& p = pending.parents[i]) {
+      const std::size_t parent = object_index(scene, *p, "parent");
+      scene.objects[i].parent = parent;
+    }
+  }
+  // An object's pose depends on its parent's and on its target's: those chains must end.
+  // Depth-first search; 0 unvisited, 1 on the current path, 2 done.
+  std::vector<int> state(scene.objects.size(), 0);
+  auto visit = [&](std::size_t i, auto&& self) -> void {
+    state[i] = 1;
+    const ObjectSpec& object = scene.objects[i];
+    const std::pair<std::optional<std::size_t>, const std::optional<detail::TargetName>*> edges[] = {
+        {object.parent, &pending.parents[i]},
+        {object.motion.target ? object.motion.target->object : std::nullopt, &pending.object_targets[i]}};
+    for (const auto& [next, name] : edges) {
+      if (!next) continue;
+      if (state[*next] == 1) {
+        (*name)->where.fail(fmt::format("'{}' depends on itself through its chain of parents and "
+                                        "targets (via '{}'); expected a chain that ends",
+                                        object.name, scene.objects[*next].name));
+      }
+      if (state[*next] == 0) self(*next, self);
+    }
+    state[i] = 2;
+  };
+  for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+    if (state[i] == 0) visit(i, visit);
+  }
+}
+
 }  // namespace
 
 Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb) {
@@ -257,8 +328,9 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
   scene.file = file;
   scene.render.background = srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
   if (auto v = map.find("render")) parse_render(*v, scene.render);
+  PendingNames pending;
   if (auto v = map.find("camera")) {
-    parse_camera(*v, scene.camera);
+    parse_camera(*v, scene.render, scene.camera, pending);
   } else {
     scene.camera.fov_y_deg = kDefaultFovYDeg;
     scene.camera.world_from_camera.translation = Eigen::Vector3d(0.0, 0.0, 5.0);
@@ -268,7 +340,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
     std::set<std::string> names;
     std::size_t index = 0;
     for (const Value& item : v->as_sequence("objects")) {
-      ObjectSpec object = parse_object(item, index++, dir);
+      ObjectSpec object = parse_object(item, index++, dir, scene.render, pending);
       if (!names.insert(object.name).second) {
         item.fail(fmt::format("duplicate object name '{}'; names must be unique", object.name));
       }
@@ -278,6 +350,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
       scene.objects.push_back(std::move(object));
     }
   }
+  resolve_names(scene, pending);
   if (auto v = map.find("lights")) {
     const std::vector<Value> items = v->as_sequence("lights");
     if (items.size() > static_cast<std::size_t>(render::kMaxLights)) {
@@ -299,12 +372,94 @@ Scene load_scene(const std::filesystem::path& file) {
   return parse_scene(text, file);
 }
 
-FramePoses poses_at(const Scene& scene, double /*t_s*/) {
+namespace {
+
+/// Position and orientation of a motion at t (before any target and parent).
+math::Pose local_pose(const Motion& motion, const math::Pose& rest, double t_s) {
+  if (motion.screw) return motion.screw->at(t_s);
+  math::Pose pose = rest;
+  if (motion.position) pose.translation = motion.position->at(t_s);
+  if (motion.orientation) pose.rotation = motion.orientation->at(t_s);
+  return pose;
+}
+
+Eigen::Quaterniond look_at_target(const Motion::Target& target, const Eigen::Vector3d& eye,
+                                  const Eigen::Vector3d& point, double t_s) {
+  if (!math::look_at_defined(eye, point, target.up)) {
+    throw InputError(target.loc,
+                     fmt::format("at t = {} s the look-at target [{}, {}, {}] coincides with the "
+                                 "position [{}, {}, {}] or lies along up; expected a target apart "
+                                 "from the path and off the up axis",
+                                 t_s, point.x(), point.y(), point.z(), eye.x(), eye.y(), eye.z()));
+  }
+  return math::look_at(eye, point, target.up);
+}
+
+}  // namespace
+
+FramePoses poses_at(const Scene& scene, double t_s) {
   FramePoses poses;
-  poses.world_from_camera = scene.camera.world_from_camera;
-  poses.world_from_object.reserve(scene.objects.size());
-  for (const ObjectSpec& object : scene.objects) poses.world_from_object.push_back(object.world_from_object);
+  poses.t_s = t_s;
+  const std::size_t n = scene.objects.size();
+  std::vector<math::Pose> local(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const ObjectSpec& object = scene.objects[i];
+    local[i] = local_pose(object.motion, object.world_from_object, t_s);
+    poses.scale.push_back(object.motion.scale ? object.motion.scale->at(t_s) : object.scale);
+  }
+  // Final world poses in dependency order: a parent's final pose (after its own target) places
+  // its children, and a target is the final position of the object it names. The scene was
+  // checked when read to have no cycle through parents and targets.
+  std::vector<std::optional<math::Pose>> world(n);
+  auto final_pose = [&](std::size_t i, auto&& self) -> const math::Pose& {
+    if (!world[i]) {
+      const ObjectSpec& object = scene.objects[i];
+      math::Pose pose = object.parent ? self(*object.parent, self) * local[i] : local[i];
+      if (const auto& target = object.motion.target) {
+        const Eigen::Vector3d point = target->point ? *target->point : self(*target->object, self).translation;
+        pose.rotation = look_at_target(*target, pose.translation, point, t_s);
+      }
+      world[i] = pose;
+    }
+    return *world[i];
+  };
+  poses.world_from_object.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) poses.world_from_object.push_back(final_pose(i, final_pose));
+
+  const Motion& cam = scene.camera.motion;
+  poses.world_from_camera = local_pose(cam, scene.camera.world_from_camera, t_s);
+  if (cam.target) {
+    const Eigen::Vector3d point = cam.target->point ? *cam.target->point : poses.world_from_object[*cam.target->object].translation;
+    poses.world_from_camera.rotation = look_at_target(*cam.target, poses.world_from_camera.translation, point, t_s);
+  }
   return poses;
+}
+
+bool is_animated(const Scene& scene) {
+  auto moves = [](const Motion& m) { return m.position || m.orientation || m.scale || m.screw; };
+  if (moves(scene.camera.motion)) return true;
+  for (const ObjectSpec& o : scene.objects) {
+    if (moves(o.motion)) return true;
+  }
+  return false;
+}
+
+anim::Timeline timeline(const Scene& scene) {
+  std::optional<double> duration = scene.render.duration_s;
+  if (!duration) {
+    double last = 0.0;
+    bool any = false;
+    auto consider = [&](const Motion& m) {
+      if (m.last_key_s) {
+        last = any ? std::max(last, *m.last_key_s) : *m.last_key_s;
+        any = true;
+      }
+    };
+    consider(scene.camera.motion);
+    for (const ObjectSpec& o : scene.objects) consider(o.motion);
+    if (any && last > 0.0) duration = last;
+  }
+  return anim::make_timeline(scene.render.fps, duration);
 }
 
 render::Intrinsics camera_intrinsics(const Scene& scene, int width, int height) {
@@ -345,7 +500,10 @@ std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera
 }
 
 render::DrawList build_draw_list(const Scene& scene, double t_s, int width, int height) {
-  const FramePoses poses = poses_at(scene, t_s);
+  return build_draw_list(scene, poses_at(scene, t_s), width, height);
+}
+
+render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, int width, int height) {
   render::DrawList list;
   list.camera.world_from_camera = poses.world_from_camera.isometry();
   list.camera.intrinsics = camera_intrinsics(scene, width, height);
@@ -356,7 +514,7 @@ render::DrawList build_draw_list(const Scene& scene, double t_s, int width, int 
   list.lights = scene.lights.empty() ? default_light_rig(poses.world_from_camera) : scene.lights;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& object = scene.objects[i];
-    Eigen::Affine3d world_from_object = poses.world_from_object[i].isometry() * Eigen::Scaling(object.scale);
+    const Eigen::Affine3d world_from_object = poses.world_from_object[i].isometry() * Eigen::Scaling(poses.scale[i]);
     if (const auto* primitive = std::get_if<Primitive>(&object.source)) {
       list.items.push_back({primitive_mesh(*primitive), world_from_object, apply(object.material, render::Material{})});
     } else {

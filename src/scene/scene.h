@@ -11,6 +11,8 @@
 #include <variant>
 #include <vector>
 
+#include "anim/timeline.h"
+#include "anim/track.h"
 #include "math/error.h"
 #include "math/pose.h"
 #include "render/draw_list.h"
@@ -37,13 +39,32 @@ struct RenderSettings {
   SourceLoc width_loc, height_loc, samples_loc;  ///< for limits checked later (GL_MAX_SAMPLES)
 };
 
+/// How something moves, from `keyframes:` (or an `orbit:`) and `target:`. A channel without a
+/// track keeps the rest value of the spec (its `position`, `orientation`, `scale`).
+struct Motion {
+  std::optional<anim::VectorTrack> position;
+  std::optional<anim::RotationTrack> orientation;
+  std::optional<anim::VectorTrack> scale;
+  std::optional<anim::ScrewTrack> screw;  ///< `interpolation: screw`: position and orientation
+  /// `target:` — the orientation looks at a point or at an object's origin at every time.
+  struct Target {
+    std::optional<Eigen::Vector3d> point;
+    std::optional<std::size_t> object;  ///< index into Scene::objects
+    Eigen::Vector3d up{0.0, 1.0, 0.0};
+    SourceLoc loc;
+  };
+  std::optional<Target> target;
+  std::optional<double> first_key_s, last_key_s;  ///< times of the first and last key, if any
+};
+
 /// `camera:` — intrinsics and pose.
 struct CameraSpec {
   std::optional<double> fov_y_deg;              ///< exactly one of fov_y_deg and intrinsics
   std::optional<render::Intrinsics> intrinsics; ///< in pixels of render.width x render.height
   double near_m = 0.1;
   double far_m = 100.0;
-  math::Pose world_from_camera;  ///< OpenGL camera frame (looks along -Z) to world
+  math::Pose world_from_camera;  ///< rest pose: OpenGL camera frame (looks along -Z) to world
+  Motion motion;
 };
 
 enum class Primitive { cube, sphere, cylinder, cone, plane };
@@ -60,8 +81,10 @@ struct MaterialOverride {
 struct ObjectSpec {
   std::string name;
   std::variant<std::filesystem::path, Primitive> source;  ///< model file (resolved) or primitive
-  math::Pose world_from_object;
-  Eigen::Vector3d scale{1.0, 1.0, 1.0};
+  math::Pose world_from_object;  ///< rest pose (relative to the parent's frame when parented)
+  Eigen::Vector3d scale{1.0, 1.0, 1.0};  ///< rest scale (not inherited by children)
+  Motion motion;
+  std::optional<std::size_t> parent;  ///< `parent: NAME`, index into Scene::objects
   MaterialOverride material;
   SourceLoc loc;        ///< where the object's entry starts
   SourceLoc model_loc;  ///< where its model path is given (models only)
@@ -87,11 +110,22 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file);
 
 /// The poses of everything at time t_s: the one function of time that rendering and pose
 /// export share. Static scenes ignore t_s.
+/// Throws InputError (at the target's location) when a look-at target coincides with the
+/// position looking at it, or the view becomes parallel to `up`, at t_s.
 struct FramePoses {
+  double t_s = 0.0;
   math::Pose world_from_camera;
   std::vector<math::Pose> world_from_object;  ///< one per Scene::objects entry
+  std::vector<Eigen::Vector3d> scale;         ///< one per Scene::objects entry
 };
 FramePoses poses_at(const Scene& scene, double t_s);
+
+/// Whether anything in the scene moves (a keyframe track or a moving look-at target).
+bool is_animated(const Scene& scene);
+
+/// The scene's timeline: render.fps, and render.duration or else the time of the last key of
+/// any track; a scene without motion and without a duration has one frame at t = 0.
+anim::Timeline timeline(const Scene& scene);
 
 /// Intrinsics of the scene's camera for an image of width x height. Explicit intrinsics are
 /// given for render.width x render.height; another size scales them so the framing stays:
@@ -104,6 +138,8 @@ std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera
 
 /// Everything to draw at time t_s for an image of width x height.
 render::DrawList build_draw_list(const Scene& scene, double t_s, int width, int height);
+/// The same from poses already computed by poses_at (so one frame's poses are computed once).
+render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, int width, int height);
 
 /// sRGB (0..1) to linear, IEC 61966-2-1.
 Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb);

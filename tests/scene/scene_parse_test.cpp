@@ -381,7 +381,8 @@ TEST(SceneError, FarOffUnknownKeyListsTheExpectedKeys) {
       "    frobnicate: 1\n",
       3, 5,
       "unknown key 'frobnicate' in object (expected one of: name, model, primitive, position, "
-      "orientation, scale, material)");
+      "orientation, scale, material, parent, keyframes, interpolation, euler_order, "
+      "constant_speed, target, up, orbit)");
   expect_scene_error("banana: 1\n", 1, 1, "(expected one of: render, camera, objects, lights)");
 }
 

@@ -1,0 +1,321 @@
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "math/rotation.h"
+#include "scene/detail/motion.h"
+#include "scene/detail/parse.h"
+
+namespace quatcam::scene::detail {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+/// An orbit is expanded into position keys this far apart, a cubic through them. Catmull-Rom's
+/// one-sided tangents in the first and last segment dominate the error, which falls with the
+/// square of the step: 0.5° keeps the path within 5e-6 of the radius there (1e-10 inside).
+constexpr double kOrbitKeyStepDeg = 0.5;
+
+struct ParsedKey {
+  double t_s = 0.0;
+  Value item;
+  std::optional<Eigen::Vector3d> position;
+  std::optional<Value> orientation;  // parsed once positions are known (look_at needs them)
+  std::optional<Eigen::Vector3d> scale;
+  anim::Easing ease = anim::Easing::none;
+  bool long_way = false;
+};
+
+anim::Easing parse_easing(const Value& v) {
+  const std::string name = v.as_string("ease");
+  if (name == "none") return anim::Easing::none;
+  if (name == "in") return anim::Easing::in;
+  if (name == "out") return anim::Easing::out;
+  if (name == "in_out") return anim::Easing::in_out;
+  v.fail(fmt::format("unknown easing '{}'{}", name, suggestion(name, {"none", "in", "out", "in_out"})));
+}
+
+Eigen::Vector3d parse_scale(const Value& v) {
+  Eigen::Vector3d s = v.is_sequence() ? v.as_vec3("scale") : Eigen::Vector3d::Constant(v.as_double("scale"));
+  for (int i = 0; i < 3; ++i) {
+    if (s[i] == 0.0) v.fail("scale must not be zero");
+  }
+  return s;
+}
+
+std::vector<ParsedKey> parse_keys(const Value& keyframes) {
+  std::vector<ParsedKey> keys;
+  for (const Value& item : keyframes.as_sequence("keyframes")) {
+    const Map key(item, "keyframe", {"t", "position", "orientation", "scale", "ease", "long_way"});
+    ParsedKey k{0.0, item, {}, {}, {}, anim::Easing::none, false};
+    const Value t = key.require("t");
+    k.t_s = t.as_double("t");
+    if (!keys.empty() && k.t_s <= keys.back().t_s) {
+      t.fail(k.t_s == keys.back().t_s
+                 ? fmt::format("duplicate keyframe time t = {} (also at line {})", k.t_s, keys.back().item.loc().line)
+                 : fmt::format("keyframes out of order: t = {} after t = {} (line {}); expected increasing times",
+                               k.t_s, keys.back().t_s, keys.back().item.loc().line));
+    }
+    if (auto v = key.find("position")) k.position = v->as_vec3("position");
+    if (auto v = key.find("orientation")) k.orientation = *v;
+    if (auto v = key.find("scale")) k.scale = parse_scale(*v);
+    if (!k.position && !k.orientation && !k.scale) {
+      item.fail(fmt::format("keyframe at t = {} has no position, orientation or scale", k.t_s));
+    }
+    if (auto v = key.find("ease")) k.ease = parse_easing(*v);
+    if (auto v = key.find("long_way")) {
+      k.long_way = v->as_bool("long_way");
+      if (!k.orientation) v->fail("long_way applies to the orientation arriving at this key, and this key has none");
+    }
+    keys.push_back(std::move(k));
+  }
+  if (keys.empty()) keyframes.fail("keyframes is empty; expected at least one key");
+  return keys;
+}
+
+struct Interpolation {
+  anim::VectorInterpolation position = anim::VectorInterpolation::linear;
+  bool position_given = false;  // an orbit's default is cubic
+  anim::OrientationInterpolation orientation = anim::OrientationInterpolation::slerp;
+  anim::VectorInterpolation scale = anim::VectorInterpolation::linear;
+  bool screw = false;
+};
+
+std::optional<anim::OrientationInterpolation> orientation_named(std::string_view n) {
+  using O = anim::OrientationInterpolation;
+  if (n == "slerp") return O::slerp;
+  if (n == "squad") return O::squad;
+  if (n == "nlerp") return O::nlerp;
+  if (n == "step") return O::step;
+  if (n == "componentwise") return O::componentwise;
+  if (n == "euler") return O::euler;
+  return std::nullopt;
+}
+
+std::optional<anim::VectorInterpolation> vector_named(std::string_view n) {
+  using V = anim::VectorInterpolation;
+  if (n == "linear") return V::linear;
+  if (n == "cubic") return V::cubic;
+  if (n == "step") return V::step;
+  return std::nullopt;
+}
+
+Interpolation parse_interpolation(const Value& v) {
+  Interpolation out;
+  if (v.is_scalar()) {
+    const std::string name = v.as_string("interpolation");
+    if (name == "screw") {
+      out.screw = true;
+    } else if (name == "step") {
+      out.position = out.scale = anim::VectorInterpolation::step;
+      out.position_given = true;
+      out.orientation = anim::OrientationInterpolation::step;
+    } else if (auto o = orientation_named(name)) {
+      out.orientation = *o;
+    } else {
+      v.fail(fmt::format("unknown interpolation '{}'{}", name,
+                         suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler"})));
+    }
+    return out;
+  }
+  const Map map(v, "interpolation", {"position", "orientation", "scale"});
+  for (const char* channel : {"position", "scale"}) {
+    if (auto c = map.find(channel)) {
+      const std::string name = c->as_string(channel);
+      const auto interp = vector_named(name);
+      if (!interp) {
+        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, name, suggestion(name, {"linear", "cubic", "step"})));
+      }
+      (std::string_view(channel) == "position" ? out.position : out.scale) = *interp;
+      if (std::string_view(channel) == "position") out.position_given = true;
+    }
+  }
+  if (auto c = map.find("orientation")) {
+    const std::string name = c->as_string("orientation");
+    const auto interp = orientation_named(name);
+    if (!interp) {
+      c->fail(fmt::format("unknown orientation interpolation '{}'{}", name,
+                          suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler"})));
+    }
+    out.orientation = *interp;
+  }
+  return out;
+}
+
+/// Position keys on a circle about +Y: p(θ) = centre + (r sin θ, height, r cos θ), θ from
+/// start_deg turning counter-clockwise seen from above by 360° × turns between start and end.
+std::vector<anim::VectorKey> orbit_keys(const Value& v, std::optional<double> duration_s,
+                                        Eigen::Vector3d& centre) {
+  const Map map(v, "orbit", {"center", "radius", "height", "turns", "start_deg", "start", "end"});
+  centre = map.has("center") ? map.get("center").as_vec3("center") : Eigen::Vector3d::Zero();
+  const Value radius_value = map.require("radius");
+  const double radius = radius_value.as_double("radius");
+  if (!(radius > 0.0)) radius_value.fail(fmt::format("radius must be positive, got {}", radius));
+  const double height = map.has("height") ? map.get("height").as_double("height") : 0.0;
+  const double turns = map.has("turns") ? map.get("turns").as_double("turns") : 1.0;
+  if (turns == 0.0) map.get("turns").fail("turns must not be zero");
+  const double start_deg = map.has("start_deg") ? map.get("start_deg").as_double("start_deg") : 0.0;
+  const double start_s = map.has("start") ? map.get("start").as_double("start") : 0.0;
+  double end_s = 0.0;
+  if (auto e = map.find("end")) {
+    end_s = e->as_double("end");
+  } else if (duration_s) {
+    end_s = *duration_s;  // the orbit ends with the render
+  } else {
+    v.fail("orbit needs an end time (end: SECONDS) or render.duration");
+  }
+  if (!(end_s > start_s)) {
+    (map.has("end") ? map.get("end") : v).fail(fmt::format("orbit end ({} s) must come after its start ({} s)", end_s, start_s));
+  }
+  const int steps = std::max(4, static_cast<int>(std::ceil(std::abs(turns) * 360.0 / kOrbitKeyStepDeg)));
+  std::vector<anim::VectorKey> keys;
+  keys.reserve(static_cast<std::size_t>(steps) + 1);
+  for (int i = 0; i <= steps; ++i) {
+    const double u = static_cast<double>(i) / steps;
+    const double theta = (start_deg + 360.0 * turns * u) * kDegToRad;
+    keys.push_back({start_s + u * (end_s - start_s),
+                    centre + Eigen::Vector3d(radius * std::sin(theta), height, radius * std::cos(theta)),
+                    anim::Easing::none});
+  }
+  return keys;
+}
+
+}  // namespace
+
+Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double> duration_s,
+                    std::optional<TargetName>& target_name) {
+  Motion motion;
+  Interpolation interp;
+  if (auto v = map.find("interpolation")) interp = parse_interpolation(*v);
+  std::optional<math::EulerSequence> euler_order;
+  if (auto v = map.find("euler_order")) {
+    const std::string name = v->as_string("euler_order");
+    euler_order = math::parse_euler_sequence(name);
+    if (!euler_order) v->fail(fmt::format("Euler order '{}' is not a sequence; expected e.g. ZYX (intrinsic) or xyz (extrinsic)", name));
+    if (interp.orientation != anim::OrientationInterpolation::euler) v->fail("euler_order applies only to interpolation: euler");
+  }
+  if (interp.orientation == anim::OrientationInterpolation::euler && !euler_order) {
+    map.get("interpolation").fail("interpolation euler needs euler_order (e.g. euler_order: ZYX)");
+  }
+
+  std::vector<ParsedKey> keys;
+  if (auto v = map.find("keyframes")) keys = parse_keys(*v);
+  std::vector<anim::VectorKey> position_keys, scale_keys;
+  for (const ParsedKey& k : keys) {
+    if (k.position) position_keys.push_back({k.t_s, *k.position, k.ease});
+    if (k.scale) scale_keys.push_back({k.t_s, *k.scale, k.ease});
+  }
+  if (!position_keys.empty() && map.has("position")) {
+    map.get("position").fail("position is also given by keyframes; give it in one place");
+  }
+  Eigen::Vector3d orbit_centre = Eigen::Vector3d::Zero();
+  if (auto v = map.find("orbit")) {
+    if (!position_keys.empty()) v->fail("orbit and keyframes with positions both move the position; give one");
+    if (map.has("position")) map.get("position").fail("position is also given by the orbit; give one");
+    position_keys = orbit_keys(*v, duration_s, orbit_centre);
+    if (!interp.position_given) interp.position = anim::VectorInterpolation::cubic;
+  }
+
+  const bool constant_speed = map.has("constant_speed") && map.get("constant_speed").as_bool("constant_speed");
+  if (constant_speed && position_keys.size() < 2) {
+    map.get("constant_speed").fail("constant_speed needs a path: at least two keys with positions");
+  }
+  if (constant_speed && interp.screw) {
+    map.get("constant_speed").fail("constant_speed re-times a position path; with interpolation screw the pose moves along its screw at the keys' own times");
+  }
+  if (constant_speed && interp.position == anim::VectorInterpolation::step) {
+    map.get("constant_speed").fail("constant_speed needs a continuous path; position interpolation step jumps");
+  }
+  if (!position_keys.empty()) {
+    motion.position.emplace(position_keys, interp.position, constant_speed);
+  }
+
+  std::vector<anim::RotationKey> rotation_keys;
+  for (const ParsedKey& k : keys) {
+    if (!k.orientation) continue;
+    const Eigen::Vector3d at = k.position ? *k.position
+                               : motion.position ? motion.position->at(k.t_s)
+                                                 : rest.translation;
+    rotation_keys.push_back({k.t_s, parse_orientation(*k.orientation, at), k.ease, k.long_way});
+  }
+  if (!rotation_keys.empty() && map.has("orientation")) {
+    map.get("orientation").fail("orientation is also given by keyframes; give it in one place");
+  }
+
+  if (auto v = map.find("target")) {
+    if (!rotation_keys.empty()) v->fail("target and keyframes with orientations both set the orientation; give one");
+    if (map.has("orientation")) v->fail("target and orientation both set the orientation; give one");
+    Motion::Target target;
+    target.loc = v->loc();
+    if (v->is_scalar()) {
+      target_name = TargetName{v->as_string("target"), *v};
+    } else {
+      target.point = v->as_vec3("target");
+    }
+    motion.target = target;
+  } else if (map.has("orbit") && rotation_keys.empty() && !map.has("orientation")) {
+    // An orbit looks at its centre unless told otherwise.
+    motion.target = Motion::Target{orbit_centre, std::nullopt, Eigen::Vector3d::UnitY(), map.get("orbit").loc()};
+  }
+  if (auto v = map.find("up")) {
+    if (!motion.target) v->fail("up applies to target (orientation look_at has its own up)");
+    motion.target->up = v->as_vec3("up");
+    if (motion.target->up.norm() < 1e-12) v->fail("up must not be zero");
+  }
+
+  if (interp.screw) {
+    for (const ParsedKey& k : keys) {
+      if (!k.position || !k.orientation) {
+        k.item.fail(fmt::format("interpolation screw moves the whole pose: the key at t = {} needs both position and orientation", k.t_s));
+      }
+    }
+    if (keys.empty()) map.get("interpolation").fail("interpolation screw needs keyframes");
+    std::vector<anim::PoseKey> pose_keys;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      pose_keys.push_back({keys[i].t_s, math::Pose{rotation_keys[i].value, position_keys[i].value}, keys[i].ease});
+    }
+    motion.screw.emplace(std::move(pose_keys));
+    motion.position.reset();
+  } else if (!rotation_keys.empty()) {
+    using O = anim::OrientationInterpolation;
+    const bool arcs = interp.orientation == O::slerp || interp.orientation == O::squad || interp.orientation == O::nlerp;
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      if (!keys[i].long_way) continue;
+      const Value where = Map(keys[i].item, "keyframe", {"t", "position", "orientation", "scale", "ease", "long_way"}).get("long_way");
+      if (!arcs) where.fail("long_way needs an interpolation along arcs (slerp, squad or nlerp)");
+    }
+    for (std::size_t i = 1; i < rotation_keys.size(); ++i) {
+      const anim::RotationKey& a = rotation_keys[i - 1];
+      const anim::RotationKey& b = rotation_keys[i];
+      const auto key_of = [&](double t) -> const Value& {
+        for (const ParsedKey& k : keys) {
+          if (k.t_s == t) return k.item;
+        }
+        return keys.back().item;
+      };
+      // |<a|b>| = 1: the same rotation, so no longer arc exists to take.
+      if (b.long_way && std::abs(a.value.dot(b.value)) > 1.0 - 1e-12) {
+        key_of(b.t_s).fail(fmt::format("long_way: the key at t = {} has the same orientation as the one before; there is no longer arc", b.t_s));
+      }
+      // Componentwise lerp of q and -q passes through zero: no rotation is defined midway.
+      // (coeffs() is Eigen's x, y, z, w order; the norm of the sum does not depend on it.)
+      // The chord's closest approach to zero is |a + b| / 2 for unit keys: refuse within 1e-6,
+      // the keys' own unit tolerance, as the track does.
+      if (interp.orientation == O::componentwise && (a.value.coeffs() + b.value.coeffs()).norm() / 2.0 < 1e-6) {
+        key_of(b.t_s).fail(fmt::format("componentwise interpolation from the key before to the key at t = {} passes through the zero quaternion (the keys are q and -q); flip the sign of one", b.t_s));
+      }
+    }
+    motion.orientation.emplace(rotation_keys, interp.orientation, euler_order);
+  }
+  if (!scale_keys.empty()) {
+    if (map.has("scale")) map.get("scale").fail("scale is also given by keyframes; give it in one place");
+    motion.scale.emplace(scale_keys, interp.scale);
+  }
+  if (!keys.empty() || !position_keys.empty()) {
+    motion.first_key_s = position_keys.empty() ? keys.front().t_s : std::min(position_keys.front().t_s, keys.empty() ? position_keys.front().t_s : keys.front().t_s);
+    motion.last_key_s = position_keys.empty() ? keys.back().t_s : std::max(position_keys.back().t_s, keys.empty() ? position_keys.back().t_s : keys.back().t_s);
+  }
+  return motion;
+}
+
+}  // namespace quatcam::scene::detail
