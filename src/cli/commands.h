@@ -16,6 +16,7 @@ struct GlobalFlags {
 };
 
 void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
+void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 void add_info_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 void add_quat_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);

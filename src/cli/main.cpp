@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
                "More diagnostics on stderr (GL_VERSION, GL_RENDERER, timings)");
   int exit_code = 0;
   quatcam::cli::add_render_command(app, flags, exit_code);
+  quatcam::cli::add_poses_command(app, flags, exit_code);
   quatcam::cli::add_info_command(app, flags, exit_code);
   quatcam::cli::add_compare_command(app, flags, exit_code);
   quatcam::cli::add_quat_command(app, flags, exit_code);

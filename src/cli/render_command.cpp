@@ -12,12 +12,15 @@
 #include "anim/timeline.h"
 #include "cli/commands.h"
 #include "cli/output_folder.h"
+#include "image/atomic_file.h"
 #include "image/png_io.h"
 #include "math/error.h"
 #include "math/quaternion.h"
 #include "quatcam_version.h"
 #include "render/context.h"
 #include "render/renderer.h"
+#include "scene/frames.h"
+#include "scene/pose_formats.h"
 #include "scene/scene.h"
 
 namespace quatcam::cli {
@@ -29,6 +32,7 @@ struct RenderOptions {
   std::optional<int> width;
   std::optional<int> height;
   std::optional<int> samples;
+  std::optional<std::string> frames;
 };
 
 /// A command-line override of a size; errors name the option.
@@ -70,7 +74,12 @@ int run_render(const RenderOptions& options, const GlobalFlags& flags) {
   if (options.width) size.width = checked_override(*options.width, "--width", 1, render::kMaxImageSide);
   if (options.height) size.height = checked_override(*options.height, "--height", 1, render::kMaxImageSide);
   if (options.samples) size.samples = checked_override(*options.samples, "--samples", 1, 1 << 16);
-  const anim::Timeline timeline = anim::make_timeline(scene.render.fps, scene.render.duration_s);
+  const anim::Timeline timeline = scene::timeline(scene);
+  const anim::FrameRange range = options.frames
+                                     ? anim::parse_frame_range(*options.frames, timeline.frame_count)
+                                     : anim::FrameRange{0, timeline.frame_count};
+  // Every pose first: a path that runs into its look-at target fails before any file exists.
+  const scene::PoseSequence poses = scene::pose_sequence(scene, timeline, range, size.width, size.height);
 
   render::Context context;
   const render::ContextInfo& gl = context.info();
@@ -90,29 +99,31 @@ int run_render(const RenderOptions& options, const GlobalFlags& flags) {
 
   const std::filesystem::path out_dir = prepare_output_folder(options.output_dir);
   render::Renderer renderer(context);
-  const int digits = std::max(4, static_cast<int>(std::to_string(timeline.frame_count - 1).size()));
   const bool progress = !flags.quiet && isatty(STDERR_FILENO);
+  const int total = static_cast<int>(poses.frames.size());
 
-  for (int frame = 0; frame < timeline.frame_count; ++frame) {
-    const double t_s = anim::frame_time(timeline, frame);
-    const render::DrawList draw_list = scene::build_draw_list(scene, t_s, size.width, size.height);
+  for (int i = 0; i < total; ++i) {
+    const scene::FramePose& frame = poses.frames[static_cast<std::size_t>(i)];
+    const render::DrawList draw_list = scene::build_draw_list(scene, frame.time_s, size.width, size.height);
     const image::Image pixels = renderer.render(draw_list, size);
-    const std::filesystem::path file = out_dir / fmt::format("frame_{:0{}}.png", frame, digits);
-    image::write_png(file, pixels,
-                     frame_text(scene, gl, frame, t_s, scene::poses_at(scene, t_s).world_from_camera));
+    const std::filesystem::path file = out_dir / frame.file;
+    image::write_png(file, pixels, frame_text(scene, gl, frame.frame, frame.time_s, frame.world_from_camera));
     fmt::print("{}\n", file.string());
     if (progress) {
       const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-      const double fps = (frame + 1) / elapsed;
-      fmt::print(stderr, "\rquatcam: frame {}/{}, {:.1f} frames/s, {:.0f} s left   ", frame + 1,
-                 timeline.frame_count, fps, (timeline.frame_count - frame - 1) / fps);
+      const double fps = (i + 1) / elapsed;
+      fmt::print(stderr, "\rquatcam: frame {}/{}, {:.1f} frames/s, {:.0f} s left   ", i + 1, total,
+                 fps, (total - i - 1) / fps);
     }
   }
+  const std::filesystem::path poses_file = out_dir / "poses.json";
+  image::write_file_atomic(poses_file, scene::to_quatcam_json(poses));
+  fmt::print("{}\n", poses_file.string());
   if (progress) fmt::print(stderr, "\n");
   if (flags.verbose) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
     fmt::print(stderr, "quatcam: rendered {} frame(s) of {}x{} ({} samples) in {:.3f} s\n",
-               timeline.frame_count, size.width, size.height, size.samples, elapsed);
+               total, size.width, size.height, size.samples, elapsed);
   }
   return 0;
 }
@@ -123,8 +134,9 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   auto options = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand(
       "render",
-      "Render a scene file to PNG frames DIR/frame_0000.png, ... (one frame for a static scene). "
-      "Prints each written file's path on stdout.");
+      "Render a scene file to PNG frames DIR/frame_0000.png, ... (one frame for a static scene) "
+      "and DIR/poses.json with every frame's exact camera and object poses. Prints each written "
+      "file's path on stdout.");
   cmd->add_option("scene", options->scene_file, "Scene file (YAML or JSON)")->required();
   cmd->add_option("-o,--output", options->output_dir, "Folder for the frames (created if missing)")
       ->required();
@@ -133,6 +145,9 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_option("--samples", options->samples,
                   "Multisamples per pixel, 1 = no anti-aliasing (overrides render.samples; at "
                   "most GL_MAX_SAMPLES, 4 on llvmpipe)");
+  cmd->add_option("--frames", options->frames,
+                  "Frames A:B to render (end exclusive; A:, :B and a single A work too); frame i "
+                  "is at t = i / fps");
   cmd->callback([options, &flags, &exit_code] { exit_code = run_render(*options, flags); });
 }
 

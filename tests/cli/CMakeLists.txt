@@ -7,7 +7,10 @@ set(cli_cases
   size_beyond_limit framebuffer_beyond_memory_limit samples_beyond_gl_max non_unit_quaternion
   zero_quaternion nan_quaternion look_at_target_equals_position look_at_up_parallel_to_view
   missing_model_file unsupported_model_format model_rejected_by_assimp
-  output_folder_not_writable info_describes_a_model demo_scene_renders)
+  output_folder_not_writable info_describes_a_model demo_scene_renders
+  render_writes_poses_json_beside_the_frames frames_range_renders_a_subset_with_global_numbers
+  poses_json_and_tum_go_to_stdout_or_a_file poses_nerf_and_colmap_write_folders
+  keyframes_out_of_order readme_pose_example)
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" "$<TARGET_FILE:quatcam>" ${case}
@@ -15,7 +18,6 @@ foreach(case IN LISTS cli_cases)
   set_tests_properties(cli.${case} PROPERTIES LABELS cli)
 endforeach()
 
-if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/quat_cli_test.sh")
-  add_test(NAME cli.quat COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/quat_cli_test.sh" "$<TARGET_FILE:quatcam>")
-  set_tests_properties(cli.quat PROPERTIES LABELS cli)
-endif()
+# The quaternion calculator (`quatcam quat ...`).
+add_test(NAME cli.quat COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/quat_cli_test.sh" "$<TARGET_FILE:quatcam>")
+set_tests_properties(cli.quat PROPERTIES LABELS cli)

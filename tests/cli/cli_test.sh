@@ -73,10 +73,10 @@ case_render_writes_frame_and_prints_its_path() {
   write_scene
   run render scene.yaml -o out
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
-  [ "$(cat out.txt)" = "out/frame_0000.png" ] || fail "stdout: $(cat out.txt)"
+  [ "$(cat out.txt | tr '\n' ' ')" = "out/frame_0000.png out/poses.json " ] || fail "stdout: $(cat out.txt)"
   [ -f out/frame_0000.png ] || fail "no frame written"
   [ "$(png_size out/frame_0000.png)" = "64 48" ] || fail "size $(png_size out/frame_0000.png)"
-  [ -z "$(ls -A out | grep -v '^frame_0000.png$')" ] || fail "stray files: $(ls -A out)"
+  [ "$(ls -A out | tr '\n' ' ')" = "frame_0000.png poses.json " ] || fail "stray files: $(ls -A out)"
   for key in "quatcam:frame" "quatcam:time_s" "quatcam:camera_orientation_wxyz" "Software" "llvmpipe"; do
     grep -aq "$key" out/frame_0000.png || fail "PNG text lacks $key"
   done
@@ -102,7 +102,7 @@ case_render_numbers_every_frame() {
   sed -i 's/samples: 4}/samples: 4, fps: 8, duration: 0.375}/' scene.yaml
   run render scene.yaml -o out --quiet
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
-  [ "$(ls out | tr '\n' ' ')" = "frame_0000.png frame_0001.png frame_0002.png " ] || fail "frames: $(ls out)"
+  [ "$(ls out | tr '\n' ' ')" = "frame_0000.png frame_0001.png frame_0002.png poses.json " ] || fail "frames: $(ls out)"
   grep -aq "quatcam:time_s.0.25" out/frame_0002.png || fail "frame 2 should be at t = 2/8 s"
 }
 
@@ -259,9 +259,99 @@ case_info_describes_a_model() {
 }
 
 case_demo_scene_renders() {
-  run render "$ASSETS/demo/demo.yaml" -o demo --quiet
+  # Two frames at a quarter of the size: the goldens check the pictures, this the command.
+  run render "$ASSETS/demo/demo.yaml" -o demo --quiet --frames 0:2 --width 160 --height 120
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
-  [ "$(png_size demo/frame_0000.png)" = "640 480" ] || fail "size $(png_size demo/frame_0000.png)"
+  [ "$(png_size demo/frame_0000.png)" = "160 120" ] || fail "size $(png_size demo/frame_0000.png)"
+  [ "$(ls demo | tr '\n' ' ')" = "frame_0000.png frame_0001.png poses.json " ] || fail "files: $(ls demo)"
+}
+
+# A small animated scene: 1 s at 4 fps, the camera moving along x.
+write_moving_scene() {
+  cat >scene.yaml <<YAML
+render: {width: 64, height: 48, samples: 1, fps: 4}
+camera:
+  fov_y_deg: 45
+  keyframes:
+    - {t: 0, position: [0, 0, 3]}
+    - {t: 1, position: [1, 0, 3]}
+objects:
+  - {name: box, primitive: cube}
+YAML
+}
+
+case_render_writes_poses_json_beside_the_frames() {
+  write_moving_scene
+  run render scene.yaml -o out --quiet
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(ls out | tr '\n' ' ')" = "frame_0000.png frame_0001.png frame_0002.png frame_0003.png poses.json " ] || fail "files: $(ls out)"
+  grep -q '"file": "frame_0002.png"' out/poses.json || fail "poses.json lacks frame 2's file"
+  grep -q '"time": 0.5' out/poses.json || fail "poses.json lacks t = 0.5"
+  grep -q '"position": \[0.5, 0.0, 3.0\]' out/poses.json || fail "camera not at x = 0.5 at t = 0.5: $(grep -m3 position out/poses.json)"
+  grep -aq "quatcam:camera_position.\[0.5, 0, 3\]" out/frame_0002.png || fail "PNG of frame 2 lacks its pose"
+}
+
+case_frames_range_renders_a_subset_with_global_numbers() {
+  write_moving_scene
+  run render scene.yaml -o out --quiet --frames 1:3
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(ls out | tr '\n' ' ')" = "frame_0001.png frame_0002.png poses.json " ] || fail "files: $(ls out)"
+  run render scene.yaml -o bad --frames 3:9
+  expect_error 2 "" "--frames '3:9'" bad
+  run render scene.yaml -o bad --frames x
+  expect_error 2 "" "not a frame range" bad
+}
+
+case_poses_json_and_tum_go_to_stdout_or_a_file() {
+  write_moving_scene
+  run poses scene.yaml
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  grep -q '"intrinsics"' out.txt || fail "json lacks intrinsics"
+  [ "$(grep -c '"frame":' out.txt)" -eq 4 ] || fail "json should list 4 frames"
+  run poses scene.yaml --format tum --frames 2:4
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  # The OpenCV optical frame of an unrotated OpenGL camera is turned 180° about X: q = (1, 0, 0, 0) in xyzw.
+  [ "$(grep -v '^#' out.txt | head -n 1)" = "0.5 0.5 0 3 1 0 0 0" ] || fail "tum line: $(grep -v '^#' out.txt | head -n 1)"
+  [ "$(grep -vc '^#' out.txt)" -eq 2 ] || fail "tum should have 2 lines"
+  run poses scene.yaml --format tum -o traj.txt
+  [ "$rc" -eq 0 ] && [ "$(cat out.txt)" = "traj.txt" ] || fail "-o: $(cat out.txt) $(cat err.txt)"
+  [ "$(grep -vc '^#' traj.txt)" -eq 4 ] || fail "traj.txt should have 4 lines"
+}
+
+case_poses_nerf_and_colmap_write_folders() {
+  write_moving_scene
+  run poses scene.yaml --format nerf -o nerf
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  grep -q '"camera_angle_x"' nerf/transforms.json || fail "no camera_angle_x"
+  grep -q '"file_path": "frame_0003.png"' nerf/transforms.json || fail "no frame 3"
+  run poses scene.yaml --format colmap -o colmap
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  for f in cameras.txt images.txt points3D.txt; do [ -f "colmap/$f" ] || fail "no $f"; done
+  grep -q "^1 PINHOLE 64 48 " colmap/cameras.txt || fail "cameras.txt: $(cat colmap/cameras.txt)"
+  run poses scene.yaml --format colmap
+  expect_error 2 "" "-o DIR"
+  run poses scene.yaml --format obj
+  expect_error 2 "" "format"
+}
+
+case_keyframes_out_of_order() {
+  write_moving_scene
+  sed -i 's/    - {t: 1, position: \[1, 0, 3\]}/    - {t: -1, position: [1, 0, 3]}/' scene.yaml
+  run render scene.yaml -o out
+  expect_error 2 "scene.yaml:6:11: " "out of order" out
+}
+
+# The worked example of the README's "Poses out" section.
+case_readme_pose_example() {
+  printf 'render: {width: 640, height: 480}\ncamera:\n  intrinsics: {fx: 500, fy: 500, cx: 319.5, cy: 239.5}\n  position: [1, 2, 3]\n  orientation: {axis: [0, 1, 0], angle_deg: 90}\n' >ex.yaml
+  run poses ex.yaml --format tum
+  [ "$(grep -v '^#' out.txt)" = "0 1 2 3 0.7071067811865476 0 -0.7071067811865475 0" ] || fail "tum: $(grep -v '^#' out.txt)"
+  run poses ex.yaml --format colmap -o colmap
+  grep -q "^1 0 -0.7071067811865476 0 0.7071067811865475 3 2 1.0000000000000009 1 frame_0000.png$" colmap/images.txt || fail "images.txt: $(grep -v '^#' colmap/images.txt)"
+  grep -q "^1 PINHOLE 640 480 500 500 320 240$" colmap/cameras.txt || fail "cameras.txt: $(cat colmap/cameras.txt)"
+  run poses ex.yaml --format nerf -o nerf
+  grep -q '"cx": 320.0' nerf/transforms.json || fail "nerf cx"
+  grep -q '\[-1.0, 0.0, 2.220446049250313e-16, 3.0\]' nerf/transforms.json || fail "nerf matrix: $(cat nerf/transforms.json)"
 }
 
 "case_$CASE"

@@ -1,0 +1,92 @@
+// `quatcam poses SCENE`: every frame's camera and object poses, without rendering.
+
+#include <fmt/format.h>
+
+#include <optional>
+
+#include "anim/timeline.h"
+#include "cli/commands.h"
+#include "cli/output_folder.h"
+#include "image/atomic_file.h"
+#include "math/error.h"
+#include "scene/frames.h"
+#include "scene/pose_formats.h"
+#include "scene/scene.h"
+
+namespace quatcam::cli {
+namespace {
+
+struct PosesOptions {
+  std::string scene_file;
+  std::string format = "json";
+  std::optional<std::string> output;
+  std::optional<std::string> frames;
+  std::optional<int> width;
+  std::optional<int> height;
+};
+
+void emit(const std::optional<std::string>& output, const std::string& text) {
+  if (output) {
+    image::write_file_atomic(*output, text);
+    fmt::print("{}\n", *output);
+  } else {
+    fmt::print("{}", text);
+  }
+}
+
+int run_poses(const PosesOptions& options) {
+  const scene::Scene scene = scene::load_scene(options.scene_file);
+  const int width = options.width.value_or(scene.render.width);
+  const int height = options.height.value_or(scene.render.height);
+  if (width < 1 || height < 1) throw InputError(fmt::format("image size {}x{} must be at least 1x1", width, height));
+  const anim::Timeline timeline = scene::timeline(scene);
+  const anim::FrameRange range = options.frames
+                                     ? anim::parse_frame_range(*options.frames, timeline.frame_count)
+                                     : anim::FrameRange{0, timeline.frame_count};
+  const scene::PoseSequence poses = scene::pose_sequence(scene, timeline, range, width, height);
+
+  if (options.format == "json") {
+    emit(options.output, scene::to_quatcam_json(poses));
+  } else if (options.format == "tum") {
+    emit(options.output, scene::to_tum(poses));
+  } else {
+    if (!options.output) {
+      throw InputError(fmt::format("--format {} writes a folder: give it with -o DIR", options.format));
+    }
+    const std::filesystem::path dir = prepare_output_folder(*options.output);
+    if (options.format == "nerf") {
+      emit((dir / "transforms.json").string(), scene::to_nerf_transforms(poses));
+    } else {
+      const scene::ColmapModel model = scene::to_colmap(poses);
+      emit((dir / "cameras.txt").string(), model.cameras_txt);
+      emit((dir / "images.txt").string(), model.images_txt);
+      emit((dir / "points3D.txt").string(), model.points3d_txt);
+    }
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_poses_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_code) {
+  auto options = std::make_shared<PosesOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "poses",
+      "Compute every frame's poses without rendering. json and tum go to stdout (or -o FILE); "
+      "nerf (transforms.json) and colmap (cameras.txt, images.txt, points3D.txt) into -o DIR.");
+  cmd->add_option("scene", options->scene_file, "Scene file (YAML or JSON)")->required();
+  cmd->add_option("--format", options->format,
+                  "json: quatcam's (camera-to-world, OpenGL camera axes, wxyz); tum: TUM RGB-D "
+                  "(camera-to-world of the OpenCV optical frame, qx qy qz qw); nerf: instant-ngp / "
+                  "nerfstudio transforms.json (OpenGL axes); colmap: text model (world-to-camera, "
+                  "OpenCV axes, QW QX QY QZ)")
+      ->check(CLI::IsMember({"json", "tum", "nerf", "colmap"}))
+      ->default_str("json");
+  cmd->add_option("-o,--output", options->output, "Output file (json, tum) or folder (nerf, colmap)");
+  cmd->add_option("--frames", options->frames, "Frames A:B (end exclusive; A:, :B and A work too)");
+  cmd->add_option("--width", options->width, "Image width for the intrinsics (default render.width)");
+  cmd->add_option("--height", options->height, "Image height for the intrinsics (default render.height)");
+  cmd->callback([options, &exit_code] { exit_code = run_poses(*options); });
+}
+
+}  // namespace quatcam::cli
