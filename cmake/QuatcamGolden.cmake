@@ -1,8 +1,8 @@
-# quatcam_add_golden_test(NAME SCENE GOLDEN [THRESHOLD T] [MAX_DIFFERING_FRACTION F]
+# quatcam_add_golden_test(NAME SCENE GOLDEN [FRAME N] [THRESHOLD T] [MAX_DIFFERING_FRACTION F]
 #                         [ARGS render-args...] [LABELS ...])
 #
-# Registers a CTest test that renders SCENE with `quatcam render` and compares frame 0 with the
-# golden PNG under a tolerance: THRESHOLD is the per-channel delta (0-255) still counted equal,
+# Registers a CTest test that renders frame N (default 0) of SCENE with `quatcam render` and
+# compares it with the golden PNG under a tolerance: THRESHOLD is the per-channel delta (0-255) still counted equal,
 # MAX_DIFFERING_FRACTION the share of pixels allowed beyond it. Give both a reason where you
 # call this: llvmpipe is deterministic on one machine but differs by a few levels between CPUs
 # and Mesa versions.
@@ -12,7 +12,7 @@
 # To update goldens (after looking at the new image!):
 #   QUATCAM_UPDATE_GOLDENS=1 ctest --test-dir build -L golden -R <NAME>
 function(quatcam_add_golden_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SCENE;GOLDEN;THRESHOLD;MAX_DIFFERING_FRACTION"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SCENE;GOLDEN;FRAME;THRESHOLD;MAX_DIFFERING_FRACTION"
                         "ARGS;LABELS")
   if(NOT arg_SCENE OR NOT arg_GOLDEN)
     message(FATAL_ERROR "quatcam_add_golden_test(${name}): SCENE and GOLDEN are required")
@@ -31,7 +31,7 @@ function(quatcam_add_golden_test name)
   string(REPLACE ";" "\\;" render_args "${arg_ARGS}")
   add_test(NAME golden.${name}
            COMMAND "${CMAKE_COMMAND}" "-DQUATCAM=${exe}" "-DNAME=${name}" "-DSCENE=${arg_SCENE}"
-                   "-DGOLDEN=${arg_GOLDEN}" "-DTHRESHOLD=${arg_THRESHOLD}"
+                   "-DGOLDEN=${arg_GOLDEN}" "-DFRAME=${arg_FRAME}" "-DTHRESHOLD=${arg_THRESHOLD}"
                    "-DMAX_DIFFERING_FRACTION=${arg_MAX_DIFFERING_FRACTION}"
                    "-DRENDER_ARGS=${render_args}" "-DWORK_DIR=${CMAKE_BINARY_DIR}/golden/${name}"
                    -P "${QUATCAM_GOLDEN_CHECK_SCRIPT}")

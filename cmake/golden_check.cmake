@@ -1,14 +1,23 @@
-# Renders one scene and compares frame 0 with a golden image. Run by the tests that
+# Renders one frame of a scene (FRAME, default 0) and compares it with a golden image. Run by the tests that
 # quatcam_add_golden_test registers; see QuatcamGolden.cmake.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
-execute_process(COMMAND "${QUATCAM}" render "${SCENE}" -o "${WORK_DIR}/frames" --quiet ${RENDER_ARGS}
+set(frame_args "")
+if(DEFINED FRAME AND NOT FRAME STREQUAL "")
+  set(frame_args --frames "${FRAME}")
+endif()
+execute_process(COMMAND "${QUATCAM}" render "${SCENE}" -o "${WORK_DIR}/frames" --quiet ${frame_args} ${RENDER_ARGS}
                 RESULT_VARIABLE render_result OUTPUT_QUIET ERROR_VARIABLE render_error)
 if(NOT render_result EQUAL 0)
   message(FATAL_ERROR "quatcam render ${SCENE} failed (${render_result}): ${render_error}")
 endif()
 set(actual "${WORK_DIR}/actual.png")
-file(RENAME "${WORK_DIR}/frames/frame_0000.png" "${actual}")
+file(GLOB frames "${WORK_DIR}/frames/frame_*.png")
+list(LENGTH frames frame_count)
+if(NOT frame_count EQUAL 1)
+  message(FATAL_ERROR "expected one frame from quatcam render, got ${frame_count}: ${frames}")
+endif()
+file(RENAME "${frames}" "${actual}")
 
 if(DEFINED ENV{QUATCAM_UPDATE_GOLDENS} AND NOT "$ENV{QUATCAM_UPDATE_GOLDENS}" STREQUAL "0")
   get_filename_component(golden_dir "${GOLDEN}" DIRECTORY)

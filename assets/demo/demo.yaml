@@ -1,12 +1,18 @@
-# quatcam's bundled demo: the Stanford bunny (from Debian's glmark2-data package, installed by
-# scripts/setup.sh) among the built-in primitives, each posed with another orientation notation.
-render: {width: 640, height: 480, samples: 4, background: '#1a1a20'}
+# quatcam's bundled demo: a four-second camera fly-through (Catmull-Rom positions, squad
+# orientations) around the Stanford bunny (from Debian's glmark2-data package, installed by
+# scripts/setup.sh) among the built-in primitives, each posed in another orientation notation.
+# Every frame's exact camera pose is written beside the frames in poses.json.
+render: {width: 640, height: 480, samples: 4, background: '#1a1a20', fps: 24, duration: 4}
 camera:
   fov_y_deg: 40
   near: 0.1
   far: 50
-  position: [3.0, 2.1, 4.4]
-  orientation: {look_at: [0, 0.6, 0], up: [0, 1, 0]}
+  interpolation: {position: cubic, orientation: squad}
+  keyframes:
+    - {t: 0.0, position: [3.0, 2.1, 4.4], orientation: {look_at: [0, 0.6, 0]}}
+    - {t: 1.5, position: [-0.6, 1.3, 4.0], orientation: {look_at: [0, 0.7, 0]}}
+    - {t: 3.0, position: [-3.9, 2.2, 1.6], orientation: {look_at: [-0.3, 0.5, 0]}}
+    - {t: 4.0, position: [-3.6, 3.4, -2.0], orientation: {look_at: [0, 0.3, 0]}, ease: out}
 objects:
   - name: floor
     primitive: plane
@@ -21,9 +27,13 @@ objects:
   - name: cube
     primitive: cube
     position: [-1.7, 0.35, -0.6]
-    orientation: {w: 0.9659258262890683, x: 0, y: 0.25881904510252074, z: 0}  # 30° about +Y
     scale: 0.7
     material: {color: '#3b82f6', roughness: 0.35}
+    keyframes:                     # one full turn about +Y: three slerp segments of 120°
+      - {t: 0, orientation: {w: 1, x: 0, y: 0, z: 0}}
+      - {t: 1.333, orientation: {axis: [0, 1, 0], angle_deg: 120}}
+      - {t: 2.667, orientation: {axis: [0, 1, 0], angle_deg: 240}}
+      - {t: 4, orientation: {w: 1, x: 0, y: 0, z: 0}}
   - name: sphere
     primitive: sphere
     position: [1.6, 0.4, -0.9]

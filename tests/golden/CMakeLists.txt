@@ -11,8 +11,12 @@
 set(assets "${PROJECT_SOURCE_DIR}/assets")
 set(goldens "${PROJECT_SOURCE_DIR}/golden_images")
 
-quatcam_add_golden_test(demo SCENE "${assets}/demo/demo.yaml" GOLDEN "${goldens}/demo/demo.png"
-                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.015)
+# The demo fly-through: its first, middle and last frames (a keyframed camera and a turning cube).
+foreach(frame 0 48 95)
+  quatcam_add_golden_test(demo.frame_${frame} SCENE "${assets}/demo/demo.yaml" FRAME ${frame}
+                          GOLDEN "${goldens}/demo/frame_${frame}.png"
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.015)
+endforeach()
 
 foreach(primitive cube sphere cylinder cone plane)
   quatcam_add_golden_test(primitives.${primitive} SCENE "${assets}/golden/primitives/${primitive}.yaml"
