@@ -354,4 +354,19 @@ case_readme_pose_example() {
   grep -q '\[-1.0, 0.0, 2.220446049250313e-16, 3.0\]' nerf/transforms.json || fail "nerf matrix: $(cat nerf/transforms.json)"
 }
 
+# The examples of the README's "The quaternion calculator" section, word for word.
+case_readme_quat_examples() {
+  run quat mul "{axis: [0,0,1], angle_deg: 90}" "{axis: [1,0,0], angle_deg: 90}"
+  [ "$(head -n 1 out.txt)" = "0.5000000000000001 + 0.5i + 0.4999999999999999j + 0.5k" ] || fail "mul: $(cat out.txt)"
+  run quat rotate 0.7071067811865476+0.7071067811865476k 1 0 0
+  [ "$(cat out.txt)" = "[2.220446049250313e-16, 0.9999999999999998, 0]" ] || fail "rotate: $(cat out.txt)"
+  run quat slerp 1 "{axis: [0,0,1], angle_deg: 90}" 0.5 --json
+  [ "$(cat out.txt)" = '{"result":{"w":0.9238795325112867,"x":0.0,"y":0.0,"z":0.3826834323650898},"norm":1.0}' ] || fail "slerp: $(cat out.txt)"
+  run quat from-euler ZYX 0 90 0
+  grep -q "^euler ZYX    \[0, 90, 0\] deg  (gimbal lock" out.txt || fail "from-euler: $(cat out.txt)"
+  run quat show "xyzw:[-0.628151834011,0.0210457909852,-0.0200814530253,-0.777546823025]" --euler ZYX
+  grep -q "^axis-angle   77.92697775465057 deg about \[0.9989294404656274, -0.0334684372069098, 0.031934881899824914\]" out.txt || fail "show: $(cat out.txt)"
+  grep -q "^euler ZYX    \[0.27483163023805646, -3.3225292553773556, 77.85899964615547\] deg" out.txt || fail "show euler: $(cat out.txt)"
+}
+
 "case_$CASE"
