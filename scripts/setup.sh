@@ -9,7 +9,7 @@ packages=(
   # required libraries
   libeigen3-dev libassimp-dev libosmesa6-dev libpng-dev
   # libraries preferred to hand-written code
-  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev libstb-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # real models used by the tests
