@@ -7,7 +7,7 @@
 # call this: llvmpipe is deterministic on one machine but differs by a few levels between CPUs
 # and Mesa versions.
 #
-# On failure the test leaves actual.png, expected.png and diff.png in
+# On failure the test leaves actual.png, expected.png, diff.png and side-by-side.png in
 # <build>/golden/<NAME>/ and prints their paths and the figures.
 # To update goldens (after looking at the new image!):
 #   QUATCAM_UPDATE_GOLDENS=1 ctest --test-dir build -L golden -R <NAME>

@@ -33,7 +33,7 @@ if(NOT EXISTS "${GOLDEN}")
 endif()
 execute_process(COMMAND "${QUATCAM}" compare "${actual}" "${GOLDEN}" --threshold "${THRESHOLD}"
                         --max-differing-fraction "${MAX_DIFFERING_FRACTION}"
-                        --diff "${WORK_DIR}/diff.png"
+                        --diff "${WORK_DIR}/diff.png" --side-by-side "${WORK_DIR}/side-by-side.png"
                 RESULT_VARIABLE compare_result OUTPUT_VARIABLE figures ERROR_VARIABLE compare_error)
 string(STRIP "${figures}" figures)
 message(STATUS "${NAME}: ${figures}")
@@ -42,5 +42,6 @@ if(NOT compare_result EQUAL 0)
   message(FATAL_ERROR "${NAME} differs from its golden beyond tolerance (threshold ${THRESHOLD}, "
                       "max differing fraction ${MAX_DIFFERING_FRACTION}): ${figures} ${compare_error}\n"
                       "  actual:   ${actual}\n  expected: ${WORK_DIR}/expected.png\n"
-                      "  diff:     ${WORK_DIR}/diff.png")
+                      "  diff:     ${WORK_DIR}/diff.png\n"
+                      "  side by side: ${WORK_DIR}/side-by-side.png")
 endif()

@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cctype>
 #include <cstdlib>
+#include <set>
 #include <ostream>
 
 #include "math/error.h"
@@ -57,6 +59,49 @@ void check_image(const char* function, const char* which, const Image16& image) 
 void check_threshold(const char* function, int threshold) {
   if (threshold < 0 || threshold > 255)
     throw PreconditionError(function, fmt::format("threshold {} must be 0..255", threshold));
+}
+
+// First sample of pixel (x, y); the caller keeps (x, y) inside the image.
+const std::uint16_t* at(const Image16& image, int x, int y) {
+  return image.pixels.data() +
+         (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
+          static_cast<std::size_t>(x)) *
+             static_cast<std::size_t>(image.channels);
+}
+
+// Largest channel difference of two pixels with `channels` channels, in 16-bit units.
+int pixel_delta(const std::uint16_t* p, const std::uint16_t* q, std::size_t channels) {
+  int out = 0;
+  for (std::size_t ch = 0; ch < channels; ++ch) out = std::max(out, std::abs(int{p[ch]} - int{q[ch]}));
+  return out;
+}
+
+// True when some 8-neighbour of (x, y) in `image` differs from `value` by at most
+// (close = true) or by more than (close = false) threshold16.
+bool any_neighbour(const Image16& image, int x, int y, const std::uint16_t* value, int threshold16,
+                   bool close) {
+  const auto channels = static_cast<std::size_t>(image.channels);
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const int nx = x + dx;
+      const int ny = y + dy;
+      if ((dx == 0 && dy == 0) || nx < 0 || ny < 0 || nx >= image.width || ny >= image.height)
+        continue;
+      const bool within = pixel_delta(at(image, nx, ny), value, channels) <= threshold16;
+      if (within == close) return true;
+    }
+  }
+  return false;
+}
+
+// is_antialiased without the checks, for the inner loop (compare checks once, before it).
+bool antialiased(const Image16& a, const Image16& b, int x, int y, int threshold16) {
+  const std::uint16_t* pa = at(a, x, y);
+  const std::uint16_t* pb = at(b, x, y);
+  const bool on_edge = any_neighbour(a, x, y, pa, threshold16, false) ||
+                       any_neighbour(b, x, y, pb, threshold16, false);
+  return on_edge && any_neighbour(b, x, y, pa, threshold16, true) &&
+         any_neighbour(a, x, y, pb, threshold16, true);
 }
 
 // Both images in one channel layout: as they are when the counts agree (no copy), else RGBA.
@@ -222,6 +267,7 @@ Comparison compare(const Image16& actual_in, const Image16& expected_in,
   c.expected_width = expected_in.width;
   c.expected_height = expected_in.height;
   c.threshold = options.threshold;
+  c.ignore_antialiasing = options.ignore_antialiasing;
   if (actual_in.width != expected_in.width || actual_in.height != expected_in.height) {
     c.size_mismatch = true;
     c.passed = false;
@@ -245,6 +291,7 @@ Comparison compare(const Image16& actual_in, const Image16& expected_in,
   std::uint64_t sum_sq = 0;
   int max16 = 0;
   long differing = 0;
+  long antialiased_count = 0;
   for (std::size_t i = 0; i < pixel_count; ++i) {
     const std::uint16_t* pa = a.pixels.data() + i * channels;
     const std::uint16_t* pb = b.pixels.data() + i * channels;
@@ -256,7 +303,14 @@ Comparison compare(const Image16& actual_in, const Image16& expected_in,
       pixel_max = std::max(pixel_max, d);
     }
     max16 = std::max(max16, pixel_max);
-    if (pixel_max > threshold16) ++differing;
+    if (pixel_max <= threshold16) continue;
+    const int x = static_cast<int>(i % static_cast<std::size_t>(a.width));
+    const int y = static_cast<int>(i / static_cast<std::size_t>(a.width));
+    if (options.ignore_antialiasing && antialiased(a, b, x, y, threshold16)) {
+      ++antialiased_count;
+    } else {
+      ++differing;
+    }
   }
 
   const double samples = static_cast<double>(pixel_count * channels);
@@ -264,6 +318,7 @@ Comparison compare(const Image16& actual_in, const Image16& expected_in,
   c.max_delta = (max16 + 256) / 257;  // ceil(max16 / 257)
   c.mean_delta = static_cast<double>(sum) / kPer8 / samples;
   c.differing_pixels = differing;
+  c.antialiased_pixels = antialiased_count;
   c.differing_fraction = static_cast<double>(differing) / static_cast<double>(pixel_count);
   if (sum_sq > 0) {
     const double mse = static_cast<double>(sum_sq) / (kPer8 * kPer8) / samples;
@@ -286,18 +341,22 @@ std::string to_string(const Comparison& c) {
   const long total = long{c.width} * long{c.height};
   const std::string psnr = c.psnr ? fmt::format("PSNR {:.2f} dB", *c.psnr) : "PSNR inf (identical)";
   const std::string ssim = c.ssim ? "SSIM " + ssim_text(*c.ssim) : "SSIM n/a (below 11x11)";
+  const std::string ignored =
+      c.ignore_antialiasing ? fmt::format(", {} anti-aliased pixels ignored", c.antialiased_pixels)
+                            : std::string();
   return fmt::format(
-      "{}x{}: {} of {} pixels differ ({:.4g}%) beyond threshold {}, max delta {}, mean delta "
+      "{}x{}: {} of {} pixels differ ({:.4g}%) beyond threshold {}{}, max delta {}, mean delta "
       "{:.4g}, {}, {}: {}",
       c.width, c.height, c.differing_pixels, total, 100.0 * c.differing_fraction, c.threshold,
-      c.max_delta, c.mean_delta, psnr, ssim, verdict);
+      ignored, c.max_delta, c.mean_delta, psnr, ssim, verdict);
 }
 
 std::ostream& operator<<(std::ostream& out, const Comparison& comparison) {
   return out << to_string(comparison);
 }
 
-Image diff_image(const Image16& actual_in, const Image16& expected_in, int threshold) {
+Image diff_image(const Image16& actual_in, const Image16& expected_in, int threshold,
+                 bool ignore_antialiasing) {
   check_threshold("diff_image", threshold);
   check_image("diff_image", "actual", actual_in);
   check_image("diff_image", "expected", expected_in);
@@ -324,7 +383,11 @@ Image diff_image(const Image16& actual_in, const Image16& expected_in, int thres
       int pixel_max = 0;
       for (std::size_t ch = 0; ch < channels; ++ch)
         pixel_max = std::max(pixel_max, std::abs(int{pa[ch]} - int{pb[ch]}));
-      if (pixel_max > threshold16) {
+      if (pixel_max > threshold16 && ignore_antialiasing && antialiased(a, b, x, y, threshold16)) {
+        dst[0] = 0;
+        dst[1] = 128;
+        dst[2] = 255;
+      } else if (pixel_max > threshold16) {
         heat(pixel_max / kPer8, threshold, dst);
       } else {
         dst[0] = dst[1] = dst[2] = dimmed(pb, b.channels);
@@ -334,20 +397,195 @@ Image diff_image(const Image16& actual_in, const Image16& expected_in, int thres
   return out;
 }
 
-Image diff_image(const Image& actual, const Image& expected, int threshold) {
-  return diff_image(to_image16(actual), to_image16(expected), threshold);
+Image diff_image(const Image& actual, const Image& expected, int threshold,
+                 bool ignore_antialiasing) {
+  return diff_image(to_image16(actual), to_image16(expected), threshold, ignore_antialiasing);
+}
+
+bool is_antialiased(const Image16& a, const Image16& b, int x, int y, int threshold) {
+  check_threshold("is_antialiased", threshold);
+  check_image("is_antialiased", "a", a);
+  check_image("is_antialiased", "b", b);
+  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
+    throw PreconditionError("is_antialiased",
+                            fmt::format("images {}x{}x{} and {}x{}x{} differ in size or channels",
+                                        a.width, a.height, a.channels, b.width, b.height,
+                                        b.channels));
+  if (x < 0 || y < 0 || x >= a.width || y >= a.height)
+    throw PreconditionError("is_antialiased", fmt::format("pixel ({}, {}) outside {}x{}", x, y,
+                                                          a.width, a.height));
+  return antialiased(a, b, x, y, threshold * 257);
+}
+
+std::vector<std::string> caption_lines(const Comparison& c) {
+  std::vector<std::string> lines = {c.passed ? "PASSED" : "FAILED"};
+  if (c.size_mismatch) {
+    lines.push_back(fmt::format("SIZE MISMATCH: ACTUAL {}X{}, EXPECTED {}X{}", c.width, c.height,
+                                c.expected_width, c.expected_height));
+    return lines;
+  }
+  const long total = long{c.width} * long{c.height};
+  std::string differing = fmt::format("DIFFERING {} OF {} PX ({:.4g}%) > THRESHOLD {}",
+                                      c.differing_pixels, total, 100.0 * c.differing_fraction,
+                                      c.threshold);
+  if (c.ignore_antialiasing) differing += fmt::format(", {} AA IGNORED", c.antialiased_pixels);
+  lines.push_back(differing);
+  lines.push_back(fmt::format("MAX DELTA {}  MEAN {:.4g}", c.max_delta, c.mean_delta));
+  lines.push_back(fmt::format("PSNR {}  SSIM {}", c.psnr ? fmt::format("{:.2f} DB", *c.psnr) : "INF",
+                              c.ssim ? ssim_text(*c.ssim) : "N/A"));
+  return lines;
+}
+
+namespace {
+
+// 8-bit RGB of one pixel for showing: grey as grey, alpha composited over mid grey (128).
+void show_pixel(const std::uint16_t* p, int channels, std::uint8_t* rgb) {
+  const bool has_alpha = channels == 2 || channels == 4;
+  const double alpha = has_alpha ? p[channels - 1] / 65535.0 : 1.0;
+  for (int ch = 0; ch < 3; ++ch) {
+    const double v = (channels >= 3 ? p[ch] : p[0]) / kPer8;
+    rgb[ch] = static_cast<std::uint8_t>(std::lround(v * alpha + 128.0 * (1.0 - alpha)));
+  }
+}
+
+void fill(Image& image, const Rgb& colour) {
+  for (std::size_t i = 0; i < image.pixels.size(); i += 3)
+    std::copy(colour.begin(), colour.end(), image.pixels.begin() + static_cast<std::ptrdiff_t>(i));
+}
+
+constexpr int kPanelGap = 4;  // pixels of background between the panels of side_by_side
+
+}  // namespace
+
+Image side_by_side(const Image16& actual, const Image16& expected, const Image& difference,
+                   const std::vector<std::string>& caption) {
+  check_image("side_by_side", "actual", actual);
+  check_image("side_by_side", "expected", expected);
+  if (difference.channels != 3 || difference.width < 1 || difference.height < 1)
+    throw PreconditionError("side_by_side", fmt::format("difference image {}x{}x{} must be RGB",
+                                                        difference.width, difference.height,
+                                                        difference.channels));
+  const int panel_w = std::max({actual.width, expected.width, difference.width});
+  const int panel_h = std::max({actual.height, expected.height, difference.height});
+  const int width = 3 * panel_w + 2 * kPanelGap;
+  const int scale = caption_scale(width);
+  const int label_h = 2 * kCaptionMargin + kGlyphHeight * scale;
+  Image out(width, label_h + panel_h, 3);
+  fill(out, kCaptionBackground);
+  const char* labels[] = {"EXPECTED", "ACTUAL", "DIFFERENCE"};
+  for (int panel = 0; panel < 3; ++panel)
+    draw_text(out, panel * (panel_w + kPanelGap), kCaptionMargin, labels[panel], scale,
+              kCaptionText);
+  const Image16* sources[] = {&expected, &actual};
+  for (int panel = 0; panel < 2; ++panel) {
+    const Image16& src = *sources[panel];
+    for (int y = 0; y < src.height; ++y)
+      for (int x = 0; x < src.width; ++x)
+        show_pixel(at(src, x, y), src.channels,
+                   out.row(label_h + y) +
+                       static_cast<std::size_t>(panel * (panel_w + kPanelGap) + x) * 3);
+  }
+  for (int y = 0; y < difference.height; ++y)
+    std::copy(difference.row(y), difference.row(y) + difference.row_samples(),
+              out.row(label_h + y) + static_cast<std::size_t>(2 * (panel_w + kPanelGap)) * 3);
+  return with_caption(out, caption);
 }
 
 Comparison compare_files(const std::filesystem::path& actual_path,
                          const std::filesystem::path& expected_path, const CompareOptions& options,
                          const std::filesystem::path& diff_path,
-                         const std::vector<PngText>& diff_text) {
+                         const std::vector<PngText>& diff_text,
+                         const std::filesystem::path& side_by_side_path) {
   validate(options);
   const Image16 actual = read_png16(actual_path);
   const Image16 expected = read_png16(expected_path);
   const Comparison comparison = compare(actual, expected, options);
-  if (!diff_path.empty()) write_png(diff_path, diff_image(actual, expected, options.threshold), diff_text);
+  if (diff_path.empty() && side_by_side_path.empty()) return comparison;
+  const Image diff = diff_image(actual, expected, options.threshold, options.ignore_antialiasing);
+  const std::vector<std::string> caption = caption_lines(comparison);
+  if (!diff_path.empty()) write_png(diff_path, with_caption(diff, caption), diff_text);
+  if (!side_by_side_path.empty())
+    write_png(side_by_side_path, side_by_side(actual, expected, diff, caption), diff_text);
   return comparison;
+}
+
+namespace {
+
+bool is_png_name(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char ch) { return static_cast<char>(std::tolower(ch)); });
+  return ext == ".png";
+}
+
+// The PNG files under `dir`, as sorted '/'-separated paths relative to it.
+std::set<std::string> png_names(const std::filesystem::path& dir) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(dir, error))
+    throw InputError(SourceLoc{dir.string()}, "not a folder (or does not exist)");
+  std::set<std::string> names;
+  for (auto it = std::filesystem::recursive_directory_iterator(dir, error);
+       !error && it != std::filesystem::recursive_directory_iterator(); it.increment(error)) {
+    if (it->is_regular_file(error) && is_png_name(it->path()))
+      names.insert(std::filesystem::relative(it->path(), dir).generic_string());
+  }
+  if (error)
+    throw InputError(SourceLoc{dir.string()}, fmt::format("cannot list folder: {}", error.message()));
+  return names;
+}
+
+// dir / name with its parent folders created; "" when dir is empty (nothing to write).
+std::filesystem::path output_path(const std::filesystem::path& dir, const std::string& name) {
+  if (dir.empty()) return {};
+  const std::filesystem::path path = dir / name;
+  std::error_code error;
+  std::filesystem::create_directories(path.parent_path(), error);
+  if (error)
+    throw Error(fmt::format("cannot create folder '{}': {}", path.parent_path().string(),
+                            error.message()));
+  return path;
+}
+
+}  // namespace
+
+DirectoryComparison compare_directories(const std::filesystem::path& actual_dir,
+                                        const std::filesystem::path& expected_dir,
+                                        const CompareOptions& options,
+                                        const std::filesystem::path& diff_dir,
+                                        const std::filesystem::path& side_by_side_dir,
+                                        const std::vector<PngText>& diff_text) {
+  validate(options);
+  const std::set<std::string> actual = png_names(actual_dir);
+  const std::set<std::string> expected = png_names(expected_dir);
+  DirectoryComparison out;
+  for (const std::string& name : actual) {
+    if (!expected.contains(name)) {
+      out.only_in_actual.push_back(name);
+      continue;
+    }
+    Comparison c = compare_files(actual_dir / name, expected_dir / name, options);
+    // Images only for failures: a passing file needs no picture.
+    if (!c.passed && (!diff_dir.empty() || !side_by_side_dir.empty()))
+      c = compare_files(actual_dir / name, expected_dir / name, options,
+                        output_path(diff_dir, name), diff_text,
+                        output_path(side_by_side_dir, name));
+    out.files.push_back({name, c});
+  }
+  for (const std::string& name : expected)
+    if (!actual.contains(name)) out.only_in_expected.push_back(name);
+  out.passed = out.only_in_actual.empty() && out.only_in_expected.empty() &&
+               std::all_of(out.files.begin(), out.files.end(),
+                           [](const FileComparison& f) { return f.comparison.passed; });
+  return out;
+}
+
+std::string summary(const DirectoryComparison& d) {
+  const auto failed = std::count_if(d.files.begin(), d.files.end(),
+                                    [](const FileComparison& f) { return !f.comparison.passed; });
+  return fmt::format("{} compared: {} passed, {} failed; {} only in actual, {} only in expected: {}",
+                     d.files.size(), static_cast<long>(d.files.size()) - failed, failed,
+                     d.only_in_actual.size(), d.only_in_expected.size(),
+                     d.passed ? "passed" : "failed");
 }
 
 }  // namespace quatcam::image

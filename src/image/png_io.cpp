@@ -3,10 +3,14 @@
 #include <fmt/format.h>
 #include <png.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
+#include <iterator>
 #include <ostream>
 #include <system_error>
 
@@ -409,5 +413,17 @@ Image read_png(const fs::path& path) {
 }
 
 std::vector<PngText> read_png_text(const fs::path& path) { return decode(path).text; }
+
+bool is_png_file(const fs::path& path) {
+  std::string ext = path.extension().string();
+  for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  if (ext == ".png") return true;
+  std::ifstream in(path, std::ios::binary);
+  char signature[8] = {};
+  if (!in.read(signature, sizeof signature)) return false;
+  constexpr unsigned char kSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+  return std::equal(std::begin(signature), std::end(signature), std::begin(kSignature),
+                    [](char a, unsigned char b) { return static_cast<unsigned char>(a) == b; });
+}
 
 }  // namespace quatcam::image

@@ -54,6 +54,11 @@ Image read_png(const std::filesystem::path& path);
 /// (as to_image16 does). Throws as read_png does.
 Image16 read_png16(const std::filesystem::path& path);
 
+/// Whether `path` names a PNG by its name or its contents: the name ends in ".png" (any case),
+/// or the file starts with the 8-byte PNG signature. False for a file that cannot be read (and
+/// is not named .png). Never throws. For choosing between image and other comparisons.
+bool is_png_file(const std::filesystem::path& path);
+
 /// The text chunks of a PNG (tEXt, zTXt and iTXt, before and after the image data), in file
 /// order. tEXt and zTXt are Latin-1 in the file and returned as UTF-8. Throws as read_png does.
 std::vector<PngText> read_png_text(const std::filesystem::path& path);

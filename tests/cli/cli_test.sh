@@ -369,4 +369,100 @@ case_readme_quat_examples() {
   grep -q "^euler ZYX    \[0.27483163023805646, -3.3225292553773556, 77.85899964615547\] deg" out.txt || fail "show euler: $(cat out.txt)"
 }
 
+# Two renders of the cube: ref.png, and moved.png with the camera 1 mm to the side, so the
+# edges move by a fraction of a pixel and only edge pixels change.
+write_compare_images() {
+  write_scene
+  run render scene.yaml -o r1
+  [ "$rc" -eq 0 ] || fail "render: $(cat err.txt)"
+  sed -i 's/position: \[0, 0, 3\]/position: [0.01, 0, 3]/' scene.yaml
+  run render scene.yaml -o r2
+  [ "$rc" -eq 0 ] || fail "render: $(cat err.txt)"
+  cp r1/frame_0000.png ref.png
+  cp r2/frame_0000.png moved.png
+}
+
+case_compare_ignore_antialiasing_and_side_by_side() {
+  run compare --help
+  for word in --ignore-antialiasing --side-by-side --max-position-error --max-angle-deg; do grep -q -- "$word" out.txt || fail "compare --help lacks $word"; done
+  write_compare_images
+  run compare ref.png ref.png
+  [ "$rc" -eq 0 ] || fail "identical: exit $rc: $(cat out.txt) $(cat err.txt)"
+  run compare moved.png ref.png --json
+  [ "$rc" -eq 1 ] || fail "moved: exit $rc: $(cat out.txt) $(cat err.txt)"
+  strict=$(sed 's/.*"differing_pixels":\([0-9]*\).*/\1/' out.txt)
+  [ "$strict" -gt 0 ] || fail "no differing pixels: $(cat out.txt)"
+  run compare moved.png ref.png --ignore-antialiasing --json --quiet --diff diff.png --side-by-side sbs.png
+  grep -q '"antialiased_pixels":[1-9]' out.txt || fail "nothing ignored: $(cat out.txt)"
+  loose=$(sed 's/.*"differing_pixels":\([0-9]*\).*/\1/' out.txt)
+  [ "$loose" -lt "$strict" ] || fail "ignoring anti-aliasing should count fewer: $loose vs $strict"
+  run compare moved.png ref.png --ignore-antialiasing --side-by-side sbs.png
+  grep -q 'anti-aliased pixels ignored' out.txt || fail "line lacks the ignored count: $(cat out.txt)"
+  grep -q 'wrote side-by-side image sbs.png' err.txt || fail "stderr: $(cat err.txt)"
+  # expected | actual | difference: 3 panels of 64 and two 4-pixel gaps (200), or wider for the
+  # caption text; labels and caption add rows.
+  set -- $(png_size sbs.png)
+  [ "$1" -ge 200 ] && [ "$2" -gt 48 ] || fail "side-by-side size $1 $2"
+  set -- $(png_size diff.png)
+  [ "$1" -ge 64 ] && [ "$2" -gt 48 ] || fail "diff size (with caption) $1 $2"
+  run compare moved.png ref.png --max-angle-deg 1
+  expect_error 2 "" "--max-angle-deg applies to pose files"
+}
+
+case_compare_directories() {
+  write_compare_images
+  mkdir -p a/sub b/sub same1 same2
+  cp ref.png a/same.png; cp ref.png b/same.png
+  cp moved.png a/sub/changed.png; cp ref.png b/sub/changed.png
+  cp ref.png a/only_a.png; cp ref.png b/only_b.png
+  cp ref.png same1/x.png; cp ref.png same2/x.png
+  run compare a b --diff diffs
+  [ "$rc" -eq 1 ] || fail "exit $rc: $(cat out.txt) $(cat err.txt)"
+  grep -q '^PASS same.png: ' out.txt || fail "no PASS line: $(cat out.txt)"
+  grep -q '^FAIL sub/changed.png: ' out.txt || fail "no FAIL line: $(cat out.txt)"
+  grep -q '^ONLY IN ACTUAL only_a.png$' out.txt || fail "only_a: $(cat out.txt)"
+  grep -q '^ONLY IN EXPECTED only_b.png$' out.txt || fail "only_b: $(cat out.txt)"
+  [ "$(tail -n 1 out.txt)" = "2 compared: 1 passed, 1 failed; 1 only in actual, 1 only in expected: failed" ] || fail "summary: $(tail -n 1 out.txt)"
+  [ -f diffs/sub/changed.png ] && [ ! -f diffs/same.png ] || fail "diffs: $(find diffs)"
+  run compare same1 same2 --json
+  [ "$rc" -eq 0 ] || fail "same folders: exit $rc: $(cat out.txt) $(cat err.txt)"
+  grep -q '"passed":true' out.txt || fail "json: $(cat out.txt)"
+  # One side only is a failure even when every common file matches.
+  cp ref.png same1/extra.png
+  run compare same1 same2
+  [ "$rc" -eq 1 ] || fail "extra file: exit $rc"
+  run compare a ref.png
+  expect_error 2 "" "two files or two folders"
+}
+
+case_compare_pose_files() {
+  write_moving_scene
+  run poses scene.yaml -o a.json
+  run poses scene.yaml --format tum -o a.tum
+  run compare a.json a.tum
+  [ "$rc" -eq 0 ] || fail "json vs tum: exit $rc: $(cat out.txt) $(cat err.txt)"
+  [ "$(grep -c '^frame ' out.txt)" -eq 4 ] || fail "4 frame lines expected: $(cat out.txt)"
+  grep -q '^poses: 4 frames, max position error 0 m' out.txt || fail "summary: $(cat out.txt)"
+  # Turn the camera by 2 degrees and move it by 1 cm.
+  sed -i 's/    - {t: 0, position: \[0, 0, 3\]}/    - {t: 0, position: [0, 0.01, 3], orientation: {axis: [0, 1, 0], angle_deg: 2}}/' scene.yaml
+  sed -i 's/    - {t: 1, position: \[1, 0, 3\]}/    - {t: 1, position: [1, 0.01, 3], orientation: {axis: [0, 1, 0], angle_deg: 2}}/' scene.yaml
+  run poses scene.yaml --format tum -o b.tum
+  [ "$rc" -eq 0 ] || fail "poses: $(cat err.txt)"
+  run compare b.tum a.json
+  [ "$rc" -eq 1 ] || fail "turned: exit $rc: $(cat out.txt) $(cat err.txt)"
+  grep -q '^frame 0 (t 0 s): position error 0.01 m, angle 2 deg: failed$' out.txt || fail "frame line: $(cat out.txt)"
+  run compare b.tum a.json --max-angle-deg 2.001 --max-position-error 0.0101 --json
+  [ "$rc" -eq 0 ] || fail "within tolerance: exit $rc: $(cat out.txt) $(cat err.txt)"
+  grep -q '"passed":true' out.txt || fail "json: $(cat out.txt)"
+  run compare b.tum a.json --threshold 3
+  expect_error 2 "" "--threshold applies to images"
+  run compare b.tum a.json --max-angle-deg 200
+  expect_error 2 "" "must be in [0, 180]"
+  printf '0 1 2 3 0 0 0\n' >bad.tum
+  run compare bad.tum a.json
+  expect_error 2 "bad.tum:1:1: " "8 numbers"
+  run compare missing.json a.json
+  expect_error 2 "missing.json: " "cannot read pose file"
+}
+
 "case_$CASE"

@@ -4,8 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <random>
 
+#include "image/caption.h"
 #include "image/image.h"
 #include "image/png_io.h"
 #include "math/error.h"
@@ -392,9 +394,11 @@ TEST(CompareFiles, ComparesPngFilesAndWritesTheDiff) {
   EXPECT_EQ(c.max_delta, 10);
   EXPECT_EQ(c.differing_pixels, 1);
   EXPECT_FALSE(c.passed);
+  // The difference image sits at the top left; the caption strip below widens it to its text.
   const Image diff = read_png(dir / "diff.png");
-  EXPECT_EQ(diff.width, 12);
-  EXPECT_EQ(diff.height, 12);
+  EXPECT_EQ(diff, with_caption(diff_image(actual, expected, 0), caption_lines(c)));
+  EXPECT_GE(diff.width, 12);
+  EXPECT_GT(diff.height, 12);
   EXPECT_FALSE(is_grey(diff.pixels.data()));
   EXPECT_TRUE(is_grey(diff.pixels.data() + 3));
   EXPECT_EQ(read_png_text(dir / "diff.png"), (std::vector<PngText>{{"Software", "quatcam test"}}));
@@ -408,6 +412,218 @@ TEST(CompareFiles, MissingFileIsAnInputErrorNamingIt) {
     FAIL() << "no exception";
   } catch (const InputError& e) {
     EXPECT_EQ(e.loc().file, (dir / "missing.png").string());
+  }
+}
+
+// 12x12 RGB: black left of column `edge`, white from it on.
+Image edge_image(int edge) {
+  Image image(12, 12, 3);
+  for (int y = 0; y < 12; ++y)
+    for (int x = edge; x < 12; ++x)
+      for (int ch = 0; ch < 3; ++ch) image.row(y)[x * 3 + ch] = 255;
+  return image;
+}
+
+void set_rgb(Image& image, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+  image.row(y)[x * 3] = r;
+  image.row(y)[x * 3 + 1] = g;
+  image.row(y)[x * 3 + 2] = b;
+}
+
+TEST(Antialiasing, OnePixelEdgeShiftIsIgnoredAndReported) {
+  const Image expected = edge_image(6);
+  const Image actual = edge_image(7);  // column 6 turned black: 12 pixels differ by 255
+  const Comparison strict = compare(actual, expected, {});
+  EXPECT_EQ(strict.differing_pixels, 12);
+  EXPECT_EQ(strict.antialiased_pixels, 0);
+  EXPECT_FALSE(strict.passed);
+
+  CompareOptions options;
+  options.ignore_antialiasing = true;
+  const Comparison c = compare(actual, expected, options);
+  EXPECT_EQ(c.differing_pixels, 0);
+  EXPECT_EQ(c.antialiased_pixels, 12);
+  EXPECT_EQ(c.differing_fraction, 0.0);
+  EXPECT_EQ(c.max_delta, 255);                          // the figures still cover every pixel
+  EXPECT_NEAR(c.mean_delta, 12.0 * 255 / 144, kFigureTol);  // 12 of 144 pixels, all channels 255
+  EXPECT_TRUE(c.passed);
+  EXPECT_NE(to_string(c).find("beyond threshold 0, 12 anti-aliased pixels ignored"),
+            std::string::npos)
+      << to_string(c);
+}
+
+TEST(Antialiasing, ChangedColourIsCountedOnAnEdgeAndOffIt) {
+  const Image expected = edge_image(6);
+  Image actual = expected;
+  set_rgb(actual, 3, 4, 255, 0, 0);  // inside the black half: red matches no neighbour
+  set_rgb(actual, 6, 8, 255, 0, 0);  // on the edge: red is neither the black nor the white
+  CompareOptions options;
+  options.ignore_antialiasing = true;
+  const Comparison c = compare(actual, expected, options);
+  EXPECT_EQ(c.differing_pixels, 2);
+  EXPECT_EQ(c.antialiased_pixels, 0);
+  EXPECT_FALSE(c.passed);
+}
+
+TEST(Antialiasing, ShiftAndChangeTogetherAreToldApart) {
+  const Image expected = edge_image(6);
+  Image actual = edge_image(7);
+  set_rgb(actual, 2, 2, 0, 0, 255);  // a blue pixel in the black half
+  CompareOptions options;
+  options.ignore_antialiasing = true;
+  const Comparison c = compare(actual, expected, options);
+  EXPECT_EQ(c.differing_pixels, 1);
+  EXPECT_EQ(c.antialiased_pixels, 12);
+  EXPECT_NEAR(c.differing_fraction, 1.0 / 144, kFigureTol);
+  EXPECT_FALSE(c.passed);
+  options.max_differing_pixels = 1;
+  EXPECT_TRUE(compare(actual, expected, options).passed);
+}
+
+TEST(Antialiasing, IsAntialiasedNeedsAnEdgeAndAMatchBothWays) {
+  const Image16 expected = to_image16(edge_image(6));
+  const Image16 shifted = to_image16(edge_image(7));
+  EXPECT_TRUE(is_antialiased(shifted, expected, 6, 0, 0));   // corner row: 5 neighbours suffice
+  EXPECT_TRUE(is_antialiased(shifted, expected, 6, 11, 0));
+  Image changed = edge_image(6);
+  set_rgb(changed, 6, 5, 128, 128, 128);  // grey on the edge: no neighbour is grey
+  EXPECT_FALSE(is_antialiased(to_image16(changed), expected, 6, 5, 0));
+  // With a threshold of 128 the grey is within reach of both black and white.
+  EXPECT_TRUE(is_antialiased(to_image16(changed), expected, 6, 5, 128));
+}
+
+TEST(Antialiasing, IsAntialiasedRefusesMismatchedImagesAndOutsidePixels) {
+  const Image16 a = to_image16(edge_image(6));
+  const Image16 small = to_image16(filled(4, 4, 3, 0));
+  EXPECT_THROW(is_antialiased(a, small, 0, 0, 0), PreconditionError);
+  EXPECT_THROW(is_antialiased(a, a, 12, 0, 0), PreconditionError);
+  EXPECT_THROW(is_antialiased(a, a, 0, -1, 0), PreconditionError);
+  EXPECT_THROW(is_antialiased(a, a, 0, 0, 256), PreconditionError);
+}
+
+TEST(Antialiasing, DiffImagePaintsIgnoredPixelsBlue) {
+  const Image diff = diff_image(edge_image(7), edge_image(6), 0, true);
+  const std::uint8_t* p = diff.row(3) + 6 * 3;
+  EXPECT_EQ(p[0], 0);
+  EXPECT_EQ(p[1], 128);
+  EXPECT_EQ(p[2], 255);
+  const Image plain = diff_image(edge_image(7), edge_image(6), 0);
+  EXPECT_EQ(plain.row(3)[6 * 3], 255);  // heat-coloured without the option
+}
+
+TEST(Caption, LinesStateTheFigures) {
+  const Image expected = filled(4, 4, 3, 100);
+  Image actual = expected;
+  actual.row(2)[1 * 3 + 1] = 103;
+  const Comparison c = compare(actual, expected, {});
+  EXPECT_EQ(caption_lines(c),
+            (std::vector<std::string>{"FAILED", "DIFFERING 1 OF 16 PX (6.25%) > THRESHOLD 0",
+                                      "MAX DELTA 3  MEAN 0.0625", "PSNR 55.40 DB  SSIM N/A"}));
+  const Comparison mismatch = compare(filled(8, 6, 1, 0), filled(8, 7, 1, 0), {});
+  EXPECT_EQ(caption_lines(mismatch),
+            (std::vector<std::string>{"FAILED", "SIZE MISMATCH: ACTUAL 8X6, EXPECTED 8X7"}));
+}
+
+TEST(SideBySide, ShowsExpectedActualAndDifferenceInPanels) {
+  const Image expected = filled(12, 12, 3, 80);
+  Image actual = expected;
+  set_rgb(actual, 0, 0, 200, 10, 20);
+  const Image diff = diff_image(actual, expected, 0);
+  const Image out = side_by_side(to_image16(actual), to_image16(expected), diff);
+  const int label_h = 2 * kCaptionMargin + kGlyphHeight;  // scale 1 below 640 pixels
+  EXPECT_EQ(out.width, 3 * 12 + 2 * 4);
+  EXPECT_EQ(out.height, label_h + 12);
+  const auto pixel = [&](int x, int y) {
+    const std::uint8_t* p = out.row(y) + x * 3;
+    return Rgb{p[0], p[1], p[2]};
+  };
+  EXPECT_EQ(pixel(0, label_h), (Rgb{80, 80, 80}));        // expected, top left
+  EXPECT_EQ(pixel(16, label_h), (Rgb{200, 10, 20}));      // actual, top left
+  EXPECT_EQ(pixel(32, label_h), (Rgb{diff.pixels[0], diff.pixels[1], diff.pixels[2]}));
+  EXPECT_EQ(pixel(12, label_h), kCaptionBackground);      // the gap
+  const Image captioned = side_by_side(to_image16(actual), to_image16(expected), diff, {"X"});
+  EXPECT_EQ(captioned, with_caption(out, {"X"}));
+}
+
+TEST(SideBySide, GreyAndAlphaAreShownAsRgbOverMidGrey) {
+  Image16 grey_alpha(1, 1, 2);
+  grey_alpha.pixels = {200 * 257, 0};  // fully transparent
+  Image16 grey(1, 1, 1);
+  grey.pixels = {50 * 257};
+  const Image out = side_by_side(grey_alpha, grey, diff_image(grey_alpha, grey, 0));
+  const int label_h = 2 * kCaptionMargin + kGlyphHeight;
+  EXPECT_EQ(out.width, 3 + 2 * 4);          // panels as wide as the images; labels clipped
+  EXPECT_EQ(out.row(label_h)[0], 50);       // expected grey 50
+  EXPECT_EQ(out.row(label_h)[5 * 3], 128);  // actual at x = 1 + 4: transparent over mid grey
+}
+
+TEST(CompareFiles, WritesSideBySideWithCaption) {
+  const fs::path dir = scratch_dir();
+  const Image expected = edge_image(6);
+  const Image actual = edge_image(7);
+  write_png(dir / "actual.png", actual);
+  write_png(dir / "expected.png", expected);
+  CompareOptions options;
+  options.ignore_antialiasing = true;
+  const Comparison c = compare_files(dir / "actual.png", dir / "expected.png", options,
+                                     dir / "diff.png", {}, dir / "sbs.png");
+  EXPECT_TRUE(c.passed);
+  const Image diff = diff_image(actual, expected, 0, true);
+  EXPECT_EQ(read_png(dir / "sbs.png"),
+            side_by_side(to_image16(actual), to_image16(expected), diff, caption_lines(c)));
+  EXPECT_EQ(read_png(dir / "diff.png"), with_caption(diff, caption_lines(c)));
+}
+
+TEST(CompareDirectories, ListsEveryFileAndThoseOnOneSide) {
+  const fs::path dir = scratch_dir();
+  fs::create_directories(dir / "a" / "sub");
+  fs::create_directories(dir / "b" / "sub");
+  const Image base = filled(4, 4, 3, 10);
+  Image changed = base;
+  changed.pixels[0] = 20;
+  write_png(dir / "a" / "same.png", base);
+  write_png(dir / "b" / "same.png", base);
+  write_png(dir / "a" / "sub" / "changed.png", changed);
+  write_png(dir / "b" / "sub" / "changed.png", base);
+  write_png(dir / "a" / "only_a.PNG", base);
+  write_png(dir / "b" / "only_b.png", base);
+  std::ofstream(dir / "a" / "notes.txt") << "not an image";
+
+  const DirectoryComparison d =
+      compare_directories(dir / "a", dir / "b", {}, dir / "diffs", dir / "sbs");
+  ASSERT_EQ(d.files.size(), 2u);
+  EXPECT_EQ(d.files[0].name, "same.png");
+  EXPECT_TRUE(d.files[0].comparison.passed);
+  EXPECT_EQ(d.files[1].name, "sub/changed.png");
+  EXPECT_EQ(d.files[1].comparison.differing_pixels, 1);
+  EXPECT_EQ(d.only_in_actual, (std::vector<std::string>{"only_a.PNG"}));
+  EXPECT_EQ(d.only_in_expected, (std::vector<std::string>{"only_b.png"}));
+  EXPECT_FALSE(d.passed);
+  EXPECT_EQ(summary(d), "2 compared: 1 passed, 1 failed; 1 only in actual, 1 only in expected: failed");
+  EXPECT_TRUE(fs::exists(dir / "diffs" / "sub" / "changed.png"));
+  EXPECT_TRUE(fs::exists(dir / "sbs" / "sub" / "changed.png"));
+  EXPECT_FALSE(fs::exists(dir / "diffs" / "same.png"));  // images only for failures
+}
+
+TEST(CompareDirectories, PassesWhenEveryFileMatches) {
+  const fs::path dir = scratch_dir();
+  fs::create_directories(dir / "a");
+  fs::create_directories(dir / "b");
+  write_png(dir / "a" / "x.png", filled(3, 3, 1, 7));
+  write_png(dir / "b" / "x.png", filled(3, 3, 1, 7));
+  const DirectoryComparison d = compare_directories(dir / "a", dir / "b", {});
+  EXPECT_TRUE(d.passed);
+  EXPECT_EQ(summary(d), "1 compared: 1 passed, 0 failed; 0 only in actual, 0 only in expected: passed");
+}
+
+TEST(CompareDirectories, MissingFolderIsAnInputErrorNamingIt) {
+  const fs::path dir = scratch_dir();
+  try {
+    compare_directories(dir, dir / "nope", {});
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.loc().file, (dir / "nope").string());
+    EXPECT_EQ(e.message(), "not a folder (or does not exist)");
   }
 }
 

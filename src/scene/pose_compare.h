@@ -1,0 +1,109 @@
+#pragma once
+// Pose goldens: reading the camera path back from a pose file that `quatcam poses` wrote
+// (quatcam's json or TUM, see pose_formats.h) and comparing two paths frame by frame.
+// Pixels drift with Mesa versions; poses do not, so a test can pin a camera path exactly.
+//
+// Both formats are read into one frame: world_from_camera of the OpenGL camera frame
+// (looks along −Z, +Y up; camera-to-world). TUM holds the OpenCV optical frame, so its
+// q_cv is turned back: q_gl = q_cv ⊗ conj(gl_from_cv) = q_cv ⊗ wxyz(0, −1, 0, 0) (exact, a
+// permutation with signs); a json file and a TUM file of the same path therefore compare equal.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "math/pose.h"
+
+namespace quatcam::scene {
+
+/// One camera pose read back: frame index (json "frame"; TUM: the line's position among the
+/// pose lines, from 0), time in seconds, world_from_camera (OpenGL camera frame) and the line
+/// of the file it came from (TUM; 0 for json, which nlohmann reads without lines).
+struct CameraSample {
+  int frame = 0;
+  double time_s = 0.0;
+  math::Pose world_from_camera;
+  int line = 0;
+};
+
+/// A camera path and the format it was read from ("json" or "tum").
+struct CameraPath {
+  std::string format;
+  std::vector<CameraSample> samples;
+};
+
+/// Reads a pose file: quatcam's json when its first non-blank character is '{', else TUM
+/// ("timestamp tx ty tz qx qy qz qw" per line, '#' comment lines and blank lines skipped).
+/// Quaternions within 1e-6 of unit length are normalised (math::normalized_within), farther
+/// off is an error. `file` names the source in errors.
+/// Throws InputError(file[:line], ...) for text that is not JSON, a json file without
+/// "frames" or a frame lacking "frame", "time", "camera.position" or "camera.orientation"
+/// {w, x, y, z} (naming the missing key as frames[i].camera.position), a TUM line without
+/// exactly 8 numbers, a non-finite number, or a non-unit quaternion.
+CameraPath parse_camera_path(std::string_view text, const std::string& file);
+
+/// parse_camera_path of a file's contents. Throws InputError naming the file when it cannot
+/// be read, and as parse_camera_path.
+CameraPath read_camera_path(const std::filesystem::path& path);
+
+/// Tolerances: a frame passes when its position error <= max_position_error (world units,
+/// metres) and its rotation angle <= max_angle_rad. Defaults: exact (0 and 0).
+struct PoseCompareOptions {
+  double max_position_error = 0.0;
+  double max_angle_rad = 0.0;
+};
+
+/// Throws InputError naming the value unless max_position_error is finite and >= 0 and
+/// max_angle_rad is in [0, π] (NaN refused). `max_angle_rad` is named in degrees in the
+/// message, as the command line takes it.
+void validate(const PoseCompareOptions& options);
+
+/// The angle in [0, π] of the rotation between two unit quaternions, q and −q equal:
+/// with d = conj(a) b, angle = 2 atan2(|vec(d)|, |w(d)|), accurate also near 0 and π.
+/// Throws PreconditionError when a or b is not unit to 1e-6.
+double rotation_angle_rad(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
+
+/// One frame of a comparison (the i-th pose of each file, paired in order).
+struct FramePoseError {
+  int frame = 0;                ///< the actual file's frame index
+  double time_s = 0.0;          ///< actual
+  double expected_time_s = 0.0;
+  bool time_mismatch = false;   ///< |time_s − expected_time_s| > kPoseTimeTolerance
+  double position_error = 0.0;  ///< |c_actual − c_expected|, world units
+  double angle_rad = 0.0;       ///< rotation_angle_rad of the two orientations
+  bool passed = false;
+};
+
+/// Times written by quatcam round-trip exactly; 1e-9 s only forgives a file written by hand
+/// or another tool with nine decimals.
+inline constexpr double kPoseTimeTolerance = 1e-9;
+
+/// Frame-by-frame comparison. With count_mismatch (different numbers of poses) the first
+/// min(count) frames are still compared, and passed is false.
+struct PoseComparison {
+  std::vector<FramePoseError> frames;
+  std::size_t actual_count = 0;
+  std::size_t expected_count = 0;
+  bool count_mismatch = false;
+  double max_position_error = 0.0;  ///< over all compared frames
+  double max_angle_rad = 0.0;       ///< over all compared frames
+  bool passed = false;
+};
+
+/// Pairs the i-th sample of each path and judges each pair against `options`: a frame passes
+/// when its times agree (kPoseTimeTolerance) and both errors are within tolerance; the whole
+/// passes when every frame passes and the counts agree. Two empty paths pass.
+/// Throws PreconditionError for options validate() refuses.
+PoseComparison compare_camera_paths(const CameraPath& actual, const CameraPath& expected,
+                                    const PoseCompareOptions& options);
+
+/// "frame 2 (t 0.5 s): position error 0.001 m, angle 0.5 deg: failed" (times both given when
+/// they differ: "t 0.5 s vs 0.6 s"). Numbers with 6 significant digits.
+std::string to_string(const FramePoseError& frame);
+
+/// "poses: 4 frames, max position error 0 m, max angle 0 deg: passed"; with a count mismatch
+/// "poses: 4 frames in actual, 3 in expected, ...: failed".
+std::string to_string(const PoseComparison& comparison);
+
+}  // namespace quatcam::scene
