@@ -75,7 +75,22 @@ add_executable(quatcam ${QUATCAM_CLI_SOURCES})
 target_include_directories(quatcam PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(quatcam PRIVATE quatcam_lib quatcam_warnings CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)
-install(TARGETS quatcam RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS quatcam EXPORT quatcamTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# ---- package config: find_package(quatcam) gives quatcam::quatcam and quatcam_add_golden_test --
+include(CMakePackageConfigHelpers)
+set(QUATCAM_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/quatcam")
+install(EXPORT quatcamTargets NAMESPACE quatcam:: DESTINATION "${QUATCAM_CMAKE_INSTALL_DIR}")
+configure_package_config_file(cmake/quatcamConfig.cmake.in
+                              "${CMAKE_CURRENT_BINARY_DIR}/quatcamConfig.cmake"
+                              INSTALL_DESTINATION "${QUATCAM_CMAKE_INSTALL_DIR}")
+# 0.x: a new minor version may change the CLI, so only the same minor version is compatible.
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/quatcamConfigVersion.cmake"
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/quatcamConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/quatcamConfigVersion.cmake"
+              cmake/QuatcamGolden.cmake cmake/golden_check.cmake
+        DESTINATION "${QUATCAM_CMAKE_INSTALL_DIR}")
 
 # ---- tests and benchmarks --------------------------------------------------------------------
 if(QUATCAM_BUILD_TESTS)

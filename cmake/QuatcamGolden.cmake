@@ -9,8 +9,12 @@
 #
 # On failure the test leaves actual.png, expected.png, diff.png and side-by-side.png in
 # <build>/golden/<NAME>/ and prints their paths and the figures.
-# To update goldens (after looking at the new image!):
-#   QUATCAM_UPDATE_GOLDENS=1 ctest --test-dir build -L golden -R <NAME>
+# A normal run never writes a golden. To update goldens (after looking at the new image!):
+#   scripts/update_goldens.sh [regex]    in quatcam itself: failed (or named) tests only
+#   QUATCAM_UPDATE_GOLDENS=1 ctest --test-dir build -L golden -R <NAME>    anywhere
+#
+# Which quatcam runs: the imported quatcam::quatcam (after find_package(quatcam)), else the
+# in-tree quatcam target, else the path in QUATCAM_EXECUTABLE.
 function(quatcam_add_golden_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "SCENE;GOLDEN;FRAME;THRESHOLD;MAX_DIFFERING_FRACTION"
                         "ARGS;LABELS")
@@ -23,19 +27,24 @@ function(quatcam_add_golden_test name)
   if(NOT DEFINED arg_MAX_DIFFERING_FRACTION)
     set(arg_MAX_DIFFERING_FRACTION 0)
   endif()
-  if(TARGET quatcam)
+  if(TARGET quatcam::quatcam)
+    set(exe "$<TARGET_FILE:quatcam::quatcam>")
+  elseif(TARGET quatcam)
     set(exe "$<TARGET_FILE:quatcam>")
-  else()
+  elseif(QUATCAM_EXECUTABLE)
     set(exe "${QUATCAM_EXECUTABLE}")
+  else()
+    message(FATAL_ERROR "quatcam_add_golden_test(${name}): no quatcam executable; call "
+                        "find_package(quatcam) or set QUATCAM_EXECUTABLE")
   endif()
+  # golden_check.cmake lies beside this file, in the source tree and once installed alike.
+  set(_quatcam_golden_check_script "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/golden_check.cmake")
   string(REPLACE ";" "\\;" render_args "${arg_ARGS}")
   add_test(NAME golden.${name}
            COMMAND "${CMAKE_COMMAND}" "-DQUATCAM=${exe}" "-DNAME=${name}" "-DSCENE=${arg_SCENE}"
                    "-DGOLDEN=${arg_GOLDEN}" "-DFRAME=${arg_FRAME}" "-DTHRESHOLD=${arg_THRESHOLD}"
                    "-DMAX_DIFFERING_FRACTION=${arg_MAX_DIFFERING_FRACTION}"
                    "-DRENDER_ARGS=${render_args}" "-DWORK_DIR=${CMAKE_BINARY_DIR}/golden/${name}"
-                   -P "${QUATCAM_GOLDEN_CHECK_SCRIPT}")
+                   -P "${_quatcam_golden_check_script}")
   set_tests_properties(golden.${name} PROPERTIES LABELS "golden;${arg_LABELS}")
 endfunction()
-
-set(QUATCAM_GOLDEN_CHECK_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/golden_check.cmake")

@@ -19,11 +19,27 @@ if(NOT frame_count EQUAL 1)
 endif()
 file(RENAME "${frames}" "${actual}")
 
+# Only with QUATCAM_UPDATE_GOLDENS set (scripts/update_goldens.sh sets it for the tests it
+# names): a normal run never writes a golden.
 if(DEFINED ENV{QUATCAM_UPDATE_GOLDENS} AND NOT "$ENV{QUATCAM_UPDATE_GOLDENS}" STREQUAL "0")
+  if(EXISTS "${GOLDEN}")
+    # The figures of the old golden against the new render, so the log says how much moved, and
+    # the old golden, diff and side-by-side kept in WORK_DIR for the review.
+    file(COPY_FILE "${GOLDEN}" "${WORK_DIR}/expected.png")
+    execute_process(COMMAND "${QUATCAM}" compare "${actual}" "${GOLDEN}" --threshold "${THRESHOLD}"
+                            --max-differing-fraction "${MAX_DIFFERING_FRACTION}"
+                            --diff "${WORK_DIR}/diff.png" --side-by-side "${WORK_DIR}/side-by-side.png"
+                    OUTPUT_VARIABLE was ERROR_VARIABLE was_error)
+    string(STRIP "${was}${was_error}" was)
+    string(REPLACE "\n" "; " was "${was}")
+  else()
+    set(was "no golden yet")
+  endif()
   get_filename_component(golden_dir "${GOLDEN}" DIRECTORY)
   file(MAKE_DIRECTORY "${golden_dir}")
   file(COPY_FILE "${actual}" "${GOLDEN}")
-  message(STATUS "updated golden ${GOLDEN}: look at it before committing")
+  message(STATUS "updated golden ${GOLDEN} (was: ${was}): look at it before committing; old "
+                 "golden, diff and side-by-side are in ${WORK_DIR}")
   return()
 endif()
 

@@ -36,3 +36,4 @@ set_tests_properties(architecture.module_includes PROPERTIES LABELS unit)
 
 add_subdirectory(cli)
 add_subdirectory(golden)
+add_subdirectory(package)

@@ -1,8 +1,9 @@
-// `quatcam compare ACTUAL EXPECTED [tolerances] [--diff FILE] [--side-by-side FILE] [--json]`:
+// `quatcam compare ACTUAL EXPECTED [tolerances] [--diff FILE] [--side-by-side FILE] [--report DIR]
+// [--json]`:
 // the figures of two images (or of every PNG in two folders, or the per-frame errors of two
 // pose files) and whether they are within tolerance (exit 0) or not (exit 1). The work is
-// image::compare_files / compare_directories and scene::compare_camera_paths; this file maps
-// options and prints.
+// image::compare_files / compare_directories, image::write_report and
+// scene::compare_camera_paths; this file maps options and prints.
 
 #include <fmt/format.h>
 
@@ -16,8 +17,10 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/output_folder.h"
 #include "image/compare.h"
 #include "image/png_io.h"
+#include "image/report.h"
 #include "math/error.h"
 #include "scene/pose_compare.h"
 #include "quatcam_version.h"
@@ -35,6 +38,7 @@ struct CompareArgs {
   double min_ssim = 0.0;
   std::string diff;
   std::string side_by_side;
+  std::string report;
   bool ignore_antialiasing = false;
   double max_position_error = 0.0;
   double max_angle_deg = 0.0;
@@ -171,6 +175,11 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
   cmd->add_option("--side-by-side", args->side_by_side,
                   "Write expected | actual | difference in one PNG, with the caption strip. With "
                   "folders: a folder, one image per failing file");
+  CLI::Option* report = cmd->add_option(
+      "--report", args->report,
+      "Write an HTML report into folder DIR (created if missing): index.html with every "
+      "comparison as thumbnails (expected, actual, difference; at most 256 px wide) and its "
+      "figures, failures first; written whether or not the comparison passes");
   cmd->add_flag("--ignore-antialiasing", args->ignore_antialiasing,
                 "Do not count a differing pixel that lies on an edge in either image and matches "
                 "(within the threshold) one of its 8 neighbours in the other, both ways; report "
@@ -185,7 +194,7 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
   cmd->add_flag("--json", args->json, "Print one JSON object instead of a line of text");
 
   cmd->callback([args, cmd, max_pixels, max_fraction, max_mean, min_ssim, max_position, max_angle,
-                 &flags, &exit_code] {
+                 report, &flags, &exit_code] {
     const bool actual_dir = std::filesystem::is_directory(args->actual);
     const bool expected_dir = std::filesystem::is_directory(args->expected);
     const bool images = actual_dir || expected_dir || image::is_png_file(args->actual) ||
@@ -193,7 +202,7 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
     if (!images) {
       for (const char* name : {"--threshold", "--max-differing-pixels", "--max-differing-fraction",
                                "--max-mean-delta", "--min-ssim", "--diff", "--side-by-side",
-                               "--ignore-antialiasing"})
+                               "--report", "--ignore-antialiasing"})
         if (cmd->count(name) > 0)
           throw InputError(fmt::format("{} applies to images; '{}' and '{}' are pose files", name,
                                        args->actual, args->expected));
@@ -235,6 +244,19 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
                                    "and '{}' is not",
                                    actual_dir ? args->actual : args->expected,
                                    actual_dir ? args->expected : args->actual));
+    // The report folder is proven writable before any comparison (an error, exit 2).
+    const bool want_report = report->count() > 0;
+    if (want_report && args->report.empty()) throw InputError("--report needs a folder");
+    if (want_report) prepare_output_folder(args->report);
+    image::Report html_report;
+    html_report.title =
+        fmt::format("quatcam compare {} against {}", args->actual, args->expected);
+    const auto write_html_report = [&] {
+      image::write_report(args->report, html_report);
+      if (!flags.quiet)
+        fmt::print(stderr, "quatcam: wrote report {}\n",
+                   (std::filesystem::path(args->report) / "index.html").string());
+    };
     if (actual_dir) {
       const image::DirectoryComparison d = image::compare_directories(
           args->actual, args->expected, options, args->diff, args->side_by_side, diff_text);
@@ -242,6 +264,15 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
         fmt::print("{}\n", to_json(d, *args).dump());
       } else {
         print_directory(d);
+      }
+      if (want_report) {
+        for (const image::FileComparison& f : d.files)
+          html_report.entries.push_back({f.name, std::filesystem::path(args->actual) / f.name,
+                                         std::filesystem::path(args->expected) / f.name,
+                                         f.comparison});
+        html_report.only_in_actual = d.only_in_actual;
+        html_report.only_in_expected = d.only_in_expected;
+        write_html_report();
       }
       exit_code = d.passed ? 0 : 1;
       return;
@@ -259,6 +290,10 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
       fmt::print(stderr, "quatcam: wrote difference image {}\n", args->diff);
     if (!args->side_by_side.empty() && !flags.quiet)
       fmt::print(stderr, "quatcam: wrote side-by-side image {}\n", args->side_by_side);
+    if (want_report) {
+      html_report.entries.push_back({args->actual, args->actual, args->expected, comparison});
+      write_html_report();
+    }
     exit_code = comparison.passed ? 0 : 1;
   });
 }

@@ -11,7 +11,8 @@ set(cli_cases
   render_writes_poses_json_beside_the_frames frames_range_renders_a_subset_with_global_numbers
   poses_json_and_tum_go_to_stdout_or_a_file poses_nerf_and_colmap_write_folders
   keyframes_out_of_order readme_pose_example readme_quat_examples
-  compare_ignore_antialiasing_and_side_by_side compare_directories compare_pose_files)
+  compare_ignore_antialiasing_and_side_by_side compare_directories compare_pose_files
+  compare_report)
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh" "$<TARGET_FILE:quatcam>" ${case}

@@ -465,4 +465,42 @@ case_compare_pose_files() {
   expect_error 2 "missing.json: " "cannot read pose file"
 }
 
+case_compare_report() {
+  run compare --help
+  grep -q -- "--report" out.txt || fail "compare --help lacks --report"
+  write_compare_images
+  mkdir -p a b
+  cp ref.png a/same.png; cp ref.png b/same.png
+  cp moved.png 'a/x<y&"z".png'; cp ref.png 'b/x<y&"z".png'
+  cp ref.png a/only_a.png
+  run compare a b --report rep
+  [ "$rc" -eq 1 ] || fail "exit $rc: $(cat out.txt) $(cat err.txt)"
+  grep -q "^quatcam: wrote report rep/index.html$" err.txt || fail "stderr: $(cat err.txt)"
+  html=rep/index.html
+  grep -q '2 compared, 1 failed, 1 passed; 1 only in actual, 0 only in expected' $html || fail "summary: $(cat $html)"
+  grep -qF 'x&lt;y&amp;&quot;z&quot;.png' $html || fail "name not escaped: $(cat $html)"
+  ! grep -qF 'x<y' $html || fail "raw name in html"
+  # Failures first: the changed file is row 1, the passing one row 2.
+  fail_line=$(grep -nF 'x&lt;y' $html | head -n 1 | cut -d: -f1)
+  pass_line=$(grep -n '>same.png<' $html | head -n 1 | cut -d: -f1)
+  [ -n "$fail_line" ] && [ -n "$pass_line" ] && [ "$fail_line" -lt "$pass_line" ] || fail "order: $fail_line $pass_line"
+  for f in 0001-expected 0001-actual 0001-diff 0002-expected 0002-actual 0002-diff; do
+    [ -f rep/$f.png ] || fail "no thumbnail $f.png: $(ls rep)"
+  done
+  [ -z "$(find rep -name '*.tmp*')" ] || fail "temporary files left: $(ls -A rep)"
+  # 64 px wide frames need no shrinking: the thumbnail of row 1's expected image is ref.png.
+  run compare rep/0001-expected.png ref.png
+  [ "$rc" -eq 0 ] || fail "thumbnail differs from its image: $(cat out.txt)"
+  run compare ref.png ref.png --report rep2 --quiet
+  [ "$rc" -eq 0 ] || fail "pair: exit $rc: $(cat err.txt)"
+  grep -q 'PASSED' rep2/index.html && [ -f rep2/0001-diff.png ] || fail "pair report: $(ls rep2)"
+  : >not_a_folder
+  run compare moved.png ref.png --report not_a_folder
+  expect_error 2 "" "cannot write to output folder 'not_a_folder'"
+  write_moving_scene
+  run poses scene.yaml -o p.json
+  run compare p.json p.json --report rep3
+  expect_error 2 "" "--report applies to images"
+}
+
 "case_$CASE"

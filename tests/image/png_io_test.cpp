@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "image/compare.h"
 #include "image/image.h"
 #include "math/error.h"
 #include "test_paths.h"
@@ -329,6 +330,38 @@ TEST(PngIo, ReadsPaletteAsRgbAndPaletteWithTransparencyAsRgba) {
   EXPECT_EQ(rgba.channels, 4);
   EXPECT_EQ(rgba.pixels, (std::vector<std::uint8_t>{255, 0, 0, 0, 0, 255, 0, 128, 0, 0, 255, 255,
                                                     10, 20, 30, 255}));
+}
+
+// Issue 6: a palette PNG and an RGB PNG of the same picture are the same image to compare,
+// and one changed palette entry is seen in every pixel that uses it.
+TEST(PngIo, PaletteAndRgbFilesOfOnePictureCompareEqual) {
+  const fs::path dir = scratch_dir();
+  RawPng palette;
+  palette.width = 4;
+  palette.height = 2;
+  palette.bit_depth = 8;
+  palette.color_type = PNG_COLOR_TYPE_PALETTE;
+  palette.palette = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {10, 20, 30}};
+  palette.bytes = {0, 1, 2, 3, 3, 2, 1, 0};
+  write_raw_png(dir / "palette.png", palette);
+  Image rgb(4, 2, 3);
+  const std::uint8_t colours[4][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {10, 20, 30}};
+  for (std::size_t i = 0; i < palette.bytes.size(); ++i) {
+    for (std::size_t c = 0; c < 3; ++c) rgb.pixels[3 * i + c] = colours[palette.bytes[i]][c];
+  }
+  write_png(dir / "rgb.png", rgb);
+  const Comparison same = compare_files(dir / "palette.png", dir / "rgb.png", CompareOptions{});
+  EXPECT_TRUE(same.passed);
+  EXPECT_EQ(same.max_delta, 0);
+  EXPECT_FALSE(same.psnr.has_value());
+
+  palette.palette[3] = {13, 20, 30};  // entry 3 (two pixels) off by 3 in red
+  write_raw_png(dir / "palette_changed.png", palette);
+  const Comparison changed = compare_files(dir / "palette_changed.png", dir / "rgb.png", CompareOptions{});
+  EXPECT_FALSE(changed.passed);
+  EXPECT_EQ(changed.max_delta, 3);
+  EXPECT_EQ(changed.differing_pixels, 2);
+  EXPECT_DOUBLE_EQ(changed.mean_delta, 2.0 * 3.0 / 24.0);  // two samples of 24 differ by 3
 }
 
 TEST(PngIo, ReadsSixteenBitGreyAndRgbaExactlyAndRoundsThemToEightBits) {
