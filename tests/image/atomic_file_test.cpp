@@ -10,22 +10,13 @@
 #include <vector>
 
 #include "math/error.h"
+#include "image_test_support.h"
 #include "test_paths.h"
 
 namespace quatcam::image {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A fresh, empty folder under the build tree for one test.
-fs::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(test::kBinaryDir) / "image_scratch" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string file_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

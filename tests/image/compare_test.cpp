@@ -11,6 +11,7 @@
 #include "image/image.h"
 #include "image/png_io.h"
 #include "math/error.h"
+#include "image_test_support.h"
 #include "test_paths.h"
 
 namespace quatcam::image {
@@ -32,15 +33,6 @@ Image random_image(std::mt19937& random, int width, int height, int channels) {
   std::uniform_int_distribution<int> value(0, 255);
   for (auto& v : image.pixels) v = static_cast<std::uint8_t>(value(random));
   return image;
-}
-
-fs::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(test::kBinaryDir) / "image_scratch" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
 }
 
 TEST(Compare, IdenticalImagesPassWithNoPsnrAndSsimOne) {

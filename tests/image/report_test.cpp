@@ -12,21 +12,13 @@
 #include "image/image.h"
 #include "image/png_io.h"
 #include "math/error.h"
+#include "image_test_support.h"
 #include "test_paths.h"
 
 namespace quatcam::image {
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path scratch_dir() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::path(test::kBinaryDir) / "image_scratch" /
-                       (std::string(info->test_suite_name()) + "." + info->name());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
 
 ReportEntry entry(std::string name, bool passed) {
   ReportEntry e;
