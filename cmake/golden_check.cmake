@@ -6,11 +6,14 @@ set(frame_args "")
 if(DEFINED FRAME AND NOT FRAME STREQUAL "")
   set(frame_args --frames "${FRAME}")
 endif()
-execute_process(COMMAND "${QUATCAM}" render "${SCENE}" -o "${WORK_DIR}/frames" --quiet ${frame_args} ${RENDER_ARGS}
+# --verbose: the log names the renderer (GL_RENDERER), as a golden's reproducibility depends on it.
+execute_process(COMMAND "${QUATCAM}" render "${SCENE}" -o "${WORK_DIR}/frames" --verbose ${frame_args} ${RENDER_ARGS}
                 RESULT_VARIABLE render_result OUTPUT_QUIET ERROR_VARIABLE render_error)
 if(NOT render_result EQUAL 0)
   message(FATAL_ERROR "quatcam render ${SCENE} failed (${render_result}): ${render_error}")
 endif()
+string(REGEX MATCH "GL_RENDERER [^\n]*" gl_renderer "${render_error}")
+message(STATUS "${NAME}: rendered with ${gl_renderer}")
 set(actual "${WORK_DIR}/actual.png")
 file(GLOB frames "${WORK_DIR}/frames/frame_*.png")
 list(LENGTH frames frame_count)
