@@ -158,8 +158,6 @@ void check_gl(const char* what) {
   if (error != GL_NO_ERROR) throw Error(fmt::format("OpenGL error 0x{:04x} while {}", error, what));
 }
 
-Eigen::Matrix4f to_float(const Eigen::Matrix4d& m) { return m.cast<float>(); }
-
 }  // namespace
 
 struct Renderer::Impl {
@@ -277,10 +275,10 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
     const GpuMesh& gpu = impl_->gpu_mesh(item.mesh);
     const Eigen::Matrix4d world_from_object = item.world_from_object.matrix();
     const Eigen::Matrix4f clip_from_object =
-        to_float(clip_from_camera_m * camera_from_world * world_from_object);
+        (clip_from_camera_m * camera_from_world * world_from_object).cast<float>();
     const Eigen::Matrix3f normal_matrix =
         item.world_from_object.linear().inverse().transpose().cast<float>();
-    const Eigen::Matrix4f world_from_object_f = to_float(world_from_object);
+    const Eigen::Matrix4f world_from_object_f = world_from_object.cast<float>();
     // Eigen matrices are column-major, as GL expects: no transpose.
     glUniformMatrix4fv(program.uniform("u_clip_from_object"), 1, GL_FALSE, clip_from_object.data());
     glUniformMatrix4fv(program.uniform("u_world_from_object"), 1, GL_FALSE,

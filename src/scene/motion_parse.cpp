@@ -24,6 +24,7 @@ struct ParsedKey {
   std::optional<Eigen::Vector3d> scale;
   anim::Easing ease = anim::Easing::none;
   bool long_way = false;
+  std::optional<Value> long_way_value;  // where long_way is given, for errors
 };
 
 anim::Easing parse_easing(const Value& v) {
@@ -47,7 +48,7 @@ std::vector<ParsedKey> parse_keys(const Value& keyframes) {
   std::vector<ParsedKey> keys;
   for (const Value& item : keyframes.as_sequence("keyframes")) {
     const Map key(item, "keyframe", {"t", "position", "orientation", "scale", "ease", "long_way"});
-    ParsedKey k{0.0, item, {}, {}, {}, anim::Easing::none, false};
+    ParsedKey k{0.0, item, {}, {}, {}, anim::Easing::none, false, {}};
     const Value t = key.require("t");
     k.t_s = t.as_double("t");
     if (!keys.empty() && k.t_s <= keys.back().t_s) {
@@ -65,6 +66,7 @@ std::vector<ParsedKey> parse_keys(const Value& keyframes) {
     if (auto v = key.find("ease")) k.ease = parse_easing(*v);
     if (auto v = key.find("long_way")) {
       k.long_way = v->as_bool("long_way");
+      k.long_way_value = *v;
       if (!k.orientation) v->fail("long_way applies to the orientation arriving at this key, and this key has none");
     }
     keys.push_back(std::move(k));
@@ -231,12 +233,14 @@ Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double
   }
 
   std::vector<anim::RotationKey> rotation_keys;
+  std::vector<const ParsedKey*> rotation_sources;  // the parsed key of each rotation key
   for (const ParsedKey& k : keys) {
     if (!k.orientation) continue;
     const Eigen::Vector3d at = k.position ? *k.position
                                : motion.position ? motion.position->at(k.t_s)
                                                  : rest.translation;
     rotation_keys.push_back({k.t_s, parse_orientation(*k.orientation, at), k.ease, k.long_way});
+    rotation_sources.push_back(&k);
   }
   if (!rotation_keys.empty() && map.has("orientation")) {
     map.get("orientation").fail("orientation is also given by keyframes; give it in one place");
@@ -279,30 +283,23 @@ Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double
   } else if (!rotation_keys.empty()) {
     using O = anim::OrientationInterpolation;
     const bool arcs = interp.orientation == O::slerp || interp.orientation == O::squad || interp.orientation == O::nlerp;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      if (!keys[i].long_way) continue;
-      const Value where = Map(keys[i].item, "keyframe", {"t", "position", "orientation", "scale", "ease", "long_way"}).get("long_way");
-      if (!arcs) where.fail("long_way needs an interpolation along arcs (slerp, squad or nlerp)");
+    for (const ParsedKey& k : keys) {
+      if (k.long_way && !arcs) k.long_way_value->fail("long_way needs an interpolation along arcs (slerp, squad or nlerp)");
     }
     for (std::size_t i = 1; i < rotation_keys.size(); ++i) {
       const anim::RotationKey& a = rotation_keys[i - 1];
       const anim::RotationKey& b = rotation_keys[i];
-      const auto key_of = [&](double t) -> const Value& {
-        for (const ParsedKey& k : keys) {
-          if (k.t_s == t) return k.item;
-        }
-        return keys.back().item;
-      };
+      const Value& b_item = rotation_sources[i]->item;
       // |<a|b>| = 1: the same rotation, so no longer arc exists to take.
       if (b.long_way && std::abs(a.value.dot(b.value)) > 1.0 - 1e-12) {
-        key_of(b.t_s).fail(fmt::format("long_way: the key at t = {} has the same orientation as the one before; there is no longer arc", b.t_s));
+        b_item.fail(fmt::format("long_way: the key at t = {} has the same orientation as the one before; there is no longer arc", b.t_s));
       }
       // Componentwise lerp of q and -q passes through zero: no rotation is defined midway.
       // (coeffs() is Eigen's x, y, z, w order; the norm of the sum does not depend on it.)
       // The chord's closest approach to zero is |a + b| / 2 for unit keys: refuse within 1e-6,
       // the keys' own unit tolerance, as the track does.
       if (interp.orientation == O::componentwise && (a.value.coeffs() + b.value.coeffs()).norm() / 2.0 < 1e-6) {
-        key_of(b.t_s).fail(fmt::format("componentwise interpolation from the key before to the key at t = {} passes through the zero quaternion (the keys are q and -q); flip the sign of one", b.t_s));
+        b_item.fail(fmt::format("componentwise interpolation from the key before to the key at t = {} passes through the zero quaternion (the keys are q and -q); flip the sign of one", b.t_s));
       }
     }
     motion.orientation.emplace(rotation_keys, interp.orientation, euler_order);
@@ -311,9 +308,10 @@ Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double
     if (map.has("scale")) map.get("scale").fail("scale is also given by keyframes; give it in one place");
     motion.scale.emplace(scale_keys, interp.scale);
   }
-  if (!keys.empty() || !position_keys.empty()) {
-    motion.first_key_s = position_keys.empty() ? keys.front().t_s : std::min(position_keys.front().t_s, keys.empty() ? position_keys.front().t_s : keys.front().t_s);
-    motion.last_key_s = position_keys.empty() ? keys.back().t_s : std::max(position_keys.back().t_s, keys.empty() ? position_keys.back().t_s : keys.back().t_s);
+  // The last key of any channel (an orbit's position keys may end after the keyframes).
+  if (!keys.empty()) motion.last_key_s = keys.back().t_s;
+  if (!position_keys.empty()) {
+    motion.last_key_s = std::max(motion.last_key_s.value_or(position_keys.back().t_s), position_keys.back().t_s);
   }
   return motion;
 }

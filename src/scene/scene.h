@@ -54,7 +54,7 @@ struct Motion {
     SourceLoc loc;
   };
   std::optional<Target> target;
-  std::optional<double> first_key_s, last_key_s;  ///< times of the first and last key, if any
+  std::optional<double> last_key_s;  ///< time of the last key of any channel, if any
 };
 
 /// `camera:` — intrinsics and pose.
