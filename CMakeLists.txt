@@ -21,6 +21,7 @@ include(GNUInstallDirs)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
+find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(yaml-cpp REQUIRED)
@@ -64,7 +65,7 @@ target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT
                            PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(quatcam_lib
   PUBLIC Eigen3::Eigen quatcam_sanitize
-  PRIVATE quatcam_warnings assimp::assimp PNG::PNG PkgConfig::OSMESA yaml-cpp fmt::fmt
+  PRIVATE quatcam_warnings assimp::assimp PNG::PNG Freetype::Freetype PkgConfig::OSMESA yaml-cpp fmt::fmt
           nlohmann_json::nlohmann_json)
 # Third-party headers are SYSTEM includes: their warnings never fail our build.
 set_target_properties(quatcam_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)

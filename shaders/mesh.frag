@@ -1,7 +1,8 @@
 #version 330 core
 // Lights a surface in linear RGB: Lambert diffuse plus normalised Blinn-Phong specular with a
 // Schlick Fresnel term, metallic workflow (F0 = 0.04 for dielectrics, the base colour for metals).
-// Output stays linear; the renderer encodes sRGB when it reads the pixels back.
+// Output stays linear; the renderer encodes sRGB when it reads the pixels back. The output is
+// premultiplied by u_opacity (1 for opaque items), blended as ONE, ONE_MINUS_SRC_ALPHA.
 
 const int kMaxLights = 16;  // keep equal to Renderer::kMaxLights
 const int kDirectional = 0;
@@ -18,6 +19,7 @@ uniform vec3 u_base_color;
 uniform float u_roughness;
 uniform float u_metallic;
 uniform bool u_unlit;
+uniform float u_opacity;  // Material::opacity; the output is premultiplied by it
 uniform int u_light_count;
 uniform int u_light_type[kMaxLights];
 uniform vec3 u_light_vector[kMaxLights];  // directional: direction of travel; point: position
@@ -28,7 +30,7 @@ out vec4 o_color;
 void main() {
   vec3 base = u_base_color * v_color.rgb;
   if (u_unlit) {
-    o_color = vec4(base, 1.0);
+    o_color = vec4(base * u_opacity, u_opacity);
     return;
   }
   vec3 n = normalize(v_normal_world);
@@ -67,5 +69,5 @@ void main() {
     vec3 specular = fresnel * normalisation * pow(n_dot_h, shininess);
     radiance += (diffuse_color / kPi + specular) * irradiance * n_dot_l;
   }
-  o_color = vec4(radiance, 1.0);
+  o_color = vec4(radiance * u_opacity, u_opacity);
 }

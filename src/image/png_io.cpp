@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -84,6 +85,7 @@ struct WriteJob {
   png_textp text;
   int text_count;
   WriteSink* sink;
+  png_uint_32 pixels_per_metre;  // pHYs; 0: none
 };
 
 // No object with a destructor in this frame (see the note at the top).
@@ -97,6 +99,9 @@ bool write_png_c(png_structp png, png_infop info, const WriteJob* job) {
   png_set_compression_level(png, 6);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
   if (job->text_count > 0) png_set_text(png, info, job->text, job->text_count);
+  if (job->pixels_per_metre > 0) {
+    png_set_pHYs(png, info, job->pixels_per_metre, job->pixels_per_metre, PNG_RESOLUTION_METER);
+  }
   png_write_info(png, info);
   png_write_image(png, job->rows);
   png_write_end(png, nullptr);
@@ -135,8 +140,15 @@ void check_text(const std::vector<PngText>& text) {
 std::string errno_text(int error) { return std::generic_category().message(error); }
 
 void write_png_bytes(const fs::path& path, int width, int height, int channels, int bit_depth,
-                     const std::uint8_t* bytes, const std::vector<PngText>& text) {
+                     const std::uint8_t* bytes, const std::vector<PngText>& text,
+                     std::optional<double> dpi) {
   check_text(text);
+  if (dpi && !(*dpi > 0.0 && *dpi <= 1e6)) {
+    throw PreconditionError("write_png", fmt::format("dpi {} must be within (0, 1e6]", *dpi));
+  }
+  // 0.0254 m per inch; at least 1 so that a tiny dpi still writes a chunk.
+  const png_uint_32 pixels_per_metre =
+      dpi ? std::max<png_uint_32>(1, static_cast<png_uint_32>(std::lround(*dpi / 0.0254))) : 0;
 
   // png_text wants mutable char pointers; libpng only reads them.
   std::vector<png_text> chunks(text.size());
@@ -181,7 +193,8 @@ void write_png_bytes(const fs::path& path, int width, int height, int channels, 
                      rows.data(),
                      chunks.data(),
                      static_cast<int>(chunks.size()),
-                     &sink};
+                     &sink,
+                     pixels_per_metre};
   if (!write_png_c(png.png, png.info, &job)) {
     const std::string reason =
         failure.saved_errno != 0 ? errno_text(failure.saved_errno) : std::string(failure.message);
@@ -267,6 +280,7 @@ struct Decoded {
   int bit_depth = 0;               // 8 or 16
   std::vector<std::uint8_t> bytes;  // rows packed, 16-bit samples big-endian as in the file
   std::vector<PngText> text;
+  std::optional<double> dpi;  // from a pHYs chunk in metres
 };
 
 [[noreturn]] void throw_input(const fs::path& path, const std::string& message) {
@@ -345,6 +359,13 @@ Decoded decode(const fs::path& path) {
   if (!read_rows_c(png.png, png.info, rows.data()))
     throw_input(path, fmt::format("corrupt PNG: {}", failure.message));
 
+  png_uint_32 x_per_unit = 0, y_per_unit = 0;
+  int unit = PNG_RESOLUTION_UNKNOWN;
+  if (png_get_pHYs(png.png, png.info, &x_per_unit, &y_per_unit, &unit) &&
+      unit == PNG_RESOLUTION_METER && x_per_unit > 0) {
+    out.dpi = x_per_unit * 0.0254;
+  }
+
   png_textp text = nullptr;
   int text_count = 0;
   png_get_text(png.png, png.info, &text, &text_count);
@@ -365,19 +386,22 @@ std::ostream& operator<<(std::ostream& out, const PngText& text) {
   return out << fmt::format("{{\"{}\", \"{}\"}}", text.key, text.value);
 }
 
-void write_png(const fs::path& path, const Image& image, const std::vector<PngText>& text) {
+void write_png(const fs::path& path, const Image& image, const std::vector<PngText>& text,
+               std::optional<double> dpi) {
   check_writable("write_png", image.width, image.height, image.channels, image.pixels.size());
-  write_png_bytes(path, image.width, image.height, image.channels, 8, image.pixels.data(), text);
+  write_png_bytes(path, image.width, image.height, image.channels, 8, image.pixels.data(), text,
+                  dpi);
 }
 
-void write_png(const fs::path& path, const Image16& image, const std::vector<PngText>& text) {
+void write_png(const fs::path& path, const Image16& image, const std::vector<PngText>& text,
+               std::optional<double> dpi) {
   check_writable("write_png", image.width, image.height, image.channels, image.pixels.size());
   std::vector<std::uint8_t> bytes(image.pixels.size() * 2);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     bytes[2 * i] = static_cast<std::uint8_t>(image.pixels[i] >> 8);  // PNG is big-endian
     bytes[2 * i + 1] = static_cast<std::uint8_t>(image.pixels[i] & 0xff);
   }
-  write_png_bytes(path, image.width, image.height, image.channels, 16, bytes.data(), text);
+  write_png_bytes(path, image.width, image.height, image.channels, 16, bytes.data(), text, dpi);
 }
 
 Image16 read_png16(const fs::path& path) {
@@ -413,6 +437,8 @@ Image read_png(const fs::path& path) {
 }
 
 std::vector<PngText> read_png_text(const fs::path& path) { return decode(path).text; }
+
+std::optional<double> read_png_dpi(const fs::path& path) { return decode(path).dpi; }
 
 bool is_png_file(const fs::path& path) {
   std::string ext = path.extension().string();

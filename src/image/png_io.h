@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,14 +32,24 @@ std::ostream& operator<<(std::ostream& out, const PngText& text);
 /// there before. (Atomic against failures of this process, not against a power cut: no fsync.)
 /// Deterministic: no tIME chunk, fixed zlib level and filters, so the same image and text give
 /// a byte-identical file.
-/// Throws PreconditionError for an empty image or a bad key, quatcam::Error naming the path and
-/// the reason (errno text, or libpng's message) when the file cannot be written.
+/// With `dpi`, a pHYs chunk records the resolution so that print and layout software sizes the
+/// image (width / dpi inches): pixels per metre round(dpi / 0.0254), both axes, unit metre
+/// (PNG has no per-inch unit; read_png_dpi gives back dpi within 0.0254/2 dpi). Without, no
+/// pHYs chunk.
+/// Throws PreconditionError for an empty image, a bad key or a dpi outside (0, 1e6], and
+/// quatcam::Error naming the path and the reason (errno text, or libpng's message) when the
+/// file cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image,
-               const std::vector<PngText>& text = {});
+               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt);
 
-/// As write_png(path, const Image&, text), writing a 16-bit PNG.
+/// As write_png(path, const Image&, text, dpi), writing a 16-bit PNG.
 void write_png(const std::filesystem::path& path, const Image16& image,
-               const std::vector<PngText>& text = {});
+               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt);
+
+/// The resolution a PNG's pHYs chunk records, in dots per inch (pixels per metre x 0.0254,
+/// the horizontal value), or nullopt without a pHYs chunk or with one of unknown unit (aspect
+/// ratio only). Throws as read_png does.
+std::optional<double> read_png_dpi(const std::filesystem::path& path);
 
 /// Reads any PNG into 8 bits per sample. The channels follow the file: grey 1, grey+alpha 2,
 /// RGB 3, RGBA 4; palette becomes RGB, or RGBA when it has a tRNS chunk; a tRNS chunk on grey

@@ -35,6 +35,26 @@ struct Material {
   float roughness = 0.5f;  ///< 0 mirror-like highlight … 1 fully diffuse
   float metallic = 0.0f;   ///< 0 dielectric … 1 metal (tints the highlight, removes diffuse)
   bool unlit = false;      ///< shows base_color (times vertex colour) without lighting
+  /// Opacity in [0, 1]: 1 opaque (the default), 0 invisible. The renderer checks the range
+  /// (PreconditionError outside [0, 1]). An item with opacity < 1 is TRANSLUCENT and drawn as
+  /// follows, after every opaque item:
+  ///  - translucent items are sorted back to front by the camera depth of their centre (the
+  ///    centre of the mesh's object-frame bounding box, mapped by world_from_object; ties keep
+  ///    list order);
+  ///  - each one is drawn twice: a depth-only pass (depth test on, depth write on), then a
+  ///    colour pass with depth test GL_LEQUAL and depth write off, blended "over" the
+  ///    framebuffer: out = opacity * colour + (1 - opacity) * behind. So each translucent item
+  ///    shows only its NEAREST surface, blended once, and its apparent opacity is exactly
+  ///    `opacity` whatever its depth complexity (a ghost of a closed model looks like the solid
+  ///    model faded, not like its overlapping back faces).
+  /// Blending is in linear light on premultiplied colour (glBlendFunc(ONE, ONE_MINUS_SRC_ALPHA)
+  /// on colour and alpha); with DrawList::transparent_background the readback divides by alpha,
+  /// so the RGBA image holds straight alpha: alpha = 1 - prod(1 - opacity_i) over the layers.
+  /// Limits (no order-independent transparency): the order is per item, not per triangle, so
+  /// interpenetrating or interleaved translucent items can be ordered wrongly where they
+  /// overlap, and a translucent item hides the parts of later (nearer-centred) translucent
+  /// items that lie behind its surface. Vertex-colour alpha is ignored, as before.
+  float opacity = 1.0f;
 };
 
 /// One mesh placed in the world. The mesh is shared: renderers may cache GPU buffers per mesh.
@@ -63,13 +83,63 @@ struct Intrinsics {
   double cy = 0.0;
 };
 
+/// How a Camera maps its frame onto pixels.
+enum class Projection { perspective, orthographic };
+
 /// A camera. world_from_camera turns the OpenGL camera frame (looks along -Z, +Y up, +X right)
 /// into world coordinates; it is a rigid motion (no scale).
+///
+/// Pixel mapping, both in OpenCV pixels (u right, v down, centre of the top-left pixel at
+/// (0, 0)) for a point (X, Y, Z) of the OpenCV camera frame (X right, Y down, Z forward =
+/// -Z of the GL frame), in an image width x height:
+///  - perspective:  u = fx X / Z + cx,  v = fy Y / Z + cy   (the Intrinsics)
+///  - orthographic: u = s X + cx,       v = s Y + cy,  with s = height / ortho_height_m pixels
+///    per metre (square pixels; fx and fy are not used, cx and cy are). The image shows exactly
+///    ortho_height_m metres vertically and width / s horizontally, whatever the resolution,
+///    so a higher-resolution render of the same framing needs no change here.
+/// Depth: geometry with near_m <= Z <= far_m is drawn, in both projections (orthographic
+/// near_m may be 0 or negative, then geometry behind the camera position is drawn too).
 struct Camera {
   Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
   Intrinsics intrinsics;
   double near_m = 0.1;
   double far_m = 100.0;
+  Projection projection = Projection::perspective;
+  double ortho_height_m = 2.0;  ///< orthographic only: visible world height in metres, > 0
+};
+
+/// A text label drawn at a 3D point, facing the screen at a fixed size in pixels. Labels are
+/// drawn on top of everything (never occluded by geometry), in list order (a later label
+/// covers an earlier one), after the frame is read back (so not multisampled; FreeType
+/// anti-aliases them). A label whose anchor has camera depth Z <= 0 (OpenCV frame, i.e. at or
+/// behind the camera plane) is skipped; otherwise it is drawn where it lands, clipped at the
+/// image edges.
+///
+/// Placement: the anchor projects to pixel (u, v) as Camera describes; the label's reference
+/// point is then (u + offset_px.x() * pixel_scale, v - offset_px.y() * pixel_scale) (offset +x
+/// right, +y UP), and `align` says which point of the text's layout box sits there. The layout
+/// box is the pen advance wide and from the font's ascender to its descender high (extended
+/// to cover raised or lowered sub/superscripts); the baseline is inside it, so labels of
+/// different letters line up.
+///
+/// Text: UTF-8, DejaVu Sans (Debian's fonts-dejavu-core); Greek letters, ×, ·, ° and the like
+/// are in the font. A tiny markup (see image/text.h): `v_rot` or `v_{rot}` puts "rot" as a
+/// subscript, `x^2` or `q^{-1}` a superscript; `\_`, `\^`, `\{`, `\}`, `\\` are literal.
+struct Label {
+  /// Which point of the layout box sits at the reference point: e.g. `left` puts the box's
+  /// left edge (vertical middle) there, so the text runs to the right of the anchor;
+  /// `bottom` puts the middle of its bottom edge there, so the text sits above it.
+  enum class Align { center, left, right, top, bottom, top_left, top_right, bottom_left,
+                     bottom_right };
+  Eigen::Vector3d anchor_world{0.0, 0.0, 0.0};
+  std::string text;  ///< UTF-8 with the markup above; empty draws nothing
+  float size_px = 16.0f;  ///< font size (the em square) in pixels at pixel_scale 1, > 0
+  Eigen::Vector3f color{0.0f, 0.0f, 0.0f};          ///< linear RGB, like every colour here
+  Eigen::Vector3f outline_color{1.0f, 1.0f, 1.0f};  ///< linear RGB
+  float outline_px = 2.0f;  ///< outline (halo) width in pixels at pixel_scale 1; 0 none; >= 0
+  Eigen::Vector2f offset_px{0.0f, 0.0f};  ///< screen offset in pixels at pixel_scale 1: +x right, +y up
+  Align align = Align::center;
+  float opacity = 1.0f;  ///< in [0, 1]; multiplies the text's and the outline's coverage
 };
 
 /// Everything one frame needs.
@@ -79,6 +149,13 @@ struct DrawList {
   Camera camera;
   Eigen::Vector3f background{0.0f, 0.0f, 0.0f};  ///< linear RGB
   bool transparent_background = false;            ///< RGBA output with alpha 0 where empty
+  std::vector<Label> labels;  ///< drawn on top of the rendered frame, in order
+  /// Multiplies every size given in pixels in this list (Label::size_px, outline_px,
+  /// offset_px, and any later pixel-sized quantity) so that rendering at `pixel_scale` times
+  /// the width and height, with intrinsics scaled to match (fx, fy times the scale, cx, cy as
+  /// (c + 0.5) * scale - 0.5), gives the same picture at a higher resolution. > 0; 1 normally.
+  /// Geometry is in metres and needs no scaling; the orthographic mapping follows the height.
+  float pixel_scale = 1.0f;
 };
 
 /// Size and anti-aliasing of the image to draw.
@@ -97,5 +174,23 @@ Intrinsics intrinsics_from_fov_y(double fov_y_rad, int width, int height);
 /// counted from the top). Depth maps [near, far] to NDC [-1, 1].
 Eigen::Matrix4d clip_from_camera(const Intrinsics& intrinsics, int width, int height,
                                  double near_m, double far_m);
+
+/// OpenGL clip-from-camera matrix for `camera` at width x height: the perspective matrix above
+/// for Projection::perspective; for Projection::orthographic the affine matrix with
+/// u = s X + cx, v = s Y + cy, s = height / ortho_height_m (see Camera), depth [near, far] to
+/// NDC [-1, 1]. Throws PreconditionError for an orthographic camera with ortho_height_m <= 0
+/// or far_m <= near_m.
+Eigen::Matrix4d clip_from_camera(const Camera& camera, int width, int height);
+
+/// Where a world point lands in an image width x height seen by `camera`: the OpenCV pixel
+/// (u, v) (see Camera; rows from the top, centre of the top-left pixel at (0, 0)) and the
+/// point's camera depth Z in metres (OpenCV frame, forward positive). The result may lie
+/// outside the image. Perspective with Z <= 0 gives non-finite or mirrored u, v: check depth.
+struct PixelProjection {
+  Eigen::Vector2d uv{0.0, 0.0};
+  double depth_m = 0.0;
+};
+PixelProjection project_to_pixel(const Camera& camera, int width, int height,
+                                 const Eigen::Vector3d& point_world);
 
 }  // namespace quatcam::render

@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <unordered_map>
 
+#include "image/text.h"
 #include "math/error.h"
 #include "render/detail/gl.h"
 #include "render/program.h"
@@ -26,6 +28,7 @@ struct GpuMesh {
   GLuint vbo = 0;
   GLuint ibo = 0;
   GLsizei index_count = 0;
+  Eigen::Vector3d centre_object = Eigen::Vector3d::Zero();  // of the positions' bounding box
 };
 
 void release(GpuMesh& gpu) {
@@ -65,6 +68,15 @@ GpuMesh upload(const std::shared_ptr<const Mesh>& mesh) {
   }
   GpuMesh gpu;
   gpu.source = mesh;
+  if (!mesh->positions.empty()) {
+    Eigen::Vector3f lo = mesh->positions.front();
+    Eigen::Vector3f hi = lo;
+    for (const Eigen::Vector3f& p : mesh->positions) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    gpu.centre_object = (0.5f * (lo + hi)).cast<double>();
+  }
   gpu.index_count = static_cast<GLsizei>(mesh->indices.size());
   glGenVertexArrays(1, &gpu.vao);
   glBindVertexArray(gpu.vao);
@@ -153,6 +165,65 @@ std::uint8_t encode_srgb8(float linear) {
   return static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
 }
 
+image::Rgb encode_srgb8(const Eigen::Vector3f& linear) {
+  return {encode_srgb8(linear.x()), encode_srgb8(linear.y()), encode_srgb8(linear.z())};
+}
+
+/// Preconditions of the draw list that GL would not catch: opacities, labels, pixel scale.
+void check_draw_list(const DrawList& list) {
+  const auto fail = [](const std::string& detail) { throw PreconditionError("Renderer::render", detail); };
+  for (const DrawItem& item : list.items) {
+    const float a = item.material.opacity;
+    if (!(a >= 0.0f && a <= 1.0f)) {
+      fail(fmt::format("mesh '{}': opacity {} is outside [0, 1]", item.mesh ? item.mesh->name : "", a));
+    }
+  }
+  if (!(list.pixel_scale > 0.0f) || !std::isfinite(list.pixel_scale)) {
+    fail(fmt::format("pixel_scale {} must be positive", list.pixel_scale));
+  }
+  for (const Label& label : list.labels) {
+    if (!(label.size_px > 0.0f) || !std::isfinite(label.size_px) || !(label.outline_px >= 0.0f) ||
+        !std::isfinite(label.outline_px) || !(label.opacity >= 0.0f && label.opacity <= 1.0f) ||
+        !label.offset_px.allFinite() || !label.anchor_world.allFinite()) {
+      fail(fmt::format("label '{}': size_px {} must be > 0, outline_px {} >= 0, opacity {} within "
+                       "[0, 1], offset and anchor finite",
+                       label.text, label.size_px, label.outline_px, label.opacity));
+    }
+  }
+  if (list.camera.projection == Projection::orthographic && !(list.camera.ortho_height_m > 0.0)) {
+    fail(fmt::format("orthographic camera: ortho_height_m {} must be positive", list.camera.ortho_height_m));
+  }
+}
+
+/// The pen origin (left end of the baseline) that puts `box`'s `align` point at `reference`
+/// (OpenCV pixels, y down).
+Eigen::Vector2d label_origin(const image::TextBox& box, Label::Align align,
+                             const Eigen::Vector2d& reference) {
+  double x = reference.x();
+  double y = reference.y() + 0.5 * (box.ascent_px - box.descent_px);  // vertical middle
+  switch (align) {
+    case Label::Align::left:
+    case Label::Align::top_left:
+    case Label::Align::bottom_left: break;
+    case Label::Align::right:
+    case Label::Align::top_right:
+    case Label::Align::bottom_right: x -= box.width_px; break;
+    case Label::Align::center:
+    case Label::Align::top:
+    case Label::Align::bottom: x -= 0.5 * box.width_px; break;
+  }
+  switch (align) {
+    case Label::Align::top:
+    case Label::Align::top_left:
+    case Label::Align::top_right: y = reference.y() + box.ascent_px; break;
+    case Label::Align::bottom:
+    case Label::Align::bottom_left:
+    case Label::Align::bottom_right: y = reference.y() - box.descent_px; break;
+    default: break;
+  }
+  return {x, y};
+}
+
 void check_gl(const char* what) {
   const GLenum error = glGetError();
   if (error != GL_NO_ERROR) throw Error(fmt::format("OpenGL error 0x{:04x} while {}", error, what));
@@ -166,6 +237,7 @@ struct Renderer::Impl {
   std::unordered_map<const Mesh*, GpuMesh> meshes;
   Framebuffers framebuffers;
   std::vector<float> readback;
+  std::optional<image::Font> font;  // loaded with the first label, so scenes without need no font
 
   ~Impl() {
     for (auto& [key, gpu] : meshes) release(gpu);
@@ -217,6 +289,7 @@ Renderer::~Renderer() = default;
 
 image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size) {
   check_render_size(size, impl_->context->info());
+  check_draw_list(draw_list);
   if (static_cast<int>(draw_list.lights.size()) > kMaxLights) {
     throw InputError(fmt::format("{} lights given; at most {} are supported",
                                  draw_list.lights.size(), kMaxLights));
@@ -247,8 +320,7 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
   Program& program = impl_->mesh_program;
   glUseProgram(program.id());
   const Camera& camera = draw_list.camera;
-  const Eigen::Matrix4d clip_from_camera_m =
-      clip_from_camera(camera.intrinsics, size.width, size.height, camera.near_m, camera.far_m);
+  const Eigen::Matrix4d clip_from_camera_m = clip_from_camera(camera, size.width, size.height);
   const Eigen::Matrix4d camera_from_world = camera.world_from_camera.inverse().matrix();
   const Eigen::Vector3f eye = camera.world_from_camera.translation().cast<float>();
   glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
@@ -270,9 +342,27 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
     glUniform3fv(program.uniform("u_light_radiance" + index), 1, radiance.data());
   }
 
+  // Opaque items first, in list order; then translucent ones back to front by the camera depth
+  // of their bounding-box centre (stable: ties keep list order). See Material::opacity.
+  struct Pending {
+    const DrawItem* item;
+    const GpuMesh* gpu;
+    double depth_m;
+  };
+  std::vector<Pending> opaque, translucent;
   for (const DrawItem& item : draw_list.items) {
     if (!item.mesh || item.mesh->indices.empty()) continue;  // nothing to draw, by definition
+    if (item.material.opacity <= 0.0f) continue;              // invisible, by definition
     const GpuMesh& gpu = impl_->gpu_mesh(item.mesh);
+    // Camera depth along the view: the GL camera looks along -Z.
+    const double depth_m = -(camera_from_world * (item.world_from_object * gpu.centre_object).homogeneous()).z();
+    (item.material.opacity < 1.0f ? translucent : opaque).push_back({&item, &gpu, depth_m});
+  }
+  std::stable_sort(translucent.begin(), translucent.end(),
+                   [](const Pending& a, const Pending& b) { return a.depth_m > b.depth_m; });
+  const auto draw = [&](const Pending& pending) {
+    const DrawItem& item = *pending.item;
+    const GpuMesh& gpu = *pending.gpu;
     const Eigen::Matrix4d world_from_object = item.world_from_object.matrix();
     const Eigen::Matrix4f clip_from_object =
         (clip_from_camera_m * camera_from_world * world_from_object).cast<float>();
@@ -290,8 +380,31 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
     glUniform1f(program.uniform("u_roughness"), m.roughness);
     glUniform1f(program.uniform("u_metallic"), m.metallic);
     glUniform1i(program.uniform("u_unlit"), m.unlit ? 1 : 0);
+    glUniform1f(program.uniform("u_opacity"), m.opacity);
     glBindVertexArray(gpu.vao);
     glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+  };
+  glDisable(GL_BLEND);
+  for (const Pending& pending : opaque) draw(pending);
+  if (!translucent.empty()) {
+    // Premultiplied "over": mesh.frag writes (opacity c, opacity).
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    for (const Pending& pending : translucent) {
+      // Depth only, then colour where the depth equals the nearest surface: one layer per item.
+      glDisable(GL_BLEND);
+      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_LESS);
+      draw(pending);
+      glEnable(GL_BLEND);
+      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+      glDepthMask(GL_FALSE);
+      glDepthFunc(GL_LEQUAL);
+      draw(pending);
+    }
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
   }
   glBindVertexArray(0);
   check_gl("drawing the frame");
@@ -330,7 +443,31 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
       }
     }
   }
+  draw_labels(draw_list, out);
   return out;
+}
+
+void Renderer::draw_labels(const DrawList& draw_list, image::Image& out) {
+  if (draw_list.labels.empty()) return;
+  if (!impl_->font) impl_->font.emplace(image::kDefaultFontPath);
+  const double scale = draw_list.pixel_scale;
+  for (const Label& label : draw_list.labels) {
+    if (label.text.empty()) continue;
+    const PixelProjection p = project_to_pixel(draw_list.camera, out.width, out.height, label.anchor_world);
+    if (!(p.depth_m > 0.0)) continue;  // at or behind the camera plane: skipped, as documented
+    const Eigen::Vector2d reference(p.uv.x() + scale * label.offset_px.x(),
+                                    p.uv.y() - scale * label.offset_px.y());  // offset +y is up
+    image::TextStyle style;
+    style.size_px = scale * label.size_px;
+    style.outline_px = scale * label.outline_px;
+    style.color = encode_srgb8(label.color);
+    style.outline_color = encode_srgb8(label.outline_color);
+    style.opacity = label.opacity;
+    const image::TextBox box = image::measure_markup(*impl_->font, label.text, style.size_px);
+    const Eigen::Vector2d origin = label_origin(box, label.align, reference);
+    if (!origin.allFinite()) continue;  // a perspective anchor on the camera plane's edge
+    image::draw_markup(out, *impl_->font, label.text, origin.x(), origin.y(), style);
+  }
 }
 
 }  // namespace quatcam::render

@@ -24,14 +24,21 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   /// Renders one frame. The result has 3 channels (RGB), or 4 (RGBA, straight alpha) when
-  /// draw_list.transparent_background is set; rows top first.
+  /// draw_list.transparent_background is set; rows top first. Opaque items, then translucent
+  /// ones (Material::opacity), then labels on top (drawn with image::draw_markup in
+  /// image::kDefaultFontPath, loaded with the first frame that has a label: quatcam::Error
+  /// naming the file and the Debian package when it is missing; InputError for label text
+  /// with bad markup or a character the font lacks).
   /// Throws InputError when size.samples exceeds the context's GL_MAX_SAMPLES (the message
   /// names the maximum), or the size breaks kMaxImageSide / kMaxFramebufferSamples; throws
-  /// PreconditionError for a mesh whose arrays disagree in length, and quatcam::Error when GL
+  /// PreconditionError for a mesh whose arrays disagree in length, an opacity outside
+  /// [0, 1], a label size <= 0, outline < 0, pixel_scale <= 0 or ortho_height_m <= 0, and quatcam::Error when GL
   /// reports a failure.
   image::Image render(const DrawList& draw_list, const RenderSize& size);
 
  private:
+  /// Composites draw_list.labels over the read-back frame (see Label in draw_list.h).
+  void draw_labels(const DrawList& draw_list, image::Image& out);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

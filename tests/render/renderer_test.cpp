@@ -3,13 +3,19 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
+#include "image/downscale.h"
 #include "math/error.h"
 #include "render/context.h"
 #include "render/program.h"
 #include "render/renderer.h"
+#include "scene/scene.h"
+#include "test_paths.h"
 
 namespace quatcam::render {
 namespace {
@@ -238,6 +244,405 @@ TEST(Projection, FovIntrinsicsFollowTheConventions) {
   EXPECT_EQ(k.fx, k.fy);
   EXPECT_EQ(k.cx, 319.5);
   EXPECT_EQ(k.cy, 239.5);
+}
+
+// ---- translucency (Material::opacity) ---------------------------------------------------------
+
+/// sRGB encoding of a linear value, as the renderer rounds it.
+int srgb8(double linear) {
+  const double e = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
+  return static_cast<int>(std::lround(e * 255.0));
+}
+
+/// One pixel of an RGB(A) image, as ints.
+std::array<int, 4> pixel_at(const image::Image& image, int x, int y) {
+  const std::uint8_t* p = image.row(y) + image.channels * x;
+  return {p[0], p[1], p[2], image.channels == 4 ? p[3] : 255};
+}
+
+Material translucent(const Eigen::Vector3f& color, float opacity) {
+  Material m = unlit(color);
+  m.opacity = opacity;
+  return m;
+}
+
+/// A closed axis-aligned cube of half-size `half` around the origin (8 corners, 12 triangles).
+std::shared_ptr<const Mesh> cube(float half) {
+  auto mesh = std::make_shared<Mesh>();
+  mesh->name = "cube";
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3f p((i & 1) ? half : -half, (i & 2) ? half : -half, (i & 4) ? half : -half);
+    mesh->positions.push_back(p);
+    mesh->normals.push_back(p.normalized());
+  }
+  mesh->indices = {0, 2, 1, 1, 2, 3, 4, 5, 6, 5, 7, 6, 0, 1, 4, 1, 5, 4,
+                   2, 6, 3, 3, 6, 7, 0, 4, 2, 2, 4, 6, 1, 3, 5, 3, 7, 5};
+  return mesh;
+}
+
+// Half-float framebuffer storage and 8-bit rounding: one sRGB step.
+constexpr int kBlendTolerance = 1;
+
+TEST(Renderer, TranslucentItemBlendsWithTheBackgroundAtItsOpacity) {
+  Renderer renderer(context());
+  DrawList list = empty_scene(32, 32);
+  list.background = {0.0f, 0.0f, 1.0f};
+  list.items.push_back({square(5.0f, -2.0f), Eigen::Affine3d::Identity(), translucent({1.0f, 0.0f, 0.0f}, 0.25f)});
+  const auto p = pixel_at(renderer.render(list, {32, 32, 4}), 16, 16);
+  // Linear light: 0.25 red + 0.75 blue.
+  EXPECT_NEAR(p[0], srgb8(0.25), kBlendTolerance);
+  EXPECT_EQ(p[1], 0);
+  EXPECT_NEAR(p[2], srgb8(0.75), kBlendTolerance);
+}
+
+TEST(Renderer, TranslucentItemsAreSortedBackToFrontWhateverTheListOrder) {
+  Renderer renderer(context());
+  std::vector<image::Image> results;
+  for (bool near_first : {true, false}) {
+    DrawList list = empty_scene(32, 32);
+    list.background = {0.0f, 0.0f, 1.0f};
+    const DrawItem near{square(5.0f, -2.0f), Eigen::Affine3d::Identity(), translucent({0.0f, 1.0f, 0.0f}, 0.5f)};
+    const DrawItem far{square(5.0f, -3.0f), Eigen::Affine3d::Identity(), translucent({1.0f, 0.0f, 0.0f}, 0.5f)};
+    list.items = near_first ? std::vector<DrawItem>{near, far} : std::vector<DrawItem>{far, near};
+    results.push_back(renderer.render(list, {32, 32, 4}));
+    // green over (red over blue): 0.5 g + 0.25 r + 0.25 b.
+    const auto p = pixel_at(results.back(), 16, 16);
+    EXPECT_NEAR(p[0], srgb8(0.25), kBlendTolerance) << near_first;
+    EXPECT_NEAR(p[1], srgb8(0.5), kBlendTolerance) << near_first;
+    EXPECT_NEAR(p[2], srgb8(0.25), kBlendTolerance) << near_first;
+  }
+  EXPECT_EQ(results[0], results[1]);
+}
+
+TEST(Renderer, TranslucentClosedMeshShowsOneLayerAndOpaqueItemsHideIt) {
+  Renderer renderer(context());
+  DrawList list = empty_scene(32, 32);
+  list.background = {0.0f, 0.0f, 0.0f};
+  Eigen::Affine3d at = Eigen::Affine3d::Identity();
+  at.translation() = Eigen::Vector3d(0.0, 0.0, -4.0);
+  list.items.push_back({cube(0.5f), at, translucent({1.0f, 1.0f, 1.0f}, 0.5f)});
+  // An opaque red square in front of the cube's right half.
+  Eigen::Affine3d right = Eigen::Affine3d::Identity();
+  right.translation() = Eigen::Vector3d(0.6, 0.0, -3.0);
+  list.items.push_back({square(0.5f, 0.0f), right, unlit({1.0f, 0.0f, 0.0f})});
+  const image::Image out = renderer.render(list, {32, 32, 4});
+  // The front face only, once: 0.5 (two layers would give 0.75).
+  const auto cube_centre = pixel_at(out, 13, 16);
+  EXPECT_NEAR(cube_centre[0], srgb8(0.5), kBlendTolerance);
+  EXPECT_NEAR(cube_centre[1], srgb8(0.5), kBlendTolerance);
+  const auto covered = pixel_at(out, 20, 16);
+  EXPECT_EQ(covered[0], 255);
+  EXPECT_EQ(covered[1], 0);
+}
+
+TEST(Renderer, TranslucentItemOnTransparentBackgroundKeepsItsColourAtAlphaOpacity) {
+  Renderer renderer(context());
+  DrawList list = empty_scene(32, 32);
+  list.transparent_background = true;
+  list.items.push_back({square(5.0f, -2.0f), Eigen::Affine3d::Identity(),
+                        translucent({0.5028865f, 0.2158605f, 0.0512695f}, 0.25f)});
+  const auto p = pixel_at(renderer.render(list, {32, 32, 4}), 16, 16);
+  EXPECT_NEAR(p[3], 64, kBlendTolerance);  // 0.25 x 255
+  EXPECT_NEAR(p[0], 188, kBlendTolerance);  // straight alpha: the colour itself
+  EXPECT_NEAR(p[1], 128, kBlendTolerance);
+  EXPECT_NEAR(p[2], 64, kBlendTolerance);
+}
+
+TEST(Renderer, RejectsOpacityOutsideTheUnitInterval) {
+  Renderer renderer(context());
+  DrawList list = empty_scene(8, 8);
+  list.items.push_back({square(1.0f, -2.0f), Eigen::Affine3d::Identity(), translucent({1, 1, 1}, 1.5f)});
+  EXPECT_THROW(renderer.render(list, {8, 8, 1}), PreconditionError);
+}
+
+// ---- orthographic projection -----------------------------------------------------------------
+
+/// Weighted centroid (u, v) of the linear light of channel 0, and its total.
+Eigen::Vector3d light_centroid(const image::Image& out) {
+  double sum = 0.0, su = 0.0, sv = 0.0;
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      const double c = out.row(y)[out.channels * x] / 255.0;
+      const double w = c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
+      sum += w;
+      su += w * x;
+      sv += w * y;
+    }
+  }
+  return {su / sum, sv / sum, sum};
+}
+
+TEST(Renderer, OrthographicPointLandsOnItsPredictedPixelAtAnyDepth) {
+  Renderer renderer(context());
+  constexpr int kWidth = 80;
+  constexpr int kHeight = 60;
+  for (double depth_m : {2.0, 9.0}) {
+    DrawList list;
+    list.camera.projection = Projection::orthographic;
+    list.camera.ortho_height_m = 3.0;                          // s = 60 / 3 = 20 px per metre
+    // fx, fy unused; cx, cy put the point on a pixel centre (u = 41, v = 28), so the square's
+    // edges fall on pixel edges and multisampling adds no quantisation: the centroid is exact.
+    list.camera.intrinsics = Intrinsics{0.0, 0.0, 34.8, 31.4};
+    const Eigen::Vector3d p_cv(0.31, -0.17, depth_m);
+    const double s = kHeight / 3.0;
+    const double u = s * p_cv.x() + 34.8;
+    const double v = s * p_cv.y() + 31.4;
+    // A 3 px square at the point, whatever the depth (orthographic).
+    Eigen::Affine3d at = Eigen::Affine3d::Identity();
+    at.translation() = Eigen::Vector3d(p_cv.x(), -p_cv.y(), -p_cv.z());
+    list.items.push_back({square(static_cast<float>(1.5 / s), 0.0f), at, unlit({1.0f, 1.0f, 1.0f})});
+    const image::Image out = renderer.render(list, {kWidth, kHeight, 4});
+    const Eigen::Vector3d c = light_centroid(out);
+    EXPECT_NEAR(c.z(), 9.0, 0.5) << depth_m;  // 3 x 3 pixels of white: no perspective shrink
+    EXPECT_NEAR(c.x(), u, 0.01) << depth_m;   // half-float storage; a half-pixel slip gives 0.5
+    EXPECT_NEAR(c.y(), v, 0.01) << depth_m;
+    const PixelProjection predicted = project_to_pixel(list.camera, kWidth, kHeight,
+                                                       at.translation());
+    EXPECT_NEAR(predicted.uv.x(), u, 1e-12);
+    EXPECT_NEAR(predicted.uv.y(), v, 1e-12);
+    EXPECT_NEAR(predicted.depth_m, depth_m, 1e-12);
+  }
+}
+
+TEST(Projection, OrthographicClipMatrixMatchesTheDocumentedPixelMapping) {
+  Camera camera;
+  camera.projection = Projection::orthographic;
+  camera.ortho_height_m = 4.0;
+  camera.intrinsics = Intrinsics{1.0, 1.0, 49.5, 29.5};
+  camera.near_m = 0.5;
+  camera.far_m = 10.0;
+  const Eigen::Matrix4d m = clip_from_camera(camera, 100, 60);
+  // GL camera point (X, Y, -Z): pixel u = (x_ndc + 1) W / 2 - 0.5, v = (1 - y_ndc) H / 2 - 0.5.
+  const Eigen::Vector4d clip = m * Eigen::Vector4d(0.7, 0.4, -3.0, 1.0);
+  EXPECT_NEAR((clip.x() / clip.w() + 1.0) * 50.0 - 0.5, 15.0 * 0.7 + 49.5, 1e-12);
+  EXPECT_NEAR((1.0 - clip.y() / clip.w()) * 30.0 - 0.5, -15.0 * 0.4 + 29.5, 1e-12);
+  EXPECT_NEAR((m * Eigen::Vector4d(0, 0, -0.5, 1)).z(), -1.0, 1e-12);  // near -> -1
+  EXPECT_NEAR((m * Eigen::Vector4d(0, 0, -10.0, 1)).z(), 1.0, 1e-12);  // far -> 1
+  camera.ortho_height_m = 0.0;
+  EXPECT_THROW(clip_from_camera(camera, 100, 60), PreconditionError);
+}
+
+// ---- labels ---------------------------------------------------------------------------------
+
+/// A white label without outline at `anchor_world`, camera at the origin looking along -Z.
+Label white_label(const Eigen::Vector3d& anchor_world, const std::string& text, float size_px) {
+  Label label;
+  label.anchor_world = anchor_world;
+  label.text = text;
+  label.size_px = size_px;
+  label.color = {1.0f, 1.0f, 1.0f};
+  label.outline_px = 0.0f;
+  return label;
+}
+
+/// Bounding box (x0, y0, x1, y1) of pixels whose red channel exceeds 128.
+Eigen::Vector4i bright_box(const image::Image& out) {
+  Eigen::Vector4i box(1 << 30, 1 << 30, -1, -1);
+  for (int y = 0; y < out.height; ++y) {
+    for (int x = 0; x < out.width; ++x) {
+      if (out.row(y)[out.channels * x] <= 128) continue;
+      box = Eigen::Vector4i(std::min(box[0], x), std::min(box[1], y), std::max(box[2], x), std::max(box[3], y));
+    }
+  }
+  return box;
+}
+
+TEST(Renderer, LabelPixelsAppearWhereItsAnchorProjectsOnTopOfGeometry) {
+  Renderer renderer(context());
+  constexpr int kWidth = 120;
+  constexpr int kHeight = 90;
+  DrawList list = empty_scene(kWidth, kHeight);
+  // An opaque black square in front of the anchor: labels are never occluded.
+  list.background = {0.2f, 0.2f, 0.2f};
+  list.items.push_back({square(3.0f, -1.0f), Eigen::Affine3d::Identity(), unlit({0.0f, 0.0f, 0.0f})});
+  const Eigen::Vector3d anchor(0.4, 0.25, -3.0);
+  list.labels.push_back(white_label(anchor, "X", 24.0f));
+  const image::Image out = renderer.render(list, {kWidth, kHeight, 4});
+  const PixelProjection p = project_to_pixel(list.camera, kWidth, kHeight, anchor);
+  ASSERT_GT(p.depth_m, 0.0);
+  const Eigen::Vector3d c = light_centroid(out);
+  ASSERT_GT(c.z(), 20.0);  // the X's strokes
+  // Align::center: the layout box is centred on the anchor; an X's ink is centred horizontally
+  // and its cap height (0.73 em) sits a little above the box's middle (ascender 0.93, descender
+  // 0.24 em): ink centre = middle - (0.93 - 0.24) / 2 em + 0.73 / 2 em = 0.02 em above.
+  EXPECT_NEAR(c.x(), p.uv.x(), 1.0);
+  EXPECT_NEAR(c.y(), p.uv.y(), 1.5);
+  // Nothing bright far from the anchor.
+  const Eigen::Vector4i box = bright_box(out);
+  EXPECT_GE(box[0], p.uv.x() - 12);
+  EXPECT_LE(box[2], p.uv.x() + 12);
+  EXPECT_GE(box[1], p.uv.y() - 12);
+  EXPECT_LE(box[3], p.uv.y() + 12);
+}
+
+TEST(Renderer, LabelOffsetIsInPixelsWithYUpAndAlignPicksTheBoxPoint) {
+  Renderer renderer(context());
+  constexpr int kWidth = 120;
+  constexpr int kHeight = 90;
+  const Eigen::Vector3d anchor(0.0, 0.0, -3.0);
+  DrawList list = empty_scene(kWidth, kHeight);
+  list.labels.push_back(white_label(anchor, "X", 20.0f));
+  const Eigen::Vector3d base = light_centroid(renderer.render(list, {kWidth, kHeight, 1}));
+  list.labels[0].offset_px = {15.0f, 10.0f};
+  const Eigen::Vector3d moved = light_centroid(renderer.render(list, {kWidth, kHeight, 1}));
+  EXPECT_NEAR(moved.x() - base.x(), 15.0, 0.1);
+  EXPECT_NEAR(moved.y() - base.y(), -10.0, 0.1);  // +y is up: rows decrease
+  // left: the box's left edge at the anchor, so the ink starts just right of it.
+  list.labels[0].offset_px = {0.0f, 0.0f};
+  list.labels[0].align = Label::Align::left;
+  const Eigen::Vector4i left = bright_box(renderer.render(list, {kWidth, kHeight, 1}));
+  const double u = (kWidth - 1) / 2.0;
+  EXPECT_GE(left[0], u - 1);
+  EXPECT_LE(left[0], u + 3);
+  // bottom: the text sits above the anchor.
+  list.labels[0].align = Label::Align::bottom;
+  const Eigen::Vector4i bottom = bright_box(renderer.render(list, {kWidth, kHeight, 1}));
+  EXPECT_LT(bottom[3], (kHeight - 1) / 2.0);
+}
+
+TEST(Renderer, LabelBehindTheCameraIsSkippedAndOutlineReadsOnAnyBackground) {
+  Renderer renderer(context());
+  DrawList list = empty_scene(64, 48);
+  list.background = {1.0f, 1.0f, 1.0f};
+  list.labels.push_back(white_label({0.0, 0.0, 3.0}, "X", 20.0f));  // behind: +Z in GL is back
+  const image::Image behind = renderer.render(list, {64, 48, 1});
+  for (std::uint8_t v : behind.pixels) ASSERT_EQ(v, 255);
+  // A white label with a black outline on white: the outline shows.
+  list.labels[0].anchor_world = {0.0, 0.0, -3.0};
+  list.labels[0].outline_px = 2.0f;
+  list.labels[0].outline_color = {0.0f, 0.0f, 0.0f};
+  const image::Image outlined = renderer.render(list, {64, 48, 1});
+  EXPECT_EQ(*std::min_element(outlined.pixels.begin(), outlined.pixels.end()), 0);
+}
+
+TEST(Renderer, PixelScaleDoublesLabelSizeAndOffset) {
+  Renderer renderer(context());
+  const Eigen::Vector3d anchor(0.3, 0.2, -3.0);
+  std::array<Eigen::Vector4i, 2> boxes;
+  std::array<Eigen::Vector3d, 2> centres;
+  for (int scale : {1, 2}) {
+    const int w = 100 * scale, h = 80 * scale;
+    DrawList list = empty_scene(w, h);
+    list.pixel_scale = static_cast<float>(scale);
+    list.labels.push_back(white_label(anchor, "Hy", 20.0f));
+    list.labels[0].offset_px = {6.0f, 4.0f};
+    const image::Image out = renderer.render(list, {w, h, 1});
+    boxes[static_cast<std::size_t>(scale - 1)] = bright_box(out);
+    centres[static_cast<std::size_t>(scale - 1)] = light_centroid(out);
+  }
+  const double w1 = boxes[0][2] - boxes[0][0] + 1, w2 = boxes[1][2] - boxes[1][0] + 1;
+  const double h1 = boxes[0][3] - boxes[0][1] + 1, h2 = boxes[1][3] - boxes[1][1] + 1;
+  EXPECT_NEAR(w2 / w1, 2.0, 0.15);  // whole pixels of a ~25 px wide box
+  EXPECT_NEAR(h2 / h1, 2.0, 0.15);
+  // Same place in the picture: centre of pixel u at scale 2 is (u + 0.5) 2 - 0.5. Within 1 px
+  // of scale 2 (half a pixel at scale 1): glyph edges are anti-aliased in sRGB values, which
+  // the linear-light centroid weighs unevenly, more so at the smaller size.
+  EXPECT_NEAR(centres[1].x(), (centres[0].x() + 0.5) * 2.0 - 0.5, 1.0);
+  EXPECT_NEAR(centres[1].y(), (centres[0].y() + 0.5) * 2.0 - 0.5, 1.0);
+}
+
+TEST(Renderer, LabelWithBadMarkupOrSizeIsRefused) {
+  Renderer renderer(context());
+  DrawList list = empty_scene(16, 16);
+  list.labels.push_back(white_label({0.0, 0.0, -3.0}, "v_", 10.0f));
+  EXPECT_THROW(renderer.render(list, {16, 16, 1}), InputError);
+  list.labels[0].text = "v";
+  list.labels[0].size_px = 0.0f;
+  EXPECT_THROW(renderer.render(list, {16, 16, 1}), PreconditionError);
+  list.labels[0].size_px = 10.0f;
+  list.pixel_scale = 0.0f;
+  EXPECT_THROW(renderer.render(list, {16, 16, 1}), PreconditionError);
+}
+
+// ---- scale: the same picture at a higher resolution -------------------------------------------
+
+TEST(Renderer, ScaleTwoDownscaledMatchesScaleOne) {
+  Renderer renderer(context());
+  constexpr int kWidth = 160;
+  constexpr int kHeight = 120;
+  std::array<image::Image, 2> images;
+  for (int scale : {1, 2}) {
+    DrawList list;
+    // Off-centre explicit intrinsics, scaled as scene::camera_intrinsics does.
+    const Intrinsics k{150.0, 150.0, 82.0, 57.0};
+    list.camera.intrinsics = Intrinsics{k.fx * scale, k.fy * scale, (k.cx + 0.5) * scale - 0.5,
+                                        (k.cy + 0.5) * scale - 0.5};
+    list.camera.world_from_camera.translation() = Eigen::Vector3d(0.0, 0.0, 3.0);
+    list.background = {0.05f, 0.05f, 0.08f};
+    list.pixel_scale = static_cast<float>(scale);
+    Light key;
+    key.direction_world = Eigen::Vector3d(-0.4, -0.6, -0.7).normalized();
+    key.intensity = 3.0f;
+    Light ambient;
+    ambient.type = Light::Type::ambient;
+    ambient.intensity = 0.1f;
+    list.lights = {key, ambient};
+    Material orange;
+    orange.base_color = {0.9f, 0.4f, 0.1f};
+    list.items.push_back({cube(0.6f), Eigen::Affine3d(Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 1, 0).normalized())), orange});
+    Eigen::Affine3d ghost_at(Eigen::Translation3d(0.9, 0.3, -0.5));
+    list.items.push_back({cube(0.4f), ghost_at, translucent({0.2f, 0.5f, 1.0f}, 0.4f)});
+    Label label = white_label({-0.8, 0.8, 0.0}, "θ_1 × v_rot", 16.0f);
+    label.outline_px = 2.0f;
+    label.outline_color = {0.0f, 0.0f, 0.0f};
+    label.offset_px = {4.0f, 3.0f};
+    label.align = Label::Align::bottom_left;
+    list.labels.push_back(label);
+    images[static_cast<std::size_t>(scale - 1)] = renderer.render(list, {kWidth * scale, kHeight * scale, 4});
+  }
+  const image::Image small = image::downscale_box(images[1], kWidth);
+  ASSERT_EQ(small.width, kWidth);
+  ASSERT_EQ(small.height, kHeight);
+  // Edges differ: 4 samples per pixel at scale 1 against 16 (4 x 2 x 2) after the box filter,
+  // and text rasterised at twice the size. The bulk of the picture must agree closely.
+  double total = 0.0;
+  int far_off = 0;
+  for (std::size_t i = 0; i < small.pixels.size(); ++i) {
+    const int d = std::abs(int{small.pixels[i]} - int{images[0].pixels[i]});
+    total += d;
+    if (d > 40) ++far_off;
+  }
+  const double mean = total / static_cast<double>(small.pixels.size());
+  const double share = static_cast<double>(far_off) / static_cast<double>(small.pixels.size());
+  std::cout << "scale 2 downscaled vs scale 1: mean |delta| " << mean << ", share > 40: " << share << "\n";
+  EXPECT_LT(mean, 1.5);      // edges and glyph anti-aliasing only
+  EXPECT_LT(share, 0.005);   // a few glyph-edge pixels
+}
+
+TEST(Renderer, SceneAtScaleTwoDownscaledMatchesScaleOne) {
+  // The path of `quatcam render --scale N`: render.scale set, both sides scaled_side(), the draw
+  // list built for that size (intrinsics and pixel_scale follow).
+  Renderer renderer(context());
+  scene::Scene scene =
+      scene::load_scene(std::filesystem::path(test::kTestDataDir) / "render" / "print_figure.yaml");
+  std::array<image::Image, 2> images;
+  for (int scale : {1, 2}) {
+    scene.render.scale = scale;
+    const int w = scene::scaled_side(scene.render.width, scene.render.scale);
+    const int h = scene::scaled_side(scene.render.height, scene.render.scale);
+    const DrawList list = scene::build_draw_list(scene, 0.0, w, h);
+    EXPECT_EQ(list.pixel_scale, static_cast<float>(scale));
+    EXPECT_EQ(list.camera.projection, Projection::orthographic);
+    ASSERT_EQ(list.labels.size(), 2u);
+    images[static_cast<std::size_t>(scale - 1)] = renderer.render(list, {w, h, scene.render.samples});
+  }
+  ASSERT_EQ(images[1].width, 2 * images[0].width);
+  ASSERT_EQ(images[1].height, 2 * images[0].height);
+  const image::Image small = image::downscale_box(images[1], images[0].width);
+  // As ScaleTwoDownscaledMatchesScaleOne: edges and glyph anti-aliasing differ, nothing else.
+  double total = 0.0;
+  int far_off = 0;
+  for (std::size_t i = 0; i < small.pixels.size(); ++i) {
+    const int d = std::abs(int{small.pixels[i]} - int{images[0].pixels[i]});
+    total += d;
+    if (d > 40) ++far_off;
+  }
+  const double mean = total / static_cast<double>(small.pixels.size());
+  const double share = static_cast<double>(far_off) / static_cast<double>(small.pixels.size());
+  std::cout << "scene at scale 2 downscaled vs scale 1: mean |delta| " << mean
+            << ", share > 40: " << share << "\n";
+  EXPECT_LT(mean, 1.5);
+  EXPECT_LT(share, 0.005);
 }
 
 }  // namespace
