@@ -1,4 +1,4 @@
-# quatcam_add_golden_test(NAME SCENE GOLDEN [FRAME N] [THRESHOLD T] [MAX_DIFFERING_FRACTION F]
+# quatcam_add_golden_test(NAME SCENE|FIGURE GOLDEN [FRAME N] [THRESHOLD T] [MAX_DIFFERING_FRACTION F]
 #                         [ARGS render-args...] [LABELS ...])
 #
 # Registers a CTest test that renders frame N (default 0) of SCENE with `quatcam render` and
@@ -16,8 +16,14 @@
 # Which quatcam runs: the imported quatcam::quatcam (after find_package(quatcam)), else the
 # in-tree quatcam target, else the path in QUATCAM_EXECUTABLE.
 function(quatcam_add_golden_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SCENE;GOLDEN;FRAME;THRESHOLD;MAX_DIFFERING_FRACTION"
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SCENE;FIGURE;GOLDEN;FRAME;THRESHOLD;MAX_DIFFERING_FRACTION"
                         "ARGS;LABELS")
+  # FIGURE instead of SCENE: the image is `quatcam figure FIGURE -o actual.png` (a figure file).
+  set(_quatcam_golden_mode render)
+  if(arg_FIGURE)
+    set(arg_SCENE "${arg_FIGURE}")
+    set(_quatcam_golden_mode figure)
+  endif()
   if(NOT arg_SCENE OR NOT arg_GOLDEN)
     message(FATAL_ERROR "quatcam_add_golden_test(${name}): SCENE and GOLDEN are required")
   endif()
@@ -44,7 +50,7 @@ function(quatcam_add_golden_test name)
            COMMAND "${CMAKE_COMMAND}" "-DQUATCAM=${exe}" "-DNAME=${name}" "-DSCENE=${arg_SCENE}"
                    "-DGOLDEN=${arg_GOLDEN}" "-DFRAME=${arg_FRAME}" "-DTHRESHOLD=${arg_THRESHOLD}"
                    "-DMAX_DIFFERING_FRACTION=${arg_MAX_DIFFERING_FRACTION}"
-                   "-DRENDER_ARGS=${render_args}" "-DWORK_DIR=${CMAKE_BINARY_DIR}/golden/${name}"
+                   "-DRENDER_ARGS=${render_args}" "-DMODE=${_quatcam_golden_mode}" "-DWORK_DIR=${CMAKE_BINARY_DIR}/golden/${name}"
                    -P "${_quatcam_golden_check_script}")
   set_tests_properties(golden.${name} PROPERTIES LABELS "golden;${arg_LABELS}")
 endfunction()

@@ -2,13 +2,23 @@
 # quatcam_add_golden_test registers; see QuatcamGolden.cmake.
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
+# ARGS arrive with their separators escaped ("--width\;320", so that add_test kept them in one
+# -D argument): unescape them into a list, one render argument each.
+string(REPLACE "\\;" ";" RENDER_ARGS "${RENDER_ARGS}")
 set(frame_args "")
 if(DEFINED FRAME AND NOT FRAME STREQUAL "")
   set(frame_args --frames "${FRAME}")
 endif()
 # --verbose: the log names the renderer (GL_RENDERER), as a golden's reproducibility depends on it.
+if(MODE STREQUAL "figure")
+  # A figure file: `quatcam figure` composes its views into one PNG.
+  file(MAKE_DIRECTORY "${WORK_DIR}/frames")
+  execute_process(COMMAND "${QUATCAM}" figure "${SCENE}" -o "${WORK_DIR}/frames/frame_0000.png" --verbose ${RENDER_ARGS}
+                  RESULT_VARIABLE render_result OUTPUT_QUIET ERROR_VARIABLE render_error)
+else()
 execute_process(COMMAND "${QUATCAM}" render "${SCENE}" -o "${WORK_DIR}/frames" --verbose ${frame_args} ${RENDER_ARGS}
                 RESULT_VARIABLE render_result OUTPUT_QUIET ERROR_VARIABLE render_error)
+endif()
 if(NOT render_result EQUAL 0)
   message(FATAL_ERROR "quatcam render ${SCENE} failed (${render_result}): ${render_error}")
 endif()

@@ -10,8 +10,12 @@ packages=(
   libeigen3-dev libassimp-dev libosmesa6-dev libpng-dev
   # libraries preferred to hand-written code
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  # text labels: FreeType and the DejaVu fonts (DejaVuSans.ttf)
+  libfreetype-dev fonts-dejavu-core
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # video out (`render --video`) and its tests (ffprobe)
+  ffmpeg
   # real models used by the tests
   assimp-testmodels glmark2-data
 )

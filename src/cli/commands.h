@@ -20,5 +20,6 @@ void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 void add_info_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 void add_quat_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
+void add_figure_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 
 }  // namespace quatcam::cli

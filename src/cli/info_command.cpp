@@ -49,7 +49,13 @@ nlohmann::ordered_json to_json(const scene::ModelInfo& info) {
   for (const auto& a : info.animations) {
     out["animations"].push_back({{"name", a.name}, {"duration_s", a.duration_s},
                                  {"ticks_per_second", a.ticks_per_second}, {"channels", a.channels},
-                                 {"mesh_channels", a.mesh_channels}, {"morph_channels", a.morph_channels}});
+                                 {"mesh_channels", a.mesh_channels}, {"morph_channels", a.morph_channels},
+                                 {"interpolation", a.interpolation}});
+  }
+  // Fields quatcam reads from the file itself because assimp 5.2.5 gets them wrong.
+  out["corrections"] = nlohmann::ordered_json::array();
+  for (const auto& c : info.corrections) {
+    out["corrections"].push_back({{"field", c.what}, {"assimp", c.assimp}, {"file", c.corrected}});
   }
   if (info.bounds.isEmpty()) {
     out["bounds"] = nullptr;
@@ -86,8 +92,13 @@ void print_text(const scene::ModelInfo& info) {
   for (const auto& l : info.lights) fmt::print("    '{}': {}\n", l.name, l.type);
   fmt::print("  animations: {}\n", info.animations.size());
   for (const auto& a : info.animations) {
-    fmt::print("    '{}': {:.4g} s, {} channels\n", a.name, a.duration_s,
-               a.channels + a.mesh_channels + a.morph_channels);
+    fmt::print("    '{}': {:.4g} s, {} channels{}\n", a.name, a.duration_s,
+               a.channels + a.mesh_channels + a.morph_channels,
+               a.interpolation.empty() ? "" : fmt::format(" ({})", a.interpolation));
+  }
+  if (!info.corrections.empty()) {
+    fmt::print("  corrected (read from the file; assimp 5.2.5 differs): {}\n", info.corrections.size());
+    for (const auto& c : info.corrections) fmt::print("    {}: {} (assimp: {})\n", c.what, c.corrected, c.assimp);
   }
   if (info.bounds.isEmpty()) {
     fmt::print("  bounds: none\n");

@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
   quatcam::cli::add_info_command(app, flags, exit_code);
   quatcam::cli::add_compare_command(app, flags, exit_code);
   quatcam::cli::add_quat_command(app, flags, exit_code);
+  quatcam::cli::add_figure_command(app, flags, exit_code);
 
   try {
     app.parse(argc, argv);

@@ -20,6 +20,7 @@ struct PosesOptions {
   std::string scene_file;
   std::string format = "json";
   std::optional<std::string> output;
+  std::optional<std::string> times;  // kitti: the times file
   std::optional<std::string> frames;
   std::optional<int> width;
   std::optional<int> height;
@@ -35,6 +36,9 @@ void emit(const std::optional<std::string>& output, const std::string& text) {
 }
 
 int run_poses(const PosesOptions& options) {
+  if (options.times && options.format != "kitti") {
+    throw InputError(fmt::format("--times writes KITTI's times file; it goes with --format kitti, not {}", options.format));
+  }
   const scene::Scene scene = scene::load_scene(options.scene_file);
   const int width = options.width.value_or(scene.render.width);
   const int height = options.height.value_or(scene.render.height);
@@ -49,6 +53,14 @@ int run_poses(const PosesOptions& options) {
     emit(options.output, scene::to_quatcam_json(poses));
   } else if (options.format == "tum") {
     emit(options.output, scene::to_tum(poses));
+  } else if (options.format == "kitti") {
+    const scene::KittiPoses kitti = scene::to_kitti(poses);
+    // The times file's path is printed only beside the poses file's: poses on stdout stay pure.
+    if (options.times) {
+      image::write_file_atomic(*options.times, kitti.times_txt);
+      if (options.output) fmt::print("{}\n", *options.times);
+    }
+    emit(options.output, kitti.poses_txt);
   } else {
     if (!options.output) {
       throw InputError(fmt::format("--format {} writes a folder: give it with -o DIR", options.format));
@@ -72,17 +84,19 @@ void add_poses_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_co
   auto options = std::make_shared<PosesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "poses",
-      "Compute every frame's poses without rendering. json and tum go to stdout (or -o FILE); "
+      "Compute every frame's poses without rendering. json, tum and kitti go to stdout (or -o FILE); "
       "nerf (transforms.json) and colmap (cameras.txt, images.txt, points3D.txt) into -o DIR.");
   cmd->add_option("scene", options->scene_file, "Scene file (YAML or JSON)")->required();
   cmd->add_option("--format", options->format,
                   "json: quatcam's (camera-to-world, OpenGL camera axes, wxyz); tum: TUM RGB-D "
-                  "(camera-to-world of the OpenCV optical frame, qx qy qz qw); nerf: instant-ngp / "
+                  "(camera-to-world of the OpenCV optical frame, qx qy qz qw); kitti: KITTI odometry "
+                  "(camera-to-world 3x4 rows of the OpenCV camera frame, 12 numbers a line); nerf: instant-ngp / "
                   "nerfstudio transforms.json (OpenGL axes); colmap: text model (world-to-camera, "
                   "OpenCV axes, QW QX QY QZ)")
-      ->check(CLI::IsMember({"json", "tum", "nerf", "colmap"}))
+      ->check(CLI::IsMember({"json", "tum", "kitti", "nerf", "colmap"}))
       ->default_str("json");
-  cmd->add_option("-o,--output", options->output, "Output file (json, tum) or folder (nerf, colmap)");
+  cmd->add_option("-o,--output", options->output, "Output file (json, tum, kitti) or folder (nerf, colmap)");
+  cmd->add_option("--times", options->times, "kitti: also write KITTI's times file (one time in seconds per frame) here");
   cmd->add_option("--frames", options->frames, "Frames A:B (end exclusive; A:, :B and A work too)");
   cmd->add_option("--width", options->width, "Image width for the intrinsics (default render.width)");
   cmd->add_option("--height", options->height, "Image height for the intrinsics (default render.height)");

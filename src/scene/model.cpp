@@ -11,6 +11,11 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
+
+#include "math/quaternion.h"
+#include "math/rotation.h"
+#include "scene/gltf_fixups.h"
 
 namespace quatcam::scene {
 namespace {
@@ -133,7 +138,173 @@ void extend(Eigen::AlignedBox3d& box, const aiMesh& mesh, const Eigen::Affine3d&
   }
 }
 
+/// The rest TRS of a node transform (assimp's Decompose); the rotation normalised.
+void decompose(const aiMatrix4x4& m, ModelNode& node) {
+  aiVector3D scaling, position;
+  aiQuaternion rotation;
+  m.Decompose(scaling, rotation, position);
+  node.rest_translation = Eigen::Vector3d(position.x, position.y, position.z);
+  node.rest_scale = Eigen::Vector3d(scaling.x, scaling.y, scaling.z);
+  const Eigen::Quaterniond q = math::from_wxyz(rotation.w, rotation.x, rotation.y, rotation.z);
+  const double n = q.norm();
+  node.rest_rotation = std::isfinite(n) && n > 0.0 ? Eigen::Quaterniond(q.coeffs() / n) : Eigen::Quaterniond::Identity();
+}
+
+/// Model::nodes in depth-first order; node_index maps assimp's nodes to it.
+void collect_nodes(const aiNode& node, std::optional<std::size_t> parent, Model& model,
+                   std::map<const aiNode*, std::size_t>& node_index) {
+  const std::size_t index = model.nodes.size();
+  node_index[&node] = index;
+  ModelNode out;
+  out.name = node.mName.C_Str();
+  out.parent = parent;
+  out.parent_from_node = to_eigen(node.mTransformation);
+  decompose(node.mTransformation, out);
+  model.nodes.push_back(std::move(out));
+  for (unsigned i = 0; i < node.mNumChildren; ++i) collect_nodes(*node.mChildren[i], index, model, node_index);
+}
+
+/// assimp 0 ticks per second means "unspecified", which assimp's own viewer and most importers
+/// take as 25.
+double ticks_per_second(const aiAnimation& a) { return a.mTicksPerSecond > 0.0 ? a.mTicksPerSecond : 25.0; }
+
+/// Keys of assimp (any format): linear, times in seconds. Equal times are kept as given (a
+/// jump). A key earlier than the one before it is skipped, as assimp's own evaluator never
+/// reaches it either (none of assimp-testmodels' animated files has one).
+template <typename Key, typename Convert>
+auto keys_of(const Key* keys, unsigned count, double tps, Convert&& convert) {
+  KeyChannel<decltype(convert(keys[0].mValue))> channel;
+  channel.interpolation = KeyInterpolation::linear;
+  for (unsigned k = 0; k < count; ++k) {
+    const double t = keys[k].mTime / tps;
+    if (!channel.times_s.empty() && t < channel.times_s.back()) continue;  // out of order: dropped by assimp's own evaluator too
+    channel.times_s.push_back(t);
+    channel.values.push_back(convert(keys[k].mValue));
+  }
+  return channel;
+}
+
+void collect_animations(const aiScene& ai, const std::map<std::string, std::size_t>& node_by_name,
+                        const std::filesystem::path& file, Model& model) {
+  for (unsigned i = 0; i < ai.mNumAnimations; ++i) {
+    const aiAnimation& a = *ai.mAnimations[i];
+    ModelAnimation animation;
+    animation.name = a.mName.C_Str();
+    const double tps = ticks_per_second(a);
+    animation.duration_s = a.mDuration / tps;
+    animation.mesh_channels = a.mNumMeshChannels;
+    animation.morph_channels = a.mNumMorphMeshChannels;
+    for (unsigned c = 0; c < a.mNumChannels; ++c) {
+      const aiNodeAnim& ch = *a.mChannels[c];
+      const auto it = node_by_name.find(ch.mNodeName.C_Str());
+      if (it == node_by_name.end()) {
+        ++animation.unmatched_channels;
+        continue;
+      }
+      NodeChannel channel;
+      channel.node = it->second;
+      auto vec = [](const aiVector3D& v) { return Eigen::Vector3d(v.x, v.y, v.z); };
+      auto quat = [&](const aiQuaternion& q) {
+        return math::normalized_within(math::from_wxyz(q.w, q.x, q.y, q.z), kModelUnitTolerance,
+                                       SourceLoc{file.string(), 0, 0});
+      };
+      if (ch.mNumPositionKeys > 0) channel.translation = keys_of(ch.mPositionKeys, ch.mNumPositionKeys, tps, vec);
+      if (ch.mNumRotationKeys > 0) channel.rotation = keys_of(ch.mRotationKeys, ch.mNumRotationKeys, tps, quat);
+      if (ch.mNumScalingKeys > 0) channel.scale = keys_of(ch.mScalingKeys, ch.mNumScalingKeys, tps, vec);
+      animation.channels.push_back(std::move(channel));
+    }
+    model.animations.push_back(std::move(animation));
+  }
+}
+
+void collect_cameras(const aiScene& ai, const std::map<std::string, std::size_t>& node_by_name, Model& model) {
+  for (unsigned i = 0; i < ai.mNumCameras; ++i) {
+    const aiCamera& c = *ai.mCameras[i];
+    ModelCamera camera;
+    camera.name = c.mName.C_Str();
+    const auto it = node_by_name.find(camera.name);
+    camera.node = it == node_by_name.end() ? 0 : it->second;  // assimp: a camera without its node sits at the root
+    camera.node_name = model.nodes[camera.node].name;
+    // aiCamera: at mPosition, looking along mLookAt with mUp, in its node's frame.
+    const Eigen::Vector3d look(c.mLookAt.x, c.mLookAt.y, c.mLookAt.z);
+    const Eigen::Vector3d up(c.mUp.x, c.mUp.y, c.mUp.z);
+    const Eigen::Vector3d position(c.mPosition.x, c.mPosition.y, c.mPosition.z);
+    Eigen::Matrix3d node_from_camera_rotation = Eigen::Matrix3d::Identity();
+    if (look.norm() > 0.0 && up.cross(look).norm() > 1e-9 * look.norm() * up.norm()) {
+      // Camera-local axes: -Z along look, +Y towards up, +X = Y x Z.
+      const Eigen::Vector3d z = -look.normalized();
+      const Eigen::Vector3d x = up.cross(z).normalized();
+      node_from_camera_rotation.col(0) = x;
+      node_from_camera_rotation.col(1) = z.cross(x);
+      node_from_camera_rotation.col(2) = z;
+    }
+    camera.node_from_camera.linear() = node_from_camera_rotation;
+    camera.node_from_camera.translation() = position;
+    // assimp documents mHorizontalFOV as HALF the horizontal angle, but assimp 5.2.5's glTF 2,
+    // Collada and FBX importers store the FULL angle (tests/scene/model_test.cpp checks glTF's
+    // and Collada's); taken as the full angle. fov_y = 2 atan(tan(hfov / 2) / aspect); without an
+    // aspect (0) the horizontal angle is taken as the vertical one.
+    camera.aspect = c.mAspect;
+    camera.fov_y_rad = c.mAspect > 0.0f ? 2.0 * std::atan(std::tan(0.5 * c.mHorizontalFOV) / c.mAspect) : c.mHorizontalFOV;
+    camera.near_m = c.mClipPlaneNear;
+    camera.far_m = c.mClipPlaneFar;
+    camera.orthographic = c.mOrthographicWidth > 0.0f;
+    model.cameras.push_back(std::move(camera));
+  }
+}
+
+/// Nodes, animations, cameras (and the glTF corrections) of an imported scene.
+std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, Model& model, const SourceLoc& loc) {
+  std::map<const aiNode*, std::size_t> node_index;
+  collect_nodes(*ai.mRootNode, std::nullopt, model, node_index);
+  // Channels and cameras name their node. Names may repeat in a hierarchy; the first node in
+  // depth-first order wins, as in assimp's own aiNode::FindNode.
+  std::map<std::string, std::size_t> node_by_name;
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) node_by_name.emplace(model.nodes[i].name, i);
+  collect_animations(ai, node_by_name, model.file, model);
+  collect_cameras(ai, node_by_name, model);
+  if (is_gltf_file(model.file)) apply_gltf_fixups(model, loc);
+  return node_index;
+}
+
 }  // namespace
+
+std::string_view to_string(KeyInterpolation interpolation) {
+  switch (interpolation) {
+    case KeyInterpolation::step: return "step";
+    case KeyInterpolation::linear: return "linear";
+    case KeyInterpolation::cubic_spline: return "cubic_spline";
+  }
+  return "?";
+}
+
+std::optional<std::size_t> find_animation(const Model& model, std::string_view name) {
+  for (std::size_t i = 0; i < model.animations.size(); ++i) {
+    if (model.animations[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::size_t> find_camera(const Model& model, std::string_view name) {
+  for (std::size_t i = 0; i < model.cameras.size(); ++i) {
+    if (model.cameras[i].name == name) return i;
+  }
+  for (std::size_t i = 0; i < model.cameras.size(); ++i) {
+    if (model.cameras[i].node_name == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::shared_ptr<const Model> load_model_structure(const std::filesystem::path& file) {
+  Assimp::Importer importer;
+  const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+  const SourceLoc loc{file.string(), 0, 0};
+  const aiScene* ai = import(importer, file, flags, loc);
+  auto model = std::make_shared<Model>();
+  model->file = file;
+  build_structure(*ai, *model, loc);
+  return model;
+}
 
 std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const SourceLoc& loc) {
   Assimp::Importer importer;
@@ -146,6 +317,7 @@ std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const
 
   auto model = std::make_shared<Model>();
   model->file = file;
+  const std::map<const aiNode*, std::size_t> node_index = build_structure(*ai, *model, loc);
   std::vector<std::shared_ptr<const render::Mesh>> meshes(ai->mNumMeshes);
   std::vector<render::Material> materials(ai->mNumMaterials);
   for (unsigned i = 0; i < ai->mNumMaterials; ++i) materials[i] = material_of(*ai->mMaterials[i]);
@@ -161,6 +333,7 @@ std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const
            ModelPart part;
            part.mesh = meshes[index];
            part.model_from_mesh = model_from_node;
+           part.node = node_index.at(&node);
            if (source.mMaterialIndex < materials.size()) part.material = materials[source.mMaterialIndex];
            extend(model->bounds, source, model_from_node);
            model->parts.push_back(std::move(part));
@@ -256,6 +429,32 @@ ModelInfo inspect_model(const std::filesystem::path& file) {
     animation.mesh_channels = a.mNumMeshChannels;
     animation.morph_channels = a.mNumMorphMeshChannels;
     info.animations.push_back(std::move(animation));
+  }
+  // The structure as load_model builds it: glTF cameras and sampler modes from the file itself.
+  Model structure;
+  structure.file = file;
+  build_structure(*ai, structure, loc);
+  info.corrections = structure.corrections;
+  if (is_gltf_file(file)) {
+    for (std::size_t i = 0; i < info.cameras.size() && i < structure.cameras.size(); ++i) {
+      ModelInfo::CameraInfo& camera = info.cameras[i];
+      const ModelCamera& fixed = structure.cameras[i];
+      camera.name = fixed.name;
+      camera.aspect = fixed.aspect;
+      camera.fov_y_deg = fixed.fov_y_rad * 180.0 / M_PI;
+      camera.horizontal_fov_deg = fixed.aspect > 0.0 ? 2.0 * std::atan(std::tan(0.5 * fixed.fov_y_rad) * fixed.aspect) * 180.0 / M_PI : 0.0;
+      camera.near_m = fixed.near_m;
+      camera.far_m = fixed.far_m.value_or(0.0);
+    }
+  }
+  for (std::size_t i = 0; i < info.animations.size() && i < structure.animations.size(); ++i) {
+    std::map<std::string_view, int> modes;
+    for (const NodeChannel& c : structure.animations[i].channels) {
+      if (c.translation) ++modes[to_string(c.translation->interpolation)];
+      if (c.rotation) ++modes[to_string(c.rotation->interpolation)];
+      if (c.scale) ++modes[to_string(c.scale->interpolation)];
+    }
+    for (const auto& [mode, count] : modes) info.animations[i].interpolation += fmt::format("{}{} {}", info.animations[i].interpolation.empty() ? "" : ", ", mode, count);
   }
   walk(*ai->mRootNode, Eigen::Affine3d::Identity(),
        [&](const aiNode& node, const Eigen::Affine3d& model_from_node) {

@@ -1,7 +1,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <numbers>
+#include <utility>
 
 #include "math/rotation.h"
 #include "scene/detail/motion.h"
@@ -182,11 +184,128 @@ std::vector<anim::VectorKey> orbit_keys(const Value& v, std::optional<double> du
   return keys;
 }
 
+template <typename E>
+E named(const Value& v, std::string_view what, std::initializer_list<std::pair<std::string_view, E>> names,
+        std::initializer_list<std::string_view> known) {
+  const std::string name = v.as_string(what);
+  for (const auto& [n, e] : names) {
+    if (n == name) return e;
+  }
+  v.fail(fmt::format("unknown {} '{}'{}", what, name, suggestion(name, known)));
+}
+
+/// `trajectory: {file, format, time_offset, time_scale, ...}` (see trajectory.h): the file's
+/// path relative to the scene file, and the conventions that the format leaves open. A key the
+/// format fixes is an error at that key, saying what the format fixes.
+TrajectoryOptions parse_trajectory_options(const Value& v, TrajectoryRole role, std::filesystem::path& path) {
+  const Map map(v, "trajectory",
+                {"file", "format", "time_offset", "time_scale", "camera_axes", "direction", "quaternion_order",
+                 "time_unit", "rate", "times", "columns"});
+  TrajectoryOptions options;
+  options.role = role;
+  options.given_at = v.loc();
+  const std::filesystem::path dir = std::filesystem::path(v.file()).parent_path();
+  const Value file = map.require("file");
+  const std::string file_name = file.as_string("file");
+  if (file_name.empty()) file.fail("trajectory file path is empty");
+  path = dir / file_name;
+  options.given_at = file.loc();
+  const Value format_value = map.require("format");
+  const std::string format_name = format_value.as_string("format");
+  const auto format = trajectory_format_named(format_name);
+  if (!format) {
+    format_value.fail(fmt::format("unknown trajectory format '{}'{}", format_name,
+                                  suggestion(format_name, {"tum", "kitti", "colmap", "nerfstudio", "csv"})));
+  }
+  options.format = *format;
+  for (const std::string& key : map.keys()) {
+    const std::string why = fixed_by_format(options.format, key, role);
+    if (!why.empty()) map.get(key).fail(fmt::format("{}; remove {}", why, key));
+  }
+  if (auto t = map.find("time_offset")) options.time_offset_s = t->as_double("time_offset");
+  if (auto t = map.find("time_scale")) {
+    options.time_scale = t->as_double("time_scale");
+    if (!(options.time_scale > 0.0)) t->fail(fmt::format("time_scale must be positive, got {}", options.time_scale));
+  }
+  if (auto a = map.find("camera_axes")) {
+    options.camera_axes = named<CameraAxes>(*a, "camera_axes", {{"opencv", CameraAxes::opencv}, {"opengl", CameraAxes::opengl}},
+                                            {"opencv", "opengl"});
+  }
+  if (auto d = map.find("direction")) {
+    options.direction = named<PoseDirection>(
+        *d, "direction", {{"camera_to_world", PoseDirection::camera_to_world}, {"world_to_camera", PoseDirection::world_to_camera}},
+        {"camera_to_world", "world_to_camera"});
+  }
+  if (auto u = map.find("time_unit")) {
+    options.time_unit = named<TimeUnit>(
+        *u, "time_unit", {{"s", TimeUnit::s}, {"ms", TimeUnit::ms}, {"us", TimeUnit::us}, {"ns", TimeUnit::ns}},
+        {"s", "ms", "us", "ns"});
+  }
+  if (auto r = map.find("rate")) {
+    options.rate_hz = r->as_double("rate");
+    if (!(*options.rate_hz > 0.0)) r->fail(fmt::format("rate must be positive (samples per second), got {}", *options.rate_hz));
+  }
+  if (auto t = map.find("times")) {
+    const std::string times = t->as_string("times");
+    if (times.empty()) t->fail("times file path is empty");
+    options.times_file = dir / times;
+    options.times_given_at = t->loc();
+  }
+  if (auto c = map.find("columns")) {
+    const Map columns(*c, "columns", {"t", "x", "y", "z", "qw", "qx", "qy", "qz"});
+    CsvColumns& out = options.columns;
+    for (auto [key, field] : {std::pair{"t", &out.t}, {"x", &out.x}, {"y", &out.y}, {"z", &out.z},
+                              {"qw", &out.qw}, {"qx", &out.qx}, {"qy", &out.qy}, {"qz", &out.qz}}) {
+      if (auto name = columns.find(key)) {
+        *field = name->as_string(key);
+        if (field->empty()) name->fail(fmt::format("columns.{} is empty; expected a header name", key));
+      }
+    }
+  }
+  // What the format needs and the scene must give is checked by the reader, at `file`.
+  if (options.format == TrajectoryFormat::kitti && map.has("rate") && map.has("times")) {
+    map.get("times").fail("a KITTI trajectory takes its times from a times file or a rate, not both");
+  }
+  return options;
+}
+
+/// A trajectory's samples as a linear position track and a slerp orientation track: between
+/// samples the pose moves at constant speed along the chord and turns at constant angular speed
+/// along the shorter arc; before the first sample and after the last the end pose is held.
+void trajectory_motion(const Trajectory& trajectory, Motion& motion) {
+  std::vector<anim::VectorKey> positions;
+  std::vector<anim::RotationKey> rotations;
+  positions.reserve(trajectory.samples.size());
+  rotations.reserve(trajectory.samples.size());
+  for (const TrajectorySample& s : trajectory.samples) {
+    positions.push_back({s.t_s, s.pose.translation, anim::Easing::none});
+    rotations.push_back({s.t_s, s.pose.rotation, anim::Easing::none, false});
+  }
+  motion.position.emplace(std::move(positions), anim::VectorInterpolation::linear);
+  motion.orientation.emplace(std::move(rotations), anim::OrientationInterpolation::slerp);
+  motion.last_key_s = trajectory.samples.back().t_s;
+}
+
 }  // namespace
 
 Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double> duration_s,
-                    std::optional<TargetName>& target_name) {
+                    std::optional<TargetName>& target_name, TrajectoryRole role) {
   Motion motion;
+  if (auto v = map.find("trajectory")) {
+    // A trajectory gives the whole pose at every time: nothing else may move or place it.
+    for (const char* key : {"keyframes", "orbit", "position", "orientation", "target", "up", "interpolation",
+                            "constant_speed", "euler_order"}) {
+      if (map.has(key)) {
+        map.get(key).fail(fmt::format("{} and trajectory both set the pose; a trajectory gives position and "
+                                      "orientation at every time, give one",
+                                      key));
+      }
+    }
+    std::filesystem::path path;
+    const TrajectoryOptions options = parse_trajectory_options(*v, role, path);
+    trajectory_motion(read_trajectory(path, options), motion);
+    return motion;
+  }
   Interpolation interp;
   if (auto v = map.find("interpolation")) interp = parse_interpolation(*v);
   std::optional<math::EulerSequence> euler_order;

@@ -12,14 +12,12 @@
 
 #include "math/error.h"
 #include "math/quaternion.h"
+#include "scene/trajectory.h"
 
 namespace quatcam::scene {
 namespace {
 
 using Json = nlohmann::json;
-
-// cv_from_gl = conj(gl_from_cv), gl_from_cv = 180° about X = wxyz(0, 1, 0, 0).
-const Eigen::Quaterniond kCvFromGl = math::from_wxyz(0.0, -1.0, 0.0, 0.0);
 
 double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
 
@@ -82,47 +80,19 @@ CameraPath parse_json(std::string_view text, const std::string& file) {
   return path;
 }
 
+// TUM is read by the trajectory reader (one reader per format): camera-to-world of the OpenCV
+// optical frame, xyzw, turned into the OpenGL camera frame there.
 CameraPath parse_tum(std::string_view text, const std::string& file) {
   CameraPath path{"tum", {}};
-  std::istringstream in{std::string(text)};
-  std::string line;
-  int line_number = 0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    const SourceLoc loc{file, line_number, static_cast<int>(first) + 1};
-    std::istringstream fields(line);
-    std::vector<double> values;
-    std::string field;
-    while (fields >> field) {
-      std::size_t used = 0;
-      double value = 0.0;
-      try {
-        value = std::stod(field, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != field.size())
-        throw InputError(loc, fmt::format("'{}' is not a number (a TUM line is 'timestamp tx ty "
-                                          "tz qx qy qz qw')",
-                                          field));
-      if (!std::isfinite(value)) throw InputError(loc, fmt::format("{} is not finite", field));
-      values.push_back(value);
-    }
-    if (values.size() != 8)
-      throw InputError(loc, fmt::format("a TUM line has 8 numbers 'timestamp tx ty tz qx qy qz "
-                                        "qw', this one {}",
-                                        values.size()));
+  TrajectoryOptions options;
+  options.format = TrajectoryFormat::tum;
+  options.role = TrajectoryRole::camera;
+  for (const TrajectorySample& s : parse_trajectory(text, file, options).samples) {
     CameraSample sample;
     sample.frame = static_cast<int>(path.samples.size());
-    sample.line = line_number;
-    sample.time_s = values[0];
-    sample.world_from_camera.translation = Eigen::Vector3d(values[1], values[2], values[3]);
-    // TUM stores xyzw; it is the OpenCV optical frame: world_from_gl = world_from_cv ⊗ cv_from_gl.
-    const Eigen::Quaterniond world_from_cv = math::normalized_within(
-        math::from_xyzw(values[4], values[5], values[6], values[7]), math::kUnitTolerance, loc);
-    sample.world_from_camera.rotation = math::multiply(world_from_cv, kCvFromGl);
+    sample.line = s.loc.line;
+    sample.time_s = s.t_s;
+    sample.world_from_camera = s.pose;
     path.samples.push_back(sample);
   }
   return path;

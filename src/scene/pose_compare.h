@@ -39,8 +39,10 @@ struct CameraPath {
 /// off is an error. `file` names the source in errors.
 /// Throws InputError(file[:line], ...) for text that is not JSON, a json file without
 /// "frames" or a frame lacking "frame", "time", "camera.position" or "camera.orientation"
-/// {w, x, y, z} (naming the missing key as frames[i].camera.position), a TUM line without
-/// exactly 8 numbers, a non-finite number, or a non-unit quaternion.
+/// {w, x, y, z} (naming the missing key as frames[i].camera.position), and for TUM as the
+/// trajectory reader (trajectory.h, which reads it): a line without exactly 8 numbers, a
+/// non-finite number, a non-unit quaternion, a time not after the one before, no pose at all;
+/// each at file:line:column of the offending field.
 CameraPath parse_camera_path(std::string_view text, const std::string& file);
 
 /// parse_camera_path of a file's contents. Throws InputError naming the file when it cannot

@@ -12,6 +12,7 @@
 
 #include "math/error.h"
 #include "math/quaternion.h"
+#include "math/rotation.h"
 
 namespace quatcam::scene {
 namespace {
@@ -275,6 +276,21 @@ std::string to_tum(const PoseSequence& sequence) {
     out += fmt::format("{} {} {} {} {} {} {} {}\n", number(frame.time_s), number(t.x()),
                        number(t.y()), number(t.z()), number(q.x()), number(q.y()), number(q.z()),
                        number(q.w()));
+  }
+  return out;
+}
+
+KittiPoses to_kitti(const PoseSequence& sequence) {
+  check_sequence(sequence, "to_kitti", Names::any);
+  KittiPoses out;
+  for (const FramePose& frame : sequence.frames) {
+    const math::Pose pose = world_from_cv(frame.world_from_camera);
+    const Eigen::Matrix3d r = math::to_rotation_matrix(pose.rotation);
+    const Eigen::Vector3d& t = pose.translation;
+    for (int row = 0; row < 3; ++row)
+      out.poses_txt += fmt::format("{} {} {} {}{}", number(r(row, 0)), number(r(row, 1)),
+                                   number(r(row, 2)), number(t[row]), row < 2 ? " " : "\n");
+    out.times_txt += number(frame.time_s) + "\n";
   }
   return out;
 }

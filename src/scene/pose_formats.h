@@ -1,6 +1,7 @@
 #pragma once
 // Every frame's exact poses as text, in quatcam's own json and in the formats other tools read:
-// TUM RGB-D trajectories, instant-ngp / nerfstudio transforms.json and COLMAP text models.
+// TUM RGB-D trajectories, KITTI odometry poses, instant-ngp / nerfstudio transforms.json and
+// COLMAP text models.
 // Pure functions from a PoseSequence to strings; the caller writes them (atomically).
 //
 // The frames these formats use, all built from world_from_camera in the OpenGL camera frame
@@ -93,6 +94,21 @@ std::string to_quatcam_json(const PoseSequence& sequence);
 /// time in seconds, position of the optical centre and orientation of the OpenCV optical frame
 /// (x right, y down, z forward) camera-to-world, quaternion in xyzw order (q_cv, see above).
 std::string to_tum(const PoseSequence& sequence);
+
+/// KITTI odometry poses (devkit readme, "poses/XX.txt"), and a times file as KITTI's
+/// sequences/XX/times.txt:
+///   poses_txt: one line per frame, 12 numbers r00 r01 r02 t0 r10 r11 r12 t1 r20 r21 r22 t2: the
+///     first three rows of the 4×4 matrix [[R, t], [0, 0, 0, 1]] row-major, camera-to-world of
+///     the OpenCV camera frame (x right, y down, z forward, KITTI's camera axes): R = R(q_cv)
+///     (see above), t the optical centre. KITTI's world is its first camera's frame; quatcam
+///     writes the scene's world instead (no re-basing on the first pose). No comments, no
+///     times: KITTI's readers take exactly 12 numbers a line.
+///   times_txt: one line per frame, its time in seconds.
+struct KittiPoses {
+  std::string poses_txt;
+  std::string times_txt;
+};
+KittiPoses to_kitti(const PoseSequence& sequence);
 
 /// transforms.json as instant-ngp and nerfstudio read it:
 ///   {"camera_angle_x", "camera_angle_y", "fl_x", "fl_y", "cx", "cy", "w", "h",

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -10,10 +11,13 @@
 #include <set>
 
 #include "math/rotation.h"
+#include "scene/detail/model_keys.h"
 #include "scene/detail/motion.h"
 #include "scene/detail/parse.h"
+#include "scene/detail/figure_elements.h"
 #include "scene/detail/yaml_reader.h"
 #include "scene/primitives.h"
+#include "scene/detail/diagram_parse.h"
 
 namespace quatcam::scene {
 namespace {
@@ -38,7 +42,8 @@ double positive(const Value& v, std::string_view what) {
 }
 
 void parse_render(const Value& value, RenderSettings& out) {
-  const Map map(value, "render", {"width", "height", "samples", "background", "fps", "duration"});
+  const Map map(value, "render", {"width", "height", "samples", "background", "fps", "duration",
+                                  "scale", "dpi"});
   if (auto v = map.find("width")) {
     out.width = parse_size(*v, "width");
     out.width_loc = v->loc();
@@ -68,6 +73,36 @@ void parse_render(const Value& value, RenderSettings& out) {
                           out.fps, kMaxFrames));
     }
   }
+  if (map.has("scale") && map.has("dpi")) {
+    map.get("dpi").fail("render has both scale and dpi; expected one of them");
+  }
+  std::optional<Value> scale_value;
+  if (auto v = map.find("scale")) {
+    const int scale = v->as_int("scale");
+    if (scale < 1 || scale > kMaxScale) v->fail(fmt::format("scale must be an integer within 1…{}, got {}", kMaxScale, scale));
+    out.scale = scale;
+    out.dpi = kNominalDpi * scale;
+    scale_value = *v;
+  }
+  if (auto v = map.find("dpi")) {
+    const double dpi = positive(*v, "dpi");
+    if (dpi > kNominalDpi * kMaxScale) {
+      v->fail(fmt::format("dpi {} exceeds {} ({} x the nominal {} dpi of width and height)", dpi,
+                          kNominalDpi * kMaxScale, kMaxScale, kNominalDpi));
+    }
+    out.scale = dpi / kNominalDpi;
+    out.dpi = dpi;
+    scale_value = *v;
+  }
+  if (scale_value) {
+    out.scale_loc = scale_value->loc();
+    const int w = scaled_side(out.width, out.scale);
+    const int h = scaled_side(out.height, out.scale);
+    if (w > render::kMaxImageSide || h > render::kMaxImageSide) {
+      scale_value->fail(fmt::format("{}x{} at scale {} gives {}x{}, beyond the limit of {} pixels per side",
+                                    out.width, out.height, out.scale, w, h, render::kMaxImageSide));
+    }
+  }
 }
 
 math::Pose parse_placement(const Map& map) {
@@ -82,13 +117,17 @@ struct PendingNames {
   std::optional<detail::TargetName> camera_target;
   std::vector<std::optional<detail::TargetName>> object_targets;
   std::vector<std::optional<detail::TargetName>> parents;
+  std::vector<std::optional<detail::PendingAnimation>> animations;  ///< one per object
+  std::optional<detail::PendingModelCamera> model_camera;
 };
 
 void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& out,
                   PendingNames& pending) {
   const Map map(value, "camera",
                 {"fov_y_deg", "intrinsics", "near", "far", "position", "orientation", "keyframes",
-                 "interpolation", "euler_order", "constant_speed", "target", "up", "orbit"});
+                 "interpolation", "euler_order", "constant_speed", "target", "up", "orbit",
+                 "trajectory", "from_model", "name", "projection", "ortho_height"});
+  pending.model_camera = detail::parse_model_camera_key(map);
   if (map.has("fov_y_deg") && map.has("intrinsics")) {
     map.get("intrinsics").fail("camera has both fov_y_deg and intrinsics; expected one of them");
   }
@@ -106,6 +145,22 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
     intrinsics.cy = k.require("cy").as_double("cy");
     out.intrinsics = intrinsics;
   }
+  if (auto v = map.find("projection")) {
+    const std::string name = v->as_string("projection");
+    if (name == "orthographic") {
+      out.projection = render::Projection::orthographic;
+    } else if (name != "perspective") {
+      v->fail(fmt::format("projection must be perspective or orthographic, got '{}'", name));
+    }
+  }
+  if (out.projection == render::Projection::orthographic) {
+    for (const char* key : {"fov_y_deg", "intrinsics"}) {
+      if (map.has(key)) map.get(key).fail(fmt::format("an orthographic camera takes ortho_height, not {}", key));
+    }
+    out.ortho_height_m = positive(map.require("ortho_height"), "ortho_height");
+  } else if (auto v = map.find("ortho_height")) {
+    v->fail("ortho_height needs projection: orthographic");
+  }
   if (!out.fov_y_deg && !out.intrinsics) out.fov_y_deg = kDefaultFovYDeg;
   if (auto v = map.find("near")) out.near_m = positive(*v, "near");
   if (auto v = map.find("far")) out.far_m = positive(*v, "far");
@@ -115,7 +170,8 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
     where.fail(fmt::format("far ({}) must be greater than near ({})", out.far_m, out.near_m));
   }
   out.world_from_camera = parse_placement(map);
-  out.motion = detail::parse_motion(map, out.world_from_camera, render.duration_s, pending.camera_target);
+  out.motion = detail::parse_motion(map, out.world_from_camera, render.duration_s, pending.camera_target,
+                                    TrajectoryRole::camera);
 }
 
 std::optional<Primitive> primitive_named(std::string_view name) {
@@ -134,12 +190,13 @@ float unit_interval(const Value& v, std::string_view what) {
 }
 
 MaterialOverride parse_material(const Value& value) {
-  const Map map(value, "material", {"color", "roughness", "metallic", "unlit"});
+  const Map map(value, "material", {"color", "roughness", "metallic", "unlit", "opacity"});
   MaterialOverride m;
   if (auto v = map.find("color")) m.base_color = detail::parse_color(*v, "color");
   if (auto v = map.find("roughness")) m.roughness = unit_interval(*v, "roughness");
   if (auto v = map.find("metallic")) m.metallic = unit_interval(*v, "metallic");
   if (auto v = map.find("unlit")) m.unlit = v->as_bool("unlit");
+  if (auto v = map.find("opacity")) m.opacity = unit_interval(*v, "opacity");
   return m;
 }
 
@@ -148,15 +205,33 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
   const Map map(value, "object",
                 {"name", "model", "primitive", "position", "orientation", "scale", "material",
                  "parent", "keyframes", "interpolation", "euler_order", "constant_speed", "target",
-                 "up", "orbit"});
+                 "up", "orbit", "trajectory", "label", "ghost", "animation",
+                 // diagram shapes (scene/diagram.h)
+                 "arrow", "arc", "torus", "sphere", "cylinder", "cone", "plane", "grid", "tube",
+                 "polyline", "points", "frustum", "triad", "trace"});
   ObjectSpec object;
   object.loc = value.loc();
-  if (map.has("model") == map.has("primitive")) {
-    value.fail(map.has("model") ? "object has both model and primitive; expected one of them"
-                                : "object needs a model (a file) or a primitive (cube, sphere, "
-                                  "cylinder, cone, plane)");
+  const std::optional<std::string> shape_key = detail::diagram_key(map);
+  if (shape_key && (map.has("model") || map.has("primitive"))) {
+    map.get(*shape_key).fail(fmt::format("object has both {} and {}; expected one of them",
+                                         map.has("model") ? "model" : "primitive", *shape_key));
   }
-  if (auto v = map.find("model")) {
+  if (!shape_key && map.has("model") == map.has("primitive")) {
+    value.fail(map.has("model") ? "object has both model and primitive; expected one of them"
+                                : "object needs a model (a file), a primitive (cube, sphere, "
+                                  "cylinder, cone, plane) or a diagram shape (arrow, arc, torus, "
+                                  "sphere, cylinder, cone, plane, grid, tube, polyline, points, "
+                                  "frustum, triad, trace)");
+  }
+  if (shape_key) {
+    object.source = detail::parse_diagram(map.get(*shape_key), *shape_key, render);
+    if (*shape_key == "trace") {
+      // A trace is drawn in world coordinates: a placement of its own would move the path.
+      for (const char* key : {"position", "orientation", "scale", "parent", "keyframes", "target", "orbit", "trajectory"}) {
+        if (map.has(key)) map.get(key).fail(fmt::format("a trace is drawn in world coordinates; it takes no {}", key));
+      }
+    }
+  } else if (auto v = map.find("model")) {
     const std::string path = v->as_string("model");
     if (path.empty()) v->fail("model path is empty");
     object.source = dir / path;
@@ -184,11 +259,19 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
     }
   }
   if (auto v = map.find("material")) object.material = parse_material(*v);
+  if (auto v = map.find("label")) {
+    object.labels = detail::parse_object_labels(*v);
+    const auto* diagram = std::get_if<DiagramSource>(&object.source);
+    // A trace's tube exists only once the scene is read; it has a start, middle and end.
+    if (!(diagram && diagram->trace)) detail::check_label_anchors(object.labels, diagram ? &diagram->shape : nullptr);
+  }
+  if (auto v = map.find("ghost")) object.ghost = detail::parse_ghost(*v);
   pending.object_targets.emplace_back();
   object.motion = detail::parse_motion(map, object.world_from_object, render.duration_s,
-                                       pending.object_targets.back());
+                                       pending.object_targets.back(), TrajectoryRole::object);
   pending.parents.emplace_back();
   if (auto v = map.find("parent")) pending.parents.back() = detail::TargetName{v->as_string("parent"), *v};
+  pending.animations.push_back(detail::parse_animation_key(map));
   return object;
 }
 
@@ -242,11 +325,20 @@ std::shared_ptr<const render::Mesh> primitive_mesh(Primitive p) {
   throw PreconditionError("primitive_mesh", "unknown primitive");
 }
 
+/// The material of a diagram shape before the object's `material:`: white for a triad (its
+/// colours are vertex colours), else the primitives' grey.
+render::Material diagram_material(const DiagramSource& d) {
+  render::Material m;
+  if (std::holds_alternative<Triad>(d.shape)) m.base_color = Eigen::Vector3f::Ones();
+  return m;
+}
+
 render::Material apply(const MaterialOverride& o, render::Material m) {
   if (o.base_color) m.base_color = *o.base_color;
   if (o.roughness) m.roughness = *o.roughness;
   if (o.metallic) m.metallic = *o.metallic;
   if (o.unlit) m.unlit = *o.unlit;
+  if (o.opacity) m.opacity = *o.opacity;
   return m;
 }
 
@@ -320,9 +412,16 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
     throw InputError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
                      fmt::format("malformed YAML/JSON: {}", e.msg));
   }
+  return detail::parse_scene_node(root, file);
+}
+
+Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& file) {
+  const std::string file_name = file.string();
+  // Figure-level `diagrams:` become ordinary objects and labels (scene/detail/figure_elements.h).
+  detail::expand_diagrams(root, file_name);
   const Value doc(root, &file_name);
   if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "scene file is empty; expected a mapping with render, camera, objects, lights");
-  const Map map(doc, "the scene", {"render", "camera", "objects", "lights"});
+  const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "labels"});
 
   Scene scene;
   scene.file = file;
@@ -351,6 +450,9 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
     }
   }
   resolve_names(scene, pending);
+  detail::resolve_model_keys(scene, pending.animations, pending.model_camera);
+  detail::finish_diagrams(scene);
+  if (auto v = map.find("labels")) scene.labels = detail::parse_world_labels(*v);
   if (auto v = map.find("lights")) {
     const std::vector<Value> items = v->as_sequence("lights");
     if (items.size() > static_cast<std::size_t>(render::kMaxLights)) {
@@ -406,6 +508,7 @@ FramePoses poses_at(const Scene& scene, double t_s) {
     const ObjectSpec& object = scene.objects[i];
     local[i] = local_pose(object.motion, object.world_from_object, t_s);
     poses.scale.push_back(object.motion.scale ? object.motion.scale->at(t_s) : object.scale);
+    poses.animation_t_s.push_back(detail::object_animation_time(scene, i, t_s));
   }
   // Final world poses in dependency order: a parent's final pose (after its own target) places
   // its children, and a target is the final position of the object it names. The scene was
@@ -427,7 +530,8 @@ FramePoses poses_at(const Scene& scene, double t_s) {
   for (std::size_t i = 0; i < n; ++i) poses.world_from_object.push_back(final_pose(i, final_pose));
 
   const Motion& cam = scene.camera.motion;
-  poses.world_from_camera = local_pose(cam, scene.camera.world_from_camera, t_s);
+  poses.world_from_camera = scene.camera.from_model ? detail::model_camera_pose(scene, poses)
+                                                    : local_pose(cam, scene.camera.world_from_camera, t_s);
   if (cam.target) {
     const Eigen::Vector3d point = cam.target->point ? *cam.target->point : poses.world_from_object[*cam.target->object].translation;
     poses.world_from_camera.rotation = look_at_target(*cam.target, poses.world_from_camera.translation, point, t_s);
@@ -441,6 +545,7 @@ bool is_animated(const Scene& scene) {
   for (const ObjectSpec& o : scene.objects) {
     if (moves(o.motion)) return true;
   }
+  if (detail::last_animation_s(scene).value_or(0.0) > 0.0) return true;  // a model animation plays
   return false;
 }
 
@@ -457,9 +562,18 @@ anim::Timeline timeline(const Scene& scene) {
     };
     consider(scene.camera.motion);
     for (const ObjectSpec& o : scene.objects) consider(o.motion);
+    // Model animations count with their length in scene time, duration / speed (once, looped or not).
+    if (const auto a = detail::last_animation_s(scene)) {
+      last = any ? std::max(last, *a) : *a;
+      any = true;
+    }
     if (any && last > 0.0) duration = last;
   }
   return anim::make_timeline(scene.render.fps, duration);
+}
+
+int scaled_side(int side, double scale) {
+  return std::max(1, static_cast<int>(std::lround(side * scale)));
 }
 
 render::Intrinsics camera_intrinsics(const Scene& scene, int width, int height) {
@@ -509,20 +623,41 @@ render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, in
   list.camera.intrinsics = camera_intrinsics(scene, width, height);
   list.camera.near_m = scene.camera.near_m;
   list.camera.far_m = scene.camera.far_m;
+  list.camera.projection = scene.camera.projection;
+  list.camera.ortho_height_m = scene.camera.ortho_height_m;
+  list.pixel_scale = static_cast<float>(scene.render.scale);
   list.background = scene.render.background;
   list.transparent_background = scene.render.transparent;
   list.lights = scene.lights.empty() ? default_light_rig(poses.world_from_camera) : scene.lights;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& object = scene.objects[i];
     const Eigen::Affine3d world_from_object = poses.world_from_object[i].isometry() * Eigen::Scaling(poses.scale[i]);
-    if (const auto* primitive = std::get_if<Primitive>(&object.source)) {
-      list.items.push_back({primitive_mesh(*primitive), world_from_object, apply(object.material, render::Material{})});
-    } else {
-      const Model& model = *scene.models.at(std::get<std::filesystem::path>(object.source));
-      for (const ModelPart& part : model.parts) {
-        list.items.push_back({part.mesh, world_from_object * part.model_from_mesh, apply(object.material, part.material)});
+    // An object with a ghost is drawn at its ghost poses only (scene/diagram.h, Ghost).
+    const std::vector<GhostPose> placements =
+        object.ghost ? object.ghost_poses : std::vector<GhostPose>{GhostPose{world_from_object, 1.0f}};
+    for (const GhostPose& at : placements) {
+      auto faded = [&](render::Material m) {
+        m.opacity *= at.opacity;
+        return m;
+      };
+      if (const auto* primitive = std::get_if<Primitive>(&object.source)) {
+        list.items.push_back({primitive_mesh(*primitive), at.world_from_object, faded(apply(object.material, render::Material{}))});
+      } else if (const auto* diagram = std::get_if<DiagramSource>(&object.source)) {
+        list.items.push_back({diagram->mesh, at.world_from_object, faded(apply(object.material, diagram_material(*diagram)))});
+      } else {
+        const Model& model = *scene.models.at(std::get<std::filesystem::path>(object.source));
+        // The parts placed by the model's nodes at the object's animation time (rest without one).
+        const std::vector<Eigen::Affine3d> model_from_mesh = detail::object_part_transforms(scene, i, poses);
+        for (std::size_t p = 0; p < model.parts.size(); ++p) {
+          const ModelPart& part = model.parts[p];
+          list.items.push_back({part.mesh, at.world_from_object * model_from_mesh[p], faded(apply(object.material, part.material))});
+        }
       }
     }
+    detail::append_object_labels(object, placements.back().world_from_object, list.labels);
+  }
+  for (const LabelSpec& label : scene.labels) {
+    list.labels.push_back(detail::to_render_label(label, std::get<Eigen::Vector3d>(label.at)));
   }
   return list;
 }

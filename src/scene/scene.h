@@ -16,6 +16,7 @@
 #include "math/error.h"
 #include "math/pose.h"
 #include "render/draw_list.h"
+#include "scene/diagram.h"
 #include "scene/model.h"
 
 namespace quatcam::scene {
@@ -37,7 +38,24 @@ struct RenderSettings {
   double fps = kDefaultFps;
   std::optional<double> duration_s;  ///< absent: a static scene renders one frame
   SourceLoc width_loc, height_loc, samples_loc;  ///< for limits checked later (GL_MAX_SAMPLES)
+  /// Output scale for print (`render.scale: N`, an integer 1…8, or `render.dpi: D`, which gives
+  /// scale D / kNominalDpi): the image is scaled_side(width, scale) x scaled_side(height, scale)
+  /// pixels showing the same framing, every pixel size (labels) times scale. 1 by default.
+  double scale = 1.0;
+  /// The resolution recorded in the PNG (pHYs): `render.dpi`, or kNominalDpi x `render.scale`;
+  /// absent when neither is given (no pHYs chunk).
+  std::optional<double> dpi;
+  SourceLoc scale_loc;  ///< where scale or dpi is given
 };
+
+/// The resolution that render.width x render.height stand for: 96 dpi (CSS pixels), so a
+/// `dpi: 300` render prints at the same size as the scale-1 image shown at 96 dpi.
+inline constexpr double kNominalDpi = 96.0;
+/// Largest render.scale / --scale (and dpi / kNominalDpi).
+inline constexpr int kMaxScale = 8;
+
+/// A side of the scaled image: round(side x scale) (halves away from zero), at least 1.
+int scaled_side(int side, double scale);
 
 /// How something moves, from `keyframes:` (or an `orbit:`) and `target:`. A channel without a
 /// track keeps the rest value of the spec (its `position`, `orientation`, `scale`).
@@ -57,6 +75,20 @@ struct Motion {
   std::optional<double> last_key_s;  ///< time of the last key of any channel, if any
 };
 
+/// `camera: {from_model: OBJECT, name: CAMERA}` — the scene camera is a camera stored in the
+/// model of an object. Its pose at t is the object's world pose (scale included) times the
+/// camera node's animated model transform (Model::cameras[camera].node, played with the
+/// object's `animation`), with the scale removed (a camera pose is rigid); its vertical field of
+/// view, near and far come from the model camera (CameraSpec::fov_y_deg, near_m, far_m are set
+/// from it when read). The image size stays render.width x render.height: the model camera's
+/// aspect is reported by `quatcam info` but not imposed, and fov_y is kept (so a wider image
+/// shows more to the sides, never less vertically).
+struct CameraFromModel {
+  std::size_t object = 0;  ///< index into Scene::objects (an object with a model)
+  std::size_t camera = 0;  ///< index into Model::cameras of that object's model
+  SourceLoc loc;           ///< where `from_model` is given
+};
+
 /// `camera:` — intrinsics and pose.
 struct CameraSpec {
   std::optional<double> fov_y_deg;              ///< exactly one of fov_y_deg and intrinsics
@@ -65,6 +97,11 @@ struct CameraSpec {
   double far_m = 100.0;
   math::Pose world_from_camera;  ///< rest pose: OpenGL camera frame (looks along -Z) to world
   Motion motion;
+  /// `projection: perspective` (default) or `orthographic`, which needs `ortho_height` (metres
+  /// of world shown vertically; render::Camera) and takes neither fov_y_deg nor intrinsics.
+  render::Projection projection = render::Projection::perspective;
+  double ortho_height_m = 2.0;
+  std::optional<CameraFromModel> from_model;  ///< set: the pose comes from the model, not motion
 };
 
 enum class Primitive { cube, sphere, cylinder, cone, plane };
@@ -75,19 +112,36 @@ struct MaterialOverride {
   std::optional<float> roughness;
   std::optional<float> metallic;
   std::optional<bool> unlit;
+  std::optional<float> opacity;  ///< `opacity` in [0, 1] (render::Material::opacity)
+};
+
+/// `animation:` of an object — which of its model's animations plays, and how. The model's
+/// animation time at scene time t is a = speed t; with loop, a wraps into [0, duration)
+/// (a = a - duration floor(a / duration)); without loop a is clamped to [0, duration] (the
+/// first pose holds before, the last after). See scene/model_animation.h for the sampling.
+struct ObjectAnimation {
+  std::size_t index = 0;  ///< into Model::animations of the object's model
+  double speed = 1.0;     ///< animation seconds per scene second; positive
+  bool loop = false;
+  SourceLoc loc;          ///< where `animation` is given
 };
 
 /// One entry of `objects:`.
 struct ObjectSpec {
   std::string name;
-  std::variant<std::filesystem::path, Primitive> source;  ///< model file (resolved) or primitive
+  /// model file (resolved), primitive, or a diagram shape (scene/diagram.h)
+  std::variant<std::filesystem::path, Primitive, DiagramSource> source;
   math::Pose world_from_object;  ///< rest pose (relative to the parent's frame when parented)
   Eigen::Vector3d scale{1.0, 1.0, 1.0};  ///< rest scale (not inherited by children)
   Motion motion;
   std::optional<std::size_t> parent;  ///< `parent: NAME`, index into Scene::objects
   MaterialOverride material;
+  std::optional<ObjectAnimation> animation;  ///< models only
   SourceLoc loc;        ///< where the object's entry starts
   SourceLoc model_loc;  ///< where its model path is given (models only)
+  std::vector<LabelSpec> labels;  ///< `label:` (one or a list), attached to the object
+  std::optional<Ghost> ghost;     ///< `ghost:`
+  std::vector<GhostPose> ghost_poses;  ///< the ghost's poses, computed when the scene is loaded
 };
 
 /// A loaded scene: the document plus every model it names, imported once.
@@ -98,6 +152,7 @@ struct Scene {
   std::vector<ObjectSpec> objects;
   std::vector<render::Light> lights;  ///< empty: the default rig (see default_light_rig)
   std::map<std::filesystem::path, std::shared_ptr<const Model>> models;
+  std::vector<LabelSpec> labels;  ///< top-level `labels:`, anchors in world coordinates
 };
 
 /// Reads, checks and loads a scene file and its models. Throws InputError with
@@ -117,6 +172,9 @@ struct FramePoses {
   math::Pose world_from_camera;
   std::vector<math::Pose> world_from_object;  ///< one per Scene::objects entry
   std::vector<Eigen::Vector3d> scale;         ///< one per Scene::objects entry
+  /// One per Scene::objects entry: the model animation time (seconds, after speed and loop)
+  /// of an object with `animation`, else nullopt.
+  std::vector<std::optional<double>> animation_t_s;
 };
 FramePoses poses_at(const Scene& scene, double t_s);
 

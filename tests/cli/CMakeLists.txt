@@ -23,3 +23,48 @@ endforeach()
 # The quaternion calculator (`quatcam quat ...`).
 add_test(NAME cli.quat COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/quat_cli_test.sh" "$<TARGET_FILE:quatcam>")
 set_tests_properties(cli.quat PROPERTIES LABELS cli)
+
+# Diagram shapes, labels and ghosts (scene/diagram.h): located errors and a render of each shape.
+foreach(case IN ITEMS errors shapes_render flythrough_figure_renders)
+  add_test(NAME cli.diagram.${case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/diagram_cli_test.sh" "$<TARGET_FILE:quatcam>" ${case}
+                   "${PROJECT_SOURCE_DIR}/assets")
+  set_tests_properties(cli.diagram.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# Recorded trajectories in (`trajectory:`) and `quatcam poses --format kitti`: round trips.
+foreach(case IN ITEMS tum_round_trip kitti_round_trip colmap_round_trip malformed_trajectory_line)
+  add_test(NAME cli.trajectory.${case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/trajectory_cli_test.sh" "$<TARGET_FILE:quatcam>" ${case})
+  set_tests_properties(cli.trajectory.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# `render --video` (ffmpeg, checked with ffprobe) and `render MODEL` (auto-framing, turntable,
+# the model's camera and animation).
+foreach(case IN ITEMS render_video_readable_by_ffprobe render_no_frames_leaves_no_pngs
+                      render_video_without_ffmpeg_says_how_to_install_it
+                      render_video_refuses_bad_names_and_sizes render_model_auto_frames_it
+                      render_model_turntable render_model_camera_and_animation
+                      render_model_options_refused_for_scene_files)
+  add_test(NAME cli.${case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/render_video_model_cli_test.sh" "$<TARGET_FILE:quatcam>"
+                   ${case} "${QUATCAM_ASSIMP_MODELS_DIR}" "${QUATCAM_GLMARK2_MODELS_DIR}"
+                   "${PROJECT_SOURCE_DIR}/tests/data")
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# Figures (`quatcam figure`): grid composition, the convention card, located errors.
+foreach(case IN ITEMS composes_views_in_a_grid card_of_scene_and_pose_files errors_are_located)
+  add_test(NAME cli.figure.${case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/figure_cli_test.sh" "$<TARGET_FILE:quatcam>" ${case}
+                   "${PROJECT_SOURCE_DIR}/assets")
+  set_tests_properties(cli.figure.${case} PROPERTIES LABELS cli)
+endforeach()
+
+# Print output (`render --scale`, render.scale / render.dpi, the PNG's pHYs chunk).
+foreach(case IN ITEMS scale_renders_the_same_framing_bigger dpi_sets_scale_and_phys scale_errors)
+  add_test(NAME cli.print.${case}
+           COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/print_cli_test.sh" "$<TARGET_FILE:quatcam>" ${case}
+                   "${PROJECT_SOURCE_DIR}/tests/data")
+  set_tests_properties(cli.print.${case} PROPERTIES LABELS cli)
+endforeach()

@@ -43,3 +43,52 @@ quatcam_add_golden_test(models.bunny SCENE "${assets}/golden/models/bunny.yaml"
 quatcam_add_golden_test(transparent.rgba SCENE "${assets}/golden/transparent/rgba.yaml"
                         GOLDEN "${goldens}/transparent/rgba.png"
                         THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+
+# The teaching figures of assets/figures/ (README "Figures"): two single scenes rendered with
+# `quatcam render` and the figure files composed by `quatcam figure`. Thin lines and text make
+# more edge pixels than the solid models above: 1 % may differ beyond 8 levels.
+foreach(figure rodrigues convention_card)
+  quatcam_add_golden_test(figures.${figure} SCENE "${assets}/figures/${figure}.yaml"
+                          GOLDEN "${goldens}/figures/${figure}.png"
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.01)
+endforeach()
+foreach(figure gimbal_lock slerp noncommutativity axis_angle)
+  quatcam_add_golden_test(figures.${figure} FIGURE "${assets}/figures/${figure}.figure.yaml"
+                          GOLDEN "${goldens}/figures/${figure}.png"
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.01)
+endforeach()
+# Figure 5, the camera fly-through (scene/diagram.h: frustum ghosts at the keyframes, the
+# path as a trace): the dense bunny's edges plus thin frustum bars and text, so 1.5 % may differ.
+quatcam_add_golden_test(figures.flythrough SCENE "${assets}/figures/flythrough.yaml"
+                        GOLDEN "${goldens}/figures/flythrough.png"
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.015)
+
+# A model file rendered directly (`quatcam render MODEL`, scene/model_scene.h): the spider of
+# assimp-testmodels (200 units across, off the origin) auto-framed, and frame 3 of an 8-frame
+# turntable around the coloured cubes (1282 units across). Thin legs make many edge pixels in
+# the spider: 1.5 % may differ; the cubes' flat faces: 0.5 %.
+set(testmodels "${QUATCAM_ASSIMP_MODELS_DIR}")
+quatcam_add_golden_test(model_render.auto_framed_spider SCENE "${testmodels}/OBJ/spider.obj"
+                        GOLDEN "${goldens}/model_render/auto_framed_spider.png"
+                        ARGS --width 320 --height 240
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.015)
+quatcam_add_golden_test(model_render.turntable_cubes_frame_3 SCENE "${testmodels}/3DS/cubes_with_alpha.3DS"
+                        FRAME 3 GOLDEN "${goldens}/model_render/turntable_cubes_frame_3.png"
+                        ARGS --width 320 --height 240 --turntable 8
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+
+# Model animations (scene/model_animation.h). The Collada chain of 64 nested boxes at t = 0,
+# 1.5 and 3 s: each box is a child of the one before, so a child that did not follow its parent
+# or a wrong key time would move dozens of boxes. The boxes cover only ~1 % of the image, so
+# the share that may differ is smaller than elsewhere: 0.3 % (their anti-aliased edges).
+foreach(frame 0 36 72)
+  quatcam_add_golden_test(animation.nested_boxes_frame_${frame}
+                          SCENE "${assets}/golden/animation/nested_boxes.yaml" FRAME ${frame}
+                          GOLDEN "${goldens}/animation/nested_boxes_frame_${frame}.png"
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.003)
+endforeach()
+# Our glTF seen through its own animated camera at t = 1 s (fov, camera placement and the
+# LINEAR/STEP/CUBICSPLINE rotations all show). Large flat triangles: 0.5 %.
+quatcam_add_golden_test(animation.gltf_camera_frame_24 SCENE "${assets}/golden/animation/gltf_camera.yaml"
+                        FRAME 24 GOLDEN "${goldens}/animation/gltf_camera_frame_24.png"
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)

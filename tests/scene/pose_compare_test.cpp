@@ -154,9 +154,10 @@ TEST(PoseCompare, CountAndTimeMismatchFail) {
 TEST(PoseCompare, BadFilesAreInputErrorsNamingWhere) {
   expect_input_error([] { parse_camera_path("# header\n0 1 2 3 0 0 0\n", "p.tum"); }, 2, 1,
                      "8 numbers", "p.tum");
-  expect_input_error([] { parse_camera_path("0 1 2 x 0 0 0 1\n", "p.tum"); }, 1, 1,
+  // The column of the offending field (the number; for a quaternion, its first part qx).
+  expect_input_error([] { parse_camera_path("0 1 2 x 0 0 0 1\n", "p.tum"); }, 1, 7,
                      "'x' is not a number", "p.tum");
-  expect_input_error([] { parse_camera_path("0 1 2 3 0 0 0 2\n", "p.tum"); }, 1, 1, "norm",
+  expect_input_error([] { parse_camera_path("0 1 2 3 0 0 0 2\n", "p.tum"); }, 1, 9, "norm",
                      "p.tum");
   expect_input_error(
       [] { parse_camera_path("{\"frames\": [{\"frame\": 0, \"time\": 0}]}", "p.json"); }, 0, 0,

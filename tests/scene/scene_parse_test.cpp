@@ -382,8 +382,8 @@ TEST(SceneError, FarOffUnknownKeyListsTheExpectedKeys) {
       3, 5,
       "unknown key 'frobnicate' in object (expected one of: name, model, primitive, position, "
       "orientation, scale, material, parent, keyframes, interpolation, euler_order, "
-      "constant_speed, target, up, orbit)");
-  expect_scene_error("banana: 1\n", 1, 1, "(expected one of: render, camera, objects, lights)");
+      "constant_speed, target, up, orbit, ");  // later issues append keys
+  expect_scene_error("banana: 1\n", 1, 1, "(expected one of: render, camera, objects, lights");
 }
 
 TEST(SceneError, DuplicateKeyIsAnError) {
@@ -467,7 +467,8 @@ TEST(SceneError, NearBeyondTheDefaultFarIsAnError) {
 
 TEST(SceneError, ObjectWithNeitherOrBothSourcesIsAnError) {
   expect_scene_error("objects:\n  - name: nothing\n", 2, 5,
-                     "object needs a model (a file) or a primitive (cube, sphere, cylinder, cone, plane)");
+                     "object needs a model (a file), a primitive (cube, sphere, cylinder, cone, "
+                     "plane) or a diagram shape (arrow, ");
   expect_scene_error("objects:\n  - {model: a.obj, primitive: cube}\n", 2, 5,
                      "object has both model and primitive; expected one of them");
 }

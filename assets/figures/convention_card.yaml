@@ -1,0 +1,21 @@
+# Figure 7: the convention test card of a camera (also `quatcam figure --card FILE`): its
+# frustum with OpenGL (solid) and OpenCV (thin) axes, the image corners' pixel coordinates
+# (u, v) and the world axes. Change the camera's pose or intrinsics.
+render: {width: 1024, height: 768, samples: 4, background: '#ffffff'}
+camera:
+  fov_y_deg: 40
+  position: [3.6, 3.0, 4.2]
+  orientation: {look_at: [0.2, 0.6, 0.4]}
+lights:
+  - {type: directional, direction: [-1, -2, -1.5], intensity: 2.6}
+  - {type: directional, direction: [1, 0.5, -0.5], intensity: 0.8}
+  - {type: ambient, intensity: 0.5}
+diagrams:
+  - camera_card:
+      position: [0.4, 1.0, 1.6]
+      orientation: {look_at: [0, 0.3, -1]}
+      intrinsics: {fx: 500, fy: 500, cx: 319.5, cy: 239.5}
+      width: 640
+      height: 480
+      depth: 1.0
+      world_axes_at: [1.4, 0.0, 0.9]   # the world axes drawn beside the camera (directions)

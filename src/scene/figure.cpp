@@ -1,0 +1,257 @@
+#include "scene/figure.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+
+#include "anim/timeline.h"
+#include "math/rotation.h"
+#include "scene/detail/figure_elements.h"
+#include "scene/detail/parse.h"
+#include "scene/detail/yaml_reader.h"
+#include "scene/pose_compare.h"
+#include "scene/trajectory.h"
+
+namespace quatcam::scene {
+namespace {
+
+using detail::Map;
+using detail::Value;
+
+std::string read_text(const std::filesystem::path& file, const char* what) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw InputError(SourceLoc{name, 0, 0}, fmt::format("cannot read {}: no such file", what));
+  if (std::filesystem::is_directory(file, ec)) throw InputError(SourceLoc{name, 0, 0}, fmt::format("cannot read {}: it is a directory", what));
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(SourceLoc{name, 0, 0}, fmt::format("cannot read {}: {}", what, std::strerror(errno)));
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+double size_in(const Value& v, const char* what, double lo, double hi) {
+  const double x = v.as_double(what);
+  if (!(x >= lo && x <= hi)) v.fail(fmt::format("{} {} is outside {}…{}", what, x, lo, hi));
+  return x;
+}
+
+/// YAML's merge key, which yaml-cpp does not apply: `<<: *anchor` (or a list of anchors)
+/// in a mapping adds the anchored mapping's keys that the mapping does not give itself, so
+/// the views of one figure share a camera and lights. Applied to the mapping given (a view's
+/// inline scene) and, recursively, to the mappings inside it.
+bool has_merge(const YAML::Node& node) {
+  if (node.IsSequence()) {
+    for (const auto& item : node) if (has_merge(item)) return true;
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if ((kv.first.IsScalar() && kv.first.Scalar() == "<<") || has_merge(kv.second)) return true;
+    }
+  }
+  return false;
+}
+
+YAML::Node with_merges(const YAML::Node& node) {
+  // Untouched where there is nothing to merge, so values keep their file:line:column.
+  if (!has_merge(node)) return node;
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : node) out.push_back(with_merges(item));
+    return out;
+  }
+  if (!node.IsMap()) return node;
+  const YAML::Node merge = node["<<"];
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar() && kv.first.Scalar() == "<<") continue;
+    out[kv.first] = with_merges(kv.second);
+  }
+  if (!merge) return out;
+  std::vector<YAML::Node> sources;
+  if (merge.IsSequence()) for (const auto& m : merge) sources.push_back(m);
+  else sources.push_back(merge);
+  for (const YAML::Node& source : sources) {
+    if (!source.IsMap()) continue;  // the scene parser reports `<<` itself then
+    for (const auto& kv : source) {
+      const std::string key = kv.first.as<std::string>();
+      if (!out[key]) out[key] = YAML::Clone(kv.second);
+    }
+  }
+  if (merge && !out["<<"]) {
+    // a non-mapping merge value stays, so the scene reports the bad key where it is
+    bool all_maps = true;
+    for (const YAML::Node& source : sources) all_maps = all_maps && source.IsMap();
+    if (!all_maps) out["<<"] = merge;
+  }
+  return out;
+}
+
+}  // namespace
+
+Figure parse_figure(const std::string& text, const std::filesystem::path& file) {
+  const std::string file_name = file.string();
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
+                     fmt::format("malformed YAML/JSON: {}", e.msg));
+  }
+  const Value doc(root, &file_name);
+  if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "figure file is empty; expected a mapping with figure and views");
+  const Map map(doc, "the figure file", {"figure", "views", "definitions"});
+  Figure figure;
+  figure.file = file;
+  if (auto f = map.find("figure")) {
+    const Map fm(*f, "figure", {"title", "columns", "gap", "caption_size", "title_size", "background"});
+    if (auto v = fm.find("title")) figure.title = v->as_string("title");
+    if (auto v = fm.find("columns")) {
+      figure.columns = v->as_int("columns");
+      if (figure.columns < 1 || figure.columns > 16) v->fail(fmt::format("columns {} is outside 1…16", figure.columns));
+    }
+    if (auto v = fm.find("gap")) {
+      figure.gap_px = v->as_int("gap");
+      if (figure.gap_px < 0 || figure.gap_px > 1000) v->fail(fmt::format("gap {} is outside 0…1000 pixels", figure.gap_px));
+    }
+    if (auto v = fm.find("caption_size")) figure.caption_size_px = size_in(*v, "caption_size", 4.0, 400.0);
+    if (auto v = fm.find("title_size")) figure.title_size_px = size_in(*v, "title_size", 4.0, 400.0);
+    if (auto v = fm.find("background")) {
+      // parse_color gives linear RGB; the layout works in sRGB bytes.
+      const Eigen::Vector3f lin = detail::parse_color(*v, "background");
+      for (int c = 0; c < 3; ++c) {
+        const float x = lin[c];
+        figure.background_srgb[c] = x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+      }
+    }
+  }
+  const Value views = map.require("views");
+  const std::vector<Value> items = views.as_sequence("views");
+  if (items.empty()) views.fail("views is empty; expected at least one view");
+  const std::filesystem::path dir = file.parent_path();
+  for (const Value& item : items) {
+    const Map vm(item, "view", {"scene", "caption"});
+    FigureView view;
+    view.loc = item.loc();
+    if (auto c = vm.find("caption")) view.caption = c->as_string("caption");
+    const Value scene_value = vm.require("scene");
+    if (scene_value.is_scalar()) {
+      const std::string path = scene_value.as_string("scene");
+      if (path.empty()) scene_value.fail("scene path is empty");
+      view.scene = load_scene(dir / path);
+    } else if (scene_value.is_map()) {
+      // Inline: read in place, so its errors name this file's lines.
+      view.scene = detail::parse_scene_node(with_merges(scene_value.node()), file);
+    } else {
+      scene_value.fail(fmt::format("scene is {}; expected a scene file's path or an inline scene (a mapping)",
+                                   scene_value.describe()));
+    }
+    figure.views.push_back(std::move(view));
+  }
+  return figure;
+}
+
+Figure load_figure(const std::filesystem::path& file) { return parse_figure(read_text(file, "figure file"), file); }
+
+CardCamera read_card_camera(const std::filesystem::path& file, int frame) {
+  const std::string name = file.string();
+  const std::string ext = file.extension().string();
+  CardCamera card;
+  if (frame < 0) throw InputError(fmt::format("--frame {} must not be negative", frame));
+  if (ext == ".yaml" || ext == ".yml") {
+    const Scene scene = load_scene(file);
+    const anim::Timeline tl = timeline(scene);
+    if (frame >= tl.frame_count) {
+      throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the scene's {} frame(s)", frame, tl.frame_count));
+    }
+    const double t_s = anim::frame_time(tl, frame);
+    card.world_from_camera = poses_at(scene, t_s).world_from_camera;
+    card.width = scene.render.width;
+    card.height = scene.render.height;
+    card.intrinsics = camera_intrinsics(scene, card.width, card.height);
+    card.source = fmt::format("{}, frame {} (t = {:g} s)", file.filename().string(), frame, t_s);
+    return card;
+  }
+  card.intrinsics_known = false;
+  card.intrinsics = render::intrinsics_from_fov_y(45.0 * std::numbers::pi / 180.0, card.width, card.height);
+  if (file.filename() == "images.txt") {
+    TrajectoryOptions options;
+    options.format = TrajectoryFormat::colmap;
+    const Trajectory t = read_trajectory(file, options);
+    if (static_cast<std::size_t>(frame) >= t.samples.size()) {
+      throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the file's {} pose(s)", frame, t.samples.size()));
+    }
+    card.world_from_camera = t.samples[static_cast<std::size_t>(frame)].pose;
+    card.source = fmt::format("{} (COLMAP), image {}", file.filename().string(), frame);
+    return card;
+  }
+  const CameraPath path = read_camera_path(file);
+  if (static_cast<std::size_t>(frame) >= path.samples.size()) {
+    throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the file's {} pose(s)", frame, path.samples.size()));
+  }
+  const CameraSample& s = path.samples[static_cast<std::size_t>(frame)];
+  card.world_from_camera = s.world_from_camera;
+  card.source = fmt::format("{} ({}), frame {} (t = {:g} s)", file.filename().string(), path.format, s.frame, s.time_s);
+  return card;
+}
+
+Figure convention_card_figure(const CardCamera& camera) {
+  const Eigen::Quaterniond& q = camera.world_from_camera.rotation;
+  const Eigen::Vector3d c = camera.world_from_camera.translation;
+  const Eigen::Vector3d gl_x = math::rotate(q, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d gl_y = math::rotate(q, Eigen::Vector3d::UnitY());
+  const Eigen::Vector3d gl_z = math::rotate(q, Eigen::Vector3d::UnitZ());
+  constexpr double kDepth = 1.0;  // the frustum is drawn 1 m deep
+  // The viewer: behind, right of and above the camera, looking at the middle of the frustum.
+  const Eigen::Vector3d target = c - 0.45 * kDepth * gl_z;
+  const Eigen::Vector3d eye = target + 3.0 * kDepth * (1.0 * gl_z + 1.1 * gl_x + 0.75 * gl_y).normalized();
+  const auto vec = [](const Eigen::Vector3d& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (int i = 0; i < 3; ++i) n.push_back(v[i]);
+    return n;
+  };
+  YAML::Node root;
+  root["render"]["width"] = 1024;
+  root["render"]["height"] = 768;
+  root["render"]["background"] = "#ffffff";
+  root["camera"]["fov_y_deg"] = 40.0;
+  root["camera"]["near"] = 0.05;
+  root["camera"]["position"] = vec(eye);
+  root["camera"]["orientation"]["look_at"] = vec(target);
+  root["camera"]["orientation"]["up"] = vec(gl_y);
+  YAML::Node card;
+  card["position"] = vec(c);
+  YAML::Node wxyz(YAML::NodeType::Sequence);
+  wxyz.push_back(q.w());
+  wxyz.push_back(q.x());
+  wxyz.push_back(q.y());
+  wxyz.push_back(q.z());
+  card["orientation"]["wxyz"] = wxyz;
+  card["intrinsics"]["fx"] = camera.intrinsics.fx;
+  card["intrinsics"]["fy"] = camera.intrinsics.fy;
+  card["intrinsics"]["cx"] = camera.intrinsics.cx;
+  card["intrinsics"]["cy"] = camera.intrinsics.cy;
+  card["width"] = camera.width;
+  card["height"] = camera.height;
+  card["depth"] = kDepth;
+  // World axes at the origin when it is in the picture, else beside the camera (directions).
+  if (c.norm() > 2.5 * kDepth) card["world_axes_at"] = vec(c - 0.9 * kDepth * gl_x - 0.4 * kDepth * gl_y + 0.3 * kDepth * gl_z);
+  YAML::Node element;
+  element["camera_card"] = card;
+  root["diagrams"].push_back(element);
+  Figure figure;
+  figure.file = "card";
+  figure.columns = 1;
+  figure.title = fmt::format("Camera conventions of {}", camera.source);
+  FigureView view;
+  view.scene = detail::parse_scene_node(root, "card");
+  view.caption = std::string("OpenGL (glTF, quatcam): x right, y up, looks along −z.   OpenCV (COLMAP): x right, "
+                             "y down, looks along +z.   Pixels (u, v): u right, v down, (0, 0) the top-left pixel.") +
+                 (camera.intrinsics_known ? "" : "   The pose file holds no intrinsics: 45° vertical field of view at 640×480 assumed.");
+  figure.views.push_back(std::move(view));
+  return figure;
+}
+
+}  // namespace quatcam::scene
