@@ -18,6 +18,8 @@ PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
   sequence.height = height;
   sequence.fps = timeline.fps;
   sequence.intrinsics = camera_intrinsics(scene, width, height);
+  sequence.projection = scene.camera.projection;
+  sequence.ortho_height_m = scene.camera.ortho_height_m;
   for (int frame = range.begin; frame < range.end; ++frame) {
     const double t_s = anim::frame_time(timeline, frame);
     const FramePoses poses = poses_at(scene, t_s);

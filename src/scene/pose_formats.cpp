@@ -193,6 +193,16 @@ std::string frame_list(const PoseSequence& sequence) {
   return out;
 }
 
+/// nerf and colmap describe pinhole cameras only: an orthographic one is refused, not written
+/// with intrinsics it does not have.
+void refuse_orthographic(const PoseSequence& sequence, std::string_view format) {
+  if (sequence.projection == render::Projection::orthographic) {
+    throw InputError(fmt::format("the camera is orthographic, and the {} format describes "
+                                 "pinhole cameras only; expected --format json, tum or kitti",
+                                 format));
+  }
+}
+
 }  // namespace
 
 std::string to_quatcam_json(const PoseSequence& sequence) {
@@ -204,8 +214,15 @@ std::string to_quatcam_json(const PoseSequence& sequence) {
   out["height"] = sequence.height;
   out["fps"] = sequence.fps;
   const render::Intrinsics& k = sequence.intrinsics;
-  out["intrinsics"] = Json::object(
-      {{"fx", tidy(k.fx)}, {"fy", tidy(k.fy)}, {"cx", tidy(k.cx)}, {"cy", tidy(k.cy)}});
+  const bool orthographic = sequence.projection == render::Projection::orthographic;
+  if (orthographic) {
+    out["projection"] = "orthographic";
+    out["ortho_height_m"] = tidy(sequence.ortho_height_m);
+    out["intrinsics"] = Json::object({{"cx", tidy(k.cx)}, {"cy", tidy(k.cy)}});
+  } else {
+    out["intrinsics"] = Json::object(
+        {{"fx", tidy(k.fx)}, {"fy", tidy(k.fy)}, {"cx", tidy(k.cx)}, {"cy", tidy(k.cy)}});
+  }
   out["conventions"] = Json::object({
       {"quaternion",
        "Hamilton (i^2 = j^2 = k^2 = ijk = -1), active rotation p' = q p conj(q), written as "
@@ -221,9 +238,13 @@ std::string to_quatcam_json(const PoseSequence& sequence) {
        "4x4 homogeneous matrix as rows, [[R, t], [0, 0, 0, 1]]: the columns of R are the "
        "camera's X, Y, Z axes in world coordinates (OpenGL camera frame), t is its position"},
       {"intrinsics",
-       "pixels, OpenCV pixel convention: u right, v down, the centre of the top-left pixel at "
-       "(0, 0); a point (X, Y, Z) of the OpenCV optical frame lands at u = fx X / Z + cx, "
-       "v = fy Y / Z + cy"},
+       orthographic
+           ? "orthographic: pixels, OpenCV pixel convention: u right, v down, the centre of the "
+             "top-left pixel at (0, 0); a point (X, Y, Z) of the OpenCV optical frame lands at "
+             "u = s X + cx, v = s Y + cy with s = height / ortho_height_m pixels per metre"
+           : "pixels, OpenCV pixel convention: u right, v down, the centre of the top-left pixel "
+             "at (0, 0); a point (X, Y, Z) of the OpenCV optical frame lands at u = fx X / Z + "
+             "cx, v = fy Y / Z + cy"},
       {"objects",
        "world_from_object = translate(position) rotate(orientation) scale(scale): scale is "
        "applied first, along the object's own axes"},
@@ -298,6 +319,7 @@ KittiPoses to_kitti(const PoseSequence& sequence) {
 std::string to_nerf_transforms(const PoseSequence& sequence) {
   constexpr std::string_view kFunction = "to_nerf_transforms";
   check_sequence(sequence, kFunction, Names::file_required);
+  refuse_orthographic(sequence, "nerf");
   const render::Intrinsics& k = sequence.intrinsics;
   const double w = sequence.width;
   const double h = sequence.height;
@@ -333,6 +355,7 @@ std::string to_nerf_transforms(const PoseSequence& sequence) {
 
 ColmapModel to_colmap(const PoseSequence& sequence) {
   check_sequence(sequence, "to_colmap", Names::colmap);
+  refuse_orthographic(sequence, "colmap");
   const render::Intrinsics& k = sequence.intrinsics;
   ColmapModel model;
 

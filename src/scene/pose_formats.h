@@ -64,7 +64,12 @@ struct PoseSequence {
   int width = 0;
   int height = 0;
   double fps = 0.0;
-  render::Intrinsics intrinsics;
+  render::Intrinsics intrinsics;  ///< perspective cameras (fx, fy unused when orthographic)
+  /// An orthographic camera (render::Camera) has no pinhole intrinsics: quatcam's json then
+  /// writes "projection": "orthographic" with ortho_height_m and cx, cy; nerf and colmap, which
+  /// only describe pinhole cameras, refuse it (InputError).
+  render::Projection projection = render::Projection::perspective;
+  double ortho_height_m = 0.0;  ///< orthographic only: metres of world shown vertically
   std::vector<FramePose> frames;
 };
 

@@ -639,5 +639,20 @@ TEST(PoseFormats, InvalidUtf8NameIsAPreconditionError) {
   expect_precondition([&] { (void)to_quatcam_json(sequence); }, "not valid UTF-8");
 }
 
+TEST(PoseFormats, OrthographicCameraIsDescribedByJsonAndRefusedByPinholeFormats) {
+  PoseSequence sequence = hand_sequence();
+  sequence.projection = render::Projection::orthographic;
+  sequence.ortho_height_m = 3.5;
+  const Json json = Json::parse(to_quatcam_json(sequence));
+  EXPECT_EQ(json["projection"], "orthographic");
+  EXPECT_DOUBLE_EQ(json["ortho_height_m"].get<double>(), 3.5);
+  EXPECT_FALSE(json["intrinsics"].contains("fx"));  // no pinhole focal length to report
+  EXPECT_TRUE(json["intrinsics"].contains("cx"));
+  EXPECT_NE(json["conventions"]["intrinsics"].get<std::string>().find("height / ortho_height_m"),
+            std::string::npos);
+  EXPECT_THROW(to_nerf_transforms(sequence), InputError);
+  EXPECT_THROW(to_colmap(sequence), InputError);
+  EXPECT_NO_THROW(to_tum(sequence));  // poses only: the projection does not matter
+}
 }  // namespace
 }  // namespace quatcam::scene
