@@ -41,7 +41,8 @@ nlohmann::ordered_json to_json(const scene::ModelInfo& info) {
   for (const auto& c : info.cameras) {
     out["cameras"].push_back({{"name", c.name}, {"fov_y_deg", c.fov_y_deg},
                               {"horizontal_fov_deg", c.horizontal_fov_deg}, {"aspect", c.aspect},
-                              {"near", c.near_m}, {"far", c.far_m}});
+                              {"near", c.near_m},
+                              {"far", c.far_m ? nlohmann::ordered_json(*c.far_m) : nlohmann::ordered_json()}});
   }
   out["lights"] = nlohmann::ordered_json::array();
   for (const auto& l : info.lights) out["lights"].push_back({{"name", l.name}, {"type", l.type}});
@@ -85,8 +86,9 @@ void print_text(const scene::ModelInfo& info) {
   fmt::print("  embedded textures: {}\n", info.embedded_textures);
   fmt::print("  cameras: {}\n", info.cameras.size());
   for (const auto& c : info.cameras) {
-    fmt::print("    '{}': fov_y {:.4g} deg, aspect {:.4g}, near {:.4g}, far {:.4g}\n", c.name,
-               c.fov_y_deg, c.aspect, c.near_m, c.far_m);
+    fmt::print("    '{}': fov_y {:.4g} deg, aspect {:.4g}, near {:.4g}, far {}\n", c.name,
+               c.fov_y_deg, c.aspect, c.near_m,
+               c.far_m ? fmt::format("{:.4g}", *c.far_m) : std::string("none (infinite)"));
   }
   fmt::print("  lights: {}\n", info.lights.size());
   for (const auto& l : info.lights) fmt::print("    '{}': {}\n", l.name, l.type);

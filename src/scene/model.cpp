@@ -444,7 +444,7 @@ ModelInfo inspect_model(const std::filesystem::path& file) {
       camera.fov_y_deg = fixed.fov_y_rad * 180.0 / M_PI;
       camera.horizontal_fov_deg = fixed.aspect > 0.0 ? 2.0 * std::atan(std::tan(0.5 * fixed.fov_y_rad) * fixed.aspect) * 180.0 / M_PI : 0.0;
       camera.near_m = fixed.near_m;
-      camera.far_m = fixed.far_m.value_or(0.0);
+      camera.far_m = fixed.far_m;
     }
   }
   for (std::size_t i = 0; i < info.animations.size() && i < structure.animations.size(); ++i) {

@@ -146,7 +146,7 @@ struct ModelInfo {
     double horizontal_fov_deg = 0.0;
     double aspect = 0.0;
     double near_m = 0.0;
-    double far_m = 0.0;
+    std::optional<double> far_m;  ///< none: the file gives no far plane (glTF infinite projection)
   };
   struct LightInfo {
     std::string name;

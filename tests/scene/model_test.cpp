@@ -183,7 +183,8 @@ TEST(InspectModel, FindsTheCamerasOfAGltf) {
   const ModelInfo::CameraInfo& camera = info.cameras[0];
   EXPECT_NEAR(camera.aspect, 1.0, kFloatTolerance);
   EXPECT_NEAR(camera.near_m, 0.01, kFloatTolerance);
-  EXPECT_NEAR(camera.far_m, 100.0, 100 * kFloatTolerance);
+  ASSERT_TRUE(camera.far_m);
+  EXPECT_NEAR(*camera.far_m, 100.0, 100 * kFloatTolerance);
   // The field of view is what the file says. yfov is read as a float: 1e-5 degrees covers
   // its rounding.
   EXPECT_NEAR(camera.fov_y_deg, 0.7 * 180.0 / std::numbers::pi, 1e-5);

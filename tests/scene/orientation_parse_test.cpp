@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include <numbers>
+#include <ostream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,10 @@ struct Notation {
   std::string name;
   std::string text;
 };
+
+// Test names then show the notation's text, not the struct's bytes (pointers that change from
+// one run to the next).
+void PrintTo(const Notation& n, std::ostream* os) { *os << n.text; }
 
 std::vector<Notation> reference_notations() {
   const Eigen::Quaterniond& q = kReference;
