@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "scene/detail/mesh_builder.h"
 #include "scene/scene.h"
 
 namespace quatcam::scene {
@@ -25,23 +26,12 @@ Vector3d perpendicular(const Vector3d& n) {
   return n.cross(helper).normalized();
 }
 
-struct Builder {
-  std::shared_ptr<render::Mesh> mesh = std::make_shared<render::Mesh>();
-  std::optional<Vector4f> color;  ///< vertex colour of what is added now (triads)
-
+/// The shared mesh builder in world-size doubles; `color` is set for triads.
+struct Builder : detail::MeshBuilder {
+  /// Appends a vertex at `p` with normal n/|n| (normalised in double); returns its index. Hides
+  /// MeshBuilder's float vertex().
   std::uint32_t vertex(const Vector3d& p, const Vector3d& n) {
-    mesh->positions.push_back(p.cast<float>());
-    mesh->normals.push_back(n.normalized().cast<float>());
-    if (color) mesh->colors.push_back(*color);
-    return static_cast<std::uint32_t>(mesh->positions.size() - 1);
-  }
-  void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    mesh->indices.insert(mesh->indices.end(), {a, b, c});
-  }
-  /// Quad a b c d counter-clockwise seen from the front.
-  void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-    triangle(a, b, c);
-    triangle(a, c, d);
+    return add(p.cast<float>(), n.normalized().cast<float>());
   }
 
   /// A flat disc (fan) at `centre` facing `normal`, through the ring points given

@@ -3,27 +3,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "scene/detail/mesh_builder.h"
+
 namespace quatcam::scene {
 namespace {
 
 using Eigen::Vector3f;
 
-struct Builder {
-  std::shared_ptr<render::Mesh> mesh = std::make_shared<render::Mesh>();
-
-  std::uint32_t vertex(const Vector3f& p, const Vector3f& n) {
-    mesh->positions.push_back(p);
-    mesh->normals.push_back(n.normalized());
-    return static_cast<std::uint32_t>(mesh->positions.size() - 1);
-  }
-  void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-    mesh->indices.insert(mesh->indices.end(), {a, b, c});
-  }
-  /// Quad a b c d counter-clockwise seen from the front.
-  void quad(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-    triangle(a, b, c);
-    triangle(a, c, d);
-  }
+struct Builder : detail::MeshBuilder {
   /// A flat disc at height y facing +Y (up) or -Y.
   void disc(float y, float radius, int segments, bool up) {
     const Vector3f n(0.0f, up ? 1.0f : -1.0f, 0.0f);

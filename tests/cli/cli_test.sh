@@ -2,35 +2,9 @@
 # Command-line tests of the real `quatcam` executable. Usage: cli_test.sh QUATCAM CASE
 # Each case is a function below; CTest registers one test per case (tests/cli/CMakeLists.txt).
 set -uo pipefail
-QUATCAM=$1
-CASE=$2
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
 ASSETS=$3
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP" || exit 1
-
-fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
-
-# run ARGS...: runs quatcam, capturing stdout, stderr and the exit code.
-run() {
-  "$QUATCAM" "$@" >out.txt 2>err.txt
-  rc=$?
-}
-
-# expect_error CODE LOCATION_PREFIX MESSAGE_PART OUTDIR: exit code, one error line that starts
-# with "quatcam: error: LOCATION_PREFIX" and contains MESSAGE_PART, and no PNG in OUTDIR.
-expect_error() {
-  local code=$1 where=$2 part=$3 outdir=${4:-}
-  [ "$rc" -eq "$code" ] || fail "exit code $rc, expected $code; stderr: $(cat err.txt)"
-  [ "$(wc -l <err.txt)" -eq 1 ] || fail "expected one line on stderr, got: $(cat err.txt)"
-  grep -q "^quatcam: error: $where" err.txt || fail "stderr does not start with 'quatcam: error: $where': $(cat err.txt)"
-  grep -qF -- "$part" err.txt || fail "stderr lacks '$part': $(cat err.txt)"
-  [ ! -s out.txt ] || fail "stdout should be empty on error, got: $(cat out.txt)"
-  if [ -n "$outdir" ] && [ -d "$outdir" ]; then
-    [ -z "$(find "$outdir" -name '*.png' -o -name '*.tmp*' | head -n 1)" ] || fail "partial output left in $outdir: $(ls -A "$outdir")"
-  fi
-  echo "ok: $(cat err.txt)"
-}
+begin_case "$1" "$2"
 
 # A small valid scene; callers append or replace lines.
 write_scene() {
@@ -44,8 +18,6 @@ objects:
   - {name: box, primitive: cube}
 YAML
 }
-
-png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'; }
 
 case_help() {
   run --help

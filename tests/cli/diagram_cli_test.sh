@@ -2,30 +2,9 @@
 # Command-line tests of diagram shapes, labels and ghosts (scene/diagram.h) with the real
 # `quatcam`. Usage: diagram_cli_test.sh QUATCAM CASE ASSETS
 set -uo pipefail
-QUATCAM=$1
-CASE=$2
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
 ASSETS=$3
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP" || exit 1
-
-fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
-run() {
-  "$QUATCAM" "$@" >out.txt 2>err.txt
-  rc=$?
-}
-# expect_error LOCATION MESSAGE_PART: exit 2, one line "quatcam: error: LOCATION...", no PNG in out/.
-expect_error() {
-  local where=$1 part=$2
-  [ "$rc" -eq 2 ] || fail "exit code $rc, expected 2; stderr: $(cat err.txt)"
-  [ "$(wc -l <err.txt)" -eq 1 ] || fail "expected one line on stderr, got: $(cat err.txt)"
-  grep -q "^quatcam: error: $where" err.txt || fail "stderr does not start with 'quatcam: error: $where': $(cat err.txt)"
-  grep -qF -- "$part" err.txt || fail "stderr lacks '$part': $(cat err.txt)"
-  if [ -d out ]; then
-    [ -z "$(find out -name '*.png' -o -name '*.tmp*' | head -n 1)" ] || fail "partial output left: $(ls -A out)"
-  fi
-  echo "ok: $(cat err.txt)"
-}
+begin_case "$1" "$2"
 
 # scene_with OBJECT_LINES...: a small scene whose objects are the given lines.
 scene_with() {
@@ -40,22 +19,22 @@ scene_with() {
 case_errors() {
   scene_with "  - {name: u, arrow: {from: [0, 0, 0], to: [0, 0, 0]}}"
   run render scene.yaml -o out
-  expect_error "scene.yaml:4:44:" "arrow has zero length (from [0, 0, 0] to [0, 0, 0])"
+  expect_error 2 "scene.yaml:4:44:" "arrow has zero length (from [0, 0, 0] to [0, 0, 0])" out
   scene_with "  - {name: t, arc: {axis: [0, 0, 1], from: [1, 0, 0], angle_dg: 30}}"
   run render scene.yaml -o out
-  expect_error "scene.yaml:4:55:" "unknown key 'angle_dg' in arc (did you mean 'angle_deg'?)"
+  expect_error 2 "scene.yaml:4:55:" "unknown key 'angle_dg' in arc (did you mean 'angle_deg'?)" out
   scene_with "  - {name: p, trace: {object: bunny}}"
   run render scene.yaml -o out
-  expect_error "scene.yaml:4:31:" "trace object 'bunny' names no object"
+  expect_error 2 "scene.yaml:4:31:" "trace object 'bunny' names no object" out
   scene_with "  - {name: g, grid: {size: 1, step: 0.3}}"
   run render scene.yaml -o out
-  expect_error "scene.yaml:4:37:" "not a whole number of steps"
+  expect_error 2 "scene.yaml:4:37:" "not a whole number of steps" out
   scene_with "  - {name: b, primitive: cube, ghost: {count: 0, from: 0, to: 1}}"
   run render scene.yaml -o out
-  expect_error "scene.yaml:4:47:" "count must be within 1…1000, got 0"
+  expect_error 2 "scene.yaml:4:47:" "count must be within 1…1000, got 0" out
   scene_with "  - {name: b, primitive: cube, label: {txt: hello}}"
   run render scene.yaml -o out
-  expect_error "scene.yaml:4:40:" "unknown key 'txt' in label (did you mean 'text'?)"
+  expect_error 2 "scene.yaml:4:40:" "unknown key 'txt' in label (did you mean 'text'?)" out
 }
 
 case_shapes_render() {

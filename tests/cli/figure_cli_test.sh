@@ -2,26 +2,9 @@
 # `quatcam figure`: figure files, the convention card of scene and pose files, located errors.
 # Usage: figure_cli_test.sh QUATCAM CASE ASSETS
 set -uo pipefail
-QUATCAM=$1
-CASE=$2
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
 ASSETS=$3
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP" || exit 1
-
-fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
-run() { "$QUATCAM" "$@" >out.txt 2>err.txt; rc=$?; }
-png_size() { python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print(*struct.unpack('>II', d[16:24]))" "$1"; }
-
-expect_error() {
-  local where=$1 part=$2
-  [ "$rc" -eq 2 ] || fail "exit code $rc, expected 2; stderr: $(cat err.txt)"
-  [ "$(wc -l <err.txt)" -eq 1 ] || fail "expected one line on stderr, got: $(cat err.txt)"
-  grep -q "^quatcam: error: $where" err.txt || fail "stderr does not start with 'quatcam: error: $where': $(cat err.txt)"
-  grep -qF -- "$part" err.txt || fail "stderr lacks '$part': $(cat err.txt)"
-  [ ! -e out.png ] || fail "a PNG was left behind"
-  echo "ok: $(cat err.txt)"
-}
+begin_case "$1" "$2"
 
 write_figure() {
   cat >fig.yaml <<'YAML'
@@ -69,21 +52,21 @@ YAML
   run figure --card traj.txt -o card_tum.png
   [ "$rc" -eq 0 ] || fail "TUM card: exit $rc: $(cat err.txt)"
   run figure --card traj.txt --frame 5 -o out.png
-  expect_error "traj.txt" "frame 5 is beyond"
+  expect_error 2 "traj.txt" "frame 5 is beyond" out.png
 }
 
 case_errors_are_located() {
   write_figure
   sed -i 's/columns: 2/columns: 0/' fig.yaml
   run figure fig.yaml -o out.png
-  expect_error "fig.yaml:1:" "columns 0 is outside"
+  expect_error 2 "fig.yaml:1:" "columns 0 is outside" out.png
   printf 'views:\n  - {scene: {diagrams: [{gimbal: {angles_deg: [1, 2]}}]}}\n' >bad.yaml
   run figure bad.yaml -o out.png
-  expect_error "bad.yaml:2:" "sequence of 3"
+  expect_error 2 "bad.yaml:2:" "sequence of 3" out.png
   run figure -o out.png
-  expect_error "" "exactly one of"
+  expect_error 2 "" "exactly one of" out.png
   run figure missing.yaml -o out.png
-  expect_error "missing.yaml" "no such file"
+  expect_error 2 "missing.yaml" "no such file" out.png
 }
 
 "case_$CASE"

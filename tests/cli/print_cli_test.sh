@@ -2,19 +2,10 @@
 # Print output of `quatcam render`: --scale, render.scale, render.dpi and the PNG's pHYs chunk.
 # Usage: print_cli_test.sh QUATCAM CASE TEST_DATA_DIR
 set -uo pipefail
-QUATCAM=$1
-CASE=$2
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
 DATA=$3
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP" || exit 1
+begin_case "$1" "$2"
 
-fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
-run() {
-  "$QUATCAM" "$@" >out.txt 2>err.txt
-  rc=$?
-}
-png_size() { od -An -tu1 -j16 -N8 "$1" | awk '{printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'; }
 # Pixels per metre (x) of the pHYs chunk, or "none".
 png_ppm() {
   local at
@@ -58,13 +49,10 @@ case_dpi_sets_scale_and_phys() {
 case_scale_errors() {
   cp "$DATA/render/print_figure.yaml" scene.yaml
   run render scene.yaml -o e --scale 9
-  [ "$rc" -eq 2 ] || fail "--scale 9: exit $rc"
-  grep -qF "quatcam: error: --scale 9 is outside 1…8" err.txt || fail "--scale 9: $(cat err.txt)"
-  [ ! -e e/frame_0000.png ] || fail "partial output"
+  expect_error 2 "--scale 9 " "is outside 1…8" e
   sed 's/samples: 4,/samples: 4, scale: 2, dpi: 300,/' scene.yaml >both.yaml
   run render both.yaml -o e
-  [ "$rc" -eq 2 ] || fail "scale and dpi: exit $rc"
-  grep -qE "^quatcam: error: both.yaml:3:[0-9]+: render has both scale and dpi" err.txt || fail "both: $(cat err.txt)"
+  expect_error 2 "both.yaml:3:[0-9][0-9]*: " "render has both scale and dpi" e
 }
 
 "case_$CASE"

@@ -4,17 +4,8 @@
 # first failure.
 set -uo pipefail
 QUATCAM=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")  # absolute: the cases run in a temporary folder
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP" || exit 1
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-
-# run ARGS...: runs `quatcam quat ARGS...`, capturing stdout, stderr and the exit code.
-run() {
-  "$QUATCAM" quat "$@" >out.txt 2>err.txt
-  rc=$?
-}
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # enter_temp_dir, fail, run, expect_error
+enter_temp_dir
 
 # expect_ok TEXT...: exit 0, nothing on stderr, stdout contains every TEXT (fixed strings).
 expect_ok() {
@@ -24,18 +15,6 @@ expect_ok() {
     grep -qF -- "$part" out.txt || fail "stdout lacks '$part': $(cat out.txt)"
   done
   echo "ok: $(head -n 1 out.txt | cut -c1-100)"
-}
-
-# expect_error TEXT...: exit 2, stdout empty, one stderr line "quatcam: error: ..." with every TEXT.
-expect_error() {
-  [ "$rc" -eq 2 ] || fail "exit code $rc, expected 2; stdout: $(cat out.txt) stderr: $(cat err.txt)"
-  [ ! -s out.txt ] || fail "stdout should be empty on error, got: $(cat out.txt)"
-  [ "$(wc -l <err.txt)" -eq 1 ] || fail "expected one line on stderr, got: $(cat err.txt)"
-  grep -q '^quatcam: error: ' err.txt || fail "stderr does not start with 'quatcam: error: ': $(cat err.txt)"
-  for part in "$@"; do
-    grep -qF -- "$part" err.txt || fail "stderr lacks '$part': $(cat err.txt)"
-  done
-  echo "ok: $(cat err.txt)"
 }
 
 # json_number KEY: the first number after "KEY": in out.txt (one JSON object).
@@ -48,119 +27,121 @@ expect_near() {
 }
 
 # ---- the written form and show ----------------------------------------------------------------
-run show 0.7071+0.7071k
+run quat show 0.7071+0.7071k
 expect_ok "quaternion   0.7071 + 0i + 0j + 0.7071k" "wxyz         [0.7071, 0, 0, 0.7071]" \
   "xyzw         [0, 0, 0.7071, 0.7071]" "rotation     of q/|q|" "axis-angle   90 deg about [0, 0, 1]" \
   "euler ZYX    [90, 0, 0] deg" "M(q)         [0.7071, 0, 0, -0.7071]"
 
 # The IMU reading of the course (ROS order x, y, z, w): roll 77.859°, pitch −3.3225°, yaw 0.2748°.
-run show 'xyzw:[-0.628151834011, 0.0210457909852, -0.0200814530253, -0.777546823025]' --json
+run quat show 'xyzw:[-0.628151834011, 0.0210457909852, -0.0200814530253, -0.777546823025]' --json
 expect_ok '"unit":true' '"order":"ZYX"' '"gimbal_lock":false' '"angles_deg":[0.2748316302380'
 expect_near "$(json_number angle_deg)" 77.92697775465 1e-9
 grep -qF -- '-3.32252925537735' out.txt || fail "pitch missing: $(cat out.txt)"
 grep -qF -- '77.858999646155' out.txt || fail "roll missing: $(cat out.txt)"
 
-run show '{w: 1, x: 0, y: 0, z: 0}' --euler zxz --rad
+run quat show '{w: 1, x: 0, y: 0, z: 0}' --euler zxz --rad
 expect_ok "euler zxz    [0, 0, 0] rad  (gimbal lock" "axis-angle   0 rad about [1, 0, 0]"
 
 # ---- algebra --------------------------------------------------------------------------------
-run mul i j
+run quat mul i j
 expect_ok "0 + 0i + 0j + 1k" "norm: 1"
-run mul i j k
+run quat mul i j k
 expect_ok "-1 + 0i + 0j + 0k"
-run mul j i --json
+run quat mul j i --json
 expect_ok '{"result":{"w":0.0,"x":0.0,"y":0.0,"z":-1.0},"norm":1.0}'
-run conj -0.5+0.5i-0.5j+0.5k
+run quat conj -0.5+0.5i-0.5j+0.5k
 expect_ok "-0.5 - 0.5i + 0.5j - 0.5k"
-run inv 2 --json
+run quat inv 2 --json
 expect_ok '"w":0.5'
-run exp '{w: 0, x: 3.141592653589793, y: 0, z: 0}' --json
+run quat exp '{w: 0, x: 3.141592653589793, y: 0, z: 0}' --json
 expect_near "$(json_number w)" -1 1e-15
-run log -1 --json
+run quat log -1 --json
 expect_ok '"x":3.141592653589793'
-run pow k 0.5 --json
+run quat pow k 0.5 --json
 expect_near "$(json_number w)" 0.7071067811865476 1e-15
 expect_near "$(json_number z)" 0.7071067811865476 1e-15
 
 # JSON output reads back as input.
-run conj 'wxyz:[0.5, 0.5, 0.5, 0.5]' --json
+run quat conj 'wxyz:[0.5, 0.5, 0.5, 0.5]' --json
 json=$(grep -o '{"w":[^}]*}' out.txt)
-run show "$json"
+run quat show "$json"
 expect_ok "quaternion   0.5 - 0.5i - 0.5j - 0.5k" "norm         1 (unit)"
 
 # ---- rotations ---------------------------------------------------------------------------------
-run rotate '{axis: [0, 0, 1], angle_deg: 90}' 1 0 0 --json
+run quat rotate '{axis: [0, 0, 1], angle_deg: 90}' 1 0 0 --json
 expect_ok '"vector":['
 expect_near "$(grep -o '\[[^]]*\]' out.txt | cut -d, -f2)" 1 1e-15
-run rotate 0.7071+0.7071k 1 0 0 --normalize --json
+run quat rotate 0.7071+0.7071k 1 0 0 --normalize --json
 expect_ok '"vector":['
 expect_near "$(grep -o '\[[^]]*\]' out.txt | cut -d, -f2)" 1 1e-15
-run slerp 1 k 0.5 --json
+run quat slerp 1 k 0.5 --json
 expect_near "$(json_number w)" 0.7071067811865476 1e-15
 expect_near "$(json_number z)" 0.7071067811865476 1e-15
 # −q of the 90° turn about z: the same rotation, so the shorter arc gives +45° about z.
-run slerp 1 'wxyz:[-0.7071067811865476, 0, 0, -0.7071067811865476]' 0.5 --json
+run quat slerp 1 'wxyz:[-0.7071067811865476, 0, 0, -0.7071067811865476]' 0.5 --json
 expect_near "$(json_number w)" 0.9238795325112867 1e-15
 expect_near "$(json_number z)" 0.3826834323650898 1e-15
-run squad 1 1 k k 0.5 --json
+run quat squad 1 1 k k 0.5 --json
 expect_near "$(json_number z)" 0.7071067811865476 1e-12
-run dist i -i
+run quat dist i -i
 expect_ok "0 deg"
-run dist 1 '{axis: [1, 1, 0], angle_deg: 120}'
+run quat dist 1 '{axis: [1, 1, 0], angle_deg: 120}'
 expect_ok "deg"
 expect_near "$(cut -d' ' -f1 out.txt)" 120 1e-12
 
 # ---- conversions ------------------------------------------------------------------------------
-run from-euler ZYX 90 0 0 --json
+run quat from-euler ZYX 90 0 0 --json
 expect_near "$(json_number z)" 0.7071067811865476 1e-15
-run from-euler ZYX 10 90 5
+run quat from-euler ZYX 10 90 5
 expect_ok "(gimbal lock: the first and third axes coincide" "euler ZYX    [5"
-run from-euler zyx 45 60 30 --json   # SciPy's documentation example: xyzw 0.39190384 0.36042341 0.43967974 0.72331741
+run quat from-euler zyx 45 60 30 --json   # SciPy's documentation example: xyzw 0.39190384 0.36042341 0.43967974 0.72331741
 expect_near "$(json_number x)" 0.39190384 1e-8
 expect_near "$(json_number w)" 0.72331741 1e-8
-run from-axis-angle 0 0 5 1.5707963267948966 --rad --json
+run quat from-axis-angle 0 0 5 1.5707963267948966 --rad --json
 expect_near "$(json_number z)" 0.7071067811865476 1e-15
-run from-matrix '[[1, 0, 0], [0, 0, -1], [0, 1, 0]]' --json
+run quat from-matrix '[[1, 0, 0], [0, 0, -1], [0, 1, 0]]' --json
 expect_near "$(json_number x)" 0.7071067811865476 1e-15
-run from-matrix -1 0 0 0 -1 0 0 0 1 --json   # 180° about z: w = 0, z = 1
+run quat from-matrix -1 0 0 0 -1 0 0 0 1 --json   # 180° about z: w = 0, z = 1
 expect_near "$(json_number z)" 1 1e-15
 
 # ---- bad input: one line, exit 2 --------------------------------------------------------------
-run rotate 0.7071+0.7071k 1 0 0
-expect_error "argument Q: quaternion wxyz(0.7071, 0, 0, 0.7071) has norm 0.9999904" "pass --normalize"
-run show 0.5+x
-expect_error "argument Q: cannot read quaternion '0.5+x': expected a number, or i, j, k (column 5)"
-run rotate 0 1 0 0
-expect_error "argument Q: quaternion wxyz(0, 0, 0, 0) is zero"
-run dist 1 0 --normalize
-expect_error "argument Q2: quaternion wxyz(0, 0, 0, 0) is zero"
-run pow 1 abc
-expect_error "argument T: cannot read number 'abc'"
-run pow 0 -1
-expect_error "argument Q: quaternion wxyz(0, 0, 0, 0) is zero; 0^-1 is undefined"
-run inv 0
-expect_error "has no inverse"
-run log 0
-expect_error "log 0 is undefined"
-run slerp 1 -1 0.5 --long-way
-expect_error "--long-way from q to -q has no defined arc"
-run from-matrix '[[1, 0, 0], [0, 1, 0], [0, 0, -1]]'
-expect_error "the matrix is not a rotation" "determinant +1"
-run from-euler ZZY 1 2 3
-expect_error "argument ORDER: cannot read Euler order 'ZZY'"
-run from-axis-angle 0 0 0 90
-expect_error "the axis (0, 0, 0) is zero"
-run show '{w: 1, x: 0, y: 0}'
-expect_error "'z' is missing"
-run rotate 1 1 0
-expect_error "quat rotate Q VX VY VZ takes 4 arguments, got 3"
-run mul i
-expect_error "at least 2 quaternions"
-run show
-expect_error "quat show needs Q"
-run show 1 --euler XYZW
-expect_error "argument --euler: cannot read Euler order 'XYZW'"
-run frobnicate
+run quat rotate 0.7071+0.7071k 1 0 0
+expect_error 2 "" "argument Q: quaternion wxyz(0.7071, 0, 0, 0.7071) has norm 0.9999904"
+grep -qF -- "pass --normalize" err.txt || fail "stderr lacks 'pass --normalize': $(cat err.txt)"
+run quat show 0.5+x
+expect_error 2 "" "argument Q: cannot read quaternion '0.5+x': expected a number, or i, j, k (column 5)"
+run quat rotate 0 1 0 0
+expect_error 2 "" "argument Q: quaternion wxyz(0, 0, 0, 0) is zero"
+run quat dist 1 0 --normalize
+expect_error 2 "" "argument Q2: quaternion wxyz(0, 0, 0, 0) is zero"
+run quat pow 1 abc
+expect_error 2 "" "argument T: cannot read number 'abc'"
+run quat pow 0 -1
+expect_error 2 "" "argument Q: quaternion wxyz(0, 0, 0, 0) is zero; 0^-1 is undefined"
+run quat inv 0
+expect_error 2 "" "has no inverse"
+run quat log 0
+expect_error 2 "" "log 0 is undefined"
+run quat slerp 1 -1 0.5 --long-way
+expect_error 2 "" "--long-way from q to -q has no defined arc"
+run quat from-matrix '[[1, 0, 0], [0, 1, 0], [0, 0, -1]]'
+expect_error 2 "" "the matrix is not a rotation"
+grep -qF -- "determinant +1" err.txt || fail "stderr lacks 'determinant +1': $(cat err.txt)"
+run quat from-euler ZZY 1 2 3
+expect_error 2 "" "argument ORDER: cannot read Euler order 'ZZY'"
+run quat from-axis-angle 0 0 0 90
+expect_error 2 "" "the axis (0, 0, 0) is zero"
+run quat show '{w: 1, x: 0, y: 0}'
+expect_error 2 "" "'z' is missing"
+run quat rotate 1 1 0
+expect_error 2 "" "quat rotate Q VX VY VZ takes 4 arguments, got 3"
+run quat mul i
+expect_error 2 "" "at least 2 quaternions"
+run quat show
+expect_error 2 "" "quat show needs Q"
+run quat show 1 --euler XYZW
+expect_error 2 "" "argument --euler: cannot read Euler order 'XYZW'"
+run quat frobnicate
 [ "$rc" -eq 2 ] || fail "unknown subcommand: exit code $rc, expected 2"
 echo "ok: unknown subcommand exits 2"
 

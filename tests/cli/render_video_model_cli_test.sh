@@ -3,34 +3,11 @@
 # model file directly (auto-framing, --turntable, --camera, --animation).
 # Usage: render_video_model_cli_test.sh QUATCAM CASE ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
-QUATCAM=$1
-CASE=$2
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
 ASSIMP_MODELS=$3
 GLMARK2_MODELS=$4
 TEST_DATA=$5
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP" || exit 1
-
-fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
-
-run() {
-  "$QUATCAM" "$@" >out.txt 2>err.txt
-  rc=$?
-}
-
-# expect_error CODE MESSAGE_PART [OUTDIR]: exit code, one error line containing MESSAGE_PART,
-# nothing on stdout, and OUTDIR not created.
-expect_error() {
-  local code=$1 part=$2 outdir=${3:-}
-  [ "$rc" -eq "$code" ] || fail "exit code $rc, expected $code; stderr: $(cat err.txt)"
-  [ "$(wc -l <err.txt)" -eq 1 ] || fail "expected one line on stderr, got: $(cat err.txt)"
-  grep -q "^quatcam: error: " err.txt || fail "stderr does not start with 'quatcam: error: ': $(cat err.txt)"
-  grep -qF -- "$part" err.txt || fail "stderr lacks '$part': $(cat err.txt)"
-  [ ! -s out.txt ] || fail "stdout should be empty on error, got: $(cat out.txt)"
-  if [ -n "$outdir" ]; then [ ! -e "$outdir" ] || fail "$outdir was created: $(ls -A "$outdir")"; fi
-  echo "ok: $(cat err.txt)"
-}
+begin_case "$1" "$2"
 
 # A half-second animated scene at 24 fps: 12 frames of a turning cube.
 write_moving_scene() {
@@ -85,30 +62,36 @@ case_render_no_frames_leaves_no_pngs() {
   [ "$(cat out.txt | tr '\n' ' ')" = "out/clip.mp4 out/poses.json " ] || fail "stdout: $(cat out.txt)"
   [ "$(probe out/clip.mp4)" = "h264,64,48,24/1,12" ] || fail "mp4: $(probe out/clip.mp4)"
   run render scene.yaml -o out2 --no-frames
-  expect_error 2 "--no-frames requires --video" out2
+  expect_error 2 "" "--no-frames requires --video"
+  expect_absent out2
 }
 
 case_render_video_without_ffmpeg_says_how_to_install_it() {
   write_moving_scene
   QUATCAM_FFMPEG=/nonexistent/ffmpeg run render scene.yaml -o out --video clip.mp4
-  expect_error 2 "install ffmpeg: sudo apt-get install -y ffmpeg" out
+  expect_error 2 "" "install ffmpeg: sudo apt-get install -y ffmpeg"
+  expect_absent out
   grep -qF "/nonexistent/ffmpeg" err.txt || fail "the path is not named: $(cat err.txt)"
   [ ! -e clip.mp4 ] || fail "a video was written"
   mkdir empty_bin
   PATH="$TMP/empty_bin" run render scene.yaml -o out --video clip.mp4
-  expect_error 2 "which is not on PATH; install ffmpeg: sudo apt-get install -y ffmpeg" out
+  expect_error 2 "" "which is not on PATH; install ffmpeg: sudo apt-get install -y ffmpeg"
+  expect_absent out
 }
 
 case_render_video_refuses_bad_names_and_sizes() {
   write_moving_scene
   run render scene.yaml -o out --video clip.avi
-  expect_error 2 "'clip.avi': unknown video format '.avi'; expected .mp4, .webm or .gif" out
+  expect_error 2 "" "'clip.avi': unknown video format '.avi'; expected .mp4, .webm or .gif"
+  expect_absent out
   run render scene.yaml -o out --video clip.mp4 --width 65
-  expect_error 2 "needs an even width and height; the frames are 65x48" out
+  expect_error 2 "" "needs an even width and height; the frames are 65x48"
+  expect_absent out
   run render scene.yaml -o out --video clip.webm --width 65 --quiet
   [ "$rc" -eq 0 ] || fail "odd-sized webm: exit $rc: $(cat err.txt)"
   run render scene.yaml -o out2 --fps 0
-  expect_error 2 "--fps 0 is outside (0, 1000]" out2
+  expect_error 2 "" "--fps 0 is outside (0, 1000]"
+  expect_absent out2
 }
 
 case_render_model_auto_frames_it() {
@@ -145,13 +128,17 @@ case_render_model_camera_and_animation() {
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
   [ "$(png_count nudge)" -eq 24 ] || fail "$(png_count nudge) frames of 'nudge' (1 s), expected 24"
   run render "$gltf" -o x --camera nope
-  expect_error 2 "--camera 'nope': the model has no camera of that name; its cameras: 'main_cam', 'side_cam'" x
+  expect_error 2 "" "--camera 'nope': the model has no camera of that name; its cameras: 'main_cam', 'side_cam'"
+  expect_absent x
   run render "$gltf" -o x --animation nope
-  expect_error 2 "--animation 'nope': the model has no animation of that name; its animations: 'spin', 'nudge'" x
+  expect_error 2 "" "--animation 'nope': the model has no animation of that name; its animations: 'spin', 'nudge'"
+  expect_absent x
   run render "$gltf" -o x --camera side_cam --turntable 8
-  expect_error 2 "--camera and --turntable both place the camera; give one" x
+  expect_error 2 "" "--camera and --turntable both place the camera; give one"
+  expect_absent x
   run render "$gltf" -o x --turntable 0
-  expect_error 2 "--turntable 0 is outside 1…86400" x
+  expect_error 2 "" "--turntable 0 is outside 1…86400"
+  expect_absent x
 }
 
 case_render_model_options_refused_for_scene_files() {
@@ -159,7 +146,8 @@ case_render_model_options_refused_for_scene_files() {
   for option in "--turntable 8" "--animation walk" "--camera main"; do
     # shellcheck disable=SC2086
     run render scene.yaml -o out $option
-    expect_error 2 "${option%% *} applies to a model file; 'scene.yaml' is a scene file" out
+    expect_error 2 "" "${option%% *} applies to a model file; 'scene.yaml' is a scene file"
+    expect_absent out
   done
   run render "$ASSIMP_MODELS/invalid/empty.obj" -o out
   [ "$rc" -eq 2 ] || fail "empty model: exit $rc"

@@ -5,32 +5,8 @@
 # poses out again; `quatcam compare` then checks every frame to 1e-9 (position, metres) and
 # 1e-9 rad (angle).
 set -uo pipefail
-QUATCAM=$1
-CASE=$2
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-cd "$TMP" || exit 1
-
-fail() { echo "FAIL [$CASE]: $*" >&2; exit 1; }
-
-run() {
-  "$QUATCAM" "$@" >out.txt 2>err.txt
-  rc=$?
-}
-
-# expect_error CODE LOCATION_PREFIX MESSAGE_PART [OUTDIR]: as in cli_test.sh.
-expect_error() {
-  local code=$1 where=$2 part=$3 outdir=${4:-}
-  [ "$rc" -eq "$code" ] || fail "exit code $rc, expected $code; stderr: $(cat err.txt)"
-  [ "$(wc -l <err.txt)" -eq 1 ] || fail "expected one line on stderr, got: $(cat err.txt)"
-  grep -q "^quatcam: error: $where" err.txt || fail "stderr does not start with 'quatcam: error: $where': $(cat err.txt)"
-  grep -qF -- "$part" err.txt || fail "stderr lacks '$part': $(cat err.txt)"
-  [ ! -s out.txt ] || fail "stdout should be empty on error, got: $(cat out.txt)"
-  if [ -n "$outdir" ] && [ -d "$outdir" ]; then
-    [ -z "$(find "$outdir" -name '*.png' -o -name '*.tmp*' | head -n 1)" ] || fail "partial output left in $outdir: $(ls -A "$outdir")"
-  fi
-  echo "ok: $(cat err.txt)"
-}
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
+begin_case "$1" "$2"
 
 # A camera that moves and turns (slerp between keys about a slanted axis), 12 frames at 4 fps.
 write_source_scene() {
