@@ -4,8 +4,10 @@
 render: {width: 1024, height: 768, samples: 4, background: '#ffffff'}
 camera:
   fov_y_deg: 40
-  position: [3.6, 3.0, 4.2]
-  orientation: {look_at: [0.2, 0.6, 0.4]}
+  # Where `quatcam figure --card` puts its viewer for this camera (scene::card_view): behind,
+  # right of and above it, the whole card centred.
+  position: [2.702, 3.162, 2.786]
+  orientation: {look_at: [0.148, 1.080, 1.519], up: [-0.0391, 0.9664, -0.2542]}
 lights:
   - {type: directional, direction: [-1, -2, -1.5], intensity: 2.6}
   - {type: directional, direction: [1, 0.5, -0.5], intensity: 0.8}
@@ -18,4 +20,4 @@ diagrams:
       width: 640
       height: 480
       depth: 1.0
-      world_axes_at: [1.4, 0.0, 0.9]   # the world axes drawn beside the camera (directions)
+      world_axes_at: [-0.653, 1.319, 1.99]   # the world axes drawn beside the camera (directions)

@@ -3,9 +3,9 @@
 # Change axis, v or angle_deg: every arrow, the circle and the arc follow (computed by quatcam).
 render: {width: 800, height: 600, samples: 4, background: '#ffffff'}
 camera:
-  fov_y_deg: 30
-  position: [2.32, 1.76, 2.27]
-  orientation: {look_at: [0, 0, 0.72], up: [0, 0, 1]}
+  fov_y_deg: 24
+  position: [3.52, 2.67, 2.43]
+  orientation: {look_at: [0, 0, 0.82], up: [0, 0, 1]}
 lights:
   - {type: directional, direction: [-1, -1.5, -2], intensity: 2.6}
   - {type: directional, direction: [1, 0.5, -0.5], intensity: 0.8}

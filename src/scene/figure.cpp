@@ -8,12 +8,15 @@
 #include <cstring>
 #include <fstream>
 #include <numbers>
+#include <algorithm>
+#include <vector>
 
 #include "anim/timeline.h"
 #include "math/rotation.h"
 #include "scene/detail/figure_elements.h"
 #include "scene/detail/parse.h"
 #include "scene/detail/yaml_reader.h"
+#include "scene/figures.h"
 #include "scene/pose_compare.h"
 #include "scene/trajectory.h"
 
@@ -197,6 +200,55 @@ CardCamera read_card_camera(const std::filesystem::path& file, int frame) {
   return card;
 }
 
+CardView card_view(const CardCamera& camera, double depth_m, const Eigen::Vector3d& world_axes_at, double fov_y_deg,
+                   double aspect) {
+  const Eigen::Quaterniond& q = camera.world_from_camera.rotation;
+  const Eigen::Vector3d gl_x = math::rotate(q, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d gl_y = math::rotate(q, Eigen::Vector3d::UnitY());
+  const Eigen::Vector3d gl_z = math::rotate(q, Eigen::Vector3d::UnitZ());
+  const CameraCard card = camera_card(camera.world_from_camera, camera.intrinsics, camera.width, camera.height, depth_m);
+  // What the card draws (camera_card element): the frustum's apex and corners, the OpenGL axes
+  // (0.55 depth), the OpenCV ones (1.25 times longer) and the world axes (0.6 depth).
+  std::vector<Eigen::Vector3d> points{card.centre};
+  for (const Eigen::Vector3d& corner : card.corners) points.push_back(corner);
+  for (std::size_t i = 0; i < 3; ++i) {
+    points.push_back(card.centre + 0.55 * depth_m * card.gl_axes[i]);
+    points.push_back(card.centre + 0.6875 * depth_m * card.cv_axes[i]);
+    points.push_back(world_axes_at + 0.6 * depth_m * Eigen::Vector3d::Unit(static_cast<int>(i)));
+  }
+  points.push_back(world_axes_at);
+  // The viewer looks from behind, right of and above the camera, its up the camera's up.
+  const Eigen::Vector3d back = (1.0 * gl_z + 1.1 * gl_x + 0.75 * gl_y).normalized();
+  const Eigen::Vector3d right = gl_y.cross(back).normalized();
+  const Eigen::Vector3d up = back.cross(right);
+  const double tan_y = std::tan(0.5 * fov_y_deg * std::numbers::pi / 180.0), tan_x = aspect * tan_y;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) target += p / static_cast<double>(points.size());
+  double distance = 1.0;
+  // Distance so that every point lies within kFill of the half-width and half-height, then the
+  // target moved to the middle of what is seen; a few rounds settle both.
+  for (int round = 0; round < 4; ++round) {
+    distance = 0.0;
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d d = p - target;
+      const double along = d.dot(back);  // towards the viewer
+      distance = std::max({distance, along + std::abs(d.dot(right)) / (kCardFill * tan_x),
+                           along + std::abs(d.dot(up)) / (kCardFill * tan_y)});
+    }
+    double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d d = p - target;
+      const double depth = distance - d.dot(back);
+      lo_x = std::min(lo_x, d.dot(right) / depth);
+      hi_x = std::max(hi_x, d.dot(right) / depth);
+      lo_y = std::min(lo_y, d.dot(up) / depth);
+      hi_y = std::max(hi_y, d.dot(up) / depth);
+    }
+    target += distance * (0.5 * (lo_x + hi_x) * right + 0.5 * (lo_y + hi_y) * up);
+  }
+  return {target + distance * back, target};
+}
+
 Figure convention_card_figure(const CardCamera& camera) {
   const Eigen::Quaterniond& q = camera.world_from_camera.rotation;
   const Eigen::Vector3d c = camera.world_from_camera.translation;
@@ -204,9 +256,14 @@ Figure convention_card_figure(const CardCamera& camera) {
   const Eigen::Vector3d gl_y = math::rotate(q, Eigen::Vector3d::UnitY());
   const Eigen::Vector3d gl_z = math::rotate(q, Eigen::Vector3d::UnitZ());
   constexpr double kDepth = 1.0;  // the frustum is drawn 1 m deep
-  // The viewer: behind, right of and above the camera, looking at the middle of the frustum.
-  const Eigen::Vector3d target = c - 0.45 * kDepth * gl_z;
-  const Eigen::Vector3d eye = target + 3.0 * kDepth * (1.0 * gl_z + 1.1 * gl_x + 0.75 * gl_y).normalized();
+  // World axes at the origin when it is near enough to be in the picture, else beside the
+  // camera, left of it and a little up, clear of its OpenGL z axis (then they show the world's
+  // directions only).
+  const bool axes_beside = c.norm() > 2.5 * kDepth;
+  const Eigen::Vector3d axes_at =
+      axes_beside ? Eigen::Vector3d(c - 1.1 * kDepth * gl_x + 0.25 * kDepth * gl_y + 0.3 * kDepth * gl_z)
+                  : Eigen::Vector3d::Zero();
+  const CardView viewer = card_view(camera, kDepth, axes_at, kCardFovYDeg, 1024.0 / 768.0);
   const auto vec = [](const Eigen::Vector3d& v) {
     YAML::Node n(YAML::NodeType::Sequence);
     for (int i = 0; i < 3; ++i) n.push_back(v[i]);
@@ -216,10 +273,10 @@ Figure convention_card_figure(const CardCamera& camera) {
   root["render"]["width"] = 1024;
   root["render"]["height"] = 768;
   root["render"]["background"] = "#ffffff";
-  root["camera"]["fov_y_deg"] = 40.0;
+  root["camera"]["fov_y_deg"] = kCardFovYDeg;
   root["camera"]["near"] = 0.05;
-  root["camera"]["position"] = vec(eye);
-  root["camera"]["orientation"]["look_at"] = vec(target);
+  root["camera"]["position"] = vec(viewer.eye);
+  root["camera"]["orientation"]["look_at"] = vec(viewer.target);
   root["camera"]["orientation"]["up"] = vec(gl_y);
   YAML::Node card;
   card["position"] = vec(c);
@@ -236,15 +293,20 @@ Figure convention_card_figure(const CardCamera& camera) {
   card["width"] = camera.width;
   card["height"] = camera.height;
   card["depth"] = kDepth;
-  // World axes at the origin when it is in the picture, else beside the camera (directions).
-  if (c.norm() > 2.5 * kDepth) card["world_axes_at"] = vec(c - 0.9 * kDepth * gl_x - 0.4 * kDepth * gl_y + 0.3 * kDepth * gl_z);
+  if (axes_beside) card["world_axes_at"] = vec(axes_at);
   YAML::Node element;
   element["camera_card"] = card;
   root["diagrams"].push_back(element);
   Figure figure;
   figure.file = "card";
   figure.columns = 1;
-  figure.title = fmt::format("Camera conventions of {}", camera.source);
+  // The source names a file: its _ ^ { } \ are literal, not text markup (image/text.h).
+  std::string source;
+  for (const char ch : camera.source) {
+    if (ch == '_' || ch == '^' || ch == '{' || ch == '}' || ch == '\\') source += '\\';
+    source += ch;
+  }
+  figure.title = fmt::format("Camera conventions of {}", source);
   FigureView view;
   view.scene = detail::parse_scene_node(root, "card");
   view.caption = std::string("OpenGL (glTF, quatcam): x right, y up, looks along −z.   OpenCV (COLMAP): x right, "

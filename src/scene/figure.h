@@ -72,6 +72,24 @@ struct CardCamera {
 /// outside the file's frames.
 CardCamera read_card_camera(const std::filesystem::path& file, int frame);
 
+/// The convention card's viewer: vertical field of view, and the share of the half-width and
+/// half-height of the view the drawing may fill (the rest is margin for its labels).
+inline constexpr double kCardFovYDeg = 40.0;
+inline constexpr double kCardFill = 0.78;
+
+/// Where the convention card's viewer stands (`eye`) and looks (`target`), world coordinates.
+struct CardView {
+  Eigen::Vector3d eye;
+  Eigen::Vector3d target;
+};
+/// The viewer of a card of `camera` drawn depth_m deep with world axes at world_axes_at: it looks
+/// from behind, right of and above the camera (direction gl_z + 1.1 gl_x + 0.75 gl_y), up along
+/// the camera's up, at the middle of what the card draws (frustum, OpenGL and OpenCV axes, world
+/// axes), from the distance at which all of it fills kCardFill of the view (aspect = width /
+/// height) — centred, with a margin for the labels.
+CardView card_view(const CardCamera& camera, double depth_m, const Eigen::Vector3d& world_axes_at, double fov_y_deg,
+                   double aspect);
+
 /// A one-view figure: the convention card of `camera` (figure 7): its frustum with OpenGL and
 /// OpenCV axes, the image corners' (u, v), world axes, seen by a viewer placed behind, right
 /// of and above the camera. The view is 1024 x 768 on white.

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "math/quaternion.h"
@@ -73,6 +74,16 @@ YAML::Node material(const char* color, double opacity = 1.0) {
   m["roughness"] = 0.6;
   if (opacity < 1.0) m["opacity"] = opacity;
   return m;
+}
+
+/// `#rrggbb` mixed with white in sRGB: share 1 gives the colour, 0 white.
+std::string towards_white(const char* hex, double share) {
+  const unsigned long rgb = std::stoul(std::string(hex + 1), nullptr, 16);
+  const auto mix = [&](int shift) {
+    const double c = static_cast<double>((rgb >> shift) & 0xffu);
+    return static_cast<int>(std::lround(255.0 - share * (255.0 - c)));
+  };
+  return fmt::format("#{:02x}{:02x}{:02x}", mix(16), mix(8), mix(0));
 }
 
 /// A label of an object (`label:`), at its shape's default anchor unless `at` is given.
@@ -165,14 +176,18 @@ LabelArgs beyond(const Output& out, LabelArgs a, const Vector3d& p, const Vector
   return std::move(a.at_(p + reach * d.normalized() - frame_origin));
 }
 
-/// The same between two world directions: along the bisector of their screen directions (of
-/// an arrow ending on a circle: its own direction and the circle's outward normal there, so
-/// the label clears both the head and the circle's inside).
-LabelArgs beyond_between(const Output& out, LabelArgs a, const Vector3d& p, const Vector3d& d1, const Vector3d& d2,
-                         double gap_px, double reach) {
-  const auto s1 = screen_dir(out, p, d1), s2 = screen_dir(out, p, d2);
-  if (s1 && s2 && (*s1 + *s2).norm() > 1e-6) return outward(std::move(a.at_(p)), (*s1 + *s2).normalized(), gap_px);
-  return beyond(out, std::move(a), p, d1.normalized() + d2.normalized(), gap_px, reach);
+/// A label at the head of an arrow that ends on a circle (outward `radial` there, circle
+/// `tangent`): along the bisector of the arrow's screen direction and the circle's outward
+/// screen normal, so it clears both the head and the circle's line.
+LabelArgs beyond_on_circle(const Output& out, LabelArgs a, const Vector3d& p, const Vector3d& along,
+                           const Vector3d& radial, const Vector3d& tangent, double gap_px, double reach) {
+  const auto s = screen_dir(out, p, along), r = screen_dir(out, p, radial), t = screen_dir(out, p, tangent);
+  if (s && r && t) {
+    Eigen::Vector2d n(-t->y(), t->x());
+    if (n.dot(*r) < 0.0) n = -n;
+    if ((*s + n).norm() > 1e-6) return outward(std::move(a.at_(p)), (*s + n).normalized(), gap_px);
+  }
+  return beyond(out, std::move(a), p, along.normalized() + radial.normalized(), gap_px, reach);
 }
 
 /// A label beside the middle of the segment a–b, on the side of world direction `side`
@@ -302,7 +317,7 @@ void expand_rodrigues(const Value& value, Output& out) {
   std::vector<Vector3d> circle = arc_points(f.v_parallel, f.unit_axis, f.v_perp, 2.0 * kPi, 96);
   circle.pop_back();  // the last point is the first again; the tube is closed
   add(out, "circle", "tube", tube(circle, 0.4 * shaft, true), material(kColorGuide));
-  // The middle of the turn (v⊥ turned by θ/2): the θ arc and the wedge between v and v_rot.
+  // The middle of the turn (v⊥ turned by θ/2): the wedge between v and v_rot.
   const Vector3d half_turn = math::rodrigues_rotate(f.unit_axis, 0.5 * f.angle_rad, f.v_perp).normalized();
   // v∥ along u, v⊥ from the centre to the tip of v, u × v from the centre.
   const double thin = 0.75 * shaft;
@@ -316,14 +331,14 @@ void expand_rodrigues(const Value& value, Output& out) {
            beside(out, L("v_{⊥}"), f.v_parallel, f.v, -f.u_cross_v, kGap, reach));
   const Vector3d cross_tip = f.v_parallel + f.u_cross_v;
   labelled(add(out, "u_cross_v", "arrow", arrow(f.v_parallel, cross_tip, thin), material(kColorCross)),
-           beyond(out, L("u × v"), cross_tip, f.u_cross_v, kGap, reach));
+           beyond_on_circle(out, L("u × v"), cross_tip, f.u_cross_v, f.u_cross_v, f.unit_axis.cross(f.u_cross_v), kGap, reach));
   // v⊥ turned by θ: the rotated perpendicular part, dashed.
   dashed(out, "v_perp_rot", f.v_parallel, f.v_rot, 7, 0.35 * shaft, kColorGuide);
   // v and v_rot from the origin.
   labelled(add(out, "v", "arrow", arrow(Vector3d::Zero(), f.v, shaft), material(kColorV)),
-           beyond_between(out, L("v"), f.v, f.v, f.v_perp, kGap, reach));
+           beyond_on_circle(out, L("v"), f.v, f.v, f.v_perp, f.u_cross_v, kGap, reach));
   labelled(add(out, "v_rot", "arrow", arrow(Vector3d::Zero(), f.v_rot, shaft), material(kColorVRot)),
-           beyond_between(out, L("v_{rot}"), f.v_rot, f.v_rot, f.v_perp_rot, kGap, reach));
+           beyond_on_circle(out, L("v_{rot}"), f.v_rot, f.v_rot, f.v_perp_rot, f.unit_axis.cross(f.v_perp_rot), kGap, reach));
   // θ: from v⊥ to the turned v⊥ about u, at the circle's centre.
   const double arc_radius = 0.42 * f.circle_radius;
   YAML::Node arc;
@@ -336,8 +351,27 @@ void expand_rodrigues(const Value& value, Output& out) {
   arc["head_length"] = 4.5 * shaft;
   YAML::Node arc_object = add(out, "theta", "arc", arc, material(kColorAngle));
   arc_object["position"] = vec(f.v_parallel);
-  // Outside the arc's middle, in the wedge (the label's `at` is in the arc's frame).
-  labelled(arc_object, beyond(out, L("θ").size_(22), f.v_parallel + arc_radius * half_turn, half_turn, 4.0,
+  // Outside the arc, where it is farthest on screen from the axis line (the axis crosses the
+  // arc's middle when the wedge faces the viewer); its middle without a view.
+  double label_turn = 0.5;
+  if (const auto axis_dir = screen_dir(out, f.v_parallel, f.unit_axis)) {
+    double best = -1.0;
+    for (double fraction : {0.5, 0.3, 0.7, 0.2, 0.8}) {
+      // Not along u × v (a quarter turn), which crosses the arc there.
+      if (std::abs(std::abs(fraction * f.angle_rad) - 0.5 * kPi) < 0.35) continue;
+      const Vector3d r = math::rodrigues_rotate(f.unit_axis, fraction * f.angle_rad, f.v_perp).normalized();
+      const auto side = screen_dir(out, f.v_parallel, r);
+      if (!side) continue;
+      // |sin| of the screen angle between the axis and the way to the label: 1 is clear of it.
+      const double clear = std::abs(axis_dir->x() * side->y() - axis_dir->y() * side->x());
+      if (clear > best + 0.15) {
+        best = clear;
+        label_turn = fraction;
+      }
+    }
+  }
+  const Vector3d label_dir = math::rodrigues_rotate(f.unit_axis, label_turn * f.angle_rad, f.v_perp).normalized();
+  labelled(arc_object, beyond(out, L("θ").size_(22), f.v_parallel + arc_radius * label_dir, label_dir, 5.0,
                               0.25 * f.circle_radius, f.v_parallel));
 }
 
@@ -414,7 +448,11 @@ void expand_gimbal(const Value& value, Output& out) {
     if (labels) {
       const std::string name = names.empty() ? std::string(1, kLetters[ring.pivot_axis]) : names[i];
       const double angle_deg = ring.angle_rad / kDegToRad;
-      axis_object["label"] = label_node(L(fmt::format("{} {}°", name, fixed(angle_deg, 0))).dx(8).dy(8 + 14.0 * static_cast<double>(i)).align_("bottom_left").color_(color));
+      LabelArgs label = L(fmt::format("{} {}°", name, fixed(angle_deg, 0))).dx(8).dy(8 + 14.0 * static_cast<double>(i)).align_("bottom_left").color_(color);
+      // Seen from a fixed camera: beyond the arrow's head along the axis as it lands on screen.
+      const Vector3d tip = reach * ring.pivot_world;
+      if (const auto s = screen_dir(out, tip, ring.pivot_world)) label = outward(label.at_(tip), *s, 8.0);
+      axis_object["label"] = label_node(label);
     }
   }
   if (flag(map, "body", true)) {
@@ -434,7 +472,7 @@ void expand_gimbal(const Value& value, Output& out) {
   }
   if (labels && g.locked) {
     // Said by the math, not typed: the outer and inner pivots are parallel here.
-    add_world_label(out, L("outer ∥ inner axis: gimbal lock").at_(-1.1 * radius * outer).dy(-10).align_("top").color_("#b00020"));
+    add_world_label(out, L("outer ∥ inner axis: gimbal lock").at_(-1.1 * radius * outer).dy(-30).align_("top").color_("#b00020"));
   }
 }
 
@@ -473,7 +511,7 @@ void expand_interpolation(const Value& value, Output& out) {
 
   YAML::Node sphere;
   sphere["radius"] = radius;
-  add(out, "sphere", "sphere", sphere, material(kColorSphere, 0.22));
+  add(out, "sphere", "sphere", sphere, material(kColorSphere, 0.18));
   constexpr int kSamples = 96;
   for (int m : methods) {
     const auto method = static_cast<InterpolationMethod>(m);
@@ -512,7 +550,7 @@ void expand_interpolation(const Value& value, Output& out) {
         YAML::Node ghost;
         ghost["poses"] = poses;
         YAML::Node opacity(YAML::NodeType::Sequence);
-        opacity.push_back(0.25);
+        opacity.push_back(0.35);
         opacity.push_back(1.0);
         ghost["opacity"] = opacity;
         YAML::Node body;
@@ -524,9 +562,15 @@ void expand_interpolation(const Value& value, Output& out) {
         body["material"] = material(kColorBody);
         body["ghost"] = ghost;
         out.objects.push_back(body);
-        YAML::Node axis_object = add(out, "body_axis", "arrow", arrow(Vector3d::Zero(), radius * body_axis, 0.012 * radius),
-                                     material(kMethodColor[m]));
-        axis_object["ghost"] = ghost;
+        // Its body axis at each step, opaque (drawn before the translucent sphere, so none is
+        // hidden behind its surface), from pale to the method's full colour.
+        for (std::size_t k = 0; k < at_steps.size(); ++k) {
+          const double share = 0.3 + 0.7 * static_cast<double>(k) / static_cast<double>(at_steps.size() - 1);
+          const std::string color = towards_white(kMethodColor[m], share);
+          add(out, fmt::format("body_axis{}", k), "arrow",
+              arrow(Vector3d::Zero(), radius * math::rotate(at_steps[k], body_axis), 0.016 * radius),
+              material(color.c_str()));
+        }
       }
     }
   }
@@ -694,7 +738,8 @@ void expand_quaternion_circle(const Value& value, Output& out) {
     arc_object["label"] = label_node(L("θ/2").anchor_("middle").dx(6).align_("left").size_(20));
     add_world_label(out, L(fmt::format("cos θ/2 = {}", fixed(c, 3))).at_(Vector3d(c / 2, 0, 0)).dy(-10).align_("top").color_("#444444"));
     add_world_label(out, L(fmt::format("sin θ/2 = {}", fixed(s, 3))).at_(Vector3d(0, s / 2, 0)).dx(-10).align_("right").color_("#444444"));
-    add_world_label(out, L("−q: the same rotation").at_(minus_q).dx(10).dy(-10).align_("top_left").color_("#444444"));
+    // Below the point and to the left, off the circle's line (which runs on to the lower right).
+    add_world_label(out, L("−q: same rotation").at_(minus_q).dx(-8).dy(-8).align_("top_right").color_("#444444"));
   }
 }
 
@@ -762,19 +807,25 @@ void expand_camera_card(const Value& value, Output& out) {
     YAML::Node gl = add(out, fmt::format("gl{}", i), "arrow",
                         arrow(card.centre, card.centre + axis_len * card.gl_axes[static_cast<std::size_t>(i)], shaft),
                         material(kAxisColor[i]));
-    if (labels) gl["label"] = label_node(L(names_gl[i]).dx(8).dy(4).align_("left").color_(kAxisColor[i]));
+    // Names beyond the heads, along the axes as seen (clear of the heads whichever way they point).
+    const Vector3d gl_tip = card.centre + axis_len * card.gl_axes[static_cast<std::size_t>(i)];
+    if (labels) gl["label"] = label_node(beyond(out, L(names_gl[i]).color_(kAxisColor[i]), gl_tip, card.gl_axes[static_cast<std::size_t>(i)], 8.0, 0.12 * depth));
     if (i == 0) continue;  // OpenCV x is OpenGL x
     // OpenCV axes: the same colours, thinner and longer, pointing the other way for y and z.
     YAML::Node cv = add(out, fmt::format("cv{}", i), "arrow",
                         arrow(card.centre, card.centre + 1.25 * axis_len * card.cv_axes[static_cast<std::size_t>(i)], 0.6 * shaft),
                         material(kAxisColor[i]));
-    if (labels) cv["label"] = label_node(L(names_cv[i]).dx(8).dy(-4).align_("left").color_(kAxisColor[i]));
+    const Vector3d cv_tip = card.centre + 1.25 * axis_len * card.cv_axes[static_cast<std::size_t>(i)];
+    if (labels) cv["label"] = label_node(beyond(out, L(names_cv[i]).color_(kAxisColor[i]), cv_tip, card.cv_axes[static_cast<std::size_t>(i)], 8.0, 0.12 * depth));
   }
   if (labels) {
     const char* aligns[4] = {"bottom_right", "bottom_left", "top_left", "top_right"};
     const double ox[4] = {-6, 6, 6, -6}, oy[4] = {6, 6, -6, -6};
     for (std::size_t i = 0; i < 4; ++i) {
-      add_world_label(out, L(fmt::format("({}, {})", fixed(card.corner_pixels[i].x(), 0), fixed(card.corner_pixels[i].y(), 0))).at_(card.corners[i]).dx(ox[i]).dy(oy[i]).align_(aligns[i]).size_(16).color_("#333333"));
+      LabelArgs corner = L(fmt::format("({}, {})", fixed(card.corner_pixels[i].x(), 0), fixed(card.corner_pixels[i].y(), 0))).at_(card.corners[i]).dx(ox[i]).dy(oy[i]).align_(aligns[i]).size_(16).color_("#333333");
+      // Seen: outward from the image's middle, so it sits off the image plane.
+      if (const auto s = screen_dir(out, card.corners[i], card.corners[i] - card.principal_point)) corner = outward(corner, *s, 6.0);
+      add_world_label(out, corner);
     }
   }
   // u and v along the image from its top-left corner.
@@ -783,8 +834,9 @@ void expand_camera_card(const Value& value, Output& out) {
   YAML::Node ua = add(out, "u", "arrow", arrow(c0, c0 + 0.35 * image_w * card.cv_axes[0], 0.6 * shaft), material("#333333"));
   YAML::Node va = add(out, "v", "arrow", arrow(c0, c0 + 0.35 * image_h * card.cv_axes[1], 0.6 * shaft), material("#333333"));
   if (labels) {
-    ua["label"] = label_node(L("u").dy(6).align_("bottom").size_(18));
-    va["label"] = label_node(L("v").dx(-6).align_("right").size_(18));
+    // Beside the arrows, off the image (they run along its top and left edges).
+    ua["label"] = label_node(beside(out, L("u").size_(18), c0, c0 + 0.35 * image_w * card.cv_axes[0], -card.cv_axes[1], 6.0, 0.05 * depth));
+    va["label"] = label_node(beside(out, L("v").size_(18), c0, c0 + 0.35 * image_h * card.cv_axes[1], -card.cv_axes[0], 6.0, 0.05 * depth));
   }
   if (flag(map, "world_axes", true)) {
     YAML::Node triad;

@@ -3,12 +3,15 @@
 #include "scene/figures.h"
 
 #include "scene/diagram.h"
+#include "scene/figure.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -185,6 +188,44 @@ TEST(CameraCard, CornersProjectBackToTheirPixels) {
   EXPECT_THROW((void)camera_card(pose, k, 640, 480, 0.0), PreconditionError);
 }
 
+TEST(Figures, CardViewFramesTheWholeCardCentred) {
+  CardCamera camera;
+  camera.world_from_camera.translation = Eigen::Vector3d(4, -2, 1.5);
+  camera.world_from_camera.rotation = math::from_euler(seq("ZYX"), Eigen::Vector3d(40, -20, 10) * kDeg);
+  camera.intrinsics = {500, 500, 319.5, 239.5};
+  const Eigen::Vector3d axes_at(3, -1, 1);
+  const double aspect = 1024.0 / 768.0;
+  const CardView view = card_view(camera, 1.0, axes_at, kCardFovYDeg, aspect);
+  const CameraCard card = camera_card(camera.world_from_camera, camera.intrinsics, 640, 480, 1.0);
+  // The viewer's frame, as the scene's look_at with up = the camera's up builds it.
+  const Eigen::Vector3d back = (view.eye - view.target).normalized();
+  const Eigen::Vector3d right = card.gl_axes[1].cross(back).normalized(), up = back.cross(right);
+  const double tan_y = std::tan(0.5 * kCardFovYDeg * kDeg), tan_x = aspect * tan_y;
+  std::vector<Eigen::Vector3d> points{card.centre, axes_at};
+  for (const Eigen::Vector3d& c : card.corners) points.push_back(c);
+  for (int i = 0; i < 3; ++i) {
+    points.push_back(card.centre + 0.55 * card.gl_axes[static_cast<std::size_t>(i)]);
+    points.push_back(card.centre + 1.25 * 0.55 * card.cv_axes[static_cast<std::size_t>(i)]);
+    points.push_back(axes_at + 0.6 * Eigen::Vector3d::Unit(i));
+  }
+  double lo_x = 1e9, hi_x = -1e9, lo_y = 1e9, hi_y = -1e9;
+  for (const Eigen::Vector3d& p : points) {
+    const Eigen::Vector3d d = p - view.eye;
+    const double depth = -d.dot(back);
+    ASSERT_GT(depth, 0.0);
+    const double x = d.dot(right) / (depth * tan_x), y = d.dot(up) / (depth * tan_y);
+    lo_x = std::min(lo_x, x);
+    hi_x = std::max(hi_x, x);
+    lo_y = std::min(lo_y, y);
+    hi_y = std::max(hi_y, y);
+  }
+  // Everything inside the fill share; it reaches it on one side; centred both ways.
+  EXPECT_LE(std::max({-lo_x, hi_x, -lo_y, hi_y}), kCardFill + 0.01);
+  EXPECT_GE(std::max({-lo_x, hi_x, -lo_y, hi_y}), kCardFill - 0.05);
+  EXPECT_NEAR(lo_x + hi_x, 0.0, 0.02);
+  EXPECT_NEAR(lo_y + hi_y, 0.0, 0.02);
+}
+
 }  // namespace
 }  // namespace quatcam::scene
 
@@ -221,6 +262,45 @@ TEST(Diagrams, RodriguesArrowsAreTheMath) {
     const auto& arc = std::get<Arc>(std::get<DiagramSource>(object_named(s, "rodrigues0.theta").source).shape);
     EXPECT_NEAR(arc.angle_rad, angle_deg * kDeg, 1e-12);
   }
+}
+
+const LabelSpec& label_of(const Scene& s, const std::string& name) {
+  const ObjectSpec& o = object_named(s, name);
+  if (o.labels.empty()) {
+    ADD_FAILURE() << name << " has no label";
+    static const LabelSpec none;
+    return none;
+  }
+  return o.labels.front();
+}
+
+TEST(Diagrams, RodriguesLabelsSitBeyondTheHeadsAsSeen) {
+  // Seen from −y: screen x is world x, screen y is world z. v = (1, 0, 0.6) ends on the right
+  // of the circle, v_rot at 180° on its left, u points up.
+  const std::string camera =
+      "camera: {position: [0, -6, 0.5], orientation: {look_at: [0, 0, 0.5], up: [0, 0, 1]}}\n";
+  const Scene s = test::parse(camera + rodrigues_scene(180.0));
+  const LabelSpec& u = label_of(s, "rodrigues0.u");
+  EXPECT_GT(u.offset_px.y(), 0.0f);
+  EXPECT_NEAR(u.offset_px.x(), 0.0f, 1e-3f);
+  EXPECT_EQ(u.align, render::Label::Align::bottom);  // above the head
+  const LabelSpec& v = label_of(s, "rodrigues0.v");
+  EXPECT_GT(v.offset_px.x(), 0.0f);  // right of the head (v and the circle's normal point right)
+  const LabelSpec& v_rot = label_of(s, "rodrigues0.v_rot");
+  EXPECT_LT(v_rot.offset_px.x(), 0.0f);  // left of the head: θ = 180° sends v to the left
+  ASSERT_TRUE(std::holds_alternative<Eigen::Vector3d>(v_rot.at));
+  EXPECT_LE((std::get<Eigen::Vector3d>(v_rot.at) - arrow_tip(s, "rodrigues0.v_rot")).norm(), 1e-9);
+  // v∥ beside the middle of its segment, off the axis sideways.
+  const LabelSpec& v_parallel = label_of(s, "rodrigues0.v_parallel");
+  ASSERT_TRUE(std::holds_alternative<Eigen::Vector3d>(v_parallel.at));
+  EXPECT_LE((std::get<Eigen::Vector3d>(v_parallel.at) - Eigen::Vector3d(0, 0, 0.3)).norm(), 1e-9);
+  EXPECT_GT(std::abs(v_parallel.offset_px.x()), 5.0f);
+  // Without a fixed camera the labels sit beyond the tips in 3D, centred.
+  const Scene plain = test::parse(rodrigues_scene(70.0));
+  const LabelSpec& u_plain = label_of(plain, "rodrigues0.u");
+  ASSERT_TRUE(std::holds_alternative<Eigen::Vector3d>(u_plain.at));
+  EXPECT_GT(std::get<Eigen::Vector3d>(u_plain.at).z(), arrow_tip(plain, "rodrigues0.u").z());
+  EXPECT_EQ(u_plain.align, render::Label::Align::center);
 }
 
 TEST(Diagrams, GimbalRingsFollowTheAngles) {
