@@ -11,7 +11,11 @@ jobs=${QUATCAM_JOBS:-$(nproc)}
 "$root/scripts/setup.sh"
 
 echo "== unit tests under ASan + UBSan (build-asan/)" >&2
-cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DQUATCAM_SANITIZE=ON \
+# -O1 -g1 (line tables: enough for the sanitizers' stack traces) compiles about twice as fast as
+# RelWithDebInfo's -O2 -g (scene.cpp: 21 s against 39 s of CPU) and is the optimisation level
+# the sanitizer documentation recommends.
+cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+      "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DQUATCAM_SANITIZE=ON \
       -DQUATCAM_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$root/build-asan" -j"$jobs" --target math_tests anim_tests image_tests scene_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
