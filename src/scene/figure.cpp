@@ -96,13 +96,7 @@ YAML::Node with_merges(const YAML::Node& node) {
 
 Figure parse_figure(const std::string& text, const std::filesystem::path& file) {
   const std::string file_name = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
-                     fmt::format("malformed YAML/JSON: {}", e.msg));
-  }
+  const YAML::Node root = detail::load_document(text, file_name, "malformed YAML/JSON");
   const Value doc(root, &file_name);
   if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "figure file is empty; expected a mapping with figure and views");
   const Map map(doc, "the figure file", {"figure", "views", "definitions"});

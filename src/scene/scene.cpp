@@ -404,15 +404,8 @@ Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb) {
 }
 
 Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
-  const std::string file_name = file.string();
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& e) {
-    throw InputError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
-                     fmt::format("malformed YAML/JSON: {}", e.msg));
-  }
-  return detail::parse_scene_node(root, file);
+  return detail::parse_scene_node(detail::load_document(text, file.string(), "malformed YAML/JSON"),
+                                  file);
 }
 
 Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& file) {

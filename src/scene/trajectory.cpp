@@ -310,13 +310,7 @@ std::vector<RawSample> read_colmap(std::string_view text, const std::string& fil
 // ---- nerfstudio -------------------------------------------------------------------------------
 
 std::vector<RawSample> read_nerfstudio(std::string_view text, const std::string& file) {
-  YAML::Node doc;
-  try {
-    doc = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    fail_at(at(file, e.mark.line + 1, e.mark.column + 1),
-            fmt::format("not valid JSON: {}", e.msg));
-  }
+  const YAML::Node doc = detail::load_document(std::string(text), file, "not valid JSON");
   const detail::Value root(doc, &file);
   if (!root.is_map()) root.fail("a nerfstudio camera path is a JSON object with \"camera_path\"");
   auto member = [&](const detail::Value& object, const char* key) {

@@ -85,6 +85,17 @@ Eigen::Vector3d Value::as_vec3(std::string_view what) const {
   return {v[0], v[1], v[2]};
 }
 
+YAML::Node load_document(const std::string& text, const std::string& file_name,
+                         std::string_view problem) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp marks count from zero; messages count from one.
+    throw InputError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
+                     fmt::format("{}: {}", problem, e.msg));
+  }
+}
+
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;

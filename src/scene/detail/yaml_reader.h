@@ -79,6 +79,12 @@ class Map {
   std::vector<YAML::Node> value_nodes_;
 };
 
+/// Parses `text` (YAML, or JSON, which YAML reads) as the document of `file_name`. Throws
+/// InputError at the parser's file:line:column: "<problem>: <parser message>" (e.g. problem
+/// "malformed YAML/JSON").
+YAML::Node load_document(const std::string& text, const std::string& file_name,
+                         std::string_view problem);
+
 /// Levenshtein edit distance, for suggestions.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
