@@ -55,11 +55,13 @@ add_custom_command(
 
 configure_file(cmake/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/quatcam_version.h" @ONLY)
 
-# ---- the library: every module but cli -------------------------------------------------------
-file(GLOB QUATCAM_LIB_SOURCES CONFIGURE_DEPENDS
-     "${CMAKE_CURRENT_SOURCE_DIR}/src/math/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/anim/*.cpp"
-     "${CMAKE_CURRENT_SOURCE_DIR}/src/image/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp"
-     "${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.cpp")
+# ---- the library: every module but cli (cmake/QuatcamModules.cmake lists them) ---------------
+include(QuatcamModules)
+set(QUATCAM_LIB_SOURCES "")
+foreach(module IN LISTS QUATCAM_LIBRARY_MODULES)
+  file(GLOB module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp")
+  list(APPEND QUATCAM_LIB_SOURCES ${module_sources})
+endforeach()
 add_library(quatcam_lib STATIC ${QUATCAM_LIB_SOURCES} "${QUATCAM_EMBEDDED_SHADERS}")
 target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
                            PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")

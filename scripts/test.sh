@@ -17,7 +17,7 @@ echo "== unit tests under ASan + UBSan (build-asan/)" >&2
 cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
       "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DQUATCAM_SANITIZE=ON \
       -DQUATCAM_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build "$root/build-asan" -j"$jobs" --target math_tests anim_tests image_tests scene_tests
+cmake --build "$root/build-asan" -j"$jobs" --target unit_tests
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 \
 LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0" \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

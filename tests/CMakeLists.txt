@@ -7,11 +7,19 @@ set(QUATCAM_ASSIMP_MODELS_DIR "/usr/share/assimp/models" CACHE PATH "assimp-test
 set(QUATCAM_GLMARK2_MODELS_DIR "/usr/share/glmark2/models" CACHE PATH "glmark2-data models")
 configure_file(support/test_paths.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/test_paths.h" @ONLY)
 
-# One GoogleTest program per module: tests/<module>/*_test.cpp -> <module>_tests, label LABEL.
-function(quatcam_add_module_tests module label)
+# One GoogleTest program per module of cmake/QuatcamModules.cmake that has tests:
+# tests/<module>/*_test.cpp -> <module>_tests. The render module's tests make GL contexts and
+# carry the label `render`; every other module's are `unit`, and the target `unit_tests` builds
+# all of those (the sanitizer run of scripts/test.sh).
+add_custom_target(unit_tests)
+foreach(module IN LISTS QUATCAM_MODULES)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
   if(NOT sources)
-    return()
+    continue()
+  endif()
+  set(label unit)
+  if(module STREQUAL "render")
+    set(label render)
   endif()
   add_executable(${module}_tests ${sources})
   target_include_directories(${module}_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
@@ -20,18 +28,30 @@ function(quatcam_add_module_tests module label)
                         GTest::gmock fmt::fmt nlohmann_json::nlohmann_json)
   gtest_discover_tests(${module}_tests TEST_PREFIX "${module}." PROPERTIES LABELS "${label}"
                        DISCOVERY_TIMEOUT 60)
-endfunction()
+  if(label STREQUAL "unit")
+    add_dependencies(unit_tests ${module}_tests)
+  endif()
+endforeach()
 
-quatcam_add_module_tests(math unit)
-quatcam_add_module_tests(anim unit)
-quatcam_add_module_tests(image unit)
-quatcam_add_module_tests(scene unit)
-quatcam_add_module_tests(render render)
-
-# Architecture: no module includes a module above it in ../shared/STYLE.md's table.
+# Architecture: no file includes outside its module's row of cmake/QuatcamModules.cmake.
+set(check_includes "${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.cmake")
+set(module_table "${PROJECT_SOURCE_DIR}/cmake/QuatcamModules.cmake")
 add_test(NAME architecture.module_includes
-         COMMAND "${CMAKE_COMMAND}" "-DSRC=${PROJECT_SOURCE_DIR}/src"
-                 -P "${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.cmake")
+         COMMAND "${CMAKE_COMMAND}" "-DSRC=${PROJECT_SOURCE_DIR}/src" "-DMODULES=${module_table}"
+                 -P "${check_includes}")
+# The checker catches what it must: an include upwards (math reaching into scene), another
+# module's detail/ header, and a third-party header outside its owner (yaml-cpp in math).
+foreach(plant IN ITEMS "math/quaternion.cpp=scene/scene.h"
+                       "scene/scene.cpp=diagram/detail/mesh_builder.h"
+                       "math/quaternion.cpp=yaml-cpp/yaml.h")
+  string(MAKE_C_IDENTIFIER "${plant}" plant_name)
+  add_test(NAME architecture.catches_${plant_name}
+           COMMAND "${CMAKE_COMMAND}" "-DSRC=${PROJECT_SOURCE_DIR}/src" "-DMODULES=${module_table}"
+                   "-DPLANT=${plant}" -P "${check_includes}")
+  string(REGEX REPLACE "^.*=" "" planted "${plant}")
+  set_tests_properties(architecture.catches_${plant_name} PROPERTIES LABELS unit
+                       PASS_REGULAR_EXPRESSION "module boundaries broken:.*includes[^\n]*'${planted}'")
+endforeach()
 set_tests_properties(architecture.module_includes PROPERTIES LABELS unit)
 
 add_subdirectory(cli)

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "math/error.h"
+#include "base/error.h"
 
 namespace quatcam::anim {
 

@@ -11,8 +11,8 @@
 #include <system_error>
 #include <utility>
 
+#include "base/error.h"
 #include "math/dual_quaternion.h"
-#include "math/error.h"
 #include "math/interpolation.h"
 #include "math/quaternion.h"
 

@@ -16,13 +16,13 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "cli/commands.h"
 #include "cli/output_folder.h"
-#include "image/compare.h"
+#include "compare/image_compare.h"
+#include "compare/pose_compare.h"
+#include "compare/report.h"
 #include "image/png_io.h"
-#include "image/report.h"
-#include "math/error.h"
-#include "scene/pose_compare.h"
 #include "quatcam_version.h"
 
 namespace quatcam::cli {

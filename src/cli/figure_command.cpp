@@ -9,16 +9,16 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "cli/commands.h"
-#include "image/figure_layout.h"
+#include "figure/figure_file.h"
+#include "figure/layout.h"
 #include "image/png_io.h"
-#include "image/text.h"
-#include "math/error.h"
 #include "quatcam_version.h"
 #include "render/context.h"
 #include "render/renderer.h"
-#include "scene/figure.h"
 #include "scene/scene.h"
+#include "text/font.h"
 
 namespace quatcam::cli {
 namespace {

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "scene/model.h"
+#include "model/model.h"
 
 namespace quatcam::cli {
 namespace {

@@ -7,8 +7,8 @@
 #include <exception>
 #include <string>
 
+#include "base/error.h"
 #include "cli/commands.h"
-#include "math/error.h"
 #include "quatcam_version.h"
 
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "math/error.h"
+#include "base/error.h"
 
 namespace quatcam::cli {
 

@@ -5,12 +5,12 @@
 #include <optional>
 
 #include "anim/timeline.h"
+#include "base/atomic_file.h"
+#include "base/error.h"
 #include "cli/commands.h"
 #include "cli/output_folder.h"
-#include "image/atomic_file.h"
-#include "math/error.h"
-#include "scene/frames.h"
-#include "scene/pose_formats.h"
+#include "poses/pose_formats.h"
+#include "scene/pose_sequence.h"
 #include "scene/scene.h"
 
 namespace quatcam::cli {

@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "base/error.h"
 #include "cli/commands.h"
-#include "math/error.h"
 #include "math/interpolation.h"
 #include "math/quaternion.h"
 #include "math/quaternion_text.h"

@@ -11,19 +11,19 @@
 #include <optional>
 
 #include "anim/timeline.h"
+#include "base/atomic_file.h"
+#include "base/error.h"
 #include "cli/commands.h"
 #include "cli/output_folder.h"
-#include "image/atomic_file.h"
 #include "image/png_io.h"
 #include "image/video_writer.h"
-#include "math/error.h"
 #include "math/quaternion.h"
+#include "poses/pose_formats.h"
 #include "quatcam_version.h"
 #include "render/context.h"
 #include "render/renderer.h"
-#include "scene/frames.h"
 #include "scene/model_scene.h"
-#include "scene/pose_formats.h"
+#include "scene/pose_sequence.h"
 #include "scene/scene.h"
 
 namespace quatcam::cli {

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 
-#include "math/error.h"
+#include "base/error.h"
 
 namespace quatcam::image {
 

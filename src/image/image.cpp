@@ -6,7 +6,7 @@
 #include <limits>
 #include <ostream>
 
-#include "math/error.h"
+#include "base/error.h"
 
 namespace quatcam::image {
 namespace detail {

@@ -15,8 +15,8 @@
 #include <ostream>
 #include <system_error>
 
-#include "image/atomic_file.h"
-#include "math/error.h"
+#include "base/atomic_file.h"
+#include "base/error.h"
 
 // libpng reports errors by longjmp. C++ and longjmp meet safely only where the jump skips no
 // object with a non-trivial destructor, so every libpng call that may fail runs inside one of

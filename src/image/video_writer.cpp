@@ -21,8 +21,8 @@
 #include <system_error>
 #include <utility>
 
-#include "image/atomic_file.h"
-#include "math/error.h"
+#include "base/atomic_file.h"
+#include "base/error.h"
 
 namespace quatcam::image {
 

@@ -26,7 +26,7 @@
 
 #include <string_view>
 
-#include "math/error.h"
+#include "base/error.h"
 #include "math/rotation.h"
 
 namespace quatcam::math {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <utility>
 
-#include "math/error.h"
+#include "base/error.h"
 #include "render/detail/gl.h"
 
 namespace quatcam::render {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "math/error.h"
+#include "base/error.h"
 #include "render/detail/gl.h"
 #include "render/shader_sources.h"
 

@@ -7,10 +7,10 @@
 #include <optional>
 #include <unordered_map>
 
-#include "image/text.h"
-#include "math/error.h"
+#include "base/error.h"
 #include "render/detail/gl.h"
 #include "render/program.h"
+#include "text/font.h"
 
 namespace quatcam::render {
 namespace {
@@ -190,7 +190,7 @@ void check_draw_list(const DrawList& list) {
                        label.text, label.size_px, label.outline_px, label.opacity));
     }
   }
-  if (list.camera.projection == Projection::orthographic && !(list.camera.ortho_height_m > 0.0)) {
+  if (list.camera.projection == camera::Projection::orthographic && !(list.camera.ortho_height_m > 0.0)) {
     fail(fmt::format("orthographic camera: ortho_height_m {} must be positive", list.camera.ortho_height_m));
   }
 }
@@ -319,8 +319,8 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
 
   Program& program = impl_->mesh_program;
   glUseProgram(program.id());
-  const Camera& camera = draw_list.camera;
-  const Eigen::Matrix4d clip_from_camera_m = clip_from_camera(camera, size.width, size.height);
+  const camera::Camera& camera = draw_list.camera;
+  const Eigen::Matrix4d clip_from_camera_m = camera::clip_from_camera(camera, size.width, size.height);
   const Eigen::Matrix4d camera_from_world = camera.world_from_camera.inverse().matrix();
   const Eigen::Vector3f eye = camera.world_from_camera.translation().cast<float>();
   glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
@@ -453,7 +453,7 @@ void Renderer::draw_labels(const DrawList& draw_list, image::Image& out) {
   const double scale = draw_list.pixel_scale;
   for (const Label& label : draw_list.labels) {
     if (label.text.empty()) continue;
-    const PixelProjection p = project_to_pixel(draw_list.camera, out.width, out.height, label.anchor_world);
+    const camera::PixelProjection p = camera::project_to_pixel(draw_list.camera, out.width, out.height, label.anchor_world);
     if (!(p.depth_m > 0.0)) continue;  // at or behind the camera plane: skipped, as documented
     const Eigen::Vector2d reference(p.uv.x() + scale * label.offset_px.x(),
                                     p.uv.y() - scale * label.offset_px.y());  // offset +y is up

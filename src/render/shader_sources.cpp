@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "math/error.h"
+#include "base/error.h"
 
 namespace quatcam::render {
 

@@ -6,7 +6,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "scene/detail/parse.h"
+#include "document/values.h"
+#include "image/color.h"
 #include "scene/scene.h"
 
 namespace quatcam::scene::detail {
@@ -255,7 +256,7 @@ Frustum parse_frustum(const Value& value, const RenderSettings& render) {
       fov = fv->as_double("fov_y_deg");
       if (!(fov > 0.0 && fov < 180.0)) fv->fail(fmt::format("fov_y_deg must be between 0 and 180 (exclusive), got {}", fov));
     }
-    f.intrinsics = render::intrinsics_from_fov_y(fov * kPi / 180.0, f.width, f.height);
+    f.intrinsics = camera::intrinsics_from_fov_y(fov * kPi / 180.0, f.width, f.height);
   }
   f.depth = positive_or(map, "depth", f.depth);
   f.line = positive_or(map, "line", f.line);
@@ -615,7 +616,7 @@ void append_object_labels(const ObjectSpec& object, const Eigen::Affine3d& world
         LabelSpec label;
         label.text = t->labels[static_cast<std::size_t>(axis)];
         // The axis colour, darkened a little so thin strokes stay readable on white.
-        label.color = 0.8f * srgb_to_linear(triad_color_srgb(axis));
+        label.color = 0.8f * image::srgb_to_linear(triad_color_srgb(axis));
         out.push_back(to_render_label(label, world_from_object * (1.15 * t->length * Vector3d::Unit(axis))));
       }
     }

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "math/rotation.h"
-#include "scene/model_animation.h"
+#include "model/node_animation.h"
 
 namespace quatcam::scene::detail {
 namespace {

@@ -10,8 +10,9 @@
 #include <vector>
 
 #include "anim/track.h"
+#include "image/color.h"
 #include "math/rotation.h"
-#include "scene/model_animation.h"
+#include "model/node_animation.h"
 
 namespace quatcam::scene {
 namespace {
@@ -148,7 +149,7 @@ bool is_scene_file(const fs::path& file) {
   return ext == ".yaml" || ext == ".yml" || ext == ".json";
 }
 
-Framing frame_bounds(const Eigen::AlignedBox3d& bounds, const render::Intrinsics& intrinsics,
+Framing frame_bounds(const Eigen::AlignedBox3d& bounds, const camera::Intrinsics& intrinsics,
                      int width, int height, const SourceLoc& loc, int orbit_frames) {
   if (bounds.isEmpty() || !bounds.min().allFinite() || !bounds.max().allFinite()) {
     throw InputError(loc, "the model's bounding box is empty or not finite; nothing to frame");
@@ -227,7 +228,7 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
   scene.render.width = options.width;
   scene.render.height = options.height;
   scene.render.fps = options.fps;
-  scene.render.background = srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
+  scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
   const std::shared_ptr<const Model> model = load_model(file, loc);
   scene.models.emplace(file, model);
 

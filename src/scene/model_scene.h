@@ -59,7 +59,7 @@ struct Framing {
 /// Throws InputError (at `loc`) when the box is empty, not finite or a single point (nothing to
 /// frame); PreconditionError for intrinsics whose principal point lies outside the image or
 /// orbit_frames < 1.
-Framing frame_bounds(const Eigen::AlignedBox3d& bounds, const render::Intrinsics& intrinsics,
+Framing frame_bounds(const Eigen::AlignedBox3d& bounds, const camera::Intrinsics& intrinsics,
                      int width, int height, const SourceLoc& loc, int orbit_frames = 1);
 
 /// The bounding box of the model over an animation: the union of the parts' boxes (each

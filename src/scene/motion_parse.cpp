@@ -5,9 +5,9 @@
 #include <numbers>
 #include <utility>
 
+#include "document/values.h"
 #include "math/rotation.h"
 #include "scene/detail/motion.h"
-#include "scene/detail/parse.h"
 
 namespace quatcam::scene::detail {
 namespace {

@@ -10,14 +10,15 @@
 #include <fstream>
 #include <set>
 
+#include "diagram/primitives.h"
+#include "document/values.h"
+#include "document/yaml_reader.h"
+#include "image/color.h"
 #include "math/rotation.h"
+#include "scene/detail/diagram_elements.h"
+#include "scene/detail/diagram_parse.h"
 #include "scene/detail/model_keys.h"
 #include "scene/detail/motion.h"
-#include "scene/detail/parse.h"
-#include "scene/detail/figure_elements.h"
-#include "scene/detail/yaml_reader.h"
-#include "scene/primitives.h"
-#include "scene/detail/diagram_parse.h"
 
 namespace quatcam::scene {
 namespace {
@@ -138,7 +139,7 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
   }
   if (auto v = map.find("intrinsics")) {
     const Map k(*v, "intrinsics", {"fx", "fy", "cx", "cy"});
-    render::Intrinsics intrinsics;
+    camera::Intrinsics intrinsics;
     intrinsics.fx = positive(k.require("fx"), "fx");
     intrinsics.fy = positive(k.require("fy"), "fy");
     intrinsics.cx = k.require("cx").as_double("cx");
@@ -148,12 +149,12 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
   if (auto v = map.find("projection")) {
     const std::string name = v->as_string("projection");
     if (name == "orthographic") {
-      out.projection = render::Projection::orthographic;
+      out.projection = camera::Projection::orthographic;
     } else if (name != "perspective") {
       v->fail(fmt::format("projection must be perspective or orthographic, got '{}'", name));
     }
   }
-  if (out.projection == render::Projection::orthographic) {
+  if (out.projection == camera::Projection::orthographic) {
     for (const char* key : {"fov_y_deg", "intrinsics"}) {
       if (map.has(key)) map.get(key).fail(fmt::format("an orthographic camera takes ortho_height, not {}", key));
     }
@@ -206,7 +207,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
                 {"name", "model", "primitive", "position", "orientation", "scale", "material",
                  "parent", "keyframes", "interpolation", "euler_order", "constant_speed", "target",
                  "up", "orbit", "trajectory", "label", "ghost", "animation",
-                 // diagram shapes (scene/diagram.h)
+                 // diagram shapes (diagram/shapes.h)
                  "arrow", "arc", "torus", "sphere", "cylinder", "cone", "plane", "grid", "tube",
                  "polyline", "points", "frustum", "triad", "trace"});
   ObjectSpec object;
@@ -394,14 +395,6 @@ void resolve_names(Scene& scene, const PendingNames& pending) {
 
 }  // namespace
 
-Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb) {
-  Eigen::Vector3f out;
-  for (int c = 0; c < 3; ++c) {
-    const float v = srgb[c];
-    out[c] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-  }
-  return out;
-}
 
 Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
   return detail::parse_scene_node(detail::load_document(text, file.string(), "malformed YAML/JSON"),
@@ -410,7 +403,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
 
 Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& file) {
   const std::string file_name = file.string();
-  // Figure-level `diagrams:` become ordinary objects and labels (scene/detail/figure_elements.h).
+  // Figure-level `diagrams:` become ordinary objects and labels (scene/detail/diagram_elements.h).
   detail::expand_diagrams(root, file_name);
   const Value doc(root, &file_name);
   if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "scene file is empty; expected a mapping with render, camera, objects, lights");
@@ -418,7 +411,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
 
   Scene scene;
   scene.file = file;
-  scene.render.background = srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
+  scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
   if (auto v = map.find("render")) parse_render(*v, scene.render);
   PendingNames pending;
   if (auto v = map.find("camera")) {
@@ -569,15 +562,15 @@ int scaled_side(int side, double scale) {
   return std::max(1, static_cast<int>(std::lround(side * scale)));
 }
 
-render::Intrinsics camera_intrinsics(const Scene& scene, int width, int height) {
+camera::Intrinsics camera_intrinsics(const Scene& scene, int width, int height) {
   if (scene.camera.intrinsics) {
-    const render::Intrinsics& k = *scene.camera.intrinsics;
+    const camera::Intrinsics& k = *scene.camera.intrinsics;
     const double sx = static_cast<double>(width) / scene.render.width;
     const double sy = static_cast<double>(height) / scene.render.height;
-    return render::Intrinsics{k.fx * sx, k.fy * sy, (k.cx + 0.5) * sx - 0.5, (k.cy + 0.5) * sy - 0.5};
+    return camera::Intrinsics{k.fx * sx, k.fy * sy, (k.cx + 0.5) * sx - 0.5, (k.cy + 0.5) * sy - 0.5};
   }
   const double fov_y_deg = scene.camera.fov_y_deg.value_or(kDefaultFovYDeg);
-  return render::intrinsics_from_fov_y(fov_y_deg * std::numbers::pi / 180.0, width, height);
+  return camera::intrinsics_from_fov_y(fov_y_deg * std::numbers::pi / 180.0, width, height);
 }
 
 std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera) {
@@ -625,7 +618,7 @@ render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, in
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& object = scene.objects[i];
     const Eigen::Affine3d world_from_object = poses.world_from_object[i].isometry() * Eigen::Scaling(poses.scale[i]);
-    // An object with a ghost is drawn at its ghost poses only (scene/diagram.h, Ghost).
+    // An object with a ghost is drawn at its ghost poses only (diagram/shapes.h, Ghost).
     const std::vector<GhostPose> placements =
         object.ghost ? object.ghost_poses : std::vector<GhostPose>{GhostPose{world_from_object, 1.0f}};
     for (const GhostPose& at : placements) {

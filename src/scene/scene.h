@@ -13,11 +13,11 @@
 
 #include "anim/timeline.h"
 #include "anim/track.h"
-#include "math/error.h"
+#include "base/error.h"
+#include "diagram/shapes.h"
 #include "math/pose.h"
+#include "model/model.h"
 #include "render/draw_list.h"
-#include "scene/diagram.h"
-#include "scene/model.h"
 
 namespace quatcam::scene {
 
@@ -92,14 +92,14 @@ struct CameraFromModel {
 /// `camera:` — intrinsics and pose.
 struct CameraSpec {
   std::optional<double> fov_y_deg;              ///< exactly one of fov_y_deg and intrinsics
-  std::optional<render::Intrinsics> intrinsics; ///< in pixels of render.width x render.height
+  std::optional<camera::Intrinsics> intrinsics; ///< in pixels of render.width x render.height
   double near_m = 0.1;
   double far_m = 100.0;
   math::Pose world_from_camera;  ///< rest pose: OpenGL camera frame (looks along -Z) to world
   Motion motion;
   /// `projection: perspective` (default) or `orthographic`, which needs `ortho_height` (metres
-  /// of world shown vertically; render::Camera) and takes neither fov_y_deg nor intrinsics.
-  render::Projection projection = render::Projection::perspective;
+  /// of world shown vertically; camera::Camera) and takes neither fov_y_deg nor intrinsics.
+  camera::Projection projection = camera::Projection::perspective;
   double ortho_height_m = 2.0;
   std::optional<CameraFromModel> from_model;  ///< set: the pose comes from the model, not motion
 };
@@ -118,7 +118,7 @@ struct MaterialOverride {
 /// `animation:` of an object — which of its model's animations plays, and how. The model's
 /// animation time at scene time t is a = speed t; with loop, a wraps into [0, duration)
 /// (a = a - duration floor(a / duration)); without loop a is clamped to [0, duration] (the
-/// first pose holds before, the last after). See scene/model_animation.h for the sampling.
+/// first pose holds before, the last after). See model/node_animation.h for the sampling.
 struct ObjectAnimation {
   std::size_t index = 0;  ///< into Model::animations of the object's model
   double speed = 1.0;     ///< animation seconds per scene second; positive
@@ -129,7 +129,7 @@ struct ObjectAnimation {
 /// One entry of `objects:`.
 struct ObjectSpec {
   std::string name;
-  /// model file (resolved), primitive, or a diagram shape (scene/diagram.h)
+  /// model file (resolved), primitive, or a diagram shape (diagram/shapes.h)
   std::variant<std::filesystem::path, Primitive, DiagramSource> source;
   math::Pose world_from_object;  ///< rest pose (relative to the parent's frame when parented)
   Eigen::Vector3d scale{1.0, 1.0, 1.0};  ///< rest scale (not inherited by children)
@@ -188,7 +188,7 @@ anim::Timeline timeline(const Scene& scene);
 /// Intrinsics of the scene's camera for an image of width x height. Explicit intrinsics are
 /// given for render.width x render.height; another size scales them so the framing stays:
 /// f' = f s, c' = (c + 0.5) s - 0.5 with s = new/old per axis.
-render::Intrinsics camera_intrinsics(const Scene& scene, int width, int height);
+camera::Intrinsics camera_intrinsics(const Scene& scene, int width, int height);
 
 /// Lights used when a scene gives none: key, fill and rim directional lights fixed to the
 /// camera (so any model is lit from where it is seen) plus a little ambient light.
@@ -199,7 +199,5 @@ render::DrawList build_draw_list(const Scene& scene, double t_s, int width, int 
 /// The same from poses already computed by poses_at (so one frame's poses are computed once).
 render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, int width, int height);
 
-/// sRGB (0..1) to linear, IEC 61966-2-1.
-Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb);
 
 }  // namespace quatcam::scene

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "anim/timeline.h"
-#include "math/error.h"
+#include "base/error.h"
 
 namespace quatcam::anim {
 namespace {

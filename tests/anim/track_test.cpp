@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "anim/track.h"
-#include "math/error.h"
+#include "base/error.h"
 #include "math/interpolation.h"
 #include "math/math_test_support.h"
 #include "math/pose.h"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Command-line tests of the real `quatcam` executable. Usage: cli_test.sh QUATCAM CASE
+# Command-line tests of the real `quatcam` executable. Usage: cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 # Each case is a function below; CTest registers one test per case (tests/cli/CMakeLists.txt).
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Command-line tests of diagram shapes, labels and ghosts (scene/diagram.h) with the real
-# `quatcam`. Usage: diagram_cli_test.sh QUATCAM CASE ASSETS
+# Command-line tests of diagram shapes, labels and ghosts (diagram/shapes.h) with the real
+# `quatcam`. Usage: diagram_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
 ASSETS=$3

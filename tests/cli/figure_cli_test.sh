@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `quatcam figure`: figure files, the convention card of scene and pose files, located errors.
-# Usage: figure_cli_test.sh QUATCAM CASE ASSETS
+# Usage: figure_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
 ASSETS=$3

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Print output of `quatcam render`: --scale, render.scale, render.dpi and the PNG's pHYs chunk.
-# Usage: print_cli_test.sh QUATCAM CASE TEST_DATA_DIR
+# Usage: print_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
-DATA=$3
+DATA=$6
 begin_case "$1" "$2"
 
 # Pixels per metre (x) of the pHYs chunk, or "none".

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Command-line tests of `quatcam quat`, the quaternion calculator. Usage: quat_cli_test.sh QUATCAM
+# Command-line tests of `quatcam quat`, the quaternion calculator. Usage: quat_cli_test.sh QUATCAM [more arguments, unused]
 # Runs every case below against the real executable; prints "ok: ..." per check and exits 1 on the
 # first failure.
 set -uo pipefail

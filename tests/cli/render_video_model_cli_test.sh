@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Command-line tests of `quatcam render --video` (ffmpeg, checked with ffprobe) and of rendering a
 # model file directly (auto-framing, --turntable, --camera, --animation).
-# Usage: render_video_model_cli_test.sh QUATCAM CASE ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
+# Usage: render_video_model_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
-ASSIMP_MODELS=$3
-GLMARK2_MODELS=$4
-TEST_DATA=$5
+ASSIMP_MODELS=$4
+GLMARK2_MODELS=$5
+TEST_DATA=$6
 begin_case "$1" "$2"
 
 # A half-second animated scene at 24 fps: 12 frames of a turning cube.

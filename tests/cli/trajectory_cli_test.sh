@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Command-line tests of recorded trajectories (`trajectory:` in a scene) and of
-# `quatcam poses --format kitti`. Usage: trajectory_cli_test.sh QUATCAM CASE
+# `quatcam poses --format kitti`. Usage: trajectory_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 # Round trips: poses out of a keyframed scene, read back by a scene whose camera follows them,
 # poses out again; `quatcam compare` then checks every frame to 1e-9 (position, metres) and
 # 1e-9 rad (angle).

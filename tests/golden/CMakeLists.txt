@@ -57,7 +57,7 @@ foreach(figure gimbal_lock slerp noncommutativity axis_angle)
                           GOLDEN "${goldens}/figures/${figure}.png"
                           THRESHOLD 8 MAX_DIFFERING_FRACTION 0.01)
 endforeach()
-# Figure 5, the camera fly-through (scene/diagram.h: frustum ghosts at the keyframes, the
+# Figure 5, the camera fly-through (diagram/shapes.h: frustum ghosts at the keyframes, the
 # path as a trace): the dense bunny's edges plus thin frustum bars and text, so 1.5 % may differ.
 quatcam_add_golden_test(figures.flythrough SCENE "${assets}/figures/flythrough.yaml"
                         GOLDEN "${goldens}/figures/flythrough.png"
@@ -77,7 +77,7 @@ quatcam_add_golden_test(model_render.turntable_cubes_frame_3 SCENE "${testmodels
                         ARGS --width 320 --height 240 --turntable 8
                         THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
 
-# Model animations (scene/model_animation.h). The Collada chain of 64 nested boxes at t = 0,
+# Model animations (model/node_animation.h). The Collada chain of 64 nested boxes at t = 0,
 # 1.5 and 3 s: each box is a child of the one before, so a child that did not follow its parent
 # or a wrong key time would move dozens of boxes. The boxes cover only ~1 % of the image, so
 # the share that may differ is smaller than elsewhere: 0.3 % (their anti-aliased edges).

@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "math/error.h"
+#include "base/error.h"
 
 namespace quatcam::image {
 namespace {

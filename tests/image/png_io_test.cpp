@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "image/compare.h"
+#include "base/error.h"
+#include "compare/image_compare.h"
 #include "image/image.h"
-#include "math/error.h"
-#include "image_test_support.h"
+#include "support/scratch_dir.h"
 #include "test_paths.h"
 
 namespace quatcam::image {

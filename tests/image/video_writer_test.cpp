@@ -12,9 +12,9 @@
 #include <optional>
 #include <string>
 
+#include "base/error.h"
 #include "image/image.h"
-#include "image_test_support.h"
-#include "math/error.h"
+#include "support/scratch_dir.h"
 
 namespace quatcam::image {
 namespace {

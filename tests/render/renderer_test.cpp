@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <memory>
 
+#include "base/error.h"
 #include "image/downscale.h"
-#include "math/error.h"
 #include "render/context.h"
 #include "render/program.h"
 #include "render/renderer.h"
@@ -45,7 +45,7 @@ Material unlit(const Eigen::Vector3f& color) {
 
 DrawList empty_scene(int width, int height) {
   DrawList list;
-  list.camera.intrinsics = intrinsics_from_fov_y(0.8, width, height);
+  list.camera.intrinsics = camera::intrinsics_from_fov_y(0.8, width, height);
   return list;
 }
 
@@ -103,7 +103,7 @@ TEST(Renderer, PointLandsOnThePixelTheIntrinsicsPredict) {
   constexpr int kWidth = 80;
   constexpr int kHeight = 60;
   DrawList list;
-  list.camera.intrinsics = Intrinsics{90.0, 70.0, 35.25, 31.75};  // off-centre on purpose
+  list.camera.intrinsics = camera::Intrinsics{90.0, 70.0, 35.25, 31.75};  // off-centre on purpose
   list.background = {0.0f, 0.0f, 0.0f};
   // OpenCV camera-frame point; in the OpenGL camera frame y and z flip.
   const Eigen::Vector3d p_cv(0.31, -0.17, 2.0);
@@ -239,7 +239,7 @@ TEST(Program, EmbeddedShadersCompileAndLink) {
 }
 
 TEST(Projection, FovIntrinsicsFollowTheConventions) {
-  const Intrinsics k = intrinsics_from_fov_y(M_PI / 2, 640, 480);
+  const camera::Intrinsics k = camera::intrinsics_from_fov_y(M_PI / 2, 640, 480);
   EXPECT_NEAR(k.fy, 240.0, 1e-12);  // (h/2) / tan(45°)
   EXPECT_EQ(k.fx, k.fy);
   EXPECT_EQ(k.cx, 319.5);
@@ -378,11 +378,11 @@ TEST(Renderer, OrthographicPointLandsOnItsPredictedPixelAtAnyDepth) {
   constexpr int kHeight = 60;
   for (double depth_m : {2.0, 9.0}) {
     DrawList list;
-    list.camera.projection = Projection::orthographic;
+    list.camera.projection = camera::Projection::orthographic;
     list.camera.ortho_height_m = 3.0;                          // s = 60 / 3 = 20 px per metre
     // fx, fy unused; cx, cy put the point on a pixel centre (u = 41, v = 28), so the square's
     // edges fall on pixel edges and multisampling adds no quantisation: the centroid is exact.
-    list.camera.intrinsics = Intrinsics{0.0, 0.0, 34.8, 31.4};
+    list.camera.intrinsics = camera::Intrinsics{0.0, 0.0, 34.8, 31.4};
     const Eigen::Vector3d p_cv(0.31, -0.17, depth_m);
     const double s = kHeight / 3.0;
     const double u = s * p_cv.x() + 34.8;
@@ -396,7 +396,7 @@ TEST(Renderer, OrthographicPointLandsOnItsPredictedPixelAtAnyDepth) {
     EXPECT_NEAR(c.z(), 9.0, 0.5) << depth_m;  // 3 x 3 pixels of white: no perspective shrink
     EXPECT_NEAR(c.x(), u, 0.01) << depth_m;   // half-float storage; a half-pixel slip gives 0.5
     EXPECT_NEAR(c.y(), v, 0.01) << depth_m;
-    const PixelProjection predicted = project_to_pixel(list.camera, kWidth, kHeight,
+    const camera::PixelProjection predicted = camera::project_to_pixel(list.camera, kWidth, kHeight,
                                                        at.translation());
     EXPECT_NEAR(predicted.uv.x(), u, 1e-12);
     EXPECT_NEAR(predicted.uv.y(), v, 1e-12);
@@ -405,13 +405,13 @@ TEST(Renderer, OrthographicPointLandsOnItsPredictedPixelAtAnyDepth) {
 }
 
 TEST(Projection, OrthographicClipMatrixMatchesTheDocumentedPixelMapping) {
-  Camera camera;
-  camera.projection = Projection::orthographic;
+  camera::Camera camera;
+  camera.projection = camera::Projection::orthographic;
   camera.ortho_height_m = 4.0;
-  camera.intrinsics = Intrinsics{1.0, 1.0, 49.5, 29.5};
+  camera.intrinsics = camera::Intrinsics{1.0, 1.0, 49.5, 29.5};
   camera.near_m = 0.5;
   camera.far_m = 10.0;
-  const Eigen::Matrix4d m = clip_from_camera(camera, 100, 60);
+  const Eigen::Matrix4d m = camera::clip_from_camera(camera, 100, 60);
   // GL camera point (X, Y, -Z): pixel u = (x_ndc + 1) W / 2 - 0.5, v = (1 - y_ndc) H / 2 - 0.5.
   const Eigen::Vector4d clip = m * Eigen::Vector4d(0.7, 0.4, -3.0, 1.0);
   EXPECT_NEAR((clip.x() / clip.w() + 1.0) * 50.0 - 0.5, 15.0 * 0.7 + 49.5, 1e-12);
@@ -419,7 +419,7 @@ TEST(Projection, OrthographicClipMatrixMatchesTheDocumentedPixelMapping) {
   EXPECT_NEAR((m * Eigen::Vector4d(0, 0, -0.5, 1)).z(), -1.0, 1e-12);  // near -> -1
   EXPECT_NEAR((m * Eigen::Vector4d(0, 0, -10.0, 1)).z(), 1.0, 1e-12);  // far -> 1
   camera.ortho_height_m = 0.0;
-  EXPECT_THROW(clip_from_camera(camera, 100, 60), PreconditionError);
+  EXPECT_THROW(camera::clip_from_camera(camera, 100, 60), PreconditionError);
 }
 
 // ---- labels ---------------------------------------------------------------------------------
@@ -458,7 +458,7 @@ TEST(Renderer, LabelPixelsAppearWhereItsAnchorProjectsOnTopOfGeometry) {
   const Eigen::Vector3d anchor(0.4, 0.25, -3.0);
   list.labels.push_back(white_label(anchor, "X", 24.0f));
   const image::Image out = renderer.render(list, {kWidth, kHeight, 4});
-  const PixelProjection p = project_to_pixel(list.camera, kWidth, kHeight, anchor);
+  const camera::PixelProjection p = camera::project_to_pixel(list.camera, kWidth, kHeight, anchor);
   ASSERT_GT(p.depth_m, 0.0);
   const Eigen::Vector3d c = light_centroid(out);
   ASSERT_GT(c.z(), 20.0);  // the X's strokes
@@ -564,8 +564,8 @@ TEST(Renderer, ScaleTwoDownscaledMatchesScaleOne) {
   for (int scale : {1, 2}) {
     DrawList list;
     // Off-centre explicit intrinsics, scaled as scene::camera_intrinsics does.
-    const Intrinsics k{150.0, 150.0, 82.0, 57.0};
-    list.camera.intrinsics = Intrinsics{k.fx * scale, k.fy * scale, (k.cx + 0.5) * scale - 0.5,
+    const camera::Intrinsics k{150.0, 150.0, 82.0, 57.0};
+    list.camera.intrinsics = camera::Intrinsics{k.fx * scale, k.fy * scale, (k.cx + 0.5) * scale - 0.5,
                                         (k.cy + 0.5) * scale - 0.5};
     list.camera.world_from_camera.translation() = Eigen::Vector3d(0.0, 0.0, 3.0);
     list.background = {0.05f, 0.05f, 0.08f};
@@ -622,7 +622,7 @@ TEST(Renderer, SceneAtScaleTwoDownscaledMatchesScaleOne) {
     const int h = scene::scaled_side(scene.render.height, scene.render.scale);
     const DrawList list = scene::build_draw_list(scene, 0.0, w, h);
     EXPECT_EQ(list.pixel_scale, static_cast<float>(scale));
-    EXPECT_EQ(list.camera.projection, Projection::orthographic);
+    EXPECT_EQ(list.camera.projection, camera::Projection::orthographic);
     ASSERT_EQ(list.labels.size(), 2u);
     images[static_cast<std::size_t>(scale - 1)] = renderer.render(list, {w, h, scene.render.samples});
   }

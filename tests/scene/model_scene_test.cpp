@@ -15,8 +15,8 @@
 
 #include "anim/timeline.h"
 #include "math/rotation.h"
-#include "scene/model_animation.h"
-#include "scene_test_support.h"
+#include "model/node_animation.h"
+#include "scene/scene_test_support.h"
 #include "test_paths.h"
 
 namespace quatcam::scene {
@@ -44,7 +44,7 @@ std::vector<SizedModel> models_of_very_different_sizes() {
 
 /// Pixel (u, v) and OpenCV depth z of a world point seen by `world_from_camera` (OpenGL
 /// camera frame) with `k`: OpenCV frame = OpenGL frame turned 180 degrees about X.
-Eigen::Vector3d project(const math::Pose& world_from_camera, const render::Intrinsics& k,
+Eigen::Vector3d project(const math::Pose& world_from_camera, const camera::Intrinsics& k,
                         const Eigen::Vector3d& world_point) {
   const Eigen::Vector3d gl = world_from_camera.inverse() * world_point;
   const Eigen::Vector3d cv(gl.x(), -gl.y(), -gl.z());
@@ -56,7 +56,7 @@ Eigen::Vector3d project(const math::Pose& world_from_camera, const render::Intri
 /// cx to the image edge on that side) and the same for v. At most 1 means in view.
 double expect_box_in_view(const Scene& scene, const FramePoses& poses, const Eigen::AlignedBox3d& box,
                           int width, int height) {
-  const render::Intrinsics k = camera_intrinsics(scene, width, height);
+  const camera::Intrinsics k = camera_intrinsics(scene, width, height);
   double reach = 0.0;
   for (int c = 0; c < 8; ++c) {
     const Eigen::Vector3d corner = box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
@@ -126,7 +126,7 @@ TEST(ModelScene, FrameBoundsIsTheClosestDistanceThatKeepsTheMargin) {
   const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -2, -3), Eigen::Vector3d(1, 2, 3));
   for (const auto& [width, height] : {std::pair{200, 100}, std::pair{100, 200}}) {
     SCOPED_TRACE(std::to_string(width) + "x" + std::to_string(height));
-    const render::Intrinsics k = render::intrinsics_from_fov_y(std::numbers::pi / 3.0, width, height);
+    const camera::Intrinsics k = camera::intrinsics_from_fov_y(std::numbers::pi / 3.0, width, height);
     const Framing f = frame_bounds(box, k, width, height, {});
     EXPECT_NEAR(f.radius_m, std::sqrt(14.0), 1e-12);
     // The outermost corner sits exactly at kFramingFill of the way to an edge: any nearer and
@@ -147,7 +147,7 @@ TEST(ModelScene, FrameBoundsIsTheClosestDistanceThatKeepsTheMargin) {
 }
 
 TEST(ModelScene, FrameBoundsRefusesABoxWithoutExtent) {
-  const render::Intrinsics k = render::intrinsics_from_fov_y(1.0, 64, 64);
+  const camera::Intrinsics k = camera::intrinsics_from_fov_y(1.0, 64, 64);
   test::expect_input_error([&] { frame_bounds(Eigen::AlignedBox3d(), k, 64, 64, {"m.obj", 0, 0}); }, 0, 0,
                            "empty or not finite", "m.obj");
   const Eigen::AlignedBox3d point(Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(1, 2, 3));
@@ -239,7 +239,7 @@ TEST(ModelScene, TurntableWithAnAnimationKeepsTheMovingModelInView) {
 
 TEST(ModelScene, FramingPreconditions) {
   const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
-  render::Intrinsics k = render::intrinsics_from_fov_y(1.0, 64, 64);
+  camera::Intrinsics k = camera::intrinsics_from_fov_y(1.0, 64, 64);
   EXPECT_THROW(frame_bounds(box, k, 64, 64, {}, 0), PreconditionError);
   k.cx = 70.0;  // principal point right of the image
   EXPECT_THROW(frame_bounds(box, k, 64, 64, {}), PreconditionError);

@@ -14,9 +14,9 @@
 #include <string>
 
 #include "anim/timeline.h"
-#include "math/error.h"
+#include "base/error.h"
 #include "math/pose.h"
-#include "scene/frames.h"
+#include "scene/pose_sequence.h"
 #include "scene/scene.h"
 #include "scene/scene_test_support.h"
 

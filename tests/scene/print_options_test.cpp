@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "scene/scene.h"
-#include "scene_test_support.h"
+#include "scene/scene_test_support.h"
 
 namespace quatcam::scene::test {
 namespace {
@@ -41,13 +41,13 @@ TEST(PrintOptions, BadScaleOrDpiIsReportedWhereGiven) {
 
 TEST(PrintOptions, OrthographicCameraNeedsOrthoHeightAndReachesTheDrawList) {
   const Scene scene = parse("camera: {projection: orthographic, ortho_height: 2.5, position: [0, 0, 3]}\n");
-  EXPECT_EQ(scene.camera.projection, render::Projection::orthographic);
+  EXPECT_EQ(scene.camera.projection, camera::Projection::orthographic);
   EXPECT_EQ(scene.camera.ortho_height_m, 2.5);
   const render::DrawList list = build_draw_list(scene, 0.0, 64, 48);
-  EXPECT_EQ(list.camera.projection, render::Projection::orthographic);
+  EXPECT_EQ(list.camera.projection, camera::Projection::orthographic);
   EXPECT_EQ(list.camera.ortho_height_m, 2.5);
   EXPECT_EQ(list.camera.intrinsics.cx, 31.5);  // the principal point stays the image centre
-  EXPECT_EQ(parse(kCamera).camera.projection, render::Projection::perspective);
+  EXPECT_EQ(parse(kCamera).camera.projection, camera::Projection::perspective);
   expect_input_error([] { parse("camera: {projection: orthographic}\n"); }, 1, 9, "ortho_height");
   expect_input_error([] { parse("camera: {projection: fisheye}\n"); }, 1, 22,
                      "projection must be perspective or orthographic, got 'fisheye'");

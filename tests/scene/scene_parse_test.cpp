@@ -12,6 +12,7 @@
 #include <string>
 #include <variant>
 
+#include "image/color.h"
 #include "math/quaternion.h"
 #include "math/rotation.h"
 #include "render/draw_list.h"
@@ -128,7 +129,7 @@ TEST(SceneParse, ListColourIsSrgbConvertedToLinearOnBothBranches) {
 TEST(SceneParse, SrgbToLinearFollowsIec61966) {
   for (const float c : {0.0f, 0.01f, 0.04045f, 0.04046f, 0.2f, 0.5f, 0.9f, 1.0f}) {
     SCOPED_TRACE(c);
-    const Eigen::Vector3f linear = srgb_to_linear(Eigen::Vector3f(c, c, c));
+    const Eigen::Vector3f linear = image::srgb_to_linear(Eigen::Vector3f(c, c, c));
     EXPECT_NEAR(linear[0], srgb_to_linear_reference(c), kColorTolerance);
   }
 }
@@ -578,7 +579,7 @@ TEST(CameraIntrinsics, FovGivesTheConventionsFormula) {
   const Scene scene = parse("camera: {fov_y_deg: 60}\n");
   for (const auto& [w, h] : {std::pair{640, 480}, std::pair{1921, 1081}, std::pair{1, 1}}) {
     SCOPED_TRACE(fmt::format("{}x{}", w, h));
-    const render::Intrinsics k = camera_intrinsics(scene, w, h);
+    const camera::Intrinsics k = camera_intrinsics(scene, w, h);
     const double fy = (h / 2.0) / std::tan(60.0 * std::numbers::pi / 180.0 / 2.0);
     EXPECT_NEAR(k.fy, fy, kExact * fy);
     EXPECT_EQ(k.fx, k.fy);
@@ -588,7 +589,7 @@ TEST(CameraIntrinsics, FovGivesTheConventionsFormula) {
 }
 
 TEST(CameraIntrinsics, DefaultFovIs45Degrees) {
-  const render::Intrinsics k = camera_intrinsics(parse("{}"), 640, 480);
+  const camera::Intrinsics k = camera_intrinsics(parse("{}"), 640, 480);
   EXPECT_NEAR(k.fy, 240.0 / std::tan(22.5 * std::numbers::pi / 180.0), kExact * 600);
 }
 
@@ -597,19 +598,19 @@ TEST(CameraIntrinsics, ExplicitIntrinsicsScaleWithTheImage) {
       "render: {width: 640, height: 480}\n"
       "camera: {intrinsics: {fx: 500, fy: 520, cx: 319.5, cy: 239.5}}\n");
   // The size they were given for: unchanged.
-  const render::Intrinsics same = camera_intrinsics(scene, 640, 480);
+  const camera::Intrinsics same = camera_intrinsics(scene, 640, 480);
   EXPECT_EQ(same.fx, 500.0);
   EXPECT_EQ(same.fy, 520.0);
   EXPECT_EQ(same.cx, 319.5);
   EXPECT_EQ(same.cy, 239.5);
   // Twice the size: f' = 2 f, c' = (c + 0.5) 2 - 0.5, so the centre stays the centre.
-  const render::Intrinsics twice = camera_intrinsics(scene, 1280, 960);
+  const camera::Intrinsics twice = camera_intrinsics(scene, 1280, 960);
   EXPECT_EQ(twice.fx, 1000.0);
   EXPECT_EQ(twice.fy, 1040.0);
   EXPECT_EQ(twice.cx, 639.5);
   EXPECT_EQ(twice.cy, 479.5);
   // Half the width only: the axes scale on their own.
-  const render::Intrinsics narrow = camera_intrinsics(scene, 320, 480);
+  const camera::Intrinsics narrow = camera_intrinsics(scene, 320, 480);
   EXPECT_EQ(narrow.fx, 250.0);
   EXPECT_EQ(narrow.fy, 520.0);
   EXPECT_EQ(narrow.cx, 159.5);

@@ -17,7 +17,7 @@
 #include <string_view>
 #include <typeinfo>
 
-#include "math/error.h"
+#include "base/error.h"
 #include "scene/scene.h"
 
 namespace Eigen {

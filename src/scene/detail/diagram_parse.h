@@ -1,5 +1,5 @@
 #pragma once
-// Parsing of the diagram parts of a scene file (scene/diagram.h): shape keys of objects,
+// Parsing of the diagram parts of a scene file (diagram/shapes.h): shape keys of objects,
 // `label:`, `ghost:` and the top-level `labels:`; and what is computed once the whole scene is
 // known (traces, ghost poses).
 
@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "diagram/shapes.h"
+#include "document/yaml_reader.h"
 #include "render/draw_list.h"
-#include "scene/detail/yaml_reader.h"
-#include "scene/diagram.h"
 
 namespace quatcam::scene {
 struct Scene;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/detail/yaml_reader.h"
+#include "document/yaml_reader.h"
 #include "scene/scene.h"
 
 namespace quatcam::scene::detail {

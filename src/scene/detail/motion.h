@@ -5,9 +5,9 @@
 #include <optional>
 #include <string>
 
-#include "scene/detail/yaml_reader.h"
+#include "document/yaml_reader.h"
+#include "poses/trajectory.h"
 #include "scene/scene.h"
-#include "scene/trajectory.h"
 
 namespace quatcam::scene::detail {
 

@@ -1,0 +1,191 @@
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "document/yaml_reader.h"
+
+namespace quatcam::scene::detail {
+
+SourceLoc Value::loc() const {
+  const YAML::Mark mark = where_ ? *where_ : node_.Mark();
+  if (mark.is_null()) return SourceLoc{*file_, 0, 0};
+  return SourceLoc{*file_, mark.line + 1, mark.column + 1};
+}
+
+std::string Value::describe() const {
+  if (is_null()) return "nothing (null)";
+  if (node_.IsMap()) return "a mapping";
+  if (node_.IsSequence()) return fmt::format("a sequence of {}", node_.size());
+  return fmt::format("'{}'", node_.Scalar());
+}
+
+void Value::fail(const std::string& message) const { throw InputError(loc(), message); }
+
+double Value::as_double(std::string_view what) const {
+  if (is_scalar()) {
+    // yaml-cpp's conversion accepts "1", "1.5", "1e3", ".inf", ".nan"; reject the last two.
+    double v = 0.0;
+    if (YAML::convert<double>::decode(node_, v)) {
+      if (!std::isfinite(v)) fail(fmt::format("expected a finite number for {}, got {}", what, describe()));
+      return v;
+    }
+  }
+  fail(fmt::format("expected a number for {}, got {}", what, describe()));
+}
+
+int Value::as_int(std::string_view what) const {
+  if (is_scalar()) {
+    long long v = 0;
+    if (YAML::convert<long long>::decode(node_, v)) {
+      if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+        fail(fmt::format("{} = {} is out of range", what, v));
+      return static_cast<int>(v);
+    }
+  }
+  fail(fmt::format("expected an integer for {}, got {}", what, describe()));
+}
+
+bool Value::as_bool(std::string_view what) const {
+  bool v = false;
+  if (is_scalar() && YAML::convert<bool>::decode(node_, v)) return v;
+  fail(fmt::format("expected true or false for {}, got {}", what, describe()));
+}
+
+std::string Value::as_string(std::string_view what) const {
+  if (is_scalar()) return node_.Scalar();
+  fail(fmt::format("expected a string for {}, got {}", what, describe()));
+}
+
+std::vector<Value> Value::as_sequence(std::string_view what) const {
+  if (!is_sequence()) fail(fmt::format("expected a sequence for {}, got {}", what, describe()));
+  std::vector<Value> items;
+  items.reserve(node_.size());
+  for (const YAML::Node& item : node_) items.emplace_back(item, file_);
+  return items;
+}
+
+std::vector<double> Value::as_doubles(std::size_t n, std::string_view what) const {
+  if (!is_sequence() || node_.size() != n) {
+    fail(fmt::format("expected a sequence of {} numbers for {}, got {}", n, what, describe()));
+  }
+  std::vector<double> out;
+  out.reserve(n);
+  for (const Value& item : as_sequence(what)) out.push_back(item.as_double(what));
+  return out;
+}
+
+Eigen::Vector3d Value::as_vec3(std::string_view what) const {
+  const std::vector<double> v = as_doubles(3, what);
+  return {v[0], v[1], v[2]};
+}
+
+YAML::Node load_document(const std::string& text, const std::string& file_name,
+                         std::string_view problem) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp marks count from zero; messages count from one.
+    throw InputError(SourceLoc{file_name, e.mark.line + 1, e.mark.column + 1},
+                     fmt::format("{}: {}", problem, e.msg));
+  }
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string suggestion(std::string_view key, std::initializer_list<std::string_view> known) {
+  std::string_view best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (std::string_view candidate : known) {
+    const std::size_t d = edit_distance(key, candidate);
+    if (d < best_distance) {
+      best_distance = d;
+      best = candidate;
+    }
+  }
+  // A typo is at most a third of the word away (at least 2 edits: 'positon', 'oreintation').
+  const std::size_t limit = std::max<std::size_t>(2, best.size() / 3);
+  if (!best.empty() && best_distance <= limit) return fmt::format(" (did you mean '{}'?)", best);
+  std::string list;
+  for (std::string_view candidate : known) {
+    if (!list.empty()) list += ", ";
+    list += candidate;
+  }
+  return fmt::format(" (expected one of: {})", list);
+}
+
+Map::Map(const Value& value, std::string_view what, std::initializer_list<std::string_view> known)
+    : self_(value), what_(what) {
+  if (!value.is_map()) value.fail(fmt::format("expected a mapping for {}, got {}", what, value.describe()));
+  for (auto it = value.node().begin(); it != value.node().end(); ++it) {
+    const Value key_value(it->first, &value.file());
+    if (!it->first.IsScalar()) key_value.fail(fmt::format("expected a plain key in {}", what));
+    const std::string key = it->first.Scalar();
+    bool ok = false;
+    for (std::string_view k : known) ok = ok || k == key;
+    if (!ok) {
+      key_value.fail(fmt::format("unknown key '{}' in {}{}", key, what, suggestion(key, known)));
+    }
+    for (std::size_t i = 0; i < keys_.size(); ++i) {
+      if (keys_[i] == key) {
+        key_value.fail(fmt::format("duplicate key '{}' in {} (first given at line {})", key, what,
+                                   key_nodes_[i].Mark().line + 1));
+      }
+    }
+    keys_.push_back(key);
+    key_nodes_.push_back(it->first);
+    value_nodes_.push_back(it->second);
+  }
+}
+
+bool Map::has(std::string_view key) const { return find(key).has_value(); }
+
+std::optional<Value> Map::find(std::string_view key) const {
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    if (keys_[i] == key) {
+      // A key with no value ("position:") is null and marked at the next token: report it at
+      // the key, but keep it null so that "expected a number, got nothing" reads true.
+      if (!value_nodes_[i].IsDefined() || value_nodes_[i].IsNull())
+        return Value(value_nodes_[i], &self_.file(), key_nodes_[i].Mark());
+      return Value(value_nodes_[i], &self_.file());
+    }
+  }
+  return std::nullopt;
+}
+
+Value Map::get(std::string_view key) const {
+  if (auto v = find(key)) return *v;
+  throw PreconditionError("Map::get", fmt::format("no key '{}' in {}", key, what_));
+}
+
+SourceLoc Map::key_loc(std::string_view key) const {
+  for (std::size_t i = 0; i < keys_.size(); ++i) {
+    if (keys_[i] == key) return Value(key_nodes_[i], &self_.file()).loc();
+  }
+  return self_.loc();
+}
+
+Value Map::require(std::string_view key) const {
+  if (auto v = find(key)) return *v;
+  self_.fail(fmt::format("{} needs '{}'", what_, key));
+}
+
+}  // namespace quatcam::scene::detail

@@ -1,0 +1,94 @@
+#pragma once
+// Typed, located access to a yaml-cpp document. Every accessor throws InputError with the
+// file:line:column of the offending value and what was expected. yaml-cpp marks count from 0;
+// SourceLoc counts from 1.
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "base/error.h"
+
+namespace quatcam::scene::detail {
+
+/// A yaml node with the file it came from.
+class Value {
+ public:
+  Value(YAML::Node node, const std::string* file) : node_(std::move(node)), file_(file) {}
+  /// A value reported at `where` instead of its own mark: a key without a value ("width:")
+  /// is null, and yaml-cpp gives a null the position of the next token, not of the key.
+  Value(YAML::Node node, const std::string* file, YAML::Mark where)
+      : node_(std::move(node)), file_(file), where_(where) {}
+
+  const YAML::Node& node() const { return node_; }
+  SourceLoc loc() const;
+  const std::string& file() const { return *file_; }
+  /// "a mapping", "a sequence of 3", "the string 'abc'", "nothing (null)" — for messages.
+  std::string describe() const;
+  [[noreturn]] void fail(const std::string& message) const;
+
+  bool is_map() const { return node_.IsMap(); }
+  bool is_sequence() const { return node_.IsSequence(); }
+  bool is_scalar() const { return node_.IsScalar(); }
+  bool is_null() const { return !node_.IsDefined() || node_.IsNull(); }
+
+  double as_double(std::string_view what) const;  ///< finite number
+  int as_int(std::string_view what) const;        ///< integer in int range
+  bool as_bool(std::string_view what) const;
+  std::string as_string(std::string_view what) const;
+  /// A sequence of exactly n finite numbers.
+  std::vector<double> as_doubles(std::size_t n, std::string_view what) const;
+  Eigen::Vector3d as_vec3(std::string_view what) const;
+  std::vector<Value> as_sequence(std::string_view what) const;
+
+ private:
+  YAML::Node node_;
+  const std::string* file_;
+  std::optional<YAML::Mark> where_;
+};
+
+/// A mapping whose keys are checked against a known set: an unknown key is an error that names
+/// it and suggests the nearest known one; a duplicate key is an error too.
+class Map {
+ public:
+  /// Throws InputError unless `value` is a mapping with only `known` keys.
+  Map(const Value& value, std::string_view what, std::initializer_list<std::string_view> known);
+
+  bool has(std::string_view key) const;
+  /// The value of a present key; PreconditionError when absent (check has() first).
+  Value get(std::string_view key) const;
+  std::optional<Value> find(std::string_view key) const;
+  /// Location of the key itself (for "missing X" messages, the mapping's location).
+  SourceLoc key_loc(std::string_view key) const;
+  const Value& self() const { return self_; }
+  /// Present keys in file order.
+  const std::vector<std::string>& keys() const { return keys_; }
+  /// Throws unless `key` is present: "<what> needs 'key'".
+  Value require(std::string_view key) const;
+
+ private:
+  Value self_;
+  std::string what_;
+  std::vector<std::string> keys_;
+  std::vector<YAML::Node> key_nodes_;
+  std::vector<YAML::Node> value_nodes_;
+};
+
+/// Parses `text` (YAML, or JSON, which YAML reads) as the document of `file_name`. Throws
+/// InputError at the parser's file:line:column: "<problem>: <parser message>" (e.g. problem
+/// "malformed YAML/JSON").
+YAML::Node load_document(const std::string& text, const std::string& file_name,
+                         std::string_view problem);
+
+/// Levenshtein edit distance, for suggestions.
+std::size_t edit_distance(std::string_view a, std::string_view b);
+
+/// " (did you mean 'x'?)" for a close match, else " (expected one of: a, b, c)".
+std::string suggestion(std::string_view key, std::initializer_list<std::string_view> known);
+
+}  // namespace quatcam::scene::detail

@@ -1,0 +1,313 @@
+#include "figure/figure_file.h"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <numbers>
+#include <algorithm>
+#include <vector>
+
+#include "anim/timeline.h"
+#include "poses/camera_path.h"
+#include "diagram/figure_geometry.h"
+#include "document/values.h"
+#include "document/yaml_reader.h"
+#include "math/rotation.h"
+#include "poses/trajectory.h"
+#include "scene/detail/diagram_elements.h"
+
+namespace quatcam::scene {
+namespace {
+
+using detail::Map;
+using detail::Value;
+
+std::string read_text(const std::filesystem::path& file, const char* what) {
+  const std::string name = file.string();
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) throw InputError(SourceLoc{name, 0, 0}, fmt::format("cannot read {}: no such file", what));
+  if (std::filesystem::is_directory(file, ec)) throw InputError(SourceLoc{name, 0, 0}, fmt::format("cannot read {}: it is a directory", what));
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(SourceLoc{name, 0, 0}, fmt::format("cannot read {}: {}", what, std::strerror(errno)));
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+double size_in(const Value& v, const char* what, double lo, double hi) {
+  const double x = v.as_double(what);
+  if (!(x >= lo && x <= hi)) v.fail(fmt::format("{} {} is outside {}…{}", what, x, lo, hi));
+  return x;
+}
+
+/// YAML's merge key, which yaml-cpp does not apply: `<<: *anchor` (or a list of anchors)
+/// in a mapping adds the anchored mapping's keys that the mapping does not give itself, so
+/// the views of one figure share a camera and lights. Applied to the mapping given (a view's
+/// inline scene) and, recursively, to the mappings inside it.
+bool has_merge(const YAML::Node& node) {
+  if (node.IsSequence()) {
+    for (const auto& item : node) if (has_merge(item)) return true;
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if ((kv.first.IsScalar() && kv.first.Scalar() == "<<") || has_merge(kv.second)) return true;
+    }
+  }
+  return false;
+}
+
+YAML::Node with_merges(const YAML::Node& node) {
+  // Untouched where there is nothing to merge, so values keep their file:line:column.
+  if (!has_merge(node)) return node;
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : node) out.push_back(with_merges(item));
+    return out;
+  }
+  if (!node.IsMap()) return node;
+  const YAML::Node merge = node["<<"];
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar() && kv.first.Scalar() == "<<") continue;
+    out[kv.first] = with_merges(kv.second);
+  }
+  if (!merge) return out;
+  std::vector<YAML::Node> sources;
+  if (merge.IsSequence()) for (const auto& m : merge) sources.push_back(m);
+  else sources.push_back(merge);
+  for (const YAML::Node& source : sources) {
+    if (!source.IsMap()) continue;  // the scene parser reports `<<` itself then
+    for (const auto& kv : source) {
+      const std::string key = kv.first.as<std::string>();
+      if (!out[key]) out[key] = YAML::Clone(kv.second);
+    }
+  }
+  if (merge && !out["<<"]) {
+    // a non-mapping merge value stays, so the scene reports the bad key where it is
+    bool all_maps = true;
+    for (const YAML::Node& source : sources) all_maps = all_maps && source.IsMap();
+    if (!all_maps) out["<<"] = merge;
+  }
+  return out;
+}
+
+}  // namespace
+
+Figure parse_figure(const std::string& text, const std::filesystem::path& file) {
+  const std::string file_name = file.string();
+  const YAML::Node root = detail::load_document(text, file_name, "malformed YAML/JSON");
+  const Value doc(root, &file_name);
+  if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "figure file is empty; expected a mapping with figure and views");
+  const Map map(doc, "the figure file", {"figure", "views", "definitions"});
+  Figure figure;
+  figure.file = file;
+  if (auto f = map.find("figure")) {
+    const Map fm(*f, "figure", {"title", "columns", "gap", "caption_size", "title_size", "background"});
+    if (auto v = fm.find("title")) figure.title = v->as_string("title");
+    if (auto v = fm.find("columns")) {
+      figure.columns = v->as_int("columns");
+      if (figure.columns < 1 || figure.columns > 16) v->fail(fmt::format("columns {} is outside 1…16", figure.columns));
+    }
+    if (auto v = fm.find("gap")) {
+      figure.gap_px = v->as_int("gap");
+      if (figure.gap_px < 0 || figure.gap_px > 1000) v->fail(fmt::format("gap {} is outside 0…1000 pixels", figure.gap_px));
+    }
+    if (auto v = fm.find("caption_size")) figure.caption_size_px = size_in(*v, "caption_size", 4.0, 400.0);
+    if (auto v = fm.find("title_size")) figure.title_size_px = size_in(*v, "title_size", 4.0, 400.0);
+    if (auto v = fm.find("background")) {
+      // parse_color gives linear RGB; the layout works in sRGB bytes.
+      const Eigen::Vector3f lin = detail::parse_color(*v, "background");
+      for (int c = 0; c < 3; ++c) {
+        const float x = lin[c];
+        figure.background_srgb[c] = x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+      }
+    }
+  }
+  const Value views = map.require("views");
+  const std::vector<Value> items = views.as_sequence("views");
+  if (items.empty()) views.fail("views is empty; expected at least one view");
+  const std::filesystem::path dir = file.parent_path();
+  for (const Value& item : items) {
+    const Map vm(item, "view", {"scene", "caption"});
+    FigureView view;
+    view.loc = item.loc();
+    if (auto c = vm.find("caption")) view.caption = c->as_string("caption");
+    const Value scene_value = vm.require("scene");
+    if (scene_value.is_scalar()) {
+      const std::string path = scene_value.as_string("scene");
+      if (path.empty()) scene_value.fail("scene path is empty");
+      view.scene = load_scene(dir / path);
+    } else if (scene_value.is_map()) {
+      // Inline: read in place, so its errors name this file's lines.
+      view.scene = detail::parse_scene_node(with_merges(scene_value.node()), file);
+    } else {
+      scene_value.fail(fmt::format("scene is {}; expected a scene file's path or an inline scene (a mapping)",
+                                   scene_value.describe()));
+    }
+    figure.views.push_back(std::move(view));
+  }
+  return figure;
+}
+
+Figure load_figure(const std::filesystem::path& file) { return parse_figure(read_text(file, "figure file"), file); }
+
+CardCamera read_card_camera(const std::filesystem::path& file, int frame) {
+  const std::string name = file.string();
+  const std::string ext = file.extension().string();
+  CardCamera card;
+  if (frame < 0) throw InputError(fmt::format("--frame {} must not be negative", frame));
+  if (ext == ".yaml" || ext == ".yml") {
+    const Scene scene = load_scene(file);
+    const anim::Timeline tl = timeline(scene);
+    if (frame >= tl.frame_count) {
+      throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the scene's {} frame(s)", frame, tl.frame_count));
+    }
+    const double t_s = anim::frame_time(tl, frame);
+    card.world_from_camera = poses_at(scene, t_s).world_from_camera;
+    card.width = scene.render.width;
+    card.height = scene.render.height;
+    card.intrinsics = camera_intrinsics(scene, card.width, card.height);
+    card.source = fmt::format("{}, frame {} (t = {:g} s)", file.filename().string(), frame, t_s);
+    return card;
+  }
+  card.intrinsics_known = false;
+  card.intrinsics = camera::intrinsics_from_fov_y(45.0 * std::numbers::pi / 180.0, card.width, card.height);
+  if (file.filename() == "images.txt") {
+    TrajectoryOptions options;
+    options.format = TrajectoryFormat::colmap;
+    const Trajectory t = read_trajectory(file, options);
+    if (static_cast<std::size_t>(frame) >= t.samples.size()) {
+      throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the file's {} pose(s)", frame, t.samples.size()));
+    }
+    card.world_from_camera = t.samples[static_cast<std::size_t>(frame)].pose;
+    card.source = fmt::format("{} (COLMAP), image {}", file.filename().string(), frame);
+    return card;
+  }
+  const CameraPath path = read_camera_path(file);
+  if (static_cast<std::size_t>(frame) >= path.samples.size()) {
+    throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the file's {} pose(s)", frame, path.samples.size()));
+  }
+  const CameraSample& s = path.samples[static_cast<std::size_t>(frame)];
+  card.world_from_camera = s.world_from_camera;
+  card.source = fmt::format("{} ({}), frame {} (t = {:g} s)", file.filename().string(), path.format, s.frame, s.time_s);
+  return card;
+}
+
+CardView card_view(const CardCamera& camera, double depth_m, const Eigen::Vector3d& world_axes_at, double fov_y_deg,
+                   double aspect) {
+  const Eigen::Quaterniond& q = camera.world_from_camera.rotation;
+  const Eigen::Vector3d gl_x = math::rotate(q, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d gl_y = math::rotate(q, Eigen::Vector3d::UnitY());
+  const Eigen::Vector3d gl_z = math::rotate(q, Eigen::Vector3d::UnitZ());
+  const CameraCard card = camera_card(camera.world_from_camera, camera.intrinsics, camera.width, camera.height, depth_m);
+  // What the card draws (camera_card element): the frustum's apex and corners, the OpenGL axes
+  // (0.55 depth), the OpenCV ones (1.25 times longer) and the world axes (0.6 depth).
+  std::vector<Eigen::Vector3d> points{card.centre};
+  for (const Eigen::Vector3d& corner : card.corners) points.push_back(corner);
+  for (std::size_t i = 0; i < 3; ++i) {
+    points.push_back(card.centre + 0.55 * depth_m * card.gl_axes[i]);
+    points.push_back(card.centre + 0.6875 * depth_m * card.cv_axes[i]);
+    points.push_back(world_axes_at + 0.6 * depth_m * Eigen::Vector3d::Unit(static_cast<int>(i)));
+  }
+  points.push_back(world_axes_at);
+  // The viewer looks from behind, right of and above the camera, its up the camera's up.
+  const Eigen::Vector3d back = (1.0 * gl_z + 1.1 * gl_x + 0.75 * gl_y).normalized();
+  const Eigen::Vector3d right = gl_y.cross(back).normalized();
+  const Eigen::Vector3d up = back.cross(right);
+  const double tan_y = std::tan(0.5 * fov_y_deg * std::numbers::pi / 180.0), tan_x = aspect * tan_y;
+  Eigen::Vector3d target = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : points) target += p / static_cast<double>(points.size());
+  double distance = 1.0;
+  // Distance so that every point lies within kFill of the half-width and half-height, then the
+  // target moved to the middle of what is seen; a few rounds settle both.
+  for (int round = 0; round < 4; ++round) {
+    distance = 0.0;
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d d = p - target;
+      const double along = d.dot(back);  // towards the viewer
+      distance = std::max({distance, along + std::abs(d.dot(right)) / (kCardFill * tan_x),
+                           along + std::abs(d.dot(up)) / (kCardFill * tan_y)});
+    }
+    double lo_x = 1e300, hi_x = -1e300, lo_y = 1e300, hi_y = -1e300;
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d d = p - target;
+      const double depth = distance - d.dot(back);
+      lo_x = std::min(lo_x, d.dot(right) / depth);
+      hi_x = std::max(hi_x, d.dot(right) / depth);
+      lo_y = std::min(lo_y, d.dot(up) / depth);
+      hi_y = std::max(hi_y, d.dot(up) / depth);
+    }
+    target += distance * (0.5 * (lo_x + hi_x) * right + 0.5 * (lo_y + hi_y) * up);
+  }
+  return {target + distance * back, target};
+}
+
+Figure convention_card_figure(const CardCamera& camera) {
+  const Eigen::Quaterniond& q = camera.world_from_camera.rotation;
+  const Eigen::Vector3d c = camera.world_from_camera.translation;
+  const Eigen::Vector3d gl_x = math::rotate(q, Eigen::Vector3d::UnitX());
+  const Eigen::Vector3d gl_y = math::rotate(q, Eigen::Vector3d::UnitY());
+  const Eigen::Vector3d gl_z = math::rotate(q, Eigen::Vector3d::UnitZ());
+  constexpr double kDepth = 1.0;  // the frustum is drawn 1 m deep
+  // World axes at the origin when it is near enough to be in the picture, else beside the
+  // camera, left of it and a little up, clear of its OpenGL z axis (then they show the world's
+  // directions only).
+  const bool axes_beside = c.norm() > 2.5 * kDepth;
+  const Eigen::Vector3d axes_at =
+      axes_beside ? Eigen::Vector3d(c - 1.1 * kDepth * gl_x + 0.25 * kDepth * gl_y + 0.3 * kDepth * gl_z)
+                  : Eigen::Vector3d::Zero();
+  const CardView viewer = card_view(camera, kDepth, axes_at, kCardFovYDeg, 1024.0 / 768.0);
+  const auto vec = [](const Eigen::Vector3d& v) {
+    YAML::Node n(YAML::NodeType::Sequence);
+    for (int i = 0; i < 3; ++i) n.push_back(v[i]);
+    return n;
+  };
+  YAML::Node root;
+  root["render"]["width"] = 1024;
+  root["render"]["height"] = 768;
+  root["render"]["background"] = "#ffffff";
+  root["camera"]["fov_y_deg"] = kCardFovYDeg;
+  root["camera"]["near"] = 0.05;
+  root["camera"]["position"] = vec(viewer.eye);
+  root["camera"]["orientation"]["look_at"] = vec(viewer.target);
+  root["camera"]["orientation"]["up"] = vec(gl_y);
+  YAML::Node card;
+  card["position"] = vec(c);
+  YAML::Node wxyz(YAML::NodeType::Sequence);
+  wxyz.push_back(q.w());
+  wxyz.push_back(q.x());
+  wxyz.push_back(q.y());
+  wxyz.push_back(q.z());
+  card["orientation"]["wxyz"] = wxyz;
+  card["intrinsics"]["fx"] = camera.intrinsics.fx;
+  card["intrinsics"]["fy"] = camera.intrinsics.fy;
+  card["intrinsics"]["cx"] = camera.intrinsics.cx;
+  card["intrinsics"]["cy"] = camera.intrinsics.cy;
+  card["width"] = camera.width;
+  card["height"] = camera.height;
+  card["depth"] = kDepth;
+  if (axes_beside) card["world_axes_at"] = vec(axes_at);
+  YAML::Node element;
+  element["camera_card"] = card;
+  root["diagrams"].push_back(element);
+  Figure figure;
+  figure.file = "card";
+  figure.columns = 1;
+  // The source names a file: its _ ^ { } \ are literal, not text markup (text/font.h).
+  std::string source;
+  for (const char ch : camera.source) {
+    if (ch == '_' || ch == '^' || ch == '{' || ch == '}' || ch == '\\') source += '\\';
+    source += ch;
+  }
+  figure.title = fmt::format("Camera conventions of {}", source);
+  FigureView view;
+  view.scene = detail::parse_scene_node(root, "card");
+  view.caption = std::string("OpenGL (glTF, quatcam): x right, y up, looks along −z.   OpenCV (COLMAP): x right, "
+                             "y down, looks along +z.   Pixels (u, v): u right, v down, (0, 0) the top-left pixel.") +
+                 (camera.intrinsics_known ? "" : "   The pose file holds no intrinsics: 45° vertical field of view at 640×480 assumed.");
+  figure.views.push_back(std::move(view));
+  return figure;
+}
+
+}  // namespace quatcam::scene

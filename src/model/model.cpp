@@ -1,0 +1,469 @@
+#include "model/model.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/importerdesc.h>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <map>
+
+#include "math/quaternion.h"
+#include "math/rotation.h"
+#include "model/gltf_fixups.h"
+
+namespace quatcam::scene {
+namespace {
+
+Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d out;
+  // aiMatrix4x4 is row-major: a1..a4 is the first row.
+  out << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
+  return Eigen::Affine3d(out);
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+void check_readable(const std::filesystem::path& file, const SourceLoc& loc) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    throw InputError(loc, fmt::format("cannot read model file '{}': no such file", file.string()));
+  }
+  if (std::filesystem::is_directory(file, ec)) {
+    throw InputError(loc, fmt::format("cannot read model file '{}': it is a directory", file.string()));
+  }
+  std::ifstream in(file, std::ios::binary);
+  if (!in) {
+    throw InputError(loc, fmt::format("cannot read model file '{}': {}", file.string(),
+                                      std::strerror(errno)));
+  }
+}
+
+/// Imports with `flags`; the importer owns the scene. Throws InputError as documented.
+const aiScene* import(Assimp::Importer& importer, const std::filesystem::path& file,
+                      unsigned flags, const SourceLoc& loc) {
+  check_readable(file, loc);
+  const std::string ext = lower(file.extension().string());
+  if (ext.empty() || !importer.IsExtensionSupported(ext)) {
+    throw InputError(loc, fmt::format("unsupported model format '{}' of '{}' (assimp {} reads "
+                                      "none such; see `assimp listext`)",
+                                      ext.empty() ? "(no extension)" : ext, file.string(), "5.2"));
+  }
+  const aiScene* scene = importer.ReadFile(file.string(), flags);
+  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
+    std::string why = importer.GetErrorString();
+    if (why.empty()) why = "the file holds no complete scene";
+    throw InputError(loc, fmt::format("assimp cannot load '{}': {}", file.string(), why));
+  }
+  return scene;
+}
+
+Eigen::Vector3f color_of(const aiColor4D& c) { return {c.r, c.g, c.b}; }
+
+render::Material material_of(const aiMaterial& m) {
+  render::Material out;
+  aiColor4D color;
+  // glTF's base colour factor first, then the classic diffuse colour. Both are linear factors.
+  if (m.Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS) {
+    out.base_color = color_of(color);
+  } else if (m.Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS) {
+    out.base_color = color_of(color);
+  }
+  float value = 0.0f;
+  if (m.Get(AI_MATKEY_ROUGHNESS_FACTOR, value) == AI_SUCCESS) {
+    out.roughness = value;
+  } else if (m.Get(AI_MATKEY_SHININESS, value) == AI_SUCCESS && value > 0.0f) {
+    // Blinn-Phong exponent n to roughness r: the inverse of n = 2 / r^4 - 2 in mesh.frag.
+    out.roughness = std::pow(2.0f / (value + 2.0f), 0.25f);
+  }
+  if (m.Get(AI_MATKEY_METALLIC_FACTOR, value) == AI_SUCCESS) out.metallic = value;
+  int shading = 0;
+  if (m.Get(AI_MATKEY_SHADING_MODEL, shading) == AI_SUCCESS && shading == aiShadingMode_Unlit) {
+    out.unlit = true;
+  }
+  return out;
+}
+
+std::shared_ptr<render::Mesh> mesh_of(const aiMesh& m) {
+  auto mesh = std::make_shared<render::Mesh>();
+  mesh->name = m.mName.C_Str();
+  mesh->positions.reserve(m.mNumVertices);
+  for (unsigned i = 0; i < m.mNumVertices; ++i) {
+    mesh->positions.emplace_back(m.mVertices[i].x, m.mVertices[i].y, m.mVertices[i].z);
+  }
+  mesh->normals.reserve(m.mNumVertices);
+  for (unsigned i = 0; i < m.mNumVertices; ++i) {
+    Eigen::Vector3f n(m.mNormals[i].x, m.mNormals[i].y, m.mNormals[i].z);
+    // A degenerate face gives a zero or NaN normal; any unit vector shades it harmlessly.
+    const float length = n.norm();
+    mesh->normals.push_back(std::isfinite(length) && length > 0.0f ? Eigen::Vector3f(n / length)
+                                                                   : Eigen::Vector3f::UnitZ());
+  }
+  if (m.HasVertexColors(0)) {
+    mesh->colors.reserve(m.mNumVertices);
+    for (unsigned i = 0; i < m.mNumVertices; ++i) {
+      const aiColor4D& c = m.mColors[0][i];
+      mesh->colors.emplace_back(c.r, c.g, c.b, c.a);
+    }
+  }
+  mesh->indices.reserve(3u * m.mNumFaces);
+  for (unsigned f = 0; f < m.mNumFaces; ++f) {
+    const aiFace& face = m.mFaces[f];
+    if (face.mNumIndices != 3) continue;  // points and lines: SortByPType removed them already
+    for (unsigned k = 0; k < 3; ++k) mesh->indices.push_back(face.mIndices[k]);
+  }
+  return mesh;
+}
+
+template <typename Visit>
+void walk(const aiNode& node, const Eigen::Affine3d& model_from_parent, Visit&& visit) {
+  const Eigen::Affine3d model_from_node = model_from_parent * to_eigen(node.mTransformation);
+  visit(node, model_from_node);
+  for (unsigned i = 0; i < node.mNumChildren; ++i) walk(*node.mChildren[i], model_from_node, visit);
+}
+
+void extend(Eigen::AlignedBox3d& box, const aiMesh& mesh, const Eigen::Affine3d& model_from_mesh) {
+  for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
+    const aiVector3D& v = mesh.mVertices[i];
+    box.extend(model_from_mesh * Eigen::Vector3d(v.x, v.y, v.z));
+  }
+}
+
+/// The rest TRS of a node transform (assimp's Decompose); the rotation normalised.
+void decompose(const aiMatrix4x4& m, ModelNode& node) {
+  aiVector3D scaling, position;
+  aiQuaternion rotation;
+  m.Decompose(scaling, rotation, position);
+  node.rest_translation = Eigen::Vector3d(position.x, position.y, position.z);
+  node.rest_scale = Eigen::Vector3d(scaling.x, scaling.y, scaling.z);
+  const Eigen::Quaterniond q = math::from_wxyz(rotation.w, rotation.x, rotation.y, rotation.z);
+  const double n = q.norm();
+  node.rest_rotation = std::isfinite(n) && n > 0.0 ? Eigen::Quaterniond(q.coeffs() / n) : Eigen::Quaterniond::Identity();
+}
+
+/// Model::nodes in depth-first order; node_index maps assimp's nodes to it.
+void collect_nodes(const aiNode& node, std::optional<std::size_t> parent, Model& model,
+                   std::map<const aiNode*, std::size_t>& node_index) {
+  const std::size_t index = model.nodes.size();
+  node_index[&node] = index;
+  ModelNode out;
+  out.name = node.mName.C_Str();
+  out.parent = parent;
+  out.parent_from_node = to_eigen(node.mTransformation);
+  decompose(node.mTransformation, out);
+  model.nodes.push_back(std::move(out));
+  for (unsigned i = 0; i < node.mNumChildren; ++i) collect_nodes(*node.mChildren[i], index, model, node_index);
+}
+
+/// assimp 0 ticks per second means "unspecified", which assimp's own viewer and most importers
+/// take as 25.
+double ticks_per_second(const aiAnimation& a) { return a.mTicksPerSecond > 0.0 ? a.mTicksPerSecond : 25.0; }
+
+/// Keys of assimp (any format): linear, times in seconds. Equal times are kept as given (a
+/// jump). A key earlier than the one before it is skipped, as assimp's own evaluator never
+/// reaches it either (none of assimp-testmodels' animated files has one).
+template <typename Key, typename Convert>
+auto keys_of(const Key* keys, unsigned count, double tps, Convert&& convert) {
+  KeyChannel<decltype(convert(keys[0].mValue))> channel;
+  channel.interpolation = KeyInterpolation::linear;
+  for (unsigned k = 0; k < count; ++k) {
+    const double t = keys[k].mTime / tps;
+    if (!channel.times_s.empty() && t < channel.times_s.back()) continue;  // out of order: dropped by assimp's own evaluator too
+    channel.times_s.push_back(t);
+    channel.values.push_back(convert(keys[k].mValue));
+  }
+  return channel;
+}
+
+void collect_animations(const aiScene& ai, const std::map<std::string, std::size_t>& node_by_name,
+                        const std::filesystem::path& file, Model& model) {
+  for (unsigned i = 0; i < ai.mNumAnimations; ++i) {
+    const aiAnimation& a = *ai.mAnimations[i];
+    ModelAnimation animation;
+    animation.name = a.mName.C_Str();
+    const double tps = ticks_per_second(a);
+    animation.duration_s = a.mDuration / tps;
+    animation.mesh_channels = a.mNumMeshChannels;
+    animation.morph_channels = a.mNumMorphMeshChannels;
+    for (unsigned c = 0; c < a.mNumChannels; ++c) {
+      const aiNodeAnim& ch = *a.mChannels[c];
+      const auto it = node_by_name.find(ch.mNodeName.C_Str());
+      if (it == node_by_name.end()) {
+        ++animation.unmatched_channels;
+        continue;
+      }
+      NodeChannel channel;
+      channel.node = it->second;
+      auto vec = [](const aiVector3D& v) { return Eigen::Vector3d(v.x, v.y, v.z); };
+      auto quat = [&](const aiQuaternion& q) {
+        return math::normalized_within(math::from_wxyz(q.w, q.x, q.y, q.z), kModelUnitTolerance,
+                                       SourceLoc{file.string(), 0, 0});
+      };
+      if (ch.mNumPositionKeys > 0) channel.translation = keys_of(ch.mPositionKeys, ch.mNumPositionKeys, tps, vec);
+      if (ch.mNumRotationKeys > 0) channel.rotation = keys_of(ch.mRotationKeys, ch.mNumRotationKeys, tps, quat);
+      if (ch.mNumScalingKeys > 0) channel.scale = keys_of(ch.mScalingKeys, ch.mNumScalingKeys, tps, vec);
+      animation.channels.push_back(std::move(channel));
+    }
+    model.animations.push_back(std::move(animation));
+  }
+}
+
+void collect_cameras(const aiScene& ai, const std::map<std::string, std::size_t>& node_by_name, Model& model) {
+  for (unsigned i = 0; i < ai.mNumCameras; ++i) {
+    const aiCamera& c = *ai.mCameras[i];
+    ModelCamera camera;
+    camera.name = c.mName.C_Str();
+    const auto it = node_by_name.find(camera.name);
+    camera.node = it == node_by_name.end() ? 0 : it->second;  // assimp: a camera without its node sits at the root
+    camera.node_name = model.nodes[camera.node].name;
+    // aiCamera: at mPosition, looking along mLookAt with mUp, in its node's frame.
+    const Eigen::Vector3d look(c.mLookAt.x, c.mLookAt.y, c.mLookAt.z);
+    const Eigen::Vector3d up(c.mUp.x, c.mUp.y, c.mUp.z);
+    const Eigen::Vector3d position(c.mPosition.x, c.mPosition.y, c.mPosition.z);
+    Eigen::Matrix3d node_from_camera_rotation = Eigen::Matrix3d::Identity();
+    if (look.norm() > 0.0 && up.cross(look).norm() > 1e-9 * look.norm() * up.norm()) {
+      // Camera-local axes: -Z along look, +Y towards up, +X = Y x Z.
+      const Eigen::Vector3d z = -look.normalized();
+      const Eigen::Vector3d x = up.cross(z).normalized();
+      node_from_camera_rotation.col(0) = x;
+      node_from_camera_rotation.col(1) = z.cross(x);
+      node_from_camera_rotation.col(2) = z;
+    }
+    camera.node_from_camera.linear() = node_from_camera_rotation;
+    camera.node_from_camera.translation() = position;
+    // assimp documents mHorizontalFOV as HALF the horizontal angle, but assimp 5.2.5's glTF 2,
+    // Collada and FBX importers store the FULL angle (tests/scene/model_test.cpp checks glTF's
+    // and Collada's); taken as the full angle. fov_y = 2 atan(tan(hfov / 2) / aspect); without an
+    // aspect (0) the horizontal angle is taken as the vertical one.
+    camera.aspect = c.mAspect;
+    camera.fov_y_rad = c.mAspect > 0.0f ? 2.0 * std::atan(std::tan(0.5 * c.mHorizontalFOV) / c.mAspect) : c.mHorizontalFOV;
+    camera.near_m = c.mClipPlaneNear;
+    camera.far_m = c.mClipPlaneFar;
+    camera.orthographic = c.mOrthographicWidth > 0.0f;
+    model.cameras.push_back(std::move(camera));
+  }
+}
+
+/// Nodes, animations, cameras (and the glTF corrections) of an imported scene.
+std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, Model& model, const SourceLoc& loc) {
+  std::map<const aiNode*, std::size_t> node_index;
+  collect_nodes(*ai.mRootNode, std::nullopt, model, node_index);
+  // Channels and cameras name their node. Names may repeat in a hierarchy; the first node in
+  // depth-first order wins, as in assimp's own aiNode::FindNode.
+  std::map<std::string, std::size_t> node_by_name;
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) node_by_name.emplace(model.nodes[i].name, i);
+  collect_animations(ai, node_by_name, model.file, model);
+  collect_cameras(ai, node_by_name, model);
+  if (is_gltf_file(model.file)) apply_gltf_fixups(model, loc);
+  return node_index;
+}
+
+}  // namespace
+
+std::string_view to_string(KeyInterpolation interpolation) {
+  switch (interpolation) {
+    case KeyInterpolation::step: return "step";
+    case KeyInterpolation::linear: return "linear";
+    case KeyInterpolation::cubic_spline: return "cubic_spline";
+  }
+  return "?";
+}
+
+std::optional<std::size_t> find_animation(const Model& model, std::string_view name) {
+  for (std::size_t i = 0; i < model.animations.size(); ++i) {
+    if (model.animations[i].name == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::size_t> find_camera(const Model& model, std::string_view name) {
+  for (std::size_t i = 0; i < model.cameras.size(); ++i) {
+    if (model.cameras[i].name == name) return i;
+  }
+  for (std::size_t i = 0; i < model.cameras.size(); ++i) {
+    if (model.cameras[i].node_name == name) return i;
+  }
+  return std::nullopt;
+}
+
+std::shared_ptr<const Model> load_model_structure(const std::filesystem::path& file) {
+  Assimp::Importer importer;
+  const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+  const SourceLoc loc{file.string(), 0, 0};
+  const aiScene* ai = import(importer, file, flags, loc);
+  auto model = std::make_shared<Model>();
+  model->file = file;
+  build_structure(*ai, *model, loc);
+  return model;
+}
+
+std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const SourceLoc& loc) {
+  Assimp::Importer importer;
+  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
+                         aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
+                         aiProcess_ValidateDataStructure | aiProcess_FindInvalidData;
+  const aiScene* ai = import(importer, file, flags, loc);
+
+  auto model = std::make_shared<Model>();
+  model->file = file;
+  const std::map<const aiNode*, std::size_t> node_index = build_structure(*ai, *model, loc);
+  std::vector<std::shared_ptr<const render::Mesh>> meshes(ai->mNumMeshes);
+  std::vector<render::Material> materials(ai->mNumMaterials);
+  for (unsigned i = 0; i < ai->mNumMaterials; ++i) materials[i] = material_of(*ai->mMaterials[i]);
+  for (unsigned i = 0; i < ai->mNumMeshes; ++i) {
+    if (ai->mMeshes[i]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) meshes[i] = mesh_of(*ai->mMeshes[i]);
+  }
+  walk(*ai->mRootNode, Eigen::Affine3d::Identity(),
+       [&](const aiNode& node, const Eigen::Affine3d& model_from_node) {
+         for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+           const unsigned index = node.mMeshes[k];
+           if (index >= meshes.size() || !meshes[index] || meshes[index]->indices.empty()) continue;
+           const aiMesh& source = *ai->mMeshes[index];
+           ModelPart part;
+           part.mesh = meshes[index];
+           part.model_from_mesh = model_from_node;
+           part.node = node_index.at(&node);
+           if (source.mMaterialIndex < materials.size()) part.material = materials[source.mMaterialIndex];
+           extend(model->bounds, source, model_from_node);
+           model->parts.push_back(std::move(part));
+         }
+       });
+  if (model->parts.empty()) {
+    throw InputError(loc, fmt::format("model file '{}' holds no triangles to draw", file.string()));
+  }
+  return model;
+}
+
+ModelInfo inspect_model(const std::filesystem::path& file) {
+  Assimp::Importer importer;
+  const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
+  const SourceLoc loc{file.string(), 0, 0};
+  const aiScene* ai = import(importer, file, flags, loc);
+
+  ModelInfo info;
+  info.file = file;
+  if (const int index = importer.GetPropertyInteger("importerIndex", -1); index >= 0) {
+    if (const aiImporterDesc* desc = importer.GetImporterInfo(static_cast<std::size_t>(index)))
+      info.format = desc->mName;
+  }
+  for (unsigned i = 0; i < ai->mNumMeshes; ++i) {
+    const aiMesh& m = *ai->mMeshes[i];
+    ModelInfo::MeshInfo mesh;
+    mesh.name = m.mName.C_Str();
+    mesh.vertices = m.mNumVertices;
+    for (unsigned f = 0; f < m.mNumFaces; ++f) mesh.triangles += m.mFaces[f].mNumIndices == 3 ? 1u : 0u;
+    mesh.material_index = m.mMaterialIndex;
+    mesh.has_normals = m.HasNormals();
+    mesh.has_vertex_colors = m.HasVertexColors(0);
+    mesh.uv_channels = m.GetNumUVChannels();
+    info.total_vertices += mesh.vertices;
+    info.total_triangles += mesh.triangles;
+    info.meshes.push_back(std::move(mesh));
+  }
+  for (unsigned i = 0; i < ai->mNumMaterials; ++i) {
+    const aiMaterial& m = *ai->mMaterials[i];
+    ModelInfo::MaterialInfo material;
+    material.name = m.GetName().C_Str();
+    material.base_color = material_of(m).base_color;
+    for (int type = aiTextureType_NONE; type <= AI_TEXTURE_TYPE_MAX; ++type) {
+      const auto t = static_cast<aiTextureType>(type);
+      for (unsigned k = 0; k < m.GetTextureCount(t); ++k) {
+        aiString path;
+        if (m.GetTexture(t, k, &path) == AI_SUCCESS) material.textures.emplace_back(path.C_Str());
+      }
+    }
+    info.materials.push_back(std::move(material));
+  }
+  info.embedded_textures = ai->mNumTextures;
+  for (unsigned i = 0; i < ai->mNumCameras; ++i) {
+    const aiCamera& c = *ai->mCameras[i];
+    ModelInfo::CameraInfo camera;
+    camera.name = c.mName.C_Str();
+    // assimp documents mHorizontalFOV as HALF the horizontal angle, but assimp 5.2.5's glTF 2
+    // and Collada importers store the FULL angle (tests/scene/model_test.cpp checks both files'
+    // own yfov). Taken as the full angle here; issue-5 work corrects per format.
+    camera.horizontal_fov_deg = c.mHorizontalFOV * 180.0 / M_PI;
+    camera.aspect = c.mAspect;
+    if (c.mAspect > 0.0f) {
+      camera.fov_y_deg = 2.0 * std::atan(std::tan(0.5 * c.mHorizontalFOV) / c.mAspect) * 180.0 / M_PI;
+    }
+    camera.near_m = c.mClipPlaneNear;
+    camera.far_m = c.mClipPlaneFar;
+    info.cameras.push_back(std::move(camera));
+  }
+  for (unsigned i = 0; i < ai->mNumLights; ++i) {
+    const aiLight& l = *ai->mLights[i];
+    ModelInfo::LightInfo light;
+    light.name = l.mName.C_Str();
+    switch (l.mType) {
+      case aiLightSource_DIRECTIONAL: light.type = "directional"; break;
+      case aiLightSource_POINT: light.type = "point"; break;
+      case aiLightSource_SPOT: light.type = "spot"; break;
+      case aiLightSource_AMBIENT: light.type = "ambient"; break;
+      case aiLightSource_AREA: light.type = "area"; break;
+      default: light.type = "unknown"; break;
+    }
+    info.lights.push_back(std::move(light));
+  }
+  for (unsigned i = 0; i < ai->mNumAnimations; ++i) {
+    const aiAnimation& a = *ai->mAnimations[i];
+    ModelInfo::AnimationInfo animation;
+    animation.name = a.mName.C_Str();
+    animation.ticks_per_second = a.mTicksPerSecond;
+    // assimp measures in ticks; 0 ticks per second means "unspecified", which assimp's own
+    // viewer and most importers take as 25.
+    const double tps = a.mTicksPerSecond > 0.0 ? a.mTicksPerSecond : 25.0;
+    animation.duration_s = a.mDuration / tps;
+    animation.channels = a.mNumChannels;
+    animation.mesh_channels = a.mNumMeshChannels;
+    animation.morph_channels = a.mNumMorphMeshChannels;
+    info.animations.push_back(std::move(animation));
+  }
+  // The structure as load_model builds it: glTF cameras and sampler modes from the file itself.
+  Model structure;
+  structure.file = file;
+  build_structure(*ai, structure, loc);
+  info.corrections = structure.corrections;
+  if (is_gltf_file(file)) {
+    for (std::size_t i = 0; i < info.cameras.size() && i < structure.cameras.size(); ++i) {
+      ModelInfo::CameraInfo& camera = info.cameras[i];
+      const ModelCamera& fixed = structure.cameras[i];
+      camera.name = fixed.name;
+      camera.aspect = fixed.aspect;
+      camera.fov_y_deg = fixed.fov_y_rad * 180.0 / M_PI;
+      camera.horizontal_fov_deg = fixed.aspect > 0.0 ? 2.0 * std::atan(std::tan(0.5 * fixed.fov_y_rad) * fixed.aspect) * 180.0 / M_PI : 0.0;
+      camera.near_m = fixed.near_m;
+      camera.far_m = fixed.far_m;
+    }
+  }
+  for (std::size_t i = 0; i < info.animations.size() && i < structure.animations.size(); ++i) {
+    std::map<std::string_view, int> modes;
+    for (const NodeChannel& c : structure.animations[i].channels) {
+      if (c.translation) ++modes[to_string(c.translation->interpolation)];
+      if (c.rotation) ++modes[to_string(c.rotation->interpolation)];
+      if (c.scale) ++modes[to_string(c.scale->interpolation)];
+    }
+    for (const auto& [mode, count] : modes) info.animations[i].interpolation += fmt::format("{}{} {}", info.animations[i].interpolation.empty() ? "" : ", ", mode, count);
+  }
+  walk(*ai->mRootNode, Eigen::Affine3d::Identity(),
+       [&](const aiNode& node, const Eigen::Affine3d& model_from_node) {
+         ++info.nodes;
+         for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+           if (node.mMeshes[k] < ai->mNumMeshes) extend(info.bounds, *ai->mMeshes[node.mMeshes[k]], model_from_node);
+         }
+       });
+  return info;
+}
+
+}  // namespace quatcam::scene

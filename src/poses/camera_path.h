@@ -1,0 +1,51 @@
+#pragma once
+// Camera paths read back from the pose files that `quatcam poses` writes (quatcam's json or
+// TUM, see pose_formats.h), for pose goldens and convention cards.
+//
+// Both formats are read into one frame: world_from_camera of the OpenGL camera frame
+// (looks along −Z, +Y up; camera-to-world). TUM holds the OpenCV optical frame, so its
+// q_cv is turned back: q_gl = q_cv ⊗ conj(gl_from_cv) = q_cv ⊗ wxyz(0, −1, 0, 0) (exact, a
+// permutation with signs); a json file and a TUM file of the same path therefore read equal.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "math/pose.h"
+
+namespace quatcam::scene {
+
+/// One camera pose read back: frame index (json "frame"; TUM: the line's position among the
+/// pose lines, from 0), time in seconds, world_from_camera (OpenGL camera frame) and the line
+/// of the file it came from (TUM; 0 for json, which nlohmann reads without lines).
+struct CameraSample {
+  int frame = 0;
+  double time_s = 0.0;
+  math::Pose world_from_camera;
+  int line = 0;
+};
+
+/// A camera path and the format it was read from ("json" or "tum").
+struct CameraPath {
+  std::string format;
+  std::vector<CameraSample> samples;
+};
+
+/// Reads a pose file: quatcam's json when its first non-blank character is '{', else TUM
+/// ("timestamp tx ty tz qx qy qz qw" per line, '#' comment lines and blank lines skipped).
+/// Quaternions within 1e-6 of unit length are normalised (math::normalized_within), farther
+/// off is an error. `file` names the source in errors.
+/// Throws InputError(file[:line], ...) for text that is not JSON, a json file without
+/// "frames" or a frame lacking "frame", "time", "camera.position" or "camera.orientation"
+/// {w, x, y, z} (naming the missing key as frames[i].camera.position), and for TUM as the
+/// trajectory reader (trajectory.h, which reads it): a line without exactly 8 numbers, a
+/// non-finite number, a non-unit quaternion, a time not after the one before, no pose at all;
+/// each at file:line:column of the offending field.
+CameraPath parse_camera_path(std::string_view text, const std::string& file);
+
+/// parse_camera_path of a file's contents. Throws InputError naming the file when it cannot
+/// be read, and as parse_camera_path.
+CameraPath read_camera_path(const std::filesystem::path& path);
+
+}  // namespace quatcam::scene

@@ -1,0 +1,399 @@
+#include "poses/pose_formats.h"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <set>
+#include <string_view>
+
+#include "base/error.h"
+#include "math/quaternion.h"
+#include "math/rotation.h"
+
+namespace quatcam::scene {
+namespace {
+
+using Json = nlohmann::ordered_json;  // keys stay in the order written, as documented
+
+// gl_from_cv: the OpenCV optical frame is the OpenGL camera frame turned 180° about X,
+// q = (cos 90°, sin 90° (1, 0, 0)) = wxyz(0, 1, 0, 0).
+const Eigen::Quaterniond kGlFromCv = math::from_wxyz(0.0, 1.0, 0.0, 0.0);
+
+// The shortest decimal that reads back as the same double (fmt's default, Dragonbox): at most
+// 17 significant digits, so text round-trips exactly. nlohmann::json writes doubles the same
+// way (shortest round-trip), so every format agrees.
+// −0 is written as 0: x + 0.0 is +0 for x = −0 and x otherwise, the same value either way.
+double tidy(double value) { return value + 0.0; }
+std::string number(double value) { return fmt::format("{}", tidy(value)); }
+
+[[noreturn]] void fail(std::string_view function, const std::string& detail) {
+  throw PreconditionError(function, detail);
+}
+
+void require_finite(std::string_view function, std::string_view name, double value) {
+  if (!std::isfinite(value)) fail(function, fmt::format("{} = {} is not finite", name, value));
+}
+
+void require_finite(std::string_view function, std::string_view name,
+                    const Eigen::Vector3d& v) {
+  if (!v.allFinite())
+    fail(function, fmt::format("{} = [{}, {}, {}] is not finite", name, v.x(), v.y(), v.z()));
+}
+
+enum class Names { any, file_required, colmap };
+
+// Every precondition of the header, checked once before anything is written.
+void check_sequence(const PoseSequence& sequence, std::string_view function, Names names) {
+  if (sequence.width <= 0 || sequence.height <= 0)
+    fail(function, fmt::format("image size {}x{} must be positive", sequence.width,
+                               sequence.height));
+  if (!std::isfinite(sequence.fps) || sequence.fps <= 0.0)
+    fail(function, fmt::format("fps = {} must be positive and finite", sequence.fps));
+  const camera::Intrinsics& k = sequence.intrinsics;
+  if (!(std::isfinite(k.fx) && k.fx > 0.0 && std::isfinite(k.fy) && k.fy > 0.0))
+    fail(function, fmt::format("focal lengths fx = {}, fy = {} must be positive and finite",
+                               k.fx, k.fy));
+  require_finite(function, "intrinsics.cx", k.cx);
+  require_finite(function, "intrinsics.cy", k.cy);
+
+  std::set<int> frame_indices;
+  for (std::size_t i = 0; i < sequence.frames.size(); ++i) {
+    const FramePose& frame = sequence.frames[i];
+    const std::string at = fmt::format("frames[{}]", i);
+    if (frame.frame < 0) fail(function, fmt::format("{}.frame = {} is negative", at, frame.frame));
+    if (!frame_indices.insert(frame.frame).second)
+      fail(function, fmt::format("{}.frame = {} appears twice", at, frame.frame));
+    require_finite(function, at + ".time_s", frame.time_s);
+    if (names != Names::any && frame.file.empty())
+      fail(function, fmt::format("{}.file is empty", at));
+    if (names == Names::colmap && frame.file.find_first_of(" \t\r\n") != std::string::npos)
+      fail(function, fmt::format("{}.file = '{}' contains white space, which COLMAP's "
+                                 "images.txt cannot hold",
+                                 at, frame.file));
+    math::require_unit(frame.world_from_camera.rotation, function,
+                       at + ".world_from_camera.rotation");
+    require_finite(function, at + ".world_from_camera.translation",
+                   frame.world_from_camera.translation);
+
+    std::set<std::string_view> object_names;
+    for (std::size_t j = 0; j < frame.objects.size(); ++j) {
+      const ObjectPose& object = frame.objects[j];
+      const std::string object_at = fmt::format("{}.objects[{}]", at, j);
+      if (!object_names.insert(object.name).second)
+        fail(function, fmt::format("{}.name = '{}' appears twice in the frame", object_at,
+                                   object.name));
+      math::require_unit(object.world_from_object.rotation, function,
+                         object_at + ".world_from_object.rotation");
+      require_finite(function, object_at + ".world_from_object.translation",
+                     object.world_from_object.translation);
+      require_finite(function, object_at + ".scale", object.scale);
+    }
+  }
+}
+
+Json vector_json(const Eigen::Vector3d& v) {
+  return Json::array({tidy(v.x()), tidy(v.y()), tidy(v.z())});
+}
+
+// Named parts, so the order is never implied (CONVENTIONS).
+Json quaternion_json(const Eigen::Quaterniond& q) {
+  Json out = Json::object();
+  out["w"] = tidy(q.w());
+  out["x"] = tidy(q.x());
+  out["y"] = tidy(q.y());
+  out["z"] = tidy(q.z());
+  return out;
+}
+
+Json rows_json(const Eigen::Matrix4d& m) {
+  Json rows = Json::array();
+  for (int r = 0; r < 4; ++r)
+    rows.push_back(Json::array({tidy(m(r, 0)), tidy(m(r, 1)), tidy(m(r, 2)), tidy(m(r, 3))}));
+  return rows;
+}
+
+// One scalar or key as nlohmann writes it: numbers shortest round-trip, strings escaped; invalid
+// UTF-8 throws type_error (strict), caught in dump().
+std::string scalar_text(const Json& scalar) {
+  return scalar.dump(-1, ' ', false, Json::error_handler_t::strict);
+}
+
+// nlohmann's dump(2) with one change of layout: an array of numbers stays on one line
+// ("position": [1.0, 2.0, 3.0], each row of a matrix), so a frame reads as a few lines.
+void write_json(const Json& json, int indent, std::string& out) {
+  const bool is_object = json.is_object();
+  if (!is_object && !json.is_array()) {
+    out += scalar_text(json);
+    return;
+  }
+  if (json.empty()) {
+    out += is_object ? "{}" : "[]";
+    return;
+  }
+  const bool numbers_only =
+      !is_object && std::all_of(json.begin(), json.end(),
+                                [](const Json& element) { return element.is_number(); });
+  if (numbers_only) {
+    out += '[';
+    for (auto it = json.begin(); it != json.end(); ++it) {
+      if (it != json.begin()) out += ", ";
+      out += scalar_text(*it);
+    }
+    out += ']';
+    return;
+  }
+  out += is_object ? "{\n" : "[\n";
+  const std::size_t inner = static_cast<std::size_t>(indent) + 2;
+  for (auto it = json.begin(); it != json.end(); ++it) {
+    if (it != json.begin()) out += ",\n";
+    out.append(inner, ' ');
+    if (is_object) out += scalar_text(Json(it.key())) + ": ";
+    write_json(*it, indent + 2, out);
+  }
+  out += '\n';
+  out.append(static_cast<std::size_t>(indent), ' ');
+  out += is_object ? '}' : ']';
+}
+
+// Two-space indentation and a final newline. Names and file names come from the scene file as
+// UTF-8; invalid UTF-8 is a broken precondition rather than something to patch over.
+std::string dump(const Json& json, std::string_view function) {
+  try {
+    std::string out;
+    write_json(json, 0, out);
+    return out + "\n";
+  } catch (const Json::type_error& e) {
+    fail(function, fmt::format("a name or file name is not valid UTF-8 ({})", e.what()));
+  }
+}
+
+// world_from_cv = world_from_gl * gl_from_cv: q_cv = q_gl ⊗ (0, 1, 0, 0) = (−x, w, z, −y), the
+// same position. Every product in it is with 0 or 1, so the parts are exact.
+math::Pose world_from_cv(const math::Pose& world_from_gl) {
+  return math::Pose{math::multiply(world_from_gl.rotation, kGlFromCv),
+                    world_from_gl.translation};
+}
+
+// A header line saying which frame each data line holds: "frames 0 to 23" when the indices run
+// up by one from the first, else the indices in order.
+std::string frame_list(const PoseSequence& sequence) {
+  const auto& frames = sequence.frames;
+  if (frames.empty()) return "no frames";
+  bool consecutive = true;
+  for (std::size_t i = 1; i < frames.size(); ++i)
+    consecutive = consecutive && frames[i].frame == std::int64_t{frames[i - 1].frame} + 1;
+  if (consecutive)
+    return fmt::format("frames {} to {}", frames.front().frame, frames.back().frame);
+  std::string out = "frames";
+  for (const FramePose& frame : frames) out += fmt::format(" {}", frame.frame);
+  return out;
+}
+
+/// nerf and colmap describe pinhole cameras only: an orthographic one is refused, not written
+/// with intrinsics it does not have.
+void refuse_orthographic(const PoseSequence& sequence, std::string_view format) {
+  if (sequence.projection == camera::Projection::orthographic) {
+    throw InputError(fmt::format("the camera is orthographic, and the {} format describes "
+                                 "pinhole cameras only; expected --format json, tum or kitti",
+                                 format));
+  }
+}
+
+}  // namespace
+
+std::string to_quatcam_json(const PoseSequence& sequence) {
+  constexpr std::string_view kFunction = "to_quatcam_json";
+  check_sequence(sequence, kFunction, Names::any);
+
+  Json out = Json::object();
+  out["width"] = sequence.width;
+  out["height"] = sequence.height;
+  out["fps"] = sequence.fps;
+  const camera::Intrinsics& k = sequence.intrinsics;
+  const bool orthographic = sequence.projection == camera::Projection::orthographic;
+  if (orthographic) {
+    out["projection"] = "orthographic";
+    out["ortho_height_m"] = tidy(sequence.ortho_height_m);
+    out["intrinsics"] = Json::object({{"cx", tidy(k.cx)}, {"cy", tidy(k.cy)}});
+  } else {
+    out["intrinsics"] = Json::object(
+        {{"fx", tidy(k.fx)}, {"fy", tidy(k.fy)}, {"cx", tidy(k.cx)}, {"cy", tidy(k.cy)}});
+  }
+  out["conventions"] = Json::object({
+      {"quaternion",
+       "Hamilton (i^2 = j^2 = k^2 = ijk = -1), active rotation p' = q p conj(q), written as "
+       "named parts w, x, y, z (w the scalar part)"},
+      {"orientation",
+       "camera_to_world (object_to_world): turns the camera's (object's) local axes into world "
+       "axes; position is the camera's (object's) origin in world coordinates"},
+      {"camera_axes",
+       "OpenGL camera frame: the camera looks along its local -Z, +Y is up in the image, +X is "
+       "right. The OpenCV optical frame (x right, y down, z forward) is this frame turned 180 "
+       "degrees about X"},
+      {"camera_to_world",
+       "4x4 homogeneous matrix as rows, [[R, t], [0, 0, 0, 1]]: the columns of R are the "
+       "camera's X, Y, Z axes in world coordinates (OpenGL camera frame), t is its position"},
+      {"intrinsics",
+       orthographic
+           ? "orthographic: pixels, OpenCV pixel convention: u right, v down, the centre of the "
+             "top-left pixel at (0, 0); a point (X, Y, Z) of the OpenCV optical frame lands at "
+             "u = s X + cx, v = s Y + cy with s = height / ortho_height_m pixels per metre"
+           : "pixels, OpenCV pixel convention: u right, v down, the centre of the top-left pixel "
+             "at (0, 0); a point (X, Y, Z) of the OpenCV optical frame lands at u = fx X / Z + "
+             "cx, v = fy Y / Z + cy"},
+      {"objects",
+       "world_from_object = translate(position) rotate(orientation) scale(scale): scale is "
+       "applied first, along the object's own axes"},
+      {"world", "right-handed, metres; the scene's world frame (+Y up by default)"},
+      {"time", "seconds; frame is the frame index, file the image beside this file"},
+  });
+
+  Json frames = Json::array();
+  for (const FramePose& frame : sequence.frames) {
+    Json camera = Json::object();
+    camera["position"] = vector_json(frame.world_from_camera.translation);
+    camera["orientation"] = quaternion_json(frame.world_from_camera.rotation);
+    camera["camera_to_world"] = rows_json(frame.world_from_camera.matrix());
+
+    Json objects = Json::object();
+    for (const ObjectPose& object : frame.objects) {
+      Json o = Json::object();
+      o["position"] = vector_json(object.world_from_object.translation);
+      o["orientation"] = quaternion_json(object.world_from_object.rotation);
+      o["scale"] = vector_json(object.scale);
+      objects[object.name] = std::move(o);
+    }
+
+    Json f = Json::object();
+    f["frame"] = frame.frame;
+    f["time"] = tidy(frame.time_s);
+    f["file"] = frame.file;
+    f["camera"] = std::move(camera);
+    f["objects"] = std::move(objects);
+    frames.push_back(std::move(f));
+  }
+  out["frames"] = std::move(frames);
+  return dump(out, kFunction);
+}
+
+std::string to_tum(const PoseSequence& sequence) {
+  check_sequence(sequence, "to_tum", Names::any);
+  std::string out;
+  out += "# quatcam camera trajectory, TUM RGB-D format\n";
+  out += "# pose: camera-to-world of the OpenCV optical frame (x right, y down, z forward),\n";
+  out += "#   i.e. the OpenGL camera frame turned 180 degrees about X; world: right-handed, metres\n";
+  out += "# t: position of the optical centre in world; q: Hamilton unit quaternion, xyzw order\n";
+  out += fmt::format("# one line per frame, in order: {}; timestamp in seconds, fps {}\n",
+                     frame_list(sequence), number(sequence.fps));
+  out += "# timestamp tx ty tz qx qy qz qw\n";
+  for (const FramePose& frame : sequence.frames) {
+    const math::Pose pose = world_from_cv(frame.world_from_camera);
+    const Eigen::Vector3d& t = pose.translation;
+    const Eigen::Quaterniond& q = pose.rotation;
+    out += fmt::format("{} {} {} {} {} {} {} {}\n", number(frame.time_s), number(t.x()),
+                       number(t.y()), number(t.z()), number(q.x()), number(q.y()), number(q.z()),
+                       number(q.w()));
+  }
+  return out;
+}
+
+KittiPoses to_kitti(const PoseSequence& sequence) {
+  check_sequence(sequence, "to_kitti", Names::any);
+  KittiPoses out;
+  for (const FramePose& frame : sequence.frames) {
+    const math::Pose pose = world_from_cv(frame.world_from_camera);
+    const Eigen::Matrix3d r = math::to_rotation_matrix(pose.rotation);
+    const Eigen::Vector3d& t = pose.translation;
+    for (int row = 0; row < 3; ++row)
+      out.poses_txt += fmt::format("{} {} {} {}{}", number(r(row, 0)), number(r(row, 1)),
+                                   number(r(row, 2)), number(t[row]), row < 2 ? " " : "\n");
+    out.times_txt += number(frame.time_s) + "\n";
+  }
+  return out;
+}
+
+std::string to_nerf_transforms(const PoseSequence& sequence) {
+  constexpr std::string_view kFunction = "to_nerf_transforms";
+  check_sequence(sequence, kFunction, Names::file_required);
+  refuse_orthographic(sequence, "nerf");
+  const camera::Intrinsics& k = sequence.intrinsics;
+  const double w = sequence.width;
+  const double h = sequence.height;
+
+  Json out = Json::object();
+  // Full angles of view in radians, as instant-ngp's scripts/colmap2nerf.py writes them:
+  // angle_x = atan(w / (fl_x * 2)) * 2.
+  out["camera_angle_x"] = 2.0 * std::atan(w / (2.0 * k.fx));
+  out["camera_angle_y"] = 2.0 * std::atan(h / (2.0 * k.fy));
+  out["fl_x"] = k.fx;
+  out["fl_y"] = k.fy;
+  // instant-ngp and nerfstudio put the centre of the top-left pixel at (0.5, 0.5), quatcam (as
+  // OpenCV) at (0, 0): the same principal point is half a pixel further right and down.
+  out["cx"] = tidy(k.cx + 0.5);
+  out["cy"] = tidy(k.cy + 0.5);
+  out["w"] = sequence.width;
+  out["h"] = sequence.height;
+
+  Json frames = Json::array();
+  for (const FramePose& frame : sequence.frames) {
+    Json f = Json::object();
+    f["file_path"] = frame.file;
+    // Camera-to-world in the OpenGL camera frame, which is nerfstudio's (and the original
+    // NeRF's) camera convention: no axis flip.
+    f["transform_matrix"] = rows_json(frame.world_from_camera.matrix());
+    f["frame"] = frame.frame;
+    f["time"] = tidy(frame.time_s);
+    frames.push_back(std::move(f));
+  }
+  out["frames"] = std::move(frames);
+  return dump(out, kFunction);
+}
+
+ColmapModel to_colmap(const PoseSequence& sequence) {
+  check_sequence(sequence, "to_colmap", Names::colmap);
+  refuse_orthographic(sequence, "colmap");
+  const camera::Intrinsics& k = sequence.intrinsics;
+  ColmapModel model;
+
+  // Header lines as COLMAP's own writer (src/colmap/scene/reconstruction_io_text.cc) puts them.
+  model.cameras_txt = "# Camera list with one line of data per camera:\n";
+  model.cameras_txt += "#   CAMERA_ID, MODEL, WIDTH, HEIGHT, PARAMS[]\n";
+  model.cameras_txt += "# Number of cameras: 1\n";
+  // PINHOLE's PARAMS are fx, fy, cx, cy; COLMAP's pixel centres sit at +0.5 (models.h).
+  model.cameras_txt += fmt::format("1 PINHOLE {} {} {} {} {} {}\n", sequence.width,
+                                   sequence.height, number(k.fx), number(k.fy),
+                                   number(k.cx + 0.5), number(k.cy + 0.5));
+
+  std::string& images = model.images_txt;
+  images = "# Image list with two lines of data per image:\n";
+  images += "#   IMAGE_ID, QW, QX, QY, QZ, TX, TY, TZ, CAMERA_ID, NAME\n";
+  images += "#   POINTS2D[] as (X, Y, POINT3D_ID)\n";
+  images += fmt::format("# Number of images: {}, mean observations per image: 0\n",
+                        sequence.frames.size());
+  images += "# quatcam: pose world-to-camera of the OpenCV camera frame (x right, y down, z\n";
+  images += "#   forward); camera centre = -R^T t; IMAGE_ID = quatcam frame index + 1\n";
+  for (const FramePose& frame : sequence.frames)
+    images += fmt::format("# quatcam: IMAGE_ID {} is frame {} at time {} s\n",
+                          std::int64_t{frame.frame} + 1, frame.frame, number(frame.time_s));
+  for (const FramePose& frame : sequence.frames) {
+    // cv_from_world = inverse(world_from_cv): q = conj(q_cv), t = −R_cvᵀ c = −(q̄ c q).
+    const math::Pose cv_from_world = world_from_cv(frame.world_from_camera).inverse();
+    const Eigen::Quaterniond& q = cv_from_world.rotation;
+    const Eigen::Vector3d& t = cv_from_world.translation;
+    images += fmt::format("{} {} {} {} {} {} {} {} 1 {}\n\n", std::int64_t{frame.frame} + 1,
+                          number(q.w()), number(q.x()), number(q.y()), number(q.z()),
+                          number(t.x()), number(t.y()), number(t.z()), frame.file);
+  }
+
+  model.points3d_txt = "# 3D point list with one line of data per point:\n";
+  model.points3d_txt +=
+      "#   POINT3D_ID, X, Y, Z, R, G, B, ERROR, TRACK[] as (IMAGE_ID, POINT2D_IDX)\n";
+  model.points3d_txt += "# Number of points: 0, mean track length: 0\n";
+  return model;
+}
+
+}  // namespace quatcam::scene

@@ -1,0 +1,148 @@
+#pragma once
+// Every frame's exact poses as text, in quatcam's own json and in the formats other tools read:
+// TUM RGB-D trajectories, KITTI odometry poses, instant-ngp / nerfstudio transforms.json and
+// COLMAP text models.
+// Pure functions from a PoseSequence to strings; the caller writes them (atomically).
+//
+// The frames these formats use, all built from world_from_camera in the OpenGL camera frame
+// (CONVENTIONS: looks along −Z, +Y up, +X right; the orientation is camera-to-world):
+//   OpenCV optical frame (x right, y down, z forward) = the OpenGL frame turned 180° about X:
+//     world_from_cv = world_from_gl * gl_from_cv, gl_from_cv = 180° about X = wxyz(0, 1, 0, 0);
+//     as matrices, R_cv = R_gl diag(1, −1, −1) (columns 2 and 3 negated), same position c;
+//     as quaternions, q_cv = q_gl ⊗ (0, 1, 0, 0) = (−x, w, z, −y) for q_gl = (w, x, y, z) —
+//     exact, a permutation with signs.
+//   COLMAP's world-to-camera pose = inverse(world_from_cv): q = conj(q_cv), t = −R_cvᵀ c.
+//
+// Numbers: every double is written as the shortest decimal that reads back as the same double
+// (at most 17 significant digits, e.g. 0.1 as "0.1", 1/3 as "0.3333333333333333"), so a file
+// round-trips the poses exactly; −0 is written as 0. Quaternion signs are kept as computed (q and −q are the same
+// rotation); nothing is normalised or canonicalised.
+//
+// Pixel centres. quatcam's intrinsics follow OpenCV: the centre of the top-left pixel is (0, 0).
+// COLMAP and instant-ngp / nerfstudio put the top-left pixel's centre at (0.5, 0.5), so their
+// principal point is cx + 0.5, cy + 0.5 (focal lengths are unchanged). Sources:
+//   COLMAP src/colmap/sensor/models.h: "the upper left image corner has the coordinate (0, 0),
+//     the lower right corner (width, height), i.e. that the upper left pixel center has
+//     coordinate (0.5, 0.5)";
+//   nerfstudio nerfstudio/cameras/cameras.py, Cameras.get_image_coords(pixel_offset=0.5): the
+//     ray of pixel (i, j) goes through (j + 0.5, i + 0.5) before cx, cy are subtracted;
+//   instant-ngp scripts/colmap2nerf.py copies COLMAP's cx, cy into transforms.json unchanged,
+//     so it shares COLMAP's convention.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "camera/camera.h"
+#include "math/pose.h"
+
+namespace quatcam::scene {
+
+/// Pose of one object in one frame (world frame): world_from_object maps object coordinates to
+/// world (an object's orientation is object-to-world), scale is applied first, in the object's
+/// own axes.
+struct ObjectPose {
+  std::string name;
+  math::Pose world_from_object;
+  Eigen::Vector3d scale{1, 1, 1};
+};
+
+/// One frame: index, time, the PNG file name beside the poses file ("frame_0000.png"), the
+/// camera's camera-to-world pose in the OpenGL camera frame (looks along -Z, +Y up), and every
+/// object's pose.
+struct FramePose {
+  int frame = 0;
+  double time_s = 0.0;
+  std::string file;
+  math::Pose world_from_camera;
+  std::vector<ObjectPose> objects;
+};
+
+/// A whole sequence: image size in pixels, frames per second, intrinsics (pixels, OpenCV pixel
+/// convention) and the frames in output order.
+struct PoseSequence {
+  int width = 0;
+  int height = 0;
+  double fps = 0.0;
+  camera::Intrinsics intrinsics;  ///< perspective cameras (fx, fy unused when orthographic)
+  /// An orthographic camera (camera::Camera) has no pinhole intrinsics: quatcam's json then
+  /// writes "projection": "orthographic" with ortho_height_m and cx, cy; nerf and colmap, which
+  /// only describe pinhole cameras, refuse it (InputError).
+  camera::Projection projection = camera::Projection::perspective;
+  double ortho_height_m = 0.0;  ///< orthographic only: metres of world shown vertically
+  std::vector<FramePose> frames;
+};
+
+// Preconditions of every function below (PreconditionError naming the function and the value,
+// e.g. "frames[3].world_from_camera.rotation = wxyz(...) has norm 1.1, not within 1e-6 of 1"):
+// width, height > 0; fps > 0 and finite; fx, fy > 0 and cx, cy finite; every time, position
+// and scale finite; every rotation unit to 1e-6 (math::kUnitTolerance); object names unique
+// within a frame. Formats that name files (nerf, colmap) also need a non-empty file name per
+// frame; COLMAP reads the name up to the first space, so colmap refuses a name with white space.
+
+/// quatcam's json:
+///   {"width", "height", "fps", "intrinsics": {"fx", "fy", "cx", "cy"}, "conventions": {...},
+///    "frames": [{"frame", "time", "file",
+///                "camera": {"position": [x, y, z], "orientation": {"w", "x", "y", "z"},
+///                           "camera_to_world": [[4], [4], [4], [4]] (rows)},
+///                "objects": {NAME: {"position", "orientation": {"w", "x", "y", "z"},
+///                                   "scale": [sx, sy, sz]}}}]}
+/// Orientations are camera-to-world (object-to-world) in the OpenGL camera frame; intrinsics are
+/// quatcam's own (OpenCV pixel convention, not shifted). "conventions" states all this in words.
+/// Keys in this order; two-space indentation, arrays of numbers on one line (a matrix row by
+/// row); ends with a newline.
+std::string to_quatcam_json(const PoseSequence& sequence);
+
+/// TUM RGB-D trajectory (https://cvg.cit.tum.de/data/datasets/rgbd-dataset/file_formats): header
+/// comment lines ("# ...", stating the frame and the line format), then one line per frame
+///   timestamp tx ty tz qx qy qz qw
+/// time in seconds, position of the optical centre and orientation of the OpenCV optical frame
+/// (x right, y down, z forward) camera-to-world, quaternion in xyzw order (q_cv, see above).
+std::string to_tum(const PoseSequence& sequence);
+
+/// KITTI odometry poses (devkit readme, "poses/XX.txt"), and a times file as KITTI's
+/// sequences/XX/times.txt:
+///   poses_txt: one line per frame, 12 numbers r00 r01 r02 t0 r10 r11 r12 t1 r20 r21 r22 t2: the
+///     first three rows of the 4×4 matrix [[R, t], [0, 0, 0, 1]] row-major, camera-to-world of
+///     the OpenCV camera frame (x right, y down, z forward, KITTI's camera axes): R = R(q_cv)
+///     (see above), t the optical centre. KITTI's world is its first camera's frame; quatcam
+///     writes the scene's world instead (no re-basing on the first pose). No comments, no
+///     times: KITTI's readers take exactly 12 numbers a line.
+///   times_txt: one line per frame, its time in seconds.
+struct KittiPoses {
+  std::string poses_txt;
+  std::string times_txt;
+};
+KittiPoses to_kitti(const PoseSequence& sequence);
+
+/// transforms.json as instant-ngp and nerfstudio read it:
+///   {"camera_angle_x", "camera_angle_y", "fl_x", "fl_y", "cx", "cy", "w", "h",
+///    "frames": [{"file_path", "transform_matrix", "frame", "time"}]}
+/// camera_angle_x = 2 atan(w / (2 fl_x)), camera_angle_y = 2 atan(h / (2 fl_y)) (radians, full
+/// field of view, as instant-ngp's colmap2nerf.py computes them); fl_x = fx, fl_y = fy;
+/// cx, cy = quatcam's cx + 0.5, cy + 0.5 (pixel centres at +0.5, see above);
+/// transform_matrix = camera-to-world 4×4 rows in the OpenGL camera frame (nerfstudio's
+/// documented camera convention, docs.nerf.studio quickstart/data_conventions; the original
+/// NeRF's); file_path = FramePose::file as given (relative to the transforms.json folder).
+/// "frame" and "time" (quatcam's index and seconds) are extra keys both readers ignore.
+std::string to_nerf_transforms(const PoseSequence& sequence);
+
+/// COLMAP text model (https://colmap.github.io/format.html), the three files of a sparse model
+/// folder, each with COLMAP's own header comments:
+///   cameras.txt: one PINHOLE camera "1 PINHOLE WIDTH HEIGHT fx fy cx+0.5 cy+0.5";
+///   images.txt: per frame "IMAGE_ID QW QX QY QZ TX TY TZ 1 NAME" then an empty POINTS2D line;
+///     IMAGE_ID = quatcam's frame index + 1 (COLMAP ids need not be contiguous, and start at
+///     1); NAME = FramePose::file; the pose is world-to-camera of the OpenCV frame
+///     (q = conj(q_cv), t = −R_cvᵀ c), quaternion w first, Hamilton. Header comment lines,
+///     all before the first image, state the frame and pose conventions and each image's
+///     frame index and time (comments between an image line and its points line would break
+///     COLMAP's reader);
+///   points3D.txt: the header only, no points.
+struct ColmapModel {
+  std::string cameras_txt;
+  std::string images_txt;
+  std::string points3d_txt;
+};
+ColmapModel to_colmap(const PoseSequence& sequence);
+
+}  // namespace quatcam::scene
