@@ -1,11 +1,15 @@
 // `diagrams:` of a scene file: figure-level elements expanded into diagram objects and labels.
 // Every coordinate written here comes from scene/figures.h (the math module); the element's
-// own parameters are the only numbers a figure file holds.
+// own parameters are the only numbers a figure file holds. The objects are built as the scene
+// parser would build them from the equivalent `objects:` entries (same defaults, the same
+// normalisation of axes and orientations), so a figure looks the same either way.
 
 #include "scene/detail/figure_elements.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -23,9 +27,12 @@ namespace {
 
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
+using Align = render::Label::Align;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kDegToRad = kPi / 180.0;
+/// Points closer than this are the same point (the scene parser's bound for tube points).
+constexpr double kSamePoint = 1e-9;
 
 // The course's colour code (sRGB), the same in every figure: world/body axes x red, y green,
 // z blue (as diagram.h's triad); the vectors of a rotation each their own hue.
@@ -43,36 +50,28 @@ constexpr const char* kColorSphere = "#b8c4d6";     // unit spheres: pale blue-g
 constexpr const char* kMethodColor[3] = {"#e7298a", "#ff7f0e", "#6a3d9a"};  // slerp, nlerp, euler
 constexpr const char* kMethodName[3] = {"slerp", "nlerp", "Euler lerp"};
 
-YAML::Node vec(const Vector3d& v) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  n.SetStyle(YAML::EmitterStyle::Flow);
-  for (int i = 0; i < 3; ++i) n.push_back(v[i]);
-  return n;
+/// `#rrggbb` (sRGB) as the scene parser reads a colour: each byte / 255, then linear.
+Eigen::Vector3f linear_color(const std::string& hex) {
+  const unsigned long rgb = std::stoul(hex.substr(1), nullptr, 16);
+  Eigen::Vector3f srgb;
+  for (int c = 0; c < 3; ++c) srgb[c] = static_cast<float>((rgb >> (16 - 8 * c)) & 0xffu) / 255.0f;
+  return srgb_to_linear(srgb);
 }
 
-/// `{wxyz: [w, x, y, z]}` — the explicit order of CONVENTIONS.
-YAML::Node orientation_node(const Quaterniond& q) {
-  YAML::Node n;
-  YAML::Node parts(YAML::NodeType::Sequence);
-  parts.push_back(q.w());
-  parts.push_back(q.x());
-  parts.push_back(q.y());
-  parts.push_back(q.z());
-  n["wxyz"] = parts;
-  return n;
+/// The look of a generated part: the colour, roughness 0.6 and, below 1, an opacity.
+MaterialOverride material(const std::string& color, double opacity = 1.0) {
+  MaterialOverride m;
+  m.base_color = linear_color(color);
+  m.roughness = static_cast<float>(0.6);
+  if (opacity < 1.0) m.opacity = static_cast<float>(opacity);
+  return m;
 }
 
-YAML::Node points_node(const std::vector<Vector3d>& points) {
-  YAML::Node n(YAML::NodeType::Sequence);
-  for (const Vector3d& p : points) n.push_back(vec(p));
-  return n;
-}
-
-YAML::Node material(const char* color, double opacity = 1.0) {
-  YAML::Node m;
-  m["color"] = color;
-  m["roughness"] = 0.6;
-  if (opacity < 1.0) m["opacity"] = opacity;
+/// A triad's material: white (its colours are vertex colours), no roughness of its own.
+MaterialOverride white(double opacity = 1.0) {
+  MaterialOverride m;
+  m.base_color = linear_color("#ffffff");
+  if (opacity < 1.0) m.opacity = static_cast<float>(opacity);
   return m;
 }
 
@@ -87,53 +86,56 @@ std::string towards_white(const char* hex, double share) {
 }
 
 /// A label of an object (`label:`), at its shape's default anchor unless `at` is given.
-/// Built as L("text").anchor_("middle").dx(8)...
+/// Built as L("text").anchor_(Anchor::middle).dx(8)...
 struct LabelArgs {
   explicit LabelArgs(std::string t) : text(std::move(t)) {}
   LabelArgs& at_(const Vector3d& p) { at = p; return *this; }
-  LabelArgs& anchor_(std::string a) { anchor = std::move(a); return *this; }
+  LabelArgs& anchor_(Anchor a) { anchor = a; return *this; }
   LabelArgs& dx(double x) { offset_x = x; return *this; }
   LabelArgs& dy(double y) { offset_y = y; return *this; }
-  LabelArgs& align_(std::string a) { align = std::move(a); return *this; }
+  LabelArgs& align_(Align a) { align = a; return *this; }
   LabelArgs& size_(double s) { size = s; return *this; }
   LabelArgs& color_(const char* c) { color = c; return *this; }
   std::string text;
-  std::optional<Vector3d> at;  ///< object frame (world for world labels)
-  std::string anchor;          ///< a named anchor (start, middle, end) instead of `at`
+  std::optional<Vector3d> at;   ///< object frame (world for world labels)
+  std::optional<Anchor> anchor; ///< a named anchor (start, middle, end) instead of `at`
   double offset_x = 0.0, offset_y = 0.0;
-  std::string align;            ///< empty: the default (center)
+  std::optional<Align> align;   ///< nullopt: the default (center)
   double size = 0.0;            ///< 0: the default
   const char* color = nullptr;  ///< nullptr: the default (black)
 };
 using L = LabelArgs;
 
-YAML::Node label_node(const LabelArgs& a) {
-  YAML::Node n;
-  n["text"] = a.text;
-  if (a.at) n["at"] = vec(*a.at);
-  else if (!a.anchor.empty()) n["at"] = a.anchor;
+/// The label as the scene parser reads the same `label:`: the defaults of LabelSpec for what
+/// `a` leaves out, offsets and size in float, the colour linear.
+LabelSpec label_spec(const LabelArgs& a, const SourceLoc& loc) {
+  LabelSpec label;
+  label.loc = loc;
+  label.text = a.text;
+  if (a.at) label.at = *a.at;
+  else if (a.anchor) label.at = *a.anchor;
+  label.at_given = a.at || a.anchor;
   if (a.offset_x != 0.0 || a.offset_y != 0.0) {
-    YAML::Node o(YAML::NodeType::Sequence);
-    o.SetStyle(YAML::EmitterStyle::Flow);
-    o.push_back(a.offset_x);
-    o.push_back(a.offset_y);
-    n["offset"] = o;
+    label.offset_px = Eigen::Vector2f(static_cast<float>(a.offset_x), static_cast<float>(a.offset_y));
   }
-  if (!a.align.empty()) n["align"] = a.align;
-  if (a.size > 0.0) n["size"] = a.size;
-  if (a.color) n["color"] = a.color;
-  return n;
+  if (a.align) label.align = *a.align;
+  if (a.size > 0.0) label.size_px = static_cast<float>(a.size);
+  if (a.color) label.color = linear_color(a.color);
+  return label;
 }
 
-/// The generated objects and world labels of one document.
+/// The generated objects and world labels of one element.
 struct Output {
-  YAML::Node objects{YAML::NodeType::Sequence};
-  YAML::Node labels{YAML::NodeType::Sequence};
+  std::vector<ObjectSpec> objects;
+  std::vector<LabelSpec> labels;
   std::string prefix;  ///< "rodrigues0" for the first element
   /// The scene camera's world_from_camera (OpenGL frame) when the file gives a fixed position
   /// and orientation: labels are then placed clear of the geometry as it lands on screen.
   std::optional<math::Pose> view;
+  /// Where generated things are: the file, no line (their values are computed, not written).
+  SourceLoc loc;
 };
+
 
 /// The screen direction (x right, y up, unit) of the world direction d at world point p as the
 /// perspective camera out.view sees it: the image of p + εd minus that of p. nullopt without a
@@ -157,8 +159,8 @@ std::optional<Eigen::Vector2d> screen_dir(const Output& out, const Vector3d& p, 
 /// its whole box lies on that side: to the right of the point for s = (1, 0) (align left),
 /// above it for s = (0, 1) (align bottom), the nearest of the eight directions.
 LabelArgs outward(LabelArgs a, const Eigen::Vector2d& s, double gap_px) {
-  static constexpr const char* kAlign[8] = {"left", "bottom_left", "bottom", "bottom_right",
-                                            "right", "top_right", "top", "top_left"};
+  static constexpr Align kAlign[8] = {Align::left,  Align::bottom_left, Align::bottom, Align::bottom_right,
+                                      Align::right, Align::top_right,   Align::top,    Align::top_left};
   const double sector = std::round(std::atan2(s.y(), s.x()) / (kPi / 4.0));
   const int i = (static_cast<int>(sector) % 8 + 8) % 8;
   a.align = kAlign[i];
@@ -204,34 +206,64 @@ LabelArgs beside(const Output& out, LabelArgs a, const Vector3d& from, const Vec
   return std::move(a.at_(mid + reach * side.normalized()));
 }
 
-/// Appends an object `prefix.part` with shape `key: shape`.
-YAML::Node add(Output& out, const std::string& part, const char* key, const YAML::Node& shape,
-               const YAML::Node& mat) {
-  YAML::Node o;
-  o["name"] = fmt::format("{}.{}", out.prefix, part);
-  o[key] = shape;
-  o["material"] = mat;
-  out.objects.push_back(o);
-  return out.objects[out.objects.size() - 1];
+/// Appends an object `prefix.part` made of `source`. The reference lasts until the next one.
+ObjectSpec& add_object(Output& out, const std::string& part, decltype(ObjectSpec::source) source, MaterialOverride mat) {
+  ObjectSpec o;
+  o.name = fmt::format("{}.{}", out.prefix, part);
+  o.source = std::move(source);
+  o.material = std::move(mat);
+  o.loc = out.loc;
+  out.objects.push_back(std::move(o));
+  return out.objects.back();
 }
 
-YAML::Node arrow(const Vector3d& from, const Vector3d& to, double shaft_radius = 0.0) {
-  YAML::Node a;
-  a["from"] = vec(from);
-  a["to"] = vec(to);
-  if (shaft_radius > 0.0) {
-    a["shaft_radius"] = shaft_radius;
-    a["head_radius"] = 2.8 * shaft_radius;
-    a["head_length"] = 8.0 * shaft_radius;
-  }
+/// Appends a diagram object drawn as `shape` (written under the key `kind`); its mesh is built
+/// when it joins the scene (build_diagram_mesh).
+ObjectSpec& add(Output& out, const std::string& part, const char* kind, Shape shape, MaterialOverride mat) {
+  return add_object(out, part, DiagramSource{std::move(shape), nullptr, std::nullopt, kind}, std::move(mat));
+}
+
+/// The unit quaternion an `orientation: {wxyz: [...]}` of q gives the parser.
+Quaterniond unit(const Quaterniond& q, const Output& out) {
+  return math::normalized_within(q, math::kUnitTolerance, out.loc);
+}
+
+/// Its label, when labels are shown.
+void labelled(ObjectSpec& object, bool labels, const LabelArgs& a) {
+  if (labels) object.labels = {label_spec(a, object.loc)};
+}
+
+/// An arrow with its head sized from the shaft: radius 2.8, length 8 shaft radii.
+Arrow arrow(const Vector3d& from, const Vector3d& to, double shaft_radius) {
+  return Arrow{from, to, shaft_radius, 2.8 * shaft_radius, 8.0 * shaft_radius};
+}
+
+/// An arc as the parser reads {axis, from, angle_rad, radius, tube_radius[, head_radius,
+/// head_length]}: the axis normalised, `from` projected off it and normalised, and a head of
+/// the parser's default size where head_radius or head_length is 0.
+Arc arc(const Vector3d& axis, const Vector3d& from, double angle_rad, double radius, double tube_radius,
+        double head_radius = 0.0, double head_length = 0.0) {
+  Arc a;
+  a.axis = axis.normalized();
+  const Vector3d perp = from - from.dot(a.axis) * a.axis;
+  a.from = perp.normalized();
+  a.angle_rad = angle_rad;
+  a.radius = radius;
+  a.tube_radius = tube_radius;
+  a.head_radius = head_radius > 0.0 ? head_radius : kDefaultHeadRadiusFactor * tube_radius;
+  const double arc_length = std::abs(angle_rad) * radius;
+  a.head_length = head_length > 0.0 ? head_length
+                                    : std::min(kDefaultHeadLengthFactor * tube_radius, kMaxDefaultHeadShare * arc_length);
   return a;
 }
 
-YAML::Node tube(const std::vector<Vector3d>& points, double radius, bool closed) {
-  YAML::Node t;
-  t["points"] = points_node(points);
-  t["radius"] = radius;
-  if (closed) t["closed"] = true;
+/// A triad of `length`; its axis labels, or none for an empty `labels`.
+Triad triad(double length, double shaft_radius, std::vector<std::string> labels) {
+  Triad t;
+  t.length = length;
+  t.shaft_radius = shaft_radius;
+  t.show_labels = !labels.empty();
+  for (std::size_t i = 0; i < labels.size() && i < 3; ++i) t.labels[i] = labels[i];
   return t;
 }
 
@@ -240,12 +272,12 @@ void dashed(Output& out, const std::string& part, const Vector3d& a, const Vecto
             double radius, const char* color) {
   for (int i = 0; i < dashes; ++i) {
     const double s0 = static_cast<double>(i) / dashes, s1 = (i + 0.6) / dashes;
-    add(out, fmt::format("{}{}", part, i), "tube", tube({a + s0 * (b - a), a + s1 * (b - a)}, radius, false),
+    add(out, fmt::format("{}{}", part, i), "tube", Tube{{a + s0 * (b - a), a + s1 * (b - a)}, radius, false},
         material(color));
   }
 }
 
-void add_world_label(Output& out, const LabelArgs& a) { out.labels.push_back(label_node(a)); }
+void add_world_label(Output& out, const LabelArgs& a) { out.labels.push_back(label_spec(a, out.loc)); }
 
 /// An angle in degrees or radians: `angle_deg` or `angle_rad` (exactly one).
 double angle_of(const Map& map, const char* deg_key, const char* rad_key, const char* what) {
@@ -285,7 +317,17 @@ std::string vec_text(const Vector3d& v, int digits) {
 
 // ---- rodrigues ---------------------------------------------------------------------------------
 
-void expand_rodrigues(const Value& value, Output& out) {
+// ---- rodrigues ---------------------------------------------------------------------------------
+
+/// A `rodrigues:` entry, checked, with the figure the math makes of it and its line sizes.
+struct RodriguesInput {
+  RodriguesFigure f;
+  bool labels = true;
+  double len = 1.0;    ///< |v|: every size is a share of it
+  double shaft = 0.0;  ///< the radius of the main arrows' shafts
+};
+
+RodriguesInput read_rodrigues(const Value& value) {
   const Map map(value, "rodrigues", {"axis", "v", "angle_deg", "angle_rad", "labels"});
   const Value axis_value = map.require("axis");
   const Vector3d axis = nonzero_vec3(axis_value, "axis");
@@ -297,26 +339,27 @@ void expand_rodrigues(const Value& value, Output& out) {
     v_value.fail("v is zero or parallel to the axis: it does not turn, and there is no circle to draw");
   }
   const bool labels = flag(map, "labels", true);
-  const RodriguesFigure f = rodrigues_figure(axis, v, theta);
-  const double len = v.norm();
-  const double shaft = 0.012 * len;
+  return RodriguesInput{rodrigues_figure(axis, v, theta), labels, v.norm(), 0.012 * v.norm()};
+}
 
-  auto labelled = [&](YAML::Node object, LabelArgs a) {
-    if (labels) object["label"] = label_node(a);
-  };
-  // Labels sit clear of the geometry on screen: an arrow's name beyond its head along the
-  // arrow as seen, a part's name beside the middle of its segment, away from the rest.
-  constexpr double kGap = 9.0;
-  const double reach = 0.12 * len;
+// Labels sit clear of the geometry on screen: an arrow's name beyond its head along the
+// arrow as seen, a part's name beside the middle of its segment, away from the rest.
+constexpr double kRodriguesGap = 9.0;
+
+/// The axis u, the circle the tip of v sweeps, and the vectors v, v∥, v⊥, u × v, v_rot.
+void add_rodrigues_vectors(Output& out, const RodriguesInput& in) {
+  const RodriguesFigure& f = in.f;
+  const double len = in.len, shaft = in.shaft, reach = 0.12 * len;
+  constexpr double kGap = kRodriguesGap;
   // The axis, through the origin, a little beyond the circle's centre.
-  const double axis_len = std::max(1.3 * len, std::abs(f.unit_axis.dot(v)) + 0.45 * len);
+  const double axis_len = std::max(1.3 * len, std::abs(f.unit_axis.dot(f.v)) + 0.45 * len);
   const Vector3d axis_tip = axis_len * f.unit_axis;
-  labelled(add(out, "u", "arrow", arrow(Vector3d::Zero(), axis_tip, shaft), material(kAxisColorU)),
+  labelled(add(out, "u", "arrow", arrow(Vector3d::Zero(), axis_tip, shaft), material(kAxisColorU)), in.labels,
            beyond(out, L("u"), axis_tip, f.unit_axis, kGap, reach));
   // The circle the tip of v sweeps, centred at v∥ in the plane perpendicular to u.
   std::vector<Vector3d> circle = arc_points(f.v_parallel, f.unit_axis, f.v_perp, 2.0 * kPi, 96);
   circle.pop_back();  // the last point is the first again; the tube is closed
-  add(out, "circle", "tube", tube(circle, 0.4 * shaft, true), material(kColorGuide));
+  add(out, "circle", "tube", Tube{circle, 0.4 * shaft, true}, material(kColorGuide));
   // The middle of the turn (v⊥ turned by θ/2): the wedge between v and v_rot.
   const Vector3d half_turn = math::rodrigues_rotate(f.unit_axis, 0.5 * f.angle_rad, f.v_perp).normalized();
   // v∥ along u, v⊥ from the centre to the tip of v, u × v from the centre.
@@ -324,55 +367,66 @@ void expand_rodrigues(const Value& value, Output& out) {
   if (f.v_parallel.norm() > 0.05 * len) {
     // Beside the axis segment, on the side away from the wedge of v and v_rot.
     labelled(add(out, "v_parallel", "arrow", arrow(Vector3d::Zero(), f.v_parallel, thin), material(kColorParallel)),
-             beside(out, L("v_{∥}"), Vector3d::Zero(), f.v_parallel, -half_turn, kGap, reach));
+             in.labels, beside(out, L("v_{∥}"), Vector3d::Zero(), f.v_parallel, -half_turn, kGap, reach));
   }
   // Beside v⊥, on the side away from the θ arc (which turns towards u × v).
-  labelled(add(out, "v_perp", "arrow", arrow(f.v_parallel, f.v, thin), material(kColorPerp)),
+  labelled(add(out, "v_perp", "arrow", arrow(f.v_parallel, f.v, thin), material(kColorPerp)), in.labels,
            beside(out, L("v_{⊥}"), f.v_parallel, f.v, -f.u_cross_v, kGap, reach));
   const Vector3d cross_tip = f.v_parallel + f.u_cross_v;
-  labelled(add(out, "u_cross_v", "arrow", arrow(f.v_parallel, cross_tip, thin), material(kColorCross)),
+  labelled(add(out, "u_cross_v", "arrow", arrow(f.v_parallel, cross_tip, thin), material(kColorCross)), in.labels,
            beyond_on_circle(out, L("u × v"), cross_tip, f.u_cross_v, f.u_cross_v, f.unit_axis.cross(f.u_cross_v), kGap, reach));
   // v⊥ turned by θ: the rotated perpendicular part, dashed.
   dashed(out, "v_perp_rot", f.v_parallel, f.v_rot, 7, 0.35 * shaft, kColorGuide);
   // v and v_rot from the origin.
-  labelled(add(out, "v", "arrow", arrow(Vector3d::Zero(), f.v, shaft), material(kColorV)),
+  labelled(add(out, "v", "arrow", arrow(Vector3d::Zero(), f.v, shaft), material(kColorV)), in.labels,
            beyond_on_circle(out, L("v"), f.v, f.v, f.v_perp, f.u_cross_v, kGap, reach));
-  labelled(add(out, "v_rot", "arrow", arrow(Vector3d::Zero(), f.v_rot, shaft), material(kColorVRot)),
+  labelled(add(out, "v_rot", "arrow", arrow(Vector3d::Zero(), f.v_rot, shaft), material(kColorVRot)), in.labels,
            beyond_on_circle(out, L("v_{rot}"), f.v_rot, f.v_rot, f.v_perp_rot, f.unit_axis.cross(f.v_perp_rot), kGap, reach));
-  // θ: from v⊥ to the turned v⊥ about u, at the circle's centre.
-  const double arc_radius = 0.42 * f.circle_radius;
-  YAML::Node arc;
-  arc["axis"] = vec(f.unit_axis);
-  arc["from"] = vec(f.v_perp.normalized());
-  arc["angle_rad"] = f.angle_rad;
-  arc["radius"] = arc_radius;
-  arc["tube_radius"] = 0.5 * shaft;
-  arc["head_radius"] = 1.6 * shaft;
-  arc["head_length"] = 4.5 * shaft;
-  YAML::Node arc_object = add(out, "theta", "arc", arc, material(kColorAngle));
-  arc_object["position"] = vec(f.v_parallel);
-  // Outside the arc, where it is farthest on screen from the axis line (the axis crosses the
-  // arc's middle when the wedge faces the viewer); its middle without a view.
+}
+
+/// Where along the θ arc its label goes (a fraction of θ): outside the arc, where it is
+/// farthest on screen from the axis line (the axis crosses the arc's middle when the wedge
+/// faces the viewer); its middle without a view.
+double theta_label_turn(const Output& out, const RodriguesFigure& f) {
   double label_turn = 0.5;
-  if (const auto axis_dir = screen_dir(out, f.v_parallel, f.unit_axis)) {
-    double best = -1.0;
-    for (double fraction : {0.5, 0.3, 0.7, 0.2, 0.8}) {
-      // Not along u × v (a quarter turn), which crosses the arc there.
-      if (std::abs(std::abs(fraction * f.angle_rad) - 0.5 * kPi) < 0.35) continue;
-      const Vector3d r = math::rodrigues_rotate(f.unit_axis, fraction * f.angle_rad, f.v_perp).normalized();
-      const auto side = screen_dir(out, f.v_parallel, r);
-      if (!side) continue;
-      // |sin| of the screen angle between the axis and the way to the label: 1 is clear of it.
-      const double clear = std::abs(axis_dir->x() * side->y() - axis_dir->y() * side->x());
-      if (clear > best + 0.15) {
-        best = clear;
-        label_turn = fraction;
-      }
+  const auto axis_dir = screen_dir(out, f.v_parallel, f.unit_axis);
+  if (!axis_dir) return label_turn;
+  double best = -1.0;
+  for (double fraction : {0.5, 0.3, 0.7, 0.2, 0.8}) {
+    // Not along u × v (a quarter turn), which crosses the arc there.
+    if (std::abs(std::abs(fraction * f.angle_rad) - 0.5 * kPi) < 0.35) continue;
+    const Vector3d r = math::rodrigues_rotate(f.unit_axis, fraction * f.angle_rad, f.v_perp).normalized();
+    const auto side = screen_dir(out, f.v_parallel, r);
+    if (!side) continue;
+    // |sin| of the screen angle between the axis and the way to the label: 1 is clear of it.
+    const double clear = std::abs(axis_dir->x() * side->y() - axis_dir->y() * side->x());
+    if (clear > best + 0.15) {
+      best = clear;
+      label_turn = fraction;
     }
   }
-  const Vector3d label_dir = math::rodrigues_rotate(f.unit_axis, label_turn * f.angle_rad, f.v_perp).normalized();
-  labelled(arc_object, beyond(out, L("θ").size_(22), f.v_parallel + arc_radius * label_dir, label_dir, 5.0,
-                              0.25 * f.circle_radius, f.v_parallel));
+  return label_turn;
+}
+
+/// θ: from v⊥ to the turned v⊥ about u, at the circle's centre.
+void add_rodrigues_angle(Output& out, const RodriguesInput& in) {
+  const RodriguesFigure& f = in.f;
+  const double shaft = in.shaft;
+  const double arc_radius = 0.42 * f.circle_radius;
+  const Vector3d label_dir =
+      math::rodrigues_rotate(f.unit_axis, theta_label_turn(out, f) * f.angle_rad, f.v_perp).normalized();
+  ObjectSpec& theta = add(out, "theta", "arc",
+                          arc(f.unit_axis, f.v_perp.normalized(), f.angle_rad, arc_radius, 0.5 * shaft, 1.6 * shaft, 4.5 * shaft),
+                          material(kColorAngle));
+  theta.world_from_object.translation = f.v_parallel;
+  labelled(theta, in.labels, beyond(out, L("θ").size_(22), f.v_parallel + arc_radius * label_dir, label_dir, 5.0,
+                                    0.25 * f.circle_radius, f.v_parallel));
+}
+
+void expand_rodrigues(const Value& value, Output& out) {
+  const RodriguesInput in = read_rodrigues(value);
+  add_rodrigues_vectors(out, in);
+  add_rodrigues_angle(out, in);
 }
 
 // ---- gimbal ------------------------------------------------------------------------------------
@@ -384,7 +438,17 @@ Quaterniond torus_to_axis(int n) {
   return Quaterniond::Identity();
 }
 
-void expand_gimbal(const Value& value, Output& out) {
+/// A `gimbal:` entry, checked, and the rings the math makes of it.
+struct GimbalInput {
+  GimbalFigure g;
+  double radius = 1.0;
+  std::vector<std::string> names;  ///< empty: the axis letters
+  bool labels = true;
+  bool body = true;
+  std::array<double, 3> ring_radius{};  ///< outer, middle, inner
+};
+
+GimbalInput read_gimbal(const Value& value) {
   const Map map(value, "gimbal", {"order", "angles_deg", "angles_rad", "radius", "names", "body", "labels"});
   const std::string order = map.has("order") ? map.get("order").as_string("order") : "ZYX";
   const auto seq = math::parse_euler_sequence(order);
@@ -397,216 +461,191 @@ void expand_gimbal(const Value& value, Output& out) {
   if (deg == map.has("angles_rad")) value.fail("gimbal needs exactly one of angles_deg and angles_rad");
   const Vector3d angles = deg ? Vector3d(map.get("angles_deg").as_vec3("angles_deg") * kDegToRad)
                               : map.get("angles_rad").as_vec3("angles_rad");
-  const double radius = map.has("radius") ? positive(map.get("radius"), "radius") : 1.0;
-  std::vector<std::string> names;
+  GimbalInput in;
+  in.radius = map.has("radius") ? positive(map.get("radius"), "radius") : 1.0;
   if (auto n = map.find("names")) {
     const std::vector<Value> items = n->as_sequence("names");
     if (items.size() != 3) n->fail(fmt::format("names has {} entries; expected 3 (outer, middle, inner ring)", items.size()));
-    for (const Value& item : items) names.push_back(item.as_string("name"));
+    for (const Value& item : items) in.names.push_back(item.as_string("name"));
   }
-  const bool labels = flag(map, "labels", true);
-  const GimbalFigure g = gimbal_figure(*seq, angles);
+  in.labels = flag(map, "labels", true);
+  in.g = gimbal_figure(*seq, angles);
+  in.body = flag(map, "body", true);
+  in.ring_radius = {in.radius, 0.82 * in.radius, 0.64 * in.radius};
+  return in;
+}
+
+/// Ring i, the pins it turns on (out to its carrier; the mount for the outer ring) and its
+/// pivot axis through the centre, thin, in the ring's colour, with its name and angle.
+void add_gimbal_ring(Output& out, const GimbalInput& in, std::size_t i) {
   constexpr const char* kLetters = "XYZ";
-  const double ring_radius[3] = {radius, 0.82 * radius, 0.64 * radius};
-  const double tube_radius = 0.028 * radius;
+  const GimbalRing& ring = in.g.rings[i];
+  const double radius = in.radius;
+  const char* color = kAxisColor[ring.pivot_axis];
+  ObjectSpec& torus = add(out, fmt::format("ring{}", i), "torus", Torus{in.ring_radius[i], 0.028 * radius}, material(color));
+  torus.world_from_object.rotation = unit(ring.world_from_ring * torus_to_axis(ring.normal_axis), out);
+  if (i > 0) {
+    for (int s : {-1, 1}) {
+      add(out, fmt::format("pin{}{}", i, s > 0 ? "+" : "-"), "cylinder",
+          Cylinder{s * in.ring_radius[i] * ring.pivot_world, s * in.ring_radius[i - 1] * ring.pivot_world, 0.022 * radius},
+          material("#555555"));
+    }
+  }
+  const double reach = in.ring_radius[i] + (0.55 - 0.12 * static_cast<double>(i)) * radius;
+  ObjectSpec& axis = add(out, fmt::format("axis{}", i), "arrow",
+                         arrow(-0.25 * radius * ring.pivot_world, reach * ring.pivot_world, 0.011 * radius), material(color));
+  const std::string name = in.names.empty() ? std::string(1, kLetters[ring.pivot_axis]) : in.names[i];
+  const double angle_deg = ring.angle_rad / kDegToRad;
+  LabelArgs label = L(fmt::format("{} {}°", name, fixed(angle_deg, 0))).dx(8).dy(8 + 14.0 * static_cast<double>(i)).align_(Align::bottom_left).color_(color);
+  // Seen from a fixed camera: beyond the arrow's head along the axis as it lands on screen.
+  const Vector3d tip = reach * ring.pivot_world;
+  if (const auto s = screen_dir(out, tip, ring.pivot_world)) label = outward(label.at_(tip), *s, 8.0);
+  labelled(axis, in.labels, label);
+}
+
+void expand_gimbal(const Value& value, Output& out) {
+  const GimbalInput in = read_gimbal(value);
+  const double radius = in.radius;
   // The fixed mount of the outer ring: two stubs along its pivot beyond the ring.
-  const Vector3d& outer = g.rings[0].pivot_world;
+  const Vector3d& outer = in.g.rings[0].pivot_world;
   for (int s : {-1, 1}) {
     add(out, fmt::format("mount{}", s > 0 ? "+" : "-"), "cylinder",
-        [&] {
-          YAML::Node c;
-          c["from"] = vec(s * ring_radius[0] * outer);
-          c["to"] = vec(s * 1.22 * radius * outer);
-          c["radius"] = 0.035 * radius;
-          return c;
-        }(),
-        material("#555555"));
+        Cylinder{s * in.ring_radius[0] * outer, s * 1.22 * radius * outer, 0.035 * radius}, material("#555555"));
   }
-  for (std::size_t i = 0; i < 3; ++i) {
-    const GimbalRing& ring = g.rings[i];
-    const char* color = kAxisColor[ring.pivot_axis];
-    YAML::Node torus;
-    torus["radius"] = ring_radius[i];
-    torus["tube_radius"] = tube_radius;
-    YAML::Node object = add(out, fmt::format("ring{}", i), "torus", torus, material(color));
-    object["orientation"] = orientation_node(ring.world_from_ring * torus_to_axis(ring.normal_axis));
-    // The pins it turns on: from this ring out to its carrier (the mount for the outer ring).
-    if (i > 0) {
-      for (int s : {-1, 1}) {
-        YAML::Node c;
-        c["from"] = vec(s * ring_radius[i] * ring.pivot_world);
-        c["to"] = vec(s * ring_radius[i - 1] * ring.pivot_world);
-        c["radius"] = 0.022 * radius;
-        add(out, fmt::format("pin{}{}", i, s > 0 ? "+" : "-"), "cylinder", c, material("#555555"));
-      }
-    }
-    // Its pivot axis through the centre, thin, in the ring's colour, with its name.
-    const double reach = ring_radius[i] + (0.55 - 0.12 * static_cast<double>(i)) * radius;
-    YAML::Node axis_object = add(out, fmt::format("axis{}", i), "arrow",
-                                 arrow(-0.25 * radius * ring.pivot_world, reach * ring.pivot_world, 0.011 * radius),
-                                 material(color));
-    if (labels) {
-      const std::string name = names.empty() ? std::string(1, kLetters[ring.pivot_axis]) : names[i];
-      const double angle_deg = ring.angle_rad / kDegToRad;
-      LabelArgs label = L(fmt::format("{} {}°", name, fixed(angle_deg, 0))).dx(8).dy(8 + 14.0 * static_cast<double>(i)).align_("bottom_left").color_(color);
-      // Seen from a fixed camera: beyond the arrow's head along the axis as it lands on screen.
-      const Vector3d tip = reach * ring.pivot_world;
-      if (const auto s = screen_dir(out, tip, ring.pivot_world)) label = outward(label.at_(tip), *s, 8.0);
-      axis_object["label"] = label_node(label);
-    }
-  }
-  if (flag(map, "body", true)) {
+  for (std::size_t i = 0; i < 3; ++i) add_gimbal_ring(out, in, i);
+  if (in.body) {
     // A flat body on the inner ring, nose along its local x: the attitude the angles give.
-    YAML::Node body;
-    body["name"] = fmt::format("{}.body", out.prefix);
-    body["primitive"] = "cube";
-    body["scale"] = vec(Vector3d(0.62, 0.34, 0.07) * radius);
-    body["orientation"] = orientation_node(g.attitude.normalized());
-    body["material"] = material(kColorBody);
-    out.objects.push_back(body);
-    YAML::Node nose = add(out, "nose", "arrow",
-                          arrow(Vector3d::Zero(), 0.5 * radius * math::rotate(g.attitude.normalized(), Vector3d::UnitX()),
-                                0.014 * radius),
-                          material("#444444"));
-    (void)nose;
+    ObjectSpec& body = add_object(out, "body", Primitive::cube, material(kColorBody));
+    body.scale = Vector3d(0.62, 0.34, 0.07) * radius;
+    body.world_from_object.rotation = unit(in.g.attitude.normalized(), out);
+    add(out, "nose", "arrow",
+        arrow(Vector3d::Zero(), 0.5 * radius * math::rotate(in.g.attitude.normalized(), Vector3d::UnitX()), 0.014 * radius),
+        material("#444444"));
   }
-  if (labels && g.locked) {
+  if (in.labels && in.g.locked) {
     // Said by the math, not typed: the outer and inner pivots are parallel here.
-    add_world_label(out, L("outer ∥ inner axis: gimbal lock").at_(-1.1 * radius * outer).dy(-30).align_("top").color_("#b00020"));
+    add_world_label(out, L("outer ∥ inner axis: gimbal lock").at_(-1.1 * radius * outer).dy(-30).align_(Align::top).color_("#b00020"));
   }
 }
 
 // ---- interpolation -----------------------------------------------------------------------------
 
-void expand_interpolation(const Value& value, Output& out) {
+/// An `interpolation:` entry, checked.
+struct InterpolationInput {
+  Vector3d from = Vector3d::Zero(), to = Vector3d::Zero();  ///< Euler angles, radians
+  math::EulerSequence seq;
+  std::vector<int> methods;  ///< indices into kMethodName: 0 slerp, 1 nlerp, 2 euler
+  int ghosts = 6;
+  Vector3d body_axis = Vector3d::UnitX();
+  double radius = 1.0;
+  bool labels = true;
+};
+
+std::vector<int> read_methods(const Map& map) {
+  auto m = map.find("methods");
+  if (!m) return {0, 1, 2};
+  std::vector<int> methods;
+  const std::vector<Value> items = m->is_sequence() ? m->as_sequence("methods") : std::vector<Value>{*m};
+  for (const Value& item : items) {
+    const std::string name = item.as_string("method");
+    if (name == "slerp") methods.push_back(0);
+    else if (name == "nlerp") methods.push_back(1);
+    else if (name == "euler") methods.push_back(2);
+    else item.fail(fmt::format("unknown method '{}'{}", name, suggestion(name, {"slerp", "nlerp", "euler"})));
+  }
+  return methods;
+}
+
+InterpolationInput read_interpolation(const Value& value) {
   const Map map(value, "interpolation",
                 {"from_deg", "to_deg", "order", "methods", "ghosts", "body_axis", "radius", "labels"});
-  const Vector3d from = map.require("from_deg").as_vec3("from_deg") * kDegToRad;
-  const Vector3d to = map.require("to_deg").as_vec3("to_deg") * kDegToRad;
+  InterpolationInput in;
+  in.from = map.require("from_deg").as_vec3("from_deg") * kDegToRad;
+  in.to = map.require("to_deg").as_vec3("to_deg") * kDegToRad;
   const std::string order = map.has("order") ? map.get("order").as_string("order") : "ZYX";
   const auto seq = math::parse_euler_sequence(order);
   if (!seq) map.get("order").fail(fmt::format("'{}' is not an Euler sequence (e.g. ZYX, xyz)", order));
-  std::vector<int> methods;
-  if (auto m = map.find("methods")) {
-    const std::vector<Value> items = m->is_sequence() ? m->as_sequence("methods") : std::vector<Value>{*m};
-    for (const Value& item : items) {
-      const std::string name = item.as_string("method");
-      if (name == "slerp") methods.push_back(0);
-      else if (name == "nlerp") methods.push_back(1);
-      else if (name == "euler") methods.push_back(2);
-      else item.fail(fmt::format("unknown method '{}'{}", name, suggestion(name, {"slerp", "nlerp", "euler"})));
-    }
-  } else {
-    methods = {0, 1, 2};
-  }
-  int ghosts = 6;
+  in.seq = *seq;
+  in.methods = read_methods(map);
   if (auto v = map.find("ghosts")) {
-    ghosts = v->as_int("ghosts");
-    if (ghosts < 0 || ghosts > 50) v->fail(fmt::format("ghosts {} is outside 0…50", ghosts));
+    in.ghosts = v->as_int("ghosts");
+    if (in.ghosts < 0 || in.ghosts > 50) v->fail(fmt::format("ghosts {} is outside 0…50", in.ghosts));
   }
-  Vector3d body_axis = Vector3d::UnitX();
-  if (auto v = map.find("body_axis")) body_axis = nonzero_vec3(*v, "body_axis").normalized();
-  const double radius = map.has("radius") ? positive(map.get("radius"), "radius") : 1.0;
-  const bool labels = flag(map, "labels", true);
+  if (auto v = map.find("body_axis")) in.body_axis = nonzero_vec3(*v, "body_axis").normalized();
+  in.radius = map.has("radius") ? positive(map.get("radius"), "radius") : 1.0;
+  in.labels = flag(map, "labels", true);
+  return in;
+}
 
-  YAML::Node sphere;
-  sphere["radius"] = radius;
-  add(out, "sphere", "sphere", sphere, material(kColorSphere, 0.18));
-  constexpr int kSamples = 96;
-  for (int m : methods) {
-    const auto method = static_cast<InterpolationMethod>(m);
-    const std::string name = fmt::format("{}", std::array{"slerp", "nlerp", "euler"}[static_cast<std::size_t>(m)]);
-    std::vector<Quaterniond> path_q;
-    for (int k = 0; k <= kSamples; ++k) {
-      path_q.push_back(interpolate_orientation(method, *seq, from, to, static_cast<double>(k) / kSamples));
-    }
-    std::vector<Vector3d> path = sphere_path(path_q, body_axis);
-    for (Vector3d& p : path) p *= 1.004 * radius;  // just outside the translucent sphere
-    YAML::Node path_object = add(out, name + "_path", "tube", tube(path, 0.012 * radius, false), material(kMethodColor[m]));
-    if (labels && methods.size() > 1) {
-      path_object["label"] = label_node(L(kMethodName[m]).anchor_("middle").dx(10).dy(-20.0 * m).align_("left").color_(kMethodColor[m]));
-    }
-    if (ghosts >= 2) {
-      // Equal steps of t: where each method puts the body at t = k / (ghosts - 1).
-      std::vector<Quaterniond> at_steps;
-      for (int k = 0; k < ghosts; ++k) {
-        at_steps.push_back(interpolate_orientation(method, *seq, from, to, static_cast<double>(k) / (ghosts - 1)));
-      }
-      std::vector<Vector3d> marks = sphere_path(at_steps, body_axis);
-      for (Vector3d& p : marks) p *= radius;
-      YAML::Node points;
-      points["points"] = points_node(marks);
-      points["radius"] = 0.035 * radius;
-      add(out, name + "_steps", "points", points, material(kMethodColor[m]));
-      if (methods.size() == 1) {
-        // The body itself, ghosted at those steps: a flat box and its body axis.
-        YAML::Node poses(YAML::NodeType::Sequence);
-        for (const Quaterniond& q : at_steps) {
-          YAML::Node p;
-          p["position"] = vec(Vector3d::Zero());
-          p["orientation"] = orientation_node(q);
-          poses.push_back(p);
-        }
-        YAML::Node ghost;
-        ghost["poses"] = poses;
-        YAML::Node opacity(YAML::NodeType::Sequence);
-        opacity.push_back(0.35);
-        opacity.push_back(1.0);
-        ghost["opacity"] = opacity;
-        YAML::Node body;
-        body["name"] = fmt::format("{}.body", out.prefix);
-        body["primitive"] = "cube";
-        // Longest along the body axis, so the axis reads as the body's nose.
-        const Vector3d dims = 0.2 * radius * Vector3d::Ones() + 0.42 * radius * body_axis.cwiseAbs();
-        body["scale"] = vec(Vector3d(dims.x(), dims.y() * 0.9, dims.z() * 0.6));
-        body["material"] = material(kColorBody);
-        body["ghost"] = ghost;
-        out.objects.push_back(body);
-        // Its body axis at each step, opaque (drawn before the translucent sphere, so none is
-        // hidden behind its surface), from pale to the method's full colour.
-        for (std::size_t k = 0; k < at_steps.size(); ++k) {
-          const double share = 0.3 + 0.7 * static_cast<double>(k) / static_cast<double>(at_steps.size() - 1);
-          const std::string color = towards_white(kMethodColor[m], share);
-          add(out, fmt::format("body_axis{}", k), "arrow",
-              arrow(Vector3d::Zero(), radius * math::rotate(at_steps[k], body_axis), 0.016 * radius),
-              material(color.c_str()));
-        }
-      }
-    }
+/// The body itself, ghosted at the steps of one method: a flat box, and its body axis at each
+/// step, opaque (drawn before the translucent sphere, so none is hidden behind its surface),
+/// from pale to the method's full colour.
+void add_ghosted_body(Output& out, const InterpolationInput& in, int m, const std::vector<Quaterniond>& at_steps) {
+  const double radius = in.radius;
+  Ghost ghost;
+  ghost.loc = out.loc;
+  for (const Quaterniond& q : at_steps) ghost.poses.push_back(math::Pose{unit(q, out), Vector3d::Zero()});
+  ghost.opacity_first = static_cast<float>(0.35);
+  ghost.opacity_last = 1.0f;
+  ObjectSpec& body = add_object(out, "body", Primitive::cube, material(kColorBody));
+  // Longest along the body axis, so the axis reads as the body's nose.
+  const Vector3d dims = 0.2 * radius * Vector3d::Ones() + 0.42 * radius * in.body_axis.cwiseAbs();
+  body.scale = Vector3d(dims.x(), dims.y() * 0.9, dims.z() * 0.6);
+  body.ghost = std::move(ghost);
+  for (std::size_t k = 0; k < at_steps.size(); ++k) {
+    const double share = 0.3 + 0.7 * static_cast<double>(k) / static_cast<double>(at_steps.size() - 1);
+    add(out, fmt::format("body_axis{}", k), "arrow",
+        arrow(Vector3d::Zero(), radius * math::rotate(at_steps[k], in.body_axis), 0.016 * radius),
+        material(towards_white(kMethodColor[m], share)));
   }
-  if (labels) {
-    const Quaterniond q0 = math::from_euler(*seq, from).normalized(), q1 = math::from_euler(*seq, to).normalized();
-    add_world_label(out, L("q_0").at_(radius * math::rotate(q0, body_axis)).dx(-10).dy(10).align_("bottom_right"));
-    add_world_label(out, L("q_1").at_(radius * math::rotate(q1, body_axis)).dx(10).dy(10).align_("bottom_left"));
+}
+
+/// One method's path of the body axis over the sphere, and where it puts the body at equal
+/// steps of t (k / (ghosts - 1)); the body itself too when it is the only method.
+void add_method(Output& out, const InterpolationInput& in, int m) {
+  constexpr int kSamples = 96;
+  const double radius = in.radius;
+  const auto method = static_cast<InterpolationMethod>(m);
+  const std::string name = std::array{"slerp", "nlerp", "euler"}[static_cast<std::size_t>(m)];
+  std::vector<Quaterniond> path_q;
+  for (int k = 0; k <= kSamples; ++k) {
+    path_q.push_back(interpolate_orientation(method, in.seq, in.from, in.to, static_cast<double>(k) / kSamples));
+  }
+  std::vector<Vector3d> path = sphere_path(path_q, in.body_axis);
+  for (Vector3d& p : path) p *= 1.004 * radius;  // just outside the translucent sphere
+  ObjectSpec& path_object = add(out, name + "_path", "tube", Tube{path, 0.012 * radius, false}, material(kMethodColor[m]));
+  labelled(path_object, in.labels && in.methods.size() > 1,
+           L(kMethodName[m]).anchor_(Anchor::middle).dx(10).dy(-20.0 * m).align_(Align::left).color_(kMethodColor[m]));
+  if (in.ghosts < 2) return;
+  std::vector<Quaterniond> at_steps;
+  for (int k = 0; k < in.ghosts; ++k) {
+    at_steps.push_back(interpolate_orientation(method, in.seq, in.from, in.to, static_cast<double>(k) / (in.ghosts - 1)));
+  }
+  std::vector<Vector3d> marks = sphere_path(at_steps, in.body_axis);
+  for (Vector3d& p : marks) p *= radius;
+  add(out, name + "_steps", "points", Points{marks, 0.035 * radius}, material(kMethodColor[m]));
+  if (in.methods.size() == 1) add_ghosted_body(out, in, m, at_steps);
+}
+
+void expand_interpolation(const Value& value, Output& out) {
+  const InterpolationInput in = read_interpolation(value);
+  add(out, "sphere", "sphere", Sphere{in.radius}, material(kColorSphere, 0.18));
+  for (int m : in.methods) add_method(out, in, m);
+  if (in.labels) {
+    const Quaterniond q0 = math::from_euler(in.seq, in.from).normalized(), q1 = math::from_euler(in.seq, in.to).normalized();
+    add_world_label(out, L("q_0").at_(in.radius * math::rotate(q0, in.body_axis)).dx(-10).dy(10).align_(Align::bottom_right));
+    add_world_label(out, L("q_1").at_(in.radius * math::rotate(q1, in.body_axis)).dx(10).dy(10).align_(Align::bottom_left));
   }
 }
 
 // ---- composition -------------------------------------------------------------------------------
 
 void add_body(Output& out, const std::string& part, const Vector3d& at, const Quaterniond& q, double opacity) {
-  YAML::Node body;
-  body["name"] = fmt::format("{}.{}", out.prefix, part);
-  body["primitive"] = "cube";
-  body["scale"] = vec(Vector3d(0.9, 0.5, 0.18));
-  body["position"] = vec(at);
-  body["orientation"] = orientation_node(q);
-  body["material"] = material(kColorBody, opacity);
-  out.objects.push_back(body);
-  YAML::Node triad;
-  triad["length"] = 0.75;
-  triad["shaft_radius"] = 0.018;
-  YAML::Node labels(YAML::NodeType::Sequence);
-  labels.push_back("x");
-  labels.push_back("y");
-  labels.push_back("z");
-  triad["labels"] = labels;
-  YAML::Node t = add(out, part + "_axes", "triad", triad, [] {
-    YAML::Node m;
-    m["color"] = "#ffffff";
-    return m;
-  }());
-  t["position"] = vec(at);
-  t["orientation"] = orientation_node(q);
+  ObjectSpec& body = add_object(out, part, Primitive::cube, material(kColorBody, opacity));
+  body.scale = Vector3d(0.9, 0.5, 0.18);
+  body.world_from_object = math::Pose{unit(q, out), at};
+  ObjectSpec& axes = add(out, part + "_axes", "triad", triad(0.75, 0.018, {"x", "y", "z"}), white());
+  axes.world_from_object = math::Pose{unit(q, out), at};
 }
 
 void expand_composition(const Value& value, Output& out) {
@@ -627,6 +666,7 @@ void expand_composition(const Value& value, Output& out) {
   const double spacing = map.has("spacing") ? positive(map.get("spacing"), "spacing") : 2.6;
   const bool labels = flag(map, "labels", true);
   // "first, then second" is second * first (CONVENTIONS).
+
   const Quaterniond both = math::multiply(second, first);
   const std::array<Quaterniond, 3> stages{Quaterniond::Identity(), first, both};
   const std::array<std::string, 3> captions{"start", fmt::format("after {}", names[0]),
@@ -635,19 +675,17 @@ void expand_composition(const Value& value, Output& out) {
     const Vector3d at((static_cast<double>(i) - 1.0) * spacing, 0.0, 0.0);
     add_body(out, fmt::format("stage{}", i), at, stages[i], i == 0 ? 0.55 : 1.0);
     if (labels) {
-      add_world_label(out, L(captions[i]).at_(at + Vector3d(0, -1.05, 0)).align_("top"));
+      add_world_label(out, L(captions[i]).at_(at + Vector3d(0, -1.05, 0)).align_(Align::top));
     }
     if (i > 0) {
       const Vector3d a = at + Vector3d(-spacing + 0.9, 1.0, 0), b = at + Vector3d(-0.9, 1.0, 0);
-      YAML::Node arrow_object = add(out, fmt::format("step{}", i), "arrow", arrow(a, b, 0.016), material("#555555"));
-      if (labels) {
-        arrow_object["label"] = label_node(L(names[i - 1]).anchor_("middle").dy(8).align_("bottom").size_(20));
-      }
+      labelled(add(out, fmt::format("step{}", i), "arrow", arrow(a, b, 0.016), material("#555555")), labels,
+               L(names[i - 1]).anchor_(Anchor::middle).dy(8).align_(Align::bottom).size_(20));
     }
   }
   if (labels) {
     add_world_label(out, L(fmt::format("= wxyz({}, {}, {}, {})", fixed(both.w(), 3), fixed(both.x(), 3),
-                                              fixed(both.y(), 3), fixed(both.z(), 3))).at_(Vector3d(spacing, -1.05, 0)).dy(-24).align_("top").color_("#555555"));
+                                              fixed(both.y(), 3), fixed(both.z(), 3))).at_(Vector3d(spacing, -1.05, 0)).dy(-24).align_(Align::top).color_("#555555"));
   }
 }
 
@@ -660,44 +698,23 @@ void expand_axis_angle(const Value& value, Output& out) {
   const bool labels = flag(map, "labels", true);
   const Vector3d text_at = map.has("text_at") ? map.get("text_at").as_vec3("text_at") : Vector3d(0, -1.25, 0);
   const AxisAngleFigure f = axis_angle_figure(axis, theta);
-  YAML::Node sphere;
-  sphere["radius"] = 1.0;
-  add(out, "sphere", "sphere", sphere, material(kColorSphere, 0.2));
-  YAML::Node u = add(out, "u", "arrow", arrow(Vector3d::Zero(), 1.3 * f.unit_axis, 0.014), material(kAxisColorU));
-  if (labels) u["label"] = label_node(L("u").dx(10).align_("left").size_(20));
+  add(out, "sphere", "sphere", Sphere{1.0}, material(kColorSphere, 0.2));
+  labelled(add(out, "u", "arrow", arrow(Vector3d::Zero(), 1.3 * f.unit_axis, 0.014), material(kAxisColorU)), labels,
+           L("u").dx(10).align_(Align::left).size_(20));
   // The body frame before (faint) and after the turn.
-  YAML::Node triad;
-  triad["length"] = 0.8;
-  triad["labels"] = false;
-  YAML::Node before = add(out, "before", "triad", YAML::Clone(triad), [] {
-    YAML::Node m;
-    m["color"] = "#ffffff";
-    m["opacity"] = 0.3;
-    return m;
-  }());
-  YAML::Node after = add(out, "after", "triad", YAML::Clone(triad), [] {
-    YAML::Node m;
-    m["color"] = "#ffffff";
-    return m;
-  }());
-  after["orientation"] = orientation_node(f.q);
-  after["triad"]["labels"] = YAML::Load("[\"x'\", \"y'\", \"z'\"]");
+  add(out, "before", "triad", triad(0.8, kDefaultShaftRadius, {}), white(0.3));
+  ObjectSpec& after = add(out, "after", "triad", triad(0.8, kDefaultShaftRadius, {"x'", "y'", "z'"}), white());
+  after.world_from_object.rotation = unit(f.q, out);
   // θ about u, around the axis part-way up.
   Vector3d e = f.unit_axis.cross(Vector3d::UnitY());
   if (e.norm() < 0.3) e = f.unit_axis.cross(Vector3d::UnitX());
-  YAML::Node arc;
-  arc["axis"] = vec(f.unit_axis);
-  arc["from"] = vec(e.normalized());
-  arc["angle_rad"] = theta;
-  arc["radius"] = 0.28;
-  arc["tube_radius"] = 0.007;
-  YAML::Node arc_object = add(out, "theta", "arc", arc, material(kColorAngle));
-  arc_object["position"] = vec(0.95 * f.unit_axis);
-  if (labels) arc_object["label"] = label_node(L("θ").anchor_("middle").size_(22));
+  ObjectSpec& arc_object = add(out, "theta", "arc", arc(f.unit_axis, e.normalized(), theta, 0.28, 0.007), material(kColorAngle));
+  arc_object.world_from_object.translation = 0.95 * f.unit_axis;
+  labelled(arc_object, labels, L("θ").anchor_(Anchor::middle).size_(22));
   if (labels) {
-    add_world_label(out, L("q = (cos θ/2, sin θ/2 u)").at_(text_at).align_("top").size_(20));
-    add_world_label(out, L(fmt::format("θ = {}°,  u = {}", fixed(theta / kDegToRad, 0), vec_text(f.unit_axis, 3))).at_(text_at).dy(-28).align_("top").color_("#444444"));
-    add_world_label(out, L(fmt::format("q = ({}, {})", fixed(f.w, 3), vec_text(f.vector_part, 3))).at_(text_at).dy(-52).align_("top").color_("#444444"));
+    add_world_label(out, L("q = (cos θ/2, sin θ/2 u)").at_(text_at).align_(Align::top).size_(20));
+    add_world_label(out, L(fmt::format("θ = {}°,  u = {}", fixed(theta / kDegToRad, 0), vec_text(f.unit_axis, 3))).at_(text_at).dy(-28).align_(Align::top).color_("#444444"));
+    add_world_label(out, L(fmt::format("q = ({}, {})", fixed(f.w, 3), vec_text(f.vector_part, 3))).at_(text_at).dy(-52).align_(Align::top).color_("#444444"));
   }
 }
 
@@ -709,145 +726,143 @@ void expand_quaternion_circle(const Value& value, Output& out) {
   const AxisAngleFigure f = axis_angle_figure(Vector3d::UnitZ(), theta);
   const double c = f.w, s = f.vector_part.z();
   const double shaft = 0.01;
-  YAML::Node w_axis = add(out, "w_axis", "arrow", arrow(Vector3d(-1.3, 0, 0), Vector3d(1.35, 0, 0), shaft), material("#444444"));
-  YAML::Node v_axis = add(out, "v_axis", "arrow", arrow(Vector3d(0, -1.3, 0), Vector3d(0, 1.35, 0), shaft), material("#444444"));
-  if (labels) {
-    w_axis["label"] = label_node(L("w").dx(8).align_("left").size_(20));
-    v_axis["label"] = label_node(L("sin(θ/2) along u").dy(8).align_("bottom").size_(18));
-  }
+  labelled(add(out, "w_axis", "arrow", arrow(Vector3d(-1.3, 0, 0), Vector3d(1.35, 0, 0), shaft), material("#444444")), labels,
+           L("w").dx(8).align_(Align::left).size_(20));
+  labelled(add(out, "v_axis", "arrow", arrow(Vector3d(0, -1.3, 0), Vector3d(0, 1.35, 0), shaft), material("#444444")), labels,
+           L("sin(θ/2) along u").dy(8).align_(Align::bottom).size_(18));
   std::vector<Vector3d> circle = arc_points(Vector3d::Zero(), Vector3d::UnitZ(), Vector3d::UnitX(), 2 * kPi, 128);
   circle.pop_back();
-  add(out, "circle", "tube", tube(circle, 0.006, true), material(kColorGuide));
+  add(out, "circle", "tube", Tube{circle, 0.006, true}, material(kColorGuide));
   const Vector3d q(c, s, 0), minus_q(-c, -s, 0);
-  YAML::Node q_arrow = add(out, "q", "arrow", arrow(Vector3d::Zero(), q, 0.014), material(kColorVRot));
+  labelled(add(out, "q", "arrow", arrow(Vector3d::Zero(), q, 0.014), material(kColorVRot)), labels,
+           L("q").dx(10).dy(6).align_(Align::bottom_left).size_(22));
   dashed(out, "cos", q, Vector3d(c, 0, 0), 6, 0.005, kColorGuide);
   dashed(out, "sin", q, Vector3d(0, s, 0), 6, 0.005, kColorGuide);
-  YAML::Node pts;
-  pts["points"] = points_node({q, minus_q});
-  pts["radius"] = 0.035;
-  add(out, "points", "points", pts, material(kColorVRot));
-  YAML::Node arc;
-  arc["axis"] = vec(Vector3d::UnitZ());
-  arc["from"] = vec(Vector3d::UnitX());
-  arc["angle_rad"] = theta / 2.0;
-  arc["radius"] = 0.32;
-  arc["tube_radius"] = 0.006;
-  YAML::Node arc_object = add(out, "half_angle", "arc", arc, material(kColorAngle));
+  add(out, "points", "points", Points{{q, minus_q}, 0.035}, material(kColorVRot));
+  labelled(add(out, "half_angle", "arc", arc(Vector3d::UnitZ(), Vector3d::UnitX(), theta / 2.0, 0.32, 0.006), material(kColorAngle)),
+           labels, L("θ/2").anchor_(Anchor::middle).dx(6).align_(Align::left).size_(20));
   if (labels) {
-    q_arrow["label"] = label_node(L("q").dx(10).dy(6).align_("bottom_left").size_(22));
-    arc_object["label"] = label_node(L("θ/2").anchor_("middle").dx(6).align_("left").size_(20));
-    add_world_label(out, L(fmt::format("cos θ/2 = {}", fixed(c, 3))).at_(Vector3d(c / 2, 0, 0)).dy(-10).align_("top").color_("#444444"));
-    add_world_label(out, L(fmt::format("sin θ/2 = {}", fixed(s, 3))).at_(Vector3d(0, s / 2, 0)).dx(-10).align_("right").color_("#444444"));
+    add_world_label(out, L(fmt::format("cos θ/2 = {}", fixed(c, 3))).at_(Vector3d(c / 2, 0, 0)).dy(-10).align_(Align::top).color_("#444444"));
+    add_world_label(out, L(fmt::format("sin θ/2 = {}", fixed(s, 3))).at_(Vector3d(0, s / 2, 0)).dx(-10).align_(Align::right).color_("#444444"));
     // Below the point and to the left, off the circle's line (which runs on to the lower right).
-    add_world_label(out, L("−q: same rotation").at_(minus_q).dx(-8).dy(-8).align_("top_right").color_("#444444"));
+    add_world_label(out, L("−q: same rotation").at_(minus_q).dx(-8).dy(-8).align_(Align::top_right).color_("#444444"));
   }
 }
 
 // ---- camera_card -------------------------------------------------------------------------------
 
-void expand_camera_card(const Value& value, Output& out) {
-  const Map map(value, "camera_card",
-                {"position", "orientation", "fov_y_deg", "intrinsics", "width", "height", "depth", "world_axes", "world_axes_at", "labels"});
+/// A `camera_card:` entry, checked, and the card the math makes of it.
+struct CameraCardInput {
   math::Pose pose;
-  if (auto p = map.find("position")) pose.translation = p->as_vec3("position");
-  if (auto o = map.find("orientation")) pose.rotation = parse_orientation(*o, pose.translation);
-  const int width = map.has("width") ? map.get("width").as_int("width") : 640;
-  const int height = map.has("height") ? map.get("height").as_int("height") : 480;
-  if (width < 1 || height < 1) value.fail(fmt::format("image size {}x{} must be positive", width, height));
   render::Intrinsics k;
+  int width = 640, height = 480;
+  double depth = 1.0;
+  bool labels = true;
+  bool world_axes = true;
+  std::optional<Vector3d> world_axes_at;
+  CameraCard card;
+};
+
+render::Intrinsics read_card_intrinsics(const Map& map, const Value& value, int width, int height) {
   if (map.has("fov_y_deg") && map.has("intrinsics")) value.fail("camera_card has both fov_y_deg and intrinsics; expected one");
   if (auto in = map.find("intrinsics")) {
     const Map km(*in, "intrinsics", {"fx", "fy", "cx", "cy"});
-    k = {positive(km.require("fx"), "fx"), positive(km.require("fy"), "fy"), km.require("cx").as_double("cx"),
-         km.require("cy").as_double("cy")};
-  } else {
-    double fov = 45.0;
-    if (auto f = map.find("fov_y_deg")) {
-      fov = f->as_double("fov_y_deg");
-      if (!(fov > 0.0 && fov < 180.0)) f->fail(fmt::format("fov_y_deg {} is outside (0, 180)", fov));
-    }
-    k = render::intrinsics_from_fov_y(fov * kDegToRad, width, height);
+    return {positive(km.require("fx"), "fx"), positive(km.require("fy"), "fy"), km.require("cx").as_double("cx"),
+            km.require("cy").as_double("cy")};
   }
-  const double depth = map.has("depth") ? positive(map.get("depth"), "depth") : 1.0;
-  const bool labels = flag(map, "labels", true);
-  const CameraCard card = camera_card(pose, k, width, height, depth);
+  double fov = 45.0;
+  if (auto f = map.find("fov_y_deg")) {
+    fov = f->as_double("fov_y_deg");
+    if (!(fov > 0.0 && fov < 180.0)) f->fail(fmt::format("fov_y_deg {} is outside (0, 180)", fov));
+  }
+  return render::intrinsics_from_fov_y(fov * kDegToRad, width, height);
+}
 
-  YAML::Node frustum;
-  YAML::Node kn;
-  kn["fx"] = k.fx;
-  kn["fy"] = k.fy;
-  kn["cx"] = k.cx;
-  kn["cy"] = k.cy;
-  frustum["intrinsics"] = kn;
-  frustum["width"] = width;
-  frustum["height"] = height;
-  frustum["depth"] = depth;
-  frustum["line"] = 0.008 * depth;
-  YAML::Node f = add(out, "frustum", "frustum", frustum, material("#555555"));
-  f["position"] = vec(pose.translation);
-  f["orientation"] = orientation_node(pose.rotation);
-  // The image plane, faint, so the corners read as an image.
-  YAML::Node plane;
-  YAML::Node size(YAML::NodeType::Sequence);
-  size.push_back((card.corners[1] - card.corners[0]).norm());
-  size.push_back((card.corners[3] - card.corners[0]).norm());
-  plane["size"] = size;
-  YAML::Node p = add(out, "image", "plane", plane, material("#9ecae1", 0.25));
-  p["position"] = vec(card.principal_point + 0.5 * (card.corners[2] - card.corners[0]) -
-                      0.5 * (card.corners[2] - card.corners[0]));
+CameraCardInput read_camera_card(const Value& value) {
+  const Map map(value, "camera_card",
+                {"position", "orientation", "fov_y_deg", "intrinsics", "width", "height", "depth", "world_axes", "world_axes_at", "labels"});
+  CameraCardInput in;
+  if (auto p = map.find("position")) in.pose.translation = p->as_vec3("position");
+  if (auto o = map.find("orientation")) in.pose.rotation = parse_orientation(*o, in.pose.translation);
+  in.width = map.has("width") ? map.get("width").as_int("width") : 640;
+  in.height = map.has("height") ? map.get("height").as_int("height") : 480;
+  if (in.width < 1 || in.height < 1) value.fail(fmt::format("image size {}x{} must be positive", in.width, in.height));
+  in.k = read_card_intrinsics(map, value, in.width, in.height);
+  in.depth = map.has("depth") ? positive(map.get("depth"), "depth") : 1.0;
+  in.labels = flag(map, "labels", true);
+  in.card = camera_card(in.pose, in.k, in.width, in.height, in.depth);
+  in.world_axes = flag(map, "world_axes", true);
+  if (in.world_axes) {
+    if (auto at = map.find("world_axes_at")) in.world_axes_at = at->as_vec3("world_axes_at");
+  }
+  return in;
+}
+
+/// The frustum at the camera's pose, and the image plane, faint, so the corners read as an image.
+void add_card_frame(Output& out, const CameraCardInput& in) {
+  const CameraCard& card = in.card;
+  ObjectSpec& frustum = add(out, "frustum", "frustum", Frustum{in.k, in.width, in.height, in.depth, 0.008 * in.depth},
+                            material("#555555"));
+  frustum.world_from_object = math::Pose{unit(in.pose.rotation, out), in.pose.translation};
+  ObjectSpec& image = add(out, "image", "plane",
+                          Plane{(card.corners[1] - card.corners[0]).norm(), (card.corners[3] - card.corners[0]).norm()},
+                          material("#9ecae1", 0.25));
   // plane is in XZ facing +Y; the image plane is spanned by GL x and GL y, facing GL z:
   // turn +Y to +Z (x stays x, z becomes −y), then into the camera.
-  p["position"] = vec(0.25 * (card.corners[0] + card.corners[1] + card.corners[2] + card.corners[3]));
-  p["orientation"] = orientation_node(pose.rotation * math::from_axis_angle(Vector3d::UnitX(), kPi / 2));
+  image.world_from_object = math::Pose{
+      unit(in.pose.rotation * math::from_axis_angle(Vector3d::UnitX(), kPi / 2), out),
+      0.25 * (card.corners[0] + card.corners[1] + card.corners[2] + card.corners[3])};
+}
 
-  const double axis_len = 0.55 * depth, shaft = 0.012 * depth;
+/// The OpenGL axes at the card's centre, and the OpenCV ones: the same colours, thinner and
+/// longer, pointing the other way for y and z (OpenCV x is OpenGL x). Names beyond the heads,
+/// along the axes as seen (clear of the heads whichever way they point).
+void add_card_axes(Output& out, const CameraCardInput& in) {
+  const CameraCard& card = in.card;
+  const double axis_len = 0.55 * in.depth, shaft = 0.012 * in.depth;
   const char* names_gl[3] = {"x_{GL} = x_{CV}", "y_{GL}", "z_{GL}"};
   const char* names_cv[3] = {"", "y_{CV}", "z_{CV}"};
-  for (int i = 0; i < 3; ++i) {
-    YAML::Node gl = add(out, fmt::format("gl{}", i), "arrow",
-                        arrow(card.centre, card.centre + axis_len * card.gl_axes[static_cast<std::size_t>(i)], shaft),
-                        material(kAxisColor[i]));
-    // Names beyond the heads, along the axes as seen (clear of the heads whichever way they point).
-    const Vector3d gl_tip = card.centre + axis_len * card.gl_axes[static_cast<std::size_t>(i)];
-    if (labels) gl["label"] = label_node(beyond(out, L(names_gl[i]).color_(kAxisColor[i]), gl_tip, card.gl_axes[static_cast<std::size_t>(i)], 8.0, 0.12 * depth));
-    if (i == 0) continue;  // OpenCV x is OpenGL x
-    // OpenCV axes: the same colours, thinner and longer, pointing the other way for y and z.
-    YAML::Node cv = add(out, fmt::format("cv{}", i), "arrow",
-                        arrow(card.centre, card.centre + 1.25 * axis_len * card.cv_axes[static_cast<std::size_t>(i)], 0.6 * shaft),
-                        material(kAxisColor[i]));
-    const Vector3d cv_tip = card.centre + 1.25 * axis_len * card.cv_axes[static_cast<std::size_t>(i)];
-    if (labels) cv["label"] = label_node(beyond(out, L(names_cv[i]).color_(kAxisColor[i]), cv_tip, card.cv_axes[static_cast<std::size_t>(i)], 8.0, 0.12 * depth));
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Vector3d gl_tip = card.centre + axis_len * card.gl_axes[i];
+    labelled(add(out, fmt::format("gl{}", i), "arrow", arrow(card.centre, gl_tip, shaft), material(kAxisColor[i])),
+             in.labels, beyond(out, L(names_gl[i]).color_(kAxisColor[i]), gl_tip, card.gl_axes[i], 8.0, 0.12 * in.depth));
+    if (i == 0) continue;
+    const Vector3d cv_tip = card.centre + 1.25 * axis_len * card.cv_axes[i];
+    labelled(add(out, fmt::format("cv{}", i), "arrow", arrow(card.centre, cv_tip, 0.6 * shaft), material(kAxisColor[i])),
+             in.labels, beyond(out, L(names_cv[i]).color_(kAxisColor[i]), cv_tip, card.cv_axes[i], 8.0, 0.12 * in.depth));
   }
-  if (labels) {
-    const char* aligns[4] = {"bottom_right", "bottom_left", "top_left", "top_right"};
-    const double ox[4] = {-6, 6, 6, -6}, oy[4] = {6, 6, -6, -6};
-    for (std::size_t i = 0; i < 4; ++i) {
-      LabelArgs corner = L(fmt::format("({}, {})", fixed(card.corner_pixels[i].x(), 0), fixed(card.corner_pixels[i].y(), 0))).at_(card.corners[i]).dx(ox[i]).dy(oy[i]).align_(aligns[i]).size_(16).color_("#333333");
-      // Seen: outward from the image's middle, so it sits off the image plane.
-      if (const auto s = screen_dir(out, card.corners[i], card.corners[i] - card.principal_point)) corner = outward(corner, *s, 6.0);
-      add_world_label(out, corner);
-    }
+}
+
+/// The corners' pixel coordinates, outward from the image's middle when seen, off the image plane.
+void add_corner_labels(Output& out, const CameraCard& card) {
+  constexpr Align kAligns[4] = {Align::bottom_right, Align::bottom_left, Align::top_left, Align::top_right};
+  const double ox[4] = {-6, 6, 6, -6}, oy[4] = {6, 6, -6, -6};
+  for (std::size_t i = 0; i < 4; ++i) {
+    LabelArgs corner = L(fmt::format("({}, {})", fixed(card.corner_pixels[i].x(), 0), fixed(card.corner_pixels[i].y(), 0))).at_(card.corners[i]).dx(ox[i]).dy(oy[i]).align_(kAligns[i]).size_(16).color_("#333333");
+    if (const auto s = screen_dir(out, card.corners[i], card.corners[i] - card.principal_point)) corner = outward(corner, *s, 6.0);
+    add_world_label(out, corner);
   }
-  // u and v along the image from its top-left corner.
+}
+
+void expand_camera_card(const Value& value, Output& out) {
+  const CameraCardInput in = read_camera_card(value);
+  const CameraCard& card = in.card;
+  add_card_frame(out, in);
+  add_card_axes(out, in);
+  if (in.labels) add_corner_labels(out, card);
+  // u and v along the image from its top-left corner; their names beside the arrows, off the
+  // image (they run along its top and left edges).
   const Vector3d c0 = card.corners[0];
   const double image_w = (card.corners[1] - c0).norm(), image_h = (card.corners[3] - c0).norm();
-  YAML::Node ua = add(out, "u", "arrow", arrow(c0, c0 + 0.35 * image_w * card.cv_axes[0], 0.6 * shaft), material("#333333"));
-  YAML::Node va = add(out, "v", "arrow", arrow(c0, c0 + 0.35 * image_h * card.cv_axes[1], 0.6 * shaft), material("#333333"));
-  if (labels) {
-    // Beside the arrows, off the image (they run along its top and left edges).
-    ua["label"] = label_node(beside(out, L("u").size_(18), c0, c0 + 0.35 * image_w * card.cv_axes[0], -card.cv_axes[1], 6.0, 0.05 * depth));
-    va["label"] = label_node(beside(out, L("v").size_(18), c0, c0 + 0.35 * image_h * card.cv_axes[1], -card.cv_axes[0], 6.0, 0.05 * depth));
-  }
-  if (flag(map, "world_axes", true)) {
-    YAML::Node triad;
-    triad["length"] = 0.6 * depth;
-    triad["labels"] = YAML::Load("[x_w, y_w, z_w]");
-    YAML::Node world = add(out, "world", "triad", triad, [] {
-      YAML::Node m;
-      m["color"] = "#ffffff";
-      return m;
-    }());
-    if (auto at = map.find("world_axes_at")) world["position"] = vec(at->as_vec3("world_axes_at"));
+  const double shaft = 0.012 * in.depth;
+  const Vector3d u_tip = c0 + 0.35 * image_w * card.cv_axes[0], v_tip = c0 + 0.35 * image_h * card.cv_axes[1];
+  labelled(add(out, "u", "arrow", arrow(c0, u_tip, 0.6 * shaft), material("#333333")), in.labels,
+           beside(out, L("u").size_(18), c0, u_tip, -card.cv_axes[1], 6.0, 0.05 * in.depth));
+  labelled(add(out, "v", "arrow", arrow(c0, v_tip, 0.6 * shaft), material("#333333")), in.labels,
+           beside(out, L("v").size_(18), c0, v_tip, -card.cv_axes[0], 6.0, 0.05 * in.depth));
+  if (in.world_axes) {
+    ObjectSpec& world = add(out, "world", "triad", triad(0.6 * in.depth, kDefaultShaftRadius, {"x_w", "y_w", "z_w"}), white());
+    if (in.world_axes_at) world.world_from_object.translation = *in.world_axes_at;
   }
 }
 
@@ -870,60 +885,115 @@ std::optional<math::Pose> fixed_camera(const YAML::Node& root, const std::string
   }
 }
 
+/// Expands entry `i` of `diagrams:` (a mapping with one key, the element) into `out`.
+void expand_entry(const Value& item, std::size_t i, const std::string& file_name, Output& out) {
+  if (!item.is_map() || item.node().size() != 1) {
+    item.fail(fmt::format("a diagrams entry is a mapping with one key, the element ({}); got {}",
+                          kDiagramElementKeys, item.describe()));
+  }
+  const auto entry = item.node().begin();
+  const std::string key = entry->first.as<std::string>();
+  const Value element(entry->second, &file_name, entry->first.Mark());
+  out.prefix = fmt::format("{}{}", key, i);
+  if (key == "rodrigues") expand_rodrigues(element, out);
+  else if (key == "gimbal") expand_gimbal(element, out);
+  else if (key == "interpolation") expand_interpolation(element, out);
+  else if (key == "composition") expand_composition(element, out);
+  else if (key == "axis_angle") expand_axis_angle(element, out);
+  else if (key == "quaternion_circle") expand_quaternion_circle(element, out);
+  else if (key == "camera_card") expand_camera_card(element, out);
+  else {
+    const Value key_value(entry->first, &file_name);
+    key_value.fail(fmt::format("unknown diagram element '{}'{}", key,
+                               suggestion(key, {"rodrigues", "gimbal", "interpolation", "composition",
+                                                "axis_angle", "quaternion_circle", "camera_card"})));
+  }
+}
+
+std::string point_text(const Vector3d& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
+
+// The refusals of the scene parser (scene/diagram_parse.cpp) that computed values can meet,
+// with its messages: the checks it makes of a written shape, for the shapes written here.
+void check_arrow(const Arrow& a, const SourceLoc& loc) {
+  const double length = (a.to - a.from).norm();
+  if (length <= kSamePoint) {
+    throw InputError(loc, fmt::format("arrow has zero length (from {} to {}); expected distinct points",
+                                      point_text(a.from), point_text(a.to)));
+  }
+  if (a.head_length > length) {
+    throw InputError(loc, fmt::format("head_length {} exceeds the arrow's length {}", a.head_length, length));
+  }
+}
+
+void check_arc(const Arc& a, const SourceLoc& loc) {
+  if (a.angle_rad == 0.0 || std::abs(a.angle_rad) > 2.0 * kPi + 1e-9) {
+    throw InputError(loc, fmt::format("arc angle must be non-zero and at most one full turn (360°), got {}°",
+                                      a.angle_rad * 180.0 / kPi));
+  }
+  if (a.tube_radius >= a.radius) {
+    throw InputError(loc, fmt::format("tube_radius {} must be less than the radius {}", a.tube_radius, a.radius));
+  }
+  const double arc_length = std::abs(a.angle_rad) * a.radius;
+  if (a.head_length >= arc_length) {
+    throw InputError(loc, fmt::format("head_length {} must be shorter than the arc ({} m along it)", a.head_length, arc_length));
+  }
+}
+
+void check_tube(const Tube& t, const SourceLoc& loc) {
+  const std::size_t n = t.points.size();
+  for (std::size_t i = 0; i < (t.closed ? n : n - 1); ++i) {
+    const std::size_t j = (i + 1) % n;
+    if ((t.points[j] - t.points[i]).norm() <= kSamePoint) {
+      throw InputError(loc, fmt::format("point {} {} coincides with point {}; expected consecutive points apart",
+                                        j + 1, point_text(t.points[j]), i + 1));
+    }
+  }
+}
+
+void check_frustum(const Frustum& f, const SourceLoc& loc) {
+  for (const auto& [what, n] : {std::pair{"width", f.width}, std::pair{"height", f.height}}) {
+    if (n < 1 || n > render::kMaxImageSide) {
+      throw InputError(loc, fmt::format("{} must be within 1…{} pixels, got {}", what, render::kMaxImageSide, n));
+    }
+  }
+}
+
+void check_triad(const Triad& t, const SourceLoc& loc) {
+  if (kDefaultHeadLengthFactor * t.shaft_radius > t.length) {
+    throw InputError(loc, fmt::format("triad length {} is too short for shaft_radius {} (the heads are {} long)",
+                                      t.length, t.shaft_radius, kDefaultHeadLengthFactor * t.shaft_radius));
+  }
+}
+
 }  // namespace
 
-void expand_diagrams(YAML::Node& root, const std::string& file_name) {
-  if (!root.IsMap() || !root["diagrams"]) return;
+ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name) {
+  ExpandedDiagrams expanded;
+  if (!root.IsMap() || !root["diagrams"]) return expanded;
   const Value diagrams(root["diagrams"], &file_name);
   const std::vector<Value> items = diagrams.as_sequence("diagrams");
   const std::optional<math::Pose> view = fixed_camera(root, file_name);
-  std::vector<Output> outputs;
   for (std::size_t i = 0; i < items.size(); ++i) {
-    const Value& item = items[i];
-    if (!item.is_map() || item.node().size() != 1) {
-      item.fail(fmt::format("a diagrams entry is a mapping with one key, the element ({}); got {}",
-                            kDiagramElementKeys, item.describe()));
-    }
-    const auto entry = item.node().begin();
-    const std::string key = entry->first.as<std::string>();
-    const Value element(entry->second, &file_name, entry->first.Mark());
     Output out;
-    out.prefix = fmt::format("{}{}", key, i);
     out.view = view;
-    if (key == "rodrigues") expand_rodrigues(element, out);
-    else if (key == "gimbal") expand_gimbal(element, out);
-    else if (key == "interpolation") expand_interpolation(element, out);
-    else if (key == "composition") expand_composition(element, out);
-    else if (key == "axis_angle") expand_axis_angle(element, out);
-    else if (key == "quaternion_circle") expand_quaternion_circle(element, out);
-    else if (key == "camera_card") expand_camera_card(element, out);
-    else {
-      const Value key_value(entry->first, &file_name);
-      key_value.fail(fmt::format("unknown diagram element '{}'{}", key,
-                                 suggestion(key, {"rodrigues", "gimbal", "interpolation", "composition",
-                                                  "axis_angle", "quaternion_circle", "camera_card"})));
-    }
-    outputs.push_back(std::move(out));
+    out.loc = SourceLoc{file_name, 0, 0};
+    expand_entry(items[i], i, file_name, out);
+    for (ObjectSpec& o : out.objects) expanded.objects.push_back(std::move(o));
+    for (LabelSpec& l : out.labels) expanded.labels.push_back(std::move(l));
   }
   root.remove("diagrams");
-  YAML::Node objects = root["objects"];
-  // Another type is the parser's to report (at its own location); leave it alone.
-  if (objects && !objects.IsSequence()) return;
-  if (!objects) {
-    root["objects"] = YAML::Node(YAML::NodeType::Sequence);
-    objects = root["objects"];
-  }
-  YAML::Node labels = root["labels"];
-  for (const Output& out : outputs) {
-    for (const auto& o : out.objects) objects.push_back(o);
-    if (out.labels.size() > 0 && (!labels || labels.IsSequence())) {
-      if (!labels) {
-        root["labels"] = YAML::Node(YAML::NodeType::Sequence);
-        labels = root["labels"];
-      }
-      for (const auto& l : out.labels) labels.push_back(l);
-    }
-  }
+  return expanded;
+}
+
+void build_diagram_mesh(ObjectSpec& object) {
+  auto* d = std::get_if<DiagramSource>(&object.source);
+  if (!d) return;
+  if (const auto* a = std::get_if<Arrow>(&d->shape)) check_arrow(*a, object.loc);
+  if (const auto* a = std::get_if<Arc>(&d->shape)) check_arc(*a, object.loc);
+  if (const auto* t = std::get_if<Tube>(&d->shape)) check_tube(*t, object.loc);
+  if (const auto* f = std::get_if<Frustum>(&d->shape)) check_frustum(*f, object.loc);
+  if (const auto* t = std::get_if<Triad>(&d->shape)) check_triad(*t, object.loc);
+  d->mesh = diagram_mesh(d->shape);
 }
 
 }  // namespace quatcam::scene::detail

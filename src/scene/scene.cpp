@@ -411,7 +411,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
 Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& file) {
   const std::string file_name = file.string();
   // Figure-level `diagrams:` become ordinary objects and labels (scene/detail/figure_elements.h).
-  detail::expand_diagrams(root, file_name);
+  detail::ExpandedDiagrams diagrams = detail::expand_diagrams(root, file_name);
   const Value doc(root, &file_name);
   if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "scene file is empty; expected a mapping with render, camera, objects, lights");
   const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "labels"});
@@ -428,8 +428,8 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
     scene.camera.world_from_camera.translation = Eigen::Vector3d(0.0, 0.0, 5.0);
   }
   const std::filesystem::path dir = file.parent_path();
+  std::set<std::string> names;
   if (auto v = map.find("objects")) {
-    std::set<std::string> names;
     std::size_t index = 0;
     for (const Value& item : v->as_sequence("objects")) {
       ObjectSpec object = parse_object(item, index++, dir, scene.render, pending);
@@ -442,10 +442,22 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
       scene.objects.push_back(std::move(object));
     }
   }
+  // The diagrams' objects follow the user's, as if listed last; they name nothing.
+  for (ObjectSpec& object : diagrams.objects) {
+    detail::build_diagram_mesh(object);
+    if (!names.insert(object.name).second) {
+      throw InputError(object.loc, fmt::format("duplicate object name '{}'; names must be unique", object.name));
+    }
+    pending.object_targets.emplace_back();
+    pending.parents.emplace_back();
+    pending.animations.emplace_back();
+    scene.objects.push_back(std::move(object));
+  }
   resolve_names(scene, pending);
   detail::resolve_model_keys(scene, pending.animations, pending.model_camera);
   detail::finish_diagrams(scene);
   if (auto v = map.find("labels")) scene.labels = detail::parse_world_labels(*v);
+  scene.labels.insert(scene.labels.end(), diagrams.labels.begin(), diagrams.labels.end());
   if (auto v = map.find("lights")) {
     const std::vector<Value> items = v->as_sequence("lights");
     if (items.size() > static_cast<std::size_t>(render::kMaxLights)) {

@@ -1,13 +1,14 @@
 #pragma once
 // The figure-level `diagrams:` of a scene file (README "Figure diagrams"): a few plain
 // parameters per entry (an axis, an angle, two orientations, an Euler sequence) expanded, when
-// the scene is read, into ordinary diagram objects and labels (scene/diagram.h) whose geometry
-// is computed by scene/figures.h with the math module. Change θ and the whole figure follows.
+// the scene is read, into ordinary diagram objects and labels (scene/diagram.h), built directly
+// (no YAML is written), whose geometry is computed by scene/figures.h with the math module. Change θ and the whole figure follows.
 
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -17,12 +18,27 @@ namespace quatcam::scene::detail {
 inline constexpr const char* kDiagramElementKeys =
     "rodrigues, gimbal, interpolation, composition, axis_angle, quaternion_circle, camera_card";
 
-/// When the document `root` has a top-level `diagrams:` sequence, removes it and appends the
-/// objects (to `objects:`) and world labels (to `labels:`) it expands into. Generated object
-/// names start with the element's key and its index ("rodrigues0.v"), so they do not clash with
-/// names a user picks. Throws InputError at the offending value (file:line:column of `file_name`)
-/// for an unknown element or key, a wrong type, a v along the axis, a zero axis and so on.
-void expand_diagrams(YAML::Node& root, const std::string& file_name);
+/// The objects and world labels that a document's `diagrams:` expand into, element by element:
+/// the scene parser appends them after the user's own `objects:` and `labels:`.
+struct ExpandedDiagrams {
+  std::vector<ObjectSpec> objects;  ///< diagram shapes without meshes yet (build_diagram_mesh)
+  std::vector<LabelSpec> labels;    ///< world labels
+};
+
+/// When the document `root` has a top-level `diagrams:` sequence, removes it and returns the
+/// objects and world labels it expands into, built as the parser builds the same `objects:`
+/// entries. Generated object names start with the element's key and its index ("rodrigues0.v"),
+/// so they do not clash with names a user picks. Throws InputError at the offending value
+/// (file:line:column of `file_name`) for an unknown element or key, a wrong type, a v along the
+/// axis, a zero axis and so on.
+ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name);
+
+/// Builds the mesh of an object from expand_diagrams, as it joins the scene (so errors come in
+/// the order of the objects). First refuses, with the scene parser's messages, a shape that the
+/// element's values make degenerate (an arrow shorter than its head, an arc of no angle, two
+/// tube points in one place, a frustum too wide, a triad too short for its heads); the values
+/// are computed, not written, so the error names the file without a line (the object's loc).
+void build_diagram_mesh(ObjectSpec& object);
 
 /// The scene of a parsed document `root` (a mapping) as if read from `file`: what
 /// parse_scene does after YAML parsing, `diagrams:` expansion included. Figure files use it for
