@@ -2,6 +2,8 @@
 
 #include "scene/figures.h"
 
+#include "scene/detail/figure_elements.h"
+#include "scene/detail/yaml_reader.h"
 #include "scene/diagram.h"
 #include "scene/figure.h"
 
@@ -332,6 +334,68 @@ TEST(Diagrams, ErrorsNameTheValue) {
                            "not an Euler sequence");
   test::expect_scene_error("diagrams:\n  - interpolation: {from_deg: [0, 0, 0], to_deg: [1, 2, 3], methods: [slurp]}\n",
                            2, 71, "unknown method 'slurp'");
+}
+
+TEST(Diagrams, ExpansionBuildsObjectsAndLabelsWithoutWritingYaml) {
+  const std::string file = "scene.yaml";
+  YAML::Node root = YAML::Load("diagrams: [{quaternion_circle: {angle_deg: 90}}]\nrender: {width: 64}\n");
+  detail::ExpandedDiagrams expanded = detail::expand_diagrams(root, file);
+  // The key is taken out; nothing is written into the document.
+  EXPECT_FALSE(root["diagrams"]);
+  EXPECT_FALSE(root["objects"]);
+  EXPECT_FALSE(root["labels"]);
+  ASSERT_FALSE(expanded.objects.empty());
+  EXPECT_EQ(expanded.objects.front().name, "quaternion_circle0.w_axis");
+  EXPECT_EQ(expanded.objects.back().name, "quaternion_circle0.half_angle");
+  EXPECT_EQ(expanded.labels.size(), 3u);  // cos, sin and −q
+  auto& source = std::get<DiagramSource>(expanded.objects.front().source);
+  EXPECT_EQ(source.kind, "arrow");
+  EXPECT_EQ(source.mesh, nullptr);  // built as the object joins the scene
+  detail::build_diagram_mesh(expanded.objects.front());
+  EXPECT_NE(source.mesh, nullptr);
+}
+
+TEST(Diagrams, ObjectsAndLabelsFollowTheUsersOwn) {
+  const Scene s = test::parse(
+      "objects: [{name: ball, sphere: {radius: 0.2}}]\n"
+      "labels: [{text: mine, at: [0, 0, 1]}]\n"
+      "diagrams: [{axis_angle: {axis: [0, 0, 1], angle_deg: 40}}]\n");
+  ASSERT_GE(s.objects.size(), 2u);
+  EXPECT_EQ(s.objects[0].name, "ball");
+  EXPECT_EQ(s.objects[1].name, "axis_angle0.sphere");
+  ASSERT_EQ(s.labels.size(), 4u);
+  EXPECT_EQ(s.labels[0].text, "mine");
+  EXPECT_EQ(s.labels[1].text, "q = (cos θ/2, sin θ/2 u)");
+  // The same material the parser reads from {color: '#6a3d9a', roughness: 0.6}.
+  const ObjectSpec& u = object_named(s, "axis_angle0.u");
+  ASSERT_TRUE(u.material.base_color && u.material.roughness);
+  EXPECT_EQ(*u.material.base_color, srgb_to_linear(Eigen::Vector3f(0x6a, 0x3d, 0x9a) / 255.0f));
+  EXPECT_EQ(*u.material.roughness, 0.6f);
+  EXPECT_FALSE(u.material.opacity);
+  for (const ObjectSpec& o : s.objects) {
+    if (const auto* d = std::get_if<DiagramSource>(&o.source)) {
+      EXPECT_NE(d->mesh, nullptr) << o.name;
+    }
+  }
+}
+
+TEST(Diagrams, DegenerateGeneratedShapesAreRefusedWithTheParsersMessages) {
+  // The values are computed, not written: the file is named without a line (0, 0).
+  test::expect_scene_error("diagrams:\n  - rodrigues: {axis: [0, 0, 1], v: [1, 0, 0.6], angle_deg: 0}\n", 0, 0,
+                           "arc angle must be non-zero and at most one full turn (360°), got 0°");
+  test::expect_scene_error("diagrams:\n  - interpolation: {from_deg: [10, 20, 30], to_deg: [10, 20, 30]}\n", 0, 0,
+                           "coincides with point 1; expected consecutive points apart");
+  test::expect_scene_error("diagrams:\n  - camera_card: {depth: 0.1}\n", 0, 0,
+                           "triad length 0.06 is too short for shaft_radius 0.012");
+  test::expect_scene_error("diagrams:\n  - camera_card: {width: 100000, height: 10}\n", 0, 0,
+                           "width must be within 1…16384 pixels, got 100000");
+  test::expect_scene_error("diagrams:\n  - composition: {rotations: [{w: 1, x: 0, y: 0, z: 0}, {w: 1, x: 0, y: 0, z: 0}], "
+                           "spacing: 1.85}\n", 0, 0, "head_length 0.128 exceeds the arrow's length");
+  test::expect_scene_error("objects: [{name: gimbal0.ring0, primitive: cube}]\ndiagrams: [{gimbal: {angles_deg: [1, 2, 3]}}]\n",
+                           0, 0, "duplicate object name 'gimbal0.ring0'");
+  // Errors of the document itself come first, as when the objects were parsed after the user's.
+  test::expect_scene_error("render: {width: 0}\ndiagrams:\n  - rodrigues: {axis: [0, 0, 1], v: [1, 0, 0.6], angle_deg: 0}\n",
+                           1, 17, "width must be a positive number of pixels");
 }
 
 }  // namespace
