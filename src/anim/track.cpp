@@ -11,6 +11,7 @@
 #include <system_error>
 #include <utility>
 
+#include "anim/segment.h"
 #include "math/dual_quaternion.h"
 #include "math/error.h"
 #include "math/interpolation.h"
@@ -18,6 +19,10 @@
 
 namespace quatcam::anim {
 namespace {
+
+// Every track finds its segment with detail::locate, so they agree on boundaries.
+using detail::locate;
+using detail::SegmentParameter;
 
 // The re-timed speed of a constant-speed path deviates from its mean over one chord of the
 // arc-length table by at most the relative change of |c'| across that chord, which is at most
@@ -78,24 +83,6 @@ std::vector<double> key_times(const std::vector<Key>& keys) {
 
 void require_time(double t_s, std::string_view function) {
   if (std::isnan(t_s)) throw PreconditionError(function, "t_s is NaN");
-}
-
-// The segment of the keys' times holding t: index i and u = (t − t_i) / (t_{i+1} − t_i) in
-// [0, 1]. u = 0 means the key i itself: at t_i, before the first key (i = 0) and from the last
-// key on (i = n − 1), which is the clamped extrapolation. Every track finds its segment here, so
-// they agree on boundaries: t_{i+1} belongs to segment i+1 (or is the last key).
-struct SegmentParameter {
-  std::size_t index = 0;
-  double u = 0.0;
-};
-
-SegmentParameter locate(const std::vector<double>& sorted_times_s, double t_s) {
-  if (!(t_s > sorted_times_s.front())) return {0, 0.0};
-  if (t_s >= sorted_times_s.back()) return {sorted_times_s.size() - 1, 0.0};
-  const auto next = std::upper_bound(sorted_times_s.begin(), sorted_times_s.end(), t_s);
-  const auto i = static_cast<std::size_t>(next - sorted_times_s.begin()) - 1;
-  // t_i <= t < t_{i+1}, so the rounded quotient lies in [0, 1].
-  return {i, (t_s - sorted_times_s[i]) / (sorted_times_s[i + 1] - sorted_times_s[i])};
 }
 
 // ease() without the range check, for u that the tracks computed themselves in [0, 1].
@@ -232,9 +219,8 @@ Eigen::Vector3d VectorTrack::segment_value(std::size_t i, double u) const {
       // Cubic Hermite with the tangents in units per second, scaled by the segment's duration h:
       // p(u) = h00 p0 + h10 h m0 + h01 p1 + h11 h m1.
       const double h = times_s_[i + 1] - times_s_[i];
-      const double u2 = u * u, u3 = u2 * u;
-      return (2.0 * u3 - 3.0 * u2 + 1.0) * p0 + ((u3 - 2.0 * u2 + u) * h) * tangents_[i] +
-             (3.0 * u2 - 2.0 * u3) * p1 + ((u3 - u2) * h) * tangents_[i + 1];
+      const detail::HermiteBasis b = detail::hermite_basis(u);
+      return b.h00 * p0 + (b.h10 * h) * tangents_[i] + b.h01 * p1 + (b.h11 * h) * tangents_[i + 1];
     }
   }
   throw PreconditionError("VectorTrack", "unknown VectorInterpolation");  // checked at construction
