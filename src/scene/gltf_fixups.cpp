@@ -232,19 +232,19 @@ std::vector<std::size_t> match_nodes(const json& root, const Model& model) {
   return out;
 }
 
-KeyInterpolation interpolation_named(const std::string& s, const SourceLoc& loc, const std::string& what) {
-  if (s == "LINEAR") return KeyInterpolation::linear;
-  if (s == "STEP") return KeyInterpolation::step;
-  if (s == "CUBICSPLINE") return KeyInterpolation::cubic_spline;
+anim::KeyInterpolation interpolation_named(const std::string& s, const SourceLoc& loc, const std::string& what) {
+  if (s == "LINEAR") return anim::KeyInterpolation::linear;
+  if (s == "STEP") return anim::KeyInterpolation::step;
+  if (s == "CUBICSPLINE") return anim::KeyInterpolation::cubic_spline;
   throw InputError(loc, fmt::format("{}: unknown sampler interpolation '{}' (glTF has LINEAR, STEP, CUBICSPLINE)", what, s));
 }
 
 template <typename T, typename Make>
-KeyChannel<T> make_channel(KeyInterpolation mode, std::vector<double> times, const std::vector<double>& flat,
+anim::KeyChannel<T> make_channel(anim::KeyInterpolation mode, std::vector<double> times, const std::vector<double>& flat,
                            int components, Make&& make, const SourceLoc& loc, const std::string& what) {
-  KeyChannel<T> channel;
+  anim::KeyChannel<T> channel;
   channel.interpolation = mode;
-  const std::size_t per_key = mode == KeyInterpolation::cubic_spline ? 3 : 1;
+  const std::size_t per_key = mode == anim::KeyInterpolation::cubic_spline ? 3 : 1;
   const std::size_t c = static_cast<std::size_t>(components);
   if (flat.size() != times.size() * per_key * c) {
     throw InputError(loc, fmt::format("{}: {} output values for {} keys (expected {} per key)", what,
@@ -318,7 +318,7 @@ void apply_gltf_fixups(Model& model, const SourceLoc& loc) {
         const std::string what = fmt::format("'{}': animation {} channel of node {} ({})", file, a, g, path);
         const std::size_t node = model_node(g, what);
         const json& sampler = samplers.at(ch.at("sampler").get<std::size_t>());
-        const KeyInterpolation mode = interpolation_named(sampler.value("interpolation", std::string("LINEAR")), loc, what);
+        const anim::KeyInterpolation mode = interpolation_named(sampler.value("interpolation", std::string("LINEAR")), loc, what);
         std::vector<double> times = read_accessor(doc, sampler.at("input").get<std::size_t>(), 1, false, loc, what);
         NodeChannel& channel = by_node[node];
         channel.node = node;
@@ -346,10 +346,10 @@ void apply_gltf_fixups(Model& model, const SourceLoc& loc) {
       // What assimp made of it: every mode became linear, tangents dropped.
       for (const NodeChannel& c : animation.channels) {
         auto note = [&](const auto& keys, std::string_view property) {
-          if (!keys || keys->interpolation == KeyInterpolation::linear) return;
+          if (!keys || keys->interpolation == anim::KeyInterpolation::linear) return;
           model.corrections.push_back({fmt::format("animation '{}' node '{}' {}", animation.name, model.nodes[c.node].name, property),
                                        "LINEAR, values only",
-                                       keys->interpolation == KeyInterpolation::step
+                                       keys->interpolation == anim::KeyInterpolation::step
                                            ? std::string("STEP")
                                            : fmt::format("CUBICSPLINE with {} in/out tangent pairs", keys->times_s.size())});
         };

@@ -173,8 +173,8 @@ double ticks_per_second(const aiAnimation& a) { return a.mTicksPerSecond > 0.0 ?
 /// reaches it either (none of assimp-testmodels' animated files has one).
 template <typename Key, typename Convert>
 auto keys_of(const Key* keys, unsigned count, double tps, Convert&& convert) {
-  KeyChannel<decltype(convert(keys[0].mValue))> channel;
-  channel.interpolation = KeyInterpolation::linear;
+  anim::KeyChannel<decltype(convert(keys[0].mValue))> channel;
+  channel.interpolation = anim::KeyInterpolation::linear;
   for (unsigned k = 0; k < count; ++k) {
     const double t = keys[k].mTime / tps;
     if (!channel.times_s.empty() && t < channel.times_s.back()) continue;  // out of order: dropped by assimp's own evaluator too
@@ -268,15 +268,6 @@ std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, Model& m
 }
 
 }  // namespace
-
-std::string_view to_string(KeyInterpolation interpolation) {
-  switch (interpolation) {
-    case KeyInterpolation::step: return "step";
-    case KeyInterpolation::linear: return "linear";
-    case KeyInterpolation::cubic_spline: return "cubic_spline";
-  }
-  return "?";
-}
 
 std::optional<std::size_t> find_animation(const Model& model, std::string_view name) {
   for (std::size_t i = 0; i < model.animations.size(); ++i) {
@@ -450,9 +441,9 @@ ModelInfo inspect_model(const std::filesystem::path& file) {
   for (std::size_t i = 0; i < info.animations.size() && i < structure.animations.size(); ++i) {
     std::map<std::string_view, int> modes;
     for (const NodeChannel& c : structure.animations[i].channels) {
-      if (c.translation) ++modes[to_string(c.translation->interpolation)];
-      if (c.rotation) ++modes[to_string(c.rotation->interpolation)];
-      if (c.scale) ++modes[to_string(c.scale->interpolation)];
+      if (c.translation) ++modes[anim::to_string(c.translation->interpolation)];
+      if (c.rotation) ++modes[anim::to_string(c.rotation->interpolation)];
+      if (c.scale) ++modes[anim::to_string(c.scale->interpolation)];
     }
     for (const auto& [mode, count] : modes) info.animations[i].interpolation += fmt::format("{}{} {}", info.animations[i].interpolation.empty() ? "" : ", ", mode, count);
   }

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "anim/key_channel.h"
 #include "math/error.h"
 #include "render/draw_list.h"
 
@@ -38,35 +39,13 @@ struct ModelNode {
   Eigen::Vector3d rest_scale = Eigen::Vector3d::Ones();
 };
 
-/// How values between two keys are found (glTF 2.0 §3.11 "animation sampler interpolation").
-/// Formats other than glTF give linear (assimp keeps no mode): rotations then slerp.
-enum class KeyInterpolation {
-  step,          ///< the value of the key at or before t
-  linear,        ///< lerp; rotations slerp along the shorter arc
-  cubic_spline,  ///< cubic Hermite with the keys' in and out tangents; rotations normalised
-};
-std::string_view to_string(KeyInterpolation interpolation);
-
-/// The keys of one animated property of a node. times_s ascending, in SECONDS (assimp's ticks
-/// divided by ticks per second; glTF's own times). For cubic_spline, in_tangents[k] and
-/// out_tangents[k] are glTF's a_k and b_k, in value units per second (the segment's duration
-/// multiplies them when sampled); empty otherwise. T is Eigen::Vector3d (translation, scale) or
-/// Eigen::Quaterniond (rotation: values unit; tangents are plain 4-vectors held as quaternions).
-template <typename T>
-struct KeyChannel {
-  KeyInterpolation interpolation = KeyInterpolation::linear;
-  std::vector<double> times_s;
-  std::vector<T> values;
-  std::vector<T> in_tangents;
-  std::vector<T> out_tangents;
-};
-
-/// What one animation does to one node. A property without keys keeps the node's rest value.
+/// What one animation does to one node (key channels: anim/key_channel.h, sampled by
+/// anim::sample). A property without keys keeps the node's rest value.
 struct NodeChannel {
   std::size_t node = 0;  ///< index into Model::nodes
-  std::optional<KeyChannel<Eigen::Vector3d>> translation;
-  std::optional<KeyChannel<Eigen::Quaterniond>> rotation;
-  std::optional<KeyChannel<Eigen::Vector3d>> scale;
+  std::optional<anim::KeyChannel<Eigen::Vector3d>> translation;
+  std::optional<anim::KeyChannel<Eigen::Quaterniond>> rotation;
+  std::optional<anim::KeyChannel<Eigen::Vector3d>> scale;
 };
 
 /// One animation of a model: node channels (rigid node motion, which children follow).

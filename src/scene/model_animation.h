@@ -1,6 +1,7 @@
 #pragma once
-// Playing a model's animation: glTF's sampling rules (glTF 2.0 §3.11 and Appendix C) for every
-// format, the node hierarchy composed at time t, and the transforms of parts and cameras.
+// Playing a model's animation: its key channels sampled by glTF's rules for every format
+// (anim::sample, anim/key_channel.h), the node hierarchy composed at time t, and the transforms
+// of parts and cameras.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -15,25 +16,11 @@ namespace quatcam::scene {
 /// animation gives 0. Throws PreconditionError when speed is not positive and finite.
 double animation_time(const ModelAnimation& animation, double t_s, double speed, bool loop);
 
-/// The value of a channel at time t_s (seconds of the animation). Before the first key the first
-/// value holds, after the last the last value (glTF 2.0 §3.11). Between keys k and k+1 with
-/// s = (t - t_k) / (t_{k+1} - t_k):
-///  - step: v_k;
-///  - linear: (1 - s) v_k + s v_{k+1}; rotations slerp(v_k, v_{k+1}, s) along the shorter arc;
-///  - cubic_spline: p(s) = (2s³ - 3s² + 1) v_k + (s³ - 2s² + s) m_k + (-2s³ + 3s²) v_{k+1}
-///    + (s³ - s²) m_{k+1}, with m_k = b_k (t_{k+1} - t_k) the out-tangent of key k and
-///    m_{k+1} = a_{k+1} (t_{k+1} - t_k) the in-tangent of key k+1; a rotation is the 4-vector
-///    result normalised (wxyz and xyzw alike, componentwise).
-/// Throws PreconditionError for a channel without keys, times out of order, values and times
-/// of different counts, a cubic channel without a tangent pair per key, or a cubic rotation
-/// whose result has zero length.
-Eigen::Vector3d sample(const KeyChannel<Eigen::Vector3d>& channel, double t_s);
-Eigen::Quaterniond sample(const KeyChannel<Eigen::Quaterniond>& channel, double t_s);
-
 /// model_from_node of every node of the model (Model::nodes order) at animation time a_s of
-/// `animation` (nullptr: at rest). A keyed node's local transform is T R S from its channels,
-/// rest values for the properties it does not key; others keep parent_from_node. A child
-/// follows its parent: model_from_node = model_from_parent * parent_from_node.
+/// `animation` (nullptr: at rest). A keyed node's local transform is T R S from its channels
+/// (anim::sample at a_s), rest values for the properties it does not key; others keep
+/// parent_from_node. A child follows its parent: model_from_node = model_from_parent *
+/// parent_from_node.
 std::vector<Eigen::Affine3d> model_from_nodes(const Model& model, const ModelAnimation* animation, double a_s);
 
 /// model_from_mesh of every part (Model::parts order) from model_from_nodes' result:

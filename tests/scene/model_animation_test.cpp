@@ -154,10 +154,10 @@ TEST(ModelAnimation, ReadsTheSamplerModesAndTangentsThatAssimpDrops) {
     }
     throw std::runtime_error("no channel of " + node);
   };
-  EXPECT_EQ(channel_of("linear_node").rotation->interpolation, KeyInterpolation::linear);
-  EXPECT_EQ(channel_of("step_node").rotation->interpolation, KeyInterpolation::step);
+  EXPECT_EQ(channel_of("linear_node").rotation->interpolation, anim::KeyInterpolation::linear);
+  EXPECT_EQ(channel_of("step_node").rotation->interpolation, anim::KeyInterpolation::step);
   const auto& cubic = *channel_of("cubic_node").rotation;
-  EXPECT_EQ(cubic.interpolation, KeyInterpolation::cubic_spline);
+  EXPECT_EQ(cubic.interpolation, anim::KeyInterpolation::cubic_spline);
   ASSERT_EQ(cubic.in_tangents.size(), 3u);
   for (int k = 0; k < 3; ++k) {
     expect_near_vector(cubic.in_tangents[k].coeffs(), in_tangent(k), 0.0);   // coeffs() is x, y, z, w
