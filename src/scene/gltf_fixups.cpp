@@ -271,6 +271,179 @@ anim::KeyChannel<T> make_channel(anim::KeyInterpolation mode, std::vector<double
 
 std::string describe(const Eigen::Vector3d& v) { return fmt::format("[{:.6g}, {:.6g}, {:.6g}]", v.x(), v.y(), v.z()); }
 
+/// What the steps of apply_gltf_fixups share: the document, assimp's model as imported, and the
+/// glTF node -> Model::nodes matching.
+struct Fixup {
+  const Document& doc;
+  const Model& model;
+  const SourceLoc& loc;
+  std::string file;
+  std::vector<std::size_t> node_of;  ///< match_nodes' result
+
+  /// The model node of glTF node g; InputError when the matching found none.
+  std::size_t model_node(std::size_t g, const std::string& what) const {
+    if (g >= node_of.size() || node_of[g] >= model.nodes.size()) {
+      throw InputError(loc, fmt::format("'{}': {} names glTF node {}, which matches no node of assimp's hierarchy", file, what, g));
+    }
+    return node_of[g];
+  }
+};
+
+/// Rest transforms model_from_node (Model::nodes order), for reporting where assimp put the cameras.
+std::vector<Eigen::Affine3d> rest_model_from_nodes(const Model& model) {
+  std::vector<Eigen::Affine3d> model_from_node(model.nodes.size());
+  for (std::size_t i = 0; i < model.nodes.size(); ++i) {
+    const ModelNode& node = model.nodes[i];
+    model_from_node[i] = node.parent ? model_from_node[*node.parent] * node.parent_from_node : node.parent_from_node;
+  }
+  return model_from_node;
+}
+
+/// Reads channel `ch` of animation `a` (its sampler's mode, times and values) into the node's
+/// entry of by_node and extends the animation's duration to the node's last key.
+void read_channel(const Fixup& fx, const json& ch, const json& samplers, std::size_t a,
+                  ModelAnimation& animation, std::map<std::size_t, NodeChannel>& by_node) {
+  const json& target = ch.at("target");
+  const std::string path = target.at("path").get<std::string>();
+  if (path == "weights") {
+    ++animation.morph_channels;
+    return;
+  }
+  if (!target.contains("node")) return;  // glTF 2.0 §3.11: ignore a channel without node
+  const std::size_t g = target.at("node").get<std::size_t>();
+  const std::string what = fmt::format("'{}': animation {} channel of node {} ({})", fx.file, a, g, path);
+  const std::size_t node = fx.model_node(g, what);
+  const json& sampler = samplers.at(ch.at("sampler").get<std::size_t>());
+  const anim::KeyInterpolation mode = interpolation_named(sampler.value("interpolation", std::string("LINEAR")), fx.loc, what);
+  std::vector<double> times = read_accessor(fx.doc, sampler.at("input").get<std::size_t>(), 1, false, fx.loc, what);
+  NodeChannel& channel = by_node[node];
+  channel.node = node;
+  auto vec3 = [](const double* p, bool) { return Eigen::Vector3d(p[0], p[1], p[2]); };
+  if (path == "translation" || path == "scale") {
+    const std::vector<double> flat = read_accessor(fx.doc, sampler.at("output").get<std::size_t>(), 3, false, fx.loc, what);
+    auto keys = make_channel<Eigen::Vector3d>(mode, std::move(times), flat, 3, vec3, fx.loc, what);
+    (path == "translation" ? channel.translation : channel.scale) = std::move(keys);
+  } else if (path == "rotation") {
+    const std::vector<double> flat = read_accessor(fx.doc, sampler.at("output").get<std::size_t>(), 4, true, fx.loc, what);
+    auto quat = [&](const double* p, bool is_value) {
+      // glTF stores x, y, z, w.
+      const Eigen::Quaterniond q = math::from_xyzw(p[0], p[1], p[2], p[3]);
+      return is_value ? math::normalized_within(q, kModelUnitTolerance, SourceLoc{fx.file, 0, 0}) : q;
+    };
+    channel.rotation = make_channel<Eigen::Quaterniond>(mode, std::move(times), flat, 4, quat, fx.loc, what);
+  } else {
+    throw InputError(fx.loc, fmt::format("{}: unknown channel path '{}'", what, path));
+  }
+  for (double t : channel.rotation ? channel.rotation->times_s : std::vector<double>{}) animation.duration_s = std::max(animation.duration_s, t);
+  for (double t : channel.translation ? channel.translation->times_s : std::vector<double>{}) animation.duration_s = std::max(animation.duration_s, t);
+  for (double t : channel.scale ? channel.scale->times_s : std::vector<double>{}) animation.duration_s = std::max(animation.duration_s, t);
+}
+
+/// What assimp made of the animation's channels: every mode became linear, tangents dropped.
+/// One correction per property that is not linear.
+void note_assimp_modes(const ModelAnimation& animation, Model& model) {
+  for (const NodeChannel& c : animation.channels) {
+    auto note = [&](const auto& keys, std::string_view property) {
+      if (!keys || keys->interpolation == anim::KeyInterpolation::linear) return;
+      model.corrections.push_back({fmt::format("animation '{}' node '{}' {}", animation.name, model.nodes[c.node].name, property),
+                                   "LINEAR, values only",
+                                   keys->interpolation == anim::KeyInterpolation::step
+                                       ? std::string("STEP")
+                                       : fmt::format("CUBICSPLINE with {} in/out tangent pairs", keys->times_s.size())});
+    };
+    note(c.translation, "translation");
+    note(c.rotation, "rotation");
+    note(c.scale, "scale");
+  }
+}
+
+/// The animations of the file, in its order (assimp's order too), with their corrections
+/// recorded in model.corrections.
+std::vector<ModelAnimation> read_animations(const Fixup& fx, Model& model) {
+  std::vector<ModelAnimation> animations;
+  const json gltf_animations = fx.doc.root.value("animations", json::array());
+  for (std::size_t a = 0; a < gltf_animations.size(); ++a) {
+    const json& ga = gltf_animations.at(a);
+    ModelAnimation animation;
+    animation.name = ga.value("name", std::string());
+    const json samplers = ga.value("samplers", json::array());
+    std::map<std::size_t, NodeChannel> by_node;
+    for (const json& ch : ga.value("channels", json::array())) read_channel(fx, ch, samplers, a, animation, by_node);
+    for (auto& [node, channel] : by_node) animation.channels.push_back(std::move(channel));
+    note_assimp_modes(animation, model);
+    animations.push_back(std::move(animation));
+  }
+  return animations;
+}
+
+/// glTF camera gc (index c) as used by glTF node g. glTF cameras look along the node's -Z with
+/// +Y up: node_from_camera is the identity.
+ModelCamera read_camera(const Fixup& fx, const json& gc, std::size_t c, std::size_t g) {
+  ModelCamera camera;
+  camera.node = fx.model_node(g, fmt::format("camera {}", c));
+  camera.node_name = fx.model.nodes[camera.node].name;
+  camera.name = gc.value("name", std::string());
+  if (camera.name.empty()) camera.name = camera.node_name;
+  const std::string type = gc.value("type", std::string("perspective"));
+  if (type == "orthographic") {
+    camera.orthographic = true;
+    const json& o = gc.at("orthographic");
+    camera.near_m = o.value("znear", 0.0);
+    camera.far_m = o.value("zfar", 0.0);
+  } else {
+    const json& p = gc.at("perspective");
+    camera.fov_y_rad = p.at("yfov").get<double>();
+    camera.aspect = p.value("aspectRatio", 0.0);
+    camera.near_m = p.at("znear").get<double>();
+    if (p.contains("zfar")) camera.far_m = p.at("zfar").get<double>();
+  }
+  return camera;
+}
+
+/// Records in model.corrections where assimp's camera of the same node (model.cameras as
+/// imported) differs from `camera`, the file's.
+void note_assimp_camera(const ModelCamera& camera, const std::vector<Eigen::Affine3d>& model_from_node, Model& model) {
+  for (const ModelCamera& assimp : model.cameras) {
+    if (assimp.node != camera.node) continue;
+    const std::string label = fmt::format("camera '{}'", camera.name);
+    if (assimp.name != camera.name) model.corrections.push_back({label + " name", assimp.name, camera.name});
+    if (!camera.orthographic && std::abs(assimp.fov_y_rad - camera.fov_y_rad) > 1e-6) {
+      model.corrections.push_back({label + " fov_y_deg", fmt::format("{:.6g}", assimp.fov_y_rad * 180.0 / M_PI),
+                                   fmt::format("{:.6g}", camera.fov_y_rad * 180.0 / M_PI)});
+    }
+    const Eigen::Vector3d at_assimp = (model_from_node[camera.node] * assimp.node_from_camera).translation();
+    const Eigen::Vector3d at_file = model_from_node[camera.node].translation();
+    if ((at_assimp - at_file).norm() > 1e-9) {
+      model.corrections.push_back({label + " position in the model (rest)", describe(at_assimp), describe(at_file)});
+    }
+    if (camera.far_m.value_or(-1.0) != assimp.far_m.value_or(-1.0) && !camera.far_m) {
+      model.corrections.push_back({label + " far", fmt::format("{:.6g}", assimp.far_m.value_or(0.0)), "none (infinite projection)"});
+    }
+  }
+}
+
+/// The cameras of the file: one per node that names one, ordered by the glTF camera index
+/// (assimp's order: it imports the file's cameras array), then by node; their corrections
+/// recorded in model.corrections.
+std::vector<ModelCamera> read_cameras(const Fixup& fx, Model& model) {
+  const std::vector<Eigen::Affine3d> model_from_node = rest_model_from_nodes(model);
+  std::vector<ModelCamera> cameras;
+  const json gltf_cameras = fx.doc.root.value("cameras", json::array());
+  const json gltf_nodes = fx.doc.root.value("nodes", json::array());
+  std::vector<std::pair<std::size_t, std::size_t>> uses;  // (camera, node)
+  for (std::size_t g = 0; g < gltf_nodes.size(); ++g) {
+    if (gltf_nodes.at(g).contains("camera")) uses.emplace_back(gltf_nodes.at(g).at("camera").get<std::size_t>(), g);
+  }
+  std::sort(uses.begin(), uses.end());
+  for (const auto& [c, g] : uses) {
+    if (c >= gltf_cameras.size()) throw InputError(fx.loc, fmt::format("'{}': node {} names camera {}, which does not exist", fx.file, g, c));
+    ModelCamera camera = read_camera(fx, gltf_cameras.at(c), c, g);
+    note_assimp_camera(camera, model_from_node, model);
+    cameras.push_back(std::move(camera));
+  }
+  return cameras;
+}
+
 }  // namespace
 
 bool is_gltf_file(const std::filesystem::path& file) {
@@ -280,140 +453,11 @@ bool is_gltf_file(const std::filesystem::path& file) {
 
 void apply_gltf_fixups(Model& model, const SourceLoc& loc) {
   const Document doc = read_document(model.file, loc);
-  const json& root = doc.root;
   const std::string file = model.file.string();
   try {
-    const std::vector<std::size_t> node_of = match_nodes(root, model);
-    auto model_node = [&](std::size_t g, const std::string& what) {
-      if (g >= node_of.size() || node_of[g] >= model.nodes.size()) {
-        throw InputError(loc, fmt::format("'{}': {} names glTF node {}, which matches no node of assimp's hierarchy", file, what, g));
-      }
-      return node_of[g];
-    };
-    // Rest transforms model_from_node, for reporting where assimp put the cameras.
-    std::vector<Eigen::Affine3d> model_from_node(model.nodes.size());
-    for (std::size_t i = 0; i < model.nodes.size(); ++i) {
-      const ModelNode& node = model.nodes[i];
-      model_from_node[i] = node.parent ? model_from_node[*node.parent] * node.parent_from_node : node.parent_from_node;
-    }
-
-    // Animations, in the file's order (assimp's order too).
-    std::vector<ModelAnimation> animations;
-    const json gltf_animations = root.value("animations", json::array());
-    for (std::size_t a = 0; a < gltf_animations.size(); ++a) {
-      const json& ga = gltf_animations.at(a);
-      ModelAnimation animation;
-      animation.name = ga.value("name", std::string());
-      const json samplers = ga.value("samplers", json::array());
-      std::map<std::size_t, NodeChannel> by_node;
-      for (const json& ch : ga.value("channels", json::array())) {
-        const json& target = ch.at("target");
-        const std::string path = target.at("path").get<std::string>();
-        if (path == "weights") {
-          ++animation.morph_channels;
-          continue;
-        }
-        if (!target.contains("node")) continue;  // glTF 2.0 §3.11: ignore a channel without node
-        const std::size_t g = target.at("node").get<std::size_t>();
-        const std::string what = fmt::format("'{}': animation {} channel of node {} ({})", file, a, g, path);
-        const std::size_t node = model_node(g, what);
-        const json& sampler = samplers.at(ch.at("sampler").get<std::size_t>());
-        const anim::KeyInterpolation mode = interpolation_named(sampler.value("interpolation", std::string("LINEAR")), loc, what);
-        std::vector<double> times = read_accessor(doc, sampler.at("input").get<std::size_t>(), 1, false, loc, what);
-        NodeChannel& channel = by_node[node];
-        channel.node = node;
-        auto vec3 = [](const double* p, bool) { return Eigen::Vector3d(p[0], p[1], p[2]); };
-        if (path == "translation" || path == "scale") {
-          const std::vector<double> flat = read_accessor(doc, sampler.at("output").get<std::size_t>(), 3, false, loc, what);
-          auto keys = make_channel<Eigen::Vector3d>(mode, std::move(times), flat, 3, vec3, loc, what);
-          (path == "translation" ? channel.translation : channel.scale) = std::move(keys);
-        } else if (path == "rotation") {
-          const std::vector<double> flat = read_accessor(doc, sampler.at("output").get<std::size_t>(), 4, true, loc, what);
-          auto quat = [&](const double* p, bool is_value) {
-            // glTF stores x, y, z, w.
-            const Eigen::Quaterniond q = math::from_xyzw(p[0], p[1], p[2], p[3]);
-            return is_value ? math::normalized_within(q, kModelUnitTolerance, SourceLoc{file, 0, 0}) : q;
-          };
-          channel.rotation = make_channel<Eigen::Quaterniond>(mode, std::move(times), flat, 4, quat, loc, what);
-        } else {
-          throw InputError(loc, fmt::format("{}: unknown channel path '{}'", what, path));
-        }
-        for (double t : by_node[node].rotation ? by_node[node].rotation->times_s : std::vector<double>{}) animation.duration_s = std::max(animation.duration_s, t);
-        for (double t : by_node[node].translation ? by_node[node].translation->times_s : std::vector<double>{}) animation.duration_s = std::max(animation.duration_s, t);
-        for (double t : by_node[node].scale ? by_node[node].scale->times_s : std::vector<double>{}) animation.duration_s = std::max(animation.duration_s, t);
-      }
-      for (auto& [node, channel] : by_node) animation.channels.push_back(std::move(channel));
-      // What assimp made of it: every mode became linear, tangents dropped.
-      for (const NodeChannel& c : animation.channels) {
-        auto note = [&](const auto& keys, std::string_view property) {
-          if (!keys || keys->interpolation == anim::KeyInterpolation::linear) return;
-          model.corrections.push_back({fmt::format("animation '{}' node '{}' {}", animation.name, model.nodes[c.node].name, property),
-                                       "LINEAR, values only",
-                                       keys->interpolation == anim::KeyInterpolation::step
-                                           ? std::string("STEP")
-                                           : fmt::format("CUBICSPLINE with {} in/out tangent pairs", keys->times_s.size())});
-        };
-        note(c.translation, "translation");
-        note(c.rotation, "rotation");
-        note(c.scale, "scale");
-      }
-      animations.push_back(std::move(animation));
-    }
-    model.animations = std::move(animations);
-
-    // Cameras: one per node that names one, ordered by the glTF camera index (assimp's order:
-    // it imports the file's cameras array), then by node.
-    std::vector<ModelCamera> cameras;
-    const json gltf_cameras = root.value("cameras", json::array());
-    const json gltf_nodes = root.value("nodes", json::array());
-    std::vector<std::pair<std::size_t, std::size_t>> uses;  // (camera, node)
-    for (std::size_t g = 0; g < gltf_nodes.size(); ++g) {
-      if (gltf_nodes.at(g).contains("camera")) uses.emplace_back(gltf_nodes.at(g).at("camera").get<std::size_t>(), g);
-    }
-    std::sort(uses.begin(), uses.end());
-    for (const auto& [c, g] : uses) {
-      if (c >= gltf_cameras.size()) throw InputError(loc, fmt::format("'{}': node {} names camera {}, which does not exist", file, g, c));
-      const json& gc = gltf_cameras.at(c);
-      ModelCamera camera;
-      camera.node = model_node(g, fmt::format("camera {}", c));
-      camera.node_name = model.nodes[camera.node].name;
-      camera.name = gc.value("name", std::string());
-      if (camera.name.empty()) camera.name = camera.node_name;
-      const std::string type = gc.value("type", std::string("perspective"));
-      if (type == "orthographic") {
-        camera.orthographic = true;
-        const json& o = gc.at("orthographic");
-        camera.near_m = o.value("znear", 0.0);
-        camera.far_m = o.value("zfar", 0.0);
-      } else {
-        const json& p = gc.at("perspective");
-        camera.fov_y_rad = p.at("yfov").get<double>();
-        camera.aspect = p.value("aspectRatio", 0.0);
-        camera.near_m = p.at("znear").get<double>();
-        if (p.contains("zfar")) camera.far_m = p.at("zfar").get<double>();
-      }
-      // glTF cameras look along the node's -Z with +Y up: node_from_camera is the identity.
-      // Compare with assimp's camera of this node.
-      for (const ModelCamera& assimp : model.cameras) {
-        if (assimp.node != camera.node) continue;
-        const std::string label = fmt::format("camera '{}'", camera.name);
-        if (assimp.name != camera.name) model.corrections.push_back({label + " name", assimp.name, camera.name});
-        if (!camera.orthographic && std::abs(assimp.fov_y_rad - camera.fov_y_rad) > 1e-6) {
-          model.corrections.push_back({label + " fov_y_deg", fmt::format("{:.6g}", assimp.fov_y_rad * 180.0 / M_PI),
-                                       fmt::format("{:.6g}", camera.fov_y_rad * 180.0 / M_PI)});
-        }
-        const Eigen::Vector3d at_assimp = (model_from_node[camera.node] * assimp.node_from_camera).translation();
-        const Eigen::Vector3d at_file = model_from_node[camera.node].translation();
-        if ((at_assimp - at_file).norm() > 1e-9) {
-          model.corrections.push_back({label + " position in the model (rest)", describe(at_assimp), describe(at_file)});
-        }
-        if (camera.far_m.value_or(-1.0) != assimp.far_m.value_or(-1.0) && !camera.far_m) {
-          model.corrections.push_back({label + " far", fmt::format("{:.6g}", assimp.far_m.value_or(0.0)), "none (infinite projection)"});
-        }
-      }
-      cameras.push_back(std::move(camera));
-    }
-    model.cameras = std::move(cameras);
+    const Fixup fx{doc, model, loc, file, match_nodes(doc.root, model)};
+    model.animations = read_animations(fx, model);
+    model.cameras = read_cameras(fx, model);
   } catch (const json::exception& e) {
     throw InputError(loc, fmt::format("'{}': glTF structure not as the specification requires: {}", file, e.what()));
   }
