@@ -267,6 +267,159 @@ std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, Model& m
   return node_index;
 }
 
+// ---- inspect_model's steps ---------------------------------------------------------------------
+
+/// The description of the importer that read the file; empty when assimp does not say.
+std::string importer_name(const Assimp::Importer& importer) {
+  if (const int index = importer.GetPropertyInteger("importerIndex", -1); index >= 0) {
+    if (const aiImporterDesc* desc = importer.GetImporterInfo(static_cast<std::size_t>(index)))
+      return desc->mName;
+  }
+  return {};
+}
+
+/// info.meshes, one per assimp mesh, and the vertex and triangle totals.
+void add_mesh_infos(const aiScene& ai, ModelInfo& info) {
+  for (unsigned i = 0; i < ai.mNumMeshes; ++i) {
+    const aiMesh& m = *ai.mMeshes[i];
+    ModelInfo::MeshInfo mesh;
+    mesh.name = m.mName.C_Str();
+    mesh.vertices = m.mNumVertices;
+    for (unsigned f = 0; f < m.mNumFaces; ++f) mesh.triangles += m.mFaces[f].mNumIndices == 3 ? 1u : 0u;
+    mesh.material_index = m.mMaterialIndex;
+    mesh.has_normals = m.HasNormals();
+    mesh.has_vertex_colors = m.HasVertexColors(0);
+    mesh.uv_channels = m.GetNumUVChannels();
+    info.total_vertices += mesh.vertices;
+    info.total_triangles += mesh.triangles;
+    info.meshes.push_back(std::move(mesh));
+  }
+}
+
+/// Names, base colours and texture paths of the materials, in assimp's order.
+std::vector<ModelInfo::MaterialInfo> material_infos(const aiScene& ai) {
+  std::vector<ModelInfo::MaterialInfo> out;
+  for (unsigned i = 0; i < ai.mNumMaterials; ++i) {
+    const aiMaterial& m = *ai.mMaterials[i];
+    ModelInfo::MaterialInfo material;
+    material.name = m.GetName().C_Str();
+    material.base_color = material_of(m).base_color;
+    for (int type = aiTextureType_NONE; type <= AI_TEXTURE_TYPE_MAX; ++type) {
+      const auto t = static_cast<aiTextureType>(type);
+      for (unsigned k = 0; k < m.GetTextureCount(t); ++k) {
+        aiString path;
+        if (m.GetTexture(t, k, &path) == AI_SUCCESS) material.textures.emplace_back(path.C_Str());
+      }
+    }
+    out.push_back(std::move(material));
+  }
+  return out;
+}
+
+/// The cameras as assimp reports them (glTF's are corrected by add_structure_infos).
+std::vector<ModelInfo::CameraInfo> camera_infos(const aiScene& ai) {
+  std::vector<ModelInfo::CameraInfo> out;
+  for (unsigned i = 0; i < ai.mNumCameras; ++i) {
+    const aiCamera& c = *ai.mCameras[i];
+    ModelInfo::CameraInfo camera;
+    camera.name = c.mName.C_Str();
+    // assimp documents mHorizontalFOV as HALF the horizontal angle, but assimp 5.2.5's glTF 2
+    // and Collada importers store the FULL angle (tests/scene/model_test.cpp checks both files'
+    // own yfov). Taken as the full angle here; glTF's fields are read from the file afterwards.
+    camera.horizontal_fov_deg = c.mHorizontalFOV * 180.0 / M_PI;
+    camera.aspect = c.mAspect;
+    if (c.mAspect > 0.0f) {
+      camera.fov_y_deg = 2.0 * std::atan(std::tan(0.5 * c.mHorizontalFOV) / c.mAspect) * 180.0 / M_PI;
+    }
+    camera.near_m = c.mClipPlaneNear;
+    camera.far_m = c.mClipPlaneFar;
+    out.push_back(std::move(camera));
+  }
+  return out;
+}
+
+/// directional, point, spot, ambient, area, unknown.
+std::string light_type(aiLightSourceType type) {
+  switch (type) {
+    case aiLightSource_DIRECTIONAL: return "directional";
+    case aiLightSource_POINT: return "point";
+    case aiLightSource_SPOT: return "spot";
+    case aiLightSource_AMBIENT: return "ambient";
+    case aiLightSource_AREA: return "area";
+    default: return "unknown";
+  }
+}
+
+std::vector<ModelInfo::LightInfo> light_infos(const aiScene& ai) {
+  std::vector<ModelInfo::LightInfo> out;
+  for (unsigned i = 0; i < ai.mNumLights; ++i) {
+    const aiLight& l = *ai.mLights[i];
+    ModelInfo::LightInfo light;
+    light.name = l.mName.C_Str();
+    light.type = light_type(l.mType);
+    out.push_back(std::move(light));
+  }
+  return out;
+}
+
+/// The animations as assimp counts them; their modes are filled in by add_structure_infos.
+std::vector<ModelInfo::AnimationInfo> animation_infos(const aiScene& ai) {
+  std::vector<ModelInfo::AnimationInfo> out;
+  for (unsigned i = 0; i < ai.mNumAnimations; ++i) {
+    const aiAnimation& a = *ai.mAnimations[i];
+    ModelInfo::AnimationInfo animation;
+    animation.name = a.mName.C_Str();
+    animation.ticks_per_second = a.mTicksPerSecond;
+    // assimp measures in ticks; 0 ticks per second means "unspecified", which assimp's own
+    // viewer and most importers take as 25.
+    const double tps = a.mTicksPerSecond > 0.0 ? a.mTicksPerSecond : 25.0;
+    animation.duration_s = a.mDuration / tps;
+    animation.channels = a.mNumChannels;
+    animation.mesh_channels = a.mNumMeshChannels;
+    animation.morph_channels = a.mNumMorphMeshChannels;
+    out.push_back(std::move(animation));
+  }
+  return out;
+}
+
+/// "linear 5, step 1": the node channel properties of `animation` counted by mode, modes in
+/// alphabetical order.
+std::string interpolation_summary(const ModelAnimation& animation) {
+  std::map<std::string_view, int> modes;
+  for (const NodeChannel& c : animation.channels) {
+    if (c.translation) ++modes[anim::to_string(c.translation->interpolation)];
+    if (c.rotation) ++modes[anim::to_string(c.rotation->interpolation)];
+    if (c.scale) ++modes[anim::to_string(c.scale->interpolation)];
+  }
+  std::string out;
+  for (const auto& [mode, count] : modes) out += fmt::format("{}{} {}", out.empty() ? "" : ", ", mode, count);
+  return out;
+}
+
+/// The structure as load_model builds it (glTF cameras and sampler modes from the file itself):
+/// the corrections, glTF's camera fields and every animation's interpolation modes.
+void add_structure_infos(const aiScene& ai, const SourceLoc& loc, ModelInfo& info) {
+  Model structure;
+  structure.file = info.file;
+  build_structure(ai, structure, loc);
+  info.corrections = structure.corrections;
+  if (is_gltf_file(info.file)) {
+    for (std::size_t i = 0; i < info.cameras.size() && i < structure.cameras.size(); ++i) {
+      ModelInfo::CameraInfo& camera = info.cameras[i];
+      const ModelCamera& fixed = structure.cameras[i];
+      camera.name = fixed.name;
+      camera.aspect = fixed.aspect;
+      camera.fov_y_deg = fixed.fov_y_rad * 180.0 / M_PI;
+      camera.horizontal_fov_deg = fixed.aspect > 0.0 ? 2.0 * std::atan(std::tan(0.5 * fixed.fov_y_rad) * fixed.aspect) * 180.0 / M_PI : 0.0;
+      camera.near_m = fixed.near_m;
+      camera.far_m = fixed.far_m;
+    }
+  }
+  for (std::size_t i = 0; i < info.animations.size() && i < structure.animations.size(); ++i) {
+    info.animations[i].interpolation = interpolation_summary(structure.animations[i]);
+  }
+}
+
 }  // namespace
 
 std::optional<std::size_t> find_animation(const Model& model, std::string_view name) {
@@ -344,109 +497,14 @@ ModelInfo inspect_model(const std::filesystem::path& file) {
 
   ModelInfo info;
   info.file = file;
-  if (const int index = importer.GetPropertyInteger("importerIndex", -1); index >= 0) {
-    if (const aiImporterDesc* desc = importer.GetImporterInfo(static_cast<std::size_t>(index)))
-      info.format = desc->mName;
-  }
-  for (unsigned i = 0; i < ai->mNumMeshes; ++i) {
-    const aiMesh& m = *ai->mMeshes[i];
-    ModelInfo::MeshInfo mesh;
-    mesh.name = m.mName.C_Str();
-    mesh.vertices = m.mNumVertices;
-    for (unsigned f = 0; f < m.mNumFaces; ++f) mesh.triangles += m.mFaces[f].mNumIndices == 3 ? 1u : 0u;
-    mesh.material_index = m.mMaterialIndex;
-    mesh.has_normals = m.HasNormals();
-    mesh.has_vertex_colors = m.HasVertexColors(0);
-    mesh.uv_channels = m.GetNumUVChannels();
-    info.total_vertices += mesh.vertices;
-    info.total_triangles += mesh.triangles;
-    info.meshes.push_back(std::move(mesh));
-  }
-  for (unsigned i = 0; i < ai->mNumMaterials; ++i) {
-    const aiMaterial& m = *ai->mMaterials[i];
-    ModelInfo::MaterialInfo material;
-    material.name = m.GetName().C_Str();
-    material.base_color = material_of(m).base_color;
-    for (int type = aiTextureType_NONE; type <= AI_TEXTURE_TYPE_MAX; ++type) {
-      const auto t = static_cast<aiTextureType>(type);
-      for (unsigned k = 0; k < m.GetTextureCount(t); ++k) {
-        aiString path;
-        if (m.GetTexture(t, k, &path) == AI_SUCCESS) material.textures.emplace_back(path.C_Str());
-      }
-    }
-    info.materials.push_back(std::move(material));
-  }
+  info.format = importer_name(importer);
+  add_mesh_infos(*ai, info);
+  info.materials = material_infos(*ai);
   info.embedded_textures = ai->mNumTextures;
-  for (unsigned i = 0; i < ai->mNumCameras; ++i) {
-    const aiCamera& c = *ai->mCameras[i];
-    ModelInfo::CameraInfo camera;
-    camera.name = c.mName.C_Str();
-    // assimp documents mHorizontalFOV as HALF the horizontal angle, but assimp 5.2.5's glTF 2
-    // and Collada importers store the FULL angle (tests/scene/model_test.cpp checks both files'
-    // own yfov). Taken as the full angle here; issue-5 work corrects per format.
-    camera.horizontal_fov_deg = c.mHorizontalFOV * 180.0 / M_PI;
-    camera.aspect = c.mAspect;
-    if (c.mAspect > 0.0f) {
-      camera.fov_y_deg = 2.0 * std::atan(std::tan(0.5 * c.mHorizontalFOV) / c.mAspect) * 180.0 / M_PI;
-    }
-    camera.near_m = c.mClipPlaneNear;
-    camera.far_m = c.mClipPlaneFar;
-    info.cameras.push_back(std::move(camera));
-  }
-  for (unsigned i = 0; i < ai->mNumLights; ++i) {
-    const aiLight& l = *ai->mLights[i];
-    ModelInfo::LightInfo light;
-    light.name = l.mName.C_Str();
-    switch (l.mType) {
-      case aiLightSource_DIRECTIONAL: light.type = "directional"; break;
-      case aiLightSource_POINT: light.type = "point"; break;
-      case aiLightSource_SPOT: light.type = "spot"; break;
-      case aiLightSource_AMBIENT: light.type = "ambient"; break;
-      case aiLightSource_AREA: light.type = "area"; break;
-      default: light.type = "unknown"; break;
-    }
-    info.lights.push_back(std::move(light));
-  }
-  for (unsigned i = 0; i < ai->mNumAnimations; ++i) {
-    const aiAnimation& a = *ai->mAnimations[i];
-    ModelInfo::AnimationInfo animation;
-    animation.name = a.mName.C_Str();
-    animation.ticks_per_second = a.mTicksPerSecond;
-    // assimp measures in ticks; 0 ticks per second means "unspecified", which assimp's own
-    // viewer and most importers take as 25.
-    const double tps = a.mTicksPerSecond > 0.0 ? a.mTicksPerSecond : 25.0;
-    animation.duration_s = a.mDuration / tps;
-    animation.channels = a.mNumChannels;
-    animation.mesh_channels = a.mNumMeshChannels;
-    animation.morph_channels = a.mNumMorphMeshChannels;
-    info.animations.push_back(std::move(animation));
-  }
-  // The structure as load_model builds it: glTF cameras and sampler modes from the file itself.
-  Model structure;
-  structure.file = file;
-  build_structure(*ai, structure, loc);
-  info.corrections = structure.corrections;
-  if (is_gltf_file(file)) {
-    for (std::size_t i = 0; i < info.cameras.size() && i < structure.cameras.size(); ++i) {
-      ModelInfo::CameraInfo& camera = info.cameras[i];
-      const ModelCamera& fixed = structure.cameras[i];
-      camera.name = fixed.name;
-      camera.aspect = fixed.aspect;
-      camera.fov_y_deg = fixed.fov_y_rad * 180.0 / M_PI;
-      camera.horizontal_fov_deg = fixed.aspect > 0.0 ? 2.0 * std::atan(std::tan(0.5 * fixed.fov_y_rad) * fixed.aspect) * 180.0 / M_PI : 0.0;
-      camera.near_m = fixed.near_m;
-      camera.far_m = fixed.far_m;
-    }
-  }
-  for (std::size_t i = 0; i < info.animations.size() && i < structure.animations.size(); ++i) {
-    std::map<std::string_view, int> modes;
-    for (const NodeChannel& c : structure.animations[i].channels) {
-      if (c.translation) ++modes[anim::to_string(c.translation->interpolation)];
-      if (c.rotation) ++modes[anim::to_string(c.rotation->interpolation)];
-      if (c.scale) ++modes[anim::to_string(c.scale->interpolation)];
-    }
-    for (const auto& [mode, count] : modes) info.animations[i].interpolation += fmt::format("{}{} {}", info.animations[i].interpolation.empty() ? "" : ", ", mode, count);
-  }
+  info.cameras = camera_infos(*ai);
+  info.lights = light_infos(*ai);
+  info.animations = animation_infos(*ai);
+  add_structure_infos(*ai, loc, info);
   walk(*ai->mRootNode, Eigen::Affine3d::Identity(),
        [&](const aiNode& node, const Eigen::Affine3d& model_from_node) {
          ++info.nodes;
