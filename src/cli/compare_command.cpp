@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "cli/commands.h"
-#include "cli/output_folder.h"
+#include "image/atomic_file.h"
 #include "image/compare.h"
 #include "image/png_io.h"
 #include "image/report.h"
@@ -247,7 +247,7 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
     // The report folder is proven writable before any comparison (an error, exit 2).
     const bool want_report = report->count() > 0;
     if (want_report && args->report.empty()) throw InputError("--report needs a folder");
-    if (want_report) prepare_output_folder(args->report);
+    if (want_report) image::prepare_output_folder(args->report);
     image::Report html_report;
     html_report.title =
         fmt::format("quatcam compare {} against {}", args->actual, args->expected);

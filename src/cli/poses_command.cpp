@@ -6,7 +6,6 @@
 
 #include "anim/timeline.h"
 #include "cli/commands.h"
-#include "cli/output_folder.h"
 #include "image/atomic_file.h"
 #include "math/error.h"
 #include "scene/frames.h"
@@ -65,7 +64,7 @@ int run_poses(const PosesOptions& options) {
     if (!options.output) {
       throw InputError(fmt::format("--format {} writes a folder: give it with -o DIR", options.format));
     }
-    const std::filesystem::path dir = prepare_output_folder(*options.output);
+    const std::filesystem::path dir = image::prepare_output_folder(*options.output);
     if (options.format == "nerf") {
       emit((dir / "transforms.json").string(), scene::to_nerf_transforms(poses));
     } else {

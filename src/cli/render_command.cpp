@@ -12,7 +12,6 @@
 
 #include "anim/timeline.h"
 #include "cli/commands.h"
-#include "cli/output_folder.h"
 #include "image/atomic_file.h"
 #include "image/png_io.h"
 #include "image/video_writer.h"
@@ -155,11 +154,11 @@ int run_render(const RenderOptions& options, const GlobalFlags& flags) {
   }
   render::check_render_size(size, gl);
 
-  const std::filesystem::path out_dir = prepare_output_folder(options.output_dir);
+  const std::filesystem::path out_dir = image::prepare_output_folder(options.output_dir);
   std::optional<image::VideoWriter> video;  // frames are piped to ffmpeg as they are rendered
   if (video_format) {
     const std::filesystem::path video_file = *options.video;
-    prepare_output_folder(video_file.has_parent_path() ? video_file.parent_path().string() : ".");
+    image::prepare_output_folder(video_file.has_parent_path() ? video_file.parent_path().string() : ".");
     video.emplace(video_file, *video_format, video_settings, ffmpeg);
     if (flags.verbose) {
       std::string command = ffmpeg.string();

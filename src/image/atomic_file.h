@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 #include <string_view>
 
 namespace quatcam::image {
@@ -19,6 +20,11 @@ namespace quatcam::image {
 /// directory" for a missing folder, "Is a directory" when `path` is a folder), also when
 /// `path` has no file name ("out/").
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
+
+/// Creates `dir` (and its parents) when missing and proves it writable by creating and removing
+/// a file in it, before any output is produced. Throws InputError naming the folder and the
+/// reason (empty name, a file in the way, creation failed, not writable).
+std::filesystem::path prepare_output_folder(const std::string& dir);
 
 /// The mechanism under write_file_atomic, for writers that stream into a FILE* (write_png hands
 /// it to libpng). The constructor creates the temporary file in the target's folder (exclusive
