@@ -59,7 +59,8 @@ configure_file(cmake/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/quatcam
 file(GLOB QUATCAM_LIB_SOURCES CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/src/math/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/anim/*.cpp"
      "${CMAKE_CURRENT_SOURCE_DIR}/src/image/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp"
-     "${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.cpp")
+     "${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/src/compare/*.cpp"
+     "${CMAKE_CURRENT_SOURCE_DIR}/src/pipeline/*.cpp")
 add_library(quatcam_lib STATIC ${QUATCAM_LIB_SOURCES} "${QUATCAM_EMBEDDED_SHADERS}")
 target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
                            PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")

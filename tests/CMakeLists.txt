@@ -27,6 +27,7 @@ quatcam_add_module_tests(anim unit)
 quatcam_add_module_tests(image unit)
 quatcam_add_module_tests(scene unit)
 quatcam_add_module_tests(render render)
+quatcam_add_module_tests(pipeline unit)
 
 # Architecture: no module includes a module above it in ../shared/STYLE.md's table.
 add_test(NAME architecture.module_includes

@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "image/atomic_file.h"
 #include "math/error.h"
+#include "pipeline/frame_range.h"
 #include "scene/frames.h"
 #include "scene/pose_formats.h"
 #include "scene/scene.h"
@@ -43,9 +44,7 @@ int run_poses(const PosesOptions& options) {
   const int height = options.height.value_or(scene.render.height);
   if (width < 1 || height < 1) throw InputError(fmt::format("image size {}x{} must be at least 1x1", width, height));
   const anim::Timeline timeline = scene::timeline(scene);
-  const anim::FrameRange range = options.frames
-                                     ? anim::parse_frame_range(*options.frames, timeline.frame_count)
-                                     : anim::FrameRange{0, timeline.frame_count};
+  const anim::FrameRange range = pipeline::selected_frames(options.frames, timeline.frame_count);
   const scene::PoseSequence poses = scene::pose_sequence(scene, timeline, range, width, height);
 
   if (options.format == "json") {

@@ -11,8 +11,23 @@ std::string frame_file_name(int frame, int frame_count) {
   return fmt::format("frame_{:0{}}.png", frame, digits);
 }
 
+std::vector<FramePoses> frame_poses(const Scene& scene, const anim::Timeline& timeline,
+                                    const anim::FrameRange& range) {
+  std::vector<FramePoses> poses;
+  poses.reserve(static_cast<std::size_t>(std::max(range.end - range.begin, 0)));
+  for (int frame = range.begin; frame < range.end; ++frame) {
+    poses.push_back(poses_at(scene, anim::frame_time(timeline, frame)));
+  }
+  return poses;
+}
+
 PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
-                           const anim::FrameRange& range, int width, int height) {
+                           const anim::FrameRange& range, const std::vector<FramePoses>& poses,
+                           int width, int height) {
+  if (static_cast<long long>(poses.size()) != static_cast<long long>(range.end) - range.begin) {
+    throw PreconditionError("pose_sequence", fmt::format("{} frame poses for the frames {}:{}",
+                                                         poses.size(), range.begin, range.end));
+  }
   PoseSequence sequence;
   sequence.width = width;
   sequence.height = height;
@@ -21,19 +36,23 @@ PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
   sequence.projection = scene.camera.projection;
   sequence.ortho_height_m = scene.camera.ortho_height_m;
   for (int frame = range.begin; frame < range.end; ++frame) {
-    const double t_s = anim::frame_time(timeline, frame);
-    const FramePoses poses = poses_at(scene, t_s);
+    const FramePoses& at = poses[static_cast<std::size_t>(frame - range.begin)];
     FramePose out;
     out.frame = frame;
-    out.time_s = t_s;
+    out.time_s = at.t_s;
     out.file = frame_file_name(frame, timeline.frame_count);
-    out.world_from_camera = poses.world_from_camera;
+    out.world_from_camera = at.world_from_camera;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      out.objects.push_back({scene.objects[i].name, poses.world_from_object[i], poses.scale[i]});
+      out.objects.push_back({scene.objects[i].name, at.world_from_object[i], at.scale[i]});
     }
     sequence.frames.push_back(std::move(out));
   }
   return sequence;
+}
+
+PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
+                           const anim::FrameRange& range, int width, int height) {
+  return pose_sequence(scene, timeline, range, frame_poses(scene, timeline, range), width, height);
 }
 
 }  // namespace quatcam::scene

@@ -3,6 +3,7 @@
 // function of time (poses_at) that rendering uses too, so renders and pose files agree.
 
 #include <string>
+#include <vector>
 
 #include "anim/timeline.h"
 #include "scene/pose_formats.h"
@@ -13,8 +14,21 @@ namespace quatcam::scene {
 /// "frame_0000.png": zero-padded to at least four digits, more when frame_count - 1 needs them.
 std::string frame_file_name(int frame, int frame_count);
 
-/// Poses of the frames [range.begin, range.end) of `timeline` for an image of width x height.
+/// poses_at for each frame [range.begin, range.end) of `timeline`, at t_i = frame_time(i), in
+/// frame order: the one pose pass of a run, whose results are drawn and recorded.
 /// Throws InputError as poses_at does (a look-at target reached by its viewer).
+std::vector<FramePoses> frame_poses(const Scene& scene, const anim::Timeline& timeline,
+                                    const anim::FrameRange& range);
+
+/// The pose record of the frames [range.begin, range.end) for an image of width x height, from
+/// their poses already computed (`poses[k]` is frame range.begin + k, as frame_poses gives).
+/// Throws PreconditionError unless poses.size() equals the range's length.
+PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
+                           const anim::FrameRange& range, const std::vector<FramePoses>& poses,
+                           int width, int height);
+
+/// The same, computing the poses: pose_sequence(scene, timeline, range,
+/// frame_poses(scene, timeline, range), width, height).
 PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
                            const anim::FrameRange& range, int width, int height);
 

@@ -606,10 +606,6 @@ std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera
   return lights;
 }
 
-render::DrawList build_draw_list(const Scene& scene, double t_s, int width, int height) {
-  return build_draw_list(scene, poses_at(scene, t_s), width, height);
-}
-
 render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, int width, int height) {
   render::DrawList list;
   list.camera.world_from_camera = poses.world_from_camera.isometry();

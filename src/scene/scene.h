@@ -194,9 +194,8 @@ render::Intrinsics camera_intrinsics(const Scene& scene, int width, int height);
 /// camera (so any model is lit from where it is seen) plus a little ambient light.
 std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera);
 
-/// Everything to draw at time t_s for an image of width x height.
-render::DrawList build_draw_list(const Scene& scene, double t_s, int width, int height);
-/// The same from poses already computed by poses_at (so one frame's poses are computed once).
+/// Everything to draw for an image of width x height, from the poses of one time as poses_at
+/// computed them (a frame's poses are computed once, then drawn and recorded).
 render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, int width, int height);
 
 /// sRGB (0..1) to linear, IEC 61966-2-1.

@@ -7,7 +7,9 @@ set(allowed_anim   "math;anim")
 set(allowed_image  "image")   # and math/error.h, the shared error types (checked below)
 set(allowed_render "math;image;render")
 set(allowed_scene  "math;anim;image;scene")   # render: only render/draw_list.h (checked below)
-set(allowed_cli    "math;anim;image;render;scene;cli")
+set(allowed_compare  "math;image;compare")   # scene: only scene/pose_compare.h (checked below)
+set(allowed_pipeline "math;anim;image;render;scene;compare;pipeline")   # everything but cli
+set(allowed_cli    "math;anim;image;render;scene;compare;pipeline;cli")
 # Third-party headers each module may use; anything else with a '/' or '.h' that is not a
 # standard header or one of ours is reported too.
 set(thirdparty_math   "Eigen/")
@@ -16,8 +18,10 @@ set(posix "unistd.h;fcntl.h;poll.h;signal.h;spawn.h;sys/")   # system calls: eve
 set(thirdparty_image  "png.h;ft2build.h;freetype/;fmt/;${posix}")   # FreeType: image/text.cpp
 set(thirdparty_render "Eigen/;GL/;fmt/;${posix}")
 set(thirdparty_scene  "Eigen/;yaml-cpp/;assimp/;fmt/;nlohmann/;${posix}")
+set(thirdparty_compare  "fmt/;nlohmann/;quatcam_version.h")
+set(thirdparty_pipeline "Eigen/;fmt/;quatcam_version.h;${posix}")
 set(thirdparty_cli    "Eigen/;CLI/;fmt/;nlohmann/;quatcam_version.h;${posix}")
-set(our_modules "math;anim;image;render;scene;cli")
+set(our_modules "math;anim;image;render;scene;compare;pipeline;cli")
 
 set(violations "")
 foreach(module IN LISTS our_modules)
@@ -32,6 +36,7 @@ foreach(module IN LISTS our_modules)
       if(top AND top IN_LIST our_modules)
         if(NOT top IN_LIST allowed_${module})
           if(NOT (module STREQUAL "scene" AND inc STREQUAL "render/draw_list.h")
+             AND NOT (module STREQUAL "compare" AND inc STREQUAL "scene/pose_compare.h")
              AND NOT inc STREQUAL "math/error.h")
             list(APPEND violations "${rel}: module '${module}' includes '${inc}'")
           endif()

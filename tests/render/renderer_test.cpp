@@ -620,7 +620,7 @@ TEST(Renderer, SceneAtScaleTwoDownscaledMatchesScaleOne) {
     scene.render.scale = scale;
     const int w = scene::scaled_side(scene.render.width, scene.render.scale);
     const int h = scene::scaled_side(scene.render.height, scene.render.scale);
-    const DrawList list = scene::build_draw_list(scene, 0.0, w, h);
+    const DrawList list = scene::build_draw_list(scene, scene::poses_at(scene, 0.0), w, h);
     EXPECT_EQ(list.pixel_scale, static_cast<float>(scale));
     EXPECT_EQ(list.camera.projection, Projection::orthographic);
     ASSERT_EQ(list.labels.size(), 2u);

@@ -275,7 +275,7 @@ objects:
 TEST(DiagramScene, GhostDrawsCountPosesWithLinearOpacity) {
   const Scene scene = parse(kMovingCube);
   // At any frame time the ghosts are the same: t = 0.7 here.
-  const render::DrawList list = build_draw_list(scene, 0.7, 64, 48);
+  const render::DrawList list = build_draw_list(scene, poses_at(scene, 0.7), 64, 48);
   ASSERT_EQ(list.items.size(), 5u);
   for (std::size_t k = 0; k < 5; ++k) {
     const double t_k = 0.5 * static_cast<double>(k);
@@ -300,7 +300,7 @@ objects:
     keyframes: [{t: 0, position: [0, 0, 0]}, {t: 4, position: [4, 0, 0]}]
     ghost: {times: [1, 3]}
 )");
-  const auto list = build_draw_list(times, 0.0, 32, 32);
+  const auto list = build_draw_list(times, poses_at(times, 0.0), 32, 32);
   ASSERT_EQ(list.items.size(), 2u);
   EXPECT_NEAR(list.items[0].world_from_object.translation().x(), 1.0, kExact);
   EXPECT_NEAR(list.items[1].world_from_object.translation().x(), 3.0, kExact);
@@ -316,7 +316,7 @@ objects:
       poses: [{position: [0, 1, 0]}, {position: [0, 2, 0], orientation: {axis: [0, 0, 1], angle_deg: 90}}, {}]
       opacity: [0.3, 0.9]
 )");
-  const auto plist = build_draw_list(poses, 0.0, 32, 32);
+  const auto plist = build_draw_list(poses, poses_at(poses, 0.0), 32, 32);
   ASSERT_EQ(plist.items.size(), 3u);
   EXPECT_NEAR(plist.items[0].material.opacity, 0.3, 1e-6);
   EXPECT_NEAR(plist.items[1].material.opacity, 0.6, 1e-6);
@@ -374,7 +374,7 @@ objects:
     expect_near_vector(cam.points[static_cast<std::size_t>(k)], poses_at(scene, k).world_from_camera.translation, kExact);
   }
   // Drawn at the identity (world coordinates), not moving with the frame.
-  const auto list = build_draw_list(scene, 1.5, 32, 32);
+  const auto list = build_draw_list(scene, poses_at(scene, 1.5), 32, 32);
   ASSERT_EQ(list.items.size(), 3u);
   EXPECT_TRUE(list.items[1].world_from_object.matrix().isIdentity(0.0));
   check_mesh(*list.items[1].mesh);
@@ -398,7 +398,7 @@ objects:
 labels:
   - {text: 'v_{rot}', at: [1, 0.5, 0]}
 )");
-  const auto list = build_draw_list(scene, 0.0, 64, 48);
+  const auto list = build_draw_list(scene, poses_at(scene, 0.0), 64, 48);
   ASSERT_EQ(list.labels.size(), 1u + 2u + 3u + 1u);
   EXPECT_EQ(list.labels[0].text, "u");
   expect_near_vector(list.labels[0].anchor_world, Vector3d(1, 0, 1), kExact);  // the tip

@@ -358,7 +358,7 @@ TEST(SceneAnimation, PlaysAModelAnimationByNameOrIndex) {
 TEST(SceneAnimation, DrawsThePartsAtTheirAnimatedNodes) {
   const Scene scene = parse(gltf_scene("    animation: spin\n    position: [0, 0, -3]\n"));
   const Model& model = *scene.models.begin()->second;
-  const render::DrawList list = build_draw_list(scene, 1.0, 64, 48);
+  const render::DrawList list = build_draw_list(scene, poses_at(scene, 1.0), 64, 48);
   const auto nodes = model_from_nodes(model, &model.animations[0], 1.0);
   ASSERT_EQ(list.items.size(), model.parts.size());
   for (std::size_t p = 0; p < model.parts.size(); ++p) {

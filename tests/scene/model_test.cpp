@@ -308,7 +308,7 @@ TEST(SceneModels, ModelPathsResolveRelativeToTheSceneFile) {
   EXPECT_EQ(scene.objects[0].model_loc.column, 22);
   EXPECT_EQ(scene.models.size(), 1u);  // imported once, shared by both objects
   // The draw list places every part of the model by the object's pose and scale.
-  const render::DrawList list = build_draw_list(scene, 0.0, 64, 48);
+  const render::DrawList list = build_draw_list(scene, poses_at(scene, 0.0), 64, 48);
   const Model& model = *scene.models.begin()->second;
   ASSERT_EQ(list.items.size(), 2 * model.parts.size());
   const Eigen::Vector3d p(0.5, 0.5, 0.5);

@@ -25,7 +25,7 @@ TEST(PrintOptions, ScaleAndDpiSetTheOutputScaleAndResolution) {
   EXPECT_EQ(scaled_side(48, dpi.render.scale), 150);
   EXPECT_EQ(scaled_side(1, 0.1), 1);  // never below one pixel
   // The draw list carries the scale for pixel sizes (labels).
-  EXPECT_EQ(build_draw_list(scaled, 0.0, 300, 150).pixel_scale, 3.0f);
+  EXPECT_EQ(build_draw_list(scaled, poses_at(scaled, 0.0), 300, 150).pixel_scale, 3.0f);
 }
 
 TEST(PrintOptions, BadScaleOrDpiIsReportedWhereGiven) {
@@ -43,7 +43,7 @@ TEST(PrintOptions, OrthographicCameraNeedsOrthoHeightAndReachesTheDrawList) {
   const Scene scene = parse("camera: {projection: orthographic, ortho_height: 2.5, position: [0, 0, 3]}\n");
   EXPECT_EQ(scene.camera.projection, render::Projection::orthographic);
   EXPECT_EQ(scene.camera.ortho_height_m, 2.5);
-  const render::DrawList list = build_draw_list(scene, 0.0, 64, 48);
+  const render::DrawList list = build_draw_list(scene, poses_at(scene, 0.0), 64, 48);
   EXPECT_EQ(list.camera.projection, render::Projection::orthographic);
   EXPECT_EQ(list.camera.ortho_height_m, 2.5);
   EXPECT_EQ(list.camera.intrinsics.cx, 31.5);  // the principal point stays the image centre
@@ -61,7 +61,7 @@ TEST(PrintOptions, OrthographicCameraNeedsOrthoHeightAndReachesTheDrawList) {
 TEST(PrintOptions, MaterialOpacityReachesTheDrawItem) {
   const Scene scene = parse(std::string(kCamera) +
                             "objects:\n  - {name: a, primitive: cube, material: {opacity: 0.3}}\n");
-  EXPECT_FLOAT_EQ(build_draw_list(scene, 0.0, 64, 48).items.at(0).material.opacity, 0.3f);
+  EXPECT_FLOAT_EQ(build_draw_list(scene, poses_at(scene, 0.0), 64, 48).items.at(0).material.opacity, 0.3f);
   expect_input_error([] { parse("objects:\n  - {name: a, primitive: cube, material: {opacity: 1.2}}\n"); },
                      2, 52, "opacity must be within 0…1, got 1.2");
 }

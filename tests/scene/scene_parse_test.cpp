@@ -625,7 +625,7 @@ TEST(DrawList, HasOneItemPerPrimitiveWithPoseAndScale) {
       "     scale: [2, 3, 4], material: {color: [1, 1, 1], roughness: 0.2}}\n"
       "  - {primitive: sphere, scale: 0.5}\n"
       "  - {primitive: plane}\n");
-  const render::DrawList list = build_draw_list(scene, 0.0, 320, 240);
+  const render::DrawList list = build_draw_list(scene, poses_at(scene, 0.0), 320, 240);
   ASSERT_EQ(list.items.size(), 3u);
   for (const render::DrawItem& item : list.items) {
     ASSERT_NE(item.mesh, nullptr);
@@ -640,7 +640,7 @@ TEST(DrawList, HasOneItemPerPrimitiveWithPoseAndScale) {
   expect_near_vector(list.items[2].world_from_object * p, p, kExact);
   // Different primitives, different meshes; the same primitive shares its mesh.
   EXPECT_NE(list.items[0].mesh, list.items[1].mesh);
-  EXPECT_EQ(build_draw_list(scene, 0.0, 320, 240).items[0].mesh, list.items[0].mesh);
+  EXPECT_EQ(build_draw_list(scene, poses_at(scene, 0.0), 320, 240).items[0].mesh, list.items[0].mesh);
   // The override replaces only what it names.
   EXPECT_EQ(list.items[0].material.base_color, Eigen::Vector3f(1, 1, 1));
   EXPECT_EQ(list.items[0].material.roughness, 0.2f);
@@ -659,7 +659,7 @@ TEST(DrawList, DefaultLightRigWhenTheSceneHasNone) {
   const Scene scene = parse(
       "camera: {position: [0, 0, 5], orientation: {axis: [0, 1, 0], angle_deg: 40}}\n"
       "objects: [{primitive: cube}]\n");
-  const render::DrawList list = build_draw_list(scene, 0.0, 64, 48);
+  const render::DrawList list = build_draw_list(scene, poses_at(scene, 0.0), 64, 48);
   ASSERT_EQ(list.lights.size(), 4u);
   int directional = 0, ambient = 0;
   for (const render::Light& light : list.lights) {
@@ -689,7 +689,7 @@ TEST(DrawList, SceneLightsReplaceTheDefaultRig) {
       "objects: [{primitive: cube}]\n"
       "lights:\n"
       "  - {type: point, position: [1, 2, 3], intensity: 5}\n");
-  const render::DrawList list = build_draw_list(scene, 0.0, 64, 48);
+  const render::DrawList list = build_draw_list(scene, poses_at(scene, 0.0), 64, 48);
   ASSERT_EQ(list.lights.size(), 1u);
   EXPECT_EQ(list.lights[0].type, render::Light::Type::point);
   EXPECT_EQ(list.lights[0].position_world, Eigen::Vector3d(1, 2, 3));

@@ -1,0 +1,78 @@
+#include "pipeline/figure_job.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "image/figure_layout.h"
+#include "image/png_io.h"
+#include "image/text.h"
+#include "math/error.h"
+#include "pipeline/output_size.h"
+#include "quatcam_version.h"
+#include "render/context.h"
+#include "render/renderer.h"
+#include "scene/figure.h"
+#include "scene/scene.h"
+
+namespace quatcam::pipeline {
+namespace {
+
+image::Rgb to_rgb8(const Eigen::Vector3f& srgb) {
+  image::Rgb rgb{};
+  for (int c = 0; c < 3; ++c) {
+    rgb[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(std::lround(std::clamp(srgb[c], 0.0f, 1.0f) * 255.0f));
+  }
+  return rgb;
+}
+
+/// The grid style of `figure`, its pixel sizes times `scale`.
+image::FigureStyle figure_style(const scene::Figure& figure, double scale) {
+  image::FigureStyle style;
+  style.columns = figure.columns;
+  style.gap_px = static_cast<int>(std::lround(figure.gap_px * scale));
+  style.caption_size_px = figure.caption_size_px * scale;
+  style.title_size_px = figure.title_size_px * scale;
+  style.title = figure.title;
+  style.background = to_rgb8(figure.background_srgb);
+  return style;
+}
+
+}  // namespace
+
+std::filesystem::path run_figure_job(const FigureJobOptions& options) {
+  if (options.figure_file.has_value() == options.card_file.has_value()) {
+    throw InputError("figure needs exactly one of a FIGURE file and --card FILE");
+  }
+  const SizeOverrides overrides{std::nullopt, std::nullopt, options.samples, options.scale};
+  check_overrides(overrides);
+  scene::Figure figure = options.figure_file ? scene::load_figure(*options.figure_file)
+                                             : scene::convention_card_figure(scene::read_card_camera(*options.card_file, options.frame));
+  render::Context context;
+  const render::ContextInfo& gl = context.info();
+  if (options.verbose) fmt::print(stderr, "quatcam: GL_RENDERER {}\n", gl.gl_renderer);
+  render::Renderer renderer(context);
+  std::vector<image::Image> views;
+  std::vector<std::string> captions;
+  for (scene::FigureView& view : figure.views) {
+    scene::Scene& s = view.scene;
+    const OutputSize out = effective_size(s.render, overrides);
+    s.render.scale = out.scale;
+    s.render.dpi = out.dpi;
+    check_samples(out.size.samples, options.samples.has_value(), s.render, gl.max_samples, gl.gl_renderer);
+    render::check_render_size(out.size, gl);
+    views.push_back(renderer.render(scene::build_draw_list(s, scene::poses_at(s, 0.0), out.size.width, out.size.height), out.size));
+    captions.push_back(view.caption);
+  }
+  const double scale = options.scale ? *options.scale : 1.0;
+  const image::Image composed = image::compose_figure(image::default_font(), views, captions, figure_style(figure, scale));
+  const std::filesystem::path output = options.output;
+  image::write_png(output, composed,
+                   {{"Software", "quatcam " QUATCAM_VERSION}, {"Source", gl.gl_renderer},
+                    {"quatcam:figure", options.figure_file ? *options.figure_file : "card of " + *options.card_file}});
+  return output;
+}
+
+}  // namespace quatcam::pipeline

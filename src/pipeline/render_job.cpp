@@ -1,0 +1,189 @@
+#include "pipeline/render_job.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "anim/timeline.h"
+#include "image/atomic_file.h"
+#include "image/png_io.h"
+#include "image/video_writer.h"
+#include "math/error.h"
+#include "math/quaternion.h"
+#include "pipeline/frame_range.h"
+#include "pipeline/output_size.h"
+#include "quatcam_version.h"
+#include "render/context.h"
+#include "render/renderer.h"
+#include "scene/frames.h"
+#include "scene/model_scene.h"
+#include "scene/pose_formats.h"
+#include "scene/scene.h"
+
+namespace quatcam::pipeline {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Most frames per second --fps takes.
+constexpr double kMaxFps = 1000.0;
+
+/// The scene to render: the scene file, or a model file made into a scene (scene_from_model);
+/// scene::is_scene_file tells them apart by extension. --fps replaces render.fps.
+scene::Scene load_render_input(const RenderJobOptions& options) {
+  if (options.fps && !(std::isfinite(*options.fps) && *options.fps > 0.0 && *options.fps <= kMaxFps)) {
+    throw InputError(fmt::format("--fps {} is outside (0, {}]", *options.fps, kMaxFps));
+  }
+  const std::filesystem::path input = options.input;
+  if (scene::is_scene_file(input)) {
+    const char* model_only = options.turntable ? "--turntable" : options.animation ? "--animation" : options.camera ? "--camera" : nullptr;
+    if (model_only) {
+      throw InputError(fmt::format("{} applies to a model file; '{}' is a scene file (.yaml, .yml, "
+                                   ".json), whose camera and motion are its own",
+                                   model_only, options.input));
+    }
+    scene::Scene scene = scene::load_scene(input);
+    if (options.fps) scene.render.fps = *options.fps;
+    return scene;
+  }
+  scene::ModelSceneOptions model;
+  // The auto-framing needs the aspect; the sizes are checked as effective_size checks them.
+  check_overrides({options.width, options.height, std::nullopt, std::nullopt});
+  if (options.width) model.width = *options.width;
+  if (options.height) model.height = *options.height;
+  if (options.fps) model.fps = *options.fps;
+  model.turntable_frames = options.turntable;
+  model.animation = options.animation;
+  model.camera = options.camera;
+  return scene::scene_from_model(input, model);
+}
+
+std::string format_g17(double v) { return fmt::format("{:.17g}", v); }
+
+/// The PNG text of a frame: its provenance and the exact camera pose.
+std::vector<image::PngText> frame_text(const scene::Scene& scene, const render::ContextInfo& gl,
+                                       const scene::FramePose& frame) {
+  const Eigen::Vector3d& p = frame.world_from_camera.translation;
+  const Eigen::Quaterniond& q = frame.world_from_camera.rotation;
+  // Only what is the same on every run of the same scene: no dates, no absolute paths.
+  return {
+      {"Software", "quatcam " QUATCAM_VERSION},
+      {"Source", gl.gl_renderer},
+      {"quatcam:scene", scene.file.string()},
+      {"quatcam:frame", std::to_string(frame.frame)},
+      {"quatcam:time_s", format_g17(frame.time_s)},
+      {"quatcam:camera_position", fmt::format("[{}, {}, {}]", format_g17(p.x()), format_g17(p.y()),
+                                              format_g17(p.z()))},
+      // Eigen's w(), x(), y(), z() accessors: written in the order w, x, y, z.
+      {"quatcam:camera_orientation_wxyz",
+       fmt::format("[{}, {}, {}, {}]", format_g17(q.w()), format_g17(q.x()), format_g17(q.y()),
+                   format_g17(q.z()))},
+      {"quatcam:camera_frame", "camera-to-world, OpenGL camera axes (looks along -Z, +Y up)"},
+  };
+}
+
+/// --video: the format, the frame size it needs and ffmpeg, checked before anything is
+/// rendered or written.
+struct VideoPlan {
+  image::VideoFormat format;
+  image::VideoSettings settings;
+  std::filesystem::path ffmpeg;
+};
+
+std::optional<VideoPlan> plan_video(const RenderJobOptions& options, const scene::Scene& scene,
+                                    const render::RenderSize& size, double fps) {
+  if (!options.video) return std::nullopt;
+  VideoPlan plan{image::video_format_of(*options.video),
+                 {size.width, size.height, scene.render.transparent ? 4 : 3, fps},
+                 {}};
+  image::check_video_settings(*options.video, plan.format, plan.settings);
+  plan.ffmpeg = image::find_ffmpeg();
+  return plan;
+}
+
+/// Starts ffmpeg for the video into `video`; frames are piped to it as they are rendered.
+void open_video(const std::filesystem::path& video_file, const VideoPlan& plan, bool verbose,
+                std::optional<image::VideoWriter>& video) {
+  image::prepare_output_folder(video_file.has_parent_path() ? video_file.parent_path().string() : ".");
+  video.emplace(video_file, plan.format, plan.settings, plan.ffmpeg);
+  if (verbose) {
+    std::string command = plan.ffmpeg.string();
+    for (const std::string& arg : image::ffmpeg_arguments(plan.format, plan.settings, "TEMPORARY")) command += " " + arg;
+    fmt::print(stderr, "quatcam: {}\n", command);
+  }
+}
+
+void print_progress(int done, int total, Clock::time_point started) {
+  const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+  const double fps = done / elapsed;
+  fmt::print(stderr, "\rquatcam: frame {}/{}, {:.1f} frames/s, {:.0f} s left   ", done, total, fps,
+             (total - done) / fps);
+}
+
+}  // namespace
+
+std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& options,
+                                                  const FileWritten& on_file_written) {
+  const auto started = Clock::now();
+  std::vector<std::filesystem::path> written;
+  const auto wrote = [&](const std::filesystem::path& file) {
+    written.push_back(file);
+    if (on_file_written) on_file_written(file);
+  };
+  scene::Scene scene = load_render_input(options);
+  const OutputSize out = effective_size(scene.render, {options.width, options.height, options.samples, options.scale});
+  scene.render.scale = out.scale;
+  scene.render.dpi = out.dpi;
+  const render::RenderSize& size = out.size;
+  const anim::Timeline timeline = scene::timeline(scene);
+  const anim::FrameRange range = selected_frames(options.frames, timeline.frame_count);
+  // The one pose pass, before any file exists: a path that runs into its look-at target fails
+  // here. Its poses are drawn below and recorded in poses.json.
+  const std::vector<scene::FramePoses> frame_poses = scene::frame_poses(scene, timeline, range);
+  const scene::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
+  const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
+
+  render::Context context;
+  const render::ContextInfo& gl = context.info();
+  if (options.verbose) {
+    fmt::print(stderr, "quatcam: GL_VERSION {}\nquatcam: GL_RENDERER {}\nquatcam: GL_MAX_SAMPLES {}\n",
+               gl.gl_version, gl.gl_renderer, gl.max_samples);
+  }
+  check_samples(size.samples, options.samples.has_value(), scene.render, gl.max_samples, gl.gl_renderer);
+  render::check_render_size(size, gl);
+
+  const std::filesystem::path out_dir = image::prepare_output_folder(options.output_dir);
+  std::optional<image::VideoWriter> video;
+  if (video_plan) open_video(*options.video, *video_plan, options.verbose, video);
+  render::Renderer renderer(context);
+  const int total = static_cast<int>(poses.frames.size());
+  for (int i = 0; i < total; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const scene::FramePose& frame = poses.frames[k];
+    const image::Image pixels = renderer.render(scene::build_draw_list(scene, frame_poses[k], size.width, size.height), size);
+    if (!options.no_frames) {
+      const std::filesystem::path file = out_dir / frame.file;
+      image::write_png(file, pixels, frame_text(scene, gl, frame), scene.render.dpi);
+      wrote(file);
+    }
+    if (video) video->write_frame(pixels);
+    if (options.progress) print_progress(i + 1, total, started);
+  }
+  if (video) {
+    video->finish();
+    wrote(video->target());
+  }
+  const std::filesystem::path poses_file = out_dir / "poses.json";
+  image::write_file_atomic(poses_file, scene::to_quatcam_json(poses));
+  wrote(poses_file);
+  if (options.progress) fmt::print(stderr, "\n");
+  if (options.verbose) {
+    const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
+    fmt::print(stderr, "quatcam: rendered {} frame(s) of {}x{} ({} samples) in {:.3f} s\n",
+               total, size.width, size.height, size.samples, elapsed);
+  }
+  return written;
+}
+
+}  // namespace quatcam::pipeline
