@@ -1,0 +1,67 @@
+#pragma once
+// `compare`: two PNG images, two folders of them, or two pose files, compared under the given
+// tolerances into the text (or JSON) that is printed and the exit code: 0 within tolerance,
+// 1 beyond it. Bad input throws. The figures come from image::compare_files,
+// image::compare_directories and scene::compare_camera_paths; the HTML report from
+// image::write_report.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace quatcam::compare {
+
+/// What the command line asks; an absent option was not given (which matters: an image option
+/// given for pose files, or a pose option for images, is an error).
+struct CompareOptions {
+  std::string actual;    ///< the image, folder or pose file under test
+  std::string expected;  ///< the reference
+  // Images and folders.
+  std::optional<int> threshold;  ///< per-channel delta (0..255) still counted equal; default 0
+  std::optional<long> max_differing_pixels;
+  std::optional<double> max_differing_fraction;
+  std::optional<double> max_mean_delta;
+  std::optional<double> min_ssim;
+  std::optional<std::string> diff;          ///< difference image (folders: a folder of them)
+  std::optional<std::string> side_by_side;  ///< expected | actual | difference
+  std::optional<std::string> report;        ///< HTML report folder; given empty is an error
+  std::optional<bool> ignore_antialiasing;
+  // Pose files.
+  std::optional<double> max_position_error;  ///< scene units; default 0
+  std::optional<double> max_angle_deg;       ///< degrees; default 0
+  bool json = false;  ///< one JSON object instead of lines of text
+};
+
+/// What a comparison produced.
+struct CompareResult {
+  std::string text;                ///< for stdout: whole lines, each ending in '\n'
+  std::vector<std::string> notes;  ///< informational lines for stderr (files written), no '\n'
+  int exit_code = 0;               ///< 0 within tolerance, 1 beyond it (or a size mismatch)
+};
+
+/// Chooses the mode: two folders when either is a folder, two images when either is a PNG
+/// file (by name or signature, image::is_png_file), else two pose files; and runs it.
+/// Throws as the mode's function does.
+CompareResult run_compare(const CompareOptions& options);
+
+/// Two pose files (quatcam json or TUM): one line per frame and a summary, or JSON.
+/// Throws InputError "OPTION applies to images; 'A' and 'B' are pose files" for an image
+/// option given, for tolerances out of range (scene::validate) and unreadable files.
+CompareResult compare_pose_files(const CompareOptions& options);
+
+/// Two PNG images: one line of figures, or JSON; the notes name the difference, side-by-side
+/// and report files written. Throws InputError as check_image_options does, and for
+/// unreadable images.
+CompareResult compare_image_files(const CompareOptions& options);
+
+/// Two folders: a line per file present in both ("PASS name: ...", "FAIL name: ..."), per file
+/// on one side only ("ONLY IN ACTUAL name"), then a summary; or JSON. Throws as
+/// compare_image_files does.
+CompareResult compare_folders(const CompareOptions& options);
+
+/// The checks of the image modes, before anything is compared or written: no pose option
+/// ("--max-angle-deg applies to pose files, not images"), both files or both folders, a
+/// non-empty --report folder proven writable (image::prepare_output_folder). Throws InputError.
+void check_image_options(const CompareOptions& options);
+
+}  // namespace quatcam::compare
