@@ -50,13 +50,13 @@ set(QUATCAM_USES_scene "base;math;camera;anim;image/color.h;document;diagram;mod
 set(QUATCAM_THIRD_PARTY_scene "Eigen/;yaml-cpp/;fmt/")
 
 set(QUATCAM_USES_compare "base;math;image;text;poses")
-set(QUATCAM_THIRD_PARTY_compare "Eigen/;nlohmann/;fmt/;${_posix}")
+set(QUATCAM_THIRD_PARTY_compare "Eigen/;nlohmann/;fmt/;quatcam_version.h;${_posix}")
 
 set(QUATCAM_USES_figure "base;math;camera;anim;image;text;document;diagram;poses;scene;render/draw_list.h;scene/detail/diagram_elements.h")
 set(QUATCAM_THIRD_PARTY_figure "Eigen/;yaml-cpp/;fmt/")
 
 set(QUATCAM_USES_pipeline "base;math;camera;anim;image;text;document;render;diagram;model;poses;scene;compare;figure")
-set(QUATCAM_THIRD_PARTY_pipeline "Eigen/;fmt/;nlohmann/;${_posix}")
+set(QUATCAM_THIRD_PARTY_pipeline "Eigen/;fmt/;nlohmann/;quatcam_version.h;${_posix}")
 
 set(QUATCAM_USES_cli "base;math;camera;anim;image;text;document;render;diagram;model;poses;scene;compare;figure;pipeline")
 set(QUATCAM_THIRD_PARTY_cli "Eigen/;CLI/;fmt/;nlohmann/;quatcam_version.h;${_posix}")

@@ -8,7 +8,7 @@
 #include "base/atomic_file.h"
 #include "base/error.h"
 #include "cli/commands.h"
-#include "cli/output_folder.h"
+#include "pipeline/frame_range.h"
 #include "poses/pose_formats.h"
 #include "scene/pose_sequence.h"
 #include "scene/scene.h"
@@ -44,9 +44,7 @@ int run_poses(const PosesOptions& options) {
   const int height = options.height.value_or(scene.render.height);
   if (width < 1 || height < 1) throw InputError(fmt::format("image size {}x{} must be at least 1x1", width, height));
   const anim::Timeline timeline = scene::timeline(scene);
-  const anim::FrameRange range = options.frames
-                                     ? anim::parse_frame_range(*options.frames, timeline.frame_count)
-                                     : anim::FrameRange{0, timeline.frame_count};
+  const anim::FrameRange range = pipeline::selected_frames(options.frames, timeline.frame_count);
   const scene::PoseSequence poses = scene::pose_sequence(scene, timeline, range, width, height);
 
   if (options.format == "json") {
@@ -65,7 +63,7 @@ int run_poses(const PosesOptions& options) {
     if (!options.output) {
       throw InputError(fmt::format("--format {} writes a folder: give it with -o DIR", options.format));
     }
-    const std::filesystem::path dir = prepare_output_folder(*options.output);
+    const std::filesystem::path dir = image::prepare_output_folder(*options.output);
     if (options.format == "nerf") {
       emit((dir / "transforms.json").string(), scene::to_nerf_transforms(poses));
     } else {
