@@ -4,18 +4,14 @@
 // difference images and the labels of side-by-side images. Lower-case letters are drawn as
 // upper case; any other character is drawn as '?'.
 
-#include <array>
-#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "image/color.h"  // Rgb
 #include "image/image.h"
 
 namespace quatcam::image {
-
-/// An 8-bit RGB colour, (r, g, b) in that order.
-using Rgb = std::array<std::uint8_t, 3>;
 
 /// Glyph cell of the font in pixels at scale 1: 5 wide, 7 high; characters advance by
 /// kGlyphAdvance (one blank column), lines by kLineAdvance (two blank rows).

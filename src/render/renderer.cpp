@@ -7,6 +7,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "image/color.h"
 #include "image/text.h"
 #include "math/error.h"
 #include "render/detail/gl.h"
@@ -156,17 +157,6 @@ Framebuffers make_framebuffers(const RenderSize& size) {
     check_framebuffer("resolve");
   }
   return fb;
-}
-
-/// sRGB transfer function (IEC 61966-2-1) and rounding to 8 bits.
-std::uint8_t encode_srgb8(float linear) {
-  const float c = std::clamp(linear, 0.0f, 1.0f);
-  const float encoded = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-  return static_cast<std::uint8_t>(std::lround(encoded * 255.0f));
-}
-
-image::Rgb encode_srgb8(const Eigen::Vector3f& linear) {
-  return {encode_srgb8(linear.x()), encode_srgb8(linear.y()), encode_srgb8(linear.z())};
 }
 
 /// Preconditions of the draw list that GL would not catch: opacities, labels, pixel scale.
@@ -436,10 +426,10 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
       if (channels == 4) {
         const float alpha = std::clamp(src[3], 0.0f, 1.0f);
         const float inv = alpha > 0.0f ? 1.0f / alpha : 0.0f;
-        for (int c = 0; c < 3; ++c) dst[c] = encode_srgb8(src[c] * inv);
+        for (int c = 0; c < 3; ++c) dst[c] = image::linear_to_srgb8(src[c] * inv);
         dst[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
       } else {
-        for (int c = 0; c < 3; ++c) dst[c] = encode_srgb8(src[c]);
+        for (int c = 0; c < 3; ++c) dst[c] = image::linear_to_srgb8(src[c]);
       }
     }
   }
@@ -460,8 +450,8 @@ void Renderer::draw_labels(const DrawList& draw_list, image::Image& out) {
     image::TextStyle style;
     style.size_px = scale * label.size_px;
     style.outline_px = scale * label.outline_px;
-    style.color = encode_srgb8(label.color);
-    style.outline_color = encode_srgb8(label.outline_color);
+    style.color = image::linear_to_srgb8(label.color);
+    style.outline_color = image::linear_to_srgb8(label.outline_color);
     style.opacity = label.opacity;
     const image::TextBox box = image::measure_markup(*impl_->font, label.text, style.size_px);
     const Eigen::Vector2d origin = label_origin(box, label.align, reference);

@@ -277,7 +277,7 @@ void build(Builder& b, const Frustum& f) {
 
 void build(Builder& b, const Triad& t) {
   for (int axis = 0; axis < 3; ++axis) {
-    const Vector3f c = srgb_to_linear(triad_color_srgb(axis));
+    const Vector3f c = image::srgb_to_linear(triad_color_srgb(axis));
     b.color = Vector4f(c.x(), c.y(), c.z(), 1.0f);
     Arrow a;
     a.from = Vector3d::Zero();
@@ -287,7 +287,7 @@ void build(Builder& b, const Triad& t) {
     a.head_length = std::min(kDefaultHeadLengthFactor * t.shaft_radius, kMaxDefaultHeadShare * t.length);
     b.arrow(a);
   }
-  const Vector3f grey = srgb_to_linear(Vector3f::Constant(0.45f));
+  const Vector3f grey = image::srgb_to_linear(Vector3f::Constant(0.45f));
   b.color = Vector4f(grey.x(), grey.y(), grey.z(), 1.0f);
   b.sphere(Vector3d::Zero(), 1.8 * t.shaft_radius, 32, 16);
 }

@@ -615,7 +615,7 @@ void append_object_labels(const ObjectSpec& object, const Eigen::Affine3d& world
         LabelSpec label;
         label.text = t->labels[static_cast<std::size_t>(axis)];
         // The axis colour, darkened a little so thin strokes stay readable on white.
-        label.color = 0.8f * srgb_to_linear(triad_color_srgb(axis));
+        label.color = 0.8f * image::srgb_to_linear(triad_color_srgb(axis));
         out.push_back(to_render_label(label, world_from_object * (1.15 * t->length * Vector3d::Unit(axis))));
       }
     }

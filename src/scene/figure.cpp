@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "anim/timeline.h"
+#include "image/color.h"
 #include "math/rotation.h"
 #include "scene/detail/figure_elements.h"
 #include "scene/detail/parse.h"
@@ -117,11 +118,7 @@ Figure parse_figure(const std::string& text, const std::filesystem::path& file) 
     if (auto v = fm.find("title_size")) figure.title_size_px = size_in(*v, "title_size", 4.0, 400.0);
     if (auto v = fm.find("background")) {
       // parse_color gives linear RGB; the layout works in sRGB bytes.
-      const Eigen::Vector3f lin = detail::parse_color(*v, "background");
-      for (int c = 0; c < 3; ++c) {
-        const float x = lin[c];
-        figure.background_srgb[c] = x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
-      }
+      figure.background_srgb = image::linear_to_srgb(detail::parse_color(*v, "background"));
     }
   }
   const Value views = map.require("views");

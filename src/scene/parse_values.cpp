@@ -196,7 +196,7 @@ Eigen::Vector3f parse_color(const Value& value, std::string_view what) {
       srgb[c] = static_cast<float>(v);
     }
   }
-  return srgb_to_linear(srgb);
+  return image::srgb_to_linear(srgb);
 }
 
 }  // namespace quatcam::scene::detail

@@ -394,15 +394,6 @@ void resolve_names(Scene& scene, const PendingNames& pending) {
 
 }  // namespace
 
-Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb) {
-  Eigen::Vector3f out;
-  for (int c = 0; c < 3; ++c) {
-    const float v = srgb[c];
-    out[c] = v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
-  }
-  return out;
-}
-
 Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
   return detail::parse_scene_node(detail::load_document(text, file.string(), "malformed YAML/JSON"),
                                   file);
@@ -418,7 +409,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
 
   Scene scene;
   scene.file = file;
-  scene.render.background = srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
+  scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
   if (auto v = map.find("render")) parse_render(*v, scene.render);
   PendingNames pending;
   if (auto v = map.find("camera")) {

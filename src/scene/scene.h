@@ -13,6 +13,7 @@
 
 #include "anim/timeline.h"
 #include "anim/track.h"
+#include "image/color.h"
 #include "math/error.h"
 #include "math/pose.h"
 #include "render/draw_list.h"
@@ -199,7 +200,8 @@ render::DrawList build_draw_list(const Scene& scene, double t_s, int width, int 
 /// The same from poses already computed by poses_at (so one frame's poses are computed once).
 render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, int width, int height);
 
-/// sRGB (0..1) to linear, IEC 61966-2-1.
-Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb);
+/// sRGB (0..1) to linear lives in image/color.h; this name stays while model_scene.cpp, which
+/// this change leaves alone, still calls it unqualified.
+using image::srgb_to_linear;
 
 }  // namespace quatcam::scene

@@ -13,7 +13,7 @@ set(allowed_cli    "math;anim;image;render;scene;cli")
 set(thirdparty_math   "Eigen/")
 set(thirdparty_anim   "Eigen/")
 set(posix "unistd.h;fcntl.h;poll.h;signal.h;spawn.h;sys/")   # system calls: every module but math (which does no I/O)
-set(thirdparty_image  "png.h;ft2build.h;freetype/;fmt/;${posix}")   # FreeType: image/text.cpp
+set(thirdparty_image  "Eigen/;png.h;ft2build.h;freetype/;fmt/;${posix}")   # FreeType: image/text.cpp
 set(thirdparty_render "Eigen/;GL/;fmt/;${posix}")
 set(thirdparty_scene  "Eigen/;yaml-cpp/;assimp/;fmt/;nlohmann/;${posix}")
 set(thirdparty_cli    "Eigen/;CLI/;fmt/;nlohmann/;quatcam_version.h;${posix}")

@@ -246,7 +246,7 @@ TEST(DiagramMesh, TriadColoursItsAxes) {
   const auto mesh = diagram_mesh(Triad{});
   ASSERT_EQ(mesh->colors.size(), mesh->positions.size());
   for (int axis = 0; axis < 3; ++axis) {
-    const Vector3f expected = srgb_to_linear(triad_color_srgb(axis));
+    const Vector3f expected = image::srgb_to_linear(triad_color_srgb(axis));
     // The vertex farthest along the axis is that arrow's tip, in that axis's colour.
     std::size_t best = 0;
     for (std::size_t i = 0; i < mesh->positions.size(); ++i) {

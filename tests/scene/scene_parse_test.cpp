@@ -128,7 +128,7 @@ TEST(SceneParse, ListColourIsSrgbConvertedToLinearOnBothBranches) {
 TEST(SceneParse, SrgbToLinearFollowsIec61966) {
   for (const float c : {0.0f, 0.01f, 0.04045f, 0.04046f, 0.2f, 0.5f, 0.9f, 1.0f}) {
     SCOPED_TRACE(c);
-    const Eigen::Vector3f linear = srgb_to_linear(Eigen::Vector3f(c, c, c));
+    const Eigen::Vector3f linear = image::srgb_to_linear(Eigen::Vector3f(c, c, c));
     EXPECT_NEAR(linear[0], srgb_to_linear_reference(c), kColorTolerance);
   }
 }
