@@ -41,4 +41,13 @@ struct Pose {
 /// Throws PreconditionError when a rotation is off unit length by more than kUnitTolerance.
 Pose operator*(const Pose& a_from_b, const Pose& b_from_c);
 
+/// gl_from_cv: the OpenCV camera frame (x right, y down, z forward) is the OpenGL camera frame
+/// (looks along −Z, +Y up) turned 180° about X, q = (cos 90°, sin 90° (1, 0, 0)) =
+/// wxyz(0, 1, 0, 0), exactly. world_from_cv = world_from_gl ⊗ gl_from_cv. Never throws.
+inline Eigen::Quaterniond gl_from_cv() { return from_wxyz(0.0, 1.0, 0.0, 0.0); }
+
+/// cv_from_gl = conj(gl_from_cv()) = wxyz(0, −1, 0, 0), exactly (every other part +0).
+/// world_from_gl = world_from_cv ⊗ cv_from_gl. Never throws.
+inline Eigen::Quaterniond cv_from_gl() { return from_wxyz(0.0, -1.0, 0.0, 0.0); }
+
 }  // namespace quatcam::math

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "math/error.h"
+#include "math/pose.h"
 #include "math/quaternion.h"
 #include "math/rotation.h"
 
@@ -18,10 +19,6 @@ namespace quatcam::scene {
 namespace {
 
 using Json = nlohmann::ordered_json;  // keys stay in the order written, as documented
-
-// gl_from_cv: the OpenCV optical frame is the OpenGL camera frame turned 180° about X,
-// q = (cos 90°, sin 90° (1, 0, 0)) = wxyz(0, 1, 0, 0).
-const Eigen::Quaterniond kGlFromCv = math::from_wxyz(0.0, 1.0, 0.0, 0.0);
 
 // The shortest decimal that reads back as the same double (fmt's default, Dragonbox): at most
 // 17 significant digits, so text round-trips exactly. nlohmann::json writes doubles the same
@@ -174,7 +171,7 @@ std::string dump(const Json& json, std::string_view function) {
 // world_from_cv = world_from_gl * gl_from_cv: q_cv = q_gl ⊗ (0, 1, 0, 0) = (−x, w, z, −y), the
 // same position. Every product in it is with 0 or 1, so the parts are exact.
 math::Pose world_from_cv(const math::Pose& world_from_gl) {
-  return math::Pose{math::multiply(world_from_gl.rotation, kGlFromCv),
+  return math::Pose{math::multiply(world_from_gl.rotation, math::gl_from_cv()),
                     world_from_gl.translation};
 }
 

@@ -11,15 +11,13 @@
 #include <fstream>
 #include <sstream>
 
+#include "math/pose.h"
 #include "math/quaternion.h"
 #include "math/rotation.h"
 #include "scene/detail/yaml_reader.h"
 
 namespace quatcam::scene {
 namespace {
-
-// cv_from_gl = conj(gl_from_cv), gl_from_cv = 180° about X = wxyz(0, 1, 0, 0) (pose_formats.h).
-const Eigen::Quaterniond kCvFromGl = math::from_wxyz(0.0, -1.0, 0.0, 0.0);
 
 /// A pose as the file holds it (its direction, its camera axes), its time in seconds of the
 /// file's clock, where the pose is and where its time is (a KITTI times file has its own lines).
@@ -698,7 +696,7 @@ Trajectory parse_trajectory(std::string_view text, const std::string& file,
     s.pose = c.direction == PoseDirection::world_to_camera ? r.pose.inverse() : r.pose;
     // 2. camera axes: world_from_gl = world_from_cv ⊗ cv_from_gl (exact; cameras only).
     if (options.role == TrajectoryRole::camera && c.axes == CameraAxes::opencv)
-      s.pose.rotation = math::multiply(s.pose.rotation, kCvFromGl);
+      s.pose.rotation = math::multiply(s.pose.rotation, math::cv_from_gl());
     // 3. time on the scene's clock.
     s.t_s = options.time_scale * r.t_file_s + options.time_offset_s;
     if (!std::isfinite(s.t_s))
