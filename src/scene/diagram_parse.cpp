@@ -26,17 +26,6 @@ constexpr std::string_view kShapeKeys[] = {
     "arrow", "arc", "torus", "sphere", "cylinder", "cone", "plane", "grid",
     "tube", "polyline", "points", "frustum", "triad", "trace"};
 
-double positive(const Value& v, std::string_view what) {
-  const double x = v.as_double(what);
-  if (!(x > 0.0)) v.fail(fmt::format("{} must be positive, got {}", what, x));
-  return x;
-}
-
-double positive_or(const Map& map, std::string_view key, double fallback) {
-  if (auto v = map.find(key)) return positive(*v, key);
-  return fallback;
-}
-
 std::string vec_text(const Vector3d& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
 
 float unit_interval(const Value& v, std::string_view what) {

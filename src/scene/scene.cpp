@@ -24,6 +24,7 @@ namespace {
 
 using detail::Map;
 using detail::Value;
+using detail::positive;
 
 /// The most frames a scene may have (anim::make_timeline refuses more).
 constexpr double kMaxFrames = 1e7;
@@ -33,12 +34,6 @@ int parse_size(const Value& v, std::string_view what) {
   if (n < 1) v.fail(fmt::format("{} must be a positive number of pixels, got {}", what, n));
   if (n > render::kMaxImageSide) v.fail(fmt::format("{} {} exceeds the limit of {} pixels per side", what, n, render::kMaxImageSide));
   return n;
-}
-
-double positive(const Value& v, std::string_view what) {
-  const double x = v.as_double(what);
-  if (!(x > 0.0)) v.fail(fmt::format("{} must be positive, got {}", what, x));
-  return x;
 }
 
 void parse_render(const Value& value, RenderSettings& out) {

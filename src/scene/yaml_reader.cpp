@@ -27,6 +27,17 @@ std::string Value::describe() const {
 
 void Value::fail(const std::string& message) const { throw InputError(loc(), message); }
 
+double positive(const Value& v, std::string_view what) {
+  const double x = v.as_double(what);
+  if (!(x > 0.0)) v.fail(fmt::format("{} must be positive, got {}", what, x));
+  return x;
+}
+
+double positive_or(const Map& map, std::string_view key, double fallback) {
+  if (auto v = map.find(key)) return positive(*v, key);
+  return fallback;
+}
+
 double Value::as_double(std::string_view what) const {
   if (is_scalar()) {
     // yaml-cpp's conversion accepts "1", "1.5", "1e3", ".inf", ".nan"; reject the last two.

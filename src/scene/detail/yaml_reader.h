@@ -79,6 +79,12 @@ class Map {
   std::vector<YAML::Node> value_nodes_;
 };
 
+/// The value as a number > 0: "<what> must be positive, got <x>" at the value otherwise (and
+/// the messages of Value::as_double for a non-number).
+double positive(const Value& v, std::string_view what);
+/// positive() of `key` in `map` (named `key` in messages), or `fallback` when the key is absent.
+double positive_or(const Map& map, std::string_view key, double fallback);
+
 /// Parses `text` (YAML, or JSON, which YAML reads) as the document of `file_name`. Throws
 /// InputError at the parser's file:line:column: "<problem>: <parser message>" (e.g. problem
 /// "malformed YAML/JSON").
