@@ -81,18 +81,6 @@ ImageT convert_channels_impl(const ImageT& image, int channels, Sample opaque, c
 
 }  // namespace
 
-Image::Image(int width_, int height_, int channels_)
-    : width(width_),
-      height(height_),
-      channels(channels_),
-      pixels(detail::checked_sample_count("Image::Image", width_, height_, channels_), 0) {}
-
-Image16::Image16(int width_, int height_, int channels_)
-    : width(width_),
-      height(height_),
-      channels(channels_),
-      pixels(detail::checked_sample_count("Image16::Image16", width_, height_, channels_), 0) {}
-
 Image16 to_image16(const Image& image) {
   Image16 out;
   out.width = image.width;

@@ -20,29 +20,50 @@ namespace detail {
 /// Number of samples width * height * channels, or throws PreconditionError naming `function`
 /// when width or height < 1, channels not in 1..4, or the product would overflow size_t.
 std::size_t checked_sample_count(const char* function, int width, int height, int channels);
+
+/// The names PreconditionErrors give for ImageOf<T>'s functions, as the type is spelled.
+template <class T>
+struct ImageNames;
+template <>
+struct ImageNames<std::uint8_t> {
+  static constexpr const char* constructor = "Image::Image";
+  static constexpr const char* row = "Image::row";
+};
+template <>
+struct ImageNames<std::uint16_t> {
+  static constexpr const char* constructor = "Image16::Image16";
+  static constexpr const char* row = "Image16::row";
+};
 }  // namespace detail
 
-/// 8-bit image, rows top to bottom, channels interleaved. channels: 1 grey, 2 grey+alpha,
-/// 3 RGB, 4 RGBA.
-struct Image {
+/// A pixel buffer of samples T, rows top to bottom, channels interleaved. channels: 1 grey,
+/// 2 grey+alpha, 3 RGB, 4 RGBA. Used as Image (8-bit) and Image16 (16-bit) below.
+template <class T>
+struct ImageOf {
   int width = 0;
   int height = 0;
   int channels = 0;
-  std::vector<std::uint8_t> pixels;  // width * height * channels samples
+  std::vector<T> pixels;  // width * height * channels samples
 
-  Image() = default;
+  ImageOf() = default;
   /// A zero-filled image (black; transparent where there is alpha). Throws PreconditionError
   /// when width or height < 1, channels is not 1..4, or the buffer size would overflow.
-  Image(int width, int height, int channels);
+  ImageOf(int width_, int height_, int channels_)
+      : width(width_),
+        height(height_),
+        channels(channels_),
+        pixels(detail::checked_sample_count(detail::ImageNames<T>::constructor, width_, height_,
+                                            channels_),
+               0) {}
 
   /// First sample of row y (0 = top). Throws PreconditionError unless 0 <= y < height.
-  std::uint8_t* row(int y) {
-    if (y < 0 || y >= height) detail::throw_bad_row("Image::row", y, height);
+  T* row(int y) {
+    if (y < 0 || y >= height) detail::throw_bad_row(detail::ImageNames<T>::row, y, height);
     return pixels.data() + static_cast<std::size_t>(y) * row_samples();
   }
   /// First sample of row y (0 = top). Throws PreconditionError unless 0 <= y < height.
-  const std::uint8_t* row(int y) const {
-    if (y < 0 || y >= height) detail::throw_bad_row("Image::row", y, height);
+  const T* row(int y) const {
+    if (y < 0 || y >= height) detail::throw_bad_row(detail::ImageNames<T>::row, y, height);
     return pixels.data() + static_cast<std::size_t>(y) * row_samples();
   }
   /// Samples per row: width * channels.
@@ -50,38 +71,14 @@ struct Image {
     return static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
   }
 
-  friend bool operator==(const Image&, const Image&) = default;
+  friend bool operator==(const ImageOf&, const ImageOf&) = default;
 };
 
+/// 8-bit image, values 0..255: what the renderer fills and PNG files hold.
+using Image = ImageOf<std::uint8_t>;
 /// 16-bit image with the layout of Image; values 0..65535. The common form for comparing
 /// 8- and 16-bit PNGs without losing precision.
-struct Image16 {
-  int width = 0;
-  int height = 0;
-  int channels = 0;
-  std::vector<std::uint16_t> pixels;  // width * height * channels samples
-
-  Image16() = default;
-  /// A zero-filled image. Throws PreconditionError as Image(width, height, channels) does.
-  Image16(int width, int height, int channels);
-
-  /// First sample of row y (0 = top). Throws PreconditionError unless 0 <= y < height.
-  std::uint16_t* row(int y) {
-    if (y < 0 || y >= height) detail::throw_bad_row("Image16::row", y, height);
-    return pixels.data() + static_cast<std::size_t>(y) * row_samples();
-  }
-  /// First sample of row y (0 = top). Throws PreconditionError unless 0 <= y < height.
-  const std::uint16_t* row(int y) const {
-    if (y < 0 || y >= height) detail::throw_bad_row("Image16::row", y, height);
-    return pixels.data() + static_cast<std::size_t>(y) * row_samples();
-  }
-  /// Samples per row: width * channels.
-  std::size_t row_samples() const {
-    return static_cast<std::size_t>(width) * static_cast<std::size_t>(channels);
-  }
-
-  friend bool operator==(const Image16&, const Image16&) = default;
-};
+using Image16 = ImageOf<std::uint16_t>;
 
 /// Exact widening: each 8-bit value v becomes v * 257 (so 255 -> 65535). Same channels.
 Image16 to_image16(const Image& image);
