@@ -295,113 +295,127 @@ std::vector<double> need_numbers(Parser& p, const Value& v, std::size_t count, c
   return out;
 }
 
-Eigen::Quaterniond parse_braces(Parser& p) {
-  const std::size_t open = p.pos();
-  p.expect('{', "'{'");
+/// The entries of `{key: value, ...}` with the positions of its braces; each key known and
+/// given once.
+struct Braces {
   std::vector<Entry> entries;
-  p.skip_spaces();
-  std::size_t close = p.pos();
-  if (!p.consume('}')) {
-    while (true) {
-      p.skip_spaces();
-      Entry e;
-      e.key_pos = p.pos();
-      e.key = p.key();
-      static const std::array<const char*, 13> kKeys = {
-          "w", "x", "y", "z", "wxyz", "xyzw", "axis", "angle_deg", "angle_rad",
-          "euler_deg", "euler_rad", "order", "matrix"};
-      bool known = false;
-      for (const char* k : kKeys) known = known || e.key == k;
-      if (!known) {
-        p.fail(e.key_pos, "a key among w, x, y, z, wxyz, xyzw, axis, angle_deg, angle_rad, "
-                          "euler_deg, euler_rad, order, matrix (not '" + e.key + "')");
-      }
-      for (const Entry& other : entries) {
-        if (other.key == e.key) p.fail(e.key_pos, "each key once, but '" + e.key + "' is given twice");
-      }
-      p.skip_spaces();
-      p.expect(':', "':' after '" + e.key + "'");
-      p.skip_spaces();
-      e.value = p.value();
-      entries.push_back(std::move(e));
-      p.skip_spaces();
-      if (p.consume(',')) continue;
-      close = p.pos();
-      if (p.consume('}')) break;
-      p.fail(p.pos(), "',' or '}'");
-    }
-  }
-  p.expect_end();
-  if (entries.empty()) p.fail(open, std::string(kQuaternionForms) + ", not empty braces");
+  std::size_t open = 0;   // of '{'
+  std::size_t close = 0;  // of '}'
 
-  auto find = [&](const char* key) -> const Entry* {
+  const Entry* find(const char* key) const {
     for (const Entry& e : entries) {
       if (e.key == key) return &e;
     }
     return nullptr;
-  };
-  // Every key must belong to the form chosen by the first one.
-  auto only = [&](std::initializer_list<const char*> allowed, const std::string& form) {
+  }
+  /// Every key must belong to the form chosen by the first one.
+  void only(Parser& p, std::initializer_list<const char*> allowed, const std::string& form) const {
     for (const Entry& e : entries) {
       bool ok = false;
       for (const char* a : allowed) ok = ok || e.key == a;
       if (!ok) p.fail(e.key_pos, "only the keys of " + form + ", not '" + e.key + "'");
     }
-  };
-  const std::string first = entries.front().key;
+  }
+};
 
-  if (first == "w" || first == "x" || first == "y" || first == "z") {
-    only({"w", "x", "y", "z"}, "named parts {w, x, y, z}");
-    std::array<double, 4> v{};
-    const std::array<const char*, 4> names = {"w", "x", "y", "z"};
-    for (std::size_t i = 0; i < 4; ++i) {
-      const Entry* e = find(names[i]);
-      if (e == nullptr) p.fail(close, std::string("all four parts w, x, y, z, but '") + names[i] + "' is missing");
-      v[i] = need_number(p, *e);
+/// One `key: value` inside braces: a known key, not given before.
+Entry read_entry(Parser& p, const std::vector<Entry>& before) {
+  p.skip_spaces();
+  Entry e;
+  e.key_pos = p.pos();
+  e.key = p.key();
+  static const std::array<const char*, 13> kKeys = {
+      "w", "x", "y", "z", "wxyz", "xyzw", "axis", "angle_deg", "angle_rad",
+      "euler_deg", "euler_rad", "order", "matrix"};
+  bool known = false;
+  for (const char* k : kKeys) known = known || e.key == k;
+  if (!known) {
+    p.fail(e.key_pos, "a key among w, x, y, z, wxyz, xyzw, axis, angle_deg, angle_rad, "
+                      "euler_deg, euler_rad, order, matrix (not '" + e.key + "')");
+  }
+  for (const Entry& other : before) {
+    if (other.key == e.key) p.fail(e.key_pos, "each key once, but '" + e.key + "' is given twice");
+  }
+  p.skip_spaces();
+  p.expect(':', "':' after '" + e.key + "'");
+  p.skip_spaces();
+  e.value = p.value();
+  return e;
+}
+
+/// `{...}` up to the end of the text; empty braces are an error.
+Braces read_braces(Parser& p) {
+  Braces b;
+  b.open = p.pos();
+  p.expect('{', "'{'");
+  p.skip_spaces();
+  b.close = p.pos();
+  if (!p.consume('}')) {
+    while (true) {
+      b.entries.push_back(read_entry(p, b.entries));
+      p.skip_spaces();
+      if (p.consume(',')) continue;
+      b.close = p.pos();
+      if (p.consume('}')) break;
+      p.fail(p.pos(), "',' or '}'");
     }
-    return from_wxyz(v[0], v[1], v[2], v[3]);
   }
-  if (first == "wxyz" || first == "xyzw") {
-    only({first.c_str()}, "{" + first + ": [..]}");
-    return from_order(first, need_numbers(p, entries.front().value, 4, first));
+  p.expect_end();
+  if (b.entries.empty()) p.fail(b.open, std::string(kQuaternionForms) + ", not empty braces");
+  return b;
+}
+
+Eigen::Quaterniond from_named_parts(Parser& p, const Braces& b) {
+  b.only(p, {"w", "x", "y", "z"}, "named parts {w, x, y, z}");
+  std::array<double, 4> v{};
+  const std::array<const char*, 4> names = {"w", "x", "y", "z"};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Entry* e = b.find(names[i]);
+    if (e == nullptr) p.fail(b.close, std::string("all four parts w, x, y, z, but '") + names[i] + "' is missing");
+    v[i] = need_number(p, *e);
   }
-  if (first == "axis" || first == "angle_deg" || first == "angle_rad") {
-    only({"axis", "angle_deg", "angle_rad"}, "{axis: [..], angle_deg: ..}");
-    const Entry* axis = find("axis");
-    const Entry* deg = find("angle_deg");
-    const Entry* rad = find("angle_rad");
-    if (axis == nullptr) p.fail(close, "'axis: [ux, uy, uz]' with the angle");
-    if (deg != nullptr && rad != nullptr) p.fail(rad->key_pos, "angle_deg or angle_rad, not both");
-    if (deg == nullptr && rad == nullptr) p.fail(close, "'angle_deg: ..' or 'angle_rad: ..' with the axis");
-    const std::vector<double> a = need_numbers(p, axis->value, 3, "axis");
-    const Eigen::Vector3d u(a[0], a[1], a[2]);
-    if (u.lpNorm<Eigen::Infinity>() == 0.0) p.fail(axis->value.pos, "a non-zero axis");
-    const double angle = deg != nullptr ? need_number(p, *deg) * kDegree : need_number(p, *rad);
-    return from_axis_angle(u, angle);
+  return from_wxyz(v[0], v[1], v[2], v[3]);
+}
+
+Eigen::Quaterniond from_axis_angle_entries(Parser& p, const Braces& b) {
+  b.only(p, {"axis", "angle_deg", "angle_rad"}, "{axis: [..], angle_deg: ..}");
+  const Entry* axis = b.find("axis");
+  const Entry* deg = b.find("angle_deg");
+  const Entry* rad = b.find("angle_rad");
+  if (axis == nullptr) p.fail(b.close, "'axis: [ux, uy, uz]' with the angle");
+  if (deg != nullptr && rad != nullptr) p.fail(rad->key_pos, "angle_deg or angle_rad, not both");
+  if (deg == nullptr && rad == nullptr) p.fail(b.close, "'angle_deg: ..' or 'angle_rad: ..' with the axis");
+  const std::vector<double> a = need_numbers(p, axis->value, 3, "axis");
+  const Eigen::Vector3d u(a[0], a[1], a[2]);
+  if (u.lpNorm<Eigen::Infinity>() == 0.0) p.fail(axis->value.pos, "a non-zero axis");
+  const double angle = deg != nullptr ? need_number(p, *deg) * kDegree : need_number(p, *rad);
+  return from_axis_angle(u, angle);
+}
+
+Eigen::Quaterniond from_euler_entries(Parser& p, const Braces& b) {
+  b.only(p, {"euler_deg", "euler_rad", "order"}, "{euler_deg: [..], order: ZYX}");
+  const Entry* deg = b.find("euler_deg");
+  const Entry* rad = b.find("euler_rad");
+  const Entry* order = b.find("order");
+  if (deg != nullptr && rad != nullptr) p.fail(rad->key_pos, "euler_deg or euler_rad, not both");
+  if (deg == nullptr && rad == nullptr) p.fail(b.close, "'euler_deg: [a, b, c]' or 'euler_rad: [a, b, c]'");
+  if (order == nullptr) p.fail(b.close, "'order: ..' with the Euler angles, e.g. order: ZYX");
+  if (order->value.kind != Value::Kind::word) p.fail(order->value.pos, "an Euler order such as ZYX (intrinsic) or zyx (extrinsic)");
+  const auto seq = parse_euler_sequence(order->value.word);
+  if (!seq) {
+    p.fail(order->value.pos, "an Euler order: three of x, y, z without equal neighbours, all upper "
+                            "case (intrinsic, ZYX) or all lower case (extrinsic, zyx), not '" +
+                                 order->value.word + "'");
   }
-  if (first == "euler_deg" || first == "euler_rad" || first == "order") {
-    only({"euler_deg", "euler_rad", "order"}, "{euler_deg: [..], order: ZYX}");
-    const Entry* deg = find("euler_deg");
-    const Entry* rad = find("euler_rad");
-    const Entry* order = find("order");
-    if (deg != nullptr && rad != nullptr) p.fail(rad->key_pos, "euler_deg or euler_rad, not both");
-    if (deg == nullptr && rad == nullptr) p.fail(close, "'euler_deg: [a, b, c]' or 'euler_rad: [a, b, c]'");
-    if (order == nullptr) p.fail(close, "'order: ..' with the Euler angles, e.g. order: ZYX");
-    if (order->value.kind != Value::Kind::word) p.fail(order->value.pos, "an Euler order such as ZYX (intrinsic) or zyx (extrinsic)");
-    const auto seq = parse_euler_sequence(order->value.word);
-    if (!seq) {
-      p.fail(order->value.pos, "an Euler order: three of x, y, z without equal neighbours, all upper "
-                              "case (intrinsic, ZYX) or all lower case (extrinsic, zyx), not '" +
-                                   order->value.word + "'");
-    }
-    const Entry* angles = deg != nullptr ? deg : rad;
-    const std::vector<double> a = need_numbers(p, angles->value, 3, angles->key);
-    const double scale_to_rad = deg != nullptr ? kDegree : 1.0;
-    return from_euler(*seq, Eigen::Vector3d(a[0], a[1], a[2]) * scale_to_rad);
-  }
-  // matrix
-  only({"matrix"}, "{matrix: [[..], [..], [..]]}");
-  const Value& m = entries.front().value;
+  const Entry* angles = deg != nullptr ? deg : rad;
+  const std::vector<double> a = need_numbers(p, angles->value, 3, angles->key);
+  const double scale_to_rad = deg != nullptr ? kDegree : 1.0;
+  return from_euler(*seq, Eigen::Vector3d(a[0], a[1], a[2]) * scale_to_rad);
+}
+
+Eigen::Quaterniond from_matrix_entry(Parser& p, const Braces& b) {
+  b.only(p, {"matrix"}, "{matrix: [[..], [..], [..]]}");
+  const Value& m = b.entries.front().value;
   const std::string expected = "three rows of three numbers for 'matrix'";
   if (m.kind != Value::Kind::list || m.items.size() != 3) p.fail(m.pos, expected);
   Eigen::Matrix3d r;
@@ -413,6 +427,21 @@ Eigen::Quaterniond parse_braces(Parser& p) {
     p.fail(m.pos, "a rotation matrix (orthonormal to 1e-6, determinant +1)");
   }
   return from_rotation_matrix(r);
+}
+
+/// `{...}`: the form is chosen by the first key (named parts, explicit order, axis-angle,
+/// Euler angles or matrix) and every other key must belong to it.
+Eigen::Quaterniond parse_braces(Parser& p) {
+  const Braces b = read_braces(p);
+  const std::string first = b.entries.front().key;
+  if (first == "w" || first == "x" || first == "y" || first == "z") return from_named_parts(p, b);
+  if (first == "wxyz" || first == "xyzw") {
+    b.only(p, {first.c_str()}, "{" + first + ": [..]}");
+    return from_order(first, need_numbers(p, b.entries.front().value, 4, first));
+  }
+  if (first == "axis" || first == "angle_deg" || first == "angle_rad") return from_axis_angle_entries(p, b);
+  if (first == "euler_deg" || first == "euler_rad" || first == "order") return from_euler_entries(p, b);
+  return from_matrix_entry(p, b);
 }
 
 }  // namespace
