@@ -219,6 +219,52 @@ void check_gl(const char* what) {
   if (error != GL_NO_ERROR) throw Error(fmt::format("OpenGL error 0x{:04x} while {}", error, what));
 }
 
+/// The camera's matrices of one frame, shared by every item drawn in it.
+struct FrameTransforms {
+  Eigen::Matrix4d clip_from_camera_m;
+  Eigen::Matrix4d camera_from_world;
+};
+
+/// An item waiting to be drawn: its mesh on the GPU and the camera depth of its centre.
+struct Pending {
+  const DrawItem* item;
+  const GpuMesh* gpu;
+  double depth_m;
+};
+
+/// Opaque items in list order; translucent ones back to front (see Renderer::Impl::queue_items).
+struct DrawQueues {
+  std::vector<Pending> opaque;
+  std::vector<Pending> translucent;
+};
+
+/// The read-back frame (RGBA floats, linear light, rows bottom first) as an 8-bit sRGB image,
+/// rows top first: RGB, or RGBA with straight alpha when `transparent` (the colours, drawn
+/// premultiplied by coverage, are divided by alpha).
+image::Image encode_frame(const std::vector<float>& readback, const RenderSize& size,
+                          bool transparent) {
+  const auto w = static_cast<std::size_t>(size.width);
+  const auto h = static_cast<std::size_t>(size.height);
+  const int channels = transparent ? 4 : 3;
+  image::Image out(size.width, size.height, channels);
+  for (std::size_t y = 0; y < h; ++y) {
+    // GL rows run bottom to top; images top to bottom.
+    const float* src = readback.data() + (h - 1 - y) * w * 4;
+    std::uint8_t* dst = out.row(static_cast<int>(y));
+    for (std::size_t x = 0; x < w; ++x, src += 4, dst += channels) {
+      if (channels == 4) {
+        const float alpha = std::clamp(src[3], 0.0f, 1.0f);
+        const float inv = alpha > 0.0f ? 1.0f / alpha : 0.0f;
+        for (int c = 0; c < 3; ++c) dst[c] = image::linear_to_srgb8(src[c] * inv);
+        dst[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
+      } else {
+        for (int c = 0; c < 3; ++c) dst[c] = image::linear_to_srgb8(src[c]);
+      }
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -242,6 +288,157 @@ struct Renderer::Impl {
       meshes.erase(it);
     }
     return meshes.emplace(mesh.get(), upload(mesh)).first->second;
+  }
+
+  /// (Re)makes the framebuffers for `size`, binds the drawing one, sets the fixed GL state and
+  /// clears to the background.
+  void prepare_framebuffer(const DrawList& draw_list, const RenderSize& size) {
+    Framebuffers& fb = framebuffers;
+    if (fb.size.width != size.width || fb.size.height != size.height ||
+        fb.size.samples != size.samples) {
+      release(fb);
+      fb = make_framebuffers(size);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fb.draw_fbo);
+    glViewport(0, 0, size.width, size.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);  // two-sided shading in mesh.frag
+    if (size.samples > 1) glEnable(GL_MULTISAMPLE);
+    const Eigen::Vector3f& bg = draw_list.background;
+    // Transparent: clear to (0,0,0,0) so resolved colours are premultiplied by coverage, then
+    // divided by alpha on readback (PNG stores straight alpha).
+    if (draw_list.transparent_background) {
+      glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
+    } else {
+      glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
+    }
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
+
+  /// Makes the mesh program current and sets its per-frame uniforms: the eye and the lights.
+  FrameTransforms set_camera_and_lights(const DrawList& draw_list, const RenderSize& size) {
+    Program& program = mesh_program;
+    glUseProgram(program.id());
+    const Camera& camera = draw_list.camera;
+    const FrameTransforms frame{clip_from_camera(camera, size.width, size.height),
+                                camera.world_from_camera.inverse().matrix()};
+    const Eigen::Vector3f eye = camera.world_from_camera.translation().cast<float>();
+    glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
+
+    const int light_count = static_cast<int>(draw_list.lights.size());
+    glUniform1i(program.uniform("u_light_count"), light_count);
+    for (int i = 0; i < light_count; ++i) {
+      const Light& light = draw_list.lights[static_cast<std::size_t>(i)];
+      const int type = light.type == Light::Type::directional ? 0
+                       : light.type == Light::Type::point     ? 1
+                                                              : 2;
+      const Eigen::Vector3f vec = (light.type == Light::Type::point ? light.position_world
+                                                                    : light.direction_world)
+                                      .cast<float>();
+      const Eigen::Vector3f radiance = light.color * light.intensity;
+      const std::string index = fmt::format("[{}]", i);
+      glUniform1i(program.uniform("u_light_type" + index), type);
+      glUniform3fv(program.uniform("u_light_vector" + index), 1, vec.data());
+      glUniform3fv(program.uniform("u_light_radiance" + index), 1, radiance.data());
+    }
+    return frame;
+  }
+
+  /// Opaque items first, in list order; then translucent ones back to front by the camera depth
+  /// of their bounding-box centre (stable: ties keep list order). See Material::opacity.
+  /// Uploads meshes not yet on the GPU.
+  DrawQueues queue_items(const DrawList& draw_list, const Eigen::Matrix4d& camera_from_world) {
+    DrawQueues queues;
+    for (const DrawItem& item : draw_list.items) {
+      if (!item.mesh || item.mesh->indices.empty()) continue;  // nothing to draw, by definition
+      if (item.material.opacity <= 0.0f) continue;              // invisible, by definition
+      const GpuMesh& gpu = gpu_mesh(item.mesh);
+      // Camera depth along the view: the GL camera looks along -Z.
+      const double depth_m = -(camera_from_world * (item.world_from_object * gpu.centre_object).homogeneous()).z();
+      (item.material.opacity < 1.0f ? queues.translucent : queues.opaque).push_back({&item, &gpu, depth_m});
+    }
+    std::stable_sort(queues.translucent.begin(), queues.translucent.end(),
+                     [](const Pending& a, const Pending& b) { return a.depth_m > b.depth_m; });
+    return queues;
+  }
+
+  /// One item with its transforms and material.
+  void draw(const Pending& pending, const FrameTransforms& frame) {
+    Program& program = mesh_program;
+    const DrawItem& item = *pending.item;
+    const GpuMesh& gpu = *pending.gpu;
+    const Eigen::Matrix4d world_from_object = item.world_from_object.matrix();
+    const Eigen::Matrix4f clip_from_object =
+        (frame.clip_from_camera_m * frame.camera_from_world * world_from_object).cast<float>();
+    const Eigen::Matrix3f normal_matrix =
+        item.world_from_object.linear().inverse().transpose().cast<float>();
+    const Eigen::Matrix4f world_from_object_f = world_from_object.cast<float>();
+    // Eigen matrices are column-major, as GL expects: no transpose.
+    glUniformMatrix4fv(program.uniform("u_clip_from_object"), 1, GL_FALSE, clip_from_object.data());
+    glUniformMatrix4fv(program.uniform("u_world_from_object"), 1, GL_FALSE,
+                       world_from_object_f.data());
+    glUniformMatrix3fv(program.uniform("u_normal_world_from_object"), 1, GL_FALSE,
+                       normal_matrix.data());
+    const Material& m = item.material;
+    glUniform3fv(program.uniform("u_base_color"), 1, m.base_color.data());
+    glUniform1f(program.uniform("u_roughness"), m.roughness);
+    glUniform1f(program.uniform("u_metallic"), m.metallic);
+    glUniform1i(program.uniform("u_unlit"), m.unlit ? 1 : 0);
+    glUniform1f(program.uniform("u_opacity"), m.opacity);
+    glBindVertexArray(gpu.vao);
+    glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+
+  /// The opaque queue without blending, then the translucent pass: each item blended over what
+  /// is drawn, one layer per item. Throws quatcam::Error when GL reports a failure.
+  void draw_items(const DrawQueues& queues, const FrameTransforms& frame) {
+    glDisable(GL_BLEND);
+    for (const Pending& pending : queues.opaque) draw(pending, frame);
+    if (!queues.translucent.empty()) {
+      // Premultiplied "over": mesh.frag writes (opacity c, opacity).
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+      for (const Pending& pending : queues.translucent) {
+        // Depth only, then colour where the depth equals the nearest surface: one layer per item.
+        glDisable(GL_BLEND);
+        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        glDepthMask(GL_TRUE);
+        glDepthFunc(GL_LESS);
+        draw(pending, frame);
+        glEnable(GL_BLEND);
+        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        glDepthMask(GL_FALSE);
+        glDepthFunc(GL_LEQUAL);
+        draw(pending, frame);
+      }
+      glDisable(GL_BLEND);
+      glDepthMask(GL_TRUE);
+      glDepthFunc(GL_LESS);
+    }
+    glBindVertexArray(0);
+    check_gl("drawing the frame");
+  }
+
+  /// Resolves the multisampled frame (when samples > 1) and reads it into `readback` as RGBA
+  /// floats, rows bottom first. Throws quatcam::Error when GL reports a failure.
+  void read_back(const RenderSize& size) {
+    const Framebuffers& fb = framebuffers;
+    GLuint read_fbo = fb.draw_fbo;
+    if (size.samples > 1) {
+      glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.draw_fbo);
+      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fb.resolve_fbo);
+      glBlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height,
+                        GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      read_fbo = fb.resolve_fbo;
+    }
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    const auto w = static_cast<std::size_t>(size.width);
+    const auto h = static_cast<std::size_t>(size.height);
+    readback.resize(w * h * 4);
+    glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_FLOAT, readback.data());
+    check_gl("reading the frame back");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
 };
 
@@ -284,155 +481,11 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
     throw InputError(fmt::format("{} lights given; at most {} are supported",
                                  draw_list.lights.size(), kMaxLights));
   }
-  Framebuffers& fb = impl_->framebuffers;
-  if (fb.size.width != size.width || fb.size.height != size.height ||
-      fb.size.samples != size.samples) {
-    release(fb);
-    fb = make_framebuffers(size);
-  }
-
-  glBindFramebuffer(GL_FRAMEBUFFER, fb.draw_fbo);
-  glViewport(0, 0, size.width, size.height);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);  // two-sided shading in mesh.frag
-  if (size.samples > 1) glEnable(GL_MULTISAMPLE);
-  const Eigen::Vector3f& bg = draw_list.background;
-  // Transparent: clear to (0,0,0,0) so resolved colours are premultiplied by coverage, then
-  // divided by alpha on readback (PNG stores straight alpha).
-  if (draw_list.transparent_background) {
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-  } else {
-    glClearColor(bg.x(), bg.y(), bg.z(), 1.0f);
-  }
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-
-  Program& program = impl_->mesh_program;
-  glUseProgram(program.id());
-  const Camera& camera = draw_list.camera;
-  const Eigen::Matrix4d clip_from_camera_m = clip_from_camera(camera, size.width, size.height);
-  const Eigen::Matrix4d camera_from_world = camera.world_from_camera.inverse().matrix();
-  const Eigen::Vector3f eye = camera.world_from_camera.translation().cast<float>();
-  glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
-
-  const int light_count = static_cast<int>(draw_list.lights.size());
-  glUniform1i(program.uniform("u_light_count"), light_count);
-  for (int i = 0; i < light_count; ++i) {
-    const Light& light = draw_list.lights[static_cast<std::size_t>(i)];
-    const int type = light.type == Light::Type::directional ? 0
-                     : light.type == Light::Type::point     ? 1
-                                                            : 2;
-    const Eigen::Vector3f vec = (light.type == Light::Type::point ? light.position_world
-                                                                  : light.direction_world)
-                                    .cast<float>();
-    const Eigen::Vector3f radiance = light.color * light.intensity;
-    const std::string index = fmt::format("[{}]", i);
-    glUniform1i(program.uniform("u_light_type" + index), type);
-    glUniform3fv(program.uniform("u_light_vector" + index), 1, vec.data());
-    glUniform3fv(program.uniform("u_light_radiance" + index), 1, radiance.data());
-  }
-
-  // Opaque items first, in list order; then translucent ones back to front by the camera depth
-  // of their bounding-box centre (stable: ties keep list order). See Material::opacity.
-  struct Pending {
-    const DrawItem* item;
-    const GpuMesh* gpu;
-    double depth_m;
-  };
-  std::vector<Pending> opaque, translucent;
-  for (const DrawItem& item : draw_list.items) {
-    if (!item.mesh || item.mesh->indices.empty()) continue;  // nothing to draw, by definition
-    if (item.material.opacity <= 0.0f) continue;              // invisible, by definition
-    const GpuMesh& gpu = impl_->gpu_mesh(item.mesh);
-    // Camera depth along the view: the GL camera looks along -Z.
-    const double depth_m = -(camera_from_world * (item.world_from_object * gpu.centre_object).homogeneous()).z();
-    (item.material.opacity < 1.0f ? translucent : opaque).push_back({&item, &gpu, depth_m});
-  }
-  std::stable_sort(translucent.begin(), translucent.end(),
-                   [](const Pending& a, const Pending& b) { return a.depth_m > b.depth_m; });
-  const auto draw = [&](const Pending& pending) {
-    const DrawItem& item = *pending.item;
-    const GpuMesh& gpu = *pending.gpu;
-    const Eigen::Matrix4d world_from_object = item.world_from_object.matrix();
-    const Eigen::Matrix4f clip_from_object =
-        (clip_from_camera_m * camera_from_world * world_from_object).cast<float>();
-    const Eigen::Matrix3f normal_matrix =
-        item.world_from_object.linear().inverse().transpose().cast<float>();
-    const Eigen::Matrix4f world_from_object_f = world_from_object.cast<float>();
-    // Eigen matrices are column-major, as GL expects: no transpose.
-    glUniformMatrix4fv(program.uniform("u_clip_from_object"), 1, GL_FALSE, clip_from_object.data());
-    glUniformMatrix4fv(program.uniform("u_world_from_object"), 1, GL_FALSE,
-                       world_from_object_f.data());
-    glUniformMatrix3fv(program.uniform("u_normal_world_from_object"), 1, GL_FALSE,
-                       normal_matrix.data());
-    const Material& m = item.material;
-    glUniform3fv(program.uniform("u_base_color"), 1, m.base_color.data());
-    glUniform1f(program.uniform("u_roughness"), m.roughness);
-    glUniform1f(program.uniform("u_metallic"), m.metallic);
-    glUniform1i(program.uniform("u_unlit"), m.unlit ? 1 : 0);
-    glUniform1f(program.uniform("u_opacity"), m.opacity);
-    glBindVertexArray(gpu.vao);
-    glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
-  };
-  glDisable(GL_BLEND);
-  for (const Pending& pending : opaque) draw(pending);
-  if (!translucent.empty()) {
-    // Premultiplied "over": mesh.frag writes (opacity c, opacity).
-    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-    for (const Pending& pending : translucent) {
-      // Depth only, then colour where the depth equals the nearest surface: one layer per item.
-      glDisable(GL_BLEND);
-      glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-      glDepthMask(GL_TRUE);
-      glDepthFunc(GL_LESS);
-      draw(pending);
-      glEnable(GL_BLEND);
-      glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-      glDepthMask(GL_FALSE);
-      glDepthFunc(GL_LEQUAL);
-      draw(pending);
-    }
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
-    glDepthFunc(GL_LESS);
-  }
-  glBindVertexArray(0);
-  check_gl("drawing the frame");
-
-  GLuint read_fbo = fb.draw_fbo;
-  if (size.samples > 1) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.draw_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fb.resolve_fbo);
-    glBlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    read_fbo = fb.resolve_fbo;
-  }
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  const auto w = static_cast<std::size_t>(size.width);
-  const auto h = static_cast<std::size_t>(size.height);
-  impl_->readback.resize(w * h * 4);
-  glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_FLOAT, impl_->readback.data());
-  check_gl("reading the frame back");
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-
-  const int channels = draw_list.transparent_background ? 4 : 3;
-  image::Image out(size.width, size.height, channels);
-  for (std::size_t y = 0; y < h; ++y) {
-    // GL rows run bottom to top; images top to bottom.
-    const float* src = impl_->readback.data() + (h - 1 - y) * w * 4;
-    std::uint8_t* dst = out.row(static_cast<int>(y));
-    for (std::size_t x = 0; x < w; ++x, src += 4, dst += channels) {
-      if (channels == 4) {
-        const float alpha = std::clamp(src[3], 0.0f, 1.0f);
-        const float inv = alpha > 0.0f ? 1.0f / alpha : 0.0f;
-        for (int c = 0; c < 3; ++c) dst[c] = image::linear_to_srgb8(src[c] * inv);
-        dst[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
-      } else {
-        for (int c = 0; c < 3; ++c) dst[c] = image::linear_to_srgb8(src[c]);
-      }
-    }
-  }
+  impl_->prepare_framebuffer(draw_list, size);
+  const FrameTransforms frame = impl_->set_camera_and_lights(draw_list, size);
+  impl_->draw_items(impl_->queue_items(draw_list, frame.camera_from_world), frame);
+  impl_->read_back(size);
+  image::Image out = encode_frame(impl_->readback, size, draw_list.transparent_background);
   draw_labels(draw_list, out);
   return out;
 }
