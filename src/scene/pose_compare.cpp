@@ -12,6 +12,7 @@
 
 #include "math/error.h"
 #include "math/quaternion.h"
+#include "math/rotation.h"
 #include "scene/trajectory.h"
 
 namespace quatcam::scene {
@@ -125,14 +126,6 @@ void validate(const PoseCompareOptions& options) {
                                  rad_to_deg(options.max_angle_rad)));
 }
 
-double rotation_angle_rad(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
-  math::require_unit(a, "rotation_angle_rad", "a");
-  math::require_unit(b, "rotation_angle_rad", "b");
-  const Eigen::Quaterniond d = math::multiply(math::conjugate(a), b);
-  // |w(d)|: d and −d are the same rotation, so the angle is the shorter one, in [0, π].
-  return 2.0 * std::atan2(d.vec().norm(), std::abs(d.w()));
-}
-
 PoseComparison compare_camera_paths(const CameraPath& actual, const CameraPath& expected,
                                     const PoseCompareOptions& options) {
   try {
@@ -156,7 +149,7 @@ PoseComparison compare_camera_paths(const CameraPath& actual, const CameraPath& 
     f.time_mismatch = std::abs(a.time_s - b.time_s) > kPoseTimeTolerance;
     f.position_error =
         (a.world_from_camera.translation - b.world_from_camera.translation).norm();
-    f.angle_rad = rotation_angle_rad(a.world_from_camera.rotation, b.world_from_camera.rotation);
+    f.angle_rad = math::angular_distance(a.world_from_camera.rotation, b.world_from_camera.rotation);
     f.passed = !f.time_mismatch && f.position_error <= options.max_position_error &&
                f.angle_rad <= options.max_angle_rad;
     out.max_position_error = std::max(out.max_position_error, f.position_error);

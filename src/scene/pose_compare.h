@@ -61,11 +61,6 @@ struct PoseCompareOptions {
 /// message, as the command line takes it.
 void validate(const PoseCompareOptions& options);
 
-/// The angle in [0, π] of the rotation between two unit quaternions, q and −q equal:
-/// with d = conj(a) b, angle = 2 atan2(|vec(d)|, |w(d)|), accurate also near 0 and π.
-/// Throws PreconditionError when a or b is not unit to 1e-6.
-double rotation_angle_rad(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b);
-
 /// One frame of a comparison (the i-th pose of each file, paired in order).
 struct FramePoseError {
   int frame = 0;                ///< the actual file's frame index
@@ -73,7 +68,7 @@ struct FramePoseError {
   double expected_time_s = 0.0;
   bool time_mismatch = false;   ///< |time_s − expected_time_s| > kPoseTimeTolerance
   double position_error = 0.0;  ///< |c_actual − c_expected|, world units
-  double angle_rad = 0.0;       ///< rotation_angle_rad of the two orientations
+  double angle_rad = 0.0;       ///< math::angular_distance of the two orientations
   bool passed = false;
 };
 

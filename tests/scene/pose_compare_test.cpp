@@ -116,12 +116,12 @@ TEST(PoseCompare, ReportsPositionErrorAndAngleAgainstTolerances) {
 TEST(PoseCompare, QAndMinusQAreTheSameRotation) {
   const Eigen::Quaterniond q = math::from_axis_angle(Eigen::Vector3d(1, 2, 3), 2.0);
   const Eigen::Quaterniond minus_q = math::from_wxyz(-q.w(), -q.x(), -q.y(), -q.z());
-  EXPECT_EQ(rotation_angle_rad(q, minus_q), 0.0);
+  EXPECT_EQ(math::angular_distance(q, minus_q), 0.0);
   // A 180° turn is π away from the identity, whichever sign it is written with.
   const Eigen::Quaterniond half_turn = math::from_wxyz(0, 0, 1, 0);
-  EXPECT_NEAR(rotation_angle_rad(Eigen::Quaterniond::Identity(), half_turn), std::numbers::pi,
+  EXPECT_NEAR(math::angular_distance(Eigen::Quaterniond::Identity(), half_turn), std::numbers::pi,
               kAngleTol);
-  EXPECT_THROW(rotation_angle_rad(math::from_wxyz(2, 0, 0, 0), q), PreconditionError);
+  EXPECT_THROW(math::angular_distance(math::from_wxyz(2, 0, 0, 0), q), PreconditionError);
 
   const std::string tum_a = "0 1 2 3 0 0 0 1\n";
   const std::string tum_b = "0 1 2 3 -0 -0 -0 -1\n";
