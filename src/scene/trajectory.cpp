@@ -141,31 +141,66 @@ Eigen::Quaterniond rotation_of(const Eigen::Matrix3d& r, const SourceLoc& loc) {
   throw InputError(loc, message);
 }
 
+/// A data line of a line format: its fields (split at white space or commas) and where it is.
+struct FieldLine {
+  const std::string* file = nullptr;
+  int line = 0;  // 1-based
+  std::vector<Field> fields;
+
+  /// At the line's first field.
+  SourceLoc loc() const { return at(*file, line, fields.front().column); }
+  /// At field i.
+  SourceLoc loc(std::size_t i) const { return at(*file, line, fields[i].column); }
+  /// Field i as a finite double; InputError naming `what` at the field otherwise.
+  double number_at(std::size_t i, std::string_view what) const {
+    return number(fields[i], *file, line, what);
+  }
+  /// Fields first .. first + N - 1 as numbers, each named by `names` in messages.
+  template <std::size_t N>
+  std::array<double, N> numbers_at(std::size_t first, const std::array<const char*, N>& names) const {
+    std::array<double, N> v{};
+    for (std::size_t i = 0; i < N; ++i) v[i] = number_at(first + i, names[i]);
+    return v;
+  }
+  /// InputError at the line unless it has n fields: "<what>, this one <count>".
+  void expect_count(std::size_t n, std::string_view what) const {
+    if (fields.size() != n) fail_at(loc(), fmt::format("{}, this one {}", what, fields.size()));
+  }
+};
+
+using Split = std::vector<Field> (*)(std::string_view);
+
+FieldLine field_line(const Line& line, const std::string& file, Split split) {
+  return FieldLine{&file, line.number, split(line.text)};
+}
+
+/// Calls visit(FieldLine) for each of lines[first..] that is not blank or a '#' comment.
+template <class Visit>
+void for_each_data_line(const std::vector<Line>& lines, std::size_t first, const std::string& file,
+                        Split split, Visit&& visit) {
+  for (std::size_t k = first; k < lines.size(); ++k) {
+    if (skipped(lines[k].text)) continue;
+    visit(field_line(lines[k], file, split));
+  }
+}
+
 // ---- TUM --------------------------------------------------------------------------------------
 
 std::vector<RawSample> read_tum(std::string_view text, const std::string& file) {
   std::vector<RawSample> out;
-  for (const Line& line : split_lines(text)) {
-    if (skipped(line.text)) continue;
-    const std::vector<Field> f = split_white(line.text);
-    const SourceLoc loc = at(file, line.number, f.front().column);
-    if (f.size() != 8)
-      fail_at(loc, fmt::format("a TUM line has 8 numbers 'timestamp tx ty tz qx qy qz qw', this "
-                               "one {}",
-                               f.size()));
-    std::array<double, 8> v{};
+  for_each_data_line(split_lines(text), 0, file, split_white, [&](const FieldLine& line) {
+    line.expect_count(8, "a TUM line has 8 numbers 'timestamp tx ty tz qx qy qz qw'");
     static constexpr std::array<const char*, 8> kNames{"timestamp", "tx", "ty", "tz",
                                                         "qx",        "qy", "qz", "qw"};
-    for (std::size_t i = 0; i < 8; ++i) v[i] = number(f[i], file, line.number, kNames[i]);
+    const std::array<double, 8> v = line.numbers_at(0, kNames);
     RawSample s;
     s.t_file_s = v[0];
     s.pose.translation = Eigen::Vector3d(v[1], v[2], v[3]);
     // TUM stores xyzw.
-    s.pose.rotation = unit_quaternion(math::from_xyzw(v[4], v[5], v[6], v[7]),
-                                      at(file, line.number, f[4].column));
-    s.loc = s.time_loc = loc;
+    s.pose.rotation = unit_quaternion(math::from_xyzw(v[4], v[5], v[6], v[7]), line.loc(4));
+    s.loc = s.time_loc = line.loc();
     out.push_back(s);
-  }
+  });
   return out;
 }
 
@@ -185,25 +220,19 @@ std::string read_text(const std::filesystem::path& path, const SourceLoc& given_
 std::vector<RawSample> read_kitti(std::string_view text, const std::string& file,
                                   const TrajectoryOptions& options) {
   std::vector<RawSample> out;
-  for (const Line& line : split_lines(text)) {
-    if (skipped(line.text)) continue;
-    const std::vector<Field> f = split_white(line.text);
-    const SourceLoc loc = at(file, line.number, f.front().column);
-    if (f.size() != 12)
-      fail_at(loc, fmt::format("a KITTI pose line has 12 numbers, the rows of the 3x4 matrix "
-                               "[R | t], this one {}",
-                               f.size()));
+  for_each_data_line(split_lines(text), 0, file, split_white, [&](const FieldLine& line) {
+    line.expect_count(12, "a KITTI pose line has 12 numbers, the rows of the 3x4 matrix [R | t]");
     Eigen::Matrix<double, 3, 4> m;
     for (int r = 0; r < 3; ++r)
       for (int c = 0; c < 4; ++c)
-        m(r, c) = number(f[static_cast<std::size_t>(4 * r + c)], file, line.number,
-                         fmt::format("row {} column {} of the pose matrix", r + 1, c + 1));
+        m(r, c) = line.number_at(static_cast<std::size_t>(4 * r + c),
+                                 fmt::format("row {} column {} of the pose matrix", r + 1, c + 1));
     RawSample s;
-    s.pose.rotation = rotation_of(m.leftCols<3>(), loc);
+    s.pose.rotation = rotation_of(m.leftCols<3>(), line.loc());
     s.pose.translation = m.col(3);
-    s.loc = s.time_loc = loc;
+    s.loc = s.time_loc = line.loc();
     out.push_back(s);
-  }
+  });
 
   if (options.rate_hz) {
     for (std::size_t i = 0; i < out.size(); ++i)
@@ -215,21 +244,15 @@ std::vector<RawSample> read_kitti(std::string_view text, const std::string& file
   const std::string times = read_text(times_path, options.times_given_at, "KITTI times file");
   std::size_t i = 0;
   int last_line = 0;
-  for (const Line& line : split_lines(times)) {
-    if (skipped(line.text)) continue;
-    const std::vector<Field> f = split_white(line.text);
-    const SourceLoc loc = at(times_name, line.number, f.front().column);
-    if (f.size() != 1)
-      fail_at(loc, fmt::format("a KITTI times line has one number, the time in seconds, this "
-                               "one {}",
-                               f.size()));
+  for_each_data_line(split_lines(times), 0, times_name, split_white, [&](const FieldLine& line) {
+    line.expect_count(1, "a KITTI times line has one number, the time in seconds");
     if (i >= out.size())
-      fail_at(loc, fmt::format("more times than the {} poses of '{}'", out.size(), file));
-    out[i].t_file_s = number(f[0], times_name, line.number, "a time in seconds");
-    out[i].time_loc = loc;
+      fail_at(line.loc(), fmt::format("more times than the {} poses of '{}'", out.size(), file));
+    out[i].t_file_s = line.number_at(0, "a time in seconds");
+    out[i].time_loc = line.loc();
     ++i;
-    last_line = line.number;
-  }
+    last_line = line.line;
+  });
   if (i != out.size())
     fail_at(at(times_name, last_line, 0),
             fmt::format("{} times for the {} poses of '{}'; expected one time per pose", i,
@@ -252,28 +275,25 @@ std::vector<RawSample> read_colmap(std::string_view text, const std::string& fil
     // COLMAP's own reader skips blank and comment lines only while looking for an image line;
     // the line after an image line is its POINTS2D line, whatever it holds (often empty).
     if (skipped(line.text)) continue;
-    const std::vector<Field> f = split_white(line.text);
-    const SourceLoc loc = at(file, line.number, f.front().column);
-    if (f.size() != 10)
-      fail_at(loc, fmt::format("a COLMAP image line has 10 fields 'IMAGE_ID QW QX QY QZ TX TY TZ "
-                               "CAMERA_ID NAME', this one {}",
-                               f.size()));
+    const FieldLine f = field_line(line, file, split_white);
+    const SourceLoc loc = f.loc();
+    f.expect_count(10, "a COLMAP image line has 10 fields 'IMAGE_ID QW QX QY QZ TX TY TZ "
+                       "CAMERA_ID NAME'");
     long long id = 0;
     {
-      const char* first = f[0].text.data();
-      const char* last = first + f[0].text.size();
+      const std::string_view id_text = f.fields[0].text;
+      const char* first = id_text.data();
+      const char* last = first + id_text.size();
       const auto [end, ec] = std::from_chars(first, last, id);
       if (ec != std::errc() || end != last || id < 1)
-        fail_at(loc, fmt::format("IMAGE_ID '{}' is not a positive integer", f[0].text));
+        fail_at(loc, fmt::format("IMAGE_ID '{}' is not a positive integer", id_text));
     }
     static constexpr std::array<const char*, 7> kNames{"QW", "QX", "QY", "QZ", "TX", "TY", "TZ"};
-    std::array<double, 7> v{};
-    for (std::size_t i = 0; i < 7; ++i) v[i] = number(f[i + 1], file, line.number, kNames[i]);
+    const std::array<double, 7> v = f.numbers_at(1, kNames);
     Image image;
     image.id = id;
     // COLMAP stores QW QX QY QZ (Hamilton, w first).
-    image.sample.pose.rotation =
-        unit_quaternion(math::from_wxyz(v[0], v[1], v[2], v[3]), at(file, line.number, f[1].column));
+    image.sample.pose.rotation = unit_quaternion(math::from_wxyz(v[0], v[1], v[2], v[3]), f.loc(1));
     image.sample.pose.translation = Eigen::Vector3d(v[4], v[5], v[6]);
     image.sample.loc = image.sample.time_loc = loc;
 
@@ -281,14 +301,12 @@ std::vector<RawSample> read_colmap(std::string_view text, const std::string& fil
       fail_at(loc, fmt::format("image {} lacks its POINTS2D line (it may be empty, but it must "
                                "be there)",
                                id));
-    const Line& points = lines[++k];
-    const std::vector<Field> p = split_white(points.text);
-    if (p.size() % 3 != 0)
-      fail_at(at(file, points.number, p.front().column),
-              fmt::format("the POINTS2D line of image {} has {} fields; expected X Y POINT3D_ID "
-                          "triples",
-                          id, p.size()));
-    for (const Field& field : p) number(field, file, points.number, "a POINTS2D value");
+    const FieldLine p = field_line(lines[++k], file, split_white);
+    if (p.fields.size() % 3 != 0)
+      fail_at(p.loc(), fmt::format("the POINTS2D line of image {} has {} fields; expected X Y "
+                                   "POINT3D_ID triples",
+                                   id, p.fields.size()));
+    for (std::size_t i = 0; i < p.fields.size(); ++i) p.number_at(i, "a POINTS2D value");
     images.push_back(image);
   }
   std::stable_sort(images.begin(), images.end(),
@@ -431,21 +449,17 @@ std::string_view unit_name(TimeUnit unit) {
   return "s";
 }
 
-std::vector<RawSample> read_csv(std::string_view text, const std::string& file,
-                                const TrajectoryOptions& options) {
-  const std::vector<Line> lines = split_lines(text);
-  std::size_t k = 0;
-  while (k < lines.size() && trim(lines[k].text).empty()) ++k;
-  if (k == lines.size()) fail_at(SourceLoc{file}, "the CSV file is empty; expected a header line naming its columns");
-  const Line& header_line = lines[k];
-  std::vector<HeaderColumn> header;
-  for (const Field& f : split_commas(header_line.text)) header.push_back(header_column(f));
+/// The header column of each of roles() (t, x, y, z, qw, qx, qy, qz, in that order): the one
+/// `options.columns` names, else the one whose name is implied; none, two, or one column for
+/// two roles is an input error.
+std::array<std::size_t, 8> csv_role_columns(const std::vector<HeaderColumn>& header,
+                                            const Line& header_line, const std::string& file,
+                                            const TrajectoryOptions& options) {
   auto names = [&] {
     std::string out;
     for (const HeaderColumn& h : header) out += (out.empty() ? "'" : ", '") + h.name + "'";
     return out;
   };
-
   std::array<std::size_t, 8> index{};
   for (std::size_t r = 0; r < roles().size(); ++r) {
     const Role& role = roles()[r];
@@ -480,9 +494,13 @@ std::vector<RawSample> read_csv(std::string_view text, const std::string& file,
                             roles()[q].role, role.role));
     index[r] = fits[0];
   }
+  return index;
+}
 
-  // The time unit: the header's "[unit]" or the scene's time_unit, agreeing when both are given.
-  const HeaderColumn& time_column = header[index[0]];
+/// What the time column's numbers are divided by to give seconds: from the header's "[unit]" or
+/// the scene's time_unit, agreeing when both are given; neither is an input error.
+double csv_time_divisor(const HeaderColumn& time_column, const Line& header_line,
+                        const std::string& file, const TrajectoryOptions& options) {
   double divisor = 1.0;
   if (!time_column.unit.empty()) {
     const auto d = unit_divisor(time_column.unit);
@@ -507,30 +525,38 @@ std::vector<RawSample> read_csv(std::string_view text, const std::string& file,
                         "| ns",
                         time_column.field, file));
   }
+  return divisor;
+}
+
+std::vector<RawSample> read_csv(std::string_view text, const std::string& file,
+                                const TrajectoryOptions& options) {
+  const std::vector<Line> lines = split_lines(text);
+  std::size_t k = 0;
+  while (k < lines.size() && trim(lines[k].text).empty()) ++k;
+  if (k == lines.size()) fail_at(SourceLoc{file}, "the CSV file is empty; expected a header line naming its columns");
+  const Line& header_line = lines[k];
+  std::vector<HeaderColumn> header;
+  for (const Field& f : split_commas(header_line.text)) header.push_back(header_column(f));
+  const std::array<std::size_t, 8> index = csv_role_columns(header, header_line, file, options);
+  const double divisor = csv_time_divisor(header[index[0]], header_line, file, options);
 
   std::vector<RawSample> out;
-  for (++k; k < lines.size(); ++k) {
-    const Line& line = lines[k];
-    if (skipped(line.text)) continue;
-    const std::vector<Field> f = split_commas(line.text);
-    const SourceLoc loc = at(file, line.number, f.front().column);
-    if (f.size() != header.size())
-      fail_at(loc, fmt::format("this line has {} fields, the header (line {}) {}", f.size(),
-                               header_line.number, header.size()));
+  for_each_data_line(lines, k + 1, file, split_commas, [&](const FieldLine& line) {
+    if (line.fields.size() != header.size())
+      fail_at(line.loc(), fmt::format("this line has {} fields, the header (line {}) {}",
+                                      line.fields.size(), header_line.number, header.size()));
     std::array<double, 8> v{};
     for (std::size_t r = 0; r < 8; ++r)
-      v[r] = number(f[index[r]], file, line.number,
-                    fmt::format("a number for {} (column '{}')", roles()[r].role,
-                                header[index[r]].name));
+      v[r] = line.number_at(index[r], fmt::format("a number for {} (column '{}')", roles()[r].role,
+                                                  header[index[r]].name));
     RawSample s;
     s.t_file_s = v[0] / divisor;
     s.pose.translation = Eigen::Vector3d(v[1], v[2], v[3]);
     // Each part from its named column: no order is assumed.
-    s.pose.rotation = unit_quaternion(math::from_wxyz(v[4], v[5], v[6], v[7]),
-                                      at(file, line.number, f[index[4]].column));
-    s.loc = s.time_loc = loc;
+    s.pose.rotation = unit_quaternion(math::from_wxyz(v[4], v[5], v[6], v[7]), line.loc(index[4]));
+    s.loc = s.time_loc = line.loc();
     out.push_back(s);
-  }
+  });
   return out;
 }
 
