@@ -286,28 +286,26 @@ void trajectory_motion(const Trajectory& trajectory, Motion& motion) {
   motion.last_key_s = trajectory.samples.back().t_s;
 }
 
-}  // namespace
-
-Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double> duration_s,
-                    std::optional<TargetName>& target_name, TrajectoryRole role) {
-  Motion motion;
-  if (auto v = map.find("trajectory")) {
-    // A trajectory gives the whole pose at every time: nothing else may move or place it.
-    for (const char* key : {"keyframes", "orbit", "position", "orientation", "target", "up", "interpolation",
-                            "constant_speed", "euler_order"}) {
-      if (map.has(key)) {
-        map.get(key).fail(fmt::format("{} and trajectory both set the pose; a trajectory gives position and "
-                                      "orientation at every time, give one",
-                                      key));
-      }
+/// The motion of `trajectory:`, which gives the whole pose at every time: any other key that
+/// moves or places the pose beside it is an error.
+Motion motion_from_trajectory(const Map& map, const Value& trajectory, TrajectoryRole role) {
+  for (const char* key : {"keyframes", "orbit", "position", "orientation", "target", "up", "interpolation",
+                          "constant_speed", "euler_order"}) {
+    if (map.has(key)) {
+      map.get(key).fail(fmt::format("{} and trajectory both set the pose; a trajectory gives position and "
+                                    "orientation at every time, give one",
+                                    key));
     }
-    std::filesystem::path path;
-    const TrajectoryOptions options = parse_trajectory_options(*v, role, path);
-    trajectory_motion(read_trajectory(path, options), motion);
-    return motion;
   }
-  Interpolation interp;
-  if (auto v = map.find("interpolation")) interp = parse_interpolation(*v);
+  Motion motion;
+  std::filesystem::path path;
+  const TrajectoryOptions options = parse_trajectory_options(trajectory, role, path);
+  trajectory_motion(read_trajectory(path, options), motion);
+  return motion;
+}
+
+/// `euler_order:`, which only interpolation euler takes and which it needs.
+std::optional<math::EulerSequence> euler_order_of(const Map& map, const Interpolation& interp) {
   std::optional<math::EulerSequence> euler_order;
   if (auto v = map.find("euler_order")) {
     const std::string name = v->as_string("euler_order");
@@ -318,25 +316,34 @@ Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double
   if (interp.orientation == anim::OrientationInterpolation::euler && !euler_order) {
     map.get("interpolation").fail("interpolation euler needs euler_order (e.g. euler_order: ZYX)");
   }
+  return euler_order;
+}
 
-  std::vector<ParsedKey> keys;
-  if (auto v = map.find("keyframes")) keys = parse_keys(*v);
-  std::vector<anim::VectorKey> position_keys, scale_keys;
+/// The position keys, from keyframes or from an orbit (never both, nor beside `position:`).
+/// An orbit sets `orbit_centre` and makes the position interpolation cubic unless it is given.
+std::vector<anim::VectorKey> position_keys_of(const Map& map, const std::vector<ParsedKey>& keys,
+                                              std::optional<double> duration_s, Interpolation& interp,
+                                              Eigen::Vector3d& orbit_centre) {
+  std::vector<anim::VectorKey> position_keys;
   for (const ParsedKey& k : keys) {
     if (k.position) position_keys.push_back({k.t_s, *k.position, k.ease});
-    if (k.scale) scale_keys.push_back({k.t_s, *k.scale, k.ease});
   }
   if (!position_keys.empty() && map.has("position")) {
     map.get("position").fail("position is also given by keyframes; give it in one place");
   }
-  Eigen::Vector3d orbit_centre = Eigen::Vector3d::Zero();
   if (auto v = map.find("orbit")) {
     if (!position_keys.empty()) v->fail("orbit and keyframes with positions both move the position; give one");
     if (map.has("position")) map.get("position").fail("position is also given by the orbit; give one");
     position_keys = orbit_keys(*v, duration_s, orbit_centre);
     if (!interp.position_given) interp.position = anim::VectorInterpolation::cubic;
   }
+  return position_keys;
+}
 
+/// The position track of `position_keys` (none without keys), re-timed by `constant_speed:`
+/// where the path allows it.
+void set_position_track(const Map& map, const std::vector<anim::VectorKey>& position_keys,
+                        const Interpolation& interp, Motion& motion) {
   const bool constant_speed = map.has("constant_speed") && map.get("constant_speed").as_bool("constant_speed");
   if (constant_speed && position_keys.size() < 2) {
     map.get("constant_speed").fail("constant_speed needs a path: at least two keys with positions");
@@ -350,23 +357,34 @@ Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double
   if (!position_keys.empty()) {
     motion.position.emplace(position_keys, interp.position, constant_speed);
   }
+}
 
+/// The keyframes' orientations as rotation keys (a look_at from the key's position, else the
+/// position track's, else the rest position), with the parsed key of each in `sources`.
+std::vector<anim::RotationKey> rotation_keys_of(const Map& map, const std::vector<ParsedKey>& keys,
+                                                const Motion& motion, const math::Pose& rest,
+                                                std::vector<const ParsedKey*>& sources) {
   std::vector<anim::RotationKey> rotation_keys;
-  std::vector<const ParsedKey*> rotation_sources;  // the parsed key of each rotation key
   for (const ParsedKey& k : keys) {
     if (!k.orientation) continue;
     const Eigen::Vector3d at = k.position ? *k.position
                                : motion.position ? motion.position->at(k.t_s)
                                                  : rest.translation;
     rotation_keys.push_back({k.t_s, parse_orientation(*k.orientation, at), k.ease, k.long_way});
-    rotation_sources.push_back(&k);
+    sources.push_back(&k);
   }
   if (!rotation_keys.empty() && map.has("orientation")) {
     map.get("orientation").fail("orientation is also given by keyframes; give it in one place");
   }
+  return rotation_keys;
+}
 
+/// `target:` (a point, or an object's name left in `target_name`) or an orbit's centre, and
+/// `up:`, which only a target takes.
+void set_target(const Map& map, bool has_rotation_keys, const Eigen::Vector3d& orbit_centre,
+                std::optional<TargetName>& target_name, Motion& motion) {
   if (auto v = map.find("target")) {
-    if (!rotation_keys.empty()) v->fail("target and keyframes with orientations both set the orientation; give one");
+    if (has_rotation_keys) v->fail("target and keyframes with orientations both set the orientation; give one");
     if (map.has("orientation")) v->fail("target and orientation both set the orientation; give one");
     Motion::Target target;
     target.loc = v->loc();
@@ -376,7 +394,7 @@ Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double
       target.point = v->as_vec3("target");
     }
     motion.target = target;
-  } else if (map.has("orbit") && rotation_keys.empty() && !map.has("orientation")) {
+  } else if (map.has("orbit") && !has_rotation_keys && !map.has("orientation")) {
     // An orbit looks at its centre unless told otherwise.
     motion.target = Motion::Target{orbit_centre, std::nullopt, Eigen::Vector3d::UnitY(), map.get("orbit").loc()};
   }
@@ -385,48 +403,99 @@ Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double
     motion.target->up = v->as_vec3("up");
     if (motion.target->up.norm() < 1e-12) v->fail("up must not be zero");
   }
+}
 
-  if (interp.screw) {
-    for (const ParsedKey& k : keys) {
-      if (!k.position || !k.orientation) {
-        k.item.fail(fmt::format("interpolation screw moves the whole pose: the key at t = {} needs both position and orientation", k.t_s));
-      }
+/// interpolation screw: every key has position and orientation; the screw track replaces the
+/// position track.
+void set_screw(const Map& map, const std::vector<ParsedKey>& keys,
+               const std::vector<anim::RotationKey>& rotation_keys,
+               const std::vector<anim::VectorKey>& position_keys, Motion& motion) {
+  for (const ParsedKey& k : keys) {
+    if (!k.position || !k.orientation) {
+      k.item.fail(fmt::format("interpolation screw moves the whole pose: the key at t = {} needs both position and orientation", k.t_s));
     }
-    if (keys.empty()) map.get("interpolation").fail("interpolation screw needs keyframes");
-    std::vector<anim::PoseKey> pose_keys;
-    for (std::size_t i = 0; i < keys.size(); ++i) {
-      pose_keys.push_back({keys[i].t_s, math::Pose{rotation_keys[i].value, position_keys[i].value}, keys[i].ease});
+  }
+  if (keys.empty()) map.get("interpolation").fail("interpolation screw needs keyframes");
+  std::vector<anim::PoseKey> pose_keys;
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    pose_keys.push_back({keys[i].t_s, math::Pose{rotation_keys[i].value, position_keys[i].value}, keys[i].ease});
+  }
+  motion.screw.emplace(std::move(pose_keys));
+  motion.position.reset();
+}
+
+/// The orientation track, after the checks of long_way and of componentwise interpolation
+/// between consecutive keys.
+void set_orientation_track(const std::vector<ParsedKey>& keys,
+                           const std::vector<anim::RotationKey>& rotation_keys,
+                           const std::vector<const ParsedKey*>& rotation_sources,
+                           const Interpolation& interp,
+                           const std::optional<math::EulerSequence>& euler_order, Motion& motion) {
+  using O = anim::OrientationInterpolation;
+  const bool arcs = interp.orientation == O::slerp || interp.orientation == O::squad || interp.orientation == O::nlerp;
+  for (const ParsedKey& k : keys) {
+    if (k.long_way && !arcs) k.long_way_value->fail("long_way needs an interpolation along arcs (slerp, squad or nlerp)");
+  }
+  for (std::size_t i = 1; i < rotation_keys.size(); ++i) {
+    const anim::RotationKey& a = rotation_keys[i - 1];
+    const anim::RotationKey& b = rotation_keys[i];
+    const Value& b_item = rotation_sources[i]->item;
+    // |<a|b>| = 1: the same rotation, so no longer arc exists to take.
+    if (b.long_way && std::abs(a.value.dot(b.value)) > 1.0 - 1e-12) {
+      b_item.fail(fmt::format("long_way: the key at t = {} has the same orientation as the one before; there is no longer arc", b.t_s));
     }
-    motion.screw.emplace(std::move(pose_keys));
-    motion.position.reset();
-  } else if (!rotation_keys.empty()) {
-    using O = anim::OrientationInterpolation;
-    const bool arcs = interp.orientation == O::slerp || interp.orientation == O::squad || interp.orientation == O::nlerp;
-    for (const ParsedKey& k : keys) {
-      if (k.long_way && !arcs) k.long_way_value->fail("long_way needs an interpolation along arcs (slerp, squad or nlerp)");
+    // Componentwise lerp of q and -q passes through zero: no rotation is defined midway.
+    // (coeffs() is Eigen's x, y, z, w order; the norm of the sum does not depend on it.)
+    // The chord's closest approach to zero is |a + b| / 2 for unit keys: refuse within 1e-6,
+    // the keys' own unit tolerance, as the track does.
+    if (interp.orientation == O::componentwise && (a.value.coeffs() + b.value.coeffs()).norm() / 2.0 < 1e-6) {
+      b_item.fail(fmt::format("componentwise interpolation from the key before to the key at t = {} passes through the zero quaternion (the keys are q and -q); flip the sign of one", b.t_s));
     }
-    for (std::size_t i = 1; i < rotation_keys.size(); ++i) {
-      const anim::RotationKey& a = rotation_keys[i - 1];
-      const anim::RotationKey& b = rotation_keys[i];
-      const Value& b_item = rotation_sources[i]->item;
-      // |<a|b>| = 1: the same rotation, so no longer arc exists to take.
-      if (b.long_way && std::abs(a.value.dot(b.value)) > 1.0 - 1e-12) {
-        b_item.fail(fmt::format("long_way: the key at t = {} has the same orientation as the one before; there is no longer arc", b.t_s));
-      }
-      // Componentwise lerp of q and -q passes through zero: no rotation is defined midway.
-      // (coeffs() is Eigen's x, y, z, w order; the norm of the sum does not depend on it.)
-      // The chord's closest approach to zero is |a + b| / 2 for unit keys: refuse within 1e-6,
-      // the keys' own unit tolerance, as the track does.
-      if (interp.orientation == O::componentwise && (a.value.coeffs() + b.value.coeffs()).norm() / 2.0 < 1e-6) {
-        b_item.fail(fmt::format("componentwise interpolation from the key before to the key at t = {} passes through the zero quaternion (the keys are q and -q); flip the sign of one", b.t_s));
-      }
-    }
-    motion.orientation.emplace(rotation_keys, interp.orientation, euler_order);
+  }
+  motion.orientation.emplace(rotation_keys, interp.orientation, euler_order);
+}
+
+/// The scale track of the keyframes' scales (never beside `scale:`).
+void set_scale_track(const Map& map, const std::vector<ParsedKey>& keys, const Interpolation& interp,
+                     Motion& motion) {
+  std::vector<anim::VectorKey> scale_keys;
+  for (const ParsedKey& k : keys) {
+    if (k.scale) scale_keys.push_back({k.t_s, *k.scale, k.ease});
   }
   if (!scale_keys.empty()) {
     if (map.has("scale")) map.get("scale").fail("scale is also given by keyframes; give it in one place");
     motion.scale.emplace(scale_keys, interp.scale);
   }
+}
+
+}  // namespace
+
+Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double> duration_s,
+                    std::optional<TargetName>& target_name, TrajectoryRole role) {
+  if (auto v = map.find("trajectory")) return motion_from_trajectory(map, *v, role);
+  Motion motion;
+  Interpolation interp;
+  if (auto v = map.find("interpolation")) interp = parse_interpolation(*v);
+  const std::optional<math::EulerSequence> euler_order = euler_order_of(map, interp);
+
+  std::vector<ParsedKey> keys;
+  if (auto v = map.find("keyframes")) keys = parse_keys(*v);
+  Eigen::Vector3d orbit_centre = Eigen::Vector3d::Zero();
+  const std::vector<anim::VectorKey> position_keys =
+      position_keys_of(map, keys, duration_s, interp, orbit_centre);
+  set_position_track(map, position_keys, interp, motion);
+
+  std::vector<const ParsedKey*> rotation_sources;  // the parsed key of each rotation key
+  const std::vector<anim::RotationKey> rotation_keys =
+      rotation_keys_of(map, keys, motion, rest, rotation_sources);
+  set_target(map, !rotation_keys.empty(), orbit_centre, target_name, motion);
+
+  if (interp.screw) {
+    set_screw(map, keys, rotation_keys, position_keys, motion);
+  } else if (!rotation_keys.empty()) {
+    set_orientation_track(keys, rotation_keys, rotation_sources, interp, euler_order, motion);
+  }
+  set_scale_track(map, keys, interp, motion);
   // The last key of any channel (an orbit's position keys may end after the keyframes).
   if (!keys.empty()) motion.last_key_s = keys.back().t_s;
   if (!position_keys.empty()) {
