@@ -15,6 +15,7 @@
 #include "anim/track.h"
 #include "base/error.h"
 #include "diagram/shapes.h"
+#include "image/color.h"
 #include "math/pose.h"
 #include "model/model.h"
 #include "render/draw_list.h"

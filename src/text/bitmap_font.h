@@ -4,8 +4,6 @@
 // difference images and the labels of side-by-side images. Lower-case letters are drawn as
 // upper case; any other character is drawn as '?'.
 
-#include <array>
-#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
