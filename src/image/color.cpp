@@ -5,13 +5,13 @@
 
 namespace quatcam::image {
 
-float image::srgb_to_linear(float srgb) {
+float srgb_to_linear(float srgb) {
   return srgb <= 0.04045f ? srgb / 12.92f : std::pow((srgb + 0.055f) / 1.055f, 2.4f);
 }
 
-Eigen::Vector3f image::srgb_to_linear(const Eigen::Vector3f& srgb) {
+Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb) {
   Eigen::Vector3f out;
-  for (int c = 0; c < 3; ++c) out[c] = image::srgb_to_linear(srgb[c]);
+  for (int c = 0; c < 3; ++c) out[c] = srgb_to_linear(srgb[c]);
   return out;
 }
 

@@ -13,9 +13,9 @@ using Rgb = std::array<std::uint8_t, 3>;
 
 /// sRGB value to linear light (IEC 61966-2-1): v / 12.92 for v <= 0.04045, else
 /// ((v + 0.055) / 1.055)^2.4, in float. No clamping: values outside 0…1 follow the same formula.
-float image::srgb_to_linear(float srgb);
+float srgb_to_linear(float srgb);
 /// srgb_to_linear of each channel, (r, g, b).
-Eigen::Vector3f image::srgb_to_linear(const Eigen::Vector3f& srgb);
+Eigen::Vector3f srgb_to_linear(const Eigen::Vector3f& srgb);
 
 /// Linear light to sRGB value (IEC 61966-2-1), the inverse of srgb_to_linear: 12.92 c for
 /// c <= 0.0031308, else 1.055 c^(1/2.4) - 0.055, in float. No clamping.
