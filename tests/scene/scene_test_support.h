@@ -15,10 +15,11 @@
 #include <source_location>
 #include <string>
 #include <string_view>
-#include <typeinfo>
+#include <utility>
 
 #include "base/error.h"
 #include "scene/scene.h"
+#include "support/expect_error.h"
 
 namespace Eigen {
 /// gtest printer: full precision, order spelled out, wxyz(w, x, y, z).
@@ -39,32 +40,13 @@ inline Scene parse(const std::string& text) { return parse_scene(text, kSceneFil
 
 /// Runs `f` and expects it to throw quatcam::InputError at line:column (1-based) of
 /// scene.yaml (or of `file` when given), whose message contains `substring`, and whose
-/// what() is "file:line:column: message".
+/// what() is "file:line:column: message" (quatcam::test::expect_input_error, scene.yaml default).
 template <typename F>
 void expect_input_error(F&& f, int line, int column, std::string_view substring,
                         std::string_view file = kSceneFile,
                         std::source_location where = std::source_location::current()) {
-  const testing::ScopedTrace trace(where.file_name(), static_cast<int>(where.line()),
-                                   "expect_input_error called here");
-  try {
-    f();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.loc().file, file) << e.what();
-    EXPECT_EQ(e.loc().line, line) << e.what();
-    EXPECT_EQ(e.loc().column, column) << e.what();
-    EXPECT_NE(e.message().find(substring), std::string::npos)
-        << "message '" << e.message() << "' lacks '" << substring << "'";
-    // "file:line:column: ", or "file: " where the line is not known (a file as a whole).
-    const std::string prefix = to_string(SourceLoc{std::string(file), line, column}) + ": ";
-    EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u)
-        << "what() '" << e.what() << "' does not start with '" << prefix << "'";
-    return;
-  } catch (const std::exception& e) {
-    ADD_FAILURE() << "expected quatcam::InputError, got " << typeid(e).name() << ": " << e.what();
-    return;
-  }
-  ADD_FAILURE() << "expected quatcam::InputError containing '" << substring
-                << "', nothing was thrown";
+  (void)quatcam::test::expect_input_error(
+      std::forward<F>(f), SourceLoc{std::string(file), line, column}, substring, where);
 }
 
 /// Same as expect_input_error for a scene given as text: parses it as scene.yaml.
