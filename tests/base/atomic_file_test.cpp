@@ -10,11 +10,14 @@
 #include <vector>
 
 #include "base/error.h"
+#include "support/expect_error.h"
 #include "support/scratch_dir.h"
 #include "test_paths.h"
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 namespace fs = std::filesystem;
 
@@ -134,7 +137,8 @@ TEST(AtomicFile, SecondCommitIsAPreconditionError) {
   const fs::path dir = scratch_dir();
   AtomicFile out(dir / "a.txt");
   out.commit();
-  EXPECT_THROW(out.commit(), PreconditionError);
+  expect_precondition_error([&] { (void)out.commit(); }, "AtomicFile::commit",
+                            "a.txt' was already committed");
   EXPECT_EQ(folder_entries(dir), std::vector<fs::path>{"a.txt"});
 }
 

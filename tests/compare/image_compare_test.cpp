@@ -10,12 +10,17 @@
 #include "base/error.h"
 #include "image/image.h"
 #include "image/png_io.h"
+#include "support/expect_error.h"
 #include "support/scratch_dir.h"
 #include "test_paths.h"
 #include "text/bitmap_font.h"
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_input_error;
+using quatcam::test::expect_precondition_error;
+using quatcam::test::kNoSourceLoc;
 
 namespace fs = std::filesystem;
 
@@ -262,7 +267,8 @@ TEST(Compare, MinSsimOnImagesTooSmallIsAnInputError) {
   const Image a = filled(10, 20, 1, 0);
   CompareOptions options;
   options.min_ssim = 0.9;
-  EXPECT_THROW(compare(a, a, options), InputError);
+  expect_input_error([&] { (void)compare(a, a, options); }, kNoSourceLoc,
+                     "SSIM needs images of at least 11x11 pixels, these are 10x20");
   EXPECT_FALSE(compare(a, a, {}).ssim.has_value());
 }
 
@@ -270,8 +276,10 @@ TEST(Compare, BadOptionsAreRefused) {
   const Image a = filled(2, 2, 1, 0);
   CompareOptions options;
   options.threshold = 256;
-  EXPECT_THROW(validate(options), InputError);
-  EXPECT_THROW(compare(a, a, options), PreconditionError);
+  expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
+                     "threshold 256 must be 0..255");
+  expect_precondition_error([&] { (void)compare(a, a, options); }, "compare",
+                            "threshold 256 must be 0..255");
   try {
     validate(options);
   } catch (const InputError& e) {
@@ -279,18 +287,23 @@ TEST(Compare, BadOptionsAreRefused) {
   }
   options = {};
   options.max_differing_fraction = 1.5;
-  EXPECT_THROW(validate(options), InputError);
+  expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
+                     "max differing fraction 1.5 must be in [0, 1]");
   options = {};
   options.max_differing_fraction = std::nan("");
-  EXPECT_THROW(validate(options), InputError);
+  expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
+                     "max differing fraction nan must be in [0, 1]");
   options = {};
   options.max_differing_pixels = -1;
-  EXPECT_THROW(validate(options), InputError);
+  expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
+                     "max differing pixels -1 must be >= 0");
   options = {};
   options.max_mean_delta = -0.5;
-  EXPECT_THROW(validate(options), InputError);
+  expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
+                     "max mean delta -0.5 must be in [0, 255]");
   EXPECT_NO_THROW(validate(CompareOptions{}));
-  EXPECT_THROW(compare(Image{}, a, {}), PreconditionError);
+  expect_precondition_error([&] { (void)compare(Image{}, a, {}); }, "compare",
+                            "actual image 0x0x0 is empty");
 }
 
 TEST(Compare, ToStringReadsAsOneLine) {
@@ -356,7 +369,8 @@ TEST(DiffImage, ThresholdKeepsSmallChangesGrey) {
   actual.pixels[0] = 62;
   EXPECT_TRUE(is_grey(diff_image(actual, expected, 2).pixels.data()));
   EXPECT_FALSE(is_grey(diff_image(actual, expected, 1).pixels.data()));
-  EXPECT_THROW(diff_image(actual, expected, 300), PreconditionError);
+  expect_precondition_error([&] { (void)diff_image(actual, expected, 300); }, "diff_image",
+                            "threshold 300 must be 0..255");
 }
 
 TEST(DiffImage, SizeMismatchShowsTheUnionWithOneSidedPixelsInMagenta) {
@@ -487,10 +501,14 @@ TEST(Antialiasing, IsAntialiasedNeedsAnEdgeAndAMatchBothWays) {
 TEST(Antialiasing, IsAntialiasedRefusesMismatchedImagesAndOutsidePixels) {
   const Image16 a = to_image16(edge_image(6));
   const Image16 small = to_image16(filled(4, 4, 3, 0));
-  EXPECT_THROW(is_antialiased(a, small, 0, 0, 0), PreconditionError);
-  EXPECT_THROW(is_antialiased(a, a, 12, 0, 0), PreconditionError);
-  EXPECT_THROW(is_antialiased(a, a, 0, -1, 0), PreconditionError);
-  EXPECT_THROW(is_antialiased(a, a, 0, 0, 256), PreconditionError);
+  expect_precondition_error([&] { (void)is_antialiased(a, small, 0, 0, 0); }, "is_antialiased",
+                            "images 12x12x3 and 4x4x3 differ in size or channels");
+  expect_precondition_error([&] { (void)is_antialiased(a, a, 12, 0, 0); }, "is_antialiased",
+                            "pixel (12, 0) outside 12x12");
+  expect_precondition_error([&] { (void)is_antialiased(a, a, 0, -1, 0); }, "is_antialiased",
+                            "pixel (0, -1) outside 12x12");
+  expect_precondition_error([&] { (void)is_antialiased(a, a, 0, 0, 256); }, "is_antialiased",
+                            "threshold 256 must be 0..255");
 }
 
 TEST(Antialiasing, DiffImagePaintsIgnoredPixelsBlue) {

@@ -14,9 +14,14 @@
 #include "math/rotation.h"
 #include "poses/pose_formats.h"
 #include "scene/scene_test_support.h"
+#include "support/expect_error.h"
 
 namespace quatcam::scene {
 namespace {
+
+using quatcam::test::expect_input_error;
+using quatcam::test::expect_precondition_error;
+using quatcam::test::kNoSourceLoc;
 
 using test::expect_input_error;
 using test::expect_same_rotation;
@@ -121,7 +126,8 @@ TEST(PoseCompare, QAndMinusQAreTheSameRotation) {
   const Eigen::Quaterniond half_turn = math::from_wxyz(0, 0, 1, 0);
   EXPECT_NEAR(rotation_angle_rad(Eigen::Quaterniond::Identity(), half_turn), std::numbers::pi,
               kAngleTol);
-  EXPECT_THROW(rotation_angle_rad(math::from_wxyz(2, 0, 0, 0), q), PreconditionError);
+  expect_precondition_error([&] { (void)rotation_angle_rad(math::from_wxyz(2, 0, 0, 0), q); },
+                            "rotation_angle_rad", "a = wxyz(2, 0, 0, 0) has norm 2");
 
   const std::string tum_a = "0 1 2 3 0 0 0 1\n";
   const std::string tum_b = "0 1 2 3 -0 -0 -0 -1\n";
@@ -173,13 +179,18 @@ TEST(PoseCompare, BadFilesAreInputErrorsNamingWhere) {
 TEST(PoseCompare, BadOptionsAreRefused) {
   PoseCompareOptions options;
   options.max_position_error = -1;
-  EXPECT_THROW(validate(options), InputError);
+  expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
+                     "max position error -1 must be finite and >= 0");
   options.max_position_error = NAN;
-  EXPECT_THROW(validate(options), InputError);
+  expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
+                     "max position error nan must be finite and >= 0");
   options = {};
   options.max_angle_rad = 4.0;
-  EXPECT_THROW(validate(options), InputError);
-  EXPECT_THROW(compare_camera_paths({}, {}, options), PreconditionError);
+  expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
+                     "max angle 229.1831180523293 deg must be in [0, 180]");
+  expect_precondition_error([&] { (void)compare_camera_paths({}, {}, options); },
+                            "compare_camera_paths",
+                            "max angle 229.1831180523293 deg must be in [0, 180]");
   EXPECT_TRUE(compare_camera_paths({}, {}, {}).passed);  // two empty paths agree
 }
 

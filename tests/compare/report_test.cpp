@@ -12,11 +12,15 @@
 #include "image/downscale.h"
 #include "image/image.h"
 #include "image/png_io.h"
+#include "support/expect_error.h"
 #include "support/scratch_dir.h"
 #include "test_paths.h"
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_input_error;
+using quatcam::test::expect_precondition_error;
 
 namespace fs = std::filesystem;
 
@@ -197,8 +201,10 @@ TEST(Downscale, FitsTheWidthAndKeepsTheAspect) {
 }
 
 TEST(Downscale, RefusesBadArguments) {
-  EXPECT_THROW(downscale_box(Image(), 256), PreconditionError);
-  EXPECT_THROW(downscale_box(Image(4, 4, 3), 0), PreconditionError);
+  expect_precondition_error([&] { (void)downscale_box(Image(), 256); }, "downscale_box",
+                            "image 0x0x0 is empty");
+  expect_precondition_error([&] { (void)downscale_box(Image(4, 4, 3), 0); }, "downscale_box",
+                            "max_width 0 must be at least 1");
   try {
     downscale_factor(10, 0);
     FAIL() << "no throw";
@@ -241,7 +247,8 @@ TEST(Report, UnreadableImageThrowsInputErrorAndWritesNoIndex) {
   e.expected = dir / "gone.png";
   Report report;
   report.entries = {e};
-  EXPECT_THROW(write_report(dir, report), InputError);
+  expect_input_error([&] { (void)write_report(dir, report); },
+                     SourceLoc{(dir / "gone.png").string()}, "cannot open PNG file: No such file");
   EXPECT_FALSE(fs::exists(dir / "index.html"));
 }
 

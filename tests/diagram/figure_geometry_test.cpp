@@ -19,9 +19,12 @@
 #include "math/quaternion.h"
 #include "math/rotation.h"
 #include "scene/scene_test_support.h"
+#include "support/expect_error.h"
 
 namespace quatcam::scene {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 using test::expect_same_rotation;
 
@@ -68,9 +71,12 @@ TEST(RodriguesFigure, ChangingTheAngleMovesVRotAlongTheCircle) {
 }
 
 TEST(RodriguesFigure, VAlongTheAxisIsAPreconditionError) {
-  EXPECT_THROW((void)rodrigues_figure({0, 0, 2}, {0, 0, 1}, 1.0), PreconditionError);
-  EXPECT_THROW((void)rodrigues_figure({0, 0, 0}, {1, 0, 0}, 1.0), PreconditionError);
-  EXPECT_THROW((void)rodrigues_figure({0, 0, 1}, {1, 0, 0}, std::nan("")), PreconditionError);
+  expect_precondition_error([&] { (void)rodrigues_figure({0, 0, 2}, {0, 0, 1}, 1.0); },
+                            "rodrigues_figure", "v [0, 0, 1] is parallel to the axis");
+  expect_precondition_error([&] { (void)rodrigues_figure({0, 0, 0}, {1, 0, 0}, 1.0); },
+                            "rodrigues_figure", "axis [0, 0, 0] is zero or not finite");
+  expect_precondition_error([&] { (void)rodrigues_figure({0, 0, 1}, {1, 0, 0}, std::nan("")); },
+                            "rodrigues_figure", "v or the angle is not finite");
 }
 
 TEST(ArcPoints, StartAndEndAreTheTurnedVector) {
@@ -80,7 +86,8 @@ TEST(ArcPoints, StartAndEndAreTheTurnedVector) {
   EXPECT_LE((arc.front() - Eigen::Vector3d(1, 0, 0.6)).norm(), kTol);
   EXPECT_LE((arc.back() - Eigen::Vector3d(0, 1, 0.6)).norm(), kTol);
   for (const Eigen::Vector3d& p : arc) EXPECT_NEAR((p - c).norm(), 1.0, kTol);
-  EXPECT_THROW((void)arc_points(c, u, start, 1.0, 0), PreconditionError);
+  expect_precondition_error([&] { (void)arc_points(c, u, start, 1.0, 0); }, "arc_points",
+                            "segments 0 < 1");
 }
 
 TEST(GimbalFigure, RingsComposeToTheEulerAttitude) {
@@ -152,7 +159,8 @@ TEST(SpherePath, IsTheRotatedBodyAxis) {
   const std::vector<Eigen::Vector3d> path = sphere_path(qs, Eigen::Vector3d::UnitX());
   ASSERT_EQ(path.size(), 2u);
   EXPECT_LE((path[1] - Eigen::Vector3d::UnitY()).norm(), kTol);
-  EXPECT_THROW((void)sphere_path(qs, Eigen::Vector3d(2, 0, 0)), PreconditionError);
+  expect_precondition_error([&] { (void)sphere_path(qs, Eigen::Vector3d(2, 0, 0)); }, "sphere_path",
+                            "body axis [2, 0, 0] is not unit length");
 }
 
 TEST(AxisAngleFigure, PartsAreCosAndSinOfTheHalfAngle) {
@@ -160,7 +168,8 @@ TEST(AxisAngleFigure, PartsAreCosAndSinOfTheHalfAngle) {
   EXPECT_NEAR(f.w, std::cos(50 * kDeg), kTol);
   EXPECT_LE((f.vector_part - std::sin(50 * kDeg) * Eigen::Vector3d(1, 1, 0).normalized()).norm(), kTol);
   EXPECT_NEAR(math::norm(f.q), 1.0, kTol);
-  EXPECT_THROW((void)axis_angle_figure({0, 0, 0}, 1.0), PreconditionError);
+  expect_precondition_error([&] { (void)axis_angle_figure({0, 0, 0}, 1.0); },
+                            "from_axis_angle", "axis is zero");
 }
 
 TEST(CameraCard, CornersProjectBackToTheirPixels) {
@@ -185,7 +194,8 @@ TEST(CameraCard, CornersProjectBackToTheirPixels) {
   const Eigen::Vector3d d0 = card.corners[0] - card.principal_point;
   EXPECT_GT(d0.dot(card.gl_axes[1]), 0.0);
   EXPECT_LT(d0.dot(card.gl_axes[0]), 0.0);
-  EXPECT_THROW((void)camera_card(pose, k, 640, 480, 0.0), PreconditionError);
+  expect_precondition_error([&] { (void)camera_card(pose, k, 640, 480, 0.0); }, "camera_card",
+                            "depth 0: expected positive values");
 }
 
 TEST(Figures, CardViewFramesTheWholeCardCentred) {

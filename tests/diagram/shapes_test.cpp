@@ -19,9 +19,12 @@
 #include "render/draw_list.h"
 #include "scene/scene.h"
 #include "scene/scene_test_support.h"
+#include "support/expect_error.h"
 
 namespace quatcam::scene::test {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 using Eigen::Vector3d;
 using Eigen::Vector3f;
@@ -336,7 +339,7 @@ TEST(DiagramScene, GhostOpacityFormula) {
   EXPECT_FLOAT_EQ(ghost_opacity(g, 3, 4), 0.7f);
   EXPECT_NEAR(ghost_opacity(g, 1, 4), 0.3f, 1e-6f);
   EXPECT_FLOAT_EQ(ghost_opacity(g, 0, 1), 0.7f);
-  EXPECT_THROW((void)ghost_opacity(g, 4, 4), PreconditionError);
+  expect_precondition_error([&] { (void)ghost_opacity(g, 4, 4); }, "ghost_opacity", "k 4 of n 4");
 }
 
 TEST(DiagramScene, TracePointsAreThePosesAtSamples) {

@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "base/error.h"
+#include "support/expect_error.h"
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 TEST(FigureLayout, GridOfTwoColumnsWithCaptionsAndTitle) {
   FigureStyle style;
@@ -70,8 +73,10 @@ TEST(ComposeFigure, CopiesViewsOntoTheBackgroundAndDrawsCaptions) {
     for (int x = 0; x < out.width; ++x) darkest = std::min<int>(darkest, out.row(y)[x * 3]);
   }
   EXPECT_LT(darkest, 100);
-  EXPECT_THROW((void)compose_figure(default_font(), {}, {}, style), PreconditionError);
-  EXPECT_THROW((void)compose_figure(default_font(), {red}, {"a", "b"}, style), PreconditionError);
+  expect_precondition_error([&] { (void)compose_figure(default_font(), {}, {}, style); },
+                            "layout_figure", "0 views, 0 captions");
+  expect_precondition_error([&] { (void)compose_figure(default_font(), {red}, {"a", "b"}, style); },
+                            "layout_figure", "1 views, 2 captions");
 }
 
 }  // namespace

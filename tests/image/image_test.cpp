@@ -5,9 +5,12 @@
 #include <sstream>
 
 #include "base/error.h"
+#include "support/expect_error.h"
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 TEST(Image, ConstructorZeroFillsAndSizesTheBuffer) {
   const Image image(5, 3, 4);
@@ -27,11 +30,16 @@ TEST(Image, RowsRunTopToBottomWithoutPadding) {
 }
 
 TEST(Image, BadSizesThrowPreconditionError) {
-  EXPECT_THROW(Image(0, 4, 3), PreconditionError);
-  EXPECT_THROW(Image(4, -1, 3), PreconditionError);
-  EXPECT_THROW(Image(4, 4, 0), PreconditionError);
-  EXPECT_THROW(Image(4, 4, 5), PreconditionError);
-  EXPECT_THROW(Image16(4, 4, 5), PreconditionError);
+  expect_precondition_error([&] { (void)Image(0, 4, 3); }, "Image::Image",
+                            "size 0x4 must be at least 1x1");
+  expect_precondition_error([&] { (void)Image(4, -1, 3); }, "Image::Image",
+                            "size 4x-1 must be at least 1x1");
+  expect_precondition_error([&] { (void)Image(4, 4, 0); }, "Image::Image",
+                            "channels 0 must be 1..4");
+  expect_precondition_error([&] { (void)Image(4, 4, 5); }, "Image::Image",
+                            "channels 5 must be 1..4");
+  expect_precondition_error([&] { (void)Image16(4, 4, 5); }, "Image16::Image16",
+                            "channels 5 must be 1..4");
   try {
     Image(2, 2, 7);
     FAIL() << "no exception";
@@ -42,10 +50,10 @@ TEST(Image, BadSizesThrowPreconditionError) {
 
 TEST(Image, RowOutsideTheImageThrowsPreconditionError) {
   Image image(2, 2, 1);
-  EXPECT_THROW(image.row(2), PreconditionError);
-  EXPECT_THROW(image.row(-1), PreconditionError);
+  expect_precondition_error([&] { (void)image.row(2); }, "Image::row", "row 2 outside [0, 2)");
+  expect_precondition_error([&] { (void)image.row(-1); }, "Image::row", "row -1 outside [0, 2)");
   const Image16 image16(2, 2, 1);
-  EXPECT_THROW(image16.row(2), PreconditionError);
+  expect_precondition_error([&] { (void)image16.row(2); }, "Image16::row", "row 2 outside [0, 2)");
 }
 
 TEST(Image, WideningIsExactAndNarrowingRoundsBack) {
@@ -87,7 +95,8 @@ TEST(Image, ConvertChannelsToGreyUsesRec601Luma) {
   EXPECT_EQ(convert_channels(rgba, 1).pixels, (std::vector<std::uint8_t>{124}));
   EXPECT_EQ(convert_channels(rgba, 2).pixels, (std::vector<std::uint8_t>{124, 7}));
   EXPECT_EQ(convert_channels(rgba, 3).pixels, (std::vector<std::uint8_t>{200, 100, 50}));
-  EXPECT_THROW(convert_channels(rgba, 0), PreconditionError);
+  expect_precondition_error([&] { (void)convert_channels(rgba, 0); }, "convert_channels",
+                            "channels 0 must be 1..4");
 }
 
 TEST(Image, PrintsItsSize) {

@@ -15,11 +15,14 @@
 #include "base/error.h"
 #include "compare/image_compare.h"
 #include "image/image.h"
+#include "support/expect_error.h"
 #include "support/scratch_dir.h"
 #include "test_paths.h"
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 namespace fs = std::filesystem;
 
@@ -175,16 +178,28 @@ TEST(PngIo, TextChunksReadBackInOrder) {
 TEST(PngIo, BadTextKeyIsAPreconditionErrorAndWritesNothing) {
   const fs::path dir = scratch_dir();
   const Image image = pattern8(2, 2, 3);
-  EXPECT_THROW(write_png(dir / "k.png", image, {{"", "x"}}), PreconditionError);
-  EXPECT_THROW(write_png(dir / "k.png", image, {{" lead", "x"}}), PreconditionError);
-  EXPECT_THROW(write_png(dir / "k.png", image, {{std::string(80, 'k'), "x"}}), PreconditionError);
-  EXPECT_THROW(write_png(dir / "k.png", image, {{"ok", std::string("a\0b", 3)}}), PreconditionError);
+  expect_precondition_error([&] { (void)write_png(dir / "k.png", image, {{"", "x"}}); },
+                            "write_png", "text key '' must be 1..79 printable ASCII characters");
+  expect_precondition_error([&] { (void)write_png(dir / "k.png", image, {{" lead", "x"}}); },
+                            "write_png",
+                            "text key ' lead' must be 1..79 printable ASCII characters");
+  expect_precondition_error(
+      [&] {
+        (void)write_png(dir / "k.png", image, {{std::string(80, 'k'), "x"}});
+      },
+      "write_png", "text key '" + std::string(80, 'k') + "' must be 1..79");
+  expect_precondition_error(
+      [&] {
+        (void)write_png(dir / "k.png", image, {{"ok", std::string("a\0b", 3)}});
+      },
+      "write_png", "text value for 'ok' contains NUL");
   EXPECT_TRUE(folder_entries(dir).empty());
 }
 
 TEST(PngIo, EmptyImageIsAPreconditionError) {
   const fs::path dir = scratch_dir();
-  EXPECT_THROW(write_png(dir / "e.png", Image{}), PreconditionError);
+  expect_precondition_error([&] { (void)write_png(dir / "e.png", Image{}); }, "write_png",
+                            "size 0x0 must be at least 1x1");
   EXPECT_TRUE(folder_entries(dir).empty());
 }
 

@@ -14,10 +14,13 @@
 
 #include "base/error.h"
 #include "image/image.h"
+#include "support/expect_error.h"
 #include "support/scratch_dir.h"
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 namespace fs = std::filesystem;
 
@@ -284,9 +287,14 @@ TEST(VideoWriter, MuchOutputOnStderrDoesNotDeadlock) {
 TEST(VideoWriter, FrameOfAnotherSizeIsAPreconditionError) {
   const fs::path dir = scratch_dir();
   VideoWriter writer(dir / "clip.mp4", VideoFormat::mp4, {32, 32, 3, 24.0}, find_ffmpeg());
-  EXPECT_THROW(writer.write_frame(test_frame(32, 30, 3, 0)), PreconditionError);
-  EXPECT_THROW(writer.write_frame(test_frame(32, 32, 4, 0)), PreconditionError);
-  EXPECT_THROW(writer.finish(), PreconditionError);  // no frame yet
+  expect_precondition_error([&] { (void)writer.write_frame(test_frame(32, 30, 3, 0)); },
+                            "VideoWriter::write_frame",
+                            "frame 32x30 with 3 channels; the video is 32x32 with 3");
+  expect_precondition_error([&] { (void)writer.write_frame(test_frame(32, 32, 4, 0)); },
+                            "VideoWriter::write_frame",
+                            "frame 32x32 with 4 channels; the video is 32x32 with 3");
+  expect_precondition_error([&] { (void)writer.finish(); }, "VideoWriter::finish",
+                            "no frame was written");  // no frame yet
 }
 
 TEST(VideoWriter, ArgumentsChooseTheCodecPerFormat) {

@@ -13,9 +13,12 @@
 
 #include "math/math_test_support.h"
 #include "math/rotation.h"
+#include "support/expect_error.h"
 
 namespace quatcam::math {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 using test::kSamples;
 using test::kSeed;
@@ -115,8 +118,10 @@ TEST(Slerp, PreconditionsAreChecked) {
   } catch (const PreconditionError& e) {
     EXPECT_THAT(e.what(), HasSubstr("precondition of slerp failed: a = wxyz(1.1, 0, 0, 0) has norm 1.1"));
   }
-  EXPECT_THROW(slerp(one, from_wxyz(0, 0, 0, 0), 0.5), PreconditionError);
-  EXPECT_THROW(slerp(one, one, std::nan("")), PreconditionError);
+  expect_precondition_error([&] { (void)slerp(one, from_wxyz(0, 0, 0, 0), 0.5); }, "slerp",
+                            "b = wxyz(0, 0, 0, 0) has norm 0");
+  expect_precondition_error([&] { (void)slerp(one, one, std::nan("")); }, "slerp",
+                            "t = nan is not finite");
   try {
     slerp(one, from_wxyz(-1, 0, 0, 0), 0.5, Arc::long_way);
     FAIL() << "expected PreconditionError";
@@ -141,8 +146,12 @@ TEST(Nlerp, FollowsSlerpsPathWithUnitNorm) {
     EXPECT_EQ(nlerp(a, b, 0.0).coeffs(), a.coeffs());
     EXPECT_EQ(nlerp(a, b, 1.0).coeffs(), b_near.coeffs());
   }
-  EXPECT_THROW(nlerp(Eigen::Quaterniond::Identity(), from_wxyz(-1, 0, 0, 0), 0.5, Arc::long_way),
-               PreconditionError);
+  expect_precondition_error(
+      [&] {
+        (void)nlerp(Eigen::Quaterniond::Identity(), from_wxyz(-1, 0, 0, 0), 0.5, Arc::long_way);
+      },
+      "nlerp",
+      "the weighted sum of a = wxyz(1, 0, 0, 0) and b = wxyz(-1, 0, 0, 0) is zero at t = 0.5");
 }
 
 // ---- squad ----------------------------------------------------------------------------------
@@ -223,9 +232,12 @@ TEST(Squad, SegmentAlignsSignsOfItsInputs) {
     const Eigen::Quaterniond q = squad_segment(k[0], scale(-1.0, k[1]), k[2], scale(-1.0, k[3]), t);
     worst.check(test::rotation_error(p, q), n);
   }
-  EXPECT_THROW(squad_segment(from_wxyz(2, 0, 0, 0), Eigen::Quaterniond::Identity(),
-                             Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), 0.5),
-               PreconditionError);
+  expect_precondition_error(
+      [&] {
+        (void)squad_segment(from_wxyz(2, 0, 0, 0), Eigen::Quaterniond::Identity(),
+                            Eigen::Quaterniond::Identity(), Eigen::Quaterniond::Identity(), 0.5);
+      },
+      "align_hemispheres", "unit_keys[0] = wxyz(2, 0, 0, 0) has norm 2");
 }
 
 }  // namespace

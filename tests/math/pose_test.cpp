@@ -14,9 +14,12 @@
 #include "math/interpolation.h"
 #include "math/math_test_support.h"
 #include "math/rotation.h"
+#include "support/expect_error.h"
 
 namespace quatcam::math {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 using test::kSamples;
 using test::kSeed;
@@ -87,11 +90,16 @@ TEST(Pose, IsometryAndMatrixAgreeWithTheMotion) {
 
 TEST(Pose, NonUnitRotationIsAPrecondition) {
   const Pose bad{from_wxyz(2, 0, 0, 0), Eigen::Vector3d::Zero()};
-  EXPECT_THROW(bad.isometry(), PreconditionError);
-  EXPECT_THROW(bad.inverse(), PreconditionError);
-  EXPECT_THROW(bad * Eigen::Vector3d::UnitX(), PreconditionError);
-  EXPECT_THROW(Pose{} * bad, PreconditionError);
-  EXPECT_THROW(bad * Pose{}, PreconditionError);
+  expect_precondition_error([&] { (void)bad.isometry(); }, "Pose::isometry",
+                            "rotation = wxyz(2, 0, 0, 0) has norm 2");
+  expect_precondition_error([&] { (void)bad.inverse(); }, "Pose::inverse",
+                            "rotation = wxyz(2, 0, 0, 0) has norm 2");
+  expect_precondition_error([&] { (void)(bad * Eigen::Vector3d::UnitX()); }, "Pose::operator*",
+                            "rotation = wxyz(2, 0, 0, 0) has norm 2");
+  expect_precondition_error([&] { (void)(Pose{} * bad); }, "operator*(Pose, Pose)",
+                            "b_from_c.rotation = wxyz(2, 0, 0, 0) has norm 2");
+  expect_precondition_error([&] { (void)(bad * Pose{}); }, "operator*(Pose, Pose)",
+                            "a_from_b.rotation = wxyz(2, 0, 0, 0) has norm 2");
 }
 
 // ---- dual quaternions -------------------------------------------------------------------------
@@ -227,7 +235,8 @@ TEST(Sclerp, PureTranslationIsLinear) {
   const Pose a{Eigen::Quaterniond::Identity(), {0, 0, 0}}, b{Eigen::Quaterniond::Identity(), {2, 4, -6}};
   const Pose mid = sclerp(a, b, 0.25);
   EXPECT_EQ(mid.translation, Eigen::Vector3d(0.5, 1, -1.5));  // exact: multiples of 1/4
-  EXPECT_THROW(sclerp(a, b, std::nan("")), PreconditionError);
+  expect_precondition_error([&] { (void)sclerp(a, b, std::nan("")); }, "sclerp",
+                            "t = nan is not finite");
 }
 
 }  // namespace

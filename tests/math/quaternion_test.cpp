@@ -13,9 +13,13 @@
 #include <numbers>
 
 #include "math/math_test_support.h"
+#include "support/expect_error.h"
 
 namespace quatcam::math {
 namespace {
+
+using quatcam::test::expect_input_error;
+using quatcam::test::expect_precondition_error;
 
 using test::kSamples;
 using test::kSeed;
@@ -98,10 +102,15 @@ TEST(QuaternionUnit, NormalizedWithinRejectsZeroNanAndInfinity) {
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("scene.yaml:1:2: quaternion wxyz(0, 0, 0, 0) is zero"));
   }
-  EXPECT_THROW(normalized_within(from_wxyz(std::nan(""), 0, 0, 0), kUnitTolerance, loc), InputError);
-  EXPECT_THROW(normalized_within(from_wxyz(std::numeric_limits<double>::infinity(), 0, 0, 0),
-                                 kUnitTolerance, loc),
-               InputError);
+  expect_input_error(
+      [&] { (void)normalized_within(from_wxyz(std::nan(""), 0, 0, 0), kUnitTolerance, loc); }, loc,
+      "quaternion wxyz(nan, 0, 0, 0) has a NaN or infinite part; expected a unit quaternion");
+  expect_input_error(
+      [&] {
+        (void)normalized_within(from_wxyz(std::numeric_limits<double>::infinity(), 0, 0, 0),
+                                kUnitTolerance, loc);
+      },
+      loc, "quaternion wxyz(inf, 0, 0, 0) has a NaN or infinite part; expected a unit quaternion");
 }
 
 TEST(QuaternionUnit, IsUnitUsesTheBoundAndRejectsNan) {
@@ -120,7 +129,8 @@ TEST(QuaternionUnit, RequireUnitThrowsPreconditionErrorWithFunctionValueAndNorm)
     EXPECT_THAT(e.what(), HasSubstr("precondition of slerp failed: a = wxyz(2, 0, 0, 0) has norm 2"));
     EXPECT_THAT(e.what(), HasSubstr("quaternion.cpp"));
   }
-  EXPECT_THROW(require_unit(from_wxyz(std::nan(""), 0, 0, 0), "f", "q"), PreconditionError);
+  expect_precondition_error([&] { (void)require_unit(from_wxyz(std::nan(""), 0, 0, 0), "f", "q"); },
+                            "f", "q = wxyz(nan, 0, 0, 0)");
 }
 
 TEST(QuaternionUnit, NormalizedAndInverseRejectZero) {
@@ -130,8 +140,10 @@ TEST(QuaternionUnit, NormalizedAndInverseRejectZero) {
   } catch (const PreconditionError& e) {
     EXPECT_THAT(e.what(), HasSubstr("precondition of normalized failed: q = wxyz(0, 0, 0, 0) is zero"));
   }
-  EXPECT_THROW(inverse(from_wxyz(0, 0, 0, 0)), PreconditionError);
-  EXPECT_THROW(inverse(from_wxyz(std::nan(""), 0, 0, 0)), PreconditionError);
+  expect_precondition_error([&] { (void)inverse(from_wxyz(0, 0, 0, 0)); }, "inverse",
+                            "q = wxyz(0, 0, 0, 0) is zero");
+  expect_precondition_error([&] { (void)inverse(from_wxyz(std::nan(""), 0, 0, 0)); }, "inverse",
+                            "q = wxyz(nan, 0, 0, 0) has a NaN or infinite part");
   // Far outside the range where |q|² is representable, the inverse is still right.
   const Eigen::Quaterniond tiny = from_wxyz(1e-200, 0, 0, 0);
   EXPECT_DOUBLE_EQ(inverse(tiny).w(), 1e200);
@@ -377,7 +389,8 @@ TEST(QuaternionRotation, RotateIsTheUncheckedPrimitiveAndItsCallersCheck) {
   // checks once: Pose, conversions, interpolation.
   const Eigen::Quaterniond two = from_wxyz(2, 0, 0, 0);
   EXPECT_NO_THROW(rotate(two, Eigen::Vector3d::UnitX()));
-  EXPECT_THROW(require_unit(two, "rotate", "unit_q"), PreconditionError);
+  expect_precondition_error([&] { (void)require_unit(two, "rotate", "unit_q"); }, "rotate",
+                            "unit_q = wxyz(2, 0, 0, 0) has norm 2");
 }
 
 // ---- polar form, exp, log, pow ----------------------------------------------------------------
@@ -439,7 +452,8 @@ TEST(QuaternionExpLog, KnownValuesAndEdges) {
   const Eigen::Quaterniond near_pi = normalized(from_wxyz(-1.0, 1e-12, 0, 0));
   EXPECT_NEAR(log(near_pi).x(), std::numbers::pi - 1e-12, 1e-15);
   test::expect_same_quaternion(exp(log(near_pi)), near_pi, kTol);
-  EXPECT_THROW(log(from_wxyz(0, 0, 0, 0)), PreconditionError);
+  expect_precondition_error([&] { (void)log(from_wxyz(0, 0, 0, 0)); }, "log",
+                            "q = wxyz(0, 0, 0, 0) is zero");
 }
 
 TEST(QuaternionExpLog, ExactNearZeroAndPiAngles) {
@@ -485,8 +499,10 @@ TEST(QuaternionPow, AgreesWithExpOfScaledLogAndSpecialExponents) {
   // Square root of the 180° turn −1: i (principal branch, x axis by convention); i² = −1.
   test::expect_same_quaternion(pow(from_wxyz(-1, 0, 0, 0), 0.5), from_wxyz(0, 1, 0, 0), 1e-15);
   EXPECT_EQ(pow(from_wxyz(0, 0, 0, 0), 2.0).coeffs(), Eigen::Vector4d::Zero());
-  EXPECT_THROW(pow(from_wxyz(0, 0, 0, 0), 0.0), PreconditionError);
-  EXPECT_THROW(pow(Eigen::Quaterniond::Identity(), std::nan("")), PreconditionError);
+  expect_precondition_error([&] { (void)pow(from_wxyz(0, 0, 0, 0), 0.0); }, "pow",
+                            "0^t with t = 0 <= 0 is undefined");
+  expect_precondition_error([&] { (void)pow(Eigen::Quaterniond::Identity(), std::nan("")); }, "pow",
+                            "exponent t = nan is not finite");
 }
 
 TEST(QuaternionPow, HalfPowerOfRotationHalvesTheAngle) {

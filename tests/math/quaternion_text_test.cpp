@@ -14,9 +14,12 @@
 #include "math/math_test_support.h"
 #include "math/quaternion.h"
 #include "math/rotation.h"
+#include "support/expect_error.h"
 
 namespace quatcam::math {
 namespace {
+
+using quatcam::test::expect_input_error;
 
 using ::testing::HasSubstr;
 
@@ -160,7 +163,9 @@ TEST(NumberText, ReadsDecimalsAndRejectsTheRest) {
 TEST(EulerOrderText, ReadsSciPyNames) {
   EXPECT_TRUE(parse_euler_order("ZYX").intrinsic);
   EXPECT_FALSE(parse_euler_order(" zyx ").intrinsic);
-  EXPECT_THROW(parse_euler_order("ZyX"), InputError);
+  expect_input_error(
+      [&] { (void)parse_euler_order("ZyX"); }, SourceLoc{"", 0, 1},
+      "cannot read Euler order 'ZyX': expected three of x, y, z without equal neighbours");
   try {
     parse_euler_order("XXY");
     FAIL() << "expected InputError";
@@ -174,9 +179,13 @@ TEST(MatrixText, ReadsRows) {
   expected << 1, 2, 3, 4, 5, 6, 7, 8, 9;
   EXPECT_EQ(parse_matrix3("[[1, 2, 3], [4, 5, 6], [7, 8, 9]]"), expected);
   EXPECT_EQ(parse_matrix3("[[1 2 3] [4 5 6] [7 8 9]]"), expected);
-  EXPECT_THROW(parse_matrix3("[[1, 2, 3], [4, 5, 6]]"), InputError);
-  EXPECT_THROW(parse_matrix3("[[1, 2, 3], [4, 5, 6], [7, 8]]"), InputError);
-  EXPECT_THROW(parse_matrix3("1 2 3"), InputError);
+  expect_input_error([&] { (void)parse_matrix3("[[1, 2, 3], [4, 5, 6]]"); }, SourceLoc{"", 0, 1},
+                     "cannot read matrix '[[1, 2, 3], [4, 5, 6]]': expected three rows");
+  expect_input_error(
+      [&] { (void)parse_matrix3("[[1, 2, 3], [4, 5, 6], [7, 8]]"); }, SourceLoc{"", 0, 24},
+      "cannot read matrix '[[1, 2, 3], [4, 5, 6], [7, 8]]': expected a row of three numbers");
+  expect_input_error([&] { (void)parse_matrix3("1 2 3"); }, SourceLoc{"", 0, 1},
+                     "cannot read matrix '1 2 3': expected '[' starting rows");
 }
 
 }  // namespace

@@ -15,9 +15,12 @@
 #include <vector>
 
 #include "math/math_test_support.h"
+#include "support/expect_error.h"
 
 namespace quatcam::math {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 using test::kSamples;
 using test::kSeed;
@@ -52,8 +55,11 @@ TEST(AxisAngle, ZeroOrNonFiniteAxisIsAPrecondition) {
   } catch (const PreconditionError& e) {
     EXPECT_THAT(e.what(), HasSubstr("precondition of from_axis_angle failed: axis is zero"));
   }
-  EXPECT_THROW(from_axis_angle(Eigen::Vector3d(std::nan(""), 0, 1), 1.0), PreconditionError);
-  EXPECT_THROW(from_axis_angle(Eigen::Vector3d::UnitX(), std::nan("")), PreconditionError);
+  expect_precondition_error(
+      [&] { (void)from_axis_angle(Eigen::Vector3d(std::nan(""), 0, 1), 1.0); }, "from_axis_angle",
+      "axis (nan, 0, 1) is not finite");
+  expect_precondition_error([&] { (void)from_axis_angle(Eigen::Vector3d::UnitX(), std::nan("")); },
+                            "from_axis_angle", "angle_rad is not finite");
 }
 
 TEST(AxisAngle, RoundTripsWithAngleInZeroToPi) {
@@ -106,8 +112,11 @@ TEST(Rodrigues, FormulaEqualsSandwichEqualsMatrixForm) {
     worst.check((by_formula - rodrigues_matrix(u, angle) * v).norm() / size, n);
     worst.check((rodrigues_matrix(u, angle) - to_rotation_matrix(q)).norm(), n);
   }
-  EXPECT_THROW(rodrigues_rotate(Eigen::Vector3d(0, 0, 2), 1.0, Eigen::Vector3d::UnitX()), PreconditionError);
-  EXPECT_THROW(rodrigues_matrix(Eigen::Vector3d::Zero(), 1.0), PreconditionError);
+  expect_precondition_error(
+      [&] { (void)rodrigues_rotate(Eigen::Vector3d(0, 0, 2), 1.0, Eigen::Vector3d::UnitX()); },
+      "rodrigues_rotate", "unit_axis = (0, 0, 2) is not of unit length");
+  expect_precondition_error([&] { (void)rodrigues_matrix(Eigen::Vector3d::Zero(), 1.0); },
+                            "rodrigues_matrix", "unit_axis = (0, 0, 0) is not of unit length");
 }
 
 TEST(Rodrigues, CrossMatrixIsTheCrossProduct) {
@@ -423,10 +432,17 @@ TEST(Euler, RollPitchYawAtPlusMinus90DegreesTurnRollAndYawAboutTheSameAxis) {
 
 TEST(Euler, InvalidInputsArePreconditions) {
   const EulerSequence bad{{0, 0, 1}, true};
-  EXPECT_THROW(from_euler(bad, Eigen::Vector3d::Zero()), PreconditionError);
-  EXPECT_THROW(to_euler(Eigen::Quaterniond::Identity(), bad), PreconditionError);
-  EXPECT_THROW(to_euler(from_wxyz(2, 0, 0, 0), seq("ZYX")), PreconditionError);
-  EXPECT_THROW(from_euler(seq("ZYX"), Eigen::Vector3d(std::nan(""), 0, 0)), PreconditionError);
+  expect_precondition_error(
+      [&] { (void)from_euler(bad, Eigen::Vector3d::Zero()); }, "from_euler",
+      "Euler sequence axes (0, 0, 1) are not three axes 0..2 without equal neighbours");
+  expect_precondition_error(
+      [&] { (void)to_euler(Eigen::Quaterniond::Identity(), bad); }, "to_euler",
+      "Euler sequence axes (0, 0, 1) are not three axes 0..2 without equal neighbours");
+  expect_precondition_error([&] { (void)to_euler(from_wxyz(2, 0, 0, 0), seq("ZYX")); }, "to_euler",
+                            "unit_q = wxyz(2, 0, 0, 0) has norm 2");
+  expect_precondition_error(
+      [&] { (void)from_euler(seq("ZYX"), Eigen::Vector3d(std::nan(""), 0, 0)); }, "from_euler",
+      "angles (nan, 0, 0) are not finite");
 }
 
 // ---- the IMU reading of the course -------------------------------------------------------------
@@ -504,7 +520,9 @@ TEST(AngularDistance, AccurateForNearlyEqualAndNearlyOppositeRotations) {
                                       from_axis_angle(random.unit_vector(), small));
     relative.check(std::abs(d - small) / small, n);
   }
-  EXPECT_THROW(angular_distance(from_wxyz(2, 0, 0, 0), Eigen::Quaterniond::Identity()), PreconditionError);
+  expect_precondition_error(
+      [&] { (void)angular_distance(from_wxyz(2, 0, 0, 0), Eigen::Quaterniond::Identity()); },
+      "angular_distance", "unit_a = wxyz(2, 0, 0, 0) has norm 2");
 }
 
 // ---- look-at ------------------------------------------------------------------------------------

@@ -21,10 +21,13 @@
 #include "model/node_animation.h"
 #include "scene/scene.h"
 #include "scene/scene_test_support.h"
+#include "support/expect_error.h"
 #include "test_paths.h"
 
 namespace quatcam::scene::test {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 namespace fs = std::filesystem;
 
@@ -236,7 +239,8 @@ TEST(ModelAnimation, AnimationTimeLoopsOrClamps) {
   EXPECT_DOUBLE_EQ(animation_time(a, 2.0, 1.0, true), 0.0);
   EXPECT_DOUBLE_EQ(animation_time(a, 1.5, 2.0, true), 1.0);
   EXPECT_DOUBLE_EQ(animation_time(a, -0.5, 1.0, true), 1.5);
-  EXPECT_THROW(animation_time(a, 1.0, 0.0, false), PreconditionError);
+  expect_precondition_error([&] { (void)animation_time(a, 1.0, 0.0, false); }, "animation_time",
+                            "speed must be positive and finite, got 0");
 }
 
 TEST(ModelCamera, GltfCameraFieldsComeFromTheFile) {

@@ -37,9 +37,13 @@
 #include "base/error.h"
 #include "math/quaternion.h"
 #include "scene/scene_test_support.h"
+#include "support/expect_error.h"
 
 namespace quatcam::scene {
 namespace {
+
+using quatcam::test::expect_input_error;
+using quatcam::test::kNoSourceLoc;
 
 using test::expect_near_vector;
 using test::expect_same_rotation;
@@ -650,8 +654,12 @@ TEST(PoseFormats, OrthographicCameraIsDescribedByJsonAndRefusedByPinholeFormats)
   EXPECT_TRUE(json["intrinsics"].contains("cx"));
   EXPECT_NE(json["conventions"]["intrinsics"].get<std::string>().find("height / ortho_height_m"),
             std::string::npos);
-  EXPECT_THROW(to_nerf_transforms(sequence), InputError);
-  EXPECT_THROW(to_colmap(sequence), InputError);
+  expect_input_error([&] { (void)to_nerf_transforms(sequence); }, kNoSourceLoc,
+                     "the camera is orthographic, and the nerf format describes pinhole cameras "
+                     "only; expected --format json, tum or kitti");
+  expect_input_error([&] { (void)to_colmap(sequence); }, kNoSourceLoc,
+                     "the camera is orthographic, and the colmap format describes pinhole cameras "
+                     "only; expected --format json, tum or kitti");
   EXPECT_NO_THROW(to_tum(sequence));  // poses only: the projection does not matter
 }
 }  // namespace

@@ -23,10 +23,13 @@
 #include "poses/trajectory.h"
 #include "scene/scene.h"
 #include "scene/scene_test_support.h"
+#include "support/expect_error.h"
 #include "test_paths.h"
 
 namespace quatcam::scene::test {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 namespace fs = std::filesystem;
 
@@ -310,12 +313,15 @@ TEST(Trajectory, WhatEachFormatFixes) {
   EXPECT_EQ(fixed_by_format(F::csv, "time_unit", camera), "");
   EXPECT_NE(fixed_by_format(F::csv, "quaternion_order", camera), "");
   EXPECT_NE(fixed_by_format(F::nerfstudio, "rate", camera), "");
-  EXPECT_THROW(parse_trajectory("", "p.tum", [] {
-                 TrajectoryOptions o;
-                 o.rate_hz = 1.0;  // tum gives its own times: a broken contract, not input
-                 return o;
-               }()),
-               PreconditionError);
+  expect_precondition_error(
+      [&] {
+        (void)parse_trajectory("", "p.tum", [] {
+          TrajectoryOptions o;
+          o.rate_hz = 1.0;  // tum gives its own times: a broken contract, not input
+          return o;
+        }());
+      },
+      "parse_trajectory", "tum gives each pose its own time");
 }
 
 // ---- round trips through the writers -----------------------------------------------------------

@@ -15,10 +15,15 @@
 #include "render/program.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
+#include "support/expect_error.h"
 #include "test_paths.h"
 
 namespace quatcam::render {
 namespace {
+
+using quatcam::test::expect_input_error;
+using quatcam::test::expect_precondition_error;
+using quatcam::test::kNoSourceLoc;
 
 /// One context for the whole program: OSMesa contexts are cheap but not free.
 Context& context() {
@@ -202,12 +207,23 @@ TEST(Renderer, RefusesMoreSamplesThanTheContextOffersNamingTheMaximum) {
 
 TEST(Renderer, RefusesSizesBeyondTheDocumentedLimits) {
   const ContextInfo& info = context().info();
-  EXPECT_THROW(check_render_size({0, 10, 1}, info), InputError);
-  EXPECT_THROW(check_render_size({10, -1, 1}, info), InputError);
-  EXPECT_THROW(check_render_size({kMaxImageSide + 1, 10, 1}, info), InputError);
-  EXPECT_THROW(check_render_size({10, 10, 0}, info), InputError);
+  expect_input_error([&] { (void)check_render_size({0, 10, 1}, info); },
+                     kNoSourceLoc, "image size 0x10 must be at least 1x1");
+  expect_input_error([&] { (void)check_render_size({10, -1, 1}, info); },
+                     kNoSourceLoc, "image size 10x-1 must be at least 1x1");
+  expect_input_error([&] { (void)check_render_size({kMaxImageSide + 1, 10, 1}, info); },
+                     kNoSourceLoc,
+                     "image size 16385x10 exceeds the limit of 16384 pixels per side");
+  expect_input_error([&] { (void)check_render_size({10, 10, 0}, info); },
+                     kNoSourceLoc, "samples 0 must be at least 1");
   // Within each side's limit but beyond the framebuffer budget (2^27 samples).
-  EXPECT_THROW(check_render_size({16384, 16384, 1}, info), InputError);
+  expect_input_error(
+      [&] {
+        (void)check_render_size({16384, 16384, 1}, info);
+      },
+      kNoSourceLoc,
+      "framebuffer of 16384x16384 pixels x 1 samples = 268435456 samples exceeds the limit of "
+      "134217728");
   EXPECT_NO_THROW(check_render_size({1920, 1080, 4}, info));
 }
 
@@ -217,7 +233,8 @@ TEST(Renderer, RejectsMeshWhoseArraysDisagree) {
   auto mesh = std::make_shared<Mesh>(*square(1.0f, -2.0f));
   mesh->normals.pop_back();
   list.items.push_back({mesh, Eigen::Affine3d::Identity(), Material{}});
-  EXPECT_THROW(renderer.render(list, {8, 8, 1}), PreconditionError);
+  expect_precondition_error([&] { (void)renderer.render(list, {8, 8, 1}); },
+                            "Renderer::render", "mesh 'square': 4 positions, 3 normals");
 }
 
 TEST(Program, CompileErrorNamesTheShaderFileAndTheDriversLog) {
@@ -352,7 +369,8 @@ TEST(Renderer, RejectsOpacityOutsideTheUnitInterval) {
   Renderer renderer(context());
   DrawList list = empty_scene(8, 8);
   list.items.push_back({square(1.0f, -2.0f), Eigen::Affine3d::Identity(), translucent({1, 1, 1}, 1.5f)});
-  EXPECT_THROW(renderer.render(list, {8, 8, 1}), PreconditionError);
+  expect_precondition_error([&] { (void)renderer.render(list, {8, 8, 1}); },
+                            "Renderer::render", "mesh 'square': opacity 1.5 is outside [0, 1]");
 }
 
 // ---- orthographic projection -----------------------------------------------------------------
@@ -419,7 +437,8 @@ TEST(Projection, OrthographicClipMatrixMatchesTheDocumentedPixelMapping) {
   EXPECT_NEAR((m * Eigen::Vector4d(0, 0, -0.5, 1)).z(), -1.0, 1e-12);  // near -> -1
   EXPECT_NEAR((m * Eigen::Vector4d(0, 0, -10.0, 1)).z(), 1.0, 1e-12);  // far -> 1
   camera.ortho_height_m = 0.0;
-  EXPECT_THROW(camera::clip_from_camera(camera, 100, 60), PreconditionError);
+  expect_precondition_error([&] { (void)camera::clip_from_camera(camera, 100, 60); },
+                            "clip_from_camera", "got ortho_height_m 0, near_m 0.5, far_m 10");
 }
 
 // ---- labels ---------------------------------------------------------------------------------
@@ -545,13 +564,17 @@ TEST(Renderer, LabelWithBadMarkupOrSizeIsRefused) {
   Renderer renderer(context());
   DrawList list = empty_scene(16, 16);
   list.labels.push_back(white_label({0.0, 0.0, -3.0}, "v_", 10.0f));
-  EXPECT_THROW(renderer.render(list, {16, 16, 1}), InputError);
+  expect_input_error([&] { (void)renderer.render(list, {16, 16, 1}); },
+                     kNoSourceLoc,
+                     "text 'v_': at byte 1: '_' must be followed by letters, digits or {...}");
   list.labels[0].text = "v";
   list.labels[0].size_px = 0.0f;
-  EXPECT_THROW(renderer.render(list, {16, 16, 1}), PreconditionError);
+  expect_precondition_error([&] { (void)renderer.render(list, {16, 16, 1}); },
+                            "Renderer::render", "label 'v': size_px 0 must be > 0");
   list.labels[0].size_px = 10.0f;
   list.pixel_scale = 0.0f;
-  EXPECT_THROW(renderer.render(list, {16, 16, 1}), PreconditionError);
+  expect_precondition_error([&] { (void)renderer.render(list, {16, 16, 1}); },
+                            "Renderer::render", "pixel_scale 0 must be positive");
 }
 
 // ---- scale: the same picture at a higher resolution -------------------------------------------

@@ -17,10 +17,13 @@
 #include "math/rotation.h"
 #include "model/node_animation.h"
 #include "scene/scene_test_support.h"
+#include "support/expect_error.h"
 #include "test_paths.h"
 
 namespace quatcam::scene {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 namespace fs = std::filesystem;
 
@@ -240,12 +243,15 @@ TEST(ModelScene, TurntableWithAnAnimationKeepsTheMovingModelInView) {
 TEST(ModelScene, FramingPreconditions) {
   const Eigen::AlignedBox3d box(Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1));
   camera::Intrinsics k = camera::intrinsics_from_fov_y(1.0, 64, 64);
-  EXPECT_THROW(frame_bounds(box, k, 64, 64, {}, 0), PreconditionError);
+  expect_precondition_error([&] { (void)frame_bounds(box, k, 64, 64, {}, 0); }, "frame_bounds",
+                            "for 64x64, 0 orbit frames");
   k.cx = 70.0;  // principal point right of the image
-  EXPECT_THROW(frame_bounds(box, k, 64, 64, {}), PreconditionError);
+  expect_precondition_error([&] { (void)frame_bounds(box, k, 64, 64, {}); }, "frame_bounds",
+                            "cx 70 cy 31.5 for 64x64");
   const Scene scene = scene_from_model(fs::path(quatcam::test::kTestDataDir) / "gltf" / "animated_rotations.gltf", {});
   const Model& model = *scene.models.begin()->second;
-  EXPECT_THROW(animated_bounds(model, &model.animations[0], 0), PreconditionError);
+  expect_precondition_error([&] { (void)animated_bounds(model, &model.animations[0], 0); },
+                            "animated_bounds", "samples 0; expected >= 1");
   EXPECT_EQ(animated_bounds(model, nullptr).min(), model.bounds.min());
 }
 

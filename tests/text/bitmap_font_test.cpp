@@ -1,3 +1,4 @@
+#include "support/expect_error.h"
 #include "text/bitmap_font.h"
 
 #include <gtest/gtest.h>
@@ -7,6 +8,8 @@
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_precondition_error;
 
 Rgb pixel(const Image& image, int x, int y) {
   const std::uint8_t* p = image.row(y) + x * 3;
@@ -65,9 +68,11 @@ TEST(Caption, DrawTextScalesClipsAndFoldsCase) {
 
 TEST(Caption, DrawTextRefusesNonRgbAndBadScale) {
   Image grey(4, 4, 1);
-  EXPECT_THROW(draw_text(grey, 0, 0, "A", 1, kWhite), PreconditionError);
+  expect_precondition_error([&] { (void)draw_text(grey, 0, 0, "A", 1, kWhite); }, "draw_text",
+                            "image 4x4x1 must be non-empty RGB");
   Image rgb(4, 4, 3);
-  EXPECT_THROW(draw_text(rgb, 0, 0, "A", 0, kWhite), PreconditionError);
+  expect_precondition_error([&] { (void)draw_text(rgb, 0, 0, "A", 0, kWhite); }, "draw_text",
+                            "scale 0 must be >= 1");
 }
 
 TEST(Caption, WithCaptionAddsAStripBelowAndWidensForText) {

@@ -1,3 +1,4 @@
+#include "support/expect_error.h"
 #include "text/font.h"
 
 #include <gmock/gmock.h>
@@ -13,6 +14,10 @@
 
 namespace quatcam::image {
 namespace {
+
+using quatcam::test::expect_input_error;
+using quatcam::test::expect_precondition_error;
+using quatcam::test::kNoSourceLoc;
 
 using ::testing::HasSubstr;
 
@@ -153,7 +158,8 @@ TEST(TextMeasure, BoxScalesWithSizeAndUsesTheFontsAscenderAndDescender) {
   // A subscript drops below the descender's depth: 0.2 em + 0.7 x 0.236 em = 0.365 em.
   const TextBox sub = measure_markup(font, "v_y", 20.0);
   EXPECT_NEAR(sub.descent_px, 20.0 * (kSubscriptDropEm + kScriptScale * 483.0 / 2048.0), 1e-9);
-  EXPECT_THROW(measure_markup(font, "x", 0.0), PreconditionError);
+  expect_precondition_error([&] { (void)measure_markup(font, "x", 0.0); }, "measure_markup",
+                            "size_px 0 must be positive");
 }
 
 TEST(TextDraw, GlyphPixelsLieInTheLayoutBoxAtTheOrigin) {
@@ -287,15 +293,19 @@ TEST(TextDraw, CompositesOverWithStraightAlphaAndOpacity) {
 TEST(TextDraw, RejectsOtherChannelCountsAndBadStyles) {
   const Font& font = default_font();
   Image grey(10, 10, 1);
-  EXPECT_THROW(draw_markup(grey, font, "a", 1, 8, black(8.0)), PreconditionError);
+  expect_precondition_error([&] { (void)draw_markup(grey, font, "a", 1, 8, black(8.0)); },
+                            "draw_markup", "image has 1 channels; expected 3 or 4");
   Image rgb(10, 10, 3);
   TextStyle style = black(8.0);
   style.outline_px = -1.0;
-  EXPECT_THROW(draw_markup(rgb, font, "a", 1, 8, style), PreconditionError);
+  expect_precondition_error([&] { (void)draw_markup(rgb, font, "a", 1, 8, style); }, "draw_markup",
+                            "outline_px -1 must be >= 0");
   style = black(8.0);
   style.opacity = 1.5;
-  EXPECT_THROW(draw_markup(rgb, font, "a", 1, 8, style), PreconditionError);
-  EXPECT_THROW(draw_markup(rgb, font, "a_", 1, 8, black(8.0)), InputError);
+  expect_precondition_error([&] { (void)draw_markup(rgb, font, "a", 1, 8, style); }, "draw_markup",
+                            "opacity 1.5 within [0, 1]");
+  expect_input_error([&] { (void)draw_markup(rgb, font, "a_", 1, 8, black(8.0)); }, kNoSourceLoc,
+                     "text 'a_': at byte 1: '_' must be followed by letters, digits or {...}");
 }
 
 }  // namespace
