@@ -14,7 +14,7 @@
 
 #include "base/error.h"
 
-namespace quatcam::image {
+namespace quatcam::base {
 namespace {
 
 namespace fs = std::filesystem;
@@ -108,4 +108,4 @@ std::filesystem::path prepare_output_folder(const std::string& dir) {
   return path;
 }
 
-}  // namespace quatcam::image
+}  // namespace quatcam::base

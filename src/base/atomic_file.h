@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-namespace quatcam::image {
+namespace quatcam::base {
 
 /// Writes `bytes` to `path` whole or not at all: a temporary file ".NAME.tmp-XXXXXXXXXXXXXXXX"
 /// in the same folder is written, closed, then renamed over `path` (replacing a file there).
@@ -58,4 +58,4 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-}  // namespace quatcam::image
+}  // namespace quatcam::base

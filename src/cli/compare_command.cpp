@@ -17,7 +17,7 @@
 namespace quatcam::cli {
 namespace {
 
-// What CLI11 parses into; compare::CompareOptions holds only the options given.
+// What CLI11 parses into; compare::CompareRequest holds only the options given.
 struct CompareArgs {
   std::string actual;
   std::string expected;
@@ -41,8 +41,8 @@ std::optional<T> if_given(const CLI::App& cmd, const char* name, const T& value)
   return cmd.count(name) > 0 ? std::optional<T>(value) : std::nullopt;
 }
 
-compare::CompareOptions compare_options(const CLI::App& cmd, const CompareArgs& args) {
-  compare::CompareOptions options;
+compare::CompareRequest compare_options(const CLI::App& cmd, const CompareArgs& args) {
+  compare::CompareRequest options;
   options.actual = args.actual;
   options.expected = args.expected;
   options.threshold = if_given(cmd, "--threshold", args.threshold);

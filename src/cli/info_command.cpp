@@ -17,7 +17,7 @@ struct InfoOptions {
 
 nlohmann::ordered_json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-nlohmann::ordered_json to_json(const scene::ModelInfo& info) {
+nlohmann::ordered_json to_json(const model::ModelInfo& info) {
   nlohmann::ordered_json out;
   out["file"] = info.file.string();
   out["format"] = info.format;
@@ -67,7 +67,7 @@ nlohmann::ordered_json to_json(const scene::ModelInfo& info) {
   return out;
 }
 
-void print_text(const scene::ModelInfo& info) {
+void print_text(const model::ModelInfo& info) {
   fmt::print("{}: {}\n", info.file.string(), info.format.empty() ? "model" : info.format);
   fmt::print("  nodes: {}\n", info.nodes);
   fmt::print("  meshes: {} ({} vertices, {} triangles)\n", info.meshes.size(), info.total_vertices,
@@ -123,7 +123,7 @@ void add_info_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_cod
   cmd->add_option("model", options->model_file, "Model file (any format assimp reads)")->required();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
   cmd->callback([options, &exit_code] {
-    const scene::ModelInfo info = scene::inspect_model(options->model_file);
+    const model::ModelInfo info = model::inspect_model(options->model_file);
     if (options->json) {
       fmt::print("{}\n", to_json(info).dump(2));
     } else {

@@ -28,7 +28,7 @@ struct PosesOptions {
 
 void emit(const std::optional<std::string>& output, const std::string& text) {
   if (output) {
-    image::write_file_atomic(*output, text);
+    base::write_file_atomic(*output, text);
     fmt::print("{}\n", *output);
   } else {
     fmt::print("{}", text);
@@ -45,17 +45,17 @@ int run_poses(const PosesOptions& options) {
   if (width < 1 || height < 1) throw InputError(fmt::format("image size {}x{} must be at least 1x1", width, height));
   const anim::Timeline timeline = scene::timeline(scene);
   const anim::FrameRange range = pipeline::selected_frames(options.frames, timeline.frame_count);
-  const scene::PoseSequence poses = scene::pose_sequence(scene, timeline, range, width, height);
+  const poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, width, height);
 
   if (options.format == "json") {
-    emit(options.output, scene::to_quatcam_json(poses));
+    emit(options.output, poses::to_quatcam_json(poses));
   } else if (options.format == "tum") {
-    emit(options.output, scene::to_tum(poses));
+    emit(options.output, poses::to_tum(poses));
   } else if (options.format == "kitti") {
-    const scene::KittiPoses kitti = scene::to_kitti(poses);
+    const poses::KittiPoses kitti = poses::to_kitti(poses);
     // The times file's path is printed only beside the poses file's: poses on stdout stay pure.
     if (options.times) {
-      image::write_file_atomic(*options.times, kitti.times_txt);
+      base::write_file_atomic(*options.times, kitti.times_txt);
       if (options.output) fmt::print("{}\n", *options.times);
     }
     emit(options.output, kitti.poses_txt);
@@ -63,11 +63,11 @@ int run_poses(const PosesOptions& options) {
     if (!options.output) {
       throw InputError(fmt::format("--format {} writes a folder: give it with -o DIR", options.format));
     }
-    const std::filesystem::path dir = image::prepare_output_folder(*options.output);
+    const std::filesystem::path dir = base::prepare_output_folder(*options.output);
     if (options.format == "nerf") {
-      emit((dir / "transforms.json").string(), scene::to_nerf_transforms(poses));
+      emit((dir / "transforms.json").string(), poses::to_nerf_transforms(poses));
     } else {
-      const scene::ColmapModel model = scene::to_colmap(poses);
+      const poses::ColmapModel model = poses::to_colmap(poses);
       emit((dir / "cameras.txt").string(), model.cameras_txt);
       emit((dir / "images.txt").string(), model.images_txt);
       emit((dir / "points3D.txt").string(), model.points3d_txt);

@@ -26,7 +26,7 @@ nlohmann::json or_null(const std::optional<T>& value) {
 // max_delta, mean_delta, differing_pixels, differing_fraction, psnr (null when identical),
 // ssim (null below 11x11), width, height, passed; and a few more. With a size mismatch the
 // figures are null: there are none.
-nlohmann::json to_json(const image::Comparison& c, const std::string& actual,
+nlohmann::json to_json(const compare::Comparison& c, const std::string& actual,
                        const std::string& expected) {
   const bool figures = !c.size_mismatch;
   nlohmann::json out;
@@ -52,9 +52,9 @@ nlohmann::json to_json(const image::Comparison& c, const std::string& actual,
 
 // Directory mode: {"actual", "expected", "files": [one object per file, as above, plus "name"],
 // "only_in_actual", "only_in_expected", "passed"}.
-nlohmann::json to_json(const image::DirectoryComparison& d, const CompareOptions& args) {
+nlohmann::json to_json(const compare::DirectoryComparison& d, const CompareRequest& args) {
   nlohmann::json files = nlohmann::json::array();
-  for (const image::FileComparison& f : d.files) {
+  for (const compare::FileComparison& f : d.files) {
     nlohmann::json one = to_json(f.comparison, args.actual + "/" + f.name,
                                  args.expected + "/" + f.name);
     one["name"] = f.name;
@@ -72,14 +72,14 @@ nlohmann::json to_json(const image::DirectoryComparison& d, const CompareOptions
 
 // Directory mode as text: one line per file ("PASS name: figures" / "FAIL name: figures"), one
 // per file on one side only ("ONLY IN ACTUAL name"), then the summary.
-std::string directory_text(const image::DirectoryComparison& d) {
+std::string directory_text(const compare::DirectoryComparison& d) {
   std::string text;
-  for (const image::FileComparison& f : d.files)
+  for (const compare::FileComparison& f : d.files)
     text += fmt::format("{} {}: {}\n", f.comparison.passed ? "PASS" : "FAIL", f.name,
-                        image::to_string(f.comparison));
+                        to_string(f.comparison));
   for (const std::string& name : d.only_in_actual) text += fmt::format("ONLY IN ACTUAL {}\n", name);
   for (const std::string& name : d.only_in_expected) text += fmt::format("ONLY IN EXPECTED {}\n", name);
-  text += fmt::format("{}\n", image::summary(d));
+  text += fmt::format("{}\n", summary(d));
   return text;
 }
 
@@ -88,10 +88,10 @@ double degrees(double rad) { return rad * 180.0 / std::numbers::pi; }
 // Pose mode: {"actual", "expected", "format_actual", "format_expected", "frames": [{"frame",
 // "time", "expected_time", "position_error", "angle_deg", "passed"}], "actual_count",
 // "expected_count", "max_position_error", "max_angle_deg", "passed"}.
-nlohmann::json to_json(const scene::PoseComparison& c, const scene::CameraPath& actual,
-                       const scene::CameraPath& expected, const CompareOptions& args) {
+nlohmann::json to_json(const compare::PoseComparison& c, const poses::CameraPath& actual,
+                       const poses::CameraPath& expected, const CompareRequest& args) {
   nlohmann::json frames = nlohmann::json::array();
-  for (const scene::FramePoseError& f : c.frames)
+  for (const compare::FramePoseError& f : c.frames)
     frames.push_back({{"frame", f.frame},
                       {"time", f.time_s},
                       {"expected_time", f.expected_time_s},
@@ -112,9 +112,9 @@ nlohmann::json to_json(const scene::PoseComparison& c, const scene::CameraPath& 
   return out;
 }
 
-/// The tolerances of the image modes; those not given keep image::CompareOptions' defaults.
-image::CompareOptions image_options(const CompareOptions& args) {
-  image::CompareOptions options;
+/// The tolerances of the image modes; those not given keep CompareOptions' defaults.
+CompareOptions image_options(const CompareRequest& args) {
+  CompareOptions options;
   options.threshold = args.threshold.value_or(0);
   options.max_differing_pixels = args.max_differing_pixels;
   options.max_differing_fraction = args.max_differing_fraction;
@@ -125,27 +125,27 @@ image::CompareOptions image_options(const CompareOptions& args) {
 }
 
 /// The PNG text of difference and side-by-side images.
-std::vector<image::PngText> diff_text(const CompareOptions& args) {
+std::vector<image::PngText> diff_text(const CompareRequest& args) {
   return {{"Software", "quatcam " QUATCAM_VERSION},
           {"Description", fmt::format("quatcam compare: '{}' against '{}', threshold {}",
                                       args.actual, args.expected, args.threshold.value_or(0))}};
 }
 
-image::Report empty_report(const CompareOptions& args) {
-  image::Report report;
+compare::Report empty_report(const CompareRequest& args) {
+  compare::Report report;
   report.title = fmt::format("quatcam compare {} against {}", args.actual, args.expected);
   return report;
 }
 
 /// Writes the report into args.report and returns its note.
-std::string write_report(const CompareOptions& args, const image::Report& report) {
-  image::write_report(*args.report, report);
+std::string write_report(const CompareRequest& args, const compare::Report& report) {
+  compare::write_report(*args.report, report);
   return fmt::format("wrote report {}", (std::filesystem::path(*args.report) / "index.html").string());
 }
 
 }  // namespace
 
-CompareResult run_compare(const CompareOptions& options) {
+CompareResult run_compare(const CompareRequest& options) {
   const bool actual_dir = std::filesystem::is_directory(options.actual);
   const bool expected_dir = std::filesystem::is_directory(options.expected);
   const bool images = actual_dir || expected_dir || image::is_png_file(options.actual) ||
@@ -154,7 +154,7 @@ CompareResult run_compare(const CompareOptions& options) {
   return actual_dir ? compare_folders(options) : compare_image_files(options);
 }
 
-CompareResult compare_pose_files(const CompareOptions& args) {
+CompareResult compare_pose_files(const CompareRequest& args) {
   const std::pair<const char*, bool> image_only[] = {
       {"--threshold", args.threshold.has_value()},
       {"--max-differing-pixels", args.max_differing_pixels.has_value()},
@@ -169,25 +169,25 @@ CompareResult compare_pose_files(const CompareOptions& args) {
     if (given)
       throw InputError(fmt::format("{} applies to images; '{}' and '{}' are pose files", name,
                                    args.actual, args.expected));
-  scene::PoseCompareOptions pose_options;
+  compare::PoseCompareOptions pose_options;
   pose_options.max_position_error = args.max_position_error.value_or(0.0);
   pose_options.max_angle_rad = args.max_angle_deg.value_or(0.0) * std::numbers::pi / 180.0;
-  scene::validate(pose_options);
-  const scene::CameraPath actual = scene::read_camera_path(args.actual);
-  const scene::CameraPath expected = scene::read_camera_path(args.expected);
-  const scene::PoseComparison c = scene::compare_camera_paths(actual, expected, pose_options);
+  validate(pose_options);
+  const poses::CameraPath actual = poses::read_camera_path(args.actual);
+  const poses::CameraPath expected = poses::read_camera_path(args.expected);
+  const compare::PoseComparison c = compare::compare_camera_paths(actual, expected, pose_options);
   CompareResult result;
   if (args.json) {
     result.text = fmt::format("{}\n", to_json(c, actual, expected, args).dump());
   } else {
-    for (const scene::FramePoseError& f : c.frames) result.text += fmt::format("{}\n", scene::to_string(f));
-    result.text += fmt::format("{}\n", scene::to_string(c));
+    for (const compare::FramePoseError& f : c.frames) result.text += fmt::format("{}\n", to_string(f));
+    result.text += fmt::format("{}\n", to_string(c));
   }
   result.exit_code = c.passed ? 0 : 1;
   return result;
 }
 
-void check_image_options(const CompareOptions& args) {
+void check_image_options(const CompareRequest& args) {
   if (args.max_position_error) throw InputError("--max-position-error applies to pose files, not images");
   if (args.max_angle_deg) throw InputError("--max-angle-deg applies to pose files, not images");
   const bool actual_dir = std::filesystem::is_directory(args.actual);
@@ -198,22 +198,22 @@ void check_image_options(const CompareOptions& args) {
                                  actual_dir ? args.expected : args.actual));
   // The report folder is proven writable before any comparison (an error, exit 2).
   if (args.report && args.report->empty()) throw InputError("--report needs a folder");
-  if (args.report) image::prepare_output_folder(*args.report);
+  if (args.report) base::prepare_output_folder(*args.report);
 }
 
-CompareResult compare_image_files(const CompareOptions& args) {
+CompareResult compare_image_files(const CompareRequest& args) {
   check_image_options(args);
   const std::string diff = args.diff.value_or("");
   const std::string side_by_side = args.side_by_side.value_or("");
-  const image::Comparison comparison = image::compare_files(
+  const compare::Comparison comparison = compare::compare_files(
       args.actual, args.expected, image_options(args), diff, diff_text(args), side_by_side);
   CompareResult result;
   result.text = args.json ? fmt::format("{}\n", to_json(comparison, args.actual, args.expected).dump())
-                          : fmt::format("{}\n", image::to_string(comparison));
+                          : fmt::format("{}\n", to_string(comparison));
   if (!diff.empty()) result.notes.push_back(fmt::format("wrote difference image {}", diff));
   if (!side_by_side.empty()) result.notes.push_back(fmt::format("wrote side-by-side image {}", side_by_side));
   if (args.report) {
-    image::Report report = empty_report(args);
+    compare::Report report = empty_report(args);
     report.entries.push_back({args.actual, args.actual, args.expected, comparison});
     result.notes.push_back(write_report(args, report));
   }
@@ -221,16 +221,16 @@ CompareResult compare_image_files(const CompareOptions& args) {
   return result;
 }
 
-CompareResult compare_folders(const CompareOptions& args) {
+CompareResult compare_folders(const CompareRequest& args) {
   check_image_options(args);
-  const image::DirectoryComparison d =
-      image::compare_directories(args.actual, args.expected, image_options(args),
+  const compare::DirectoryComparison d =
+      compare::compare_directories(args.actual, args.expected, image_options(args),
                                  args.diff.value_or(""), args.side_by_side.value_or(""), diff_text(args));
   CompareResult result;
   result.text = args.json ? fmt::format("{}\n", to_json(d, args).dump()) : directory_text(d);
   if (args.report) {
-    image::Report report = empty_report(args);
-    for (const image::FileComparison& f : d.files)
+    compare::Report report = empty_report(args);
+    for (const compare::FileComparison& f : d.files)
       report.entries.push_back({f.name, std::filesystem::path(args.actual) / f.name,
                                 std::filesystem::path(args.expected) / f.name, f.comparison});
     report.only_in_actual = d.only_in_actual;

@@ -13,7 +13,7 @@ namespace quatcam::compare {
 
 /// What the command line asks; an absent option was not given (which matters: an image option
 /// given for pose files, or a pose option for images, is an error).
-struct CompareOptions {
+struct CompareRequest {
   std::string actual;    ///< the image, folder or pose file under test
   std::string expected;  ///< the reference
   // Images and folders.
@@ -42,26 +42,26 @@ struct CompareResult {
 /// Chooses the mode: two folders when either is a folder, two images when either is a PNG
 /// file (by name or signature, image::is_png_file), else two pose files; and runs it.
 /// Throws as the mode's function does.
-CompareResult run_compare(const CompareOptions& options);
+CompareResult run_compare(const CompareRequest& options);
 
 /// Two pose files (quatcam json or TUM): one line per frame and a summary, or JSON.
 /// Throws InputError "OPTION applies to images; 'A' and 'B' are pose files" for an image
 /// option given, for tolerances out of range (scene::validate) and unreadable files.
-CompareResult compare_pose_files(const CompareOptions& options);
+CompareResult compare_pose_files(const CompareRequest& options);
 
 /// Two PNG images: one line of figures, or JSON; the notes name the difference, side-by-side
 /// and report files written. Throws InputError as check_image_options does, and for
 /// unreadable images.
-CompareResult compare_image_files(const CompareOptions& options);
+CompareResult compare_image_files(const CompareRequest& options);
 
 /// Two folders: a line per file present in both ("PASS name: ...", "FAIL name: ..."), per file
 /// on one side only ("ONLY IN ACTUAL name"), then a summary; or JSON. Throws as
 /// compare_image_files does.
-CompareResult compare_folders(const CompareOptions& options);
+CompareResult compare_folders(const CompareRequest& options);
 
 /// The checks of the image modes, before anything is compared or written: no pose option
 /// ("--max-angle-deg applies to pose files, not images"), both files or both folders, a
 /// non-empty --report folder proven writable (image::prepare_output_folder). Throws InputError.
-void check_image_options(const CompareOptions& options);
+void check_image_options(const CompareRequest& options);
 
 }  // namespace quatcam::compare

@@ -13,7 +13,7 @@
 
 #include "base/error.h"
 
-namespace quatcam::image {
+namespace quatcam::compare {
 namespace {
 
 // 16-bit units per 8-bit unit: v8 * 257 = v16, so 255 -> 65535.
@@ -47,9 +47,9 @@ std::string options_problem(const CompareOptions& options) {
   return {};
 }
 
-void check_image(const char* function, const char* which, const Image16& image) {
+void check_image(const char* function, const char* which, const image::Image16& image) {
   if (image.width < 1 || image.height < 1 ||
-      image.pixels.size() != detail::checked_sample_count(function, image.width, image.height,
+      image.pixels.size() != image::detail::checked_sample_count(function, image.width, image.height,
                                                           image.channels))
     throw PreconditionError(function, fmt::format("{} image {}x{}x{} is empty or inconsistent",
                                                   which, image.width, image.height,
@@ -62,7 +62,7 @@ void check_threshold(const char* function, int threshold) {
 }
 
 // First sample of pixel (x, y); the caller keeps (x, y) inside the image.
-const std::uint16_t* at(const Image16& image, int x, int y) {
+const std::uint16_t* at(const image::Image16& image, int x, int y) {
   return image.pixels.data() +
          (static_cast<std::size_t>(y) * static_cast<std::size_t>(image.width) +
           static_cast<std::size_t>(x)) *
@@ -78,7 +78,7 @@ int pixel_delta(const std::uint16_t* p, const std::uint16_t* q, std::size_t chan
 
 // True when some 8-neighbour of (x, y) in `image` differs from `value` by at most
 // (close = true) or by more than (close = false) threshold16.
-bool any_neighbour(const Image16& image, int x, int y, const std::uint16_t* value, int threshold16,
+bool any_neighbour(const image::Image16& image, int x, int y, const std::uint16_t* value, int threshold16,
                    bool close) {
   const auto channels = static_cast<std::size_t>(image.channels);
   for (int dy = -1; dy <= 1; ++dy) {
@@ -95,7 +95,7 @@ bool any_neighbour(const Image16& image, int x, int y, const std::uint16_t* valu
 }
 
 // is_antialiased without the checks, for the inner loop (compare checks once, before it).
-bool antialiased(const Image16& a, const Image16& b, int x, int y, int threshold16) {
+bool antialiased(const image::Image16& a, const image::Image16& b, int x, int y, int threshold16) {
   const std::uint16_t* pa = at(a, x, y);
   const std::uint16_t* pb = at(b, x, y);
   const bool on_edge = any_neighbour(a, x, y, pa, threshold16, false) ||
@@ -107,31 +107,31 @@ bool antialiased(const Image16& a, const Image16& b, int x, int y, int threshold
 // Both images in one channel layout: as they are when the counts agree (no copy), else RGBA.
 class CommonForm {
  public:
-  CommonForm(const Image16& actual, const Image16& expected) {
+  CommonForm(const image::Image16& actual, const image::Image16& expected) {
     if (actual.channels == expected.channels) {
       actual_ = &actual;
       expected_ = &expected;
     } else {
-      actual_rgba_ = convert_channels(actual, 4);
-      expected_rgba_ = convert_channels(expected, 4);
+      actual_rgba_ = image::convert_channels(actual, 4);
+      expected_rgba_ = image::convert_channels(expected, 4);
       actual_ = &actual_rgba_;
       expected_ = &expected_rgba_;
     }
   }
   CommonForm(const CommonForm&) = delete;
   CommonForm& operator=(const CommonForm&) = delete;
-  const Image16& actual() const { return *actual_; }
-  const Image16& expected() const { return *expected_; }
+  const image::Image16& actual() const { return *actual_; }
+  const image::Image16& expected() const { return *expected_; }
 
  private:
-  Image16 actual_rgba_;
-  Image16 expected_rgba_;
-  const Image16* actual_ = nullptr;
-  const Image16* expected_ = nullptr;
+  image::Image16 actual_rgba_;
+  image::Image16 expected_rgba_;
+  const image::Image16* actual_ = nullptr;
+  const image::Image16* expected_ = nullptr;
 };
 
 // Luma in 0..255 units (Rec. 601 for colour; grey as it is); alpha is not part of it.
-std::vector<double> luma_map(const Image16& image) {
+std::vector<double> luma_map(const image::Image16& image) {
   const std::size_t n = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
   const auto c = static_cast<std::size_t>(image.channels);
   std::vector<double> out(n);
@@ -146,7 +146,7 @@ std::vector<double> luma_map(const Image16& image) {
 // Mean SSIM over the pixels whose 11x11 window lies inside the image ("valid" filtering).
 // Streams one output row at a time: vertical weighted sums of x, y, x^2, y^2, xy for each
 // column, then the horizontal pass, so memory stays at two luma maps plus five rows.
-double mean_ssim(const Image16& a, const Image16& b) {
+double mean_ssim(const image::Image16& a, const image::Image16& b) {
   std::array<double, kSsimWindow> weight{};
   double total = 0.0;
   for (int k = -kSsimRadius; k <= kSsimRadius; ++k) {
@@ -254,7 +254,7 @@ void validate(const CompareOptions& options) {
   if (!problem.empty()) throw InputError(problem);
 }
 
-Comparison compare(const Image16& actual_in, const Image16& expected_in,
+Comparison compare(const image::Image16& actual_in, const image::Image16& expected_in,
                    const CompareOptions& options) {
   if (const std::string problem = options_problem(options); !problem.empty())
     throw PreconditionError("compare", problem);
@@ -275,8 +275,8 @@ Comparison compare(const Image16& actual_in, const Image16& expected_in,
   }
 
   const CommonForm form(actual_in, expected_in);
-  const Image16& a = form.actual();
-  const Image16& b = form.expected();
+  const image::Image16& a = form.actual();
+  const image::Image16& b = form.expected();
   c.channels = a.channels;
   if (options.min_ssim && (a.width < kSsimWindow || a.height < kSsimWindow))
     throw InputError(fmt::format("SSIM needs images of at least {0}x{0} pixels, these are {1}x{2}",
@@ -329,8 +329,8 @@ Comparison compare(const Image16& actual_in, const Image16& expected_in,
   return c;
 }
 
-Comparison compare(const Image& actual, const Image& expected, const CompareOptions& options) {
-  return compare(to_image16(actual), to_image16(expected), options);
+Comparison compare(const image::Image& actual, const image::Image& expected, const CompareOptions& options) {
+  return compare(image::to_image16(actual), image::to_image16(expected), options);
 }
 
 std::string to_string(const Comparison& c) {
@@ -355,18 +355,18 @@ std::ostream& operator<<(std::ostream& out, const Comparison& comparison) {
   return out << to_string(comparison);
 }
 
-Image diff_image(const Image16& actual_in, const Image16& expected_in, int threshold,
+image::Image diff_image(const image::Image16& actual_in, const image::Image16& expected_in, int threshold,
                  bool ignore_antialiasing) {
   check_threshold("diff_image", threshold);
   check_image("diff_image", "actual", actual_in);
   check_image("diff_image", "expected", expected_in);
   const CommonForm form(actual_in, expected_in);
-  const Image16& a = form.actual();
-  const Image16& b = form.expected();
+  const image::Image16& a = form.actual();
+  const image::Image16& b = form.expected();
   const auto channels = static_cast<std::size_t>(a.channels);
   const int threshold16 = threshold * 257;
 
-  Image out(std::max(a.width, b.width), std::max(a.height, b.height), 3);
+  image::Image out(std::max(a.width, b.width), std::max(a.height, b.height), 3);
   for (int y = 0; y < out.height; ++y) {
     std::uint8_t* dst = out.row(y);
     for (int x = 0; x < out.width; ++x, dst += 3) {
@@ -397,12 +397,12 @@ Image diff_image(const Image16& actual_in, const Image16& expected_in, int thres
   return out;
 }
 
-Image diff_image(const Image& actual, const Image& expected, int threshold,
+image::Image diff_image(const image::Image& actual, const image::Image& expected, int threshold,
                  bool ignore_antialiasing) {
-  return diff_image(to_image16(actual), to_image16(expected), threshold, ignore_antialiasing);
+  return diff_image(image::to_image16(actual), image::to_image16(expected), threshold, ignore_antialiasing);
 }
 
-bool is_antialiased(const Image16& a, const Image16& b, int x, int y, int threshold) {
+bool is_antialiased(const image::Image16& a, const image::Image16& b, int x, int y, int threshold) {
   check_threshold("is_antialiased", threshold);
   check_image("is_antialiased", "a", a);
   check_image("is_antialiased", "b", b);
@@ -448,7 +448,7 @@ void show_pixel(const std::uint16_t* p, int channels, std::uint8_t* rgb) {
   }
 }
 
-void fill(Image& image, const Rgb& colour) {
+void fill(image::Image& image, const image::Rgb& colour) {
   for (std::size_t i = 0; i < image.pixels.size(); i += 3)
     std::copy(colour.begin(), colour.end(), image.pixels.begin() + static_cast<std::ptrdiff_t>(i));
 }
@@ -457,7 +457,7 @@ constexpr int kPanelGap = 4;  // pixels of background between the panels of side
 
 }  // namespace
 
-Image side_by_side(const Image16& actual, const Image16& expected, const Image& difference,
+image::Image side_by_side(const image::Image16& actual, const image::Image16& expected, const image::Image& difference,
                    const std::vector<std::string>& caption) {
   check_image("side_by_side", "actual", actual);
   check_image("side_by_side", "expected", expected);
@@ -468,17 +468,17 @@ Image side_by_side(const Image16& actual, const Image16& expected, const Image& 
   const int panel_w = std::max({actual.width, expected.width, difference.width});
   const int panel_h = std::max({actual.height, expected.height, difference.height});
   const int width = 3 * panel_w + 2 * kPanelGap;
-  const int scale = caption_scale(width);
-  const int label_h = 2 * kCaptionMargin + kGlyphHeight * scale;
-  Image out(width, label_h + panel_h, 3);
-  fill(out, kCaptionBackground);
+  const int scale = text::caption_scale(width);
+  const int label_h = 2 * text::kCaptionMargin + text::kGlyphHeight * scale;
+  image::Image out(width, label_h + panel_h, 3);
+  fill(out, text::kCaptionBackground);
   const char* labels[] = {"EXPECTED", "ACTUAL", "DIFFERENCE"};
   for (int panel = 0; panel < 3; ++panel)
-    draw_text(out, panel * (panel_w + kPanelGap), kCaptionMargin, labels[panel], scale,
-              kCaptionText);
-  const Image16* sources[] = {&expected, &actual};
+    text::draw_text(out, panel * (panel_w + kPanelGap), text::kCaptionMargin, labels[panel], scale,
+              text::kCaptionText);
+  const image::Image16* sources[] = {&expected, &actual};
   for (int panel = 0; panel < 2; ++panel) {
-    const Image16& src = *sources[panel];
+    const image::Image16& src = *sources[panel];
     for (int y = 0; y < src.height; ++y)
       for (int x = 0; x < src.width; ++x)
         show_pixel(at(src, x, y), src.channels,
@@ -488,24 +488,24 @@ Image side_by_side(const Image16& actual, const Image16& expected, const Image& 
   for (int y = 0; y < difference.height; ++y)
     std::copy(difference.row(y), difference.row(y) + difference.row_samples(),
               out.row(label_h + y) + static_cast<std::size_t>(2 * (panel_w + kPanelGap)) * 3);
-  return with_caption(out, caption);
+  return text::with_caption(out, caption);
 }
 
 Comparison compare_files(const std::filesystem::path& actual_path,
                          const std::filesystem::path& expected_path, const CompareOptions& options,
                          const std::filesystem::path& diff_path,
-                         const std::vector<PngText>& diff_text,
+                         const std::vector<image::PngText>& diff_text,
                          const std::filesystem::path& side_by_side_path) {
   validate(options);
-  const Image16 actual = read_png16(actual_path);
-  const Image16 expected = read_png16(expected_path);
+  const image::Image16 actual = image::read_png16(actual_path);
+  const image::Image16 expected = image::read_png16(expected_path);
   const Comparison comparison = compare(actual, expected, options);
   if (diff_path.empty() && side_by_side_path.empty()) return comparison;
-  const Image diff = diff_image(actual, expected, options.threshold, options.ignore_antialiasing);
+  const image::Image diff = diff_image(actual, expected, options.threshold, options.ignore_antialiasing);
   const std::vector<std::string> caption = caption_lines(comparison);
-  if (!diff_path.empty()) write_png(diff_path, with_caption(diff, caption), diff_text);
+  if (!diff_path.empty()) image::write_png(diff_path, text::with_caption(diff, caption), diff_text);
   if (!side_by_side_path.empty())
-    write_png(side_by_side_path, side_by_side(actual, expected, diff, caption), diff_text);
+    image::write_png(side_by_side_path, side_by_side(actual, expected, diff, caption), diff_text);
   return comparison;
 }
 
@@ -553,7 +553,7 @@ DirectoryComparison compare_directories(const std::filesystem::path& actual_dir,
                                         const CompareOptions& options,
                                         const std::filesystem::path& diff_dir,
                                         const std::filesystem::path& side_by_side_dir,
-                                        const std::vector<PngText>& diff_text) {
+                                        const std::vector<image::PngText>& diff_text) {
   validate(options);
   const std::set<std::string> actual = png_names(actual_dir);
   const std::set<std::string> expected = png_names(expected_dir);
@@ -588,4 +588,4 @@ std::string summary(const DirectoryComparison& d) {
                      d.passed ? "passed" : "failed");
 }
 
-}  // namespace quatcam::image
+}  // namespace quatcam::compare

@@ -18,7 +18,7 @@
 #include "image/png_io.h"
 #include "text/bitmap_font.h"
 
-namespace quatcam::image {
+namespace quatcam::compare {
 
 /// Tolerances. A pixel "differs" when any channel differs by more than `threshold`. The
 /// comparison passes when every criterion holds: differing pixels within max_differing_pixels
@@ -46,7 +46,7 @@ struct CompareOptions {
 /// Neighbours outside the image do not exist. a and b must have the same size and channels.
 /// Throws PreconditionError for images that differ in size or channels, (x, y) outside them or
 /// a threshold outside 0..255.
-bool is_antialiased(const Image16& a, const Image16& b, int x, int y, int threshold);
+bool is_antialiased(const image::Image16& a, const image::Image16& b, int x, int y, int threshold);
 
 /// Throws InputError naming the option and its value unless threshold is 0..255,
 /// max_differing_pixels >= 0, max_differing_fraction in [0, 1], max_mean_delta in [0, 255] and
@@ -92,10 +92,10 @@ struct Comparison {
 /// the figures against `options`. Throws PreconditionError for options validate() refuses or
 /// an empty image, InputError when options.min_ssim is set and the images are too small for
 /// SSIM. A size mismatch is a result (size_mismatch, not passed), not an exception.
-Comparison compare(const Image& actual, const Image& expected, const CompareOptions& options);
+Comparison compare(const image::Image& actual, const image::Image& expected, const CompareOptions& options);
 
 /// As compare(const Image&, ...), for 16-bit images (or any mix, via to_image16).
-Comparison compare(const Image16& actual, const Image16& expected, const CompareOptions& options);
+Comparison compare(const image::Image16& actual, const image::Image16& expected, const CompareOptions& options);
 
 /// One readable line, e.g. "4x4: 1 of 16 pixels differ (6.25%) beyond threshold 0, max delta 3,
 /// mean delta 0.0625, PSNR 55.40 dB, SSIM n/a (below 11x11): failed"; PSNR reads "inf
@@ -118,11 +118,11 @@ std::ostream& operator<<(std::ostream& out, const Comparison& comparison);
 /// With ignore_antialiasing, a differing pixel that is_antialiased is painted blue
 /// (0, 128, 255) instead, so the ignored pixels can be seen.
 /// Throws PreconditionError for a threshold outside 0..255 or an empty image.
-Image diff_image(const Image& actual, const Image& expected, int threshold,
+image::Image diff_image(const image::Image& actual, const image::Image& expected, int threshold,
                  bool ignore_antialiasing = false);
 
 /// As diff_image(const Image&, ...), for 16-bit images (threshold still in 0..255 units).
-Image diff_image(const Image16& actual, const Image16& expected, int threshold,
+image::Image diff_image(const image::Image16& actual, const image::Image16& expected, int threshold,
                  bool ignore_antialiasing = false);
 
 /// The figures as short caption lines (upper case, for the built-in font of caption.h):
@@ -140,7 +140,7 @@ std::vector<std::string> caption_lines(const Comparison& comparison);
 /// shown as grey; then, when `caption` is not empty, a caption strip (with_caption).
 /// `difference` is typically diff_image(actual, expected, ...). Throws PreconditionError for an
 /// empty image or a difference image that is not RGB.
-Image side_by_side(const Image16& actual, const Image16& expected, const Image& difference,
+image::Image side_by_side(const image::Image16& actual, const image::Image16& expected, const image::Image& difference,
                    const std::vector<std::string>& caption = {});
 
 /// What `quatcam compare` does with two files: reads both with read_png16 (so 8- and 16-bit
@@ -153,7 +153,7 @@ Image side_by_side(const Image16& actual, const Image16& expected, const Image& 
 Comparison compare_files(const std::filesystem::path& actual, const std::filesystem::path& expected,
                          const CompareOptions& options,
                          const std::filesystem::path& diff_path = {},
-                         const std::vector<PngText>& diff_text = {},
+                         const std::vector<image::PngText>& diff_text = {},
                          const std::filesystem::path& side_by_side_path = {});
 
 /// One file of a directory comparison: its path relative to both folders ('/'-separated).
@@ -182,10 +182,10 @@ DirectoryComparison compare_directories(const std::filesystem::path& actual_dir,
                                         const CompareOptions& options,
                                         const std::filesystem::path& diff_dir = {},
                                         const std::filesystem::path& side_by_side_dir = {},
-                                        const std::vector<PngText>& diff_text = {});
+                                        const std::vector<image::PngText>& diff_text = {});
 
 /// One summary line: "3 compared: 2 passed, 1 failed; 1 only in actual, 0 only in expected:
 /// failed".
 std::string summary(const DirectoryComparison& comparison);
 
-}  // namespace quatcam::image
+}  // namespace quatcam::compare

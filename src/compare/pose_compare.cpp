@@ -11,7 +11,7 @@
 #include "math/rotation.h"
 #include "poses/trajectory.h"
 
-namespace quatcam::scene {
+namespace quatcam::compare {
 namespace {
 
 double rad_to_deg(double rad) { return rad * 180.0 / std::numbers::pi; }
@@ -30,7 +30,7 @@ void validate(const PoseCompareOptions& options) {
                                  rad_to_deg(options.max_angle_rad)));
 }
 
-PoseComparison compare_camera_paths(const CameraPath& actual, const CameraPath& expected,
+PoseComparison compare_camera_paths(const poses::CameraPath& actual, const poses::CameraPath& expected,
                                     const PoseCompareOptions& options) {
   try {
     validate(options);
@@ -44,8 +44,8 @@ PoseComparison compare_camera_paths(const CameraPath& actual, const CameraPath& 
   bool all = !out.count_mismatch;
   const std::size_t n = std::min(out.actual_count, out.expected_count);
   for (std::size_t i = 0; i < n; ++i) {
-    const CameraSample& a = actual.samples[i];
-    const CameraSample& b = expected.samples[i];
+    const poses::CameraSample& a = actual.samples[i];
+    const poses::CameraSample& b = expected.samples[i];
     FramePoseError f;
     f.frame = a.frame;
     f.time_s = a.time_s;
@@ -84,4 +84,4 @@ std::string to_string(const PoseComparison& c) {
                      c.passed ? "passed" : "failed");
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::compare

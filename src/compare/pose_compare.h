@@ -11,7 +11,7 @@
 #include "math/pose.h"
 #include "poses/camera_path.h"
 
-namespace quatcam::scene {
+namespace quatcam::compare {
 
 /// Tolerances: a frame passes when its position error <= max_position_error (world units,
 /// metres) and its rotation angle <= max_angle_rad. Defaults: exact (0 and 0).
@@ -56,7 +56,7 @@ struct PoseComparison {
 /// when its times agree (kPoseTimeTolerance) and both errors are within tolerance; the whole
 /// passes when every frame passes and the counts agree. Two empty paths pass.
 /// Throws PreconditionError for options validate() refuses.
-PoseComparison compare_camera_paths(const CameraPath& actual, const CameraPath& expected,
+PoseComparison compare_camera_paths(const poses::CameraPath& actual, const poses::CameraPath& expected,
                                     const PoseCompareOptions& options);
 
 /// "frame 2 (t 0.5 s): position error 0.001 m, angle 0.5 deg: failed" (times both given when
@@ -67,4 +67,4 @@ std::string to_string(const FramePoseError& frame);
 /// "poses: 4 frames in actual, 3 in expected, ...: failed".
 std::string to_string(const PoseComparison& comparison);
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::compare

@@ -10,7 +10,7 @@
 #include "image/downscale.h"
 #include "image/png_io.h"
 
-namespace quatcam::image {
+namespace quatcam::compare {
 namespace {
 
 // Inline, so index.html needs nothing beside its thumbnails. Failed rows get a red rule.
@@ -147,18 +147,18 @@ void write_report(const std::filesystem::path& dir, const Report& report) {
   const std::vector<ReportEntry> entries = report_order(report.entries);
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const ReportEntry& e = entries[i];
-    const Image16 actual = read_png16(e.actual);
-    const Image16 expected = read_png16(e.expected);
-    const Image diff = diff_image(actual, expected, e.comparison.threshold,
+    const image::Image16 actual = image::read_png16(e.actual);
+    const image::Image16 expected = image::read_png16(e.expected);
+    const image::Image diff = diff_image(actual, expected, e.comparison.threshold,
                                   e.comparison.ignore_antialiasing);
-    write_png(dir / thumbnail_name(i, Thumbnail::expected),
-              downscale_box(to_image8(expected), kThumbnailMaxWidth));
-    write_png(dir / thumbnail_name(i, Thumbnail::actual),
-              downscale_box(to_image8(actual), kThumbnailMaxWidth));
-    write_png(dir / thumbnail_name(i, Thumbnail::difference),
-              downscale_box(diff, kThumbnailMaxWidth));
+    image::write_png(dir / thumbnail_name(i, Thumbnail::expected),
+              image::downscale_box(image::to_image8(expected), kThumbnailMaxWidth));
+    image::write_png(dir / thumbnail_name(i, Thumbnail::actual),
+              image::downscale_box(image::to_image8(actual), kThumbnailMaxWidth));
+    image::write_png(dir / thumbnail_name(i, Thumbnail::difference),
+              image::downscale_box(diff, kThumbnailMaxWidth));
   }
-  write_file_atomic(dir / "index.html", report_html(report));
+  base::write_file_atomic(dir / "index.html", report_html(report));
 }
 
-}  // namespace quatcam::image
+}  // namespace quatcam::compare

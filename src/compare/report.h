@@ -15,7 +15,7 @@
 
 #include "compare/image_compare.h"
 
-namespace quatcam::image {
+namespace quatcam::compare {
 
 /// Largest width in pixels of a thumbnail (downscale_box).
 inline constexpr int kThumbnailMaxWidth = 256;
@@ -73,4 +73,4 @@ std::string report_html(const Report& report);
 /// written (naming it).
 void write_report(const std::filesystem::path& dir, const Report& report);
 
-}  // namespace quatcam::image
+}  // namespace quatcam::compare

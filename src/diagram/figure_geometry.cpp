@@ -9,7 +9,7 @@
 #include "math/interpolation.h"
 #include "math/quaternion.h"
 
-namespace quatcam::scene {
+namespace quatcam::diagram {
 namespace {
 
 bool finite(const Eigen::Vector3d& v) { return v.allFinite(); }
@@ -167,4 +167,4 @@ CameraCard camera_card(const math::Pose& world_from_camera, const camera::Intrin
   return card;
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::diagram

@@ -16,7 +16,7 @@
 #include "math/rotation.h"
 #include "render/draw_list.h"
 
-namespace quatcam::scene {
+namespace quatcam::diagram {
 
 /// Points centre + R(unit_axis, s) start for s = 0, angle_rad/segments, …, angle_rad
 /// (segments + 1 points, Rodrigues' rotation): an arc of the circle through centre + start about
@@ -117,4 +117,4 @@ struct CameraCard {
 CameraCard camera_card(const math::Pose& world_from_camera, const camera::Intrinsics& intrinsics,
                        int width, int height, double depth_m);
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::diagram

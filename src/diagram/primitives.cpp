@@ -5,12 +5,12 @@
 
 #include "diagram/detail/mesh_builder.h"
 
-namespace quatcam::scene {
+namespace quatcam::diagram {
 namespace {
 
 using Eigen::Vector3f;
 
-struct Builder : detail::MeshBuilder {
+struct Builder : diagram::detail::MeshBuilder {
   /// A flat disc at height y facing +Y (up) or -Y.
   void disc(float y, float radius, int segments, bool up) {
     const Vector3f n(0.0f, up ? 1.0f : -1.0f, 0.0f);
@@ -129,4 +129,4 @@ std::shared_ptr<const render::Mesh> make_plane() {
   return b.mesh;
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::diagram

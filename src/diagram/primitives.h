@@ -12,7 +12,7 @@
 
 #include "render/draw_list.h"
 
-namespace quatcam::scene {
+namespace quatcam::diagram {
 
 std::shared_ptr<const render::Mesh> make_cube();
 std::shared_ptr<const render::Mesh> make_sphere(int segments = 64, int rings = 32);
@@ -20,4 +20,4 @@ std::shared_ptr<const render::Mesh> make_cylinder(int segments = 64);
 std::shared_ptr<const render::Mesh> make_cone(int segments = 64);
 std::shared_ptr<const render::Mesh> make_plane();
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::diagram

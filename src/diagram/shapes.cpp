@@ -9,7 +9,7 @@
 #include "diagram/detail/mesh_builder.h"
 #include "image/color.h"
 
-namespace quatcam::scene {
+namespace quatcam::diagram {
 namespace {
 
 using Eigen::Vector3d;
@@ -27,7 +27,7 @@ Vector3d perpendicular(const Vector3d& n) {
 }
 
 /// The shared mesh builder in world-size doubles; `color` is set for triads.
-struct Builder : detail::MeshBuilder {
+struct Builder : diagram::detail::MeshBuilder {
   /// Appends a vertex at `p` with normal n/|n| (normalised in double); returns its index. Hides
   /// MeshBuilder's float vertex().
   std::uint32_t vertex(const Vector3d& p, const Vector3d& n) {
@@ -364,4 +364,4 @@ float ghost_opacity(const Ghost& ghost, std::size_t k, std::size_t n) {
   return ghost.opacity_first + (ghost.opacity_last - ghost.opacity_first) * u;
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::diagram

@@ -42,7 +42,7 @@
 #include "math/pose.h"
 #include "render/draw_list.h"
 
-namespace quatcam::scene {
+namespace quatcam::diagram {
 
 /// Segments around every tube, shaft and head (smooth at 4x resolution).
 inline constexpr int kDiagramRoundSegments = 48;
@@ -282,4 +282,4 @@ struct DiagramSource {
   }
 };
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::diagram

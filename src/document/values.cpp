@@ -8,7 +8,7 @@
 #include "math/quaternion.h"
 #include "math/rotation.h"
 
-namespace quatcam::scene::detail {
+namespace quatcam::document {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
@@ -199,4 +199,4 @@ Eigen::Vector3f parse_color(const Value& value, std::string_view what) {
   return image::srgb_to_linear(srgb);
 }
 
-}  // namespace quatcam::scene::detail
+}  // namespace quatcam::document

@@ -6,7 +6,7 @@
 
 #include "document/yaml_reader.h"
 
-namespace quatcam::scene::detail {
+namespace quatcam::document {
 
 /// Every `orientation` notation of CONVENTIONS.md: {w,x,y,z}, {wxyz: […]}, {xyzw: […]},
 /// {axis, angle_deg | angle_rad}, {euler_deg | euler_rad, order}, {look_at, up}, {matrix}.
@@ -16,4 +16,4 @@ Eigen::Quaterniond parse_orientation(const Value& value, const Eigen::Vector3d& 
 /// '#rrggbb' or [r, g, b] in 0…1, sRGB; returns LINEAR RGB.
 Eigen::Vector3f parse_color(const Value& value, std::string_view what);
 
-}  // namespace quatcam::scene::detail
+}  // namespace quatcam::document

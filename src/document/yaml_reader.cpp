@@ -10,7 +10,7 @@
 
 #include "document/yaml_reader.h"
 
-namespace quatcam::scene::detail {
+namespace quatcam::document {
 
 SourceLoc Value::loc() const {
   const YAML::Mark mark = where_ ? *where_ : node_.Mark();
@@ -199,4 +199,4 @@ Value Map::require(std::string_view key) const {
   self_.fail(fmt::format("{} needs '{}'", what_, key));
 }
 
-}  // namespace quatcam::scene::detail
+}  // namespace quatcam::document

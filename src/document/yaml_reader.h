@@ -14,7 +14,7 @@
 
 #include "base/error.h"
 
-namespace quatcam::scene::detail {
+namespace quatcam::document {
 
 /// A yaml node with the file it came from.
 class Value {
@@ -97,4 +97,4 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 /// " (did you mean 'x'?)" for a close match, else " (expected one of: a, b, c)".
 std::string suggestion(std::string_view key, std::initializer_list<std::string_view> known);
 
-}  // namespace quatcam::scene::detail
+}  // namespace quatcam::document

@@ -21,11 +21,11 @@
 #include "poses/trajectory.h"
 #include "scene/detail/diagram_elements.h"
 
-namespace quatcam::scene {
+namespace quatcam::figure {
 namespace {
 
-using detail::Map;
-using detail::Value;
+using document::Map;
+using document::Value;
 
 std::string read_text(const std::filesystem::path& file, const char* what) {
   const std::string name = file.string();
@@ -97,7 +97,7 @@ YAML::Node with_merges(const YAML::Node& node) {
 
 Figure parse_figure(const std::string& text, const std::filesystem::path& file) {
   const std::string file_name = file.string();
-  const YAML::Node root = detail::load_document(text, file_name, "malformed YAML/JSON");
+  const YAML::Node root = document::load_document(text, file_name, "malformed YAML/JSON");
   const Value doc(root, &file_name);
   if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "figure file is empty; expected a mapping with figure and views");
   const Map map(doc, "the figure file", {"figure", "views", "definitions"});
@@ -118,7 +118,7 @@ Figure parse_figure(const std::string& text, const std::filesystem::path& file) 
     if (auto v = fm.find("title_size")) figure.title_size_px = size_in(*v, "title_size", 4.0, 400.0);
     if (auto v = fm.find("background")) {
       // parse_color gives linear RGB; the layout works in sRGB bytes.
-      figure.background_srgb = image::linear_to_srgb(detail::parse_color(*v, "background"));
+      figure.background_srgb = image::linear_to_srgb(document::parse_color(*v, "background"));
     }
   }
   const Value views = map.require("views");
@@ -134,10 +134,10 @@ Figure parse_figure(const std::string& text, const std::filesystem::path& file) 
     if (scene_value.is_scalar()) {
       const std::string path = scene_value.as_string("scene");
       if (path.empty()) scene_value.fail("scene path is empty");
-      view.scene = load_scene(dir / path);
+      view.scene = scene::load_scene(dir / path);
     } else if (scene_value.is_map()) {
       // Inline: read in place, so its errors name this file's lines.
-      view.scene = detail::parse_scene_node(with_merges(scene_value.node()), file);
+      view.scene = scene::detail::parse_scene_node(with_merges(scene_value.node()), file);
     } else {
       scene_value.fail(fmt::format("scene is {}; expected a scene file's path or an inline scene (a mapping)",
                                    scene_value.describe()));
@@ -155,25 +155,25 @@ CardCamera read_card_camera(const std::filesystem::path& file, int frame) {
   CardCamera card;
   if (frame < 0) throw InputError(fmt::format("--frame {} must not be negative", frame));
   if (ext == ".yaml" || ext == ".yml") {
-    const Scene scene = load_scene(file);
-    const anim::Timeline tl = timeline(scene);
+    const scene::Scene scene = scene::load_scene(file);
+    const anim::Timeline tl = scene::timeline(scene);
     if (frame >= tl.frame_count) {
       throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the scene's {} frame(s)", frame, tl.frame_count));
     }
     const double t_s = anim::frame_time(tl, frame);
-    card.world_from_camera = poses_at(scene, t_s).world_from_camera;
+    card.world_from_camera = scene::poses_at(scene, t_s).world_from_camera;
     card.width = scene.render.width;
     card.height = scene.render.height;
-    card.intrinsics = camera_intrinsics(scene, card.width, card.height);
+    card.intrinsics = scene::camera_intrinsics(scene, card.width, card.height);
     card.source = fmt::format("{}, frame {} (t = {:g} s)", file.filename().string(), frame, t_s);
     return card;
   }
   card.intrinsics_known = false;
   card.intrinsics = camera::intrinsics_from_fov_y(45.0 * std::numbers::pi / 180.0, card.width, card.height);
   if (file.filename() == "images.txt") {
-    TrajectoryOptions options;
-    options.format = TrajectoryFormat::colmap;
-    const Trajectory t = read_trajectory(file, options);
+    poses::TrajectoryOptions options;
+    options.format = poses::TrajectoryFormat::colmap;
+    const poses::Trajectory t = poses::read_trajectory(file, options);
     if (static_cast<std::size_t>(frame) >= t.samples.size()) {
       throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the file's {} pose(s)", frame, t.samples.size()));
     }
@@ -181,11 +181,11 @@ CardCamera read_card_camera(const std::filesystem::path& file, int frame) {
     card.source = fmt::format("{} (COLMAP), image {}", file.filename().string(), frame);
     return card;
   }
-  const CameraPath path = read_camera_path(file);
+  const poses::CameraPath path = poses::read_camera_path(file);
   if (static_cast<std::size_t>(frame) >= path.samples.size()) {
     throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the file's {} pose(s)", frame, path.samples.size()));
   }
-  const CameraSample& s = path.samples[static_cast<std::size_t>(frame)];
+  const poses::CameraSample& s = path.samples[static_cast<std::size_t>(frame)];
   card.world_from_camera = s.world_from_camera;
   card.source = fmt::format("{} ({}), frame {} (t = {:g} s)", file.filename().string(), path.format, s.frame, s.time_s);
   return card;
@@ -197,7 +197,7 @@ CardView card_view(const CardCamera& camera, double depth_m, const Eigen::Vector
   const Eigen::Vector3d gl_x = math::rotate(q, Eigen::Vector3d::UnitX());
   const Eigen::Vector3d gl_y = math::rotate(q, Eigen::Vector3d::UnitY());
   const Eigen::Vector3d gl_z = math::rotate(q, Eigen::Vector3d::UnitZ());
-  const CameraCard card = camera_card(camera.world_from_camera, camera.intrinsics, camera.width, camera.height, depth_m);
+  const diagram::CameraCard card = diagram::camera_card(camera.world_from_camera, camera.intrinsics, camera.width, camera.height, depth_m);
   // What the card draws (camera_card element): the frustum's apex and corners, the OpenGL axes
   // (0.55 depth), the OpenCV ones (1.25 times longer) and the world axes (0.6 depth).
   std::vector<Eigen::Vector3d> points{card.centre};
@@ -299,7 +299,7 @@ Figure convention_card_figure(const CardCamera& camera) {
   }
   figure.title = fmt::format("Camera conventions of {}", source);
   FigureView view;
-  view.scene = detail::parse_scene_node(root, "card");
+  view.scene = scene::detail::parse_scene_node(root, "card");
   view.caption = std::string("OpenGL (glTF, quatcam): x right, y up, looks along −z.   OpenCV (COLMAP): x right, "
                              "y down, looks along +z.   Pixels (u, v): u right, v down, (0, 0) the top-left pixel.") +
                  (camera.intrinsics_known ? "" : "   The pose file holds no intrinsics: 45° vertical field of view at 640×480 assumed.");
@@ -307,4 +307,4 @@ Figure convention_card_figure(const CardCamera& camera) {
   return figure;
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::figure

@@ -20,7 +20,7 @@
 #include "render/draw_list.h"
 #include "scene/scene.h"
 
-namespace quatcam::scene {
+namespace quatcam::figure {
 
 /// Defaults of `figure:`.
 inline constexpr int kDefaultFigureColumns = 2;
@@ -31,7 +31,7 @@ inline constexpr double kDefaultTitleSizePx = 28.0;
 /// One view: a scene rendered at t = 0 (its frame 0) and its caption (text markup of
 /// text/font.h; may be empty).
 struct FigureView {
-  Scene scene;
+  scene::Scene scene;
   std::string caption;
   SourceLoc loc;  ///< where the view's entry starts
 };
@@ -95,4 +95,4 @@ CardView card_view(const CardCamera& camera, double depth_m, const Eigen::Vector
 /// of and above the camera. The view is 1024 x 768 on white.
 Figure convention_card_figure(const CardCamera& camera);
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::figure

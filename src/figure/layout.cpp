@@ -8,7 +8,7 @@
 
 #include "base/error.h"
 
-namespace quatcam::image {
+namespace quatcam::figure {
 namespace {
 
 constexpr double kLineHeightEm = 1.3;    // caption line spacing
@@ -20,7 +20,7 @@ int ceil_px(double x) { return static_cast<int>(std::ceil(x - 1e-9)); }
 
 }  // namespace
 
-std::vector<std::string> wrap_text(const Font& font, const std::string& text, double size_px, double max_width_px) {
+std::vector<std::string> wrap_text(const text::Font& font, const std::string& text, double size_px, double max_width_px) {
   std::vector<std::string> words;
   std::istringstream in(text);
   for (std::string w; in >> w;) words.push_back(w);
@@ -28,7 +28,7 @@ std::vector<std::string> wrap_text(const Font& font, const std::string& text, do
   std::string line;
   for (const std::string& w : words) {
     const std::string candidate = line.empty() ? w : line + " " + w;
-    if (!line.empty() && measure_markup(font, candidate, size_px).width_px > max_width_px) {
+    if (!line.empty() && text::measure_markup(font, candidate, size_px).width_px > max_width_px) {
       lines.push_back(line);
       line = w;
     } else {
@@ -39,7 +39,7 @@ std::vector<std::string> wrap_text(const Font& font, const std::string& text, do
   return lines;
 }
 
-FigureLayout layout_figure(const Font& font, const std::vector<std::pair<int, int>>& view_sizes,
+FigureLayout layout_figure(const text::Font& font, const std::vector<std::pair<int, int>>& view_sizes,
                            const std::vector<std::string>& captions, const FigureStyle& style) {
   if (view_sizes.empty() || view_sizes.size() != captions.size() || style.columns < 1 || style.gap_px < 0) {
     throw PreconditionError("layout_figure", fmt::format("{} views, {} captions, {} columns, gap {}", view_sizes.size(),
@@ -65,7 +65,7 @@ FigureLayout layout_figure(const Font& font, const std::vector<std::pair<int, in
   int width = 2 * margin + static_cast<int>(cols - 1) * style.gap_px;
   for (int w : col_width) width += w;
   if (!style.title.empty()) {
-    width = std::max(width, 2 * margin + ceil_px(measure_markup(font, style.title, style.title_size_px).width_px));
+    width = std::max(width, 2 * margin + ceil_px(text::measure_markup(font, style.title, style.title_size_px).width_px));
   }
   int height = 2 * margin + title_h + static_cast<int>(rows - 1) * style.gap_px;
   for (int h : row_height) height += h;
@@ -78,7 +78,7 @@ FigureLayout layout_figure(const Font& font, const std::vector<std::pair<int, in
   // The title's baseline: its strip is 1.6 em; the box (ascent 0.93 em, descent 0.24 em)
   // centred in it puts the baseline at 0.8 + 0.35 em.
   if (!style.title.empty()) {
-    const TextBox box = measure_markup(font, style.title, style.title_size_px);
+    const text::TextBox box = text::measure_markup(font, style.title, style.title_size_px);
     layout.title_baseline = margin + 0.5 * (title_h + box.ascent_px - box.descent_px);
   }
   int y = margin + title_h;
@@ -107,26 +107,26 @@ FigureLayout layout_figure(const Font& font, const std::vector<std::pair<int, in
   return layout;
 }
 
-Image compose_figure(const Font& font, const std::vector<Image>& views, const std::vector<std::string>& captions,
+image::Image compose_figure(const text::Font& font, const std::vector<image::Image>& views, const std::vector<std::string>& captions,
                      const FigureStyle& style) {
   std::vector<std::pair<int, int>> sizes;
-  for (const Image& v : views) {
+  for (const image::Image& v : views) {
     if (v.channels != 3 && v.channels != 4) {
       throw PreconditionError("compose_figure", fmt::format("a view has {} channels; expected 3 or 4", v.channels));
     }
     sizes.emplace_back(v.width, v.height);
   }
   const FigureLayout layout = layout_figure(font, sizes, captions, style);
-  Image out(layout.width, layout.height, 3);
+  image::Image out(layout.width, layout.height, 3);
   for (std::size_t i = 0; i < out.pixels.size(); i += 3) {
     out.pixels[i] = style.background[0];
     out.pixels[i + 1] = style.background[1];
     out.pixels[i + 2] = style.background[2];
   }
-  TextStyle text;
+  text::TextStyle text;
   text.color = style.text_color;
   for (std::size_t i = 0; i < views.size(); ++i) {
-    const Image& v = views[i];
+    const image::Image& v = views[i];
     const FigureLayout::Cell& cell = layout.cells[i];
     for (int y = 0; y < v.height; ++y) {
       const std::uint8_t* src = v.row(y);
@@ -145,16 +145,16 @@ Image compose_figure(const Font& font, const std::vector<Image>& views, const st
     }
     text.size_px = style.caption_size_px;
     for (std::size_t k = 0; k < cell.caption_lines.size(); ++k) {
-      const double w = measure_markup(font, cell.caption_lines[k], style.caption_size_px).width_px;
-      draw_markup(out, font, cell.caption_lines[k], std::round(cell.x + 0.5 * (cell.width - w)), cell.caption_baselines[k], text);
+      const double w = text::measure_markup(font, cell.caption_lines[k], style.caption_size_px).width_px;
+      text::draw_markup(out, font, cell.caption_lines[k], std::round(cell.x + 0.5 * (cell.width - w)), cell.caption_baselines[k], text);
     }
   }
   if (!style.title.empty()) {
     text.size_px = style.title_size_px;
-    const double w = measure_markup(font, style.title, style.title_size_px).width_px;
-    draw_markup(out, font, style.title, std::round(0.5 * (layout.width - w)), layout.title_baseline, text);
+    const double w = text::measure_markup(font, style.title, style.title_size_px).width_px;
+    text::draw_markup(out, font, style.title, std::round(0.5 * (layout.width - w)), layout.title_baseline, text);
   }
   return out;
 }
 
-}  // namespace quatcam::image
+}  // namespace quatcam::figure

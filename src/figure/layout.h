@@ -17,7 +17,7 @@
 #include "text/bitmap_font.h"  // Rgb
 #include "text/font.h"
 
-namespace quatcam::image {
+namespace quatcam::figure {
 
 struct FigureStyle {
   int columns = 2;            ///< >= 1
@@ -25,8 +25,8 @@ struct FigureStyle {
   double caption_size_px = 20.0;
   double title_size_px = 28.0;
   std::string title;          ///< empty: no title strip
-  Rgb background{255, 255, 255};
-  Rgb text_color{20, 20, 20};
+  image::Rgb background{255, 255, 255};
+  image::Rgb text_color{20, 20, 20};
 };
 
 /// Where everything goes: computed from the view sizes and the captions' widths.
@@ -45,18 +45,18 @@ struct FigureLayout {
 
 /// Greedy word wrap of markup `text` at spaces to at most max_width_px per line (a word wider
 /// than that gets a line of its own). Empty text: no lines.
-std::vector<std::string> wrap_text(const Font& font, const std::string& text, double size_px, double max_width_px);
+std::vector<std::string> wrap_text(const text::Font& font, const std::string& text, double size_px, double max_width_px);
 
 /// The layout of views of `view_sizes` (width, height each) with `captions` (one per view).
 /// Throws PreconditionError when the counts differ, there are no views, columns < 1 or
 /// gap < 0; InputError for caption or title markup that text/font.h refuses.
-FigureLayout layout_figure(const Font& font, const std::vector<std::pair<int, int>>& view_sizes,
+FigureLayout layout_figure(const text::Font& font, const std::vector<std::pair<int, int>>& view_sizes,
                            const std::vector<std::string>& captions, const FigureStyle& style);
 
 /// The composed figure, 8-bit RGB: background, views copied in (RGBA views composited over the
 /// background), captions and title drawn in text_color. Throws as layout_figure, and
 /// PreconditionError for a view of other than 3 or 4 channels.
-Image compose_figure(const Font& font, const std::vector<Image>& views, const std::vector<std::string>& captions,
+image::Image compose_figure(const text::Font& font, const std::vector<image::Image>& views, const std::vector<std::string>& captions,
                      const FigureStyle& style);
 
-}  // namespace quatcam::image
+}  // namespace quatcam::figure

@@ -175,7 +175,7 @@ void write_png_bytes(const fs::path& path, int width, int height, int channels, 
   // Whole or not at all: libpng streams into a temporary file beside `path`, renamed over it by
   // commit(); an exception on the way removes the temporary file (AtomicFile's destructor).
   // Throws Error for a path without a file name or a folder where no file can be created.
-  AtomicFile out(path);
+  base::AtomicFile out(path);
 
   PngFailure failure;
   WriteSink sink{out.file(), &failure};

@@ -223,7 +223,7 @@ VideoWriter::VideoWriter(fs::path target, VideoFormat format, const VideoSetting
                          const fs::path& ffmpeg)
     : settings_(settings) {
   check_video_settings(target, format, settings);
-  file_ = std::make_unique<AtomicFile>(std::move(target));
+  file_ = std::make_unique<base::AtomicFile>(std::move(target));
   // ffmpeg writes the temporary file by name; our own empty FILE* on it is only the guard that
   // AtomicFile removes on failure and renames on commit.
   const std::vector<std::string> args = ffmpeg_arguments(format, settings, file_->temp_path());

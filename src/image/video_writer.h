@@ -14,9 +14,11 @@
 
 #include "image/image.h"
 
-namespace quatcam::image {
-
+namespace quatcam::base {
 class AtomicFile;
+}  // namespace quatcam::base
+
+namespace quatcam::image {
 
 /// The containers and codecs quatcam writes, chosen by the file's extension.
 ///   mp4   H.264 (libx264, CRF 18, preset medium), yuv420p, BT.709 tags, "faststart" (the index
@@ -114,7 +116,7 @@ class VideoWriter {
   /// quatcam::Error describing a failed ffmpeg from its wait status and stderr.
   [[noreturn]] void throw_failure(int wait_status, const char* when);
 
-  std::unique_ptr<AtomicFile> file_;
+  std::unique_ptr<base::AtomicFile> file_;
   VideoSettings settings_;
   pid_t pid_ = -1;
   int stdin_fd_ = -1;   // write end of ffmpeg's stdin

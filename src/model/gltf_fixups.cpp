@@ -12,7 +12,7 @@
 
 #include "math/quaternion.h"
 
-namespace quatcam::scene {
+namespace quatcam::model {
 namespace {
 
 using nlohmann::json;
@@ -463,4 +463,4 @@ void apply_gltf_fixups(Model& model, const SourceLoc& loc) {
   }
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::model

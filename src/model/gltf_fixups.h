@@ -14,7 +14,7 @@
 #include "base/error.h"
 #include "model/model.h"
 
-namespace quatcam::scene {
+namespace quatcam::model {
 
 /// Whether `file` is a glTF 2 file by its extension (.gltf or .glb, any case).
 bool is_gltf_file(const std::filesystem::path& file);
@@ -37,4 +37,4 @@ void apply_gltf_fixups(Model& model, const SourceLoc& loc);
 /// files; a key farther off than 1e-3 is an InputError.
 inline constexpr double kModelUnitTolerance = 1e-3;
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::model

@@ -17,7 +17,7 @@
 #include "math/rotation.h"
 #include "model/gltf_fixups.h"
 
-namespace quatcam::scene {
+namespace quatcam::model {
 namespace {
 
 Eigen::Affine3d to_eigen(const aiMatrix4x4& m) {
@@ -515,4 +515,4 @@ ModelInfo inspect_model(const std::filesystem::path& file) {
   return info;
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::model

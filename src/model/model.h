@@ -15,7 +15,7 @@
 #include "base/error.h"
 #include "render/draw_list.h"
 
-namespace quatcam::scene {
+namespace quatcam::model {
 
 /// One mesh of a model placed by its node: model_from_mesh is the product of the node
 /// transforms from the root down, at rest (no animation; see model/node_animation.h).
@@ -166,4 +166,4 @@ ModelInfo inspect_model(const std::filesystem::path& file);
 /// Throws InputError as load_model does.
 std::shared_ptr<const Model> load_model_structure(const std::filesystem::path& file);
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::model

@@ -7,7 +7,7 @@
 
 #include "anim/key_channel.h"
 
-namespace quatcam::scene {
+namespace quatcam::model {
 namespace {
 
 Eigen::Affine3d trs(const Eigen::Vector3d& t, const Eigen::Quaterniond& r, const Eigen::Vector3d& s) {
@@ -70,4 +70,4 @@ Eigen::Affine3d camera_transform(const Model& model, std::size_t index, const st
   return model_from_node.at(camera.node) * camera.node_from_camera;
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::model

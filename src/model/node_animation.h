@@ -9,7 +9,7 @@
 
 #include "model/model.h"
 
-namespace quatcam::scene {
+namespace quatcam::model {
 
 /// The animation time a = speed t for scene time t_s. With loop, a wraps into [0, duration):
 /// a - duration floor(a / duration); without, a is clamped to [0, duration]. A zero-length
@@ -32,4 +32,4 @@ std::vector<Eigen::Affine3d> part_transforms(const Model& model, const std::vect
 /// Throws PreconditionError for an index out of range.
 Eigen::Affine3d camera_transform(const Model& model, std::size_t index, const std::vector<Eigen::Affine3d>& model_from_node);
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::model

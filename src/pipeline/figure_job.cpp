@@ -29,8 +29,8 @@ image::Rgb to_rgb8(const Eigen::Vector3f& srgb) {
 }
 
 /// The grid style of `figure`, its pixel sizes times `scale`.
-image::FigureStyle figure_style(const scene::Figure& figure, double scale) {
-  image::FigureStyle style;
+figure::FigureStyle figure_style(const figure::Figure& figure, double scale) {
+  figure::FigureStyle style;
   style.columns = figure.columns;
   style.gap_px = static_cast<int>(std::lround(figure.gap_px * scale));
   style.caption_size_px = figure.caption_size_px * scale;
@@ -48,15 +48,15 @@ std::filesystem::path run_figure_job(const FigureJobOptions& options) {
   }
   const SizeOverrides overrides{std::nullopt, std::nullopt, options.samples, options.scale};
   check_overrides(overrides);
-  scene::Figure figure = options.figure_file ? scene::load_figure(*options.figure_file)
-                                             : scene::convention_card_figure(scene::read_card_camera(*options.card_file, options.frame));
+  figure::Figure figure = options.figure_file ? figure::load_figure(*options.figure_file)
+                                             : figure::convention_card_figure(figure::read_card_camera(*options.card_file, options.frame));
   render::Context context;
   const render::ContextInfo& gl = context.info();
   if (options.verbose) fmt::print(stderr, "quatcam: GL_RENDERER {}\n", gl.gl_renderer);
   render::Renderer renderer(context);
   std::vector<image::Image> views;
   std::vector<std::string> captions;
-  for (scene::FigureView& view : figure.views) {
+  for (figure::FigureView& view : figure.views) {
     scene::Scene& s = view.scene;
     const OutputSize out = effective_size(s.render, overrides);
     s.render.scale = out.scale;
@@ -67,7 +67,7 @@ std::filesystem::path run_figure_job(const FigureJobOptions& options) {
     captions.push_back(view.caption);
   }
   const double scale = options.scale ? *options.scale : 1.0;
-  const image::Image composed = image::compose_figure(image::default_font(), views, captions, figure_style(figure, scale));
+  const image::Image composed = figure::compose_figure(text::default_font(), views, captions, figure_style(figure, scale));
   const std::filesystem::path output = options.output;
   image::write_png(output, composed,
                    {{"Software", "quatcam " QUATCAM_VERSION}, {"Source", gl.gl_renderer},

@@ -63,7 +63,7 @@ std::string format_g17(double v) { return fmt::format("{:.17g}", v); }
 
 /// The PNG text of a frame: its provenance and the exact camera pose.
 std::vector<image::PngText> frame_text(const scene::Scene& scene, const render::ContextInfo& gl,
-                                       const scene::FramePose& frame) {
+                                       const poses::FramePose& frame) {
   const Eigen::Vector3d& p = frame.world_from_camera.translation;
   const Eigen::Quaterniond& q = frame.world_from_camera.rotation;
   // Only what is the same on every run of the same scene: no dates, no absolute paths.
@@ -105,7 +105,7 @@ std::optional<VideoPlan> plan_video(const RenderJobOptions& options, const scene
 /// Starts ffmpeg for the video into `video`; frames are piped to it as they are rendered.
 void open_video(const std::filesystem::path& video_file, const VideoPlan& plan, bool verbose,
                 std::optional<image::VideoWriter>& video) {
-  image::prepare_output_folder(video_file.has_parent_path() ? video_file.parent_path().string() : ".");
+  base::prepare_output_folder(video_file.has_parent_path() ? video_file.parent_path().string() : ".");
   video.emplace(video_file, plan.format, plan.settings, plan.ffmpeg);
   if (verbose) {
     std::string command = plan.ffmpeg.string();
@@ -141,7 +141,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   // The one pose pass, before any file exists: a path that runs into its look-at target fails
   // here. Its poses are drawn below and recorded in poses.json.
   const std::vector<scene::FramePoses> frame_poses = scene::frame_poses(scene, timeline, range);
-  const scene::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
+  const poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
 
   render::Context context;
@@ -153,14 +153,14 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   check_samples(size.samples, options.samples.has_value(), scene.render, gl.max_samples, gl.gl_renderer);
   render::check_render_size(size, gl);
 
-  const std::filesystem::path out_dir = image::prepare_output_folder(options.output_dir);
+  const std::filesystem::path out_dir = base::prepare_output_folder(options.output_dir);
   std::optional<image::VideoWriter> video;
   if (video_plan) open_video(*options.video, *video_plan, options.verbose, video);
   render::Renderer renderer(context);
   const int total = static_cast<int>(poses.frames.size());
   for (int i = 0; i < total; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const scene::FramePose& frame = poses.frames[k];
+    const poses::FramePose& frame = poses.frames[k];
     const image::Image pixels = renderer.render(scene::build_draw_list(scene, frame_poses[k], size.width, size.height), size);
     if (!options.no_frames) {
       const std::filesystem::path file = out_dir / frame.file;
@@ -175,7 +175,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
     wrote(video->target());
   }
   const std::filesystem::path poses_file = out_dir / "poses.json";
-  image::write_file_atomic(poses_file, scene::to_quatcam_json(poses));
+  base::write_file_atomic(poses_file, poses::to_quatcam_json(poses));
   wrote(poses_file);
   if (options.progress) fmt::print(stderr, "\n");
   if (options.verbose) {

@@ -12,7 +12,7 @@
 #include "math/quaternion.h"
 #include "poses/trajectory.h"
 
-namespace quatcam::scene {
+namespace quatcam::poses {
 namespace {
 
 using Json = nlohmann::json;
@@ -109,4 +109,4 @@ CameraPath read_camera_path(const std::filesystem::path& path) {
   return parse_camera_path(text.str(), path.string());
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::poses

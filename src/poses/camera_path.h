@@ -14,7 +14,7 @@
 
 #include "math/pose.h"
 
-namespace quatcam::scene {
+namespace quatcam::poses {
 
 /// One camera pose read back: frame index (json "frame"; TUM: the line's position among the
 /// pose lines, from 0), time in seconds, world_from_camera (OpenGL camera frame) and the line
@@ -48,4 +48,4 @@ CameraPath parse_camera_path(std::string_view text, const std::string& file);
 /// be read, and as parse_camera_path.
 CameraPath read_camera_path(const std::filesystem::path& path);
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::poses

@@ -15,7 +15,7 @@
 #include "math/quaternion.h"
 #include "math/rotation.h"
 
-namespace quatcam::scene {
+namespace quatcam::poses {
 namespace {
 
 using Json = nlohmann::ordered_json;  // keys stay in the order written, as documented
@@ -393,4 +393,4 @@ ColmapModel to_colmap(const PoseSequence& sequence) {
   return model;
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::poses

@@ -36,7 +36,7 @@
 #include "camera/camera.h"
 #include "math/pose.h"
 
-namespace quatcam::scene {
+namespace quatcam::poses {
 
 /// Pose of one object in one frame (world frame): world_from_object maps object coordinates to
 /// world (an object's orientation is object-to-world), scale is applied first, in the object's
@@ -145,4 +145,4 @@ struct ColmapModel {
 };
 ColmapModel to_colmap(const PoseSequence& sequence);
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::poses

@@ -16,7 +16,7 @@
 #include "math/quaternion.h"
 #include "math/rotation.h"
 
-namespace quatcam::scene {
+namespace quatcam::poses {
 namespace {
 
 /// A pose as the file holds it (its direction, its camera axes), its time in seconds of the
@@ -326,34 +326,34 @@ std::vector<RawSample> read_colmap(std::string_view text, const std::string& fil
 // ---- nerfstudio -------------------------------------------------------------------------------
 
 std::vector<RawSample> read_nerfstudio(std::string_view text, const std::string& file) {
-  const YAML::Node doc = detail::load_document(std::string(text), file, "not valid JSON");
-  const detail::Value root(doc, &file);
+  const YAML::Node doc = document::load_document(std::string(text), file, "not valid JSON");
+  const document::Value root(doc, &file);
   if (!root.is_map()) root.fail("a nerfstudio camera path is a JSON object with \"camera_path\"");
-  auto member = [&](const detail::Value& object, const char* key) {
+  auto member = [&](const document::Value& object, const char* key) {
     const YAML::Node node = object.node()[key];
     if (!node.IsDefined() || node.IsNull())
       object.fail(fmt::format("the camera path lacks \"{}\"", key));
-    return detail::Value(node, &file);
+    return document::Value(node, &file);
   };
   for (const char* key : {"render_width", "render_height"}) {
-    const detail::Value v = member(root, key);
+    const document::Value v = member(root, key);
     if (v.as_int(key) < 1) v.fail(fmt::format("\"{}\" must be a positive integer", key));
   }
-  const detail::Value seconds_value = member(root, "seconds");
+  const document::Value seconds_value = member(root, "seconds");
   const double seconds = seconds_value.as_double("seconds");
   if (!(seconds > 0.0)) seconds_value.fail(fmt::format("\"seconds\" = {} must be positive", seconds));
-  const std::vector<detail::Value> cameras = member(root, "camera_path").as_sequence("camera_path");
+  const std::vector<document::Value> cameras = member(root, "camera_path").as_sequence("camera_path");
   // scripts/render.py: fps = len(cameras) / seconds; frame i is shown at i / fps.
   const double fps = static_cast<double>(cameras.size()) / seconds;
   std::vector<RawSample> out;
   for (std::size_t i = 0; i < cameras.size(); ++i) {
-    const detail::Value& camera = cameras[i];
+    const document::Value& camera = cameras[i];
     if (!camera.is_map()) camera.fail(fmt::format("camera_path[{}] must be an object", i));
-    const detail::Value matrix_value = member(camera, "camera_to_world");
+    const document::Value matrix_value = member(camera, "camera_to_world");
     const std::vector<double> m = matrix_value.as_doubles(16, "camera_to_world (a 4x4 matrix, row-major)");
     const YAML::Node fov_node = camera.node()["fov"];
     if (fov_node.IsDefined() && !fov_node.IsNull()) {
-      const detail::Value fov(fov_node, &file);
+      const document::Value fov(fov_node, &file);
       const double fov_deg = fov.as_double("fov");
       if (!(fov_deg > 0.0 && fov_deg < 180.0))
         fov.fail(fmt::format("fov = {} must be between 0 and 180 degrees (exclusive)", fov_deg));
@@ -743,4 +743,4 @@ Trajectory read_trajectory(const std::filesystem::path& path, const TrajectoryOp
   return parse_trajectory(text, path.string(), options);
 }
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::poses

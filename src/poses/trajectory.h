@@ -82,7 +82,7 @@
 #include "base/error.h"
 #include "math/pose.h"
 
-namespace quatcam::scene {
+namespace quatcam::poses {
 
 enum class TrajectoryFormat { tum, kitti, colmap, nerfstudio, csv };
 enum class CameraAxes { opengl, opencv };
@@ -154,4 +154,4 @@ Trajectory parse_trajectory(std::string_view text, const std::string& file,
 /// path) when it cannot be read, and as parse_trajectory.
 Trajectory read_trajectory(const std::filesystem::path& path, const TrajectoryOptions& options);
 
-}  // namespace quatcam::scene
+}  // namespace quatcam::poses

@@ -187,7 +187,7 @@ void check_draw_list(const DrawList& list) {
 
 /// The pen origin (left end of the baseline) that puts `box`'s `align` point at `reference`
 /// (OpenCV pixels, y down).
-Eigen::Vector2d label_origin(const image::TextBox& box, Label::Align align,
+Eigen::Vector2d label_origin(const text::TextBox& box, Label::Align align,
                              const Eigen::Vector2d& reference) {
   double x = reference.x();
   double y = reference.y() + 0.5 * (box.ascent_px - box.descent_px);  // vertical middle
@@ -273,7 +273,7 @@ struct Renderer::Impl {
   std::unordered_map<const Mesh*, GpuMesh> meshes;
   Framebuffers framebuffers;
   std::vector<float> readback;
-  std::optional<image::Font> font;  // loaded with the first label, so scenes without need no font
+  std::optional<text::Font> font;  // loaded with the first label, so scenes without need no font
 
   ~Impl() {
     for (auto& [key, gpu] : meshes) release(gpu);
@@ -492,7 +492,7 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
 
 void Renderer::draw_labels(const DrawList& draw_list, image::Image& out) {
   if (draw_list.labels.empty()) return;
-  if (!impl_->font) impl_->font.emplace(image::kDefaultFontPath);
+  if (!impl_->font) impl_->font.emplace(text::kDefaultFontPath);
   const double scale = draw_list.pixel_scale;
   for (const Label& label : draw_list.labels) {
     if (label.text.empty()) continue;
@@ -500,16 +500,16 @@ void Renderer::draw_labels(const DrawList& draw_list, image::Image& out) {
     if (!(p.depth_m > 0.0)) continue;  // at or behind the camera plane: skipped, as documented
     const Eigen::Vector2d reference(p.uv.x() + scale * label.offset_px.x(),
                                     p.uv.y() - scale * label.offset_px.y());  // offset +y is up
-    image::TextStyle style;
+    text::TextStyle style;
     style.size_px = scale * label.size_px;
     style.outline_px = scale * label.outline_px;
     style.color = image::linear_to_srgb8(label.color);
     style.outline_color = image::linear_to_srgb8(label.outline_color);
     style.opacity = label.opacity;
-    const image::TextBox box = image::measure_markup(*impl_->font, label.text, style.size_px);
+    const text::TextBox box = text::measure_markup(*impl_->font, label.text, style.size_px);
     const Eigen::Vector2d origin = label_origin(box, label.align, reference);
     if (!origin.allFinite()) continue;  // a perspective anchor on the camera plane's edge
-    image::draw_markup(out, *impl_->font, label.text, origin.x(), origin.y(), style);
+    text::draw_markup(out, *impl_->font, label.text, origin.x(), origin.y(), style);
   }
 }
 

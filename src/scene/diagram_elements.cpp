@@ -91,7 +91,7 @@ std::string towards_white(const char* hex, double share) {
 struct LabelArgs {
   explicit LabelArgs(std::string t) : text(std::move(t)) {}
   LabelArgs& at_(const Vector3d& p) { at = p; return *this; }
-  LabelArgs& anchor_(Anchor a) { anchor = a; return *this; }
+  LabelArgs& anchor_(diagram::Anchor a) { anchor = a; return *this; }
   LabelArgs& dx(double x) { offset_x = x; return *this; }
   LabelArgs& dy(double y) { offset_y = y; return *this; }
   LabelArgs& align_(Align a) { align = a; return *this; }
@@ -99,7 +99,7 @@ struct LabelArgs {
   LabelArgs& color_(const char* c) { color = c; return *this; }
   std::string text;
   std::optional<Vector3d> at;   ///< object frame (world for world labels)
-  std::optional<Anchor> anchor; ///< a named anchor (start, middle, end) instead of `at`
+  std::optional<diagram::Anchor> anchor; ///< a named anchor (start, middle, end) instead of `at`
   double offset_x = 0.0, offset_y = 0.0;
   std::optional<Align> align;   ///< nullopt: the default (center)
   double size = 0.0;            ///< 0: the default
@@ -109,8 +109,8 @@ using L = LabelArgs;
 
 /// The label as the scene parser reads the same `label:`: the defaults of LabelSpec for what
 /// `a` leaves out, offsets and size in float, the colour linear.
-LabelSpec label_spec(const LabelArgs& a, const SourceLoc& loc) {
-  LabelSpec label;
+diagram::LabelSpec label_spec(const LabelArgs& a, const SourceLoc& loc) {
+  diagram::LabelSpec label;
   label.loc = loc;
   label.text = a.text;
   if (a.at) label.at = *a.at;
@@ -128,7 +128,7 @@ LabelSpec label_spec(const LabelArgs& a, const SourceLoc& loc) {
 /// The generated objects and world labels of one element.
 struct Output {
   std::vector<ObjectSpec> objects;
-  std::vector<LabelSpec> labels;
+  std::vector<diagram::LabelSpec> labels;
   std::string prefix;  ///< "rodrigues0" for the first element
   /// The scene camera's world_from_camera (OpenGL frame) when the file gives a fixed position
   /// and orientation: labels are then placed clear of the geometry as it lands on screen.
@@ -220,8 +220,8 @@ ObjectSpec& add_object(Output& out, const std::string& part, decltype(ObjectSpec
 
 /// Appends a diagram object drawn as `shape` (written under the key `kind`); its mesh is built
 /// when it joins the scene (build_diagram_mesh).
-ObjectSpec& add(Output& out, const std::string& part, const char* kind, Shape shape, MaterialOverride mat) {
-  return add_object(out, part, DiagramSource{std::move(shape), nullptr, std::nullopt, kind}, std::move(mat));
+ObjectSpec& add(Output& out, const std::string& part, const char* kind, diagram::Shape shape, MaterialOverride mat) {
+  return add_object(out, part, diagram::DiagramSource{std::move(shape), nullptr, std::nullopt, kind}, std::move(mat));
 }
 
 /// The unit quaternion an `orientation: {wxyz: [...]}` of q gives the parser.
@@ -235,32 +235,32 @@ void labelled(ObjectSpec& object, bool labels, const LabelArgs& a) {
 }
 
 /// An arrow with its head sized from the shaft: radius 2.8, length 8 shaft radii.
-Arrow arrow(const Vector3d& from, const Vector3d& to, double shaft_radius) {
-  return Arrow{from, to, shaft_radius, 2.8 * shaft_radius, 8.0 * shaft_radius};
+diagram::Arrow arrow(const Vector3d& from, const Vector3d& to, double shaft_radius) {
+  return diagram::Arrow{from, to, shaft_radius, 2.8 * shaft_radius, 8.0 * shaft_radius};
 }
 
 /// An arc as the parser reads {axis, from, angle_rad, radius, tube_radius[, head_radius,
 /// head_length]}: the axis normalised, `from` projected off it and normalised, and a head of
 /// the parser's default size where head_radius or head_length is 0.
-Arc arc(const Vector3d& axis, const Vector3d& from, double angle_rad, double radius, double tube_radius,
+diagram::Arc arc(const Vector3d& axis, const Vector3d& from, double angle_rad, double radius, double tube_radius,
         double head_radius = 0.0, double head_length = 0.0) {
-  Arc a;
+  diagram::Arc a;
   a.axis = axis.normalized();
   const Vector3d perp = from - from.dot(a.axis) * a.axis;
   a.from = perp.normalized();
   a.angle_rad = angle_rad;
   a.radius = radius;
   a.tube_radius = tube_radius;
-  a.head_radius = head_radius > 0.0 ? head_radius : kDefaultHeadRadiusFactor * tube_radius;
+  a.head_radius = head_radius > 0.0 ? head_radius : diagram::kDefaultHeadRadiusFactor * tube_radius;
   const double arc_length = std::abs(angle_rad) * radius;
   a.head_length = head_length > 0.0 ? head_length
-                                    : std::min(kDefaultHeadLengthFactor * tube_radius, kMaxDefaultHeadShare * arc_length);
+                                    : std::min(diagram::kDefaultHeadLengthFactor * tube_radius, diagram::kMaxDefaultHeadShare * arc_length);
   return a;
 }
 
 /// A triad of `length`; its axis labels, or none for an empty `labels`.
-Triad triad(double length, double shaft_radius, std::vector<std::string> labels) {
-  Triad t;
+diagram::Triad triad(double length, double shaft_radius, std::vector<std::string> labels) {
+  diagram::Triad t;
   t.length = length;
   t.shaft_radius = shaft_radius;
   t.show_labels = !labels.empty();
@@ -273,7 +273,7 @@ void dashed(Output& out, const std::string& part, const Vector3d& a, const Vecto
             double radius, const char* color) {
   for (int i = 0; i < dashes; ++i) {
     const double s0 = static_cast<double>(i) / dashes, s1 = (i + 0.6) / dashes;
-    add(out, fmt::format("{}{}", part, i), "tube", Tube{{a + s0 * (b - a), a + s1 * (b - a)}, radius, false},
+    add(out, fmt::format("{}{}", part, i), "tube", diagram::Tube{{a + s0 * (b - a), a + s1 * (b - a)}, radius, false},
         material(color));
   }
 }
@@ -281,7 +281,7 @@ void dashed(Output& out, const std::string& part, const Vector3d& a, const Vecto
 void add_world_label(Output& out, const LabelArgs& a) { out.labels.push_back(label_spec(a, out.loc)); }
 
 /// An angle in degrees or radians: `angle_deg` or `angle_rad` (exactly one).
-double angle_of(const Map& map, const char* deg_key, const char* rad_key, const char* what) {
+double angle_of(const document::Map& map, const char* deg_key, const char* rad_key, const char* what) {
   const bool deg = map.has(deg_key), rad = map.has(rad_key);
   if (deg == rad) {
     map.self().fail(fmt::format("{} needs exactly one of {} and {}", what, deg_key, rad_key));
@@ -289,19 +289,13 @@ double angle_of(const Map& map, const char* deg_key, const char* rad_key, const 
   return deg ? map.get(deg_key).as_double(deg_key) * kDegToRad : map.get(rad_key).as_double(rad_key);
 }
 
-Vector3d nonzero_vec3(const Value& v, const char* what) {
+Vector3d nonzero_vec3(const document::Value& v, const char* what) {
   const Vector3d x = v.as_vec3(what);
   if (x.norm() == 0.0) v.fail(fmt::format("{} must not be zero", what));
   return x;
 }
 
-double positive(const Value& v, const char* what) {
-  const double x = v.as_double(what);
-  if (!(x > 0.0)) v.fail(fmt::format("{} {} must be positive", what, x));
-  return x;
-}
-
-bool flag(const Map& map, const char* key, bool fallback) {
+bool flag(const document::Map& map, const char* key, bool fallback) {
   auto v = map.find(key);
   return v ? v->as_bool(key) : fallback;
 }
@@ -322,17 +316,17 @@ std::string vec_text(const Vector3d& v, int digits) {
 
 /// A `rodrigues:` entry, checked, with the figure the math makes of it and its line sizes.
 struct RodriguesInput {
-  RodriguesFigure f;
+  diagram::RodriguesFigure f;
   bool labels = true;
   double len = 1.0;    ///< |v|: every size is a share of it
   double shaft = 0.0;  ///< the radius of the main arrows' shafts
 };
 
-RodriguesInput read_rodrigues(const Value& value) {
-  const Map map(value, "rodrigues", {"axis", "v", "angle_deg", "angle_rad", "labels"});
-  const Value axis_value = map.require("axis");
+RodriguesInput read_rodrigues(const document::Value& value) {
+  const document::Map map(value, "rodrigues", {"axis", "v", "angle_deg", "angle_rad", "labels"});
+  const document::Value axis_value = map.require("axis");
   const Vector3d axis = nonzero_vec3(axis_value, "axis");
-  const Value v_value = map.require("v");
+  const document::Value v_value = map.require("v");
   const Vector3d v = v_value.as_vec3("v");
   const double theta = angle_of(map, "angle_deg", "angle_rad", "rodrigues");
   const Vector3d u = axis.normalized();
@@ -340,7 +334,7 @@ RodriguesInput read_rodrigues(const Value& value) {
     v_value.fail("v is zero or parallel to the axis: it does not turn, and there is no circle to draw");
   }
   const bool labels = flag(map, "labels", true);
-  return RodriguesInput{rodrigues_figure(axis, v, theta), labels, v.norm(), 0.012 * v.norm()};
+  return RodriguesInput{diagram::rodrigues_figure(axis, v, theta), labels, v.norm(), 0.012 * v.norm()};
 }
 
 // Labels sit clear of the geometry on screen: an arrow's name beyond its head along the
@@ -349,7 +343,7 @@ constexpr double kRodriguesGap = 9.0;
 
 /// The axis u, the circle the tip of v sweeps, and the vectors v, v∥, v⊥, u × v, v_rot.
 void add_rodrigues_vectors(Output& out, const RodriguesInput& in) {
-  const RodriguesFigure& f = in.f;
+  const diagram::RodriguesFigure& f = in.f;
   const double len = in.len, shaft = in.shaft, reach = 0.12 * len;
   constexpr double kGap = kRodriguesGap;
   // The axis, through the origin, a little beyond the circle's centre.
@@ -358,9 +352,9 @@ void add_rodrigues_vectors(Output& out, const RodriguesInput& in) {
   labelled(add(out, "u", "arrow", arrow(Vector3d::Zero(), axis_tip, shaft), material(kAxisColorU)), in.labels,
            beyond(out, L("u"), axis_tip, f.unit_axis, kGap, reach));
   // The circle the tip of v sweeps, centred at v∥ in the plane perpendicular to u.
-  std::vector<Vector3d> circle = arc_points(f.v_parallel, f.unit_axis, f.v_perp, 2.0 * kPi, 96);
+  std::vector<Vector3d> circle = diagram::arc_points(f.v_parallel, f.unit_axis, f.v_perp, 2.0 * kPi, 96);
   circle.pop_back();  // the last point is the first again; the tube is closed
-  add(out, "circle", "tube", Tube{circle, 0.4 * shaft, true}, material(kColorGuide));
+  add(out, "circle", "tube", diagram::Tube{circle, 0.4 * shaft, true}, material(kColorGuide));
   // The middle of the turn (v⊥ turned by θ/2): the wedge between v and v_rot.
   const Vector3d half_turn = math::rodrigues_rotate(f.unit_axis, 0.5 * f.angle_rad, f.v_perp).normalized();
   // v∥ along u, v⊥ from the centre to the tip of v, u × v from the centre.
@@ -388,7 +382,7 @@ void add_rodrigues_vectors(Output& out, const RodriguesInput& in) {
 /// Where along the θ arc its label goes (a fraction of θ): outside the arc, where it is
 /// farthest on screen from the axis line (the axis crosses the arc's middle when the wedge
 /// faces the viewer); its middle without a view.
-double theta_label_turn(const Output& out, const RodriguesFigure& f) {
+double theta_label_turn(const Output& out, const diagram::RodriguesFigure& f) {
   double label_turn = 0.5;
   const auto axis_dir = screen_dir(out, f.v_parallel, f.unit_axis);
   if (!axis_dir) return label_turn;
@@ -411,7 +405,7 @@ double theta_label_turn(const Output& out, const RodriguesFigure& f) {
 
 /// θ: from v⊥ to the turned v⊥ about u, at the circle's centre.
 void add_rodrigues_angle(Output& out, const RodriguesInput& in) {
-  const RodriguesFigure& f = in.f;
+  const diagram::RodriguesFigure& f = in.f;
   const double shaft = in.shaft;
   const double arc_radius = 0.42 * f.circle_radius;
   const Vector3d label_dir =
@@ -424,7 +418,7 @@ void add_rodrigues_angle(Output& out, const RodriguesInput& in) {
                                     0.25 * f.circle_radius, f.v_parallel));
 }
 
-void expand_rodrigues(const Value& value, Output& out) {
+void expand_rodrigues(const document::Value& value, Output& out) {
   const RodriguesInput in = read_rodrigues(value);
   add_rodrigues_vectors(out, in);
   add_rodrigues_angle(out, in);
@@ -441,7 +435,7 @@ Quaterniond torus_to_axis(int n) {
 
 /// A `gimbal:` entry, checked, and the rings the math makes of it.
 struct GimbalInput {
-  GimbalFigure g;
+  diagram::GimbalFigure g;
   double radius = 1.0;
   std::vector<std::string> names;  ///< empty: the axis letters
   bool labels = true;
@@ -449,8 +443,8 @@ struct GimbalInput {
   std::array<double, 3> ring_radius{};  ///< outer, middle, inner
 };
 
-GimbalInput read_gimbal(const Value& value) {
-  const Map map(value, "gimbal", {"order", "angles_deg", "angles_rad", "radius", "names", "body", "labels"});
+GimbalInput read_gimbal(const document::Value& value) {
+  const document::Map map(value, "gimbal", {"order", "angles_deg", "angles_rad", "radius", "names", "body", "labels"});
   const std::string order = map.has("order") ? map.get("order").as_string("order") : "ZYX";
   const auto seq = math::parse_euler_sequence(order);
   if (!seq) {
@@ -463,14 +457,14 @@ GimbalInput read_gimbal(const Value& value) {
   const Vector3d angles = deg ? Vector3d(map.get("angles_deg").as_vec3("angles_deg") * kDegToRad)
                               : map.get("angles_rad").as_vec3("angles_rad");
   GimbalInput in;
-  in.radius = map.has("radius") ? positive(map.get("radius"), "radius") : 1.0;
+  in.radius = map.has("radius") ? document::positive(map.get("radius"), "radius") : 1.0;
   if (auto n = map.find("names")) {
-    const std::vector<Value> items = n->as_sequence("names");
+    const std::vector<document::Value> items = n->as_sequence("names");
     if (items.size() != 3) n->fail(fmt::format("names has {} entries; expected 3 (outer, middle, inner ring)", items.size()));
-    for (const Value& item : items) in.names.push_back(item.as_string("name"));
+    for (const document::Value& item : items) in.names.push_back(item.as_string("name"));
   }
   in.labels = flag(map, "labels", true);
-  in.g = gimbal_figure(*seq, angles);
+  in.g = diagram::gimbal_figure(*seq, angles);
   in.body = flag(map, "body", true);
   in.ring_radius = {in.radius, 0.82 * in.radius, 0.64 * in.radius};
   return in;
@@ -480,15 +474,15 @@ GimbalInput read_gimbal(const Value& value) {
 /// pivot axis through the centre, thin, in the ring's colour, with its name and angle.
 void add_gimbal_ring(Output& out, const GimbalInput& in, std::size_t i) {
   constexpr const char* kLetters = "XYZ";
-  const GimbalRing& ring = in.g.rings[i];
+  const diagram::GimbalRing& ring = in.g.rings[i];
   const double radius = in.radius;
   const char* color = kAxisColor[ring.pivot_axis];
-  ObjectSpec& torus = add(out, fmt::format("ring{}", i), "torus", Torus{in.ring_radius[i], 0.028 * radius}, material(color));
+  ObjectSpec& torus = add(out, fmt::format("ring{}", i), "torus", diagram::Torus{in.ring_radius[i], 0.028 * radius}, material(color));
   torus.world_from_object.rotation = unit(ring.world_from_ring * torus_to_axis(ring.normal_axis), out);
   if (i > 0) {
     for (int s : {-1, 1}) {
       add(out, fmt::format("pin{}{}", i, s > 0 ? "+" : "-"), "cylinder",
-          Cylinder{s * in.ring_radius[i] * ring.pivot_world, s * in.ring_radius[i - 1] * ring.pivot_world, 0.022 * radius},
+          diagram::Cylinder{s * in.ring_radius[i] * ring.pivot_world, s * in.ring_radius[i - 1] * ring.pivot_world, 0.022 * radius},
           material("#555555"));
     }
   }
@@ -504,14 +498,14 @@ void add_gimbal_ring(Output& out, const GimbalInput& in, std::size_t i) {
   labelled(axis, in.labels, label);
 }
 
-void expand_gimbal(const Value& value, Output& out) {
+void expand_gimbal(const document::Value& value, Output& out) {
   const GimbalInput in = read_gimbal(value);
   const double radius = in.radius;
   // The fixed mount of the outer ring: two stubs along its pivot beyond the ring.
   const Vector3d& outer = in.g.rings[0].pivot_world;
   for (int s : {-1, 1}) {
     add(out, fmt::format("mount{}", s > 0 ? "+" : "-"), "cylinder",
-        Cylinder{s * in.ring_radius[0] * outer, s * 1.22 * radius * outer, 0.035 * radius}, material("#555555"));
+        diagram::Cylinder{s * in.ring_radius[0] * outer, s * 1.22 * radius * outer, 0.035 * radius}, material("#555555"));
   }
   for (std::size_t i = 0; i < 3; ++i) add_gimbal_ring(out, in, i);
   if (in.body) {
@@ -542,23 +536,23 @@ struct InterpolationInput {
   bool labels = true;
 };
 
-std::vector<int> read_methods(const Map& map) {
+std::vector<int> read_methods(const document::Map& map) {
   auto m = map.find("methods");
   if (!m) return {0, 1, 2};
   std::vector<int> methods;
-  const std::vector<Value> items = m->is_sequence() ? m->as_sequence("methods") : std::vector<Value>{*m};
-  for (const Value& item : items) {
+  const std::vector<document::Value> items = m->is_sequence() ? m->as_sequence("methods") : std::vector<document::Value>{*m};
+  for (const document::Value& item : items) {
     const std::string name = item.as_string("method");
     if (name == "slerp") methods.push_back(0);
     else if (name == "nlerp") methods.push_back(1);
     else if (name == "euler") methods.push_back(2);
-    else item.fail(fmt::format("unknown method '{}'{}", name, suggestion(name, {"slerp", "nlerp", "euler"})));
+    else item.fail(fmt::format("unknown method '{}'{}", name, document::suggestion(name, {"slerp", "nlerp", "euler"})));
   }
   return methods;
 }
 
-InterpolationInput read_interpolation(const Value& value) {
-  const Map map(value, "interpolation",
+InterpolationInput read_interpolation(const document::Value& value) {
+  const document::Map map(value, "interpolation",
                 {"from_deg", "to_deg", "order", "methods", "ghosts", "body_axis", "radius", "labels"});
   InterpolationInput in;
   in.from = map.require("from_deg").as_vec3("from_deg") * kDegToRad;
@@ -573,7 +567,7 @@ InterpolationInput read_interpolation(const Value& value) {
     if (in.ghosts < 0 || in.ghosts > 50) v->fail(fmt::format("ghosts {} is outside 0…50", in.ghosts));
   }
   if (auto v = map.find("body_axis")) in.body_axis = nonzero_vec3(*v, "body_axis").normalized();
-  in.radius = map.has("radius") ? positive(map.get("radius"), "radius") : 1.0;
+  in.radius = map.has("radius") ? document::positive(map.get("radius"), "radius") : 1.0;
   in.labels = flag(map, "labels", true);
   return in;
 }
@@ -583,7 +577,7 @@ InterpolationInput read_interpolation(const Value& value) {
 /// from pale to the method's full colour.
 void add_ghosted_body(Output& out, const InterpolationInput& in, int m, const std::vector<Quaterniond>& at_steps) {
   const double radius = in.radius;
-  Ghost ghost;
+  diagram::Ghost ghost;
   ghost.loc = out.loc;
   for (const Quaterniond& q : at_steps) ghost.poses.push_back(math::Pose{unit(q, out), Vector3d::Zero()});
   ghost.opacity_first = static_cast<float>(0.35);
@@ -606,31 +600,31 @@ void add_ghosted_body(Output& out, const InterpolationInput& in, int m, const st
 void add_method(Output& out, const InterpolationInput& in, int m) {
   constexpr int kSamples = 96;
   const double radius = in.radius;
-  const auto method = static_cast<InterpolationMethod>(m);
+  const auto method = static_cast<diagram::InterpolationMethod>(m);
   const std::string name = std::array{"slerp", "nlerp", "euler"}[static_cast<std::size_t>(m)];
   std::vector<Quaterniond> path_q;
   for (int k = 0; k <= kSamples; ++k) {
-    path_q.push_back(interpolate_orientation(method, in.seq, in.from, in.to, static_cast<double>(k) / kSamples));
+    path_q.push_back(diagram::interpolate_orientation(method, in.seq, in.from, in.to, static_cast<double>(k) / kSamples));
   }
-  std::vector<Vector3d> path = sphere_path(path_q, in.body_axis);
+  std::vector<Vector3d> path = diagram::sphere_path(path_q, in.body_axis);
   for (Vector3d& p : path) p *= 1.004 * radius;  // just outside the translucent sphere
-  ObjectSpec& path_object = add(out, name + "_path", "tube", Tube{path, 0.012 * radius, false}, material(kMethodColor[m]));
+  ObjectSpec& path_object = add(out, name + "_path", "tube", diagram::Tube{path, 0.012 * radius, false}, material(kMethodColor[m]));
   labelled(path_object, in.labels && in.methods.size() > 1,
-           L(kMethodName[m]).anchor_(Anchor::middle).dx(10).dy(-20.0 * m).align_(Align::left).color_(kMethodColor[m]));
+           L(kMethodName[m]).anchor_(diagram::Anchor::middle).dx(10).dy(-20.0 * m).align_(Align::left).color_(kMethodColor[m]));
   if (in.ghosts < 2) return;
   std::vector<Quaterniond> at_steps;
   for (int k = 0; k < in.ghosts; ++k) {
-    at_steps.push_back(interpolate_orientation(method, in.seq, in.from, in.to, static_cast<double>(k) / (in.ghosts - 1)));
+    at_steps.push_back(diagram::interpolate_orientation(method, in.seq, in.from, in.to, static_cast<double>(k) / (in.ghosts - 1)));
   }
-  std::vector<Vector3d> marks = sphere_path(at_steps, in.body_axis);
+  std::vector<Vector3d> marks = diagram::sphere_path(at_steps, in.body_axis);
   for (Vector3d& p : marks) p *= radius;
-  add(out, name + "_steps", "points", Points{marks, 0.035 * radius}, material(kMethodColor[m]));
+  add(out, name + "_steps", "points", diagram::Points{marks, 0.035 * radius}, material(kMethodColor[m]));
   if (in.methods.size() == 1) add_ghosted_body(out, in, m, at_steps);
 }
 
-void expand_interpolation(const Value& value, Output& out) {
+void expand_interpolation(const document::Value& value, Output& out) {
   const InterpolationInput in = read_interpolation(value);
-  add(out, "sphere", "sphere", Sphere{in.radius}, material(kColorSphere, 0.18));
+  add(out, "sphere", "sphere", diagram::Sphere{in.radius}, material(kColorSphere, 0.18));
   for (int m : in.methods) add_method(out, in, m);
   if (in.labels) {
     const Quaterniond q0 = math::from_euler(in.seq, in.from).normalized(), q1 = math::from_euler(in.seq, in.to).normalized();
@@ -649,22 +643,22 @@ void add_body(Output& out, const std::string& part, const Vector3d& at, const Qu
   axes.world_from_object = math::Pose{unit(q, out), at};
 }
 
-void expand_composition(const Value& value, Output& out) {
-  const Map map(value, "composition", {"rotations", "names", "spacing", "labels"});
-  const Value rotations_value = map.require("rotations");
-  const std::vector<Value> items = rotations_value.as_sequence("rotations");
+void expand_composition(const document::Value& value, Output& out) {
+  const document::Map map(value, "composition", {"rotations", "names", "spacing", "labels"});
+  const document::Value rotations_value = map.require("rotations");
+  const std::vector<document::Value> items = rotations_value.as_sequence("rotations");
   if (items.size() != 2) {
     rotations_value.fail(fmt::format("rotations has {} entries; expected 2 (applied in that order)", items.size()));
   }
-  const Quaterniond first = parse_orientation(items[0], Vector3d::Zero());
-  const Quaterniond second = parse_orientation(items[1], Vector3d::Zero());
+  const Quaterniond first = document::parse_orientation(items[0], Vector3d::Zero());
+  const Quaterniond second = document::parse_orientation(items[1], Vector3d::Zero());
   std::array<std::string, 2> names{"q_1", "q_2"};
   if (auto n = map.find("names")) {
-    const std::vector<Value> name_items = n->as_sequence("names");
+    const std::vector<document::Value> name_items = n->as_sequence("names");
     if (name_items.size() != 2) n->fail("names needs 2 entries, one per rotation");
     names = {name_items[0].as_string("name"), name_items[1].as_string("name")};
   }
-  const double spacing = map.has("spacing") ? positive(map.get("spacing"), "spacing") : 2.6;
+  const double spacing = map.has("spacing") ? document::positive(map.get("spacing"), "spacing") : 2.6;
   const bool labels = flag(map, "labels", true);
   // "first, then second" is second * first (CONVENTIONS).
 
@@ -681,7 +675,7 @@ void expand_composition(const Value& value, Output& out) {
     if (i > 0) {
       const Vector3d a = at + Vector3d(-spacing + 0.9, 1.0, 0), b = at + Vector3d(-0.9, 1.0, 0);
       labelled(add(out, fmt::format("step{}", i), "arrow", arrow(a, b, 0.016), material("#555555")), labels,
-               L(names[i - 1]).anchor_(Anchor::middle).dy(8).align_(Align::bottom).size_(20));
+               L(names[i - 1]).anchor_(diagram::Anchor::middle).dy(8).align_(Align::bottom).size_(20));
     }
   }
   if (labels) {
@@ -692,26 +686,26 @@ void expand_composition(const Value& value, Output& out) {
 
 // ---- axis_angle and quaternion_circle -----------------------------------------------------------
 
-void expand_axis_angle(const Value& value, Output& out) {
-  const Map map(value, "axis_angle", {"axis", "angle_deg", "angle_rad", "labels", "text_at"});
+void expand_axis_angle(const document::Value& value, Output& out) {
+  const document::Map map(value, "axis_angle", {"axis", "angle_deg", "angle_rad", "labels", "text_at"});
   const Vector3d axis = nonzero_vec3(map.require("axis"), "axis");
   const double theta = angle_of(map, "angle_deg", "angle_rad", "axis_angle");
   const bool labels = flag(map, "labels", true);
   const Vector3d text_at = map.has("text_at") ? map.get("text_at").as_vec3("text_at") : Vector3d(0, -1.25, 0);
-  const AxisAngleFigure f = axis_angle_figure(axis, theta);
-  add(out, "sphere", "sphere", Sphere{1.0}, material(kColorSphere, 0.2));
+  const diagram::AxisAngleFigure f = diagram::axis_angle_figure(axis, theta);
+  add(out, "sphere", "sphere", diagram::Sphere{1.0}, material(kColorSphere, 0.2));
   labelled(add(out, "u", "arrow", arrow(Vector3d::Zero(), 1.3 * f.unit_axis, 0.014), material(kAxisColorU)), labels,
            L("u").dx(10).align_(Align::left).size_(20));
   // The body frame before (faint) and after the turn.
-  add(out, "before", "triad", triad(0.8, kDefaultShaftRadius, {}), white(0.3));
-  ObjectSpec& after = add(out, "after", "triad", triad(0.8, kDefaultShaftRadius, {"x'", "y'", "z'"}), white());
+  add(out, "before", "triad", triad(0.8, diagram::kDefaultShaftRadius, {}), white(0.3));
+  ObjectSpec& after = add(out, "after", "triad", triad(0.8, diagram::kDefaultShaftRadius, {"x'", "y'", "z'"}), white());
   after.world_from_object.rotation = unit(f.q, out);
   // θ about u, around the axis part-way up.
   Vector3d e = f.unit_axis.cross(Vector3d::UnitY());
   if (e.norm() < 0.3) e = f.unit_axis.cross(Vector3d::UnitX());
   ObjectSpec& arc_object = add(out, "theta", "arc", arc(f.unit_axis, e.normalized(), theta, 0.28, 0.007), material(kColorAngle));
   arc_object.world_from_object.translation = 0.95 * f.unit_axis;
-  labelled(arc_object, labels, L("θ").anchor_(Anchor::middle).size_(22));
+  labelled(arc_object, labels, L("θ").anchor_(diagram::Anchor::middle).size_(22));
   if (labels) {
     add_world_label(out, L("q = (cos θ/2, sin θ/2 u)").at_(text_at).align_(Align::top).size_(20));
     add_world_label(out, L(fmt::format("θ = {}°,  u = {}", fixed(theta / kDegToRad, 0), vec_text(f.unit_axis, 3))).at_(text_at).dy(-28).align_(Align::top).color_("#444444"));
@@ -719,29 +713,29 @@ void expand_axis_angle(const Value& value, Output& out) {
   }
 }
 
-void expand_quaternion_circle(const Value& value, Output& out) {
-  const Map map(value, "quaternion_circle", {"angle_deg", "angle_rad", "labels"});
+void expand_quaternion_circle(const document::Value& value, Output& out) {
+  const document::Map map(value, "quaternion_circle", {"angle_deg", "angle_rad", "labels"});
   const double theta = angle_of(map, "angle_deg", "angle_rad", "quaternion_circle");
   const bool labels = flag(map, "labels", true);
   // The plane of (w, |v|): q = cos(θ/2) + sin(θ/2) u lies on the unit circle at angle θ/2.
-  const AxisAngleFigure f = axis_angle_figure(Vector3d::UnitZ(), theta);
+  const diagram::AxisAngleFigure f = diagram::axis_angle_figure(Vector3d::UnitZ(), theta);
   const double c = f.w, s = f.vector_part.z();
   const double shaft = 0.01;
   labelled(add(out, "w_axis", "arrow", arrow(Vector3d(-1.3, 0, 0), Vector3d(1.35, 0, 0), shaft), material("#444444")), labels,
            L("w").dx(8).align_(Align::left).size_(20));
   labelled(add(out, "v_axis", "arrow", arrow(Vector3d(0, -1.3, 0), Vector3d(0, 1.35, 0), shaft), material("#444444")), labels,
            L("sin(θ/2) along u").dy(8).align_(Align::bottom).size_(18));
-  std::vector<Vector3d> circle = arc_points(Vector3d::Zero(), Vector3d::UnitZ(), Vector3d::UnitX(), 2 * kPi, 128);
+  std::vector<Vector3d> circle = diagram::arc_points(Vector3d::Zero(), Vector3d::UnitZ(), Vector3d::UnitX(), 2 * kPi, 128);
   circle.pop_back();
-  add(out, "circle", "tube", Tube{circle, 0.006, true}, material(kColorGuide));
+  add(out, "circle", "tube", diagram::Tube{circle, 0.006, true}, material(kColorGuide));
   const Vector3d q(c, s, 0), minus_q(-c, -s, 0);
   labelled(add(out, "q", "arrow", arrow(Vector3d::Zero(), q, 0.014), material(kColorVRot)), labels,
            L("q").dx(10).dy(6).align_(Align::bottom_left).size_(22));
   dashed(out, "cos", q, Vector3d(c, 0, 0), 6, 0.005, kColorGuide);
   dashed(out, "sin", q, Vector3d(0, s, 0), 6, 0.005, kColorGuide);
-  add(out, "points", "points", Points{{q, minus_q}, 0.035}, material(kColorVRot));
+  add(out, "points", "points", diagram::Points{{q, minus_q}, 0.035}, material(kColorVRot));
   labelled(add(out, "half_angle", "arc", arc(Vector3d::UnitZ(), Vector3d::UnitX(), theta / 2.0, 0.32, 0.006), material(kColorAngle)),
-           labels, L("θ/2").anchor_(Anchor::middle).dx(6).align_(Align::left).size_(20));
+           labels, L("θ/2").anchor_(diagram::Anchor::middle).dx(6).align_(Align::left).size_(20));
   if (labels) {
     add_world_label(out, L(fmt::format("cos θ/2 = {}", fixed(c, 3))).at_(Vector3d(c / 2, 0, 0)).dy(-10).align_(Align::top).color_("#444444"));
     add_world_label(out, L(fmt::format("sin θ/2 = {}", fixed(s, 3))).at_(Vector3d(0, s / 2, 0)).dx(-10).align_(Align::right).color_("#444444"));
@@ -761,14 +755,14 @@ struct CameraCardInput {
   bool labels = true;
   bool world_axes = true;
   std::optional<Vector3d> world_axes_at;
-  CameraCard card;
+  diagram::CameraCard card;
 };
 
-camera::Intrinsics read_card_intrinsics(const Map& map, const Value& value, int width, int height) {
+camera::Intrinsics read_card_intrinsics(const document::Map& map, const document::Value& value, int width, int height) {
   if (map.has("fov_y_deg") && map.has("intrinsics")) value.fail("camera_card has both fov_y_deg and intrinsics; expected one");
   if (auto in = map.find("intrinsics")) {
-    const Map km(*in, "intrinsics", {"fx", "fy", "cx", "cy"});
-    return {positive(km.require("fx"), "fx"), positive(km.require("fy"), "fy"), km.require("cx").as_double("cx"),
+    const document::Map km(*in, "intrinsics", {"fx", "fy", "cx", "cy"});
+    return {document::positive(km.require("fx"), "fx"), document::positive(km.require("fy"), "fy"), km.require("cx").as_double("cx"),
             km.require("cy").as_double("cy")};
   }
   double fov = 45.0;
@@ -779,19 +773,19 @@ camera::Intrinsics read_card_intrinsics(const Map& map, const Value& value, int 
   return camera::intrinsics_from_fov_y(fov * kDegToRad, width, height);
 }
 
-CameraCardInput read_camera_card(const Value& value) {
-  const Map map(value, "camera_card",
+CameraCardInput read_camera_card(const document::Value& value) {
+  const document::Map map(value, "camera_card",
                 {"position", "orientation", "fov_y_deg", "intrinsics", "width", "height", "depth", "world_axes", "world_axes_at", "labels"});
   CameraCardInput in;
   if (auto p = map.find("position")) in.pose.translation = p->as_vec3("position");
-  if (auto o = map.find("orientation")) in.pose.rotation = parse_orientation(*o, in.pose.translation);
+  if (auto o = map.find("orientation")) in.pose.rotation = document::parse_orientation(*o, in.pose.translation);
   in.width = map.has("width") ? map.get("width").as_int("width") : 640;
   in.height = map.has("height") ? map.get("height").as_int("height") : 480;
   if (in.width < 1 || in.height < 1) value.fail(fmt::format("image size {}x{} must be positive", in.width, in.height));
   in.k = read_card_intrinsics(map, value, in.width, in.height);
-  in.depth = map.has("depth") ? positive(map.get("depth"), "depth") : 1.0;
+  in.depth = map.has("depth") ? document::positive(map.get("depth"), "depth") : 1.0;
   in.labels = flag(map, "labels", true);
-  in.card = camera_card(in.pose, in.k, in.width, in.height, in.depth);
+  in.card = diagram::camera_card(in.pose, in.k, in.width, in.height, in.depth);
   in.world_axes = flag(map, "world_axes", true);
   if (in.world_axes) {
     if (auto at = map.find("world_axes_at")) in.world_axes_at = at->as_vec3("world_axes_at");
@@ -801,12 +795,12 @@ CameraCardInput read_camera_card(const Value& value) {
 
 /// The frustum at the camera's pose, and the image plane, faint, so the corners read as an image.
 void add_card_frame(Output& out, const CameraCardInput& in) {
-  const CameraCard& card = in.card;
-  ObjectSpec& frustum = add(out, "frustum", "frustum", Frustum{in.k, in.width, in.height, in.depth, 0.008 * in.depth},
+  const diagram::CameraCard& card = in.card;
+  ObjectSpec& frustum = add(out, "frustum", "frustum", diagram::Frustum{in.k, in.width, in.height, in.depth, 0.008 * in.depth},
                             material("#555555"));
   frustum.world_from_object = math::Pose{unit(in.pose.rotation, out), in.pose.translation};
   ObjectSpec& image = add(out, "image", "plane",
-                          Plane{(card.corners[1] - card.corners[0]).norm(), (card.corners[3] - card.corners[0]).norm()},
+                          diagram::Plane{(card.corners[1] - card.corners[0]).norm(), (card.corners[3] - card.corners[0]).norm()},
                           material("#9ecae1", 0.25));
   // plane is in XZ facing +Y; the image plane is spanned by GL x and GL y, facing GL z:
   // turn +Y to +Z (x stays x, z becomes −y), then into the camera.
@@ -819,7 +813,7 @@ void add_card_frame(Output& out, const CameraCardInput& in) {
 /// longer, pointing the other way for y and z (OpenCV x is OpenGL x). Names beyond the heads,
 /// along the axes as seen (clear of the heads whichever way they point).
 void add_card_axes(Output& out, const CameraCardInput& in) {
-  const CameraCard& card = in.card;
+  const diagram::CameraCard& card = in.card;
   const double axis_len = 0.55 * in.depth, shaft = 0.012 * in.depth;
   const char* names_gl[3] = {"x_{GL} = x_{CV}", "y_{GL}", "z_{GL}"};
   const char* names_cv[3] = {"", "y_{CV}", "z_{CV}"};
@@ -835,7 +829,7 @@ void add_card_axes(Output& out, const CameraCardInput& in) {
 }
 
 /// The corners' pixel coordinates, outward from the image's middle when seen, off the image plane.
-void add_corner_labels(Output& out, const CameraCard& card) {
+void add_corner_labels(Output& out, const diagram::CameraCard& card) {
   constexpr Align kAligns[4] = {Align::bottom_right, Align::bottom_left, Align::top_left, Align::top_right};
   const double ox[4] = {-6, 6, 6, -6}, oy[4] = {6, 6, -6, -6};
   for (std::size_t i = 0; i < 4; ++i) {
@@ -845,9 +839,9 @@ void add_corner_labels(Output& out, const CameraCard& card) {
   }
 }
 
-void expand_camera_card(const Value& value, Output& out) {
+void expand_camera_card(const document::Value& value, Output& out) {
   const CameraCardInput in = read_camera_card(value);
-  const CameraCard& card = in.card;
+  const diagram::CameraCard& card = in.card;
   add_card_frame(out, in);
   add_card_axes(out, in);
   if (in.labels) add_corner_labels(out, card);
@@ -862,7 +856,7 @@ void expand_camera_card(const Value& value, Output& out) {
   labelled(add(out, "v", "arrow", arrow(c0, v_tip, 0.6 * shaft), material("#333333")), in.labels,
            beside(out, L("v").size_(18), c0, v_tip, -card.cv_axes[0], 6.0, 0.05 * in.depth));
   if (in.world_axes) {
-    ObjectSpec& world = add(out, "world", "triad", triad(0.6 * in.depth, kDefaultShaftRadius, {"x_w", "y_w", "z_w"}), white());
+    ObjectSpec& world = add(out, "world", "triad", triad(0.6 * in.depth, diagram::kDefaultShaftRadius, {"x_w", "y_w", "z_w"}), white());
     if (in.world_axes_at) world.world_from_object.translation = *in.world_axes_at;
   }
 }
@@ -878,8 +872,8 @@ std::optional<math::Pose> fixed_camera(const YAML::Node& root, const std::string
   }
   try {
     math::Pose pose;
-    pose.translation = Value(camera["position"], &file_name).as_vec3("position");
-    pose.rotation = parse_orientation(Value(camera["orientation"], &file_name), pose.translation);
+    pose.translation = document::Value(camera["position"], &file_name).as_vec3("position");
+    pose.rotation = document::parse_orientation(document::Value(camera["orientation"], &file_name), pose.translation);
     return pose;
   } catch (const InputError&) {
     return std::nullopt;
@@ -887,14 +881,14 @@ std::optional<math::Pose> fixed_camera(const YAML::Node& root, const std::string
 }
 
 /// Expands entry `i` of `diagrams:` (a mapping with one key, the element) into `out`.
-void expand_entry(const Value& item, std::size_t i, const std::string& file_name, Output& out) {
+void expand_entry(const document::Value& item, std::size_t i, const std::string& file_name, Output& out) {
   if (!item.is_map() || item.node().size() != 1) {
     item.fail(fmt::format("a diagrams entry is a mapping with one key, the element ({}); got {}",
                           kDiagramElementKeys, item.describe()));
   }
   const auto entry = item.node().begin();
   const std::string key = entry->first.as<std::string>();
-  const Value element(entry->second, &file_name, entry->first.Mark());
+  const document::Value element(entry->second, &file_name, entry->first.Mark());
   out.prefix = fmt::format("{}{}", key, i);
   if (key == "rodrigues") expand_rodrigues(element, out);
   else if (key == "gimbal") expand_gimbal(element, out);
@@ -904,9 +898,9 @@ void expand_entry(const Value& item, std::size_t i, const std::string& file_name
   else if (key == "quaternion_circle") expand_quaternion_circle(element, out);
   else if (key == "camera_card") expand_camera_card(element, out);
   else {
-    const Value key_value(entry->first, &file_name);
+    const document::Value key_value(entry->first, &file_name);
     key_value.fail(fmt::format("unknown diagram element '{}'{}", key,
-                               suggestion(key, {"rodrigues", "gimbal", "interpolation", "composition",
+                               document::suggestion(key, {"rodrigues", "gimbal", "interpolation", "composition",
                                                 "axis_angle", "quaternion_circle", "camera_card"})));
   }
 }
@@ -915,7 +909,7 @@ std::string point_text(const Vector3d& v) { return fmt::format("[{}, {}, {}]", v
 
 // The refusals of the scene parser (scene/diagram_parse.cpp) that computed values can meet,
 // with its messages: the checks it makes of a written shape, for the shapes written here.
-void check_arrow(const Arrow& a, const SourceLoc& loc) {
+void check_arrow(const diagram::Arrow& a, const SourceLoc& loc) {
   const double length = (a.to - a.from).norm();
   if (length <= kSamePoint) {
     throw InputError(loc, fmt::format("arrow has zero length (from {} to {}); expected distinct points",
@@ -926,7 +920,7 @@ void check_arrow(const Arrow& a, const SourceLoc& loc) {
   }
 }
 
-void check_arc(const Arc& a, const SourceLoc& loc) {
+void check_arc(const diagram::Arc& a, const SourceLoc& loc) {
   if (a.angle_rad == 0.0 || std::abs(a.angle_rad) > 2.0 * kPi + 1e-9) {
     throw InputError(loc, fmt::format("arc angle must be non-zero and at most one full turn (360°), got {}°",
                                       a.angle_rad * 180.0 / kPi));
@@ -940,7 +934,7 @@ void check_arc(const Arc& a, const SourceLoc& loc) {
   }
 }
 
-void check_tube(const Tube& t, const SourceLoc& loc) {
+void check_tube(const diagram::Tube& t, const SourceLoc& loc) {
   const std::size_t n = t.points.size();
   for (std::size_t i = 0; i < (t.closed ? n : n - 1); ++i) {
     const std::size_t j = (i + 1) % n;
@@ -951,7 +945,7 @@ void check_tube(const Tube& t, const SourceLoc& loc) {
   }
 }
 
-void check_frustum(const Frustum& f, const SourceLoc& loc) {
+void check_frustum(const diagram::Frustum& f, const SourceLoc& loc) {
   for (const auto& [what, n] : {std::pair{"width", f.width}, std::pair{"height", f.height}}) {
     if (n < 1 || n > render::kMaxImageSide) {
       throw InputError(loc, fmt::format("{} must be within 1…{} pixels, got {}", what, render::kMaxImageSide, n));
@@ -959,10 +953,10 @@ void check_frustum(const Frustum& f, const SourceLoc& loc) {
   }
 }
 
-void check_triad(const Triad& t, const SourceLoc& loc) {
-  if (kDefaultHeadLengthFactor * t.shaft_radius > t.length) {
+void check_triad(const diagram::Triad& t, const SourceLoc& loc) {
+  if (diagram::kDefaultHeadLengthFactor * t.shaft_radius > t.length) {
     throw InputError(loc, fmt::format("triad length {} is too short for shaft_radius {} (the heads are {} long)",
-                                      t.length, t.shaft_radius, kDefaultHeadLengthFactor * t.shaft_radius));
+                                      t.length, t.shaft_radius, diagram::kDefaultHeadLengthFactor * t.shaft_radius));
   }
 }
 
@@ -971,8 +965,8 @@ void check_triad(const Triad& t, const SourceLoc& loc) {
 ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name) {
   ExpandedDiagrams expanded;
   if (!root.IsMap() || !root["diagrams"]) return expanded;
-  const Value diagrams(root["diagrams"], &file_name);
-  const std::vector<Value> items = diagrams.as_sequence("diagrams");
+  const document::Value diagrams(root["diagrams"], &file_name);
+  const std::vector<document::Value> items = diagrams.as_sequence("diagrams");
   const std::optional<math::Pose> view = fixed_camera(root, file_name);
   for (std::size_t i = 0; i < items.size(); ++i) {
     Output out;
@@ -980,21 +974,21 @@ ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name)
     out.loc = SourceLoc{file_name, 0, 0};
     expand_entry(items[i], i, file_name, out);
     for (ObjectSpec& o : out.objects) expanded.objects.push_back(std::move(o));
-    for (LabelSpec& l : out.labels) expanded.labels.push_back(std::move(l));
+    for (diagram::LabelSpec& l : out.labels) expanded.labels.push_back(std::move(l));
   }
   root.remove("diagrams");
   return expanded;
 }
 
 void build_diagram_mesh(ObjectSpec& object) {
-  auto* d = std::get_if<DiagramSource>(&object.source);
+  auto* d = std::get_if<diagram::DiagramSource>(&object.source);
   if (!d) return;
-  if (const auto* a = std::get_if<Arrow>(&d->shape)) check_arrow(*a, object.loc);
-  if (const auto* a = std::get_if<Arc>(&d->shape)) check_arc(*a, object.loc);
-  if (const auto* t = std::get_if<Tube>(&d->shape)) check_tube(*t, object.loc);
-  if (const auto* f = std::get_if<Frustum>(&d->shape)) check_frustum(*f, object.loc);
-  if (const auto* t = std::get_if<Triad>(&d->shape)) check_triad(*t, object.loc);
-  d->mesh = diagram_mesh(d->shape);
+  if (const auto* a = std::get_if<diagram::Arrow>(&d->shape)) check_arrow(*a, object.loc);
+  if (const auto* a = std::get_if<diagram::Arc>(&d->shape)) check_arc(*a, object.loc);
+  if (const auto* t = std::get_if<diagram::Tube>(&d->shape)) check_tube(*t, object.loc);
+  if (const auto* f = std::get_if<diagram::Frustum>(&d->shape)) check_frustum(*f, object.loc);
+  if (const auto* t = std::get_if<diagram::Triad>(&d->shape)) check_triad(*t, object.loc);
+  d->mesh = diagram::diagram_mesh(d->shape);
 }
 
 }  // namespace quatcam::scene::detail

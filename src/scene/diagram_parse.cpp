@@ -29,20 +29,20 @@ constexpr std::string_view kShapeKeys[] = {
 
 std::string vec_text(const Vector3d& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y(), v.z()); }
 
-float unit_interval(const Value& v, std::string_view what) {
+float unit_interval(const document::Value& v, std::string_view what) {
   const double x = v.as_double(what);
   if (x < 0.0 || x > 1.0) v.fail(fmt::format("{} must be within 0…1, got {}", what, x));
   return static_cast<float>(x);
 }
 
-Vector3d unit_direction(const Value& v, std::string_view what) {
+Vector3d unit_direction(const document::Value& v, std::string_view what) {
   const Vector3d d = v.as_vec3(what);
   if (d.norm() <= kSamePoint) v.fail(fmt::format("{} must not be zero; expected a direction", what));
   return d.normalized();
 }
 
 /// Angle from `angle_deg` or `angle_rad` (exactly one).
-double angle_rad(const Map& map, std::string_view what) {
+double angle_rad(const document::Map& map, std::string_view what) {
   if (map.has("angle_deg") && map.has("angle_rad")) {
     map.get("angle_rad").fail(fmt::format("{} has both angle_deg and angle_rad; expected one of them", what));
   }
@@ -51,9 +51,9 @@ double angle_rad(const Map& map, std::string_view what) {
   map.self().fail(fmt::format("{} needs 'angle_deg' or 'angle_rad'", what));
 }
 
-std::vector<Vector3d> point_list(const Value& v, std::string_view what, std::size_t at_least) {
+std::vector<Vector3d> point_list(const document::Value& v, std::string_view what, std::size_t at_least) {
   std::vector<Vector3d> points;
-  for (const Value& item : v.as_sequence(what)) points.push_back(item.as_vec3("a point"));
+  for (const document::Value& item : v.as_sequence(what)) points.push_back(item.as_vec3("a point"));
   if (points.size() < at_least) {
     v.fail(fmt::format("{} needs at least {} points, got {}", what, at_least, points.size()));
   }
@@ -61,7 +61,7 @@ std::vector<Vector3d> point_list(const Value& v, std::string_view what, std::siz
 }
 
 /// Consecutive points must be apart (the tube's direction between them is defined).
-void check_apart(const Value& v, const std::vector<Vector3d>& points, bool closed) {
+void check_apart(const document::Value& v, const std::vector<Vector3d>& points, bool closed) {
   const std::size_t n = points.size();
   const std::size_t segments = closed ? n : n - 1;
   for (std::size_t i = 0; i < segments; ++i) {
@@ -74,9 +74,9 @@ void check_apart(const Value& v, const std::vector<Vector3d>& points, bool close
   }
 }
 
-Arrow parse_arrow(const Value& value) {
-  const Map map(value, "arrow", {"from", "to", "origin", "vector", "shaft_radius", "head_radius", "head_length"});
-  Arrow a;
+diagram::Arrow parse_arrow(const document::Value& value) {
+  const document::Map map(value, "arrow", {"from", "to", "origin", "vector", "shaft_radius", "head_radius", "head_length"});
+  diagram::Arrow a;
   if (map.has("from") && map.has("origin")) map.get("origin").fail("arrow has both from and origin; expected one of them");
   if (map.has("to") == map.has("vector")) {
     if (map.has("to")) map.get("vector").fail("arrow has both to and vector; expected one of them");
@@ -84,28 +84,28 @@ Arrow parse_arrow(const Value& value) {
   }
   if (auto v = map.find("from")) a.from = v->as_vec3("from");
   if (auto v = map.find("origin")) a.from = v->as_vec3("origin");
-  const Value end = map.has("to") ? map.get("to") : map.get("vector");
+  const document::Value end = map.has("to") ? map.get("to") : map.get("vector");
   a.to = map.has("to") ? end.as_vec3("to") : Vector3d(a.from + end.as_vec3("vector"));
   const double length = (a.to - a.from).norm();
   if (length <= kSamePoint) {
     end.fail(fmt::format("arrow has zero length (from {} to {}); expected distinct points", vec_text(a.from), vec_text(a.to)));
   }
-  a.shaft_radius = positive_or(map, "shaft_radius", kDefaultShaftRadius);
-  a.head_radius = positive_or(map, "head_radius", kDefaultHeadRadiusFactor * a.shaft_radius);
-  a.head_length = std::min(kDefaultHeadLengthFactor * a.shaft_radius, kMaxDefaultHeadShare * length);
+  a.shaft_radius = document::positive_or(map, "shaft_radius", diagram::kDefaultShaftRadius);
+  a.head_radius = document::positive_or(map, "head_radius", diagram::kDefaultHeadRadiusFactor * a.shaft_radius);
+  a.head_length = std::min(diagram::kDefaultHeadLengthFactor * a.shaft_radius, diagram::kMaxDefaultHeadShare * length);
   if (auto v = map.find("head_length")) {
-    a.head_length = positive(*v, "head_length");
+    a.head_length = document::positive(*v, "head_length");
     if (a.head_length > length) v->fail(fmt::format("head_length {} exceeds the arrow's length {}", a.head_length, length));
   }
   return a;
 }
 
-Arc parse_arc(const Value& value) {
-  const Map map(value, "arc", {"axis", "from", "angle_deg", "angle_rad", "radius", "tube_radius",
+diagram::Arc parse_arc(const document::Value& value) {
+  const document::Map map(value, "arc", {"axis", "from", "angle_deg", "angle_rad", "radius", "tube_radius",
                                "head", "head_radius", "head_length"});
-  Arc arc;
+  diagram::Arc arc;
   arc.axis = unit_direction(map.require("axis"), "axis");
-  const Value from = map.require("from");
+  const document::Value from = map.require("from");
   const Vector3d f = from.as_vec3("from");
   const Vector3d perp = f - f.dot(arc.axis) * arc.axis;
   if (perp.norm() <= 1e-9 * std::max(1.0, f.norm())) {
@@ -114,63 +114,63 @@ Arc parse_arc(const Value& value) {
   arc.from = perp.normalized();
   arc.angle_rad = angle_rad(map, "arc");
   if (arc.angle_rad == 0.0 || std::abs(arc.angle_rad) > 2.0 * kPi + 1e-9) {
-    const Value v = map.has("angle_deg") ? map.get("angle_deg") : map.get("angle_rad");
+    const document::Value v = map.has("angle_deg") ? map.get("angle_deg") : map.get("angle_rad");
     v.fail(fmt::format("arc angle must be non-zero and at most one full turn (360°), got {}°", arc.angle_rad * 180.0 / kPi));
   }
-  arc.radius = positive_or(map, "radius", arc.radius);
-  arc.tube_radius = positive_or(map, "tube_radius", arc.tube_radius);
+  arc.radius = document::positive_or(map, "radius", arc.radius);
+  arc.tube_radius = document::positive_or(map, "tube_radius", arc.tube_radius);
   if (arc.tube_radius >= arc.radius) {
     map.has("tube_radius") ? map.get("tube_radius").fail(fmt::format("tube_radius {} must be less than the radius {}", arc.tube_radius, arc.radius))
                            : map.get("radius").fail(fmt::format("radius {} must exceed the tube_radius {}", arc.radius, arc.tube_radius));
   }
   if (auto v = map.find("head")) arc.head = v->as_bool("head");
-  arc.head_radius = positive_or(map, "head_radius", kDefaultHeadRadiusFactor * arc.tube_radius);
+  arc.head_radius = document::positive_or(map, "head_radius", diagram::kDefaultHeadRadiusFactor * arc.tube_radius);
   const double arc_length = std::abs(arc.angle_rad) * arc.radius;
-  arc.head_length = std::min(kDefaultHeadLengthFactor * arc.tube_radius, kMaxDefaultHeadShare * arc_length);
+  arc.head_length = std::min(diagram::kDefaultHeadLengthFactor * arc.tube_radius, diagram::kMaxDefaultHeadShare * arc_length);
   if (auto v = map.find("head_length")) {
-    arc.head_length = positive(*v, "head_length");
+    arc.head_length = document::positive(*v, "head_length");
     if (arc.head_length >= arc_length) v->fail(fmt::format("head_length {} must be shorter than the arc ({} m along it)", arc.head_length, arc_length));
   }
   return arc;
 }
 
-Torus parse_torus(const Value& value) {
-  const Map map(value, "torus", {"radius", "tube_radius"});
-  Torus t;
-  t.radius = positive_or(map, "radius", t.radius);
-  t.tube_radius = positive_or(map, "tube_radius", t.tube_radius);
+diagram::Torus parse_torus(const document::Value& value) {
+  const document::Map map(value, "torus", {"radius", "tube_radius"});
+  diagram::Torus t;
+  t.radius = document::positive_or(map, "radius", t.radius);
+  t.tube_radius = document::positive_or(map, "tube_radius", t.tube_radius);
   if (t.tube_radius >= t.radius) {
-    const Value v = map.has("tube_radius") ? map.get("tube_radius") : map.get("radius");
+    const document::Value v = map.has("tube_radius") ? map.get("tube_radius") : map.get("radius");
     v.fail(fmt::format("tube_radius {} must be less than the radius {}", t.tube_radius, t.radius));
   }
   return t;
 }
 
-Cylinder parse_cylinder(const Value& value) {
-  const Map map(value, "cylinder", {"from", "to", "radius"});
-  Cylinder c;
+diagram::Cylinder parse_cylinder(const document::Value& value) {
+  const document::Map map(value, "cylinder", {"from", "to", "radius"});
+  diagram::Cylinder c;
   if (auto v = map.find("from")) c.from = v->as_vec3("from");
-  const Value to = map.require("to");
+  const document::Value to = map.require("to");
   c.to = to.as_vec3("to");
   if ((c.to - c.from).norm() <= kSamePoint) to.fail(fmt::format("cylinder has zero length (from {} to {}); expected distinct points", vec_text(c.from), vec_text(c.to)));
-  c.radius = positive_or(map, "radius", c.radius);
+  c.radius = document::positive_or(map, "radius", c.radius);
   return c;
 }
 
-Cone parse_cone(const Value& value) {
-  const Map map(value, "cone", {"base", "apex", "radius"});
-  Cone c;
+diagram::Cone parse_cone(const document::Value& value) {
+  const document::Map map(value, "cone", {"base", "apex", "radius"});
+  diagram::Cone c;
   if (auto v = map.find("base")) c.base = v->as_vec3("base");
-  const Value apex = map.require("apex");
+  const document::Value apex = map.require("apex");
   c.apex = apex.as_vec3("apex");
   if ((c.apex - c.base).norm() <= kSamePoint) apex.fail(fmt::format("cone has zero height (apex {} at its base); expected distinct points", vec_text(c.apex)));
-  c.radius = positive_or(map, "radius", c.radius);
+  c.radius = document::positive_or(map, "radius", c.radius);
   return c;
 }
 
-Plane parse_plane(const Value& value) {
-  const Map map(value, "plane", {"size"});
-  Plane p;
+diagram::Plane parse_plane(const document::Value& value) {
+  const document::Map map(value, "plane", {"size"});
+  diagram::Plane p;
   if (auto v = map.find("size")) {
     if (v->is_sequence()) {
       const auto s = v->as_doubles(2, "size");
@@ -178,20 +178,20 @@ Plane parse_plane(const Value& value) {
       p.size_x = s[0];
       p.size_z = s[1];
     } else {
-      p.size_x = p.size_z = positive(*v, "size");
+      p.size_x = p.size_z = document::positive(*v, "size");
     }
   }
   return p;
 }
 
-Grid parse_grid(const Value& value) {
-  const Map map(value, "grid", {"size", "step", "line"});
-  Grid g;
-  g.size = positive_or(map, "size", g.size);
-  g.step = positive_or(map, "step", g.step);
-  g.line = positive_or(map, "line", g.line);
+diagram::Grid parse_grid(const document::Value& value) {
+  const document::Map map(value, "grid", {"size", "step", "line"});
+  diagram::Grid g;
+  g.size = document::positive_or(map, "size", g.size);
+  g.step = document::positive_or(map, "step", g.step);
+  g.line = document::positive_or(map, "line", g.line);
   const double lines = g.size / g.step;
-  const Value where = map.has("step") ? map.get("step") : map.has("size") ? map.get("size") : value;
+  const document::Value where = map.has("step") ? map.get("step") : map.has("size") ? map.get("size") : value;
   if (std::abs(lines - std::round(lines)) > 1e-9 * std::max(1.0, lines)) {
     where.fail(fmt::format("grid size {} is not a whole number of steps {}; expected size = k step", g.size, g.step));
   }
@@ -199,44 +199,44 @@ Grid parse_grid(const Value& value) {
   return g;
 }
 
-Tube parse_tube(const Value& value, bool polyline) {
-  const Map map(value, polyline ? "polyline" : "tube", {"points", "radius", "closed"});
-  Tube t;
+diagram::Tube parse_tube(const document::Value& value, bool polyline) {
+  const document::Map map(value, polyline ? "polyline" : "tube", {"points", "radius", "closed"});
+  diagram::Tube t;
   t.radius = polyline ? 0.004 : 0.01;
   if (auto v = map.find("closed")) t.closed = v->as_bool("closed");
-  const Value points = map.require("points");
+  const document::Value points = map.require("points");
   t.points = point_list(points, "points", t.closed ? 3 : 2);
   check_apart(points, t.points, t.closed);
-  t.radius = positive_or(map, "radius", t.radius);
+  t.radius = document::positive_or(map, "radius", t.radius);
   return t;
 }
 
-Points parse_points(const Value& value) {
-  const Map map(value, "points", {"points", "radius"});
-  Points p;
+diagram::Points parse_points(const document::Value& value) {
+  const document::Map map(value, "points", {"points", "radius"});
+  diagram::Points p;
   p.points = point_list(map.require("points"), "points", 1);
-  p.radius = positive_or(map, "radius", p.radius);
+  p.radius = document::positive_or(map, "radius", p.radius);
   return p;
 }
 
-int pixels(const Value& v, std::string_view what) {
+int pixels(const document::Value& v, std::string_view what) {
   const int n = v.as_int(what);
   if (n < 1 || n > render::kMaxImageSide) v.fail(fmt::format("{} must be within 1…{} pixels, got {}", what, render::kMaxImageSide, n));
   return n;
 }
 
-Frustum parse_frustum(const Value& value, const RenderSettings& render) {
-  const Map map(value, "frustum", {"fov_y_deg", "intrinsics", "width", "height", "depth", "line"});
-  Frustum f;
+diagram::Frustum parse_frustum(const document::Value& value, const RenderSettings& render) {
+  const document::Map map(value, "frustum", {"fov_y_deg", "intrinsics", "width", "height", "depth", "line"});
+  diagram::Frustum f;
   f.width = map.has("width") ? pixels(map.get("width"), "width") : render.width;
   f.height = map.has("height") ? pixels(map.get("height"), "height") : render.height;
   if (map.has("fov_y_deg") && map.has("intrinsics")) {
     map.get("intrinsics").fail("frustum has both fov_y_deg and intrinsics; expected one of them");
   }
   if (auto v = map.find("intrinsics")) {
-    const Map k(*v, "intrinsics", {"fx", "fy", "cx", "cy"});
-    f.intrinsics.fx = positive(k.require("fx"), "fx");
-    f.intrinsics.fy = positive(k.require("fy"), "fy");
+    const document::Map k(*v, "intrinsics", {"fx", "fy", "cx", "cy"});
+    f.intrinsics.fx = document::positive(k.require("fx"), "fx");
+    f.intrinsics.fy = document::positive(k.require("fy"), "fy");
     f.intrinsics.cx = k.require("cx").as_double("cx");
     f.intrinsics.cy = k.require("cy").as_double("cy");
   } else {
@@ -247,20 +247,20 @@ Frustum parse_frustum(const Value& value, const RenderSettings& render) {
     }
     f.intrinsics = camera::intrinsics_from_fov_y(fov * kPi / 180.0, f.width, f.height);
   }
-  f.depth = positive_or(map, "depth", f.depth);
-  f.line = positive_or(map, "line", f.line);
+  f.depth = document::positive_or(map, "depth", f.depth);
+  f.line = document::positive_or(map, "line", f.line);
   return f;
 }
 
-Triad parse_triad(const Value& value) {
-  const Map map(value, "triad", {"length", "shaft_radius", "labels"});
-  Triad t;
-  t.length = positive_or(map, "length", t.length);
-  t.shaft_radius = positive_or(map, "shaft_radius", t.shaft_radius);
-  if (kDefaultHeadLengthFactor * t.shaft_radius > t.length) {
-    const Value v = map.has("shaft_radius") ? map.get("shaft_radius") : map.get("length");
+diagram::Triad parse_triad(const document::Value& value) {
+  const document::Map map(value, "triad", {"length", "shaft_radius", "labels"});
+  diagram::Triad t;
+  t.length = document::positive_or(map, "length", t.length);
+  t.shaft_radius = document::positive_or(map, "shaft_radius", t.shaft_radius);
+  if (diagram::kDefaultHeadLengthFactor * t.shaft_radius > t.length) {
+    const document::Value v = map.has("shaft_radius") ? map.get("shaft_radius") : map.get("length");
     v.fail(fmt::format("triad length {} is too short for shaft_radius {} (the heads are {} long)", t.length,
-                       t.shaft_radius, kDefaultHeadLengthFactor * t.shaft_radius));
+                       t.shaft_radius, diagram::kDefaultHeadLengthFactor * t.shaft_radius));
   }
   if (auto v = map.find("labels")) {
     if (v->is_scalar() && (v->node().Scalar() == "false" || v->node().Scalar() == "true")) {
@@ -274,9 +274,9 @@ Triad parse_triad(const Value& value) {
   return t;
 }
 
-Trace parse_trace(const Value& value) {
-  const Map map(value, "trace", {"object", "camera", "body_point", "from", "to", "samples", "radius", "closed"});
-  Trace t;
+diagram::Trace parse_trace(const document::Value& value) {
+  const document::Map map(value, "trace", {"object", "camera", "body_point", "from", "to", "samples", "radius", "closed"});
+  diagram::Trace t;
   t.loc = value.loc();
   if (map.has("object") == map.has("camera")) {
     if (map.has("object")) map.get("camera").fail("trace has both object and camera; expected one of them");
@@ -299,16 +299,16 @@ Trace parse_trace(const Value& value) {
     t.samples = v->as_int("samples");
     if (t.samples < 2 || t.samples > kMaxTraceSamples) v->fail(fmt::format("samples must be within 2…{}, got {}", kMaxTraceSamples, t.samples));
   }
-  t.radius = positive_or(map, "radius", t.radius);
+  t.radius = document::positive_or(map, "radius", t.radius);
   if (auto v = map.find("closed")) t.closed = v->as_bool("closed");
   return t;
 }
 
-std::optional<Anchor> anchor_named(std::string_view name) {
-  if (name == "origin") return Anchor::origin;
-  if (name == "start") return Anchor::start;
-  if (name == "middle") return Anchor::middle;
-  if (name == "end") return Anchor::end;
+std::optional<diagram::Anchor> anchor_named(std::string_view name) {
+  if (name == "origin") return diagram::Anchor::origin;
+  if (name == "start") return diagram::Anchor::start;
+  if (name == "middle") return diagram::Anchor::middle;
+  if (name == "end") return diagram::Anchor::end;
   return std::nullopt;
 }
 
@@ -326,15 +326,15 @@ std::optional<render::Label::Align> align_named(std::string_view name) {
 
 const Eigen::Vector3f kLabelColor = Eigen::Vector3f::Zero();  // black text with a white halo
 
-LabelSpec parse_label(const Value& value, bool world) {
-  LabelSpec label;
+diagram::LabelSpec parse_label(const document::Value& value, bool world) {
+  diagram::LabelSpec label;
   label.loc = value.loc();
   label.color = kLabelColor;
   if (!world && value.is_scalar()) {
     label.text = value.as_string("label");
     return label;
   }
-  const Map map(value, "label", {"text", "at", "size", "color", "outline", "outline_color", "offset", "align"});
+  const document::Map map(value, "label", {"text", "at", "size", "color", "outline", "outline_color", "offset", "align"});
   label.text = map.require("text").as_string("text");
   if (world) {
     label.at = map.require("at").as_vec3("at");
@@ -346,13 +346,13 @@ LabelSpec parse_label(const Value& value, bool world) {
     } else {
       const std::string name = v->as_string("at");
       const auto anchor = anchor_named(name);
-      if (!anchor) v->fail(fmt::format("unknown anchor '{}'{}", name, suggestion(name, {"origin", "start", "middle", "end"})));
+      if (!anchor) v->fail(fmt::format("unknown anchor '{}'{}", name, document::suggestion(name, {"origin", "start", "middle", "end"})));
       label.at = *anchor;
     }
   }
-  if (auto v = map.find("size")) label.size_px = static_cast<float>(positive(*v, "size"));
-  if (auto v = map.find("color")) label.color = parse_color(*v, "color");
-  if (auto v = map.find("outline_color")) label.outline_color = parse_color(*v, "outline_color");
+  if (auto v = map.find("size")) label.size_px = static_cast<float>(document::positive(*v, "size"));
+  if (auto v = map.find("color")) label.color = document::parse_color(*v, "color");
+  if (auto v = map.find("outline_color")) label.outline_color = document::parse_color(*v, "outline_color");
   if (auto v = map.find("outline")) {
     const double o = v->as_double("outline");
     if (o < 0.0) v->fail(fmt::format("outline must not be negative, got {}", o));
@@ -367,7 +367,7 @@ LabelSpec parse_label(const Value& value, bool world) {
     const auto align = align_named(name);
     if (!align) {
       v->fail(fmt::format("unknown align '{}'{}", name,
-                          suggestion(name, {"center", "left", "right", "top", "bottom", "top_left",
+                          document::suggestion(name, {"center", "left", "right", "top", "bottom", "top_left",
                                             "top_right", "bottom_left", "bottom_right"})));
     }
     label.align = *align;
@@ -375,11 +375,11 @@ LabelSpec parse_label(const Value& value, bool world) {
   return label;
 }
 
-math::Pose parse_pose(const Value& value) {
-  const Map map(value, "ghost pose", {"position", "orientation"});
+math::Pose parse_pose(const document::Value& value) {
+  const document::Map map(value, "ghost pose", {"position", "orientation"});
   math::Pose pose;
   if (auto v = map.find("position")) pose.translation = v->as_vec3("position");
-  if (auto v = map.find("orientation")) pose.rotation = parse_orientation(*v, pose.translation);
+  if (auto v = map.find("orientation")) pose.rotation = document::parse_orientation(*v, pose.translation);
   return pose;
 }
 
@@ -410,7 +410,7 @@ Eigen::Affine3d placed(const math::Pose& pose, const Vector3d& scale) {
 
 }  // namespace
 
-std::optional<std::string> diagram_key(const Map& object) {
+std::optional<std::string> diagram_key(const document::Map& object) {
   std::optional<std::string> found;
   for (const std::string& key : object.keys()) {
     if (std::find(std::begin(kShapeKeys), std::end(kShapeKeys), key) == std::end(kShapeKeys)) continue;
@@ -420,15 +420,15 @@ std::optional<std::string> diagram_key(const Map& object) {
   return found;
 }
 
-DiagramSource parse_diagram(const Value& value, const std::string& key, const RenderSettings& render) {
-  DiagramSource d;
+diagram::DiagramSource parse_diagram(const document::Value& value, const std::string& key, const RenderSettings& render) {
+  diagram::DiagramSource d;
   d.kind = key;
   if (key == "arrow") d.shape = parse_arrow(value);
   else if (key == "arc") d.shape = parse_arc(value);
   else if (key == "torus") d.shape = parse_torus(value);
   else if (key == "sphere") {
-    const Map map(value, "sphere", {"radius"});
-    d.shape = Sphere{positive_or(map, "radius", 1.0)};
+    const document::Map map(value, "sphere", {"radius"});
+    d.shape = diagram::Sphere{document::positive_or(map, "radius", 1.0)};
   } else if (key == "cylinder") d.shape = parse_cylinder(value);
   else if (key == "cone") d.shape = parse_cone(value);
   else if (key == "plane") d.shape = parse_plane(value);
@@ -443,42 +443,42 @@ DiagramSource parse_diagram(const Value& value, const std::string& key, const Re
   } else {
     throw PreconditionError("parse_diagram", fmt::format("unknown shape key '{}'", key));
   }
-  d.mesh = diagram_mesh(d.shape);
+  d.mesh = diagram::diagram_mesh(d.shape);
   return d;
 }
 
-std::vector<LabelSpec> parse_object_labels(const Value& value) {
-  std::vector<LabelSpec> labels;
+std::vector<diagram::LabelSpec> parse_object_labels(const document::Value& value) {
+  std::vector<diagram::LabelSpec> labels;
   if (value.is_sequence()) {
-    for (const Value& item : value.as_sequence("label")) labels.push_back(parse_label(item, false));
+    for (const document::Value& item : value.as_sequence("label")) labels.push_back(parse_label(item, false));
   } else {
     labels.push_back(parse_label(value, false));
   }
   return labels;
 }
 
-void check_label_anchors(const std::vector<LabelSpec>& labels, const Shape* shape) {
-  const bool has_ends = shape && (std::holds_alternative<Arrow>(*shape) || std::holds_alternative<Arc>(*shape) ||
-                                  std::holds_alternative<Tube>(*shape) || std::holds_alternative<Cylinder>(*shape) ||
-                                  std::holds_alternative<Cone>(*shape));
-  for (const LabelSpec& label : labels) {
-    const auto* anchor = std::get_if<Anchor>(&label.at);
-    if (!label.at_given || !anchor || *anchor == Anchor::origin || has_ends) continue;
+void check_label_anchors(const std::vector<diagram::LabelSpec>& labels, const diagram::Shape* shape) {
+  const bool has_ends = shape && (std::holds_alternative<diagram::Arrow>(*shape) || std::holds_alternative<diagram::Arc>(*shape) ||
+                                  std::holds_alternative<diagram::Tube>(*shape) || std::holds_alternative<diagram::Cylinder>(*shape) ||
+                                  std::holds_alternative<diagram::Cone>(*shape));
+  for (const diagram::LabelSpec& label : labels) {
+    const auto* anchor = std::get_if<diagram::Anchor>(&label.at);
+    if (!label.at_given || !anchor || *anchor == diagram::Anchor::origin || has_ends) continue;
     throw InputError(label.loc, "this object has no start, middle or end to anchor a label at (only arrows, arcs, "
                                 "tubes, polylines, traces, cylinders and cones have them); expected at: origin or "
                                 "a point [x, y, z]");
   }
 }
 
-std::vector<LabelSpec> parse_world_labels(const Value& value) {
-  std::vector<LabelSpec> labels;
-  for (const Value& item : value.as_sequence("labels")) labels.push_back(parse_label(item, true));
+std::vector<diagram::LabelSpec> parse_world_labels(const document::Value& value) {
+  std::vector<diagram::LabelSpec> labels;
+  for (const document::Value& item : value.as_sequence("labels")) labels.push_back(parse_label(item, true));
   return labels;
 }
 
-Ghost parse_ghost(const Value& value) {
-  const Map map(value, "ghost", {"count", "from", "to", "times", "poses", "opacity"});
-  Ghost g;
+diagram::Ghost parse_ghost(const document::Value& value) {
+  const document::Map map(value, "ghost", {"count", "from", "to", "times", "poses", "opacity"});
+  diagram::Ghost g;
   g.loc = value.loc();
   const int forms = int{map.has("count") || map.has("from") || map.has("to")} + int{map.has("times")} + int{map.has("poses")};
   if (forms != 1) {
@@ -486,11 +486,11 @@ Ghost parse_ghost(const Value& value) {
                           : "ghost has more than one of count/from/to, times and poses; expected one form");
   }
   if (map.has("count") || map.has("from") || map.has("to")) {
-    const Value count_value = map.require("count");
+    const document::Value count_value = map.require("count");
     const int count = count_value.as_int("count");
     if (count < 1 || count > kMaxGhosts) count_value.fail(fmt::format("count must be within 1…{}, got {}", kMaxGhosts, count));
     const double from = map.require("from").as_double("from");
-    const Value to_value = map.require("to");
+    const document::Value to_value = map.require("to");
     const double to = to_value.as_double("to");
     if (!(to >= from)) to_value.fail(fmt::format("ghost to ({} s) must not be before from ({} s)", to, from));
     if (count > 1 && !(to > from)) to_value.fail(fmt::format("ghost of {} poses needs to after from, got both {} s", count, to));
@@ -498,13 +498,13 @@ Ghost parse_ghost(const Value& value) {
       g.times_s.push_back(count == 1 ? to : from + (to - from) * k / (count - 1));
     }
   } else if (auto v = map.find("times")) {
-    for (const Value& item : v->as_sequence("times")) g.times_s.push_back(item.as_double("a time"));
+    for (const document::Value& item : v->as_sequence("times")) g.times_s.push_back(item.as_double("a time"));
     if (g.times_s.empty() || g.times_s.size() > static_cast<std::size_t>(kMaxGhosts)) {
       v->fail(fmt::format("times must list 1…{} times, got {}", kMaxGhosts, g.times_s.size()));
     }
   } else {
-    const Value poses = map.get("poses");
-    for (const Value& item : poses.as_sequence("poses")) g.poses.push_back(parse_pose(item));
+    const document::Value poses = map.get("poses");
+    for (const document::Value& item : poses.as_sequence("poses")) g.poses.push_back(parse_pose(item));
     if (g.poses.empty() || g.poses.size() > static_cast<std::size_t>(kMaxGhosts)) {
       poses.fail(fmt::format("poses must list 1…{} poses, got {}", kMaxGhosts, g.poses.size()));
     }
@@ -521,9 +521,9 @@ Ghost parse_ghost(const Value& value) {
 void finish_diagrams(Scene& scene) {
   // Traces first: they build meshes only, and ghosts may show a trace object.
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-    auto* d = std::get_if<DiagramSource>(&scene.objects[i].source);
+    auto* d = std::get_if<diagram::DiagramSource>(&scene.objects[i].source);
     if (!d || !d->trace) continue;
-    Trace& t = *d->trace;
+    diagram::Trace& t = *d->trace;
     if (!t.object_name.empty()) {
       t.object = object_named(scene, t.object_name, t.loc);
       if (*t.object == i) throw InputError(t.loc, fmt::format("trace '{}' cannot trace itself", scene.objects[i].name));
@@ -534,7 +534,7 @@ void finish_diagrams(Scene& scene) {
       throw InputError(t.loc, fmt::format("trace from {} s to {} s is empty; give to after from (the scene ends "
                                           "at {} s)", from, to, scene_end_s(scene)));
     }
-    Tube tube;
+    diagram::Tube tube;
     tube.radius = t.radius;
     tube.closed = t.closed;
     for (int k = 0; k < t.samples; ++k) {
@@ -552,29 +552,29 @@ void finish_diagrams(Scene& scene) {
                                           t.object_name.empty() ? "the camera" : "'" + t.object_name + "'", from, to));
     }
     d->shape = std::move(tube);
-    d->mesh = diagram_mesh(d->shape);
+    d->mesh = diagram::diagram_mesh(d->shape);
   }
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     ObjectSpec& object = scene.objects[i];
     if (!object.ghost) continue;
-    const Ghost& g = *object.ghost;
+    const diagram::Ghost& g = *object.ghost;
     object.ghost_poses.clear();
     const std::size_t n = g.poses.empty() ? g.times_s.size() : g.poses.size();
     for (std::size_t k = 0; k < n; ++k) {
-      GhostPose ghost;
+      diagram::GhostPose ghost;
       if (g.poses.empty()) {
         const FramePoses poses = poses_at(scene, g.times_s[k]);
         ghost.world_from_object = placed(poses.world_from_object[i], poses.scale[i]);
       } else {
         ghost.world_from_object = placed(g.poses[k], object.scale);
       }
-      ghost.opacity = ghost_opacity(g, k, n);
+      ghost.opacity = diagram::ghost_opacity(g, k, n);
       object.ghost_poses.push_back(ghost);
     }
   }
 }
 
-render::Label to_render_label(const LabelSpec& label, const Vector3d& anchor_world) {
+render::Label to_render_label(const diagram::LabelSpec& label, const Vector3d& anchor_world) {
   render::Label out;
   out.anchor_world = anchor_world;
   out.text = label.text;
@@ -589,23 +589,23 @@ render::Label to_render_label(const LabelSpec& label, const Vector3d& anchor_wor
 
 void append_object_labels(const ObjectSpec& object, const Eigen::Affine3d& world_from_object,
                           std::vector<render::Label>& out) {
-  const auto* d = std::get_if<DiagramSource>(&object.source);
-  for (const LabelSpec& label : object.labels) {
+  const auto* d = std::get_if<diagram::DiagramSource>(&object.source);
+  for (const diagram::LabelSpec& label : object.labels) {
     Vector3d local = Vector3d::Zero();
     if (const auto* p = std::get_if<Vector3d>(&label.at)) {
       local = *p;
     } else if (d) {
-      local = anchor_point(d->shape, label.at_given ? std::get<Anchor>(label.at) : default_anchor(d->shape));
+      local = diagram::anchor_point(d->shape, label.at_given ? std::get<diagram::Anchor>(label.at) : diagram::default_anchor(d->shape));
     }
     out.push_back(to_render_label(label, world_from_object * local));
   }
   if (d) {
-    if (const auto* t = std::get_if<Triad>(&d->shape); t && t->show_labels) {
+    if (const auto* t = std::get_if<diagram::Triad>(&d->shape); t && t->show_labels) {
       for (int axis = 0; axis < 3; ++axis) {
-        LabelSpec label;
+        diagram::LabelSpec label;
         label.text = t->labels[static_cast<std::size_t>(axis)];
         // The axis colour, darkened a little so thin strokes stay readable on white.
-        label.color = 0.8f * image::srgb_to_linear(triad_color_srgb(axis));
+        label.color = 0.8f * image::srgb_to_linear(diagram::triad_color_srgb(axis));
         out.push_back(to_render_label(label, world_from_object * (1.15 * t->length * Vector3d::Unit(axis))));
       }
     }

@@ -16,13 +16,13 @@ bool all_digits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-std::size_t parse_index(const Value& v) {
+std::size_t parse_index(const document::Value& v) {
   const int i = v.as_int("animation index");
   if (i < 0) v.fail(fmt::format("animation index must not be negative, got {}", i));
   return static_cast<std::size_t>(i);
 }
 
-std::string animation_list(const Model& model) {
+std::string animation_list(const model::Model& model) {
   if (model.animations.empty()) return "none";
   std::string out;
   for (std::size_t i = 0; i < model.animations.size(); ++i) {
@@ -32,22 +32,22 @@ std::string animation_list(const Model& model) {
   return out;
 }
 
-std::string camera_list(const Model& model) {
+std::string camera_list(const model::Model& model) {
   if (model.cameras.empty()) return "none";
   std::string out;
   for (std::size_t i = 0; i < model.cameras.size(); ++i) out += fmt::format("{}'{}'", i ? ", " : "", model.cameras[i].name);
   return out;
 }
 
-const Model* model_of(const Scene& scene, const ObjectSpec& object) {
+const model::Model* model_of(const Scene& scene, const ObjectSpec& object) {
   const auto* path = std::get_if<std::filesystem::path>(&object.source);
   return path ? scene.models.at(*path).get() : nullptr;
 }
 
 }  // namespace
 
-std::optional<PendingAnimation> parse_animation_key(const Map& object_map) {
-  const std::optional<Value> v = object_map.find("animation");
+std::optional<PendingAnimation> parse_animation_key(const document::Map& object_map) {
+  const std::optional<document::Value> v = object_map.find("animation");
   if (!v) return std::nullopt;
   PendingAnimation out{*v, std::nullopt, std::nullopt, 1.0, false};
   if (v->is_scalar()) {
@@ -61,7 +61,7 @@ std::optional<PendingAnimation> parse_animation_key(const Map& object_map) {
     return out;
   }
   if (!v->is_map()) v->fail(fmt::format("animation must be a name, an index or a mapping {{name | index, speed, loop}}, got {}", v->describe()));
-  const Map map(*v, "animation", {"name", "index", "speed", "loop"});
+  const document::Map map(*v, "animation", {"name", "index", "speed", "loop"});
   if (map.has("name") == map.has("index")) {
     v->fail(map.has("name") ? "animation has both name and index; expected one of them"
                             : "animation needs a name or an index");
@@ -76,8 +76,8 @@ std::optional<PendingAnimation> parse_animation_key(const Map& object_map) {
   return out;
 }
 
-std::optional<PendingModelCamera> parse_model_camera_key(const Map& camera_map) {
-  const std::optional<Value> v = camera_map.find("from_model");
+std::optional<PendingModelCamera> parse_model_camera_key(const document::Map& camera_map) {
+  const std::optional<document::Value> v = camera_map.find("from_model");
   if (!v) {
     if (auto n = camera_map.find("name")) n->fail("camera name selects a camera of a model; it needs from_model: OBJECT");
     return std::nullopt;
@@ -101,12 +101,12 @@ void resolve_model_keys(Scene& scene, const std::vector<std::optional<PendingAni
     if (!animations[i]) continue;
     const PendingAnimation& pending = *animations[i];
     ObjectSpec& object = scene.objects[i];
-    const Model* model = model_of(scene, object);
+    const model::Model* model = model_of(scene, object);
     if (!model) pending.where.fail(fmt::format("object '{}' has no model; only a model's own animations can play", object.name));
     const std::string file = model->file.string();
     std::size_t index = 0;
     if (pending.name) {
-      const auto found = find_animation(*model, *pending.name);
+      const auto found = model::find_animation(*model, *pending.name);
       if (!found) {
         pending.where.fail(fmt::format("model '{}' has no animation '{}' (animations: {})", file, *pending.name, animation_list(*model)));
       }
@@ -117,7 +117,7 @@ void resolve_model_keys(Scene& scene, const std::vector<std::optional<PendingAni
         pending.where.fail(fmt::format("model '{}' has no animation {} (animations: {})", file, index, animation_list(*model)));
       }
     }
-    const ModelAnimation& animation = model->animations[index];
+    const model::ModelAnimation& animation = model->animations[index];
     if (animation.channels.empty()) {
       pending.where.fail(fmt::format("animation {} of '{}' moves no node ({} vertex and {} morph-target channels): "
                                      "quatcam plays node animation only, not skinning or morph targets",
@@ -138,19 +138,19 @@ void resolve_model_keys(Scene& scene, const std::vector<std::optional<PendingAni
     camera->where.fail(fmt::format("from_model '{}' names no object (objects with a model: {})", camera->object,
                                    names.empty() ? "none" : names));
   }
-  const Model* model = model_of(scene, scene.objects[*object_index]);
+  const model::Model* model = model_of(scene, scene.objects[*object_index]);
   if (!model) camera->where.fail(fmt::format("object '{}' has no model to take a camera from", camera->object));
   if (model->cameras.empty()) camera->where.fail(fmt::format("model '{}' of object '{}' has no camera", model->file.string(), camera->object));
   std::size_t index = 0;
   if (camera->name) {
-    const auto found = find_camera(*model, *camera->name);
+    const auto found = model::find_camera(*model, *camera->name);
     if (!found) {
       camera->name_where->fail(fmt::format("model '{}' has no camera '{}' (cameras: {})", model->file.string(), *camera->name, camera_list(*model)));
     }
     index = *found;
   }
-  const ModelCamera& mc = model->cameras[index];
-  const Value& where = camera->name_where ? *camera->name_where : camera->where;
+  const model::ModelCamera& mc = model->cameras[index];
+  const document::Value& where = camera->name_where ? *camera->name_where : camera->where;
   if (mc.orthographic) where.fail(fmt::format("camera '{}' of '{}' is orthographic; quatcam renders perspective cameras only", mc.name, model->file.string()));
   if (!(mc.fov_y_rad > 0.0 && mc.fov_y_rad < std::numbers::pi)) {
     where.fail(fmt::format("camera '{}' of '{}' has a vertical field of view of {} rad; expected 0 < fov < pi", mc.name, model->file.string(), mc.fov_y_rad));
@@ -170,30 +170,30 @@ void resolve_model_keys(Scene& scene, const std::vector<std::optional<PendingAni
 std::optional<double> object_animation_time(const Scene& scene, std::size_t i, double t_s) {
   const ObjectSpec& object = scene.objects[i];
   if (!object.animation) return std::nullopt;
-  const Model* model = model_of(scene, object);
-  return animation_time(model->animations.at(object.animation->index), t_s, object.animation->speed, object.animation->loop);
+  const model::Model* model = model_of(scene, object);
+  return model::animation_time(model->animations.at(object.animation->index), t_s, object.animation->speed, object.animation->loop);
 }
 
 std::vector<Eigen::Affine3d> object_part_transforms(const Scene& scene, std::size_t i, const FramePoses& poses) {
   const ObjectSpec& object = scene.objects[i];
-  const Model* model = model_of(scene, object);
+  const model::Model* model = model_of(scene, object);
   if (!model) throw PreconditionError("object_part_transforms", fmt::format("object {} has no model", i));
   const std::optional<double> a_s = i < poses.animation_t_s.size() ? poses.animation_t_s[i] : std::nullopt;
   if (!object.animation || !a_s) {
     std::vector<Eigen::Affine3d> out;
-    for (const ModelPart& part : model->parts) out.push_back(part.model_from_mesh);
+    for (const model::ModelPart& part : model->parts) out.push_back(part.model_from_mesh);
     return out;
   }
-  return part_transforms(*model, model_from_nodes(*model, &model->animations.at(object.animation->index), *a_s));
+  return model::part_transforms(*model, model::model_from_nodes(*model, &model->animations.at(object.animation->index), *a_s));
 }
 
 math::Pose model_camera_pose(const Scene& scene, const FramePoses& poses) {
   const CameraFromModel& from = *scene.camera.from_model;
   const ObjectSpec& object = scene.objects.at(from.object);
-  const Model* model = model_of(scene, object);
+  const model::Model* model = model_of(scene, object);
   const std::optional<double> a_s = from.object < poses.animation_t_s.size() ? poses.animation_t_s[from.object] : std::nullopt;
-  const ModelAnimation* animation = object.animation && a_s ? &model->animations.at(object.animation->index) : nullptr;
-  const Eigen::Affine3d model_from_camera = camera_transform(*model, from.camera, model_from_nodes(*model, animation, a_s.value_or(0.0)));
+  const model::ModelAnimation* animation = object.animation && a_s ? &model->animations.at(object.animation->index) : nullptr;
+  const Eigen::Affine3d model_from_camera = model::camera_transform(*model, from.camera, model::model_from_nodes(*model, animation, a_s.value_or(0.0)));
   const Eigen::Affine3d world_from_camera =
       poses.world_from_object.at(from.object).isometry() * Eigen::Scaling(poses.scale.at(from.object)) * model_from_camera;
   // Polar decomposition A = R S via the SVD A = U Σ Vᵀ: R = U Vᵀ, the rotation nearest to A.
@@ -215,7 +215,7 @@ std::optional<double> last_animation_s(const Scene& scene) {
   std::optional<double> last;
   for (const ObjectSpec& object : scene.objects) {
     if (!object.animation) continue;
-    const Model* model = model_of(scene, object);
+    const model::Model* model = model_of(scene, object);
     const double d = model->animations.at(object.animation->index).duration_s / object.animation->speed;
     last = std::max(last.value_or(0.0), d);
   }

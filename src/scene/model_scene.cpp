@@ -51,10 +51,10 @@ void extend_by_corners(Eigen::AlignedBox3d& out, const Eigen::AlignedBox3d& box,
 }
 
 /// Sample times of an animation: evenly spaced 0 … duration, plus every key time.
-std::vector<double> sample_times(const ModelAnimation& animation, int samples) {
+std::vector<double> sample_times(const model::ModelAnimation& animation, int samples) {
   std::vector<double> times;
   for (int i = 0; i <= samples; ++i) times.push_back(animation.duration_s * i / samples);
-  for (const NodeChannel& channel : animation.channels) {
+  for (const model::NodeChannel& channel : animation.channels) {
     if (channel.translation) times.insert(times.end(), channel.translation->times_s.begin(), channel.translation->times_s.end());
     if (channel.rotation) times.insert(times.end(), channel.rotation->times_s.begin(), channel.rotation->times_s.end());
     if (channel.scale) times.insert(times.end(), channel.scale->times_s.begin(), channel.scale->times_s.end());
@@ -65,17 +65,17 @@ std::vector<double> sample_times(const ModelAnimation& animation, int samples) {
 }
 
 /// The animation to play: by name, else the first with node channels (nullopt: none plays).
-std::optional<std::size_t> choose_animation(const Model& model, const ModelSceneOptions& options,
+std::optional<std::size_t> choose_animation(const model::Model& model, const ModelSceneOptions& options,
                                             const SourceLoc& loc) {
   if (options.animation) {
-    const std::optional<std::size_t> index = find_animation(model, *options.animation);
+    const std::optional<std::size_t> index = model::find_animation(model, *options.animation);
     if (!index) {
       throw InputError(loc, fmt::format("--animation '{}': the model has no animation of that name; "
                                         "its animations: {}",
                                         *options.animation,
-                                        name_list(model.animations, [](const ModelAnimation& a) { return a.name; })));
+                                        name_list(model.animations, [](const model::ModelAnimation& a) { return a.name; })));
     }
-    const ModelAnimation& animation = model.animations[*index];
+    const model::ModelAnimation& animation = model.animations[*index];
     if (animation.channels.empty()) {
       throw InputError(loc, fmt::format("--animation '{}' moves no node ({} vertex and {} morph "
                                         "channels, which quatcam does not play); expected an "
@@ -92,17 +92,17 @@ std::optional<std::size_t> choose_animation(const Model& model, const ModelScene
 }
 
 /// The model camera to look through: by name, else the first perspective one (nullopt: none).
-std::optional<std::size_t> choose_camera(const Model& model, const ModelSceneOptions& options,
+std::optional<std::size_t> choose_camera(const model::Model& model, const ModelSceneOptions& options,
                                          const SourceLoc& loc) {
   if (options.camera) {
     if (options.turntable_frames)
       throw InputError(loc, "--camera and --turntable both place the camera; give one");
-    const std::optional<std::size_t> index = find_camera(model, *options.camera);
+    const std::optional<std::size_t> index = model::find_camera(model, *options.camera);
     if (!index) {
       throw InputError(loc, fmt::format("--camera '{}': the model has no camera of that name; its "
                                         "cameras: {}",
                                         *options.camera,
-                                        name_list(model.cameras, [](const ModelCamera& c) { return c.name; })));
+                                        name_list(model.cameras, [](const model::ModelCamera& c) { return c.name; })));
     }
     if (model.cameras[*index].orthographic) {
       throw InputError(loc, fmt::format("--camera '{}' is orthographic; quatcam renders perspective "
@@ -205,14 +205,14 @@ Framing frame_bounds(const Eigen::AlignedBox3d& bounds, const camera::Intrinsics
   return framing;
 }
 
-Eigen::AlignedBox3d animated_bounds(const Model& model, const ModelAnimation* animation, int samples) {
+Eigen::AlignedBox3d animated_bounds(const model::Model& model, const model::ModelAnimation* animation, int samples) {
   if (!animation) return model.bounds;
   if (samples < 1) throw PreconditionError("animated_bounds", fmt::format("samples {}; expected >= 1", samples));
   std::vector<Eigen::AlignedBox3d> part_boxes;
-  for (const ModelPart& part : model.parts) part_boxes.push_back(mesh_bounds(*part.mesh));
+  for (const model::ModelPart& part : model.parts) part_boxes.push_back(mesh_bounds(*part.mesh));
   Eigen::AlignedBox3d box;
   for (const double a_s : sample_times(*animation, samples)) {
-    const std::vector<Eigen::Affine3d> parts = part_transforms(model, model_from_nodes(model, animation, a_s));
+    const std::vector<Eigen::Affine3d> parts = model::part_transforms(model, model::model_from_nodes(model, animation, a_s));
     for (std::size_t i = 0; i < model.parts.size(); ++i) extend_by_corners(box, part_boxes[i], parts[i]);
   }
   return box;
@@ -229,7 +229,7 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
   scene.render.height = options.height;
   scene.render.fps = options.fps;
   scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
-  const std::shared_ptr<const Model> model = load_model(file, loc);
+  const std::shared_ptr<const model::Model> model = model::load_model(file, loc);
   scene.models.emplace(file, model);
 
   ObjectSpec object;
@@ -238,7 +238,7 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
   object.loc = loc;
   object.model_loc = loc;
   const std::optional<std::size_t> animation_index = choose_animation(*model, options, loc);
-  const ModelAnimation* animation = animation_index ? &model->animations[*animation_index] : nullptr;
+  const model::ModelAnimation* animation = animation_index ? &model->animations[*animation_index] : nullptr;
   if (animation) object.animation = ObjectAnimation{*animation_index, 1.0, options.turntable_frames.has_value(), loc};
   scene.objects.push_back(std::move(object));
 
@@ -250,11 +250,11 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
   }
 
   if (const std::optional<std::size_t> camera_index = choose_camera(*model, options, loc)) {
-    const ModelCamera& camera = model->cameras[*camera_index];
+    const model::ModelCamera& camera = model->cameras[*camera_index];
     scene.camera.from_model = CameraFromModel{0, *camera_index, loc};
     scene.camera.fov_y_deg = camera.fov_y_rad / kDegToRad;
     scene.camera.near_m = camera.near_m;
-    scene.camera.world_from_camera = rigid_pose(camera_transform(*model, *camera_index, model_from_nodes(*model, nullptr, 0.0)));
+    scene.camera.world_from_camera = rigid_pose(model::camera_transform(*model, *camera_index, model::model_from_nodes(*model, nullptr, 0.0)));
     if (camera.far_m) {
       scene.camera.far_m = *camera.far_m;
     } else {
@@ -262,7 +262,7 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
       double farthest = 0.0;
       const std::vector<double> times = animation ? sample_times(*animation, 64) : std::vector<double>{0.0};
       for (const double a_s : times) {
-        const Eigen::Vector3d eye = camera_transform(*model, *camera_index, model_from_nodes(*model, animation, a_s)).translation();
+        const Eigen::Vector3d eye = model::camera_transform(*model, *camera_index, model::model_from_nodes(*model, animation, a_s)).translation();
         for (int c = 0; c < 8; ++c)
           farthest = std::max(farthest, (bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - eye).norm());
       }

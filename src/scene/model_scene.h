@@ -67,7 +67,7 @@ Framing frame_bounds(const Eigen::AlignedBox3d& bounds, const camera::Intrinsics
 /// at `samples` + 1 evenly spaced animation times 0, d / samples, ..., d (d its duration) and at
 /// every key time. `animation` nullptr: the rest pose (Model::bounds, exact). Throws
 /// PreconditionError for an animation index out of range or samples < 1.
-Eigen::AlignedBox3d animated_bounds(const Model& model, const ModelAnimation* animation, int samples = 64);
+Eigen::AlignedBox3d animated_bounds(const model::Model& model, const model::ModelAnimation* animation, int samples = 64);
 
 /// How to turn a model file into a scene.
 struct ModelSceneOptions {

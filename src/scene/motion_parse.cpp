@@ -20,25 +20,25 @@ constexpr double kOrbitKeyStepDeg = 0.5;
 
 struct ParsedKey {
   double t_s = 0.0;
-  Value item;
+  document::Value item;
   std::optional<Eigen::Vector3d> position;
-  std::optional<Value> orientation;  // parsed once positions are known (look_at needs them)
+  std::optional<document::Value> orientation;  // parsed once positions are known (look_at needs them)
   std::optional<Eigen::Vector3d> scale;
   anim::Easing ease = anim::Easing::none;
   bool long_way = false;
-  std::optional<Value> long_way_value;  // where long_way is given, for errors
+  std::optional<document::Value> long_way_value;  // where long_way is given, for errors
 };
 
-anim::Easing parse_easing(const Value& v) {
+anim::Easing parse_easing(const document::Value& v) {
   const std::string name = v.as_string("ease");
   if (name == "none") return anim::Easing::none;
   if (name == "in") return anim::Easing::in;
   if (name == "out") return anim::Easing::out;
   if (name == "in_out") return anim::Easing::in_out;
-  v.fail(fmt::format("unknown easing '{}'{}", name, suggestion(name, {"none", "in", "out", "in_out"})));
+  v.fail(fmt::format("unknown easing '{}'{}", name, document::suggestion(name, {"none", "in", "out", "in_out"})));
 }
 
-Eigen::Vector3d parse_scale(const Value& v) {
+Eigen::Vector3d parse_scale(const document::Value& v) {
   Eigen::Vector3d s = v.is_sequence() ? v.as_vec3("scale") : Eigen::Vector3d::Constant(v.as_double("scale"));
   for (int i = 0; i < 3; ++i) {
     if (s[i] == 0.0) v.fail("scale must not be zero");
@@ -46,12 +46,12 @@ Eigen::Vector3d parse_scale(const Value& v) {
   return s;
 }
 
-std::vector<ParsedKey> parse_keys(const Value& keyframes) {
+std::vector<ParsedKey> parse_keys(const document::Value& keyframes) {
   std::vector<ParsedKey> keys;
-  for (const Value& item : keyframes.as_sequence("keyframes")) {
-    const Map key(item, "keyframe", {"t", "position", "orientation", "scale", "ease", "long_way"});
+  for (const document::Value& item : keyframes.as_sequence("keyframes")) {
+    const document::Map key(item, "keyframe", {"t", "position", "orientation", "scale", "ease", "long_way"});
     ParsedKey k{0.0, item, {}, {}, {}, anim::Easing::none, false, {}};
-    const Value t = key.require("t");
+    const document::Value t = key.require("t");
     k.t_s = t.as_double("t");
     if (!keys.empty() && k.t_s <= keys.back().t_s) {
       t.fail(k.t_s == keys.back().t_s
@@ -104,7 +104,7 @@ std::optional<anim::VectorInterpolation> vector_named(std::string_view n) {
   return std::nullopt;
 }
 
-Interpolation parse_interpolation(const Value& v) {
+Interpolation parse_interpolation(const document::Value& v) {
   Interpolation out;
   if (v.is_scalar()) {
     const std::string name = v.as_string("interpolation");
@@ -118,17 +118,17 @@ Interpolation parse_interpolation(const Value& v) {
       out.orientation = *o;
     } else {
       v.fail(fmt::format("unknown interpolation '{}'{}", name,
-                         suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler"})));
+                         document::suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler"})));
     }
     return out;
   }
-  const Map map(v, "interpolation", {"position", "orientation", "scale"});
+  const document::Map map(v, "interpolation", {"position", "orientation", "scale"});
   for (const char* channel : {"position", "scale"}) {
     if (auto c = map.find(channel)) {
       const std::string name = c->as_string(channel);
       const auto interp = vector_named(name);
       if (!interp) {
-        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, name, suggestion(name, {"linear", "cubic", "step"})));
+        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, name, document::suggestion(name, {"linear", "cubic", "step"})));
       }
       (std::string_view(channel) == "position" ? out.position : out.scale) = *interp;
       if (std::string_view(channel) == "position") out.position_given = true;
@@ -139,7 +139,7 @@ Interpolation parse_interpolation(const Value& v) {
     const auto interp = orientation_named(name);
     if (!interp) {
       c->fail(fmt::format("unknown orientation interpolation '{}'{}", name,
-                          suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler"})));
+                          document::suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler"})));
     }
     out.orientation = *interp;
   }
@@ -148,11 +148,11 @@ Interpolation parse_interpolation(const Value& v) {
 
 /// Position keys on a circle about +Y: p(θ) = centre + (r sin θ, height, r cos θ), θ from
 /// start_deg turning counter-clockwise seen from above by 360° × turns between start and end.
-std::vector<anim::VectorKey> orbit_keys(const Value& v, std::optional<double> duration_s,
+std::vector<anim::VectorKey> orbit_keys(const document::Value& v, std::optional<double> duration_s,
                                         Eigen::Vector3d& centre) {
-  const Map map(v, "orbit", {"center", "radius", "height", "turns", "start_deg", "start", "end"});
+  const document::Map map(v, "orbit", {"center", "radius", "height", "turns", "start_deg", "start", "end"});
   centre = map.has("center") ? map.get("center").as_vec3("center") : Eigen::Vector3d::Zero();
-  const Value radius_value = map.require("radius");
+  const document::Value radius_value = map.require("radius");
   const double radius = radius_value.as_double("radius");
   if (!(radius > 0.0)) radius_value.fail(fmt::format("radius must be positive, got {}", radius));
   const double height = map.has("height") ? map.get("height").as_double("height") : 0.0;
@@ -185,41 +185,41 @@ std::vector<anim::VectorKey> orbit_keys(const Value& v, std::optional<double> du
 }
 
 template <typename E>
-E named(const Value& v, std::string_view what, std::initializer_list<std::pair<std::string_view, E>> names,
+E named(const document::Value& v, std::string_view what, std::initializer_list<std::pair<std::string_view, E>> names,
         std::initializer_list<std::string_view> known) {
   const std::string name = v.as_string(what);
   for (const auto& [n, e] : names) {
     if (n == name) return e;
   }
-  v.fail(fmt::format("unknown {} '{}'{}", what, name, suggestion(name, known)));
+  v.fail(fmt::format("unknown {} '{}'{}", what, name, document::suggestion(name, known)));
 }
 
 /// `trajectory: {file, format, time_offset, time_scale, ...}` (see trajectory.h): the file's
 /// path relative to the scene file, and the conventions that the format leaves open. A key the
 /// format fixes is an error at that key, saying what the format fixes.
-TrajectoryOptions parse_trajectory_options(const Value& v, TrajectoryRole role, std::filesystem::path& path) {
-  const Map map(v, "trajectory",
+poses::TrajectoryOptions parse_trajectory_options(const document::Value& v, poses::TrajectoryRole role, std::filesystem::path& path) {
+  const document::Map map(v, "trajectory",
                 {"file", "format", "time_offset", "time_scale", "camera_axes", "direction", "quaternion_order",
                  "time_unit", "rate", "times", "columns"});
-  TrajectoryOptions options;
+  poses::TrajectoryOptions options;
   options.role = role;
   options.given_at = v.loc();
   const std::filesystem::path dir = std::filesystem::path(v.file()).parent_path();
-  const Value file = map.require("file");
+  const document::Value file = map.require("file");
   const std::string file_name = file.as_string("file");
   if (file_name.empty()) file.fail("trajectory file path is empty");
   path = dir / file_name;
   options.given_at = file.loc();
-  const Value format_value = map.require("format");
+  const document::Value format_value = map.require("format");
   const std::string format_name = format_value.as_string("format");
-  const auto format = trajectory_format_named(format_name);
+  const auto format = poses::trajectory_format_named(format_name);
   if (!format) {
     format_value.fail(fmt::format("unknown trajectory format '{}'{}", format_name,
-                                  suggestion(format_name, {"tum", "kitti", "colmap", "nerfstudio", "csv"})));
+                                  document::suggestion(format_name, {"tum", "kitti", "colmap", "nerfstudio", "csv"})));
   }
   options.format = *format;
   for (const std::string& key : map.keys()) {
-    const std::string why = fixed_by_format(options.format, key, role);
+    const std::string why = poses::fixed_by_format(options.format, key, role);
     if (!why.empty()) map.get(key).fail(fmt::format("{}; remove {}", why, key));
   }
   if (auto t = map.find("time_offset")) options.time_offset_s = t->as_double("time_offset");
@@ -228,17 +228,17 @@ TrajectoryOptions parse_trajectory_options(const Value& v, TrajectoryRole role, 
     if (!(options.time_scale > 0.0)) t->fail(fmt::format("time_scale must be positive, got {}", options.time_scale));
   }
   if (auto a = map.find("camera_axes")) {
-    options.camera_axes = named<CameraAxes>(*a, "camera_axes", {{"opencv", CameraAxes::opencv}, {"opengl", CameraAxes::opengl}},
+    options.camera_axes = named<poses::CameraAxes>(*a, "camera_axes", {{"opencv", poses::CameraAxes::opencv}, {"opengl", poses::CameraAxes::opengl}},
                                             {"opencv", "opengl"});
   }
   if (auto d = map.find("direction")) {
-    options.direction = named<PoseDirection>(
-        *d, "direction", {{"camera_to_world", PoseDirection::camera_to_world}, {"world_to_camera", PoseDirection::world_to_camera}},
+    options.direction = named<poses::PoseDirection>(
+        *d, "direction", {{"camera_to_world", poses::PoseDirection::camera_to_world}, {"world_to_camera", poses::PoseDirection::world_to_camera}},
         {"camera_to_world", "world_to_camera"});
   }
   if (auto u = map.find("time_unit")) {
-    options.time_unit = named<TimeUnit>(
-        *u, "time_unit", {{"s", TimeUnit::s}, {"ms", TimeUnit::ms}, {"us", TimeUnit::us}, {"ns", TimeUnit::ns}},
+    options.time_unit = named<poses::TimeUnit>(
+        *u, "time_unit", {{"s", poses::TimeUnit::s}, {"ms", poses::TimeUnit::ms}, {"us", poses::TimeUnit::us}, {"ns", poses::TimeUnit::ns}},
         {"s", "ms", "us", "ns"});
   }
   if (auto r = map.find("rate")) {
@@ -252,8 +252,8 @@ TrajectoryOptions parse_trajectory_options(const Value& v, TrajectoryRole role, 
     options.times_given_at = t->loc();
   }
   if (auto c = map.find("columns")) {
-    const Map columns(*c, "columns", {"t", "x", "y", "z", "qw", "qx", "qy", "qz"});
-    CsvColumns& out = options.columns;
+    const document::Map columns(*c, "columns", {"t", "x", "y", "z", "qw", "qx", "qy", "qz"});
+    poses::CsvColumns& out = options.columns;
     for (auto [key, field] : {std::pair{"t", &out.t}, {"x", &out.x}, {"y", &out.y}, {"z", &out.z},
                               {"qw", &out.qw}, {"qx", &out.qx}, {"qy", &out.qy}, {"qz", &out.qz}}) {
       if (auto name = columns.find(key)) {
@@ -263,7 +263,7 @@ TrajectoryOptions parse_trajectory_options(const Value& v, TrajectoryRole role, 
     }
   }
   // What the format needs and the scene must give is checked by the reader, at `file`.
-  if (options.format == TrajectoryFormat::kitti && map.has("rate") && map.has("times")) {
+  if (options.format == poses::TrajectoryFormat::kitti && map.has("rate") && map.has("times")) {
     map.get("times").fail("a KITTI trajectory takes its times from a times file or a rate, not both");
   }
   return options;
@@ -272,12 +272,12 @@ TrajectoryOptions parse_trajectory_options(const Value& v, TrajectoryRole role, 
 /// A trajectory's samples as a linear position track and a slerp orientation track: between
 /// samples the pose moves at constant speed along the chord and turns at constant angular speed
 /// along the shorter arc; before the first sample and after the last the end pose is held.
-void trajectory_motion(const Trajectory& trajectory, Motion& motion) {
+void trajectory_motion(const poses::Trajectory& trajectory, Motion& motion) {
   std::vector<anim::VectorKey> positions;
   std::vector<anim::RotationKey> rotations;
   positions.reserve(trajectory.samples.size());
   rotations.reserve(trajectory.samples.size());
-  for (const TrajectorySample& s : trajectory.samples) {
+  for (const poses::TrajectorySample& s : trajectory.samples) {
     positions.push_back({s.t_s, s.pose.translation, anim::Easing::none});
     rotations.push_back({s.t_s, s.pose.rotation, anim::Easing::none, false});
   }
@@ -288,7 +288,7 @@ void trajectory_motion(const Trajectory& trajectory, Motion& motion) {
 
 /// The motion of `trajectory:`, which gives the whole pose at every time: any other key that
 /// moves or places the pose beside it is an error.
-Motion motion_from_trajectory(const Map& map, const Value& trajectory, TrajectoryRole role) {
+Motion motion_from_trajectory(const document::Map& map, const document::Value& trajectory, poses::TrajectoryRole role) {
   for (const char* key : {"keyframes", "orbit", "position", "orientation", "target", "up", "interpolation",
                           "constant_speed", "euler_order"}) {
     if (map.has(key)) {
@@ -299,13 +299,13 @@ Motion motion_from_trajectory(const Map& map, const Value& trajectory, Trajector
   }
   Motion motion;
   std::filesystem::path path;
-  const TrajectoryOptions options = parse_trajectory_options(trajectory, role, path);
-  trajectory_motion(read_trajectory(path, options), motion);
+  const poses::TrajectoryOptions options = parse_trajectory_options(trajectory, role, path);
+  trajectory_motion(poses::read_trajectory(path, options), motion);
   return motion;
 }
 
 /// `euler_order:`, which only interpolation euler takes and which it needs.
-std::optional<math::EulerSequence> euler_order_of(const Map& map, const Interpolation& interp) {
+std::optional<math::EulerSequence> euler_order_of(const document::Map& map, const Interpolation& interp) {
   std::optional<math::EulerSequence> euler_order;
   if (auto v = map.find("euler_order")) {
     const std::string name = v->as_string("euler_order");
@@ -321,7 +321,7 @@ std::optional<math::EulerSequence> euler_order_of(const Map& map, const Interpol
 
 /// The position keys, from keyframes or from an orbit (never both, nor beside `position:`).
 /// An orbit sets `orbit_centre` and makes the position interpolation cubic unless it is given.
-std::vector<anim::VectorKey> position_keys_of(const Map& map, const std::vector<ParsedKey>& keys,
+std::vector<anim::VectorKey> position_keys_of(const document::Map& map, const std::vector<ParsedKey>& keys,
                                               std::optional<double> duration_s, Interpolation& interp,
                                               Eigen::Vector3d& orbit_centre) {
   std::vector<anim::VectorKey> position_keys;
@@ -342,7 +342,7 @@ std::vector<anim::VectorKey> position_keys_of(const Map& map, const std::vector<
 
 /// The position track of `position_keys` (none without keys), re-timed by `constant_speed:`
 /// where the path allows it.
-void set_position_track(const Map& map, const std::vector<anim::VectorKey>& position_keys,
+void set_position_track(const document::Map& map, const std::vector<anim::VectorKey>& position_keys,
                         const Interpolation& interp, Motion& motion) {
   const bool constant_speed = map.has("constant_speed") && map.get("constant_speed").as_bool("constant_speed");
   if (constant_speed && position_keys.size() < 2) {
@@ -361,7 +361,7 @@ void set_position_track(const Map& map, const std::vector<anim::VectorKey>& posi
 
 /// The keyframes' orientations as rotation keys (a look_at from the key's position, else the
 /// position track's, else the rest position), with the parsed key of each in `sources`.
-std::vector<anim::RotationKey> rotation_keys_of(const Map& map, const std::vector<ParsedKey>& keys,
+std::vector<anim::RotationKey> rotation_keys_of(const document::Map& map, const std::vector<ParsedKey>& keys,
                                                 const Motion& motion, const math::Pose& rest,
                                                 std::vector<const ParsedKey*>& sources) {
   std::vector<anim::RotationKey> rotation_keys;
@@ -370,7 +370,7 @@ std::vector<anim::RotationKey> rotation_keys_of(const Map& map, const std::vecto
     const Eigen::Vector3d at = k.position ? *k.position
                                : motion.position ? motion.position->at(k.t_s)
                                                  : rest.translation;
-    rotation_keys.push_back({k.t_s, parse_orientation(*k.orientation, at), k.ease, k.long_way});
+    rotation_keys.push_back({k.t_s, document::parse_orientation(*k.orientation, at), k.ease, k.long_way});
     sources.push_back(&k);
   }
   if (!rotation_keys.empty() && map.has("orientation")) {
@@ -381,7 +381,7 @@ std::vector<anim::RotationKey> rotation_keys_of(const Map& map, const std::vecto
 
 /// `target:` (a point, or an object's name left in `target_name`) or an orbit's centre, and
 /// `up:`, which only a target takes.
-void set_target(const Map& map, bool has_rotation_keys, const Eigen::Vector3d& orbit_centre,
+void set_target(const document::Map& map, bool has_rotation_keys, const Eigen::Vector3d& orbit_centre,
                 std::optional<TargetName>& target_name, Motion& motion) {
   if (auto v = map.find("target")) {
     if (has_rotation_keys) v->fail("target and keyframes with orientations both set the orientation; give one");
@@ -407,7 +407,7 @@ void set_target(const Map& map, bool has_rotation_keys, const Eigen::Vector3d& o
 
 /// interpolation screw: every key has position and orientation; the screw track replaces the
 /// position track.
-void set_screw(const Map& map, const std::vector<ParsedKey>& keys,
+void set_screw(const document::Map& map, const std::vector<ParsedKey>& keys,
                const std::vector<anim::RotationKey>& rotation_keys,
                const std::vector<anim::VectorKey>& position_keys, Motion& motion) {
   for (const ParsedKey& k : keys) {
@@ -439,7 +439,7 @@ void set_orientation_track(const std::vector<ParsedKey>& keys,
   for (std::size_t i = 1; i < rotation_keys.size(); ++i) {
     const anim::RotationKey& a = rotation_keys[i - 1];
     const anim::RotationKey& b = rotation_keys[i];
-    const Value& b_item = rotation_sources[i]->item;
+    const document::Value& b_item = rotation_sources[i]->item;
     // |<a|b>| = 1: the same rotation, so no longer arc exists to take.
     if (b.long_way && std::abs(a.value.dot(b.value)) > 1.0 - 1e-12) {
       b_item.fail(fmt::format("long_way: the key at t = {} has the same orientation as the one before; there is no longer arc", b.t_s));
@@ -456,7 +456,7 @@ void set_orientation_track(const std::vector<ParsedKey>& keys,
 }
 
 /// The scale track of the keyframes' scales (never beside `scale:`).
-void set_scale_track(const Map& map, const std::vector<ParsedKey>& keys, const Interpolation& interp,
+void set_scale_track(const document::Map& map, const std::vector<ParsedKey>& keys, const Interpolation& interp,
                      Motion& motion) {
   std::vector<anim::VectorKey> scale_keys;
   for (const ParsedKey& k : keys) {
@@ -470,8 +470,8 @@ void set_scale_track(const Map& map, const std::vector<ParsedKey>& keys, const I
 
 }  // namespace
 
-Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double> duration_s,
-                    std::optional<TargetName>& target_name, TrajectoryRole role) {
+Motion parse_motion(const document::Map& map, const math::Pose& rest, std::optional<double> duration_s,
+                    std::optional<TargetName>& target_name, poses::TrajectoryRole role) {
   if (auto v = map.find("trajectory")) return motion_from_trajectory(map, *v, role);
   Motion motion;
   Interpolation interp;

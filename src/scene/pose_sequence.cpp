@@ -21,14 +21,14 @@ std::vector<FramePoses> frame_poses(const Scene& scene, const anim::Timeline& ti
   return poses;
 }
 
-PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
+poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
                            const anim::FrameRange& range, const std::vector<FramePoses>& poses,
                            int width, int height) {
   if (static_cast<long long>(poses.size()) != static_cast<long long>(range.end) - range.begin) {
     throw PreconditionError("pose_sequence", fmt::format("{} frame poses for the frames {}:{}",
                                                          poses.size(), range.begin, range.end));
   }
-  PoseSequence sequence;
+  poses::PoseSequence sequence;
   sequence.width = width;
   sequence.height = height;
   sequence.fps = timeline.fps;
@@ -37,7 +37,7 @@ PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
   sequence.ortho_height_m = scene.camera.ortho_height_m;
   for (int frame = range.begin; frame < range.end; ++frame) {
     const FramePoses& at = poses[static_cast<std::size_t>(frame - range.begin)];
-    FramePose out;
+    poses::FramePose out;
     out.frame = frame;
     out.time_s = at.t_s;
     out.file = frame_file_name(frame, timeline.frame_count);
@@ -50,7 +50,7 @@ PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
   return sequence;
 }
 
-PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
+poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
                            const anim::FrameRange& range, int width, int height) {
   return pose_sequence(scene, timeline, range, frame_poses(scene, timeline, range), width, height);
 }

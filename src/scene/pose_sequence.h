@@ -23,13 +23,13 @@ std::vector<FramePoses> frame_poses(const Scene& scene, const anim::Timeline& ti
 /// The pose record of the frames [range.begin, range.end) for an image of width x height, from
 /// their poses already computed (`poses[k]` is frame range.begin + k, as frame_poses gives).
 /// Throws PreconditionError unless poses.size() equals the range's length.
-PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
+poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
                            const anim::FrameRange& range, const std::vector<FramePoses>& poses,
                            int width, int height);
 
 /// The same, computing the poses: pose_sequence(scene, timeline, range,
 /// frame_poses(scene, timeline, range), width, height).
-PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
+poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
                            const anim::FrameRange& range, int width, int height);
 
 }  // namespace quatcam::scene

@@ -23,9 +23,9 @@
 namespace quatcam::scene {
 namespace {
 
-using detail::Map;
-using detail::Value;
-using detail::positive;
+using document::Map;
+using document::Value;
+using document::positive;
 
 /// The most frames a scene may have (anim::make_timeline refuses more).
 constexpr double kMaxFrames = 1e7;
@@ -57,7 +57,7 @@ void parse_render(const Value& value, RenderSettings& out) {
     if (v->is_scalar() && v->node().Scalar() == "transparent") {
       out.transparent = true;
     } else {
-      out.background = detail::parse_color(*v, "background");
+      out.background = document::parse_color(*v, "background");
     }
   }
   if (auto v = map.find("fps")) out.fps = positive(*v, "fps");
@@ -104,7 +104,7 @@ void parse_render(const Value& value, RenderSettings& out) {
 math::Pose parse_placement(const Map& map) {
   math::Pose pose;
   if (auto v = map.find("position")) pose.translation = v->as_vec3("position");
-  if (auto v = map.find("orientation")) pose.rotation = detail::parse_orientation(*v, pose.translation);
+  if (auto v = map.find("orientation")) pose.rotation = document::parse_orientation(*v, pose.translation);
   return pose;
 }
 
@@ -167,7 +167,7 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
   }
   out.world_from_camera = parse_placement(map);
   out.motion = detail::parse_motion(map, out.world_from_camera, render.duration_s, pending.camera_target,
-                                    TrajectoryRole::camera);
+                                    poses::TrajectoryRole::camera);
 }
 
 std::optional<Primitive> primitive_named(std::string_view name) {
@@ -188,7 +188,7 @@ float unit_interval(const Value& v, std::string_view what) {
 MaterialOverride parse_material(const Value& value) {
   const Map map(value, "material", {"color", "roughness", "metallic", "unlit", "opacity"});
   MaterialOverride m;
-  if (auto v = map.find("color")) m.base_color = detail::parse_color(*v, "color");
+  if (auto v = map.find("color")) m.base_color = document::parse_color(*v, "color");
   if (auto v = map.find("roughness")) m.roughness = unit_interval(*v, "roughness");
   if (auto v = map.find("metallic")) m.metallic = unit_interval(*v, "metallic");
   if (auto v = map.find("unlit")) m.unlit = v->as_bool("unlit");
@@ -238,7 +238,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
     const auto primitive = primitive_named(name);
     if (!primitive) {
       primitive_value.fail(fmt::format("unknown primitive '{}'{}", name,
-                         detail::suggestion(name, {"cube", "sphere", "cylinder", "cone", "plane"})));
+                         document::suggestion(name, {"cube", "sphere", "cylinder", "cone", "plane"})));
     }
     object.source = *primitive;
   }
@@ -257,14 +257,14 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
   if (auto v = map.find("material")) object.material = parse_material(*v);
   if (auto v = map.find("label")) {
     object.labels = detail::parse_object_labels(*v);
-    const auto* diagram = std::get_if<DiagramSource>(&object.source);
+    const auto* diagram = std::get_if<diagram::DiagramSource>(&object.source);
     // A trace's tube exists only once the scene is read; it has a start, middle and end.
     if (!(diagram && diagram->trace)) detail::check_label_anchors(object.labels, diagram ? &diagram->shape : nullptr);
   }
   if (auto v = map.find("ghost")) object.ghost = detail::parse_ghost(*v);
   pending.object_targets.emplace_back();
   object.motion = detail::parse_motion(map, object.world_from_object, render.duration_s,
-                                       pending.object_targets.back(), TrajectoryRole::object);
+                                       pending.object_targets.back(), poses::TrajectoryRole::object);
   pending.parents.emplace_back();
   if (auto v = map.find("parent")) pending.parents.back() = detail::TargetName{v->as_string("parent"), *v};
   pending.animations.push_back(detail::parse_animation_key(map));
@@ -293,9 +293,9 @@ render::Light parse_light(const Value& value) {
     if (map.has("position")) map.get("position").fail("an ambient light has no position");
   } else {
     type_value.fail(fmt::format("unknown light type '{}'{}", type,
-                                detail::suggestion(type, {"directional", "point", "ambient"})));
+                                document::suggestion(type, {"directional", "point", "ambient"})));
   }
-  if (auto v = map.find("color")) light.color = detail::parse_color(*v, "color");
+  if (auto v = map.find("color")) light.color = document::parse_color(*v, "color");
   if (auto v = map.find("intensity")) {
     const double intensity = v->as_double("intensity");
     if (intensity < 0.0) v->fail(fmt::format("intensity must not be negative, got {}", intensity));
@@ -306,11 +306,11 @@ render::Light parse_light(const Value& value) {
 
 std::shared_ptr<const render::Mesh> primitive_mesh(Primitive p) {
   // Built once per process: the meshes are immutable and shared by every scene.
-  static const auto cube = make_cube();
-  static const auto sphere = make_sphere();
-  static const auto cylinder = make_cylinder();
-  static const auto cone = make_cone();
-  static const auto plane = make_plane();
+  static const auto cube = diagram::make_cube();
+  static const auto sphere = diagram::make_sphere();
+  static const auto cylinder = diagram::make_cylinder();
+  static const auto cone = diagram::make_cone();
+  static const auto plane = diagram::make_plane();
   switch (p) {
     case Primitive::cube: return cube;
     case Primitive::sphere: return sphere;
@@ -323,9 +323,9 @@ std::shared_ptr<const render::Mesh> primitive_mesh(Primitive p) {
 
 /// The material of a diagram shape before the object's `material:`: white for a triad (its
 /// colours are vertex colours), else the primitives' grey.
-render::Material diagram_material(const DiagramSource& d) {
+render::Material diagram_material(const diagram::DiagramSource& d) {
   render::Material m;
-  if (std::holds_alternative<Triad>(d.shape)) m.base_color = Eigen::Vector3f::Ones();
+  if (std::holds_alternative<diagram::Triad>(d.shape)) m.base_color = Eigen::Vector3f::Ones();
   return m;
 }
 
@@ -391,7 +391,7 @@ void resolve_names(Scene& scene, const PendingNames& pending) {
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
-  return detail::parse_scene_node(detail::load_document(text, file.string(), "malformed YAML/JSON"),
+  return detail::parse_scene_node(document::load_document(text, file.string(), "malformed YAML/JSON"),
                                   file);
 }
 
@@ -424,7 +424,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
         item.fail(fmt::format("duplicate object name '{}'; names must be unique", object.name));
       }
       if (const auto* path = std::get_if<std::filesystem::path>(&object.source)) {
-        if (!scene.models.contains(*path)) scene.models.emplace(*path, load_model(*path, object.model_loc));
+        if (!scene.models.contains(*path)) scene.models.emplace(*path, model::load_model(*path, object.model_loc));
       }
       scene.objects.push_back(std::move(object));
     }
@@ -621,30 +621,30 @@ render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, in
     const ObjectSpec& object = scene.objects[i];
     const Eigen::Affine3d world_from_object = poses.world_from_object[i].isometry() * Eigen::Scaling(poses.scale[i]);
     // An object with a ghost is drawn at its ghost poses only (diagram/shapes.h, Ghost).
-    const std::vector<GhostPose> placements =
-        object.ghost ? object.ghost_poses : std::vector<GhostPose>{GhostPose{world_from_object, 1.0f}};
-    for (const GhostPose& at : placements) {
+    const std::vector<diagram::GhostPose> placements =
+        object.ghost ? object.ghost_poses : std::vector<diagram::GhostPose>{diagram::GhostPose{world_from_object, 1.0f}};
+    for (const diagram::GhostPose& at : placements) {
       auto faded = [&](render::Material m) {
         m.opacity *= at.opacity;
         return m;
       };
       if (const auto* primitive = std::get_if<Primitive>(&object.source)) {
         list.items.push_back({primitive_mesh(*primitive), at.world_from_object, faded(apply(object.material, render::Material{}))});
-      } else if (const auto* diagram = std::get_if<DiagramSource>(&object.source)) {
+      } else if (const auto* diagram = std::get_if<diagram::DiagramSource>(&object.source)) {
         list.items.push_back({diagram->mesh, at.world_from_object, faded(apply(object.material, diagram_material(*diagram)))});
       } else {
-        const Model& model = *scene.models.at(std::get<std::filesystem::path>(object.source));
+        const model::Model& model = *scene.models.at(std::get<std::filesystem::path>(object.source));
         // The parts placed by the model's nodes at the object's animation time (rest without one).
         const std::vector<Eigen::Affine3d> model_from_mesh = detail::object_part_transforms(scene, i, poses);
         for (std::size_t p = 0; p < model.parts.size(); ++p) {
-          const ModelPart& part = model.parts[p];
+          const model::ModelPart& part = model.parts[p];
           list.items.push_back({part.mesh, at.world_from_object * model_from_mesh[p], faded(apply(object.material, part.material))});
         }
       }
     }
     detail::append_object_labels(object, placements.back().world_from_object, list.labels);
   }
-  for (const LabelSpec& label : scene.labels) {
+  for (const diagram::LabelSpec& label : scene.labels) {
     list.labels.push_back(detail::to_render_label(label, std::get<Eigen::Vector3d>(label.at)));
   }
   return list;

@@ -131,7 +131,7 @@ struct ObjectAnimation {
 struct ObjectSpec {
   std::string name;
   /// model file (resolved), primitive, or a diagram shape (diagram/shapes.h)
-  std::variant<std::filesystem::path, Primitive, DiagramSource> source;
+  std::variant<std::filesystem::path, Primitive, diagram::DiagramSource> source;
   math::Pose world_from_object;  ///< rest pose (relative to the parent's frame when parented)
   Eigen::Vector3d scale{1.0, 1.0, 1.0};  ///< rest scale (not inherited by children)
   Motion motion;
@@ -140,9 +140,9 @@ struct ObjectSpec {
   std::optional<ObjectAnimation> animation;  ///< models only
   SourceLoc loc;        ///< where the object's entry starts
   SourceLoc model_loc;  ///< where its model path is given (models only)
-  std::vector<LabelSpec> labels;  ///< `label:` (one or a list), attached to the object
-  std::optional<Ghost> ghost;     ///< `ghost:`
-  std::vector<GhostPose> ghost_poses;  ///< the ghost's poses, computed when the scene is loaded
+  std::vector<diagram::LabelSpec> labels;  ///< `label:` (one or a list), attached to the object
+  std::optional<diagram::Ghost> ghost;     ///< `ghost:`
+  std::vector<diagram::GhostPose> ghost_poses;  ///< the ghost's poses, computed when the scene is loaded
 };
 
 /// A loaded scene: the document plus every model it names, imported once.
@@ -152,8 +152,8 @@ struct Scene {
   CameraSpec camera;
   std::vector<ObjectSpec> objects;
   std::vector<render::Light> lights;  ///< empty: the default rig (see default_light_rig)
-  std::map<std::filesystem::path, std::shared_ptr<const Model>> models;
-  std::vector<LabelSpec> labels;  ///< top-level `labels:`, anchors in world coordinates
+  std::map<std::filesystem::path, std::shared_ptr<const model::Model>> models;
+  std::vector<diagram::LabelSpec> labels;  ///< top-level `labels:`, anchors in world coordinates
 };
 
 /// Reads, checks and loads a scene file and its models. Throws InputError with

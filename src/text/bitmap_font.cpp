@@ -7,7 +7,7 @@
 
 #include "base/error.h"
 
-namespace quatcam::image {
+namespace quatcam::text {
 namespace {
 
 // One glyph: 7 rows of 5 columns, top row first, '#' lit and '.' dark (35 characters).
@@ -84,7 +84,7 @@ const char* glyph_rows(char c) {
   return glyph_rows('?');
 }
 
-void check_rgb(const char* function, const Image& image) {
+void check_rgb(const char* function, const image::Image& image) {
   if (image.channels != 3 || image.width < 1 || image.height < 1)
     throw PreconditionError(function, fmt::format("image {}x{}x{} must be non-empty RGB",
                                                   image.width, image.height, image.channels));
@@ -97,7 +97,7 @@ int text_width(std::string_view text, int scale) {
   return static_cast<int>(text.size()) * kGlyphAdvance * scale - scale;
 }
 
-void draw_text(Image& image, int x, int y, std::string_view text, int scale, const Rgb& colour) {
+void draw_text(image::Image& image, int x, int y, std::string_view text, int scale, const image::Rgb& colour) {
   check_rgb("draw_text", image);
   if (scale < 1) throw PreconditionError("draw_text", fmt::format("scale {} must be >= 1", scale));
   for (std::size_t i = 0; i < text.size(); ++i) {
@@ -121,7 +121,7 @@ void draw_text(Image& image, int x, int y, std::string_view text, int scale, con
 
 int caption_scale(int width) { return width >= 640 ? 2 : 1; }
 
-Image with_caption(const Image& image, const std::vector<std::string>& lines) {
+image::Image with_caption(const image::Image& image, const std::vector<std::string>& lines) {
   check_rgb("with_caption", image);
   if (lines.empty()) return image;
   const int scale = caption_scale(image.width);
@@ -130,7 +130,7 @@ Image with_caption(const Image& image, const std::vector<std::string>& lines) {
   const int width = std::max(image.width, text_w + 2 * kCaptionMargin);
   const int strip =
       2 * kCaptionMargin + (static_cast<int>(lines.size()) * kLineAdvance - 2) * scale;
-  Image out(width, image.height + strip, 3);
+  image::Image out(width, image.height + strip, 3);
   for (int y = 0; y < out.height; ++y) {
     std::uint8_t* row = out.row(y);
     for (int x = 0; x < out.width; ++x)
@@ -145,4 +145,4 @@ Image with_caption(const Image& image, const std::vector<std::string>& lines) {
   return out;
 }
 
-}  // namespace quatcam::image
+}  // namespace quatcam::text

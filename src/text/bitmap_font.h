@@ -11,7 +11,7 @@
 #include "image/color.h"
 #include "image/image.h"
 
-namespace quatcam::image {
+namespace quatcam::text {
 
 /// Glyph cell of the font in pixels at scale 1: 5 wide, 7 high; characters advance by
 /// kGlyphAdvance (one blank column), lines by kLineAdvance (two blank rows).
@@ -22,9 +22,9 @@ inline constexpr int kLineAdvance = 9;
 /// Margin in pixels (at any scale) around the text of a caption strip.
 inline constexpr int kCaptionMargin = 4;
 /// Background of caption strips and of the padding of side-by-side images.
-inline constexpr Rgb kCaptionBackground = {24, 24, 24};
+inline constexpr image::Rgb kCaptionBackground = {24, 24, 24};
 /// Colour of caption text.
-inline constexpr Rgb kCaptionText = {255, 255, 255};
+inline constexpr image::Rgb kCaptionText = {255, 255, 255};
 
 /// Width in pixels of `text` drawn at `scale`: characters * kGlyphAdvance * scale - scale
 /// (no blank column after the last one); 0 for an empty text.
@@ -34,7 +34,7 @@ int text_width(std::string_view text, int scale);
 /// a glyph becomes a scale x scale block of `colour`, nothing else is touched; what falls
 /// outside the image is clipped. Character i starts at x + i * kGlyphAdvance * scale.
 /// Throws PreconditionError unless image has 3 channels and scale >= 1.
-void draw_text(Image& image, int x, int y, std::string_view text, int scale, const Rgb& colour);
+void draw_text(image::Image& image, int x, int y, std::string_view text, int scale, const image::Rgb& colour);
 
 /// The scale captions use for an image `width` pixels wide: 1 below 640 pixels, else 2.
 int caption_scale(int width);
@@ -46,6 +46,6 @@ int caption_scale(int width);
 /// width in kCaptionBackground) and image.height + 2 margins + (lines * kLineAdvance - 2) *
 /// scale high. No lines: the image unchanged. Throws PreconditionError unless image has 3
 /// channels.
-Image with_caption(const Image& image, const std::vector<std::string>& lines);
+image::Image with_caption(const image::Image& image, const std::vector<std::string>& lines);
 
-}  // namespace quatcam::image
+}  // namespace quatcam::text

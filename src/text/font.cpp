@@ -14,7 +14,7 @@
 
 #include "base/error.h"
 
-namespace quatcam::image {
+namespace quatcam::text {
 
 // ---- markup ---------------------------------------------------------------------------------
 
@@ -297,7 +297,7 @@ Coverage rasterise(FT_Glyph glyph, int x_i, int y_i) {
 }
 
 /// Composites `color` with coverage opacity * mask over the image (see draw_markup).
-void composite(Image& image, const Coverage& mask, const Rgb& color, double opacity) {
+void composite(image::Image& image, const Coverage& mask, const image::Rgb& color, double opacity) {
   const int channels = image.channels;
   for (int r = 0; r < mask.height; ++r) {
     const int y = mask.y0 + r;
@@ -363,7 +363,7 @@ TextBox measure_markup(const Font& font, std::string_view markup, double size_px
   return layout(*font.impl_, markup, size_px).box;
 }
 
-void draw_markup(Image& image, const Font& font, std::string_view markup, double x, double y,
+void draw_markup(image::Image& image, const Font& font, std::string_view markup, double x, double y,
                  const TextStyle& style) {
   if (image.channels != 3 && image.channels != 4) {
     throw PreconditionError("draw_markup", fmt::format("image has {} channels; expected 3 or 4", image.channels));
@@ -427,4 +427,4 @@ void draw_markup(Image& image, const Font& font, std::string_view markup, double
   composite(image, merge(fills), style.color, style.opacity);
 }
 
-}  // namespace quatcam::image
+}  // namespace quatcam::text

@@ -33,7 +33,7 @@
 #include "image/image.h"
 #include "text/bitmap_font.h"  // Rgb
 
-namespace quatcam::image {
+namespace quatcam::text {
 
 /// The font labels use, from Debian's fonts-dejavu-core.
 inline constexpr const char* kDefaultFontPath = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
@@ -72,9 +72,9 @@ struct TextBox {
 /// opacity in [0, 1] that multiplies both.
 struct TextStyle {
   double size_px = 16.0;
-  Rgb color{0, 0, 0};
+  image::Rgb color{0, 0, 0};
   double outline_px = 0.0;
-  Rgb outline_color{255, 255, 255};
+  image::Rgb outline_color{255, 255, 255};
   double opacity = 1.0;
 };
 
@@ -100,7 +100,7 @@ class Font {
 
  private:
   friend TextBox measure_markup(const Font& font, std::string_view markup, double size_px);
-  friend void draw_markup(Image& image, const Font& font, std::string_view markup, double x,
+  friend void draw_markup(image::Image& image, const Font& font, std::string_view markup, double x,
                           double y, const TextStyle& style);
   std::unique_ptr<detail::FontFace> impl_;  // the face's size is scratch state, set per run
 };
@@ -123,7 +123,7 @@ TextBox measure_markup(const Font& font, std::string_view markup, double size_px
 ///   RGBA: A = a + (1 - a) A_0,  c = (a c_text + (1 - a) A_0 c_0) / A   (straight alpha),
 /// rounded to nearest. Throws PreconditionError for an image of other than 3 or 4 channels, a
 /// style outside its ranges or non-finite coordinates; InputError as measure_markup does.
-void draw_markup(Image& image, const Font& font, std::string_view markup, double x, double y,
+void draw_markup(image::Image& image, const Font& font, std::string_view markup, double x, double y,
                  const TextStyle& style);
 
-}  // namespace quatcam::image
+}  // namespace quatcam::text

@@ -14,7 +14,7 @@
 #include "support/scratch_dir.h"
 #include "test_paths.h"
 
-namespace quatcam::image {
+namespace quatcam::base {
 namespace {
 
 using quatcam::test::expect_precondition_error;
@@ -49,7 +49,7 @@ void expect_error(F&& f, const std::vector<std::string>& parts) {
 }
 
 TEST(AtomicFile, WritesTheBytesExactly) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   // NUL, CR, a byte above 0x7f, and more than one stdio buffer.
   static constexpr char kHead[] = "line 1\nline 2\r\n\0binary\xff";
   const std::string bytes = std::string(kHead, sizeof kHead - 1) + std::string(70000, 'x');
@@ -59,14 +59,14 @@ TEST(AtomicFile, WritesTheBytesExactly) {
 }
 
 TEST(AtomicFile, EmptyBytesGiveAnEmptyFile) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   write_file_atomic(dir / "empty.txt", "");
   EXPECT_TRUE(fs::is_regular_file(dir / "empty.txt"));
   EXPECT_EQ(fs::file_size(dir / "empty.txt"), 0u);
 }
 
 TEST(AtomicFile, ReplacesAnExistingFileWhole) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   write_file_atomic(dir / "images.txt", std::string(100000, 'o'));  // longer than the new text
   write_file_atomic(dir / "images.txt", "new\n");
   EXPECT_EQ(file_text(dir / "images.txt"), "new\n");
@@ -74,7 +74,7 @@ TEST(AtomicFile, ReplacesAnExistingFileWhole) {
 }
 
 TEST(AtomicFile, MissingFolderThrowsErrorNamingThePathAndLeavesNothing) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   const fs::path target = dir / "no_such_folder" / "poses.json";
   expect_error([&] { write_file_atomic(target, "{}"); },
                {target.string(), "No such file or directory"});
@@ -85,7 +85,7 @@ TEST(AtomicFile, MissingFolderThrowsErrorNamingThePathAndLeavesNothing) {
 TEST(AtomicFile, WriteOntoADirectoryThrowsErrorAndRemovesTheTemporaryFile) {
   // Tests run as root, so permissions cannot force a failure; renaming a file onto a directory
   // fails for root too, after the temporary file has been written in full.
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   const fs::path target = dir / "taken";
   fs::create_directory(target);
   expect_error([&] { write_file_atomic(target, "data"); }, {target.string(), "Is a directory"});
@@ -95,14 +95,14 @@ TEST(AtomicFile, WriteOntoADirectoryThrowsErrorAndRemovesTheTemporaryFile) {
 }
 
 TEST(AtomicFile, PathWithoutFileNameIsAnError) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   const fs::path target = dir / "";  // ".../" names a folder, not a file
   expect_error([&] { write_file_atomic(target, "data"); }, {target.string(), "not a file name"});
   EXPECT_TRUE(folder_entries(dir).empty());
 }
 
 TEST(AtomicFile, TemporaryFileSitsHiddenBesideTheTarget) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   const fs::path target = dir / "transforms.json";
   AtomicFile out(target);
   ASSERT_NE(out.file(), nullptr);
@@ -121,7 +121,7 @@ TEST(AtomicFile, TemporaryFileSitsHiddenBesideTheTarget) {
 }
 
 TEST(AtomicFile, DestroyedWithoutCommitLeavesTheTargetAsItWas) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   const fs::path target = dir / "cameras.txt";
   write_file_atomic(target, "old\n");
   {
@@ -134,7 +134,7 @@ TEST(AtomicFile, DestroyedWithoutCommitLeavesTheTargetAsItWas) {
 }
 
 TEST(AtomicFile, SecondCommitIsAPreconditionError) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   AtomicFile out(dir / "a.txt");
   out.commit();
   expect_precondition_error([&] { (void)out.commit(); }, "AtomicFile::commit",
@@ -143,4 +143,4 @@ TEST(AtomicFile, SecondCommitIsAPreconditionError) {
 }
 
 }  // namespace
-}  // namespace quatcam::image
+}  // namespace quatcam::base

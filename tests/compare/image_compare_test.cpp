@@ -15,7 +15,7 @@
 #include "test_paths.h"
 #include "text/bitmap_font.h"
 
-namespace quatcam::image {
+namespace quatcam::compare {
 namespace {
 
 using quatcam::test::expect_input_error;
@@ -27,21 +27,21 @@ namespace fs = std::filesystem;
 // Figures below are computed by hand in double; 1e-12 covers the rounding of a few divisions.
 constexpr double kFigureTol = 1e-12;
 
-Image filled(int width, int height, int channels, std::uint8_t value) {
-  Image image(width, height, channels);
+image::Image filled(int width, int height, int channels, std::uint8_t value) {
+  image::Image image(width, height, channels);
   std::fill(image.pixels.begin(), image.pixels.end(), value);
   return image;
 }
 
-Image random_image(std::mt19937& random, int width, int height, int channels) {
-  Image image(width, height, channels);
+image::Image random_image(std::mt19937& random, int width, int height, int channels) {
+  image::Image image(width, height, channels);
   std::uniform_int_distribution<int> value(0, 255);
   for (auto& v : image.pixels) v = static_cast<std::uint8_t>(value(random));
   return image;
 }
 
 TEST(Compare, IdenticalImagesPassWithNoPsnrAndSsimOne) {
-  const Image image = filled(16, 12, 3, 90);
+  const image::Image image = filled(16, 12, 3, 90);
   const Comparison c = compare(image, image, {});
   EXPECT_FALSE(c.size_mismatch);
   EXPECT_EQ(c.width, 16);
@@ -58,8 +58,8 @@ TEST(Compare, IdenticalImagesPassWithNoPsnrAndSsimOne) {
 
 TEST(Compare, OnePixelOffByThreeHasHandComputedFigures) {
   // 4x4 RGB, one channel of one pixel off by 3: 48 samples.
-  const Image expected = filled(4, 4, 3, 100);
-  Image actual = expected;
+  const image::Image expected = filled(4, 4, 3, 100);
+  image::Image actual = expected;
   actual.row(2)[1 * 3 + 1] = 103;
   const Comparison c = compare(actual, expected, {});
   EXPECT_EQ(c.max_delta, 3);
@@ -76,8 +76,8 @@ TEST(Compare, OnePixelOffByThreeHasHandComputedFigures) {
 }
 
 TEST(Compare, ThresholdDecidesWhichPixelsDiffer) {
-  const Image expected = filled(10, 1, 1, 50);
-  Image actual = expected;
+  const image::Image expected = filled(10, 1, 1, 50);
+  image::Image actual = expected;
   // Deltas 1, 2, 3, 4 on four pixels (up and down).
   actual.pixels[0] = 51;
   actual.pixels[1] = 48;
@@ -97,8 +97,8 @@ TEST(Compare, ThresholdDecidesWhichPixelsDiffer) {
 }
 
 TEST(Compare, ToleranceOptionsEachDecide) {
-  const Image expected = filled(10, 10, 1, 0);
-  Image actual = expected;
+  const image::Image expected = filled(10, 10, 1, 0);
+  image::Image actual = expected;
   for (int i = 0; i < 5; ++i) actual.pixels[static_cast<std::size_t>(i)] = 20;  // 5 of 100 differ
   // mean delta = 5 * 20 / 100 = 1
   CompareOptions options;
@@ -121,8 +121,8 @@ TEST(Compare, ToleranceOptionsEachDecide) {
   EXPECT_FALSE(compare(actual, expected, options).passed);
 
   // SSIM needs 11x11: the same change on a 12x12 image.
-  const Image expected12 = filled(12, 12, 1, 0);
-  Image actual12 = expected12;
+  const image::Image expected12 = filled(12, 12, 1, 0);
+  image::Image actual12 = expected12;
   for (int i = 0; i < 5; ++i) actual12.pixels[static_cast<std::size_t>(i)] = 20;
   options = {};
   options.max_differing_pixels = 5;
@@ -137,8 +137,8 @@ TEST(Compare, MaxDeltaAboveThresholdExactlyWhenPixelsDiffer) {
   std::mt19937 random(seed);
   std::uniform_int_distribution<int> threshold(0, 255);
   for (int round = 0; round < 200; ++round) {
-    const Image a = random_image(random, 3, 2, 4);
-    Image b = a;
+    const image::Image a = random_image(random, 3, 2, 4);
+    image::Image b = a;
     std::uniform_int_distribution<int> jitter(-40, 40);
     for (auto& v : b.pixels) v = static_cast<std::uint8_t>(std::clamp(v + jitter(random), 0, 255));
     CompareOptions options;
@@ -150,8 +150,8 @@ TEST(Compare, MaxDeltaAboveThresholdExactlyWhenPixelsDiffer) {
 }
 
 TEST(Compare, SizeMismatchFailsWhateverTheTolerance) {
-  const Image a = filled(8, 6, 3, 10);
-  const Image b = filled(8, 7, 3, 10);
+  const image::Image a = filled(8, 6, 3, 10);
+  const image::Image b = filled(8, 7, 3, 10);
   CompareOptions generous;
   generous.threshold = 255;
   generous.max_differing_fraction = 1.0;
@@ -165,9 +165,9 @@ TEST(Compare, SizeMismatchFailsWhateverTheTolerance) {
 }
 
 TEST(Compare, DifferentChannelCountsCompareAsRgba) {
-  Image grey(2, 1, 1);
+  image::Image grey(2, 1, 1);
   grey.pixels = {10, 200};
-  Image rgb(2, 1, 3);
+  image::Image rgb(2, 1, 3);
   rgb.pixels = {10, 10, 10, 200, 200, 200};
   const Comparison same = compare(grey, rgb, {});
   EXPECT_EQ(same.channels, 4);
@@ -175,7 +175,7 @@ TEST(Compare, DifferentChannelCountsCompareAsRgba) {
   EXPECT_FALSE(same.psnr.has_value());
 
   // Alpha counts as a channel: opaque RGB against RGBA with alpha 155 on one pixel.
-  Image rgba(2, 1, 4);
+  image::Image rgba(2, 1, 4);
   rgba.pixels = {10, 10, 10, 255, 200, 200, 200, 155};
   const Comparison alpha = compare(rgb, rgba, {});
   EXPECT_EQ(alpha.max_delta, 100);
@@ -184,9 +184,9 @@ TEST(Compare, DifferentChannelCountsCompareAsRgba) {
 }
 
 TEST(Compare, SixteenBitImagesCompareWithoutRounding) {
-  Image16 expected(4, 2, 1);
+  image::Image16 expected(4, 2, 1);
   std::fill(expected.pixels.begin(), expected.pixels.end(), std::uint16_t{30000});
-  Image16 actual = expected;
+  image::Image16 actual = expected;
   actual.pixels[5] = 30001;  // one 16-bit level
   const Comparison c = compare(actual, expected, {});
   EXPECT_EQ(c.max_delta_16, 1);
@@ -202,15 +202,15 @@ TEST(Compare, SixteenBitImagesCompareWithoutRounding) {
   one.threshold = 1;  // 1 in 0..255 units is 257 16-bit levels
   EXPECT_TRUE(compare(actual, expected, one).passed);
   // The 8-bit reading of the same pair cannot see the difference; the 16-bit one did.
-  EXPECT_TRUE(compare(to_image8(actual), to_image8(expected), {}).passed);
+  EXPECT_TRUE(compare(image::to_image8(actual), image::to_image8(expected), {}).passed);
 }
 
 TEST(Compare, EightBitMatchesItsSixteenBitWidening) {
   std::mt19937 random(7);
-  const Image a = random_image(random, 12, 13, 3);
-  const Image b = random_image(random, 12, 13, 3);
+  const image::Image a = random_image(random, 12, 13, 3);
+  const image::Image b = random_image(random, 12, 13, 3);
   const Comparison c8 = compare(a, b, {});
-  const Comparison c16 = compare(to_image16(a), to_image16(b), {});
+  const Comparison c16 = compare(image::to_image16(a), image::to_image16(b), {});
   EXPECT_EQ(c8.max_delta, c16.max_delta);
   EXPECT_EQ(c8.mean_delta, c16.mean_delta);
   EXPECT_EQ(c8.psnr, c16.psnr);
@@ -220,8 +220,8 @@ TEST(Compare, EightBitMatchesItsSixteenBitWidening) {
 TEST(Compare, SsimOfTwoFlatImagesMatchesTheFormula) {
   // Constant images: every window has mean a (or b) and no variance, so
   // SSIM = (2ab + C1) / (a^2 + b^2 + C1), C1 = (0.01 * 255)^2 (Wang et al. 2004).
-  const Image a = filled(16, 11, 1, 100);
-  const Image b = filled(16, 11, 1, 140);
+  const image::Image a = filled(16, 11, 1, 100);
+  const image::Image b = filled(16, 11, 1, 140);
   const double c1 = (0.01 * 255) * (0.01 * 255);
   const double expected = (2.0 * 100 * 140 + c1) / (100.0 * 100 + 140.0 * 140 + c1);
   const Comparison c = compare(a, b, {});
@@ -237,8 +237,8 @@ TEST(Compare, SsimMatchesADirectTwoDimensionalComputation) {
   // direct (non-separable) 11x11 weighted sum per window in Python double arithmetic, the
   // formula of Wang et al. 2004 with population variances, as scikit-image computes it
   // (gaussian_weights=True, use_sample_covariance=False, data_range=255).
-  Image a(14, 12, 1);
-  Image b(14, 12, 1);
+  image::Image a(14, 12, 1);
+  image::Image b(14, 12, 1);
   for (int j = 0; j < 12; ++j)
     for (int i = 0; i < 14; ++i) {
       a.row(j)[i] = static_cast<std::uint8_t>((i * 31 + j * 17) % 256);
@@ -251,10 +251,10 @@ TEST(Compare, SsimMatchesADirectTwoDimensionalComputation) {
 
 TEST(Compare, SsimFallsAsNoiseGrows) {
   std::mt19937 random(11);
-  const Image base = random_image(random, 24, 24, 1);
+  const image::Image base = random_image(random, 24, 24, 1);
   double previous = 1.0;
   for (const int amplitude : {2, 10, 40}) {
-    Image noisy = base;
+    image::Image noisy = base;
     std::uniform_int_distribution<int> noise(-amplitude, amplitude);
     for (auto& v : noisy.pixels) v = static_cast<std::uint8_t>(std::clamp(v + noise(random), 0, 255));
     const double ssim = *compare(noisy, base, {}).ssim;
@@ -264,7 +264,7 @@ TEST(Compare, SsimFallsAsNoiseGrows) {
 }
 
 TEST(Compare, MinSsimOnImagesTooSmallIsAnInputError) {
-  const Image a = filled(10, 20, 1, 0);
+  const image::Image a = filled(10, 20, 1, 0);
   CompareOptions options;
   options.min_ssim = 0.9;
   expect_input_error([&] { (void)compare(a, a, options); }, kNoSourceLoc,
@@ -273,7 +273,7 @@ TEST(Compare, MinSsimOnImagesTooSmallIsAnInputError) {
 }
 
 TEST(Compare, BadOptionsAreRefused) {
-  const Image a = filled(2, 2, 1, 0);
+  const image::Image a = filled(2, 2, 1, 0);
   CompareOptions options;
   options.threshold = 256;
   expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
@@ -302,13 +302,13 @@ TEST(Compare, BadOptionsAreRefused) {
   expect_input_error([&] { (void)validate(options); }, kNoSourceLoc,
                      "max mean delta -0.5 must be in [0, 255]");
   EXPECT_NO_THROW(validate(CompareOptions{}));
-  expect_precondition_error([&] { (void)compare(Image{}, a, {}); }, "compare",
+  expect_precondition_error([&] { (void)compare(image::Image{}, a, {}); }, "compare",
                             "actual image 0x0x0 is empty");
 }
 
 TEST(Compare, ToStringReadsAsOneLine) {
-  const Image expected = filled(4, 4, 3, 100);
-  Image actual = expected;
+  const image::Image expected = filled(4, 4, 3, 100);
+  image::Image actual = expected;
   actual.pixels[0] = 103;
   EXPECT_EQ(to_string(compare(actual, expected, {})),
             "4x4: 1 of 16 pixels differ (6.25%) beyond threshold 0, max delta 3, mean delta "
@@ -319,8 +319,8 @@ TEST(Compare, ToStringReadsAsOneLine) {
 }
 
 TEST(Compare, ToStringNeverRoundsAnImperfectSsimUpToOne) {
-  const Image expected = filled(40, 40, 1, 100);
-  Image actual = expected;
+  const image::Image expected = filled(40, 40, 1, 100);
+  image::Image actual = expected;
   actual.pixels[820] = 101;
   const Comparison c = compare(actual, expected, {});
   ASSERT_TRUE(c.ssim.has_value());
@@ -335,13 +335,13 @@ TEST(Compare, ToStringNeverRoundsAnImperfectSsimUpToOne) {
 bool is_grey(const std::uint8_t* rgb) { return rgb[0] == rgb[1] && rgb[1] == rgb[2]; }
 
 TEST(DiffImage, UnchangedPixelsAreDimmedGreyAndChangedOnesHeatColoured) {
-  Image expected(3, 2, 3);
+  image::Image expected(3, 2, 3);
   for (std::size_t i = 0; i < expected.pixels.size(); ++i)
     expected.pixels[i] = static_cast<std::uint8_t>(40 * i % 256);
-  Image actual = expected;
+  image::Image actual = expected;
   actual.row(0)[0] = static_cast<std::uint8_t>(actual.row(0)[0] + 3);  // small change at (0, 0)
   actual.row(1)[2 * 3 + 1] = expected.row(1)[2 * 3 + 1] >= 128 ? 0 : 255;  // big, >= 128 at (2, 1)
-  const Image diff = diff_image(actual, expected, 0);
+  const image::Image diff = diff_image(actual, expected, 0);
   ASSERT_EQ(diff.width, 3);
   ASSERT_EQ(diff.height, 2);
   ASSERT_EQ(diff.channels, 3);
@@ -364,8 +364,8 @@ TEST(DiffImage, UnchangedPixelsAreDimmedGreyAndChangedOnesHeatColoured) {
 }
 
 TEST(DiffImage, ThresholdKeepsSmallChangesGrey) {
-  const Image expected = filled(2, 1, 3, 60);
-  Image actual = expected;
+  const image::Image expected = filled(2, 1, 3, 60);
+  image::Image actual = expected;
   actual.pixels[0] = 62;
   EXPECT_TRUE(is_grey(diff_image(actual, expected, 2).pixels.data()));
   EXPECT_FALSE(is_grey(diff_image(actual, expected, 1).pixels.data()));
@@ -374,9 +374,9 @@ TEST(DiffImage, ThresholdKeepsSmallChangesGrey) {
 }
 
 TEST(DiffImage, SizeMismatchShowsTheUnionWithOneSidedPixelsInMagenta) {
-  const Image a = filled(3, 2, 3, 50);
-  const Image b = filled(2, 3, 1, 50);
-  const Image diff = diff_image(a, b, 0);
+  const image::Image a = filled(3, 2, 3, 50);
+  const image::Image b = filled(2, 3, 1, 50);
+  const image::Image diff = diff_image(a, b, 0);
   ASSERT_EQ(diff.width, 3);
   ASSERT_EQ(diff.height, 3);
   EXPECT_TRUE(is_grey(diff.row(0)));  // (0, 0) is in both and equal
@@ -389,30 +389,30 @@ TEST(DiffImage, SizeMismatchShowsTheUnionWithOneSidedPixelsInMagenta) {
 // ---- files ------------------------------------------------------------------------------------
 
 TEST(CompareFiles, ComparesPngFilesAndWritesTheDiff) {
-  const fs::path dir = scratch_dir();
-  const Image expected = filled(12, 12, 3, 80);
-  Image actual = expected;
+  const fs::path dir = image::scratch_dir();
+  const image::Image expected = filled(12, 12, 3, 80);
+  image::Image actual = expected;
   actual.pixels[0] = 90;
-  write_png(dir / "actual.png", actual);
-  write_png(dir / "expected.png", to_image16(expected));  // 16-bit file of the same picture
+  image::write_png(dir / "actual.png", actual);
+  image::write_png(dir / "expected.png", image::to_image16(expected));  // 16-bit file of the same picture
   const Comparison c = compare_files(dir / "actual.png", dir / "expected.png", {},
                                      dir / "diff.png", {{"Software", "quatcam test"}});
   EXPECT_EQ(c.max_delta, 10);
   EXPECT_EQ(c.differing_pixels, 1);
   EXPECT_FALSE(c.passed);
   // The difference image sits at the top left; the caption strip below widens it to its text.
-  const Image diff = read_png(dir / "diff.png");
-  EXPECT_EQ(diff, with_caption(diff_image(actual, expected, 0), caption_lines(c)));
+  const image::Image diff = image::read_png(dir / "diff.png");
+  EXPECT_EQ(diff, text::with_caption(diff_image(actual, expected, 0), caption_lines(c)));
   EXPECT_GE(diff.width, 12);
   EXPECT_GT(diff.height, 12);
   EXPECT_FALSE(is_grey(diff.pixels.data()));
   EXPECT_TRUE(is_grey(diff.pixels.data() + 3));
-  EXPECT_EQ(read_png_text(dir / "diff.png"), (std::vector<PngText>{{"Software", "quatcam test"}}));
+  EXPECT_EQ(image::read_png_text(dir / "diff.png"), (std::vector<image::PngText>{{"Software", "quatcam test"}}));
 }
 
 TEST(CompareFiles, MissingFileIsAnInputErrorNamingIt) {
-  const fs::path dir = scratch_dir();
-  write_png(dir / "a.png", filled(2, 2, 1, 0));
+  const fs::path dir = image::scratch_dir();
+  image::write_png(dir / "a.png", filled(2, 2, 1, 0));
   try {
     compare_files(dir / "a.png", dir / "missing.png", {});
     FAIL() << "no exception";
@@ -422,23 +422,23 @@ TEST(CompareFiles, MissingFileIsAnInputErrorNamingIt) {
 }
 
 // 12x12 RGB: black left of column `edge`, white from it on.
-Image edge_image(int edge) {
-  Image image(12, 12, 3);
+image::Image edge_image(int edge) {
+  image::Image image(12, 12, 3);
   for (int y = 0; y < 12; ++y)
     for (int x = edge; x < 12; ++x)
       for (int ch = 0; ch < 3; ++ch) image.row(y)[x * 3 + ch] = 255;
   return image;
 }
 
-void set_rgb(Image& image, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+void set_rgb(image::Image& image, int x, int y, std::uint8_t r, std::uint8_t g, std::uint8_t b) {
   image.row(y)[x * 3] = r;
   image.row(y)[x * 3 + 1] = g;
   image.row(y)[x * 3 + 2] = b;
 }
 
 TEST(Antialiasing, OnePixelEdgeShiftIsIgnoredAndReported) {
-  const Image expected = edge_image(6);
-  const Image actual = edge_image(7);  // column 6 turned black: 12 pixels differ by 255
+  const image::Image expected = edge_image(6);
+  const image::Image actual = edge_image(7);  // column 6 turned black: 12 pixels differ by 255
   const Comparison strict = compare(actual, expected, {});
   EXPECT_EQ(strict.differing_pixels, 12);
   EXPECT_EQ(strict.antialiased_pixels, 0);
@@ -459,8 +459,8 @@ TEST(Antialiasing, OnePixelEdgeShiftIsIgnoredAndReported) {
 }
 
 TEST(Antialiasing, ChangedColourIsCountedOnAnEdgeAndOffIt) {
-  const Image expected = edge_image(6);
-  Image actual = expected;
+  const image::Image expected = edge_image(6);
+  image::Image actual = expected;
   set_rgb(actual, 3, 4, 255, 0, 0);  // inside the black half: red matches no neighbour
   set_rgb(actual, 6, 8, 255, 0, 0);  // on the edge: red is neither the black nor the white
   CompareOptions options;
@@ -472,8 +472,8 @@ TEST(Antialiasing, ChangedColourIsCountedOnAnEdgeAndOffIt) {
 }
 
 TEST(Antialiasing, ShiftAndChangeTogetherAreToldApart) {
-  const Image expected = edge_image(6);
-  Image actual = edge_image(7);
+  const image::Image expected = edge_image(6);
+  image::Image actual = edge_image(7);
   set_rgb(actual, 2, 2, 0, 0, 255);  // a blue pixel in the black half
   CompareOptions options;
   options.ignore_antialiasing = true;
@@ -487,20 +487,20 @@ TEST(Antialiasing, ShiftAndChangeTogetherAreToldApart) {
 }
 
 TEST(Antialiasing, IsAntialiasedNeedsAnEdgeAndAMatchBothWays) {
-  const Image16 expected = to_image16(edge_image(6));
-  const Image16 shifted = to_image16(edge_image(7));
+  const image::Image16 expected = image::to_image16(edge_image(6));
+  const image::Image16 shifted = image::to_image16(edge_image(7));
   EXPECT_TRUE(is_antialiased(shifted, expected, 6, 0, 0));   // corner row: 5 neighbours suffice
   EXPECT_TRUE(is_antialiased(shifted, expected, 6, 11, 0));
-  Image changed = edge_image(6);
+  image::Image changed = edge_image(6);
   set_rgb(changed, 6, 5, 128, 128, 128);  // grey on the edge: no neighbour is grey
-  EXPECT_FALSE(is_antialiased(to_image16(changed), expected, 6, 5, 0));
+  EXPECT_FALSE(is_antialiased(image::to_image16(changed), expected, 6, 5, 0));
   // With a threshold of 128 the grey is within reach of both black and white.
-  EXPECT_TRUE(is_antialiased(to_image16(changed), expected, 6, 5, 128));
+  EXPECT_TRUE(is_antialiased(image::to_image16(changed), expected, 6, 5, 128));
 }
 
 TEST(Antialiasing, IsAntialiasedRefusesMismatchedImagesAndOutsidePixels) {
-  const Image16 a = to_image16(edge_image(6));
-  const Image16 small = to_image16(filled(4, 4, 3, 0));
+  const image::Image16 a = image::to_image16(edge_image(6));
+  const image::Image16 small = image::to_image16(filled(4, 4, 3, 0));
   expect_precondition_error([&] { (void)is_antialiased(a, small, 0, 0, 0); }, "is_antialiased",
                             "images 12x12x3 and 4x4x3 differ in size or channels");
   expect_precondition_error([&] { (void)is_antialiased(a, a, 12, 0, 0); }, "is_antialiased",
@@ -512,18 +512,18 @@ TEST(Antialiasing, IsAntialiasedRefusesMismatchedImagesAndOutsidePixels) {
 }
 
 TEST(Antialiasing, DiffImagePaintsIgnoredPixelsBlue) {
-  const Image diff = diff_image(edge_image(7), edge_image(6), 0, true);
+  const image::Image diff = diff_image(edge_image(7), edge_image(6), 0, true);
   const std::uint8_t* p = diff.row(3) + 6 * 3;
   EXPECT_EQ(p[0], 0);
   EXPECT_EQ(p[1], 128);
   EXPECT_EQ(p[2], 255);
-  const Image plain = diff_image(edge_image(7), edge_image(6), 0);
+  const image::Image plain = diff_image(edge_image(7), edge_image(6), 0);
   EXPECT_EQ(plain.row(3)[6 * 3], 255);  // heat-coloured without the option
 }
 
 TEST(Caption, LinesStateTheFigures) {
-  const Image expected = filled(4, 4, 3, 100);
-  Image actual = expected;
+  const image::Image expected = filled(4, 4, 3, 100);
+  image::Image actual = expected;
   actual.row(2)[1 * 3 + 1] = 103;
   const Comparison c = compare(actual, expected, {});
   EXPECT_EQ(caption_lines(c),
@@ -535,68 +535,68 @@ TEST(Caption, LinesStateTheFigures) {
 }
 
 TEST(SideBySide, ShowsExpectedActualAndDifferenceInPanels) {
-  const Image expected = filled(12, 12, 3, 80);
-  Image actual = expected;
+  const image::Image expected = filled(12, 12, 3, 80);
+  image::Image actual = expected;
   set_rgb(actual, 0, 0, 200, 10, 20);
-  const Image diff = diff_image(actual, expected, 0);
-  const Image out = side_by_side(to_image16(actual), to_image16(expected), diff);
-  const int label_h = 2 * kCaptionMargin + kGlyphHeight;  // scale 1 below 640 pixels
+  const image::Image diff = diff_image(actual, expected, 0);
+  const image::Image out = side_by_side(image::to_image16(actual), image::to_image16(expected), diff);
+  const int label_h = 2 * text::kCaptionMargin + text::kGlyphHeight;  // scale 1 below 640 pixels
   EXPECT_EQ(out.width, 3 * 12 + 2 * 4);
   EXPECT_EQ(out.height, label_h + 12);
   const auto pixel = [&](int x, int y) {
     const std::uint8_t* p = out.row(y) + x * 3;
-    return Rgb{p[0], p[1], p[2]};
+    return image::Rgb{p[0], p[1], p[2]};
   };
-  EXPECT_EQ(pixel(0, label_h), (Rgb{80, 80, 80}));        // expected, top left
-  EXPECT_EQ(pixel(16, label_h), (Rgb{200, 10, 20}));      // actual, top left
-  EXPECT_EQ(pixel(32, label_h), (Rgb{diff.pixels[0], diff.pixels[1], diff.pixels[2]}));
-  EXPECT_EQ(pixel(12, label_h), kCaptionBackground);      // the gap
-  const Image captioned = side_by_side(to_image16(actual), to_image16(expected), diff, {"X"});
-  EXPECT_EQ(captioned, with_caption(out, {"X"}));
+  EXPECT_EQ(pixel(0, label_h), (image::Rgb{80, 80, 80}));        // expected, top left
+  EXPECT_EQ(pixel(16, label_h), (image::Rgb{200, 10, 20}));      // actual, top left
+  EXPECT_EQ(pixel(32, label_h), (image::Rgb{diff.pixels[0], diff.pixels[1], diff.pixels[2]}));
+  EXPECT_EQ(pixel(12, label_h), text::kCaptionBackground);      // the gap
+  const image::Image captioned = side_by_side(image::to_image16(actual), image::to_image16(expected), diff, {"X"});
+  EXPECT_EQ(captioned, text::with_caption(out, {"X"}));
 }
 
 TEST(SideBySide, GreyAndAlphaAreShownAsRgbOverMidGrey) {
-  Image16 grey_alpha(1, 1, 2);
+  image::Image16 grey_alpha(1, 1, 2);
   grey_alpha.pixels = {200 * 257, 0};  // fully transparent
-  Image16 grey(1, 1, 1);
+  image::Image16 grey(1, 1, 1);
   grey.pixels = {50 * 257};
-  const Image out = side_by_side(grey_alpha, grey, diff_image(grey_alpha, grey, 0));
-  const int label_h = 2 * kCaptionMargin + kGlyphHeight;
+  const image::Image out = side_by_side(grey_alpha, grey, diff_image(grey_alpha, grey, 0));
+  const int label_h = 2 * text::kCaptionMargin + text::kGlyphHeight;
   EXPECT_EQ(out.width, 3 + 2 * 4);          // panels as wide as the images; labels clipped
   EXPECT_EQ(out.row(label_h)[0], 50);       // expected grey 50
   EXPECT_EQ(out.row(label_h)[5 * 3], 128);  // actual at x = 1 + 4: transparent over mid grey
 }
 
 TEST(CompareFiles, WritesSideBySideWithCaption) {
-  const fs::path dir = scratch_dir();
-  const Image expected = edge_image(6);
-  const Image actual = edge_image(7);
-  write_png(dir / "actual.png", actual);
-  write_png(dir / "expected.png", expected);
+  const fs::path dir = image::scratch_dir();
+  const image::Image expected = edge_image(6);
+  const image::Image actual = edge_image(7);
+  image::write_png(dir / "actual.png", actual);
+  image::write_png(dir / "expected.png", expected);
   CompareOptions options;
   options.ignore_antialiasing = true;
   const Comparison c = compare_files(dir / "actual.png", dir / "expected.png", options,
                                      dir / "diff.png", {}, dir / "sbs.png");
   EXPECT_TRUE(c.passed);
-  const Image diff = diff_image(actual, expected, 0, true);
-  EXPECT_EQ(read_png(dir / "sbs.png"),
-            side_by_side(to_image16(actual), to_image16(expected), diff, caption_lines(c)));
-  EXPECT_EQ(read_png(dir / "diff.png"), with_caption(diff, caption_lines(c)));
+  const image::Image diff = diff_image(actual, expected, 0, true);
+  EXPECT_EQ(image::read_png(dir / "sbs.png"),
+            side_by_side(image::to_image16(actual), image::to_image16(expected), diff, caption_lines(c)));
+  EXPECT_EQ(image::read_png(dir / "diff.png"), text::with_caption(diff, caption_lines(c)));
 }
 
 TEST(CompareDirectories, ListsEveryFileAndThoseOnOneSide) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   fs::create_directories(dir / "a" / "sub");
   fs::create_directories(dir / "b" / "sub");
-  const Image base = filled(4, 4, 3, 10);
-  Image changed = base;
+  const image::Image base = filled(4, 4, 3, 10);
+  image::Image changed = base;
   changed.pixels[0] = 20;
-  write_png(dir / "a" / "same.png", base);
-  write_png(dir / "b" / "same.png", base);
-  write_png(dir / "a" / "sub" / "changed.png", changed);
-  write_png(dir / "b" / "sub" / "changed.png", base);
-  write_png(dir / "a" / "only_a.PNG", base);
-  write_png(dir / "b" / "only_b.png", base);
+  image::write_png(dir / "a" / "same.png", base);
+  image::write_png(dir / "b" / "same.png", base);
+  image::write_png(dir / "a" / "sub" / "changed.png", changed);
+  image::write_png(dir / "b" / "sub" / "changed.png", base);
+  image::write_png(dir / "a" / "only_a.PNG", base);
+  image::write_png(dir / "b" / "only_b.png", base);
   std::ofstream(dir / "a" / "notes.txt") << "not an image";
 
   const DirectoryComparison d =
@@ -616,18 +616,18 @@ TEST(CompareDirectories, ListsEveryFileAndThoseOnOneSide) {
 }
 
 TEST(CompareDirectories, PassesWhenEveryFileMatches) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
-  write_png(dir / "a" / "x.png", filled(3, 3, 1, 7));
-  write_png(dir / "b" / "x.png", filled(3, 3, 1, 7));
+  image::write_png(dir / "a" / "x.png", filled(3, 3, 1, 7));
+  image::write_png(dir / "b" / "x.png", filled(3, 3, 1, 7));
   const DirectoryComparison d = compare_directories(dir / "a", dir / "b", {});
   EXPECT_TRUE(d.passed);
   EXPECT_EQ(summary(d), "1 compared: 1 passed, 0 failed; 0 only in actual, 0 only in expected: passed");
 }
 
 TEST(CompareDirectories, MissingFolderIsAnInputErrorNamingIt) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   try {
     compare_directories(dir, dir / "nope", {});
     FAIL() << "no exception";
@@ -638,4 +638,4 @@ TEST(CompareDirectories, MissingFolderIsAnInputErrorNamingIt) {
 }
 
 }  // namespace
-}  // namespace quatcam::image
+}  // namespace quatcam::compare

@@ -16,15 +16,16 @@
 #include "scene/scene_test_support.h"
 #include "support/expect_error.h"
 
-namespace quatcam::scene {
+namespace quatcam::compare {
 namespace {
+
+using namespace quatcam::scene::test;  // parse, expect_scene_error, expect_same_rotation, ...
 
 using quatcam::test::expect_input_error;
 using quatcam::test::expect_precondition_error;
 using quatcam::test::kNoSourceLoc;
 
-using test::expect_input_error;
-using test::expect_same_rotation;
+using quatcam::scene::test::expect_input_error;
 
 // Reading back what the writers wrote: shortest round-trip decimals, and TUM's OpenCV frame
 // turned back by an exact permutation with signs, so only normalised_within may touch the last
@@ -33,14 +34,14 @@ constexpr double kRoundTrip = 1e-15;
 // atan2 and one quaternion product on values near 1e-3: a few ulps.
 constexpr double kAngleTol = 1e-12;
 
-PoseSequence three_frames() {
-  PoseSequence s;
+poses::PoseSequence three_frames() {
+  poses::PoseSequence s;
   s.width = 64;
   s.height = 48;
   s.fps = 4.0;
   s.intrinsics = camera::Intrinsics{100, 100, 31.5, 23.5};
   for (int i = 0; i < 3; ++i) {
-    FramePose f;
+    poses::FramePose f;
     f.frame = i;
     f.time_s = i / 4.0;
     f.file = fmt::format("frame_{:04}.png", i);
@@ -52,16 +53,16 @@ PoseSequence three_frames() {
 }
 
 TEST(PoseCompare, JsonAndTumReadBackTheWrittenPath) {
-  const PoseSequence s = three_frames();
-  const CameraPath json = parse_camera_path(to_quatcam_json(s), "poses.json");
-  const CameraPath tum = parse_camera_path(to_tum(s), "poses.tum");
+  const poses::PoseSequence s = three_frames();
+  const poses::CameraPath json = poses::parse_camera_path(poses::to_quatcam_json(s), "poses.json");
+  const poses::CameraPath tum = poses::parse_camera_path(poses::to_tum(s), "poses.tum");
   EXPECT_EQ(json.format, "json");
   EXPECT_EQ(tum.format, "tum");
   ASSERT_EQ(json.samples.size(), 3u);
   ASSERT_EQ(tum.samples.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
-    for (const CameraPath* path : {&json, &tum}) {
-      const CameraSample& sample = path->samples[i];
+    for (const poses::CameraPath* path : {&json, &tum}) {
+      const poses::CameraSample& sample = path->samples[i];
       EXPECT_EQ(sample.frame, static_cast<int>(i));
       EXPECT_EQ(sample.time_s, s.frames[i].time_s);
       EXPECT_TRUE(sample.world_from_camera.translation == s.frames[i].world_from_camera.translation);
@@ -73,30 +74,30 @@ TEST(PoseCompare, JsonAndTumReadBackTheWrittenPath) {
 }
 
 TEST(PoseCompare, IdenticalPathsPassExactlyAcrossFormats) {
-  const PoseSequence s = three_frames();
-  const PoseComparison c = compare_camera_paths(parse_camera_path(to_quatcam_json(s), "a"),
-                                                parse_camera_path(to_tum(s), "b"), {});
+  const poses::PoseSequence s = three_frames();
+  const PoseComparison c = compare_camera_paths(poses::parse_camera_path(poses::to_quatcam_json(s), "a"),
+                                                poses::parse_camera_path(poses::to_tum(s), "b"), {});
   ASSERT_EQ(c.frames.size(), 3u);
   EXPECT_FALSE(c.count_mismatch);
   EXPECT_EQ(c.max_position_error, 0.0);
   EXPECT_LE(c.max_angle_rad, kAngleTol);
   // json vs json is bit-exact: the angle is exactly 0.
-  const PoseComparison same = compare_camera_paths(parse_camera_path(to_quatcam_json(s), "a"),
-                                                   parse_camera_path(to_quatcam_json(s), "b"), {});
+  const PoseComparison same = compare_camera_paths(poses::parse_camera_path(poses::to_quatcam_json(s), "a"),
+                                                   poses::parse_camera_path(poses::to_quatcam_json(s), "b"), {});
   EXPECT_EQ(same.max_angle_rad, 0.0);
   EXPECT_TRUE(same.passed);
 }
 
 TEST(PoseCompare, ReportsPositionErrorAndAngleAgainstTolerances) {
-  const PoseSequence expected = three_frames();
-  PoseSequence actual = expected;
+  const poses::PoseSequence expected = three_frames();
+  poses::PoseSequence actual = expected;
   // Frame 1: 3 mm off along x and z (|(0.003, 0, 0.004)| = 0.005), turned 0.5° more about Y.
   actual.frames[1].world_from_camera.translation += Eigen::Vector3d(0.003, 0.0, 0.004);
   const double half_degree = 0.5 * std::numbers::pi / 180.0;
   actual.frames[1].world_from_camera.rotation =
       math::from_axis_angle(Eigen::Vector3d(0, 1, 0), 0.3 + half_degree);
-  const CameraPath a = parse_camera_path(to_quatcam_json(actual), "a");
-  const CameraPath b = parse_camera_path(to_quatcam_json(expected), "b");
+  const poses::CameraPath a = poses::parse_camera_path(poses::to_quatcam_json(actual), "a");
+  const poses::CameraPath b = poses::parse_camera_path(poses::to_quatcam_json(expected), "b");
 
   const PoseComparison strict = compare_camera_paths(a, b, {});
   ASSERT_EQ(strict.frames.size(), 3u);
@@ -131,26 +132,26 @@ TEST(PoseCompare, QAndMinusQAreTheSameRotation) {
 
   const std::string tum_a = "0 1 2 3 0 0 0 1\n";
   const std::string tum_b = "0 1 2 3 -0 -0 -0 -1\n";
-  EXPECT_TRUE(compare_camera_paths(parse_camera_path(tum_a, "a"), parse_camera_path(tum_b, "b"),
+  EXPECT_TRUE(compare_camera_paths(poses::parse_camera_path(tum_a, "a"), poses::parse_camera_path(tum_b, "b"),
                                    {})
                   .passed);
 }
 
 TEST(PoseCompare, CountAndTimeMismatchFail) {
-  const PoseSequence s = three_frames();
-  PoseSequence fewer = s;
+  const poses::PoseSequence s = three_frames();
+  poses::PoseSequence fewer = s;
   fewer.frames.pop_back();
-  const PoseComparison c = compare_camera_paths(parse_camera_path(to_tum(fewer), "a"),
-                                                parse_camera_path(to_tum(s), "b"), {});
+  const PoseComparison c = compare_camera_paths(poses::parse_camera_path(poses::to_tum(fewer), "a"),
+                                                poses::parse_camera_path(poses::to_tum(s), "b"), {});
   EXPECT_TRUE(c.count_mismatch);
   EXPECT_EQ(c.frames.size(), 2u);
   EXPECT_FALSE(c.passed);
   EXPECT_EQ(to_string(c), "poses: 2 frames in actual, 3 in expected, max position error 0 m, max "
                           "angle 0 deg: failed");
-  PoseSequence later = s;
+  poses::PoseSequence later = s;
   later.frames[2].time_s = 0.6;
-  const PoseComparison t = compare_camera_paths(parse_camera_path(to_tum(later), "a"),
-                                                parse_camera_path(to_tum(s), "b"), {});
+  const PoseComparison t = compare_camera_paths(poses::parse_camera_path(poses::to_tum(later), "a"),
+                                                poses::parse_camera_path(poses::to_tum(s), "b"), {});
   EXPECT_TRUE(t.frames[2].time_mismatch);
   EXPECT_FALSE(t.passed);
   EXPECT_EQ(to_string(t.frames[2]),
@@ -158,21 +159,21 @@ TEST(PoseCompare, CountAndTimeMismatchFail) {
 }
 
 TEST(PoseCompare, BadFilesAreInputErrorsNamingWhere) {
-  expect_input_error([] { parse_camera_path("# header\n0 1 2 3 0 0 0\n", "p.tum"); }, 2, 1,
+  expect_input_error([] { poses::parse_camera_path("# header\n0 1 2 3 0 0 0\n", "p.tum"); }, 2, 1,
                      "8 numbers", "p.tum");
   // The column of the offending field (the number; for a quaternion, its first part qx).
-  expect_input_error([] { parse_camera_path("0 1 2 x 0 0 0 1\n", "p.tum"); }, 1, 7,
+  expect_input_error([] { poses::parse_camera_path("0 1 2 x 0 0 0 1\n", "p.tum"); }, 1, 7,
                      "'x' is not a number", "p.tum");
-  expect_input_error([] { parse_camera_path("0 1 2 3 0 0 0 2\n", "p.tum"); }, 1, 9, "norm",
+  expect_input_error([] { poses::parse_camera_path("0 1 2 3 0 0 0 2\n", "p.tum"); }, 1, 9, "norm",
                      "p.tum");
   expect_input_error(
-      [] { parse_camera_path("{\"frames\": [{\"frame\": 0, \"time\": 0}]}", "p.json"); }, 0, 0,
+      [] { poses::parse_camera_path("{\"frames\": [{\"frame\": 0, \"time\": 0}]}", "p.json"); }, 0, 0,
       "frames[0] lacks \"camera\"", "p.json");
-  expect_input_error([] { parse_camera_path("{\"frames\": [", "p.json"); }, 0, 0,
+  expect_input_error([] { poses::parse_camera_path("{\"frames\": [", "p.json"); }, 0, 0,
                      "not valid JSON", "p.json");
-  expect_input_error([] { parse_camera_path("{}", "p.json"); }, 0, 0, "lacks \"frames\"",
+  expect_input_error([] { poses::parse_camera_path("{}", "p.json"); }, 0, 0, "lacks \"frames\"",
                      "p.json");
-  expect_input_error([] { read_camera_path("/nonexistent/poses.json"); }, 0, 0,
+  expect_input_error([] { poses::read_camera_path("/nonexistent/poses.json"); }, 0, 0,
                      "cannot read pose file", "/nonexistent/poses.json");
 }
 
@@ -195,4 +196,4 @@ TEST(PoseCompare, BadOptionsAreRefused) {
 }
 
 }  // namespace
-}  // namespace quatcam::scene
+}  // namespace quatcam::compare

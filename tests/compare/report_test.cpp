@@ -16,7 +16,7 @@
 #include "support/scratch_dir.h"
 #include "test_paths.h"
 
-namespace quatcam::image {
+namespace quatcam::compare {
 namespace {
 
 using quatcam::test::expect_input_error;
@@ -147,10 +147,10 @@ TEST(Report, ThumbnailNamesCountFromOne) {
 TEST(Downscale, AveragesBoxesByHand) {
   // 4x2 grey, factor 2 (max width 2): blocks {10, 20, 30, 41} -> 25.25 -> 25 and
   // {0, 1, 0, 1} -> 0.5 -> 1 (halves round up).
-  Image grey(4, 2, 1);
+  image::Image grey(4, 2, 1);
   grey.pixels = {10, 20, 0, 1,  //
                  30, 41, 0, 1};
-  const Image small = downscale_box(grey, 2);
+  const image::Image small = image::downscale_box(grey, 2);
   ASSERT_EQ(small.width, 2);
   ASSERT_EQ(small.height, 1);
   EXPECT_EQ(small.pixels, (std::vector<std::uint8_t>{25, 1}));
@@ -158,12 +158,12 @@ TEST(Downscale, AveragesBoxesByHand) {
 
 TEST(Downscale, ClipsTheLastBlockToTheImage) {
   // 3x3 RGB, factor 2: a 2x2 block, a 2x1 and a 1x2 block and the 1x1 corner.
-  Image rgb(3, 3, 3);
+  image::Image rgb(3, 3, 3);
   for (int y = 0; y < 3; ++y)
     for (int x = 0; x < 3; ++x)
       for (int c = 0; c < 3; ++c)
         rgb.row(y)[x * 3 + c] = static_cast<std::uint8_t>(10 * (3 * y + x) + c);
-  const Image small = downscale_box(rgb, 2);
+  const image::Image small = image::downscale_box(rgb, 2);
   ASSERT_EQ(small.width, 2);
   ASSERT_EQ(small.height, 2);
   // Values 10 * (3y + x) + c: block (0,0) mean of 0, 10, 30, 40 = 20; block (1,0) of 20, 50 = 35;
@@ -176,37 +176,37 @@ TEST(Downscale, ClipsTheLastBlockToTheImage) {
 TEST(Downscale, WeighsColourByAlpha) {
   // Grey+alpha 2x1: an opaque 200 beside a transparent 0. Colour stays 200 (the transparent
   // pixel's colour does not bleed in), alpha is the mean 127.5 -> 128.
-  Image ga(2, 1, 2);
+  image::Image ga(2, 1, 2);
   ga.pixels = {200, 255, 0, 0};
-  EXPECT_EQ(downscale_box(ga, 1).pixels, (std::vector<std::uint8_t>{200, 128}));
+  EXPECT_EQ(image::downscale_box(ga, 1).pixels, (std::vector<std::uint8_t>{200, 128}));
   // Fully transparent: the plain mean of the colours.
   ga.pixels = {200, 0, 100, 0};
-  EXPECT_EQ(downscale_box(ga, 1).pixels, (std::vector<std::uint8_t>{150, 0}));
+  EXPECT_EQ(image::downscale_box(ga, 1).pixels, (std::vector<std::uint8_t>{150, 0}));
 }
 
 TEST(Downscale, FitsTheWidthAndKeepsTheAspect) {
   for (const auto& [width, height] : {std::pair{1000, 500}, std::pair{640, 480},
                                       std::pair{257, 100}, std::pair{256, 3}, std::pair{5, 900}}) {
-    const Image small = downscale_box(Image(width, height, 3), kThumbnailMaxWidth);
-    const int f = downscale_factor(width, kThumbnailMaxWidth);
+    const image::Image small = image::downscale_box(image::Image(width, height, 3), kThumbnailMaxWidth);
+    const int f = image::downscale_factor(width, kThumbnailMaxWidth);
     EXPECT_LE(small.width, kThumbnailMaxWidth) << width;
     EXPECT_EQ(small.width, (width + f - 1) / f) << width;
     EXPECT_EQ(small.height, (height + f - 1) / f) << width;
   }
-  EXPECT_EQ(downscale_box(Image(1000, 500, 3), 256).width, 250);  // f = 4
-  EXPECT_EQ(downscale_box(Image(1000, 500, 3), 256).height, 125);
-  Image small(3, 2, 1);
+  EXPECT_EQ(image::downscale_box(image::Image(1000, 500, 3), 256).width, 250);  // f = 4
+  EXPECT_EQ(image::downscale_box(image::Image(1000, 500, 3), 256).height, 125);
+  image::Image small(3, 2, 1);
   small.pixels = {1, 2, 3, 4, 5, 6};
-  EXPECT_EQ(downscale_box(small, 256), small);  // narrow enough: unchanged
+  EXPECT_EQ(image::downscale_box(small, 256), small);  // narrow enough: unchanged
 }
 
 TEST(Downscale, RefusesBadArguments) {
-  expect_precondition_error([&] { (void)downscale_box(Image(), 256); }, "downscale_box",
+  expect_precondition_error([&] { (void)image::downscale_box(image::Image(), 256); }, "downscale_box",
                             "image 0x0x0 is empty");
-  expect_precondition_error([&] { (void)downscale_box(Image(4, 4, 3), 0); }, "downscale_box",
+  expect_precondition_error([&] { (void)image::downscale_box(image::Image(4, 4, 3), 0); }, "downscale_box",
                             "max_width 0 must be at least 1");
   try {
-    downscale_factor(10, 0);
+    image::downscale_factor(10, 0);
     FAIL() << "no throw";
   } catch (const PreconditionError& e) {
     EXPECT_NE(std::string(e.what()).find("max_width 0"), std::string::npos) << e.what();
@@ -214,12 +214,12 @@ TEST(Downscale, RefusesBadArguments) {
 }
 
 TEST(Report, WritesThumbnailsAndIndex) {
-  const fs::path dir = scratch_dir();
-  Image expected(600, 300, 3);
-  Image actual = expected;
+  const fs::path dir = image::scratch_dir();
+  image::Image expected(600, 300, 3);
+  image::Image actual = expected;
   actual.row(10)[30] = 90;
-  write_png(dir / "expected.png", expected);
-  write_png(dir / "actual.png", actual);
+  image::write_png(dir / "expected.png", expected);
+  image::write_png(dir / "actual.png", actual);
   const fs::path out = dir / "report";
   fs::create_directories(out);
   ReportEntry e;
@@ -231,7 +231,7 @@ TEST(Report, WritesThumbnailsAndIndex) {
   report.entries = {e};
   write_report(out, report);
   for (const Thumbnail kind : {Thumbnail::expected, Thumbnail::actual, Thumbnail::difference}) {
-    const Image thumb = read_png(out / thumbnail_name(0, kind));
+    const image::Image thumb = image::read_png(out / thumbnail_name(0, kind));
     EXPECT_EQ(thumb.width, 200) << thumbnail_name(0, kind);  // f = ceil(600 / 256) = 3
     EXPECT_EQ(thumb.height, 100) << thumbnail_name(0, kind);
   }
@@ -241,7 +241,7 @@ TEST(Report, WritesThumbnailsAndIndex) {
 }
 
 TEST(Report, UnreadableImageThrowsInputErrorAndWritesNoIndex) {
-  const fs::path dir = scratch_dir();
+  const fs::path dir = image::scratch_dir();
   ReportEntry e = entry("gone.png", false);
   e.actual = dir / "gone.png";
   e.expected = dir / "gone.png";
@@ -253,4 +253,4 @@ TEST(Report, UnreadableImageThrowsInputErrorAndWritesNoIndex) {
 }
 
 }  // namespace
-}  // namespace quatcam::image
+}  // namespace quatcam::compare

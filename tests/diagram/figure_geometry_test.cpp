@@ -23,12 +23,13 @@
 #include "scene/scene_test_support.h"
 #include "support/expect_error.h"
 
-namespace quatcam::scene {
+namespace quatcam::diagram {
 namespace {
+
+using namespace quatcam::scene::test;  // parse, expect_scene_error, expect_same_rotation, ...
 
 using quatcam::test::expect_precondition_error;
 
-using test::expect_same_rotation;
 
 constexpr double kTol = 1e-12;  // a few products and sums in double on values of order 1
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -201,18 +202,18 @@ TEST(CameraCard, CornersProjectBackToTheirPixels) {
 }
 
 TEST(Figures, CardViewFramesTheWholeCardCentred) {
-  CardCamera camera;
+  figure::CardCamera camera;
   camera.world_from_camera.translation = Eigen::Vector3d(4, -2, 1.5);
   camera.world_from_camera.rotation = math::from_euler(seq("ZYX"), Eigen::Vector3d(40, -20, 10) * kDeg);
   camera.intrinsics = {500, 500, 319.5, 239.5};
   const Eigen::Vector3d axes_at(3, -1, 1);
   const double aspect = 1024.0 / 768.0;
-  const CardView view = card_view(camera, 1.0, axes_at, kCardFovYDeg, aspect);
+  const figure::CardView view = figure::card_view(camera, 1.0, axes_at, figure::kCardFovYDeg, aspect);
   const CameraCard card = camera_card(camera.world_from_camera, camera.intrinsics, 640, 480, 1.0);
   // The viewer's frame, as the scene's look_at with up = the camera's up builds it.
   const Eigen::Vector3d back = (view.eye - view.target).normalized();
   const Eigen::Vector3d right = card.gl_axes[1].cross(back).normalized(), up = back.cross(right);
-  const double tan_y = std::tan(0.5 * kCardFovYDeg * kDeg), tan_x = aspect * tan_y;
+  const double tan_y = std::tan(0.5 * figure::kCardFovYDeg * kDeg), tan_x = aspect * tan_y;
   std::vector<Eigen::Vector3d> points{card.centre, axes_at};
   for (const Eigen::Vector3d& c : card.corners) points.push_back(c);
   for (int i = 0; i < 3; ++i) {
@@ -232,29 +233,31 @@ TEST(Figures, CardViewFramesTheWholeCardCentred) {
     hi_y = std::max(hi_y, y);
   }
   // Everything inside the fill share; it reaches it on one side; centred both ways.
-  EXPECT_LE(std::max({-lo_x, hi_x, -lo_y, hi_y}), kCardFill + 0.01);
-  EXPECT_GE(std::max({-lo_x, hi_x, -lo_y, hi_y}), kCardFill - 0.05);
+  EXPECT_LE(std::max({-lo_x, hi_x, -lo_y, hi_y}), figure::kCardFill + 0.01);
+  EXPECT_GE(std::max({-lo_x, hi_x, -lo_y, hi_y}), figure::kCardFill - 0.05);
   EXPECT_NEAR(lo_x + hi_x, 0.0, 0.02);
   EXPECT_NEAR(lo_y + hi_y, 0.0, 0.02);
 }
 
 }  // namespace
-}  // namespace quatcam::scene
+}  // namespace quatcam::diagram
 
 // ---- `diagrams:` in a scene: the expansion uses the math, errors have locations --------------
 
-namespace quatcam::scene {
+namespace quatcam::diagram {
 namespace {
 
-const ObjectSpec& object_named(const Scene& s, const std::string& name) {
-  for (const ObjectSpec& o : s.objects) {
+using namespace quatcam::scene::test;  // parse, expect_scene_error, expect_same_rotation, ...
+
+const scene::ObjectSpec& object_named(const scene::Scene& s, const std::string& name) {
+  for (const scene::ObjectSpec& o : s.objects) {
     if (o.name == name) return o;
   }
   ADD_FAILURE() << "no object " << name;
   return s.objects.front();
 }
 
-Eigen::Vector3d arrow_tip(const Scene& s, const std::string& name) {
+Eigen::Vector3d arrow_tip(const scene::Scene& s, const std::string& name) {
   const auto& d = std::get<DiagramSource>(object_named(s, name).source);
   return std::get<Arrow>(d.shape).to;
 }
@@ -265,19 +268,19 @@ std::string rodrigues_scene(double angle_deg) {
 
 TEST(Diagrams, RodriguesArrowsAreTheMath) {
   for (double angle_deg : {70.0, 130.0}) {
-    const Scene s = test::parse(rodrigues_scene(angle_deg));
+    const scene::Scene s = parse(rodrigues_scene(angle_deg));
     const Eigen::Vector3d v(1, 0, 0.6);
     const Eigen::Vector3d v_rot = math::rotate(math::from_axis_angle(Eigen::Vector3d::UnitZ(), angle_deg * kDeg), v);
     EXPECT_LE((arrow_tip(s, "rodrigues0.v_rot") - v_rot).norm(), 1e-9) << angle_deg;
     EXPECT_LE((arrow_tip(s, "rodrigues0.v") - v).norm(), 1e-9);
     EXPECT_LE((arrow_tip(s, "rodrigues0.v_parallel") - Eigen::Vector3d(0, 0, 0.6)).norm(), 1e-9);
-    const auto& arc = std::get<Arc>(std::get<DiagramSource>(object_named(s, "rodrigues0.theta").source).shape);
+    const auto& arc = std::get<diagram::Arc>(std::get<DiagramSource>(object_named(s, "rodrigues0.theta").source).shape);
     EXPECT_NEAR(arc.angle_rad, angle_deg * kDeg, 1e-12);
   }
 }
 
-const LabelSpec& label_of(const Scene& s, const std::string& name) {
-  const ObjectSpec& o = object_named(s, name);
+const LabelSpec& label_of(const scene::Scene& s, const std::string& name) {
+  const scene::ObjectSpec& o = object_named(s, name);
   if (o.labels.empty()) {
     ADD_FAILURE() << name << " has no label";
     static const LabelSpec none;
@@ -291,7 +294,7 @@ TEST(Diagrams, RodriguesLabelsSitBeyondTheHeadsAsSeen) {
   // of the circle, v_rot at 180° on its left, u points up.
   const std::string camera =
       "camera: {position: [0, -6, 0.5], orientation: {look_at: [0, 0, 0.5], up: [0, 0, 1]}}\n";
-  const Scene s = test::parse(camera + rodrigues_scene(180.0));
+  const scene::Scene s = parse(camera + rodrigues_scene(180.0));
   const LabelSpec& u = label_of(s, "rodrigues0.u");
   EXPECT_GT(u.offset_px.y(), 0.0f);
   EXPECT_NEAR(u.offset_px.x(), 0.0f, 1e-3f);
@@ -308,7 +311,7 @@ TEST(Diagrams, RodriguesLabelsSitBeyondTheHeadsAsSeen) {
   EXPECT_LE((std::get<Eigen::Vector3d>(v_parallel.at) - Eigen::Vector3d(0, 0, 0.3)).norm(), 1e-9);
   EXPECT_GT(std::abs(v_parallel.offset_px.x()), 5.0f);
   // Without a fixed camera the labels sit beyond the tips in 3D, centred.
-  const Scene plain = test::parse(rodrigues_scene(70.0));
+  const scene::Scene plain = parse(rodrigues_scene(70.0));
   const LabelSpec& u_plain = label_of(plain, "rodrigues0.u");
   ASSERT_TRUE(std::holds_alternative<Eigen::Vector3d>(u_plain.at));
   EXPECT_GT(std::get<Eigen::Vector3d>(u_plain.at).z(), arrow_tip(plain, "rodrigues0.u").z());
@@ -316,8 +319,8 @@ TEST(Diagrams, RodriguesLabelsSitBeyondTheHeadsAsSeen) {
 }
 
 TEST(Diagrams, GimbalRingsFollowTheAngles) {
-  const Scene a = test::parse("diagrams: [{gimbal: {angles_deg: [30, 40, 20]}}]");
-  const Scene b = test::parse("diagrams: [{gimbal: {angles_deg: [30, 90, 20]}}]");
+  const scene::Scene a = parse("diagrams: [{gimbal: {angles_deg: [30, 40, 20]}}]");
+  const scene::Scene b = parse("diagrams: [{gimbal: {angles_deg: [30, 90, 20]}}]");
   const GimbalFigure g = gimbal_figure(seq("ZYX"), Eigen::Vector3d(30, 90, 20) * kDeg);
   expect_same_rotation(object_named(b, "gimbal0.ring2").world_from_object.rotation,
                        g.rings[2].world_from_ring * math::from_axis_angle(Eigen::Vector3d::UnitX(), std::numbers::pi / 2),
@@ -326,7 +329,7 @@ TEST(Diagrams, GimbalRingsFollowTheAngles) {
                                    object_named(b, "gimbal0.ring2").world_from_object.rotation),
             0.1);
   // Only the locked one says so.
-  const auto said = [](const Scene& s) {
+  const auto said = [](const scene::Scene& s) {
     for (const LabelSpec& l : s.labels) {
       if (l.text.find("gimbal lock") != std::string::npos) return true;
     }
@@ -337,19 +340,19 @@ TEST(Diagrams, GimbalRingsFollowTheAngles) {
 }
 
 TEST(Diagrams, ErrorsNameTheValue) {
-  test::expect_scene_error("diagrams:\n  - rodrigues: {axis: [0, 0, 1], v: [0, 0, 2], angle_deg: 30}\n", 2, 37,
+  expect_scene_error("diagrams:\n  - rodrigues: {axis: [0, 0, 1], v: [0, 0, 2], angle_deg: 30}\n", 2, 37,
                            "parallel to the axis");
-  test::expect_scene_error("diagrams:\n  - rodrigez: {}\n", 2, 5, "did you mean 'rodrigues'");
-  test::expect_scene_error("diagrams:\n  - gimbal: {order: ZZY, angles_deg: [1, 2, 3]}\n", 2, 21,
+  expect_scene_error("diagrams:\n  - rodrigez: {}\n", 2, 5, "did you mean 'rodrigues'");
+  expect_scene_error("diagrams:\n  - gimbal: {order: ZZY, angles_deg: [1, 2, 3]}\n", 2, 21,
                            "not an Euler sequence");
-  test::expect_scene_error("diagrams:\n  - interpolation: {from_deg: [0, 0, 0], to_deg: [1, 2, 3], methods: [slurp]}\n",
+  expect_scene_error("diagrams:\n  - interpolation: {from_deg: [0, 0, 0], to_deg: [1, 2, 3], methods: [slurp]}\n",
                            2, 71, "unknown method 'slurp'");
 }
 
 TEST(Diagrams, ExpansionBuildsObjectsAndLabelsWithoutWritingYaml) {
   const std::string file = "scene.yaml";
   YAML::Node root = YAML::Load("diagrams: [{quaternion_circle: {angle_deg: 90}}]\nrender: {width: 64}\n");
-  detail::ExpandedDiagrams expanded = detail::expand_diagrams(root, file);
+  scene::detail::ExpandedDiagrams expanded = scene::detail::expand_diagrams(root, file);
   // The key is taken out; nothing is written into the document.
   EXPECT_FALSE(root["diagrams"]);
   EXPECT_FALSE(root["objects"]);
@@ -361,12 +364,12 @@ TEST(Diagrams, ExpansionBuildsObjectsAndLabelsWithoutWritingYaml) {
   auto& source = std::get<DiagramSource>(expanded.objects.front().source);
   EXPECT_EQ(source.kind, "arrow");
   EXPECT_EQ(source.mesh, nullptr);  // built as the object joins the scene
-  detail::build_diagram_mesh(expanded.objects.front());
+  scene::detail::build_diagram_mesh(expanded.objects.front());
   EXPECT_NE(source.mesh, nullptr);
 }
 
 TEST(Diagrams, ObjectsAndLabelsFollowTheUsersOwn) {
-  const Scene s = test::parse(
+  const scene::Scene s = parse(
       "objects: [{name: ball, sphere: {radius: 0.2}}]\n"
       "labels: [{text: mine, at: [0, 0, 1]}]\n"
       "diagrams: [{axis_angle: {axis: [0, 0, 1], angle_deg: 40}}]\n");
@@ -377,12 +380,12 @@ TEST(Diagrams, ObjectsAndLabelsFollowTheUsersOwn) {
   EXPECT_EQ(s.labels[0].text, "mine");
   EXPECT_EQ(s.labels[1].text, "q = (cos θ/2, sin θ/2 u)");
   // The same material the parser reads from {color: '#6a3d9a', roughness: 0.6}.
-  const ObjectSpec& u = object_named(s, "axis_angle0.u");
+  const scene::ObjectSpec& u = object_named(s, "axis_angle0.u");
   ASSERT_TRUE(u.material.base_color && u.material.roughness);
   EXPECT_EQ(*u.material.base_color, image::srgb_to_linear(Eigen::Vector3f(0x6a, 0x3d, 0x9a) / 255.0f));
   EXPECT_EQ(*u.material.roughness, 0.6f);
   EXPECT_FALSE(u.material.opacity);
-  for (const ObjectSpec& o : s.objects) {
+  for (const scene::ObjectSpec& o : s.objects) {
     if (const auto* d = std::get_if<DiagramSource>(&o.source)) {
       EXPECT_NE(d->mesh, nullptr) << o.name;
     }
@@ -391,22 +394,22 @@ TEST(Diagrams, ObjectsAndLabelsFollowTheUsersOwn) {
 
 TEST(Diagrams, DegenerateGeneratedShapesAreRefusedWithTheParsersMessages) {
   // The values are computed, not written: the file is named without a line (0, 0).
-  test::expect_scene_error("diagrams:\n  - rodrigues: {axis: [0, 0, 1], v: [1, 0, 0.6], angle_deg: 0}\n", 0, 0,
+  expect_scene_error("diagrams:\n  - rodrigues: {axis: [0, 0, 1], v: [1, 0, 0.6], angle_deg: 0}\n", 0, 0,
                            "arc angle must be non-zero and at most one full turn (360°), got 0°");
-  test::expect_scene_error("diagrams:\n  - interpolation: {from_deg: [10, 20, 30], to_deg: [10, 20, 30]}\n", 0, 0,
+  expect_scene_error("diagrams:\n  - interpolation: {from_deg: [10, 20, 30], to_deg: [10, 20, 30]}\n", 0, 0,
                            "coincides with point 1; expected consecutive points apart");
-  test::expect_scene_error("diagrams:\n  - camera_card: {depth: 0.1}\n", 0, 0,
+  expect_scene_error("diagrams:\n  - camera_card: {depth: 0.1}\n", 0, 0,
                            "triad length 0.06 is too short for shaft_radius 0.012");
-  test::expect_scene_error("diagrams:\n  - camera_card: {width: 100000, height: 10}\n", 0, 0,
+  expect_scene_error("diagrams:\n  - camera_card: {width: 100000, height: 10}\n", 0, 0,
                            "width must be within 1…16384 pixels, got 100000");
-  test::expect_scene_error("diagrams:\n  - composition: {rotations: [{w: 1, x: 0, y: 0, z: 0}, {w: 1, x: 0, y: 0, z: 0}], "
+  expect_scene_error("diagrams:\n  - composition: {rotations: [{w: 1, x: 0, y: 0, z: 0}, {w: 1, x: 0, y: 0, z: 0}], "
                            "spacing: 1.85}\n", 0, 0, "head_length 0.128 exceeds the arrow's length");
-  test::expect_scene_error("objects: [{name: gimbal0.ring0, primitive: cube}]\ndiagrams: [{gimbal: {angles_deg: [1, 2, 3]}}]\n",
+  expect_scene_error("objects: [{name: gimbal0.ring0, primitive: cube}]\ndiagrams: [{gimbal: {angles_deg: [1, 2, 3]}}]\n",
                            0, 0, "duplicate object name 'gimbal0.ring0'");
   // Errors of the document itself come first, as when the objects were parsed after the user's.
-  test::expect_scene_error("render: {width: 0}\ndiagrams:\n  - rodrigues: {axis: [0, 0, 1], v: [1, 0, 0.6], angle_deg: 0}\n",
+  expect_scene_error("render: {width: 0}\ndiagrams:\n  - rodrigues: {axis: [0, 0, 1], v: [1, 0, 0.6], angle_deg: 0}\n",
                            1, 17, "width must be a positive number of pixels");
 }
 
 }  // namespace
-}  // namespace quatcam::scene
+}  // namespace quatcam::diagram

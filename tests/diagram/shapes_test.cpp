@@ -21,8 +21,10 @@
 #include "scene/scene_test_support.h"
 #include "support/expect_error.h"
 
-namespace quatcam::scene::test {
+namespace quatcam::diagram::test {
 namespace {
+
+using namespace quatcam::scene::test;  // parse, expect_scene_error, expect_same_rotation, ...
 
 using quatcam::test::expect_precondition_error;
 
@@ -99,9 +101,9 @@ double check_mesh(const render::Mesh& mesh, bool check_volume = true) {
 
 TEST(DiagramMesh, EveryShapeIsClosedWithUnitOutwardNormals) {
   Arrow arrow{{0.1, 0.2, 0.3}, {1.0, -0.5, 0.7}};
-  Arc arc;
+  diagram::Arc arc;
   arc.angle_rad = 2.0;
-  Arc full_turn;
+  diagram::Arc full_turn;
   full_turn.angle_rad = -2.0 * kPi;
   full_turn.head = false;
   Tube open{{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {1, 1, 1}, {0, 1.5, 1}}, 0.02, false};
@@ -151,20 +153,20 @@ TEST(DiagramMesh, ArrowTipIsAtTo) {
   EXPECT_NEAR(farthest, (arrow.to - arrow.from).norm(), kFloatTol);
   EXPECT_NEAR(nearest, 0.0, kFloatTol);
   EXPECT_LT(tip_distance, kFloatTol);
-  expect_near_vector(anchor_point(arrow, Anchor::end), arrow.to, 0.0);
+  scene::test::expect_near_vector(anchor_point(arrow, Anchor::end), arrow.to, 0.0);
   EXPECT_EQ(default_anchor(arrow), Anchor::end);
 }
 
 TEST(DiagramMesh, ArcSpansItsAngleAboutItsAxis) {
   for (const double angle : {kPi / 3.0, -2.5, 2.0 * kPi - 0.1}) {
-    Arc arc;
+    diagram::Arc arc;
     arc.axis = Vector3d(1, 1, 0).normalized();
     arc.from = Vector3d(0, 0, 1);
     arc.angle_rad = angle;
     arc.radius = 0.5;
     const Vector3d expected_end = Eigen::AngleAxisd(angle, arc.axis) * (arc.radius * arc.from);
-    expect_near_vector(arc_point(arc, 1.0), expected_end, kExact);
-    expect_near_vector(arc_point(arc, 0.0), arc.radius * arc.from, kExact);
+    scene::test::expect_near_vector(arc_point(arc, 1.0), expected_end, kExact);
+    scene::test::expect_near_vector(arc_point(arc, 0.0), arc.radius * arc.from, kExact);
     const auto mesh = diagram_mesh(arc);
     // The head's apex is the end point; the start cap's centre the start point; no vertex goes
     // beyond the angle (measured from `from`, in the direction of turning).
@@ -199,9 +201,9 @@ TEST(DiagramMesh, FrustumCornersAreTheBackProjectedImageCorners) {
   camera.intrinsics = f.intrinsics;
   for (int i = 0; i < 4; ++i) {
     const Vector3d opencv((pixel[i][0] - 300.0) / 600.0 * 0.8, (pixel[i][1] - 250.0) / 580.0 * 0.8, 0.8);
-    expect_near_vector(corners[static_cast<std::size_t>(i)], Vector3d(opencv.x(), -opencv.y(), -opencv.z()), kExact);
+    scene::test::expect_near_vector(corners[static_cast<std::size_t>(i)], Vector3d(opencv.x(), -opencv.y(), -opencv.z()), kExact);
     const camera::PixelProjection back = camera::project_to_pixel(camera, 640, 480, corners[static_cast<std::size_t>(i)]);
-    expect_near_vector(back.uv, Eigen::Vector2d(pixel[i][0], pixel[i][1]), 1e-9);
+    scene::test::expect_near_vector(back.uv, Eigen::Vector2d(pixel[i][0], pixel[i][1]), 1e-9);
     EXPECT_NEAR(back.depth_m, 0.8, kExact);
   }
   // The edges end at the corners (their caps' centres are there) and reach no farther than
@@ -257,7 +259,7 @@ TEST(DiagramMesh, TriadColoursItsAxes) {
       if (mesh->positions[i][axis] > mesh->positions[best][axis]) best = i;
     }
     EXPECT_NEAR(mesh->positions[best][axis], 0.5f, 1e-6f);
-    expect_near_vector(mesh->colors[best].head<3>(), expected, 1e-7);
+    scene::test::expect_near_vector(mesh->colors[best].head<3>(), expected, 1e-7);
   }
 }
 
@@ -277,13 +279,13 @@ objects:
 )";
 
 TEST(DiagramScene, GhostDrawsCountPosesWithLinearOpacity) {
-  const Scene scene = parse(kMovingCube);
+  const scene::Scene scene = scene::test::parse(kMovingCube);
   // At any frame time the ghosts are the same: t = 0.7 here.
-  const render::DrawList list = build_draw_list(scene, poses_at(scene, 0.7), 64, 48);
+  const render::DrawList list = scene::build_draw_list(scene, scene::poses_at(scene, 0.7), 64, 48);
   ASSERT_EQ(list.items.size(), 5u);
   for (std::size_t k = 0; k < 5; ++k) {
     const double t_k = 0.5 * static_cast<double>(k);
-    const FramePoses poses = poses_at(scene, t_k);
+    const scene::FramePoses poses = scene::poses_at(scene, t_k);
     const Eigen::Affine3d expected = poses.world_from_object[0].isometry() * Eigen::Scaling(poses.scale[0]);
     EXPECT_TRUE(list.items[k].world_from_object.matrix().isApprox(expected.matrix(), kExact)) << "ghost " << k;
     // 0.2 + 0.8 k / 4, times the material's 0.5.
@@ -293,25 +295,25 @@ TEST(DiagramScene, GhostDrawsCountPosesWithLinearOpacity) {
   EXPECT_NEAR(list.items.back().world_from_object.translation().x(), 2.0, kExact);
   ASSERT_EQ(list.labels.size(), 1u);
   EXPECT_EQ(list.labels[0].text, "box");
-  expect_near_vector(list.labels[0].anchor_world, Vector3d(2, 1, 0), kExact);
+  scene::test::expect_near_vector(list.labels[0].anchor_world, Vector3d(2, 1, 0), kExact);
 }
 
 TEST(DiagramScene, GhostTimesAndPosesForms) {
-  const Scene times = parse(R"(
+  const scene::Scene times = scene::test::parse(R"(
 objects:
   - name: bunny_stand_in
     primitive: sphere
     keyframes: [{t: 0, position: [0, 0, 0]}, {t: 4, position: [4, 0, 0]}]
     ghost: {times: [1, 3]}
 )");
-  const auto list = build_draw_list(times, poses_at(times, 0.0), 32, 32);
+  const auto list = scene::build_draw_list(times, scene::poses_at(times, 0.0), 32, 32);
   ASSERT_EQ(list.items.size(), 2u);
   EXPECT_NEAR(list.items[0].world_from_object.translation().x(), 1.0, kExact);
   EXPECT_NEAR(list.items[1].world_from_object.translation().x(), 3.0, kExact);
   EXPECT_FLOAT_EQ(list.items[0].material.opacity, 0.15f);  // the default [0.15, 1]
   EXPECT_FLOAT_EQ(list.items[1].material.opacity, 1.0f);
 
-  const Scene poses = parse(R"(
+  const scene::Scene poses = scene::test::parse(R"(
 objects:
   - name: g
     arrow: {to: [1, 0, 0]}
@@ -320,13 +322,13 @@ objects:
       poses: [{position: [0, 1, 0]}, {position: [0, 2, 0], orientation: {axis: [0, 0, 1], angle_deg: 90}}, {}]
       opacity: [0.3, 0.9]
 )");
-  const auto plist = build_draw_list(poses, poses_at(poses, 0.0), 32, 32);
+  const auto plist = scene::build_draw_list(poses, scene::poses_at(poses, 0.0), 32, 32);
   ASSERT_EQ(plist.items.size(), 3u);
   EXPECT_NEAR(plist.items[0].material.opacity, 0.3, 1e-6);
   EXPECT_NEAR(plist.items[1].material.opacity, 0.6, 1e-6);
   EXPECT_NEAR(plist.items[2].material.opacity, 0.9, 1e-6);
   // Ghost 1: turned 90° about z and scaled 2: the arrow's tip (1, 0, 0) lands at (0, 2 + 2, 0).
-  expect_near_vector(plist.items[1].world_from_object * Vector3d(1, 0, 0), Vector3d(0, 4, 0), kExact);
+  scene::test::expect_near_vector(plist.items[1].world_from_object * Vector3d(1, 0, 0), Vector3d(0, 4, 0), kExact);
   // The arrow's label (default anchor: its tip) sits on the last ghost, at the origin pose.
   EXPECT_TRUE(plist.labels.empty());
 }
@@ -343,7 +345,7 @@ TEST(DiagramScene, GhostOpacityFormula) {
 }
 
 TEST(DiagramScene, TracePointsAreThePosesAtSamples) {
-  const Scene scene = parse(R"(
+  const scene::Scene scene = scene::test::parse(R"(
 render: {duration: 3}
 camera:
   keyframes: [{t: 0, position: [0, 0, 5]}, {t: 3, position: [3, 1, 5]}]
@@ -367,25 +369,25 @@ objects:
   ASSERT_EQ(tube.points.size(), 9u);
   EXPECT_EQ(tube.radius, 0.02);
   for (int k = 0; k < 9; ++k) {
-    const FramePoses poses = poses_at(scene, 0.25 * k);
+    const scene::FramePoses poses = scene::poses_at(scene, 0.25 * k);
     // Scale 2 applies to the body point: (2, 0, 0) in the cube's rotated frame.
     const Vector3d expected = poses.world_from_object[0] * Vector3d(2, 0, 0);
-    expect_near_vector(tube.points[static_cast<std::size_t>(k)], expected, kExact);
+    scene::test::expect_near_vector(tube.points[static_cast<std::size_t>(k)], expected, kExact);
   }
   const Tube& cam = std::get<Tube>(std::get<DiagramSource>(scene.objects[2].source).shape);
   ASSERT_EQ(cam.points.size(), 4u);  // from 0 to the duration, 3 s
   for (int k = 0; k < 4; ++k) {
-    expect_near_vector(cam.points[static_cast<std::size_t>(k)], poses_at(scene, k).world_from_camera.translation, kExact);
+    scene::test::expect_near_vector(cam.points[static_cast<std::size_t>(k)], scene::poses_at(scene, k).world_from_camera.translation, kExact);
   }
   // Drawn at the identity (world coordinates), not moving with the frame.
-  const auto list = build_draw_list(scene, poses_at(scene, 1.5), 32, 32);
+  const auto list = scene::build_draw_list(scene, scene::poses_at(scene, 1.5), 32, 32);
   ASSERT_EQ(list.items.size(), 3u);
   EXPECT_TRUE(list.items[1].world_from_object.matrix().isIdentity(0.0));
   check_mesh(*list.items[1].mesh);
 }
 
 TEST(DiagramScene, LabelsOfObjectsAndOfTheWorld) {
-  const Scene scene = parse(R"(
+  const scene::Scene scene = scene::test::parse(R"(
 objects:
   - name: u
     arrow: {from: [0, 0, 0], to: [0, 0, 1]}
@@ -402,32 +404,32 @@ objects:
 labels:
   - {text: 'v_{rot}', at: [1, 0.5, 0]}
 )");
-  const auto list = build_draw_list(scene, poses_at(scene, 0.0), 64, 48);
+  const auto list = scene::build_draw_list(scene, scene::poses_at(scene, 0.0), 64, 48);
   ASSERT_EQ(list.labels.size(), 1u + 2u + 3u + 1u);
   EXPECT_EQ(list.labels[0].text, "u");
-  expect_near_vector(list.labels[0].anchor_world, Vector3d(1, 0, 1), kExact);  // the tip
+  scene::test::expect_near_vector(list.labels[0].anchor_world, Vector3d(1, 0, 1), kExact);  // the tip
   EXPECT_FLOAT_EQ(list.labels[0].size_px, 18.0f);
-  expect_near_vector(list.labels[0].color, Vector3f::Zero(), 0.0);
-  expect_near_vector(list.labels[0].outline_color, Vector3f::Ones(), 0.0);
+  scene::test::expect_near_vector(list.labels[0].color, Vector3f::Zero(), 0.0);
+  scene::test::expect_near_vector(list.labels[0].outline_color, Vector3f::Ones(), 0.0);
   EXPECT_EQ(list.labels[1].text, "θ");
   // The middle of the arc, pushed out by 15 %: 0.46 along 45°.
-  expect_near_vector(list.labels[1].anchor_world, Vector3d(0.46 * std::sqrt(0.5), 0.46 * std::sqrt(0.5), 0), kExact);
+  scene::test::expect_near_vector(list.labels[1].anchor_world, Vector3d(0.46 * std::sqrt(0.5), 0.46 * std::sqrt(0.5), 0), kExact);
   EXPECT_FLOAT_EQ(list.labels[1].size_px, 24.0f);
-  expect_near_vector(list.labels[1].color, Vector3f(1, 0, 0), 0.0);
-  expect_near_vector(list.labels[1].offset_px, Eigen::Vector2f(3, -4), 0.0);
+  scene::test::expect_near_vector(list.labels[1].color, Vector3f(1, 0, 0), 0.0);
+  scene::test::expect_near_vector(list.labels[1].offset_px, Eigen::Vector2f(3, -4), 0.0);
   EXPECT_EQ(list.labels[1].align, render::Label::Align::left);
-  expect_near_vector(list.labels[2].anchor_world, Vector3d(0, 0.4, 0), kExact);  // the arc's end
+  scene::test::expect_near_vector(list.labels[2].anchor_world, Vector3d(0, 0.4, 0), kExact);  // the arc's end
   EXPECT_EQ(list.labels[3].text, "X");
-  expect_near_vector(list.labels[3].anchor_world, Vector3d(0.575, 0, -1), kExact);
-  expect_near_vector(list.labels[5].anchor_world, Vector3d(0, 0, -1 + 0.575), kExact);
+  scene::test::expect_near_vector(list.labels[3].anchor_world, Vector3d(0.575, 0, -1), kExact);
+  scene::test::expect_near_vector(list.labels[5].anchor_world, Vector3d(0, 0, -1 + 0.575), kExact);
   EXPECT_EQ(list.labels[6].text, "v_{rot}");
-  expect_near_vector(list.labels[6].anchor_world, Vector3d(1, 0.5, 0), 0.0);
+  scene::test::expect_near_vector(list.labels[6].anchor_world, Vector3d(1, 0.5, 0), 0.0);
   // The triad's mesh carries the colours: its material is white.
-  expect_near_vector(list.items[2].material.base_color, Vector3f::Ones(), 0.0);
+  scene::test::expect_near_vector(list.items[2].material.base_color, Vector3f::Ones(), 0.0);
 }
 
 TEST(DiagramScene, FrustumDefaultsToTheRenderSize) {
-  const Scene scene = parse(R"(
+  const scene::Scene scene = scene::test::parse(R"(
 render: {width: 320, height: 200}
 objects:
   - {name: cam, frustum: {fov_y_deg: 60, depth: 1}}
@@ -442,56 +444,56 @@ objects:
 }
 
 TEST(DiagramScene, ErrorsNameTheValue) {
-  expect_scene_error_at("objects:\n  - {arrow: {form: [0, 0, 0], to: [1, 0, 0]}}\n", "form",
+  scene::test::expect_scene_error_at("objects:\n  - {arrow: {form: [0, 0, 0], to: [1, 0, 0]}}\n", "form",
                         "unknown key 'form' in arrow (did you mean 'from'?)");
-  expect_scene_error_at("objects:\n  - {arrow: {from: [1, 2, 3], to: [1, 2, 3]}}\n", "[1, 2, 3]}",
+  scene::test::expect_scene_error_at("objects:\n  - {arrow: {from: [1, 2, 3], to: [1, 2, 3]}}\n", "[1, 2, 3]}",
                         "arrow has zero length");
-  expect_scene_error_at("objects:\n  - {arrow: {origin: [1, 2, 3], vector: [0, 0, 0]}}\n", "[0, 0, 0]",
+  scene::test::expect_scene_error_at("objects:\n  - {arrow: {origin: [1, 2, 3], vector: [0, 0, 0]}}\n", "[0, 0, 0]",
                         "arrow has zero length");
-  expect_scene_error_at("objects:\n  - {arrow: {to: [1, 0, 0], head_length: 2}}\n", "2}",
+  scene::test::expect_scene_error_at("objects:\n  - {arrow: {to: [1, 0, 0], head_length: 2}}\n", "2}",
                         "head_length 2 exceeds the arrow's length 1");
-  expect_scene_error_at("objects:\n  - {arc: {axis: [0, 0, 1], from: [0, 0, 2], angle_deg: 30}}\n",
+  scene::test::expect_scene_error_at("objects:\n  - {arc: {axis: [0, 0, 1], from: [0, 0, 2], angle_deg: 30}}\n",
                         "[0, 0, 2]", "parallel to the axis");
-  expect_scene_error_at("objects:\n  - {arc: {axis: [0, 0, 1], from: [1, 0, 0], angle_deg: 400}}\n",
+  scene::test::expect_scene_error_at("objects:\n  - {arc: {axis: [0, 0, 1], from: [1, 0, 0], angle_deg: 400}}\n",
                         "400", "at most one full turn");
-  expect_scene_error_at("objects:\n  - {arc: {axis: [0, 0, 1], from: [1, 0, 0]}}\n", "{axis",
+  scene::test::expect_scene_error_at("objects:\n  - {arc: {axis: [0, 0, 1], from: [1, 0, 0]}}\n", "{axis",
                         "arc needs 'angle_deg' or 'angle_rad'");
-  expect_scene_error_at("objects:\n  - {grid: {size: 1, step: 0.3}}\n", "0.3",
+  scene::test::expect_scene_error_at("objects:\n  - {grid: {size: 1, step: 0.3}}\n", "0.3",
                         "not a whole number of steps");
-  expect_scene_error_at("objects:\n  - {tube: {points: [[0, 0, 0], [0, 0, 0]]}}\n", "[0, 0, 0]]",
+  scene::test::expect_scene_error_at("objects:\n  - {tube: {points: [[0, 0, 0], [0, 0, 0]]}}\n", "[0, 0, 0]]",
                         "point 2 [0, 0, 0] coincides with point 1");
-  expect_scene_error_at("objects:\n  - {torus: {radius: 0.1, tube_radius: 0.2}}\n", "0.2",
+  scene::test::expect_scene_error_at("objects:\n  - {torus: {radius: 0.1, tube_radius: 0.2}}\n", "0.2",
                         "tube_radius 0.2 must be less than the radius 0.1");
-  expect_scene_error_at("objects:\n  - {primitive: cube, arrow: {to: [1, 0, 0]}}\n", "{to",
+  scene::test::expect_scene_error_at("objects:\n  - {primitive: cube, arrow: {to: [1, 0, 0]}}\n", "{to",
                         "object has both primitive and arrow");
-  expect_scene_error_at("objects:\n  - {torus: {}, grid: {}}\n", "{}}", "object has both torus and grid");
-  expect_scene_error_at("objects:\n  - {name: a}\n", "{name", "or a diagram shape (arrow");
-  expect_scene_error_at("objects:\n  - {trace: {object: nothing}}\n", "nothing",
+  scene::test::expect_scene_error_at("objects:\n  - {torus: {}, grid: {}}\n", "{}}", "object has both torus and grid");
+  scene::test::expect_scene_error_at("objects:\n  - {name: a}\n", "{name", "or a diagram shape (arrow");
+  scene::test::expect_scene_error_at("objects:\n  - {trace: {object: nothing}}\n", "nothing",
                         "trace object 'nothing' names no object");
-  expect_scene_error_at("objects:\n  - {name: p, trace: {object: p}}\n", "p}}", "cannot trace itself");
-  expect_scene_error_at("objects:\n  - {primitive: cube, name: c}\n  - {trace: {object: c}, position: [1, 0, 0]}\n",
+  scene::test::expect_scene_error_at("objects:\n  - {name: p, trace: {object: p}}\n", "p}}", "cannot trace itself");
+  scene::test::expect_scene_error_at("objects:\n  - {primitive: cube, name: c}\n  - {trace: {object: c}, position: [1, 0, 0]}\n",
                         "[1, 0, 0]", "a trace is drawn in world coordinates; it takes no position");
-  expect_scene_error_at("render: {duration: 1}\nobjects:\n  - {primitive: cube, name: c}\n  - {trace: {object: c}}\n",
+  scene::test::expect_scene_error_at("render: {duration: 1}\nobjects:\n  - {primitive: cube, name: c}\n  - {trace: {object: c}}\n",
                         "c}}", "does not move");
-  expect_scene_error_at("objects:\n  - {primitive: cube, ghost: {opacity: [0, 1]}}\n", "{opacity",
+  scene::test::expect_scene_error_at("objects:\n  - {primitive: cube, ghost: {opacity: [0, 1]}}\n", "{opacity",
                         "ghost needs count");
-  expect_scene_error_at("objects:\n  - {primitive: cube, ghost: {times: [0], opacity: [0, 1.5]}}\n", "1.5",
+  scene::test::expect_scene_error_at("objects:\n  - {primitive: cube, ghost: {times: [0], opacity: [0, 1.5]}}\n", "1.5",
                         "opacity must be within 0…1");
-  expect_scene_error_at("objects:\n  - {primitive: cube, ghost: {count: 3, from: 1, to: 1}}\n", "1}",
+  scene::test::expect_scene_error_at("objects:\n  - {primitive: cube, ghost: {count: 3, from: 1, to: 1}}\n", "1}",
                         "needs to after from");
-  expect_scene_error_at("objects:\n  - {arrow: {to: [1, 0, 0]}, label: {text: a, at: tip}}\n", "tip",
+  scene::test::expect_scene_error_at("objects:\n  - {arrow: {to: [1, 0, 0]}, label: {text: a, at: tip}}\n", "tip",
                         "unknown anchor 'tip'");
-  expect_scene_error_at("objects:\n  - {primitive: cube, label: {text: a, align: centre}}\n", "centre",
+  scene::test::expect_scene_error_at("objects:\n  - {primitive: cube, label: {text: a, align: centre}}\n", "centre",
                         "unknown align 'centre' (did you mean 'center'?)");
-  expect_scene_error_at("labels:\n  - {text: a}\n", "{text", "label needs 'at'");
-  expect_scene_error_at("objects:\n  - {primitive: cube, label: {text: a, at: end}}\n", "{text: a",
+  scene::test::expect_scene_error_at("labels:\n  - {text: a}\n", "{text", "label needs 'at'");
+  scene::test::expect_scene_error_at("objects:\n  - {primitive: cube, label: {text: a, at: end}}\n", "{text: a",
                         "this object has no start, middle or end");
-  expect_scene_error_at("objects:\n  - {torus: {}, label: [b, {text: a, at: middle}]}\n", "{text: a",
+  scene::test::expect_scene_error_at("objects:\n  - {torus: {}, label: [b, {text: a, at: middle}]}\n", "{text: a",
                         "this object has no start, middle or end");
-  expect_scene_error_at("objects:\n  - {primitive: cube, material: {opacity: 2}}\n", "2}",
+  scene::test::expect_scene_error_at("objects:\n  - {primitive: cube, material: {opacity: 2}}\n", "2}",
                         "opacity must be within 0…1");
-  expect_scene_error_at("objects:\n  - {frustum: {fov_y_deg: 200}}\n", "200", "fov_y_deg must be between 0 and 180");
+  scene::test::expect_scene_error_at("objects:\n  - {frustum: {fov_y_deg: 200}}\n", "200", "fov_y_deg must be between 0 and 180");
 }
 
 }  // namespace
-}  // namespace quatcam::scene::test
+}  // namespace quatcam::diagram::test

@@ -7,7 +7,7 @@
 #include "base/error.h"
 #include "support/expect_error.h"
 
-namespace quatcam::image {
+namespace quatcam::figure {
 namespace {
 
 using quatcam::test::expect_precondition_error;
@@ -19,7 +19,7 @@ TEST(FigureLayout, GridOfTwoColumnsWithCaptionsAndTitle) {
   style.caption_size_px = 20;
   style.title_size_px = 30;
   style.title = "T";
-  const FigureLayout l = layout_figure(default_font(), {{300, 200}, {200, 100}, {300, 150}},
+  const FigureLayout l = layout_figure(text::default_font(), {{300, 200}, {200, 100}, {300, 150}},
                                        {"one", "two", ""}, style);
   ASSERT_EQ(l.cells.size(), 3u);
   // columns: 300 (max of 300, 300) and 200; margins 20, gap 20
@@ -42,26 +42,26 @@ TEST(FigureLayout, GridOfTwoColumnsWithCaptionsAndTitle) {
 
 TEST(FigureLayout, LongCaptionsWrapToTheCellWidth) {
   const std::string caption = "a long caption that cannot possibly fit on one line of a narrow view";
-  const std::vector<std::string> lines = wrap_text(default_font(), caption, 20, 160);
+  const std::vector<std::string> lines = wrap_text(text::default_font(), caption, 20, 160);
   ASSERT_GT(lines.size(), 2u);
   for (const std::string& line : lines) {
-    EXPECT_LE(measure_markup(default_font(), line, 20).width_px, 160.0) << line;
+    EXPECT_LE(text::measure_markup(text::default_font(), line, 20).width_px, 160.0) << line;
   }
   FigureStyle style;
   style.columns = 1;
-  const FigureLayout l = layout_figure(default_font(), {{160, 100}}, {caption}, style);
+  const FigureLayout l = layout_figure(text::default_font(), {{160, 100}}, {caption}, style);
   EXPECT_EQ(l.cells[0].caption_lines, lines);
   EXPECT_GE(l.cells[0].height, 100 + static_cast<int>(lines.size()) * 26);
 }
 
 TEST(ComposeFigure, CopiesViewsOntoTheBackgroundAndDrawsCaptions) {
-  Image red(40, 30, 3);
+  image::Image red(40, 30, 3);
   for (std::size_t i = 0; i < red.pixels.size(); i += 3) red.pixels[i] = 255;
   FigureStyle style;
   style.columns = 1;
   style.gap_px = 16;
-  const Image out = compose_figure(default_font(), {red}, {"Caption"}, style);
-  const FigureLayout l = layout_figure(default_font(), {{40, 30}}, {"Caption"}, style);
+  const image::Image out = compose_figure(text::default_font(), {red}, {"Caption"}, style);
+  const FigureLayout l = layout_figure(text::default_font(), {{40, 30}}, {"Caption"}, style);
   ASSERT_EQ(out.width, l.width);
   ASSERT_EQ(out.height, l.height);
   const auto px = [&](int x, int y) { return out.row(y)[x * 3 + 1]; };  // green channel
@@ -73,11 +73,11 @@ TEST(ComposeFigure, CopiesViewsOntoTheBackgroundAndDrawsCaptions) {
     for (int x = 0; x < out.width; ++x) darkest = std::min<int>(darkest, out.row(y)[x * 3]);
   }
   EXPECT_LT(darkest, 100);
-  expect_precondition_error([&] { (void)compose_figure(default_font(), {}, {}, style); },
+  expect_precondition_error([&] { (void)compose_figure(text::default_font(), {}, {}, style); },
                             "layout_figure", "0 views, 0 captions");
-  expect_precondition_error([&] { (void)compose_figure(default_font(), {red}, {"a", "b"}, style); },
+  expect_precondition_error([&] { (void)compose_figure(text::default_font(), {red}, {"a", "b"}, style); },
                             "layout_figure", "1 views, 2 captions");
 }
 
 }  // namespace
-}  // namespace quatcam::image
+}  // namespace quatcam::figure

@@ -356,14 +356,14 @@ TEST(PngIo, PaletteAndRgbFilesOfOnePictureCompareEqual) {
     for (std::size_t c = 0; c < 3; ++c) rgb.pixels[3 * i + c] = colours[palette.bytes[i]][c];
   }
   write_png(dir / "rgb.png", rgb);
-  const Comparison same = compare_files(dir / "palette.png", dir / "rgb.png", CompareOptions{});
+  const compare::Comparison same = compare::compare_files(dir / "palette.png", dir / "rgb.png", compare::CompareOptions{});
   EXPECT_TRUE(same.passed);
   EXPECT_EQ(same.max_delta, 0);
   EXPECT_FALSE(same.psnr.has_value());
 
   palette.palette[3] = {13, 20, 30};  // entry 3 (two pixels) off by 3 in red
   write_raw_png(dir / "palette_changed.png", palette);
-  const Comparison changed = compare_files(dir / "palette_changed.png", dir / "rgb.png", CompareOptions{});
+  const compare::Comparison changed = compare::compare_files(dir / "palette_changed.png", dir / "rgb.png", compare::CompareOptions{});
   EXPECT_FALSE(changed.passed);
   EXPECT_EQ(changed.max_delta, 3);
   EXPECT_EQ(changed.differing_pixels, 2);

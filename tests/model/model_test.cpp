@@ -19,8 +19,10 @@
 #include "scene/scene_test_support.h"
 #include "test_paths.h"
 
-namespace quatcam::scene::test {
+namespace quatcam::model::test {
 namespace {
+
+using namespace quatcam::scene::test;  // parse, expect_scene_error, expect_same_rotation, ...
 
 namespace fs = std::filesystem;
 
@@ -284,7 +286,7 @@ TEST(ModelError, SceneNamingAMissingModelReportsTheModelValue) {
                                "  - primitive: cube\n"
                                "  - name: gone\n"
                                "    model: models/gone.obj\n";
-  expect_input_error([&] { (void)load_scene(scene_file); }, 4, 12,
+  expect_input_error([&] { (void)scene::load_scene(scene_file); }, 4, 12,
                      fmt::format("cannot read model file '{}': no such file",
                                  (dir / "models/gone.obj").string()),
                      scene_file.string());
@@ -298,7 +300,7 @@ TEST(SceneModels, ModelPathsResolveRelativeToTheSceneFile) {
   std::ofstream(scene_file) << "objects:\n"
                                "  - {name: a, model: models/box.obj, position: [1, 0, 0], scale: 2}\n"
                                "  - {name: b, model: models/box.obj}\n";
-  const Scene scene = load_scene(scene_file);
+  const scene::Scene scene = scene::load_scene(scene_file);
   ASSERT_EQ(scene.objects.size(), 2u);
   const auto* path = std::get_if<fs::path>(&scene.objects[0].source);
   ASSERT_NE(path, nullptr);
@@ -308,7 +310,7 @@ TEST(SceneModels, ModelPathsResolveRelativeToTheSceneFile) {
   EXPECT_EQ(scene.objects[0].model_loc.column, 22);
   EXPECT_EQ(scene.models.size(), 1u);  // imported once, shared by both objects
   // The draw list places every part of the model by the object's pose and scale.
-  const render::DrawList list = build_draw_list(scene, poses_at(scene, 0.0), 64, 48);
+  const render::DrawList list = scene::build_draw_list(scene, scene::poses_at(scene, 0.0), 64, 48);
   const Model& model = *scene.models.begin()->second;
   ASSERT_EQ(list.items.size(), 2 * model.parts.size());
   const Eigen::Vector3d p(0.5, 0.5, 0.5);
@@ -317,4 +319,4 @@ TEST(SceneModels, ModelPathsResolveRelativeToTheSceneFile) {
 }
 
 }  // namespace
-}  // namespace quatcam::scene::test
+}  // namespace quatcam::model::test

@@ -24,8 +24,10 @@
 #include "support/expect_error.h"
 #include "test_paths.h"
 
-namespace quatcam::scene::test {
+namespace quatcam::model::test {
 namespace {
+
+using namespace quatcam::scene::test;  // parse, expect_scene_error, expect_same_rotation, ...
 
 using quatcam::test::expect_precondition_error;
 
@@ -163,8 +165,8 @@ TEST(ModelAnimation, ReadsTheSamplerModesAndTangentsThatAssimpDrops) {
   EXPECT_EQ(cubic.interpolation, anim::KeyInterpolation::cubic_spline);
   ASSERT_EQ(cubic.in_tangents.size(), 3u);
   for (int k = 0; k < 3; ++k) {
-    expect_near_vector(cubic.in_tangents[k].coeffs(), in_tangent(k), 0.0);   // coeffs() is x, y, z, w
-    expect_near_vector(cubic.out_tangents[k].coeffs(), out_tangent(k), 0.0);
+    scene::test::expect_near_vector(cubic.in_tangents[k].coeffs(), in_tangent(k), 0.0);   // coeffs() is x, y, z, w
+    scene::test::expect_near_vector(cubic.out_tangents[k].coeffs(), out_tangent(k), 0.0);
   }
   // Only the file's own channels: assimp's made-up one-key translation/scale keys are not there.
   EXPECT_FALSE(channel_of("linear_node").translation);
@@ -183,7 +185,7 @@ TEST(ModelAnimation, SamplesRotationsByTheGltfRules) {
   for (const NodeChannel& c : spin.channels) {
     if (c.node != linear) continue;
     for (int k = 0; k < 3; ++k) {
-      expect_near_vector(c.rotation->values[k].coeffs(), key(k), 1e-7);  // coeffs() is x, y, z, w
+      scene::test::expect_near_vector(c.rotation->values[k].coeffs(), key(k), 1e-7);  // coeffs() is x, y, z, w
       keys.push_back(c.rotation->values[k].coeffs());
     }
   }
@@ -219,14 +221,14 @@ TEST(ModelAnimation, ChildrenFollowTheirAnimatedParent) {
     if (t <= 0.5) arm_at = (t / 0.5) * Eigen::Vector3d(1, 0.5, 0);
     else if (t < 2.0) arm_at = Eigen::Vector3d(1, 0.5, 0) + (t - 0.5) / 1.5 * (Eigen::Vector3d(-0.5, 2, 1) - Eigen::Vector3d(1, 0.5, 0));
     else arm_at = Eigen::Vector3d(-0.5, 2, 1);
-    expect_near_vector(nodes[arm].translation(), arm_at, kFloatTolerance);
-    expect_near_vector(nodes[hand].translation(), arm_at + Eigen::Vector3d(0, 0, 0.5), kFloatTolerance);
-    expect_near_vector(nodes[hand].linear().diagonal(), Eigen::Vector3d(2, 2, 2), kFloatTolerance);
+    scene::test::expect_near_vector(nodes[arm].translation(), arm_at, kFloatTolerance);
+    scene::test::expect_near_vector(nodes[hand].translation(), arm_at + Eigen::Vector3d(0, 0, 0.5), kFloatTolerance);
+    scene::test::expect_near_vector(nodes[hand].linear().diagonal(), Eigen::Vector3d(2, 2, 2), kFloatTolerance);
     const auto parts = part_transforms(*model, nodes);
-    expect_near_vector(parts[3].translation(), nodes[hand].translation(), 0.0);
+    scene::test::expect_near_vector(parts[3].translation(), nodes[hand].translation(), 0.0);
   }
   // At rest (no animation) the arm keeps its own translation (0, -2, 0).
-  expect_near_vector(model_from_nodes(*model, nullptr, 0.0)[arm].translation(), Eigen::Vector3d(0, -2, 0), 0.0);
+  scene::test::expect_near_vector(model_from_nodes(*model, nullptr, 0.0)[arm].translation(), Eigen::Vector3d(0, -2, 0), 0.0);
 }
 
 TEST(ModelAnimation, AnimationTimeLoopsOrClamps) {
@@ -262,11 +264,11 @@ TEST(ModelCamera, GltfCameraFieldsComeFromTheFile) {
   // The camera sits at its node, once: arm at t = 0 is at (0,0,0), eye at (0.5, 1, 6) in it.
   const auto nodes = model_from_nodes(*model, &model->animations[0], 0.0);
   const Eigen::Affine3d model_from_camera = camera_transform(*model, 0, nodes);
-  expect_near_vector(model_from_camera.translation(), Eigen::Vector3d(0.5, 1.0, 6.0), kFloatTolerance);
+  scene::test::expect_near_vector(model_from_camera.translation(), Eigen::Vector3d(0.5, 1.0, 6.0), kFloatTolerance);
   expect_same_rotation(rotation_of(model_from_camera), from_xyzw(axis_angle_xyzw({1, 0, 0}, -0.3)), kFloatTolerance);
   // ... and follows the arm.
   const auto later = model_from_nodes(*model, &model->animations[0], 2.0);
-  expect_near_vector(camera_transform(*model, 0, later).translation(), Eigen::Vector3d(0.0, 3.0, 7.0), kFloatTolerance);
+  scene::test::expect_near_vector(camera_transform(*model, 0, later).translation(), Eigen::Vector3d(0.0, 3.0, 7.0), kFloatTolerance);
 }
 
 TEST(ModelCamera, RecordsWhatAssimpGotWrong) {
@@ -322,7 +324,7 @@ TEST(ModelCamera, TheCamerasModelMatchesItsGltfJson) {
       EXPECT_NEAR(ours.aspect, p.at("aspectRatio").get<double>(), kFloatTolerance);
     }
     const std::vector<double> t = node.at("translation").get<std::vector<double>>();
-    expect_near_vector(camera_transform(*model, c, nodes).translation(), Eigen::Vector3d(t[0], t[1], t[2]), kFloatTolerance);
+    scene::test::expect_near_vector(camera_transform(*model, c, nodes).translation(), Eigen::Vector3d(t[0], t[1], t[2]), kFloatTolerance);
   }
 }
 
@@ -344,25 +346,25 @@ std::string gltf_scene(const std::string& object_extra, const std::string& camer
 }
 
 TEST(SceneAnimation, PlaysAModelAnimationByNameOrIndex) {
-  const Scene by_name = parse(gltf_scene("    animation: nudge\n"));
+  const scene::Scene by_name = scene::test::parse(gltf_scene("    animation: nudge\n"));
   ASSERT_TRUE(by_name.objects[0].animation);
   EXPECT_EQ(by_name.objects[0].animation->index, 1u);
-  const Scene by_index = parse(gltf_scene("    animation: {index: 0, speed: 2, loop: true}\n"));
+  const scene::Scene by_index = scene::test::parse(gltf_scene("    animation: {index: 0, speed: 2, loop: true}\n"));
   EXPECT_EQ(by_index.objects[0].animation->index, 0u);
   EXPECT_EQ(by_index.objects[0].animation->speed, 2.0);
   EXPECT_TRUE(by_index.objects[0].animation->loop);
   // The timeline counts the animation: 2 s at speed 2 is 1 s of scene time.
-  EXPECT_EQ(timeline(by_index).frame_count, anim::make_timeline(kDefaultFps, 1.0).frame_count);
-  EXPECT_TRUE(is_animated(by_index));
-  const FramePoses poses = poses_at(by_index, 1.25);
+  EXPECT_EQ(scene::timeline(by_index).frame_count, anim::make_timeline(scene::kDefaultFps, 1.0).frame_count);
+  EXPECT_TRUE(scene::is_animated(by_index));
+  const scene::FramePoses poses = scene::poses_at(by_index, 1.25);
   ASSERT_TRUE(poses.animation_t_s[0]);
   EXPECT_DOUBLE_EQ(*poses.animation_t_s[0], 0.5);  // 2.5 s wrapped into [0, 2)
 }
 
 TEST(SceneAnimation, DrawsThePartsAtTheirAnimatedNodes) {
-  const Scene scene = parse(gltf_scene("    animation: spin\n    position: [0, 0, -3]\n"));
+  const scene::Scene scene = scene::test::parse(gltf_scene("    animation: spin\n    position: [0, 0, -3]\n"));
   const Model& model = *scene.models.begin()->second;
-  const render::DrawList list = build_draw_list(scene, poses_at(scene, 1.0), 64, 48);
+  const render::DrawList list = scene::build_draw_list(scene, scene::poses_at(scene, 1.0), 64, 48);
   const auto nodes = model_from_nodes(model, &model.animations[0], 1.0);
   ASSERT_EQ(list.items.size(), model.parts.size());
   for (std::size_t p = 0; p < model.parts.size(); ++p) {
@@ -373,48 +375,48 @@ TEST(SceneAnimation, DrawsThePartsAtTheirAnimatedNodes) {
 
 TEST(SceneAnimation, ErrorsNameTheAnimationsThatExist) {
   const std::string unknown = gltf_scene("    animation: spinn\n");
-  expect_scene_error_at(unknown, "spinn", "has no animation 'spinn' (animations: 0 'spin', 1 'nudge')");
-  expect_scene_error_at(gltf_scene("    animation: 7\n"), "7", "has no animation 7 (animations: 0 'spin', 1 'nudge')");
-  expect_scene_error_at(gltf_scene("    animation: {name: spin, index: 0}\n"), "{name", "both name and index");
-  expect_scene_error_at(gltf_scene("    animation: {name: spin, speed: 0}\n"), "0}", "speed must be positive");
-  expect_scene_error_at("objects:\n  - primitive: cube\n    animation: spin\n", "spin", "has no model");
+  scene::test::expect_scene_error_at(unknown, "spinn", "has no animation 'spinn' (animations: 0 'spin', 1 'nudge')");
+  scene::test::expect_scene_error_at(gltf_scene("    animation: 7\n"), "7", "has no animation 7 (animations: 0 'spin', 1 'nudge')");
+  scene::test::expect_scene_error_at(gltf_scene("    animation: {name: spin, index: 0}\n"), "{name", "both name and index");
+  scene::test::expect_scene_error_at(gltf_scene("    animation: {name: spin, speed: 0}\n"), "0}", "speed must be positive");
+  scene::test::expect_scene_error_at("objects:\n  - primitive: cube\n    animation: spin\n", "spin", "has no model");
   const std::string morph = fmt::format("objects:\n  - model: {}\n    animation: 0\n",
                                         (kAssimp / "glTF2/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf").string());
-  expect_scene_error_at(morph, "0\n", "not skinning or morph targets");
+  scene::test::expect_scene_error_at(morph, "0\n", "not skinning or morph targets");
 }
 
 TEST(SceneModelCamera, PoseFollowsTheObjectAndItsAnimation) {
   const std::string text = gltf_scene("    animation: spin\n    position: [1, 2, 3]\n    orientation: {axis: [0, 1, 0], angle_deg: 90}\n",
                                       "camera: {from_model: rig, name: main_cam}\n");
-  const Scene scene = parse(text);
+  const scene::Scene scene = scene::test::parse(text);
   ASSERT_TRUE(scene.camera.from_model);
   EXPECT_NEAR(*scene.camera.fov_y_deg, 0.6 * 180 / std::numbers::pi, 1e-4);
   EXPECT_NEAR(scene.camera.near_m, 0.05, kFloatTolerance);
   EXPECT_NEAR(scene.camera.far_m, 50.0, kFloatTolerance);
   const Model& model = *scene.models.begin()->second;
   for (double t : {0.0, 0.7, 2.0}) {
-    const FramePoses poses = poses_at(scene, t);
+    const scene::FramePoses poses = scene::poses_at(scene, t);
     const Eigen::Affine3d expected = poses.world_from_object[0].isometry() *
                                      camera_transform(model, 0, model_from_nodes(model, &model.animations[0], t));
-    expect_near_vector(poses.world_from_camera.translation, expected.translation(), 1e-12);
+    scene::test::expect_near_vector(poses.world_from_camera.translation, expected.translation(), 1e-12);
     expect_same_rotation(poses.world_from_camera.rotation, rotation_of(expected), 1e-12);
   }
   // The first camera when no name is given; side_cam by name, far kept at the scene's 100 m.
-  EXPECT_EQ(parse(gltf_scene("", "camera: {from_model: rig}\n")).camera.from_model->camera, 0u);
-  const Scene side = parse(gltf_scene("", "camera: {from_model: rig, name: side_cam}\n"));
+  EXPECT_EQ(scene::test::parse(gltf_scene("", "camera: {from_model: rig}\n")).camera.from_model->camera, 0u);
+  const scene::Scene side = scene::test::parse(gltf_scene("", "camera: {from_model: rig, name: side_cam}\n"));
   EXPECT_EQ(side.camera.from_model->camera, 1u);
   EXPECT_EQ(side.camera.far_m, 100.0);
 }
 
 TEST(SceneModelCamera, ErrorsNameTheCamerasThatExist) {
-  expect_scene_error_at(gltf_scene("", "camera: {from_model: rig, name: nope}\n"), "nope", "no camera 'nope' (cameras: 'main_cam', 'side_cam')");
-  expect_scene_error_at(gltf_scene("", "camera: {from_model: rog}\n"), "rog", "names no object (objects with a model: rig)");
-  expect_scene_error_at(gltf_scene("", "camera: {from_model: rig, fov_y_deg: 40}\n"), "40", "'fov_y_deg' cannot be combined");
-  expect_scene_error_at(gltf_scene("", "camera: {name: main_cam}\n"), "main_cam", "needs from_model");
+  scene::test::expect_scene_error_at(gltf_scene("", "camera: {from_model: rig, name: nope}\n"), "nope", "no camera 'nope' (cameras: 'main_cam', 'side_cam')");
+  scene::test::expect_scene_error_at(gltf_scene("", "camera: {from_model: rog}\n"), "rog", "names no object (objects with a model: rig)");
+  scene::test::expect_scene_error_at(gltf_scene("", "camera: {from_model: rig, fov_y_deg: 40}\n"), "40", "'fov_y_deg' cannot be combined");
+  scene::test::expect_scene_error_at(gltf_scene("", "camera: {name: main_cam}\n"), "main_cam", "needs from_model");
   const std::string ortho = fmt::format("camera: {{from_model: m, name: 'nodes[2]'}}\nobjects:\n  - name: m\n    model: {}\n",
                                         (kAssimp / "glTF2/cameras/Cameras.gltf").string());
-  expect_scene_error_at(ortho, "'nodes[2]'", "orthographic");
+  scene::test::expect_scene_error_at(ortho, "'nodes[2]'", "orthographic");
 }
 
 }  // namespace
-}  // namespace quatcam::scene::test
+}  // namespace quatcam::model::test

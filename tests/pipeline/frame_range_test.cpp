@@ -79,10 +79,10 @@ TEST(PosePass, RecordFromThePosesEqualsTheRecordComputedAlone) {
   const scene::Scene scene = scene::parse_scene(kMovingScene, "scene.yaml");
   const anim::Timeline timeline = scene::timeline(scene);
   const anim::FrameRange range{1, 5};
-  const scene::PoseSequence alone = scene::pose_sequence(scene, timeline, range, 64, 48);
-  const scene::PoseSequence from_poses =
+  const poses::PoseSequence alone = scene::pose_sequence(scene, timeline, range, 64, 48);
+  const poses::PoseSequence from_poses =
       scene::pose_sequence(scene, timeline, range, scene::frame_poses(scene, timeline, range), 64, 48);
-  EXPECT_EQ(scene::to_quatcam_json(from_poses), scene::to_quatcam_json(alone));
+  EXPECT_EQ(poses::to_quatcam_json(from_poses), poses::to_quatcam_json(alone));
   ASSERT_EQ(from_poses.frames.size(), 4u);
   EXPECT_EQ(from_poses.frames.front().frame, 1);
   EXPECT_EQ(from_poses.frames.front().file, "frame_0001.png");

@@ -39,14 +39,14 @@
 #include "scene/scene_test_support.h"
 #include "support/expect_error.h"
 
-namespace quatcam::scene {
+namespace quatcam::poses {
 namespace {
+
+using namespace quatcam::scene::test;  // parse, expect_scene_error, expect_same_rotation, ...
 
 using quatcam::test::expect_input_error;
 using quatcam::test::kNoSourceLoc;
 
-using test::expect_near_vector;
-using test::expect_same_rotation;
 using Json = nlohmann::ordered_json;
 
 const double kS = std::sqrt(0.5);
@@ -663,4 +663,4 @@ TEST(PoseFormats, OrthographicCameraIsDescribedByJsonAndRefusedByPinholeFormats)
   EXPECT_NO_THROW(to_tum(sequence));  // poses only: the projection does not matter
 }
 }  // namespace
-}  // namespace quatcam::scene
+}  // namespace quatcam::poses

@@ -26,8 +26,10 @@
 #include "support/expect_error.h"
 #include "test_paths.h"
 
-namespace quatcam::scene::test {
+namespace quatcam::poses::test {
 namespace {
+
+using namespace quatcam::scene::test;  // parse, expect_scene_error, expect_same_rotation, ...
 
 using quatcam::test::expect_precondition_error;
 
@@ -63,7 +65,7 @@ TEST(Trajectory, TumIsCameraToWorldOfTheOpenCvFrameXyzwInSeconds) {
   EXPECT_EQ(t.samples[0].t_s, 10.0);
   EXPECT_EQ(t.samples[1].t_s, 12.0);
   EXPECT_EQ(t.samples[0].loc.line, 5);  // after three comment lines and a blank one
-  expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(1, 2, 3), 0.0);
+  scene::test::expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(1, 2, 3), 0.0);
   // An identity OpenCV orientation: the camera looks along world +Z with image-down world +Y, so
   // its OpenGL orientation is 180° about X.
   expect_same_rotation(t.samples[0].pose.rotation, kGlFromCv, kExact);
@@ -132,7 +134,7 @@ TEST(Trajectory, KittiIsRowMajorCameraToWorldOfTheOpenCvFrameWithTimesOrRate) {
   ASSERT_EQ(t.samples.size(), 2u);
   EXPECT_EQ(t.samples[0].t_s, 0.0);
   EXPECT_EQ(t.samples[1].t_s, 0.1);
-  expect_near_vector(t.samples[1].pose.translation, Eigen::Vector3d(0, 0, 2), 0.0);
+  scene::test::expect_near_vector(t.samples[1].pose.translation, Eigen::Vector3d(0, 0, 2), 0.0);
   // Rows [0 0 1; 0 1 0; -1 0 0] are 90° about y (row-major: not its transpose, −90°).
   expect_same_rotation(t.samples[1].pose.rotation, about(Eigen::Vector3d::UnitY(), 90.0) * kGlFromCv, kExact);
 
@@ -171,16 +173,16 @@ TEST(Trajectory, ColmapWorldToCameraIsInvertedAndOrderedByImageId) {
   // Image 1 (listed second): R_cw = I, t = (0, 0, 5) → centre −R_cwᵀ t = (0, 0, −5), at (1 − 1) / 2.
   EXPECT_EQ(t.samples[0].t_s, 0.0);
   EXPECT_EQ(t.samples[0].loc.line, 7);
-  expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(0, 0, -5), 0.0);
+  scene::test::expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(0, 0, -5), 0.0);
   expect_same_rotation(t.samples[0].pose.rotation, kGlFromCv, kExact);
   // Image 2: R_cw = 90° about y, t = (1, 2, 3): world_from_cv = R_cwᵀ, centre = −R_cwᵀ t.
   const Eigen::Matrix3d r_cw = about(Eigen::Vector3d::UnitY(), 90.0).toRotationMatrix();
   const Eigen::Vector3d centre = -r_cw.transpose() * Eigen::Vector3d(1, 2, 3);
   EXPECT_EQ(t.samples[1].t_s, 0.5);
-  expect_near_vector(t.samples[1].pose.translation, centre, kExact);
+  scene::test::expect_near_vector(t.samples[1].pose.translation, centre, kExact);
   expect_same_rotation(t.samples[1].pose.rotation, Eigen::Quaterniond(r_cw.transpose()) * kGlFromCv, kExact);
   // The camera looks along its OpenCV +z: the world's R_cwᵀ (0, 0, 1) = (−1, 0, 0).
-  expect_near_vector(t.samples[1].pose.rotation * Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(-1, 0, 0), kExact);
+  scene::test::expect_near_vector(t.samples[1].pose.rotation * Eigen::Vector3d(0, 0, -1), Eigen::Vector3d(-1, 0, 0), kExact);
 }
 
 TEST(Trajectory, ColmapErrors) {
@@ -211,9 +213,9 @@ TEST(Trajectory, NerfstudioCameraPathIsRowMajorCameraToWorldOpenGlOverSeconds) {
   EXPECT_EQ(t.samples[0].t_s, 0.0);
   EXPECT_EQ(t.samples[1].t_s, 1.0);
   EXPECT_EQ(t.samples[0].loc.line, 7);  // the camera's object
-  expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(0, 1.5, 4), 0.0);
+  scene::test::expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(0, 1.5, 4), 0.0);
   expect_same_rotation(t.samples[0].pose.rotation, Eigen::Quaterniond::Identity(), 0.0);  // no axes turned
-  expect_near_vector(t.samples[1].pose.translation, Eigen::Vector3d(2, 1.5, 4), 0.0);
+  scene::test::expect_near_vector(t.samples[1].pose.translation, Eigen::Vector3d(2, 1.5, 4), 0.0);
   expect_same_rotation(t.samples[1].pose.rotation, about(Eigen::Vector3d::UnitY(), 90.0), kExact);
 }
 
@@ -244,7 +246,7 @@ TEST(Trajectory, EurocCsvHeaderImpliesColumnsWFirstAndNanoseconds) {
   // 1403636580838555648 ns as a double of seconds holds 2.4e-7 s (its magnitude, 1.4e9 s).
   EXPECT_NEAR(t.samples[0].t_s, 0.838555648, 5e-7);
   EXPECT_NEAR(t.samples[1].t_s - t.samples[0].t_s, 0.00499968, 5e-7);
-  expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(4.688319, -1.786938, 0.783338), 0.0);
+  scene::test::expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(4.688319, -1.786938, 0.783338), 0.0);
   // q_RS_w first in the file: wxyz(0.534108, -0.153029, -0.827383, -0.082152), normalised.
   const Eigen::Quaterniond expected = Eigen::Quaterniond(0.534108, -0.153029, -0.827383, -0.082152).normalized();  // Eigen's (w, x, y, z)
   expect_same_rotation(t.samples[0].pose.rotation, expected, kExact);
@@ -263,7 +265,7 @@ TEST(Trajectory, CsvColumnsGivenByNameAnyOrderAndUnitFromTheScene) {
   EXPECT_EQ(t.samples[0].t_s, 0.5);
   EXPECT_EQ(t.samples[1].t_s, 1.5);
   // world_to_camera (identity rotation): the centre is −t.
-  expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(-1, -2, -3), 0.0);
+  scene::test::expect_near_vector(t.samples[0].pose.translation, Eigen::Vector3d(-1, -2, -3), 0.0);
 }
 
 TEST(Trajectory, CsvErrors) {
@@ -348,7 +350,7 @@ void expect_same_poses(const Trajectory& t, const PoseSequence& s, double tolera
   ASSERT_EQ(t.samples.size(), s.frames.size());
   for (std::size_t i = 0; i < s.frames.size(); ++i) {
     EXPECT_EQ(t.samples[i].t_s, s.frames[i].time_s);
-    expect_near_vector(t.samples[i].pose.translation, s.frames[i].world_from_camera.translation, tolerance);
+    scene::test::expect_near_vector(t.samples[i].pose.translation, s.frames[i].world_from_camera.translation, tolerance);
     expect_same_rotation(t.samples[i].pose.rotation, s.frames[i].world_from_camera.rotation, tolerance);
   }
 }
@@ -396,41 +398,41 @@ TEST(Trajectory, KittiWriterWritesRowsOfCameraToWorldOfTheOpenCvFrame) {
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(m(r, c), r_cv(r, c), kExact) << r << ", " << c;
   }
-  expect_near_vector(Eigen::Vector3d(m.col(3)), Eigen::Vector3d(1, 2, 3), 0.0);
+  scene::test::expect_near_vector(Eigen::Vector3d(m.col(3)), Eigen::Vector3d(1, 2, 3), 0.0);
 }
 
 // ---- in a scene --------------------------------------------------------------------------------
 
 const std::string kTrajectoryScene = (fs::path(quatcam::test::kTestDataDir) / "trajectories" / "scene.yaml").string();
 
-Scene parse_here(const std::string& text) { return parse_scene(text, kTrajectoryScene); }
+scene::Scene parse_here(const std::string& text) { return scene::parse_scene(text, kTrajectoryScene); }
 
 TEST(Trajectory, SceneInterpolatesLinearPositionSlerpRotationAndHoldsTheEnds) {
-  const Scene scene = parse_here(
+  const scene::Scene scene = parse_here(
       "camera:\n"
       "  trajectory: {file: tum_groundtruth.txt, format: tum, time_offset: -10}\n"
       "objects:\n"
       "  - primitive: cube\n"
       "    trajectory: {file: tum_groundtruth.txt, format: tum, time_offset: -10, time_scale: 1}\n");
   // Samples at 0 s and 2 s on the scene's clock.
-  const FramePoses mid = poses_at(scene, 1.0);
-  expect_near_vector(mid.world_from_camera.translation, Eigen::Vector3d(2, 2, 4), kExact);
+  const scene::FramePoses mid = scene::poses_at(scene, 1.0);
+  scene::test::expect_near_vector(mid.world_from_camera.translation, Eigen::Vector3d(2, 2, 4), kExact);
   expect_same_rotation(mid.world_from_camera.rotation, about(Eigen::Vector3d::UnitY(), 45.0) * kGlFromCv, kExact);
   expect_same_rotation(mid.world_from_object[0].rotation, about(Eigen::Vector3d::UnitY(), 45.0), kExact);
-  const FramePoses quarter = poses_at(scene, 0.5);
-  expect_near_vector(quarter.world_from_camera.translation, Eigen::Vector3d(1.5, 2, 3.5), kExact);
+  const scene::FramePoses quarter = scene::poses_at(scene, 0.5);
+  scene::test::expect_near_vector(quarter.world_from_camera.translation, Eigen::Vector3d(1.5, 2, 3.5), kExact);
   expect_same_rotation(quarter.world_from_camera.rotation, about(Eigen::Vector3d::UnitY(), 22.5) * kGlFromCv, kExact);
   // Before the first sample and after the last: the end poses are held.
-  expect_near_vector(poses_at(scene, -3.0).world_from_camera.translation, Eigen::Vector3d(1, 2, 3), 0.0);
-  expect_near_vector(poses_at(scene, 9.0).world_from_camera.translation, Eigen::Vector3d(3, 2, 5), 0.0);
-  EXPECT_TRUE(is_animated(scene));
-  EXPECT_EQ(timeline(scene).frame_count, 48);  // the last sample at 2 s ends the timeline at 24 fps
+  scene::test::expect_near_vector(scene::poses_at(scene, -3.0).world_from_camera.translation, Eigen::Vector3d(1, 2, 3), 0.0);
+  scene::test::expect_near_vector(scene::poses_at(scene, 9.0).world_from_camera.translation, Eigen::Vector3d(3, 2, 5), 0.0);
+  EXPECT_TRUE(scene::is_animated(scene));
+  EXPECT_EQ(scene::timeline(scene).frame_count, 48);  // the last sample at 2 s ends the timeline at 24 fps
 }
 
 TEST(Trajectory, SceneKeyErrorsAreLocatedInTheSceneFile) {
   const std::string& f = kTrajectoryScene;
   const auto expect_at = [&](const std::string& text, std::string_view at, std::string_view message) {
-    const TextPosition p = position_of(text, at);
+    const scene::test::TextPosition p = scene::test::position_of(text, at);
     expect_input_error([&] { (void)parse_here(text); }, p.line, p.column, message, f);
   };
   const std::string both = "camera:\n  keyframes: [{t: 0, position: [0, 0, 0]}]\n  trajectory: {file: tum_groundtruth.txt, format: tum}\n";
@@ -460,7 +462,7 @@ TEST(Trajectory, SceneKeyErrorsAreLocatedInTheSceneFile) {
 }
 
 TEST(Trajectory, SceneReadsEachFormat) {
-  const Scene scene = parse_here(
+  const scene::Scene scene = parse_here(
       "camera:\n"
       "  trajectory: {file: colmap_images.txt, format: colmap, rate: 2}\n"
       "objects:\n"
@@ -471,13 +473,13 @@ TEST(Trajectory, SceneReadsEachFormat) {
       "  - primitive: sphere\n"
       "    trajectory: {file: euroc_groundtruth.csv, format: csv, direction: camera_to_world,\n"
       "                 time_offset: -1403636580.838555648}\n");
-  const FramePoses p = poses_at(scene, 0.0);
-  expect_near_vector(p.world_from_camera.translation, Eigen::Vector3d(0, 0, -5), 0.0);
-  expect_near_vector(p.world_from_object[0].translation, Eigen::Vector3d(0, 1.5, 4), 0.0);
-  expect_near_vector(poses_at(scene, 0.05).world_from_object[1].translation, Eigen::Vector3d(0, 0, 1), kExact);
+  const scene::FramePoses p = scene::poses_at(scene, 0.0);
+  scene::test::expect_near_vector(p.world_from_camera.translation, Eigen::Vector3d(0, 0, -5), 0.0);
+  scene::test::expect_near_vector(p.world_from_object[0].translation, Eigen::Vector3d(0, 1.5, 4), 0.0);
+  scene::test::expect_near_vector(scene::poses_at(scene, 0.05).world_from_object[1].translation, Eigen::Vector3d(0, 0, 1), kExact);
   // The first sample is at 0 s to the 2.4e-7 s that a double of 1.4e9 s holds.
-  expect_near_vector(p.world_from_object[2].translation, Eigen::Vector3d(4.688319, -1.786938, 0.783338), 1e-6);
+  scene::test::expect_near_vector(p.world_from_object[2].translation, Eigen::Vector3d(4.688319, -1.786938, 0.783338), 1e-6);
 }
 
 }  // namespace
-}  // namespace quatcam::scene::test
+}  // namespace quatcam::poses::test

@@ -94,7 +94,7 @@ TEST(ModelScene, AutoFramingKeepsModelsOfVeryDifferentSizesInView) {
       options.height = size.height;
       const Scene scene = scene_from_model(m.file, options);
       ASSERT_EQ(scene.objects.size(), 1u);
-      const Model& model = *scene.models.at(m.file);
+      const model::Model& model = *scene.models.at(m.file);
       EXPECT_NEAR(model.bounds.sizes().maxCoeff(), m.largest_side_m, 0.01 * m.largest_side_m);
       EXPECT_FALSE(scene.camera.from_model.has_value());
       EXPECT_NEAR(expect_box_in_view(scene, poses_at(scene, 0.0), model.bounds, size.width, size.height),
@@ -106,7 +106,7 @@ TEST(ModelScene, AutoFramingKeepsModelsOfVeryDifferentSizesInView) {
 
 TEST(ModelScene, AutoFramingLooksAtTheCentreFromTheThreeQuarterView) {
   const Scene scene = scene_from_model(bunny(), {});
-  const Model& model = *scene.models.at(bunny());
+  const model::Model& model = *scene.models.at(bunny());
   const Eigen::Vector3d centre = model.bounds.center();
   const math::Pose& camera = scene.camera.world_from_camera;
   const Eigen::Vector3d offset = camera.translation - centre;
@@ -166,7 +166,7 @@ TEST(ModelScene, TurntableOrbitsTheCentreOnceInNFrames) {
   const anim::Timeline tl = timeline(scene);
   ASSERT_EQ(tl.frame_count, 12);  // frame 12 would be frame 0 again
   EXPECT_EQ(tl.fps, 24.0);
-  const Model& model = *scene.models.at(file);
+  const model::Model& model = *scene.models.at(file);
   const Eigen::Vector3d centre = model.bounds.center();
   const math::Pose start = poses_at(scene, 0.0).world_from_camera;
   constexpr double kTol = 1e-9;  // ScLERP of a quarter turn in double, on coordinates near 1
@@ -222,8 +222,8 @@ TEST(ModelScene, TurntableWithAnAnimationKeepsTheMovingModelInView) {
   ASSERT_TRUE(scene.objects[0].animation.has_value());
   EXPECT_TRUE(scene.objects[0].animation->loop);
   EXPECT_FALSE(scene.camera.from_model.has_value());  // a turntable is always auto-framed
-  const Model& model = *scene.models.at(file);
-  const ModelAnimation& spin = model.animations[scene.objects[0].animation->index];
+  const model::Model& model = *scene.models.at(file);
+  const model::ModelAnimation& spin = model.animations[scene.objects[0].animation->index];
   EXPECT_EQ(spin.name, "spin");
   const anim::Timeline tl = timeline(scene);
   ASSERT_EQ(tl.frame_count, 16);
@@ -232,7 +232,7 @@ TEST(ModelScene, TurntableWithAnAnimationKeepsTheMovingModelInView) {
     const FramePoses poses = poses_at(scene, anim::frame_time(tl, i));
     ASSERT_TRUE(poses.animation_t_s[0].has_value());
     // The triangle's corners where the animation has moved them at this frame.
-    const std::vector<Eigen::Affine3d> parts = part_transforms(model, model_from_nodes(model, &spin, *poses.animation_t_s[0]));
+    const std::vector<Eigen::Affine3d> parts = model::part_transforms(model, model::model_from_nodes(model, &spin, *poses.animation_t_s[0]));
     Eigen::AlignedBox3d now;
     for (std::size_t p = 0; p < model.parts.size(); ++p)
       for (const Eigen::Vector3f& v : model.parts[p].mesh->positions) now.extend(parts[p] * v.cast<double>());
@@ -249,7 +249,7 @@ TEST(ModelScene, FramingPreconditions) {
   expect_precondition_error([&] { (void)frame_bounds(box, k, 64, 64, {}); }, "frame_bounds",
                             "cx 70 cy 31.5 for 64x64");
   const Scene scene = scene_from_model(fs::path(quatcam::test::kTestDataDir) / "gltf" / "animated_rotations.gltf", {});
-  const Model& model = *scene.models.begin()->second;
+  const model::Model& model = *scene.models.begin()->second;
   expect_precondition_error([&] { (void)animated_bounds(model, &model.animations[0], 0); },
                             "animated_bounds", "samples 0; expected >= 1");
   EXPECT_EQ(animated_bounds(model, nullptr).min(), model.bounds.min());

@@ -682,12 +682,12 @@ objects:
 )");
   const anim::Timeline tl = timeline(scene);
   ASSERT_EQ(tl.frame_count, 18);
-  const PoseSequence seq = pose_sequence(scene, tl, anim::FrameRange{3, 18}, 320, 240);
+  const poses::PoseSequence seq = pose_sequence(scene, tl, anim::FrameRange{3, 18}, 320, 240);
   ASSERT_EQ(seq.frames.size(), 15u);
   EXPECT_EQ(seq.fps, 12.0);
   EXPECT_EQ(seq.width, 320);
   for (std::size_t k = 0; k < seq.frames.size(); ++k) {
-    const FramePose& f = seq.frames[k];
+    const poses::FramePose& f = seq.frames[k];
     const int i = 3 + static_cast<int>(k);
     EXPECT_EQ(f.frame, i);
     EXPECT_EQ(f.time_s, anim::frame_time(tl, i));

@@ -6,18 +6,18 @@
 #include "base/error.h"
 #include "image/image.h"
 
-namespace quatcam::image {
+namespace quatcam::text {
 namespace {
 
 using quatcam::test::expect_precondition_error;
 
-Rgb pixel(const Image& image, int x, int y) {
+image::Rgb pixel(const image::Image& image, int x, int y) {
   const std::uint8_t* p = image.row(y) + x * 3;
   return {p[0], p[1], p[2]};
 }
 
 // Which pixels of `image` are `colour`, as rows of '#' and '.', for comparing with a glyph.
-std::string lit(const Image& image, const Rgb& colour) {
+std::string lit(const image::Image& image, const image::Rgb& colour) {
   std::string out;
   for (int y = 0; y < image.height; ++y) {
     for (int x = 0; x < image.width; ++x) out += pixel(image, x, y) == colour ? '#' : '.';
@@ -26,7 +26,7 @@ std::string lit(const Image& image, const Rgb& colour) {
   return out;
 }
 
-constexpr Rgb kWhite = {255, 255, 255};
+constexpr image::Rgb kWhite = {255, 255, 255};
 
 TEST(Caption, TextWidthCountsAdvancesWithoutTheLastBlankColumn) {
   EXPECT_EQ(text_width("", 1), 0);
@@ -36,7 +36,7 @@ TEST(Caption, TextWidthCountsAdvancesWithoutTheLastBlankColumn) {
 }
 
 TEST(Caption, DrawTextLightsTheGlyphPixelsOnly) {
-  Image image(7, 8, 3);
+  image::Image image(7, 8, 3);
   draw_text(image, 1, 0, "1", 1, kWhite);
   EXPECT_EQ(lit(image, kWhite),
             "...#...\n"
@@ -50,38 +50,38 @@ TEST(Caption, DrawTextLightsTheGlyphPixelsOnly) {
 }
 
 TEST(Caption, DrawTextScalesClipsAndFoldsCase) {
-  Image image(4, 3, 3);
+  image::Image image(4, 3, 3);
   // Row 3 of '-' (all five columns) at scale 2 covers y = -5 + 6, 7 and x = -4 .. 5.
   draw_text(image, -4, -5, "-", 2, kWhite);
   EXPECT_EQ(lit(image, kWhite), "....\n####\n####\n");
-  Image lower(11, 7, 3);
-  Image upper(11, 7, 3);
+  image::Image lower(11, 7, 3);
+  image::Image upper(11, 7, 3);
   draw_text(lower, 0, 0, "dx", 1, kWhite);
   draw_text(upper, 0, 0, "DX", 1, kWhite);
   EXPECT_EQ(lower, upper);
-  Image unknown(5, 7, 3);
-  Image question(5, 7, 3);
+  image::Image unknown(5, 7, 3);
+  image::Image question(5, 7, 3);
   draw_text(unknown, 0, 0, "~", 1, kWhite);
   draw_text(question, 0, 0, "?", 1, kWhite);
   EXPECT_EQ(unknown, question);
 }
 
 TEST(Caption, DrawTextRefusesNonRgbAndBadScale) {
-  Image grey(4, 4, 1);
+  image::Image grey(4, 4, 1);
   expect_precondition_error([&] { (void)draw_text(grey, 0, 0, "A", 1, kWhite); }, "draw_text",
                             "image 4x4x1 must be non-empty RGB");
-  Image rgb(4, 4, 3);
+  image::Image rgb(4, 4, 3);
   expect_precondition_error([&] { (void)draw_text(rgb, 0, 0, "A", 0, kWhite); }, "draw_text",
                             "scale 0 must be >= 1");
 }
 
 TEST(Caption, WithCaptionAddsAStripBelowAndWidensForText) {
-  Image image(12, 10, 3);
+  image::Image image(12, 10, 3);
   std::fill(image.pixels.begin(), image.pixels.end(), std::uint8_t{90});
-  const Image out = with_caption(image, {"A", "ABC"});
+  const image::Image out = with_caption(image, {"A", "ABC"});
   EXPECT_EQ(out.width, std::max(12, text_width("ABC", 1) + 2 * kCaptionMargin));  // 25
   EXPECT_EQ(out.height, 10 + 2 * kCaptionMargin + 2 * kLineAdvance - 2);          // 34
-  EXPECT_EQ(pixel(out, 11, 9), (Rgb{90, 90, 90}));
+  EXPECT_EQ(pixel(out, 11, 9), (image::Rgb{90, 90, 90}));
   EXPECT_EQ(pixel(out, 12, 0), kCaptionBackground);   // widened
   EXPECT_EQ(pixel(out, 0, 10), kCaptionBackground);   // strip
   // 'A' of line 2 starts at (margin, 10 + margin + 9): its top row is ".###.".
@@ -93,4 +93,4 @@ TEST(Caption, WithCaptionAddsAStripBelowAndWidensForText) {
 }
 
 }  // namespace
-}  // namespace quatcam::image
+}  // namespace quatcam::text

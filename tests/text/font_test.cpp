@@ -12,7 +12,7 @@
 #include "image/image.h"
 #include "support/scratch_dir.h"
 
-namespace quatcam::image {
+namespace quatcam::text {
 namespace {
 
 using quatcam::test::expect_input_error;
@@ -30,7 +30,7 @@ struct Box {
   bool empty() const { return count == 0; }
 };
 
-Box ink_box(const Image& image, std::uint8_t background, int from_x = 0, int to_x = 1 << 30) {
+Box ink_box(const image::Image& image, std::uint8_t background, int from_x = 0, int to_x = 1 << 30) {
   Box box;
   for (int y = 0; y < image.height; ++y) {
     for (int x = from_x; x < std::min(to_x, image.width); ++x) {
@@ -46,8 +46,8 @@ Box ink_box(const Image& image, std::uint8_t background, int from_x = 0, int to_
   return box;
 }
 
-Image filled(int width, int height, int channels, std::uint8_t value) {
-  Image image(width, height, channels);
+image::Image filled(int width, int height, int channels, std::uint8_t value) {
+  image::Image image(width, height, channels);
   std::fill(image.pixels.begin(), image.pixels.end(), value);
   return image;
 }
@@ -121,7 +121,7 @@ TEST(TextFont, MissingOrBrokenFontFileIsAnErrorNamingThePath) {
   } catch (const Error& e) {
     EXPECT_THAT(e.what(), HasSubstr("cannot open font file '/nonexistent/quatcam/NoSuchFont.ttf': no such file"));
   }
-  const std::filesystem::path not_a_font = scratch_dir() / "not_a_font.ttf";
+  const std::filesystem::path not_a_font = image::scratch_dir() / "not_a_font.ttf";
   std::ofstream(not_a_font) << "this is text, not a font\n";
   try {
     Font font(not_a_font);
@@ -164,7 +164,7 @@ TEST(TextMeasure, BoxScalesWithSizeAndUsesTheFontsAscenderAndDescender) {
 
 TEST(TextDraw, GlyphPixelsLieInTheLayoutBoxAtTheOrigin) {
   const Font& font = default_font();
-  Image image = filled(120, 60, 3, 255);
+  image::Image image = filled(120, 60, 3, 255);
   const double x = 20.0, y = 40.0;
   draw_markup(image, font, "Hg", x, y, black(24.0));
   const TextBox layout = measure_markup(font, "Hg", 24.0);
@@ -187,15 +187,15 @@ TEST(TextDraw, OutlineSurroundsTheGlyphs) {
   TextStyle style = black(30.0);
   style.outline_px = 3.0;
   style.outline_color = {255, 255, 255};
-  Image plain = filled(60, 50, 3, 128);
+  image::Image plain = filled(60, 50, 3, 128);
   draw_markup(plain, font, "I", 20.0, 40.0, black(30.0));
-  Image outlined = filled(60, 50, 3, 128);
+  image::Image outlined = filled(60, 50, 3, 128);
   draw_markup(outlined, font, "I", 20.0, 40.0, style);
   const Box stem = ink_box(plain, 128);
   ASSERT_FALSE(stem.empty());
   // The fill is the same; the outline is white, 3 pixels wide, on every side of the stem.
   const int mid = (stem.y0 + stem.y1) / 2;
-  const auto red = [](const Image& image, int x, int y) { return int{image.row(y)[x * 3]}; };
+  const auto red = [](const image::Image& image, int x, int y) { return int{image.row(y)[x * 3]}; };
   EXPECT_EQ(red(outlined, (stem.x0 + stem.x1) / 2, mid), 0);
   // Two pixels out from the last clearly inked pixel the fill's fringe is gone (one pixel out
   // it may still hold up to 40 % coverage, see kInk) and the outline is solid.
@@ -213,7 +213,7 @@ TEST(TextDraw, OutlineSurroundsTheGlyphs) {
 
 TEST(TextDraw, SubscriptIsLowerAndSmaller) {
   const Font& font = default_font();
-  Image image = filled(120, 80, 3, 255);
+  image::Image image = filled(120, 80, 3, 255);
   const double x = 10.0, y = 50.0, size = 40.0;
   draw_markup(image, font, "x_x", x, y, black(size));
   const int split = static_cast<int>(x + measure_markup(font, "x", size).width_px);
@@ -226,7 +226,7 @@ TEST(TextDraw, SubscriptIsLowerAndSmaller) {
   EXPECT_NEAR(sub_height / main_height, kScriptScale, 0.1);  // whole pixels of a ~22 px glyph
   EXPECT_NEAR(sub.y1 - main.y1, kSubscriptDropEm * size, 1.5);  // both sit on their baselines
   // A superscript is raised instead.
-  Image sup = filled(120, 80, 3, 255);
+  image::Image sup = filled(120, 80, 3, 255);
   draw_markup(sup, font, "x^x", x, y, black(size));
   const Box raised = ink_box(sup, 255, split);
   EXPECT_NEAR(main.y1 - raised.y1, kSuperscriptRiseEm * size, 1.5);
@@ -234,26 +234,26 @@ TEST(TextDraw, SubscriptIsLowerAndSmaller) {
 
 TEST(TextDraw, GreekLettersDrawDistinctGlyphs) {
   const Font& font = default_font();
-  std::vector<Image> glyphs;
+  std::vector<image::Image> glyphs;
   for (const char* letter : {"θ", "α", "β", "γ", "ψ", "φ", "×", "·"}) {
-    Image image = filled(40, 40, 3, 255);
+    image::Image image = filled(40, 40, 3, 255);
     draw_markup(image, font, letter, 8.0, 30.0, black(24.0));
     EXPECT_FALSE(ink_box(image, 255).empty()) << letter;
-    for (const Image& other : glyphs) EXPECT_NE(image, other) << letter;  // not one box for all
+    for (const image::Image& other : glyphs) EXPECT_NE(image, other) << letter;  // not one box for all
     glyphs.push_back(image);
   }
 }
 
 TEST(TextDraw, ClipsAtTheImageEdgesAndIgnoresFarOffText) {
   const Font& font = default_font();
-  Image image = filled(30, 20, 3, 255);
+  image::Image image = filled(30, 20, 3, 255);
   TextStyle style = black(24.0);
   style.outline_px = 2.0;
   draw_markup(image, font, "WWWW", -10.0, 22.0, style);  // past the left, right and bottom edges
   const Box ink = ink_box(image, 255);
   EXPECT_EQ(ink.x0, 0);
   EXPECT_EQ(ink.x1, 29);
-  Image untouched = filled(30, 20, 3, 255);
+  image::Image untouched = filled(30, 20, 3, 255);
   draw_markup(untouched, font, "far", 1e12, -1e12, style);
   draw_markup(untouched, font, "far", -500.0, 10.0, style);
   EXPECT_EQ(untouched, filled(30, 20, 3, 255));
@@ -262,13 +262,13 @@ TEST(TextDraw, ClipsAtTheImageEdgesAndIgnoresFarOffText) {
 TEST(TextDraw, CompositesOverWithStraightAlphaAndOpacity) {
   const Font& font = default_font();
   // RGB at opacity 0.5: a fully covered pixel is the mean of text and background.
-  Image rgb = filled(60, 60, 3, 255);
+  image::Image rgb = filled(60, 60, 3, 255);
   TextStyle half = black(48.0);
   half.opacity = 0.5;
   draw_markup(rgb, font, "I", 20.0, 50.0, half);
   EXPECT_EQ(*std::min_element(rgb.pixels.begin(), rgb.pixels.end()), 128);  // round(127.5)
   // RGBA over a transparent image: full coverage gives the text colour at alpha = opacity.
-  Image rgba(60, 60, 4);
+  image::Image rgba(60, 60, 4);
   TextStyle red = half;
   red.color = {200, 10, 20};
   draw_markup(rgba, font, "I", 20.0, 50.0, red);
@@ -285,17 +285,17 @@ TEST(TextDraw, CompositesOverWithStraightAlphaAndOpacity) {
   }
   EXPECT_EQ(max_alpha, 128);
   // Over an opaque RGBA pixel alpha stays 255.
-  Image opaque = filled(60, 60, 4, 255);
+  image::Image opaque = filled(60, 60, 4, 255);
   draw_markup(opaque, font, "I", 20.0, 50.0, red);
   for (std::size_t i = 3; i < opaque.pixels.size(); i += 4) ASSERT_EQ(opaque.pixels[i], 255);
 }
 
 TEST(TextDraw, RejectsOtherChannelCountsAndBadStyles) {
   const Font& font = default_font();
-  Image grey(10, 10, 1);
+  image::Image grey(10, 10, 1);
   expect_precondition_error([&] { (void)draw_markup(grey, font, "a", 1, 8, black(8.0)); },
                             "draw_markup", "image has 1 channels; expected 3 or 4");
-  Image rgb(10, 10, 3);
+  image::Image rgb(10, 10, 3);
   TextStyle style = black(8.0);
   style.outline_px = -1.0;
   expect_precondition_error([&] { (void)draw_markup(rgb, font, "a", 1, 8, style); }, "draw_markup",
@@ -309,4 +309,4 @@ TEST(TextDraw, RejectsOtherChannelCountsAndBadStyles) {
 }
 
 }  // namespace
-}  // namespace quatcam::image
+}  // namespace quatcam::text

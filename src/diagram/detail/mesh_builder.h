@@ -10,7 +10,7 @@
 
 #include "render/draw_list.h"
 
-namespace quatcam::scene::detail {
+namespace quatcam::diagram::detail {
 
 /// Appends vertices and triangles to `mesh`. Triangles are counter-clockwise seen from the
 /// front (the side the normals point to).
@@ -40,4 +40,4 @@ struct MeshBuilder {
   }
 };
 
-}  // namespace quatcam::scene::detail
+}  // namespace quatcam::diagram::detail

@@ -22,7 +22,7 @@ inline constexpr const char* kDiagramElementKeys =
 /// the scene parser appends them after the user's own `objects:` and `labels:`.
 struct ExpandedDiagrams {
   std::vector<ObjectSpec> objects;  ///< diagram shapes without meshes yet (build_diagram_mesh)
-  std::vector<LabelSpec> labels;    ///< world labels
+  std::vector<diagram::LabelSpec> labels;    ///< world labels
 };
 
 /// When the document `root` has a top-level `diagrams:` sequence, removes it and returns the

@@ -15,7 +15,7 @@ namespace quatcam::scene::detail {
 
 /// `animation: NAME | INDEX | {name: NAME | index: INDEX, speed: S, loop: BOOL}` as written.
 struct PendingAnimation {
-  Value where;
+  document::Value where;
   std::optional<std::string> name;
   std::optional<std::size_t> index;
   double speed = 1.0;
@@ -23,14 +23,14 @@ struct PendingAnimation {
 };
 /// Reads the object's `animation` key, if present (syntax only). A scalar of decimal digits is
 /// an index, any other scalar a name. Throws InputError for a malformed value.
-std::optional<PendingAnimation> parse_animation_key(const Map& object_map);
+std::optional<PendingAnimation> parse_animation_key(const document::Map& object_map);
 
 /// `camera: {from_model: OBJECT, name: CAMERA}` as written.
 struct PendingModelCamera {
-  Value where;  ///< the from_model value
+  document::Value where;  ///< the from_model value
   std::string object;
   std::optional<std::string> name;
-  std::optional<Value> name_where;
+  std::optional<document::Value> name_where;
   bool near_given = false;
   bool far_given = false;
 };
@@ -38,7 +38,7 @@ struct PendingModelCamera {
 /// without `from_model`, and for keys that a model camera gives itself (fov_y_deg, intrinsics)
 /// or that would place it otherwise (position, orientation, keyframes, orbit, target,
 /// trajectory, interpolation, ...).
-std::optional<PendingModelCamera> parse_model_camera_key(const Map& camera_map);
+std::optional<PendingModelCamera> parse_model_camera_key(const document::Map& camera_map);
 
 /// Resolves the pending keys against the loaded models: sets ObjectSpec::animation and
 /// CameraSpec::from_model (and the camera's fov_y_deg, near_m, far_m from the model camera,

@@ -14,7 +14,7 @@ namespace quatcam::scene::detail {
 /// A target given by an object's name, resolved once every object is known.
 struct TargetName {
   std::string name;
-  Value where;
+  document::Value where;
 };
 
 /// Reads the motion keys of `map` (a camera's or an object's mapping). `rest` is the pose
@@ -24,7 +24,7 @@ struct TargetName {
 /// camera axes turned into OpenGL's; an object's do not). Throws InputError for keys out of
 /// order, duplicate times, a key without channels, an unknown interpolation or easing, conflicts
 /// between keys and rest values, a trajectory beside keyframes, a bad trajectory file, and so on.
-Motion parse_motion(const Map& map, const math::Pose& rest, std::optional<double> duration_s,
-                    std::optional<TargetName>& target_name, TrajectoryRole role);
+Motion parse_motion(const document::Map& map, const math::Pose& rest, std::optional<double> duration_s,
+                    std::optional<TargetName>& target_name, poses::TrajectoryRole role);
 
 }  // namespace quatcam::scene::detail
