@@ -321,6 +321,29 @@ RotationTrack::RotationTrack(std::vector<RotationKey> sorted_keys,
                              OrientationInterpolation interpolation,
                              std::optional<math::EulerSequence> euler_order)
     : keys_(std::move(sorted_keys)), interpolation_(interpolation), euler_order_(euler_order) {
+  check_keys();
+  times_s_ = key_times(keys_);
+  switch (interpolation_) {
+    case OrientationInterpolation::slerp:
+    case OrientationInterpolation::nlerp:
+      align_arcs();
+      break;
+    case OrientationInterpolation::squad:
+      align_arcs();
+      make_squad_controls();
+      break;
+    case OrientationInterpolation::componentwise:
+      check_componentwise();
+      break;
+    case OrientationInterpolation::euler:
+      unwrap_euler();
+      break;
+    case OrientationInterpolation::step:
+      break;
+  }
+}
+
+void RotationTrack::check_keys() const {
   require_sorted_times(keys_, "RotationTrack");
   const std::string_view interpolation_name = name(interpolation_);  // throws for an unknown one
   const std::size_t n = keys_.size();
@@ -328,7 +351,6 @@ RotationTrack::RotationTrack(std::vector<RotationKey> sorted_keys,
     math::require_unit(keys_[i].value, "RotationTrack", key_name(i) + ".value");
     require_known(keys_[i].ease, "RotationTrack", i);
   }
-  times_s_ = key_times(keys_);
   const bool has_arcs = interpolation_ == OrientationInterpolation::slerp ||
                         interpolation_ == OrientationInterpolation::nlerp ||
                         interpolation_ == OrientationInterpolation::squad;
@@ -342,98 +364,97 @@ RotationTrack::RotationTrack(std::vector<RotationKey> sorted_keys,
     }
   }
 
-  switch (interpolation_) {
-    case OrientationInterpolation::slerp:
-    case OrientationInterpolation::nlerp:
-    case OrientationInterpolation::squad: {
-      // One sign per key along the chain: ⟨k_{i−1}'|k_i'⟩ >= 0 for the shorter arc, <= 0 for the
-      // longer one; every segment then follows its arc as given (Arc::long_way in math's terms).
-      aligned_.reserve(n);
-      aligned_.push_back(keys_.front().value);
-      for (std::size_t i = 1; i < n; ++i) {
-        const Eigen::Quaterniond& previous = aligned_.back();
-        Eigen::Quaterniond key = keys_[i].value;
-        const double d = math::dot(previous, key);
-        // At d = 0 (a half turn) both arcs are half turns, in opposite directions: the shorter
-        // one keeps the key as given (as math::slerp does), the longer one takes the other.
-        if (keys_[i].long_way ? d >= 0.0 : d < 0.0) key = math::scale(-1.0, key);
-        if (keys_[i].long_way && (key.coeffs() + previous.coeffs()).norm() < kMinChord) {
-          throw PreconditionError("RotationTrack",
-                                  key_name(i) + ".long_way between " + key_name(i - 1) + " = " +
-                                      math::to_string_wxyz(keys_[i - 1].value) + " and " +
-                                      key_name(i) + " = " + math::to_string_wxyz(keys_[i].value) +
-                                      ", the same rotation: no arc is defined");
-        }
-        aligned_.push_back(key);
-      }
-      break;
-    }
-    case OrientationInterpolation::componentwise:
-      for (std::size_t i = 0; i + 1 < n; ++i) {
-        const double distance = chord_distance_from_zero(keys_[i].value, keys_[i + 1].value);
-        if (distance < kMinChord) {
-          throw PreconditionError(
-              "RotationTrack", "componentwise from " + key_name(i) + " = " +
-                                   math::to_string_wxyz(keys_[i].value) + " to " + key_name(i + 1) +
-                                   " = " + math::to_string_wxyz(keys_[i + 1].value) + " passes " +
-                                   number_text(distance) +
-                                   " from zero (below 1e-6): no direction to normalise");
-        }
-      }
-      break;
-    case OrientationInterpolation::euler: {
-      if (!euler_order_) {
-        throw PreconditionError("RotationTrack", "euler interpolation without an euler_order");
-      }
-      require_valid_order(*euler_order_);
-      euler_rad_.reserve(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        Eigen::Vector3d angles = math::to_euler(keys_[i].value, *euler_order_).angles_rad;
-        if (i > 0) {
-          // Unwrap: move each angle by a multiple of 2π to within π of the previous key's.
-          for (int j = 0; j < 3; ++j) {
-            const double previous = euler_rad_.back()[j];
-            angles[j] = previous + std::remainder(angles[j] - previous, 2.0 * std::numbers::pi);
-          }
-        }
-        euler_rad_.push_back(angles);
-      }
-      break;
-    }
-    case OrientationInterpolation::step:
-      break;
-  }
+}
 
-  if (interpolation_ == OrientationInterpolation::squad) {
-    // Squad on segment i is squad(k_i, s_i⁺, s_{i+1}⁻, k_{i+1}, u), u = (t − t_i) / h_i. Its
-    // derivative (Shoemake's squad = slerp(slerp(k_i, k_{i+1}, u), slerp(s_i⁺, s_{i+1}⁻, u),
-    // 2u(1 − u)); at u = 0 the outer weight is 0 with slope 2, at u = 1 it is 0 with slope −2):
-    //   dq/du (u = 0) = k_i (a + 2 log(k̄_i s_i⁺)),  a = log(k̄_i k_{i+1}),
-    //   dq/du (u = 1) = k_{i+1} (log(k̄_i k_{i+1}) − 2 log(k̄_{i+1} s_{i+1}⁻)).
-    // So at an inner key i, with b = log(k̄_i k_{i−1}), the rates per second are
-    //   leaving:  (a + 2 log(k̄_i s_i⁺)) / h_i,   arriving: (−b − 2 log(k̄_i s_i⁻)) / h_{i−1}.
-    // Setting both to Catmull-Rom's tangent on S³, v = (a − b) / (h_{i−1} + h_i) (the tangent of
-    // VectorTrack's cubic, in the tangent space at k_i), gives
-    //   s_i⁺ = k_i exp((h_i v − a) / 2),   s_i⁻ = k_i exp((−b − h_{i−1} v) / 2).
-    // For h_{i−1} = h_i both are Shoemake's s_i = k_i exp(−(a + b) / 4) (Shoemake 1987); for
-    // uneven times they differ, and one shared s_i would make the angular velocity jump by the
-    // ratio of the durations. (Our derivation; the same time scaling of the tangents as in the
-    // non-uniform Catmull-Rom splines of Kochanek & Bartels 1984.) Ends: s = k, as
-    // math::squad_control_points does, so two keys give slerp.
-    control_in_ = aligned_;
-    control_out_ = aligned_;
-    for (std::size_t i = 1; i + 1 < n; ++i) {
-      const Eigen::Quaterniond& k = aligned_[i];
-      const Eigen::Quaterniond k_bar = math::conjugate(k);
-      // Vector parts only: the real part of log is ln|·|, within 1e-6 of 0 for these unit keys.
-      const Eigen::Vector3d a = math::log(math::multiply(k_bar, aligned_[i + 1])).vec();
-      const Eigen::Vector3d b = math::log(math::multiply(k_bar, aligned_[i - 1])).vec();
-      const double h_before = times_s_[i] - times_s_[i - 1];
-      const double h_after = times_s_[i + 1] - times_s_[i];
-      const Eigen::Vector3d v = (a - b) / (h_before + h_after);
-      control_out_[i] = math::multiply(k, math::exp(math::pure(0.5 * (h_after * v - a))));
-      control_in_[i] = math::multiply(k, math::exp(math::pure(0.5 * (-b - h_before * v))));
+void RotationTrack::align_arcs() {
+  const std::size_t n = keys_.size();
+  // One sign per key along the chain: ⟨k_{i−1}'|k_i'⟩ >= 0 for the shorter arc, <= 0 for the
+  // longer one; every segment then follows its arc as given (Arc::long_way in math's terms).
+  aligned_.reserve(n);
+  aligned_.push_back(keys_.front().value);
+  for (std::size_t i = 1; i < n; ++i) {
+    const Eigen::Quaterniond& previous = aligned_.back();
+    Eigen::Quaterniond key = keys_[i].value;
+    const double d = math::dot(previous, key);
+    // At d = 0 (a half turn) both arcs are half turns, in opposite directions: the shorter
+    // one keeps the key as given (as math::slerp does), the longer one takes the other.
+    if (keys_[i].long_way ? d >= 0.0 : d < 0.0) key = math::scale(-1.0, key);
+    if (keys_[i].long_way && (key.coeffs() + previous.coeffs()).norm() < kMinChord) {
+      throw PreconditionError("RotationTrack",
+                              key_name(i) + ".long_way between " + key_name(i - 1) + " = " +
+                                  math::to_string_wxyz(keys_[i - 1].value) + " and " +
+                                  key_name(i) + " = " + math::to_string_wxyz(keys_[i].value) +
+                                  ", the same rotation: no arc is defined");
     }
+    aligned_.push_back(key);
+  }
+}
+
+void RotationTrack::check_componentwise() const {
+  const std::size_t n = keys_.size();
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    const double distance = chord_distance_from_zero(keys_[i].value, keys_[i + 1].value);
+    if (distance < kMinChord) {
+      throw PreconditionError(
+          "RotationTrack", "componentwise from " + key_name(i) + " = " +
+                               math::to_string_wxyz(keys_[i].value) + " to " + key_name(i + 1) +
+                               " = " + math::to_string_wxyz(keys_[i + 1].value) + " passes " +
+                               number_text(distance) +
+                               " from zero (below 1e-6): no direction to normalise");
+    }
+  }
+}
+
+void RotationTrack::unwrap_euler() {
+  const std::size_t n = keys_.size();
+  if (!euler_order_) {
+    throw PreconditionError("RotationTrack", "euler interpolation without an euler_order");
+  }
+  require_valid_order(*euler_order_);
+  euler_rad_.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    Eigen::Vector3d angles = math::to_euler(keys_[i].value, *euler_order_).angles_rad;
+    if (i > 0) {
+      // Unwrap: move each angle by a multiple of 2π to within π of the previous key's.
+      for (int j = 0; j < 3; ++j) {
+        const double previous = euler_rad_.back()[j];
+        angles[j] = previous + std::remainder(angles[j] - previous, 2.0 * std::numbers::pi);
+      }
+    }
+    euler_rad_.push_back(angles);
+  }
+}
+
+void RotationTrack::make_squad_controls() {
+  const std::size_t n = keys_.size();
+  // Squad on segment i is squad(k_i, s_i⁺, s_{i+1}⁻, k_{i+1}, u), u = (t − t_i) / h_i. Its
+  // derivative (Shoemake's squad = slerp(slerp(k_i, k_{i+1}, u), slerp(s_i⁺, s_{i+1}⁻, u),
+  // 2u(1 − u)); at u = 0 the outer weight is 0 with slope 2, at u = 1 it is 0 with slope −2):
+  //   dq/du (u = 0) = k_i (a + 2 log(k̄_i s_i⁺)),  a = log(k̄_i k_{i+1}),
+  //   dq/du (u = 1) = k_{i+1} (log(k̄_i k_{i+1}) − 2 log(k̄_{i+1} s_{i+1}⁻)).
+  // So at an inner key i, with b = log(k̄_i k_{i−1}), the rates per second are
+  //   leaving:  (a + 2 log(k̄_i s_i⁺)) / h_i,   arriving: (−b − 2 log(k̄_i s_i⁻)) / h_{i−1}.
+  // Setting both to Catmull-Rom's tangent on S³, v = (a − b) / (h_{i−1} + h_i) (the tangent of
+  // VectorTrack's cubic, in the tangent space at k_i), gives
+  //   s_i⁺ = k_i exp((h_i v − a) / 2),   s_i⁻ = k_i exp((−b − h_{i−1} v) / 2).
+  // For h_{i−1} = h_i both are Shoemake's s_i = k_i exp(−(a + b) / 4) (Shoemake 1987); for
+  // uneven times they differ, and one shared s_i would make the angular velocity jump by the
+  // ratio of the durations. (Our derivation; the same time scaling of the tangents as in the
+  // non-uniform Catmull-Rom splines of Kochanek & Bartels 1984.) Ends: s = k, as
+  // math::squad_control_points does, so two keys give slerp.
+  control_in_ = aligned_;
+  control_out_ = aligned_;
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    const Eigen::Quaterniond& k = aligned_[i];
+    const Eigen::Quaterniond k_bar = math::conjugate(k);
+    // Vector parts only: the real part of log is ln|·|, within 1e-6 of 0 for these unit keys.
+    const Eigen::Vector3d a = math::log(math::multiply(k_bar, aligned_[i + 1])).vec();
+    const Eigen::Vector3d b = math::log(math::multiply(k_bar, aligned_[i - 1])).vec();
+    const double h_before = times_s_[i] - times_s_[i - 1];
+    const double h_after = times_s_[i + 1] - times_s_[i];
+    const Eigen::Vector3d v = (a - b) / (h_before + h_after);
+    control_out_[i] = math::multiply(k, math::exp(math::pure(0.5 * (h_after * v - a))));
+    control_in_[i] = math::multiply(k, math::exp(math::pure(0.5 * (-b - h_before * v))));
   }
 }
 

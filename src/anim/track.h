@@ -144,6 +144,15 @@ class RotationTrack {
   const std::vector<RotationKey>& keys() const { return keys_; }
 
  private:
+  // The constructor's steps, in order: the keys' preconditions, then what the interpolation
+  // precomputes (arc signs, componentwise distances from zero, unwrapped Euler angles, squad's
+  // inner control points).
+  void check_keys() const;
+  void align_arcs();
+  void check_componentwise() const;
+  void unwrap_euler();
+  void make_squad_controls();
+
   std::vector<RotationKey> keys_;
   std::vector<double> times_s_;               // keys_[i].t_s, for the segment search
   std::vector<Eigen::Quaterniond> aligned_;   // ±keys, signs chosen along the chain (per arc)
