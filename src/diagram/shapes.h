@@ -1,5 +1,5 @@
 #pragma once
-// Building blocks of figures (issue 7): diagram shapes with their mesh generators, text labels
+// Building blocks of figures: diagram shapes with their mesh generators, text labels
 // anchored at 3D points, traces (paths of body points over time) and ghosts (one object drawn
 // at several poses with fading opacity).
 //

@@ -63,7 +63,7 @@ std::string format_g17(double v) { return fmt::format("{:.17g}", v); }
 
 /// The PNG text of a frame: its provenance and the exact camera pose.
 std::vector<image::PngText> frame_text(const scene::Scene& scene, const render::ContextInfo& gl,
-                                       const poses::FramePose& frame) {
+                                       const poses::FrameRecord& frame) {
   const Eigen::Vector3d& p = frame.world_from_camera.translation;
   const Eigen::Quaterniond& q = frame.world_from_camera.rotation;
   // Only what is the same on every run of the same scene: no dates, no absolute paths.
@@ -72,7 +72,7 @@ std::vector<image::PngText> frame_text(const scene::Scene& scene, const render::
       {"Source", gl.gl_renderer},
       {"quatcam:scene", scene.file.string()},
       {"quatcam:frame", std::to_string(frame.frame)},
-      {"quatcam:time_s", format_g17(frame.time_s)},
+      {"quatcam:time_s", format_g17(frame.t_s)},
       {"quatcam:camera_position", fmt::format("[{}, {}, {}]", format_g17(p.x()), format_g17(p.y()),
                                               format_g17(p.z()))},
       // Eigen's w(), x(), y(), z() accessors: written in the order w, x, y, z.
@@ -140,7 +140,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const anim::FrameRange range = selected_frames(options.frames, timeline.frame_count);
   // The one pose pass, before any file exists: a path that runs into its look-at target fails
   // here. Its poses are drawn below and recorded in poses.json.
-  const std::vector<scene::FramePoses> frame_poses = scene::frame_poses(scene, timeline, range);
+  const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
   const poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
 
@@ -160,7 +160,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const int total = static_cast<int>(poses.frames.size());
   for (int i = 0; i < total; ++i) {
     const auto k = static_cast<std::size_t>(i);
-    const poses::FramePose& frame = poses.frames[k];
+    const poses::FrameRecord& frame = poses.frames[k];
     const image::Image pixels = renderer.render(scene::build_draw_list(scene, frame_poses[k], size.width, size.height), size);
     if (!options.no_frames) {
       const std::filesystem::path file = out_dir / frame.file;

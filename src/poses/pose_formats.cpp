@@ -59,12 +59,12 @@ void check_sequence(const PoseSequence& sequence, std::string_view function, Nam
 
   std::set<int> frame_indices;
   for (std::size_t i = 0; i < sequence.frames.size(); ++i) {
-    const FramePose& frame = sequence.frames[i];
+    const FrameRecord& frame = sequence.frames[i];
     const std::string at = fmt::format("frames[{}]", i);
     if (frame.frame < 0) fail(function, fmt::format("{}.frame = {} is negative", at, frame.frame));
     if (!frame_indices.insert(frame.frame).second)
       fail(function, fmt::format("{}.frame = {} appears twice", at, frame.frame));
-    require_finite(function, at + ".time_s", frame.time_s);
+    require_finite(function, at + ".t_s", frame.t_s);
     if (names != Names::any && frame.file.empty())
       fail(function, fmt::format("{}.file is empty", at));
     if (names == Names::colmap && frame.file.find_first_of(" \t\r\n") != std::string::npos)
@@ -186,7 +186,7 @@ std::string frame_list(const PoseSequence& sequence) {
   if (consecutive)
     return fmt::format("frames {} to {}", frames.front().frame, frames.back().frame);
   std::string out = "frames";
-  for (const FramePose& frame : frames) out += fmt::format(" {}", frame.frame);
+  for (const FrameRecord& frame : frames) out += fmt::format(" {}", frame.frame);
   return out;
 }
 
@@ -250,7 +250,7 @@ std::string to_quatcam_json(const PoseSequence& sequence) {
   });
 
   Json frames = Json::array();
-  for (const FramePose& frame : sequence.frames) {
+  for (const FrameRecord& frame : sequence.frames) {
     Json camera = Json::object();
     camera["position"] = vector_json(frame.world_from_camera.translation);
     camera["orientation"] = quaternion_json(frame.world_from_camera.rotation);
@@ -267,7 +267,7 @@ std::string to_quatcam_json(const PoseSequence& sequence) {
 
     Json f = Json::object();
     f["frame"] = frame.frame;
-    f["time"] = tidy(frame.time_s);
+    f["time"] = tidy(frame.t_s);
     f["file"] = frame.file;
     f["camera"] = std::move(camera);
     f["objects"] = std::move(objects);
@@ -287,11 +287,11 @@ std::string to_tum(const PoseSequence& sequence) {
   out += fmt::format("# one line per frame, in order: {}; timestamp in seconds, fps {}\n",
                      frame_list(sequence), number(sequence.fps));
   out += "# timestamp tx ty tz qx qy qz qw\n";
-  for (const FramePose& frame : sequence.frames) {
+  for (const FrameRecord& frame : sequence.frames) {
     const math::Pose pose = world_from_cv(frame.world_from_camera);
     const Eigen::Vector3d& t = pose.translation;
     const Eigen::Quaterniond& q = pose.rotation;
-    out += fmt::format("{} {} {} {} {} {} {} {}\n", number(frame.time_s), number(t.x()),
+    out += fmt::format("{} {} {} {} {} {} {} {}\n", number(frame.t_s), number(t.x()),
                        number(t.y()), number(t.z()), number(q.x()), number(q.y()), number(q.z()),
                        number(q.w()));
   }
@@ -301,14 +301,14 @@ std::string to_tum(const PoseSequence& sequence) {
 KittiPoses to_kitti(const PoseSequence& sequence) {
   check_sequence(sequence, "to_kitti", Names::any);
   KittiPoses out;
-  for (const FramePose& frame : sequence.frames) {
+  for (const FrameRecord& frame : sequence.frames) {
     const math::Pose pose = world_from_cv(frame.world_from_camera);
     const Eigen::Matrix3d r = math::to_rotation_matrix(pose.rotation);
     const Eigen::Vector3d& t = pose.translation;
     for (int row = 0; row < 3; ++row)
       out.poses_txt += fmt::format("{} {} {} {}{}", number(r(row, 0)), number(r(row, 1)),
                                    number(r(row, 2)), number(t[row]), row < 2 ? " " : "\n");
-    out.times_txt += number(frame.time_s) + "\n";
+    out.times_txt += number(frame.t_s) + "\n";
   }
   return out;
 }
@@ -336,14 +336,14 @@ std::string to_nerf_transforms(const PoseSequence& sequence) {
   out["h"] = sequence.height;
 
   Json frames = Json::array();
-  for (const FramePose& frame : sequence.frames) {
+  for (const FrameRecord& frame : sequence.frames) {
     Json f = Json::object();
     f["file_path"] = frame.file;
     // Camera-to-world in the OpenGL camera frame, which is nerfstudio's (and the original
     // NeRF's) camera convention: no axis flip.
     f["transform_matrix"] = rows_json(frame.world_from_camera.matrix());
     f["frame"] = frame.frame;
-    f["time"] = tidy(frame.time_s);
+    f["time"] = tidy(frame.t_s);
     frames.push_back(std::move(f));
   }
   out["frames"] = std::move(frames);
@@ -373,10 +373,10 @@ ColmapModel to_colmap(const PoseSequence& sequence) {
                         sequence.frames.size());
   images += "# quatcam: pose world-to-camera of the OpenCV camera frame (x right, y down, z\n";
   images += "#   forward); camera centre = -R^T t; IMAGE_ID = quatcam frame index + 1\n";
-  for (const FramePose& frame : sequence.frames)
+  for (const FrameRecord& frame : sequence.frames)
     images += fmt::format("# quatcam: IMAGE_ID {} is frame {} at time {} s\n",
-                          std::int64_t{frame.frame} + 1, frame.frame, number(frame.time_s));
-  for (const FramePose& frame : sequence.frames) {
+                          std::int64_t{frame.frame} + 1, frame.frame, number(frame.t_s));
+  for (const FrameRecord& frame : sequence.frames) {
     // cv_from_world = inverse(world_from_cv): q = conj(q_cv), t = −R_cvᵀ c = −(q̄ c q).
     const math::Pose cv_from_world = world_from_cv(frame.world_from_camera).inverse();
     const Eigen::Quaterniond& q = cv_from_world.rotation;

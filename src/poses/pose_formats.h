@@ -50,9 +50,9 @@ struct ObjectPose {
 /// One frame: index, time, the PNG file name beside the poses file ("frame_0000.png"), the
 /// camera's camera-to-world pose in the OpenGL camera frame (looks along -Z, +Y up), and every
 /// object's pose.
-struct FramePose {
+struct FrameRecord {
   int frame = 0;
-  double time_s = 0.0;
+  double t_s = 0.0;
   std::string file;
   math::Pose world_from_camera;
   std::vector<ObjectPose> objects;
@@ -70,7 +70,7 @@ struct PoseSequence {
   /// only describe pinhole cameras, refuse it (InputError).
   camera::Projection projection = camera::Projection::perspective;
   double ortho_height_m = 0.0;  ///< orthographic only: metres of world shown vertically
-  std::vector<FramePose> frames;
+  std::vector<FrameRecord> frames;
 };
 
 // Preconditions of every function below (PreconditionError naming the function and the value,
@@ -123,7 +123,7 @@ KittiPoses to_kitti(const PoseSequence& sequence);
 /// cx, cy = quatcam's cx + 0.5, cy + 0.5 (pixel centres at +0.5, see above);
 /// transform_matrix = camera-to-world 4×4 rows in the OpenGL camera frame (nerfstudio's
 /// documented camera convention, docs.nerf.studio quickstart/data_conventions; the original
-/// NeRF's); file_path = FramePose::file as given (relative to the transforms.json folder).
+/// NeRF's); file_path = FrameRecord::file as given (relative to the transforms.json folder).
 /// "frame" and "time" (quatcam's index and seconds) are extra keys both readers ignore.
 std::string to_nerf_transforms(const PoseSequence& sequence);
 
@@ -132,7 +132,7 @@ std::string to_nerf_transforms(const PoseSequence& sequence);
 ///   cameras.txt: one PINHOLE camera "1 PINHOLE WIDTH HEIGHT fx fy cx+0.5 cy+0.5";
 ///   images.txt: per frame "IMAGE_ID QW QX QY QZ TX TY TZ 1 NAME" then an empty POINTS2D line;
 ///     IMAGE_ID = quatcam's frame index + 1 (COLMAP ids need not be contiguous, and start at
-///     1); NAME = FramePose::file; the pose is world-to-camera of the OpenCV frame
+///     1); NAME = FrameRecord::file; the pose is world-to-camera of the OpenCV frame
 ///     (q = conj(q_cv), t = −R_cvᵀ c), quaternion w first, Hamilton. Header comment lines,
 ///     all before the first image, state the frame and pose conventions and each image's
 ///     frame index and time (comments between an image line and its points line would break

@@ -413,7 +413,7 @@ void add_rodrigues_angle(Output& out, const RodriguesInput& in) {
   ObjectSpec& theta = add(out, "theta", "arc",
                           arc(f.unit_axis, f.v_perp.normalized(), f.angle_rad, arc_radius, 0.5 * shaft, 1.6 * shaft, 4.5 * shaft),
                           material(kColorAngle));
-  theta.world_from_object.translation = f.v_parallel;
+  theta.parent_from_object.translation = f.v_parallel;
   labelled(theta, in.labels, beyond(out, L("θ").size_(22), f.v_parallel + arc_radius * label_dir, label_dir, 5.0,
                                     0.25 * f.circle_radius, f.v_parallel));
 }
@@ -478,7 +478,7 @@ void add_gimbal_ring(Output& out, const GimbalInput& in, std::size_t i) {
   const double radius = in.radius;
   const char* color = kAxisColor[ring.pivot_axis];
   ObjectSpec& torus = add(out, fmt::format("ring{}", i), "torus", diagram::Torus{in.ring_radius[i], 0.028 * radius}, material(color));
-  torus.world_from_object.rotation = unit(ring.world_from_ring * torus_to_axis(ring.normal_axis), out);
+  torus.parent_from_object.rotation = unit(ring.world_from_ring * torus_to_axis(ring.normal_axis), out);
   if (i > 0) {
     for (int s : {-1, 1}) {
       add(out, fmt::format("pin{}{}", i, s > 0 ? "+" : "-"), "cylinder",
@@ -512,7 +512,7 @@ void expand_gimbal(const document::Value& value, Output& out) {
     // A flat body on the inner ring, nose along its local x: the attitude the angles give.
     ObjectSpec& body = add_object(out, "body", Primitive::cube, material(kColorBody));
     body.scale = Vector3d(0.62, 0.34, 0.07) * radius;
-    body.world_from_object.rotation = unit(in.g.attitude.normalized(), out);
+    body.parent_from_object.rotation = unit(in.g.attitude.normalized(), out);
     add(out, "nose", "arrow",
         arrow(Vector3d::Zero(), 0.5 * radius * math::rotate(in.g.attitude.normalized(), Vector3d::UnitX()), 0.014 * radius),
         material("#444444"));
@@ -638,9 +638,9 @@ void expand_interpolation(const document::Value& value, Output& out) {
 void add_body(Output& out, const std::string& part, const Vector3d& at, const Quaterniond& q, double opacity) {
   ObjectSpec& body = add_object(out, part, Primitive::cube, material(kColorBody, opacity));
   body.scale = Vector3d(0.9, 0.5, 0.18);
-  body.world_from_object = math::Pose{unit(q, out), at};
+  body.parent_from_object = math::Pose{unit(q, out), at};
   ObjectSpec& axes = add(out, part + "_axes", "triad", triad(0.75, 0.018, {"x", "y", "z"}), white());
-  axes.world_from_object = math::Pose{unit(q, out), at};
+  axes.parent_from_object = math::Pose{unit(q, out), at};
 }
 
 void expand_composition(const document::Value& value, Output& out) {
@@ -699,12 +699,12 @@ void expand_axis_angle(const document::Value& value, Output& out) {
   // The body frame before (faint) and after the turn.
   add(out, "before", "triad", triad(0.8, diagram::kDefaultShaftRadius, {}), white(0.3));
   ObjectSpec& after = add(out, "after", "triad", triad(0.8, diagram::kDefaultShaftRadius, {"x'", "y'", "z'"}), white());
-  after.world_from_object.rotation = unit(f.q, out);
+  after.parent_from_object.rotation = unit(f.q, out);
   // θ about u, around the axis part-way up.
   Vector3d e = f.unit_axis.cross(Vector3d::UnitY());
   if (e.norm() < 0.3) e = f.unit_axis.cross(Vector3d::UnitX());
   ObjectSpec& arc_object = add(out, "theta", "arc", arc(f.unit_axis, e.normalized(), theta, 0.28, 0.007), material(kColorAngle));
-  arc_object.world_from_object.translation = 0.95 * f.unit_axis;
+  arc_object.parent_from_object.translation = 0.95 * f.unit_axis;
   labelled(arc_object, labels, L("θ").anchor_(diagram::Anchor::middle).size_(22));
   if (labels) {
     add_world_label(out, L("q = (cos θ/2, sin θ/2 u)").at_(text_at).align_(Align::top).size_(20));
@@ -798,13 +798,13 @@ void add_card_frame(Output& out, const CameraCardInput& in) {
   const diagram::CameraCard& card = in.card;
   ObjectSpec& frustum = add(out, "frustum", "frustum", diagram::Frustum{in.k, in.width, in.height, in.depth, 0.008 * in.depth},
                             material("#555555"));
-  frustum.world_from_object = math::Pose{unit(in.pose.rotation, out), in.pose.translation};
+  frustum.parent_from_object = math::Pose{unit(in.pose.rotation, out), in.pose.translation};
   ObjectSpec& image = add(out, "image", "plane",
                           diagram::Plane{(card.corners[1] - card.corners[0]).norm(), (card.corners[3] - card.corners[0]).norm()},
                           material("#9ecae1", 0.25));
   // plane is in XZ facing +Y; the image plane is spanned by GL x and GL y, facing GL z:
   // turn +Y to +Z (x stays x, z becomes −y), then into the camera.
-  image.world_from_object = math::Pose{
+  image.parent_from_object = math::Pose{
       unit(in.pose.rotation * math::from_axis_angle(Vector3d::UnitX(), kPi / 2), out),
       0.25 * (card.corners[0] + card.corners[1] + card.corners[2] + card.corners[3])};
 }
@@ -857,7 +857,7 @@ void expand_camera_card(const document::Value& value, Output& out) {
            beside(out, L("v").size_(18), c0, v_tip, -card.cv_axes[0], 6.0, 0.05 * in.depth));
   if (in.world_axes) {
     ObjectSpec& world = add(out, "world", "triad", triad(0.6 * in.depth, diagram::kDefaultShaftRadius, {"x_w", "y_w", "z_w"}), white());
-    if (in.world_axes_at) world.world_from_object.translation = *in.world_axes_at;
+    if (in.world_axes_at) world.parent_from_object.translation = *in.world_axes_at;
   }
 }
 

@@ -539,7 +539,7 @@ void finish_diagrams(Scene& scene) {
     tube.closed = t.closed;
     for (int k = 0; k < t.samples; ++k) {
       const double t_s = from + (to - from) * k / (t.samples - 1);
-      const FramePoses poses = poses_at(scene, t_s);
+      const ScenePoses poses = poses_at(scene, t_s);
       const Vector3d p = t.object ? Vector3d(poses.world_from_object[*t.object] * poses.scale[*t.object].cwiseProduct(t.body_point))
                                   : Vector3d(poses.world_from_camera * t.body_point);
       if (tube.points.empty() || (p - tube.points.back()).norm() > kSamePoint) tube.points.push_back(p);
@@ -563,7 +563,7 @@ void finish_diagrams(Scene& scene) {
     for (std::size_t k = 0; k < n; ++k) {
       diagram::GhostPose ghost;
       if (g.poses.empty()) {
-        const FramePoses poses = poses_at(scene, g.times_s[k]);
+        const ScenePoses poses = poses_at(scene, g.times_s[k]);
         ghost.world_from_object = placed(poses.world_from_object[i], poses.scale[i]);
       } else {
         ghost.world_from_object = placed(g.poses[k], object.scale);

@@ -174,7 +174,7 @@ std::optional<double> object_animation_time(const Scene& scene, std::size_t i, d
   return model::animation_time(model->animations.at(object.animation->index), t_s, object.animation->speed, object.animation->loop);
 }
 
-std::vector<Eigen::Affine3d> object_part_transforms(const Scene& scene, std::size_t i, const FramePoses& poses) {
+std::vector<Eigen::Affine3d> object_part_transforms(const Scene& scene, std::size_t i, const ScenePoses& poses) {
   const ObjectSpec& object = scene.objects[i];
   const model::Model* model = model_of(scene, object);
   if (!model) throw PreconditionError("object_part_transforms", fmt::format("object {} has no model", i));
@@ -187,7 +187,7 @@ std::vector<Eigen::Affine3d> object_part_transforms(const Scene& scene, std::siz
   return model::part_transforms(*model, model::model_from_nodes(*model, &model->animations.at(object.animation->index), *a_s));
 }
 
-math::Pose model_camera_pose(const Scene& scene, const FramePoses& poses) {
+math::Pose model_camera_pose(const Scene& scene, const ScenePoses& poses) {
   const CameraFromModel& from = *scene.camera.from_model;
   const ObjectSpec& object = scene.objects.at(from.object);
   const model::Model* model = model_of(scene, object);

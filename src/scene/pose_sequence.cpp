@@ -11,9 +11,9 @@ std::string frame_file_name(int frame, int frame_count) {
   return fmt::format("frame_{:0{}}.png", frame, digits);
 }
 
-std::vector<FramePoses> frame_poses(const Scene& scene, const anim::Timeline& timeline,
+std::vector<ScenePoses> frame_poses(const Scene& scene, const anim::Timeline& timeline,
                                     const anim::FrameRange& range) {
-  std::vector<FramePoses> poses;
+  std::vector<ScenePoses> poses;
   poses.reserve(static_cast<std::size_t>(std::max(range.end - range.begin, 0)));
   for (int frame = range.begin; frame < range.end; ++frame) {
     poses.push_back(poses_at(scene, anim::frame_time(timeline, frame)));
@@ -22,7 +22,7 @@ std::vector<FramePoses> frame_poses(const Scene& scene, const anim::Timeline& ti
 }
 
 poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
-                           const anim::FrameRange& range, const std::vector<FramePoses>& poses,
+                           const anim::FrameRange& range, const std::vector<ScenePoses>& poses,
                            int width, int height) {
   if (static_cast<long long>(poses.size()) != static_cast<long long>(range.end) - range.begin) {
     throw PreconditionError("pose_sequence", fmt::format("{} frame poses for the frames {}:{}",
@@ -36,10 +36,10 @@ poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& time
   sequence.projection = scene.camera.projection;
   sequence.ortho_height_m = scene.camera.ortho_height_m;
   for (int frame = range.begin; frame < range.end; ++frame) {
-    const FramePoses& at = poses[static_cast<std::size_t>(frame - range.begin)];
-    poses::FramePose out;
+    const ScenePoses& at = poses[static_cast<std::size_t>(frame - range.begin)];
+    poses::FrameRecord out;
     out.frame = frame;
-    out.time_s = at.t_s;
+    out.t_s = at.t_s;
     out.file = frame_file_name(frame, timeline.frame_count);
     out.world_from_camera = at.world_from_camera;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

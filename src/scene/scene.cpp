@@ -243,7 +243,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
     object.source = *primitive;
   }
   object.name = map.has("name") ? map.get("name").as_string("name") : fmt::format("object_{}", index);
-  object.world_from_object = parse_placement(map);
+  object.parent_from_object = parse_placement(map);
   if (auto v = map.find("scale")) {
     if (v->is_sequence()) {
       object.scale = v->as_vec3("scale");
@@ -263,7 +263,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
   }
   if (auto v = map.find("ghost")) object.ghost = detail::parse_ghost(*v);
   pending.object_targets.emplace_back();
-  object.motion = detail::parse_motion(map, object.world_from_object, render.duration_s,
+  object.motion = detail::parse_motion(map, object.parent_from_object, render.duration_s,
                                        pending.object_targets.back(), poses::TrajectoryRole::object);
   pending.parents.emplace_back();
   if (auto v = map.find("parent")) pending.parents.back() = detail::TargetName{v->as_string("parent"), *v};
@@ -491,14 +491,14 @@ Eigen::Quaterniond look_at_target(const Motion::Target& target, const Eigen::Vec
 
 }  // namespace
 
-FramePoses poses_at(const Scene& scene, double t_s) {
-  FramePoses poses;
+ScenePoses poses_at(const Scene& scene, double t_s) {
+  ScenePoses poses;
   poses.t_s = t_s;
   const std::size_t n = scene.objects.size();
   std::vector<math::Pose> local(n);
   for (std::size_t i = 0; i < n; ++i) {
     const ObjectSpec& object = scene.objects[i];
-    local[i] = local_pose(object.motion, object.world_from_object, t_s);
+    local[i] = local_pose(object.motion, object.parent_from_object, t_s);
     poses.scale.push_back(object.motion.scale ? object.motion.scale->at(t_s) : object.scale);
     poses.animation_t_s.push_back(detail::object_animation_time(scene, i, t_s));
   }
@@ -605,7 +605,7 @@ std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera
   return lights;
 }
 
-render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, int width, int height) {
+render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, int width, int height) {
   render::DrawList list;
   list.camera.world_from_camera = poses.world_from_camera.isometry();
   list.camera.intrinsics = camera_intrinsics(scene, width, height);

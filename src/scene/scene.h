@@ -132,7 +132,7 @@ struct ObjectSpec {
   std::string name;
   /// model file (resolved), primitive, or a diagram shape (diagram/shapes.h)
   std::variant<std::filesystem::path, Primitive, diagram::DiagramSource> source;
-  math::Pose world_from_object;  ///< rest pose (relative to the parent's frame when parented)
+  math::Pose parent_from_object;  ///< rest pose in the parent's frame (the world's when `parent` is unset)
   Eigen::Vector3d scale{1.0, 1.0, 1.0};  ///< rest scale (not inherited by children)
   Motion motion;
   std::optional<std::size_t> parent;  ///< `parent: NAME`, index into Scene::objects
@@ -168,7 +168,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file);
 /// export share. Static scenes ignore t_s.
 /// Throws InputError (at the target's location) when a look-at target coincides with the
 /// position looking at it, or the view becomes parallel to `up`, at t_s.
-struct FramePoses {
+struct ScenePoses {
   double t_s = 0.0;
   math::Pose world_from_camera;
   std::vector<math::Pose> world_from_object;  ///< one per Scene::objects entry
@@ -177,7 +177,7 @@ struct FramePoses {
   /// of an object with `animation`, else nullopt.
   std::vector<std::optional<double>> animation_t_s;
 };
-FramePoses poses_at(const Scene& scene, double t_s);
+ScenePoses poses_at(const Scene& scene, double t_s);
 
 /// Whether anything in the scene moves (a keyframe track or a moving look-at target).
 bool is_animated(const Scene& scene);
@@ -197,7 +197,7 @@ std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera
 
 /// Everything to draw for an image of width x height, from the poses of one time as poses_at
 /// computed them (a frame's poses are computed once, then drawn and recorded).
-render::DrawList build_draw_list(const Scene& scene, const FramePoses& poses, int width, int height);
+render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, int width, int height);
 
 
 }  // namespace quatcam::scene

@@ -41,9 +41,9 @@ poses::PoseSequence three_frames() {
   s.fps = 4.0;
   s.intrinsics = camera::Intrinsics{100, 100, 31.5, 23.5};
   for (int i = 0; i < 3; ++i) {
-    poses::FramePose f;
+    poses::FrameRecord f;
     f.frame = i;
-    f.time_s = i / 4.0;
+    f.t_s = i / 4.0;
     f.file = fmt::format("frame_{:04}.png", i);
     f.world_from_camera.rotation = math::from_axis_angle(Eigen::Vector3d(0, 1, 0), 0.3 * i);
     f.world_from_camera.translation = Eigen::Vector3d(1.0 * i, 2.0, 3.0);
@@ -64,7 +64,7 @@ TEST(PoseCompare, JsonAndTumReadBackTheWrittenPath) {
     for (const poses::CameraPath* path : {&json, &tum}) {
       const poses::CameraSample& sample = path->samples[i];
       EXPECT_EQ(sample.frame, static_cast<int>(i));
-      EXPECT_EQ(sample.time_s, s.frames[i].time_s);
+      EXPECT_EQ(sample.time_s, s.frames[i].t_s);
       EXPECT_TRUE(sample.world_from_camera.translation == s.frames[i].world_from_camera.translation);
       expect_same_rotation(sample.world_from_camera.rotation, s.frames[i].world_from_camera.rotation,
                            kRoundTrip);
@@ -149,7 +149,7 @@ TEST(PoseCompare, CountAndTimeMismatchFail) {
   EXPECT_EQ(to_string(c), "poses: 2 frames in actual, 3 in expected, max position error 0 m, max "
                           "angle 0 deg: failed");
   poses::PoseSequence later = s;
-  later.frames[2].time_s = 0.6;
+  later.frames[2].t_s = 0.6;
   const PoseComparison t = compare_camera_paths(poses::parse_camera_path(poses::to_tum(later), "a"),
                                                 poses::parse_camera_path(poses::to_tum(s), "b"), {});
   EXPECT_TRUE(t.frames[2].time_mismatch);

@@ -322,11 +322,11 @@ TEST(Diagrams, GimbalRingsFollowTheAngles) {
   const scene::Scene a = parse("diagrams: [{gimbal: {angles_deg: [30, 40, 20]}}]");
   const scene::Scene b = parse("diagrams: [{gimbal: {angles_deg: [30, 90, 20]}}]");
   const GimbalFigure g = gimbal_figure(seq("ZYX"), Eigen::Vector3d(30, 90, 20) * kDeg);
-  expect_same_rotation(object_named(b, "gimbal0.ring2").world_from_object.rotation,
+  expect_same_rotation(object_named(b, "gimbal0.ring2").parent_from_object.rotation,
                        g.rings[2].world_from_ring * math::from_axis_angle(Eigen::Vector3d::UnitX(), std::numbers::pi / 2),
                        1e-9);
-  EXPECT_GT(math::angular_distance(object_named(a, "gimbal0.ring2").world_from_object.rotation,
-                                   object_named(b, "gimbal0.ring2").world_from_object.rotation),
+  EXPECT_GT(math::angular_distance(object_named(a, "gimbal0.ring2").parent_from_object.rotation,
+                                   object_named(b, "gimbal0.ring2").parent_from_object.rotation),
             0.1);
   // Only the locked one says so.
   const auto said = [](const scene::Scene& s) {

@@ -285,7 +285,7 @@ TEST(DiagramScene, GhostDrawsCountPosesWithLinearOpacity) {
   ASSERT_EQ(list.items.size(), 5u);
   for (std::size_t k = 0; k < 5; ++k) {
     const double t_k = 0.5 * static_cast<double>(k);
-    const scene::FramePoses poses = scene::poses_at(scene, t_k);
+    const scene::ScenePoses poses = scene::poses_at(scene, t_k);
     const Eigen::Affine3d expected = poses.world_from_object[0].isometry() * Eigen::Scaling(poses.scale[0]);
     EXPECT_TRUE(list.items[k].world_from_object.matrix().isApprox(expected.matrix(), kExact)) << "ghost " << k;
     // 0.2 + 0.8 k / 4, times the material's 0.5.
@@ -369,7 +369,7 @@ objects:
   ASSERT_EQ(tube.points.size(), 9u);
   EXPECT_EQ(tube.radius, 0.02);
   for (int k = 0; k < 9; ++k) {
-    const scene::FramePoses poses = scene::poses_at(scene, 0.25 * k);
+    const scene::ScenePoses poses = scene::poses_at(scene, 0.25 * k);
     // Scale 2 applies to the body point: (2, 0, 0) in the cube's rotated frame.
     const Vector3d expected = poses.world_from_object[0] * Vector3d(2, 0, 0);
     scene::test::expect_near_vector(tube.points[static_cast<std::size_t>(k)], expected, kExact);

@@ -356,7 +356,7 @@ TEST(SceneAnimation, PlaysAModelAnimationByNameOrIndex) {
   // The timeline counts the animation: 2 s at speed 2 is 1 s of scene time.
   EXPECT_EQ(scene::timeline(by_index).frame_count, anim::make_timeline(scene::kDefaultFps, 1.0).frame_count);
   EXPECT_TRUE(scene::is_animated(by_index));
-  const scene::FramePoses poses = scene::poses_at(by_index, 1.25);
+  const scene::ScenePoses poses = scene::poses_at(by_index, 1.25);
   ASSERT_TRUE(poses.animation_t_s[0]);
   EXPECT_DOUBLE_EQ(*poses.animation_t_s[0], 0.5);  // 2.5 s wrapped into [0, 2)
 }
@@ -395,7 +395,7 @@ TEST(SceneModelCamera, PoseFollowsTheObjectAndItsAnimation) {
   EXPECT_NEAR(scene.camera.far_m, 50.0, kFloatTolerance);
   const Model& model = *scene.models.begin()->second;
   for (double t : {0.0, 0.7, 2.0}) {
-    const scene::FramePoses poses = scene::poses_at(scene, t);
+    const scene::ScenePoses poses = scene::poses_at(scene, t);
     const Eigen::Affine3d expected = poses.world_from_object[0].isometry() *
                                      camera_transform(model, 0, model_from_nodes(model, &model.animations[0], t));
     scene::test::expect_near_vector(poses.world_from_camera.translation, expected.translation(), 1e-12);

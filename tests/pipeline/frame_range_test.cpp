@@ -62,11 +62,11 @@ TEST(PosePass, FramePosesAreThePosesAtEachFramesTime) {
   const scene::Scene scene = scene::parse_scene(kMovingScene, "scene.yaml");
   const anim::Timeline timeline = scene::timeline(scene);
   const anim::FrameRange range = selected_frames(std::string("2:6"), timeline.frame_count);
-  const std::vector<scene::FramePoses> poses = scene::frame_poses(scene, timeline, range);
+  const std::vector<scene::ScenePoses> poses = scene::frame_poses(scene, timeline, range);
   ASSERT_EQ(poses.size(), 4u);
   for (int frame = range.begin; frame < range.end; ++frame) {
-    const scene::FramePoses& at = poses[static_cast<std::size_t>(frame - range.begin)];
-    const scene::FramePoses expected = scene::poses_at(scene, anim::frame_time(timeline, frame));
+    const scene::ScenePoses& at = poses[static_cast<std::size_t>(frame - range.begin)];
+    const scene::ScenePoses expected = scene::poses_at(scene, anim::frame_time(timeline, frame));
     // The one function of time, bit for bit.
     EXPECT_EQ(at.t_s, expected.t_s);
     EXPECT_EQ(at.world_from_camera.translation, expected.world_from_camera.translation);
@@ -91,7 +91,7 @@ TEST(PosePass, RecordFromThePosesEqualsTheRecordComputedAlone) {
 TEST(PosePass, PosesOfAnotherLengthAreAPreconditionError) {
   const scene::Scene scene = scene::parse_scene(kMovingScene, "scene.yaml");
   const anim::Timeline timeline = scene::timeline(scene);
-  const std::vector<scene::FramePoses> two = scene::frame_poses(scene, timeline, {0, 2});
+  const std::vector<scene::ScenePoses> two = scene::frame_poses(scene, timeline, {0, 2});
   try {
     (void)scene::pose_sequence(scene, timeline, {0, 3}, two, 64, 48);
     ADD_FAILURE() << "expected PreconditionError";

@@ -56,10 +56,10 @@ constexpr double kTol = 1e-14;
 
 camera::Intrinsics hand_intrinsics() { return {100.0, 100.0, 320.0, 240.0}; }
 
-FramePose turned_frame() {
-  FramePose frame;
+FrameRecord turned_frame() {
+  FrameRecord frame;
   frame.frame = 0;
-  frame.time_s = 0.0;
+  frame.t_s = 0.0;
   frame.file = "frame_0000.png";
   frame.world_from_camera = math::Pose{math::from_wxyz(kS, 0.0, kS, 0.0), {1.0, 2.0, 3.0}};
   return frame;
@@ -76,10 +76,10 @@ PoseSequence hand_sequence() {
 }
 
 // Identity camera at the origin, for multi-frame checks.
-FramePose identity_frame(int index, double time_s, std::string file) {
-  FramePose frame;
+FrameRecord identity_frame(int index, double time_s, std::string file) {
+  FrameRecord frame;
   frame.frame = index;
-  frame.time_s = time_s;
+  frame.t_s = time_s;
   frame.file = std::move(file);
   return frame;
 }
@@ -274,7 +274,7 @@ TEST(PoseJson, DoublesRoundTripExactly) {
   sequence.intrinsics.cy = kAwkward[1];
   sequence.frames.clear();
   for (std::size_t i = 0; i < kAwkward.size(); ++i) {
-    FramePose frame = identity_frame(static_cast<int>(i), kAwkward[i], "f.png");
+    FrameRecord frame = identity_frame(static_cast<int>(i), kAwkward[i], "f.png");
     frame.world_from_camera.translation = {kAwkward[i], -kAwkward[i], 0.5};
     sequence.frames.push_back(frame);
   }
@@ -378,7 +378,7 @@ TEST(PoseTum, NumbersRoundTripWithAtMost17SignificantDigits) {
   PoseSequence sequence = hand_sequence();
   sequence.frames.clear();
   for (std::size_t i = 0; i < kAwkward.size(); ++i) {
-    FramePose frame = identity_frame(static_cast<int>(i), kAwkward[i], "f.png");
+    FrameRecord frame = identity_frame(static_cast<int>(i), kAwkward[i], "f.png");
     frame.world_from_camera.translation = {kAwkward[i], -kAwkward[i], 0.5};
     sequence.frames.push_back(frame);
   }
@@ -608,8 +608,8 @@ TEST(PoseFormats, SequencePreconditions) {
   }
   {
     PoseSequence sequence = hand_sequence();
-    sequence.frames[0].time_s = std::nan("");
-    expect_precondition([&] { (void)to_tum(sequence); }, "frames[0].time_s");
+    sequence.frames[0].t_s = std::nan("");
+    expect_precondition([&] { (void)to_tum(sequence); }, "frames[0].t_s");
   }
   {
     PoseSequence sequence = hand_sequence();

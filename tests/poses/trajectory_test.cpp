@@ -335,9 +335,9 @@ PoseSequence sequence() {
   s.fps = 10.0;
   s.intrinsics = {50.0, 50.0, 31.5, 23.5};
   for (int i = 0; i < 5; ++i) {
-    FramePose f;
+    FrameRecord f;
     f.frame = i;
-    f.time_s = i / 10.0;
+    f.t_s = i / 10.0;
     f.file = fmt::format("frame_{:04}.png", i);
     f.world_from_camera.rotation = about(Eigen::Vector3d(1, 2, 3), 37.0 * i + 11.0);
     f.world_from_camera.translation = Eigen::Vector3d(0.1 * i, -1.0 / 3.0, 2.0 + i);
@@ -349,7 +349,7 @@ PoseSequence sequence() {
 void expect_same_poses(const Trajectory& t, const PoseSequence& s, double tolerance) {
   ASSERT_EQ(t.samples.size(), s.frames.size());
   for (std::size_t i = 0; i < s.frames.size(); ++i) {
-    EXPECT_EQ(t.samples[i].t_s, s.frames[i].time_s);
+    EXPECT_EQ(t.samples[i].t_s, s.frames[i].t_s);
     scene::test::expect_near_vector(t.samples[i].pose.translation, s.frames[i].world_from_camera.translation, tolerance);
     expect_same_rotation(t.samples[i].pose.rotation, s.frames[i].world_from_camera.rotation, tolerance);
   }
@@ -381,7 +381,7 @@ TEST(Trajectory, KittiWriterWritesRowsOfCameraToWorldOfTheOpenCvFrame) {
   // The README's camera: at (1, 2, 3), turned 90° about +Y (looks along world −X).
   PoseSequence s = sequence();
   s.frames.resize(1);
-  s.frames[0].time_s = 0.25;
+  s.frames[0].t_s = 0.25;
   s.frames[0].world_from_camera = {about(Eigen::Vector3d::UnitY(), 90.0), Eigen::Vector3d(1, 2, 3)};
   const KittiPoses kitti = to_kitti(s);
   EXPECT_EQ(kitti.times_txt, "0.25\n");
@@ -415,11 +415,11 @@ TEST(Trajectory, SceneInterpolatesLinearPositionSlerpRotationAndHoldsTheEnds) {
       "  - primitive: cube\n"
       "    trajectory: {file: tum_groundtruth.txt, format: tum, time_offset: -10, time_scale: 1}\n");
   // Samples at 0 s and 2 s on the scene's clock.
-  const scene::FramePoses mid = scene::poses_at(scene, 1.0);
+  const scene::ScenePoses mid = scene::poses_at(scene, 1.0);
   scene::test::expect_near_vector(mid.world_from_camera.translation, Eigen::Vector3d(2, 2, 4), kExact);
   expect_same_rotation(mid.world_from_camera.rotation, about(Eigen::Vector3d::UnitY(), 45.0) * kGlFromCv, kExact);
   expect_same_rotation(mid.world_from_object[0].rotation, about(Eigen::Vector3d::UnitY(), 45.0), kExact);
-  const scene::FramePoses quarter = scene::poses_at(scene, 0.5);
+  const scene::ScenePoses quarter = scene::poses_at(scene, 0.5);
   scene::test::expect_near_vector(quarter.world_from_camera.translation, Eigen::Vector3d(1.5, 2, 3.5), kExact);
   expect_same_rotation(quarter.world_from_camera.rotation, about(Eigen::Vector3d::UnitY(), 22.5) * kGlFromCv, kExact);
   // Before the first sample and after the last: the end poses are held.
@@ -473,7 +473,7 @@ TEST(Trajectory, SceneReadsEachFormat) {
       "  - primitive: sphere\n"
       "    trajectory: {file: euroc_groundtruth.csv, format: csv, direction: camera_to_world,\n"
       "                 time_offset: -1403636580.838555648}\n");
-  const scene::FramePoses p = scene::poses_at(scene, 0.0);
+  const scene::ScenePoses p = scene::poses_at(scene, 0.0);
   scene::test::expect_near_vector(p.world_from_camera.translation, Eigen::Vector3d(0, 0, -5), 0.0);
   scene::test::expect_near_vector(p.world_from_object[0].translation, Eigen::Vector3d(0, 1.5, 4), 0.0);
   scene::test::expect_near_vector(scene::poses_at(scene, 0.05).world_from_object[1].translation, Eigen::Vector3d(0, 0, 1), kExact);

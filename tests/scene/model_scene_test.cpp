@@ -57,7 +57,7 @@ Eigen::Vector3d project(const math::Pose& world_from_camera, const camera::Intri
 /// Expects every corner of `box` inside the width x height image and between near and far, and
 /// returns how far out the outermost corner lies: max over corners of |u - cx| / (distance from
 /// cx to the image edge on that side) and the same for v. At most 1 means in view.
-double expect_box_in_view(const Scene& scene, const FramePoses& poses, const Eigen::AlignedBox3d& box,
+double expect_box_in_view(const Scene& scene, const ScenePoses& poses, const Eigen::AlignedBox3d& box,
                           int width, int height) {
   const camera::Intrinsics k = camera_intrinsics(scene, width, height);
   double reach = 0.0;
@@ -179,7 +179,7 @@ TEST(ModelScene, TurntableOrbitsTheCentreOnceInNFrames) {
   for (int i = 0; i <= 12; ++i) {
     SCOPED_TRACE("frame " + std::to_string(i));
     const double t_s = i / tl.fps;  // frame_time, and t = 12 / fps for the frame after the last
-    const FramePoses poses = poses_at(scene, t_s);
+    const ScenePoses poses = poses_at(scene, t_s);
     // The start pose turned by 30 i degrees about the vertical axis through the centre
     // (counter-clockwise seen from above).
     const Eigen::Quaterniond turn = math::from_axis_angle(Eigen::Vector3d::UnitY(), i * std::numbers::pi / 6.0);
@@ -229,7 +229,7 @@ TEST(ModelScene, TurntableWithAnAnimationKeepsTheMovingModelInView) {
   ASSERT_EQ(tl.frame_count, 16);
   for (int i = 0; i < tl.frame_count; ++i) {
     SCOPED_TRACE("frame " + std::to_string(i));
-    const FramePoses poses = poses_at(scene, anim::frame_time(tl, i));
+    const ScenePoses poses = poses_at(scene, anim::frame_time(tl, i));
     ASSERT_TRUE(poses.animation_t_s[0].has_value());
     // The triangle's corners where the animation has moved them at this frame.
     const std::vector<Eigen::Affine3d> parts = model::part_transforms(model, model::model_from_nodes(model, &spin, *poses.animation_t_s[0]));

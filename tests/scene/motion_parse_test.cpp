@@ -283,7 +283,7 @@ objects:
       - {t: 0, orientation: {axis: [0, 1, 0], angle_deg: 0}}
       - {t: 1, orientation: {axis: [0, 1, 0], angle_deg: 90}, ease: in}
 )");
-  const FramePoses half = poses_at(scene, 0.5);
+  const ScenePoses half = poses_at(scene, 0.5);
   EXPECT_NEAR(half.world_from_object[0].translation.x(), 2 * 0.25, kExact);
   EXPECT_NEAR(half.world_from_object[1].translation.x(), 2 * 0.75, kExact);
   const double u = 0.25, in_out = 3 * u * u - 2 * u * u * u;
@@ -314,11 +314,11 @@ objects:
       - {t: 0, position: [0, 0, 0], orientation: {axis: [0, 1, 0], angle_deg: 0}, scale: 1}
       - {t: 1, position: [2, 0, 0], orientation: {axis: [0, 1, 0], angle_deg: 90}, scale: 2}
 )");
-  const FramePoses before = poses_at(scene, 0.9);
+  const ScenePoses before = poses_at(scene, 0.9);
   EXPECT_EQ(before.world_from_object[0].translation, Eigen::Vector3d(0, 0, 0));
   expect_same_rotation(before.world_from_object[0].rotation, about_y(0), kExact);
   EXPECT_EQ(before.scale[0], Eigen::Vector3d(1, 1, 1));
-  const FramePoses at_key = poses_at(scene, 1.0);
+  const ScenePoses at_key = poses_at(scene, 1.0);
   EXPECT_EQ(at_key.world_from_object[0].translation, Eigen::Vector3d(2, 0, 0));
   expect_same_rotation(at_key.world_from_object[0].rotation, about_y(90), kExact);
   EXPECT_EQ(at_key.scale[0], Eigen::Vector3d(2, 2, 2));
@@ -394,7 +394,7 @@ objects:
 )");
   EXPECT_TRUE(is_animated(scene));
   for (const double t : {0.0, 0.5, 1.0, 1.7, 2.0}) {
-    const FramePoses p = poses_at(scene, t);
+    const ScenePoses p = poses_at(scene, t);
     const Eigen::Vector3d ball = Eigen::Vector3d(1, 0, -1) * (t / 2);
     const Eigen::Vector3d cam = Eigen::Vector3d(0, 1, 5) + Eigen::Vector3d(5, 0, -5) * (t / 2);
     expect_near_vector(p.world_from_object[0].translation, ball, kExact);
@@ -419,7 +419,7 @@ objects:
       - {t: 1, position: [5, 1, 0]}
 )");
   for (const double t : {0.0, 0.3, 1.0}) {
-    const FramePoses p = poses_at(scene, t);
+    const ScenePoses p = poses_at(scene, t);
     const Eigen::Vector3d runner = Eigen::Vector3d(0, 0, -5) + Eigen::Vector3d(5, 1, 5) * t;
     expect_looks_at(p.world_from_object[0].rotation, Eigen::Vector3d::Zero(), runner, kExact);
   }
@@ -526,7 +526,7 @@ objects:
 )");
   for (const double t : {0.0, 0.5, 1.0}) {
     SCOPED_TRACE(testing::Message() << "t = " << t);
-    const FramePoses p = poses_at(scene, t);
+    const ScenePoses p = poses_at(scene, t);
     const math::Pose base{about_y(90 * t), Eigen::Vector3d(2 * t, 0, 0)};
     const math::Pose arm = compose(base, math::Pose{about(Eigen::Vector3d::UnitZ(), 30), Eigen::Vector3d(1, 0, 0)});
     const math::Pose hand = compose(arm, math::Pose{Eigen::Quaterniond::Identity(), Eigen::Vector3d(0, 1 + 2 * t, 0)});
@@ -552,7 +552,7 @@ objects:
     parent: turret
     position: [0, 0, -2]
 )");
-  const FramePoses p = poses_at(scene, 0.0);
+  const ScenePoses p = poses_at(scene, 0.0);
   expect_looks_at(p.world_from_object[0].rotation, Eigen::Vector3d::Zero(), Eigen::Vector3d(5, 0, 0), kExact);
   expect_near_vector(p.world_from_object[1].translation, Eigen::Vector3d(2, 0, 0), kExact);
   expect_same_rotation(p.world_from_object[1].rotation, p.world_from_object[0].rotation, kExact);
@@ -687,13 +687,13 @@ objects:
   EXPECT_EQ(seq.fps, 12.0);
   EXPECT_EQ(seq.width, 320);
   for (std::size_t k = 0; k < seq.frames.size(); ++k) {
-    const poses::FramePose& f = seq.frames[k];
+    const poses::FrameRecord& f = seq.frames[k];
     const int i = 3 + static_cast<int>(k);
     EXPECT_EQ(f.frame, i);
-    EXPECT_EQ(f.time_s, anim::frame_time(tl, i));
+    EXPECT_EQ(f.t_s, anim::frame_time(tl, i));
     EXPECT_EQ(f.file, frame_file_name(i, 18));
     // The one function of time: bit for bit what poses_at gives.
-    const FramePoses p = poses_at(scene, f.time_s);
+    const ScenePoses p = poses_at(scene, f.t_s);
     EXPECT_EQ(f.world_from_camera.translation, p.world_from_camera.translation);
     EXPECT_EQ(f.world_from_camera.rotation.coeffs(), p.world_from_camera.rotation.coeffs());
     ASSERT_EQ(f.objects.size(), 2u);

@@ -53,7 +53,7 @@ int column_of(std::string_view orientation, std::string_view needle) {
 Eigen::Quaterniond parsed_rotation(const std::string& orientation) {
   const Scene scene = parse(cube_with(orientation));
   EXPECT_EQ(scene.objects.size(), 1u);
-  return scene.objects.at(0).world_from_object.rotation;
+  return scene.objects.at(0).parent_from_object.rotation;
 }
 
 /// Full precision, so that text round-trips to the same double.
@@ -170,7 +170,7 @@ TEST(OrientationParse, LookAtUsesTheObjectsPosition) {
       "  - primitive: cube\n"
       "    position: [-2, -1, 1.5]\n"
       "    orientation: {look_at: [0, 0, 0]}\n");
-  expect_same_rotation(scene.objects.at(0).world_from_object.rotation, kReference, kNotationTolerance);
+  expect_same_rotation(scene.objects.at(0).parent_from_object.rotation, kReference, kNotationTolerance);
 }
 
 TEST(OrientationParse, NearlyUnitQuaternionIsNormalisedSilently) {

@@ -178,8 +178,8 @@ TEST(SceneParse, ObjectKeysAreRead) {
   EXPECT_EQ(box.name, "box");
   ASSERT_TRUE(std::holds_alternative<Primitive>(box.source));
   EXPECT_EQ(std::get<Primitive>(box.source), Primitive::cube);
-  EXPECT_EQ(box.world_from_object.translation, Eigen::Vector3d(1, -2, 0.5));
-  expect_same_rotation(box.world_from_object.rotation,
+  EXPECT_EQ(box.parent_from_object.translation, Eigen::Vector3d(1, -2, 0.5));
+  expect_same_rotation(box.parent_from_object.rotation,
                        math::from_axis_angle(Eigen::Vector3d::UnitX(), std::numbers::pi / 6), kExact);
   EXPECT_EQ(box.scale, Eigen::Vector3d(2, 2, 2));  // a number scales all three axes
   EXPECT_EQ(box.loc.line, 2);
@@ -190,8 +190,8 @@ TEST(SceneParse, ObjectKeysAreRead) {
   EXPECT_EQ(scene.objects[1].name, "object_1");
   EXPECT_EQ(std::get<Primitive>(scene.objects[1].source), Primitive::sphere);
   EXPECT_EQ(scene.objects[1].scale, Eigen::Vector3d(1, 2, 3));
-  EXPECT_EQ(scene.objects[1].world_from_object.translation, Eigen::Vector3d::Zero());
-  expect_same_rotation(scene.objects[1].world_from_object.rotation, Eigen::Quaterniond::Identity(), 0.0);
+  EXPECT_EQ(scene.objects[1].parent_from_object.translation, Eigen::Vector3d::Zero());
+  expect_same_rotation(scene.objects[1].parent_from_object.rotation, Eigen::Quaterniond::Identity(), 0.0);
   EXPECT_EQ(std::get<Primitive>(scene.objects[2].source), Primitive::cylinder);
   EXPECT_EQ(std::get<Primitive>(scene.objects[3].source), Primitive::cone);
   EXPECT_EQ(std::get<Primitive>(scene.objects[4].source), Primitive::plane);
@@ -266,8 +266,8 @@ void expect_same_scene(const Scene& a, const Scene& b) {
     SCOPED_TRACE(i);
     EXPECT_EQ(a.objects[i].name, b.objects[i].name);
     EXPECT_EQ(a.objects[i].source, b.objects[i].source);
-    EXPECT_EQ(a.objects[i].world_from_object.translation, b.objects[i].world_from_object.translation);
-    EXPECT_EQ(a.objects[i].world_from_object.rotation.coeffs(), b.objects[i].world_from_object.rotation.coeffs());
+    EXPECT_EQ(a.objects[i].parent_from_object.translation, b.objects[i].parent_from_object.translation);
+    EXPECT_EQ(a.objects[i].parent_from_object.rotation.coeffs(), b.objects[i].parent_from_object.rotation.coeffs());
     EXPECT_EQ(a.objects[i].scale, b.objects[i].scale);
     EXPECT_EQ(a.objects[i].material.base_color, b.objects[i].material.base_color);
     EXPECT_EQ(a.objects[i].material.roughness, b.objects[i].material.roughness);
@@ -699,8 +699,8 @@ TEST(DrawList, SceneLightsReplaceTheDefaultRig) {
 
 TEST(DrawList, StaticSceneIgnoresTime) {
   const Scene scene = parse("objects: [{primitive: cube, position: [1, 0, 0]}]\n");
-  const FramePoses at0 = poses_at(scene, 0.0);
-  const FramePoses at3 = poses_at(scene, 3.0);
+  const ScenePoses at0 = poses_at(scene, 0.0);
+  const ScenePoses at3 = poses_at(scene, 3.0);
   ASSERT_EQ(at0.world_from_object.size(), 1u);
   EXPECT_EQ(at0.world_from_object[0].translation, at3.world_from_object[0].translation);
   EXPECT_EQ(at0.world_from_camera.translation, Eigen::Vector3d(0, 0, 5));

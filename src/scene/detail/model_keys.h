@@ -55,13 +55,13 @@ std::optional<double> object_animation_time(const Scene& scene, std::size_t i, d
 
 /// model_from_mesh of every part of object `i`'s model at the animation time in `poses`
 /// (ModelPart::model_from_mesh when it has no animation).
-std::vector<Eigen::Affine3d> object_part_transforms(const Scene& scene, std::size_t i, const FramePoses& poses);
+std::vector<Eigen::Affine3d> object_part_transforms(const Scene& scene, std::size_t i, const ScenePoses& poses);
 
 /// world_from_camera of a from_model camera: the object's world transform (pose and scale)
 /// times model_from_camera at the object's animation time, with the scale removed (the
 /// rotation of the polar decomposition). Throws InputError at from_model's location when that
 /// transform mirrors or collapses the camera.
-math::Pose model_camera_pose(const Scene& scene, const FramePoses& poses);
+math::Pose model_camera_pose(const Scene& scene, const ScenePoses& poses);
 
 /// The longest model animation played, in scene seconds (duration / speed), or nullopt.
 std::optional<double> last_animation_s(const Scene& scene);
