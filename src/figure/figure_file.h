@@ -1,7 +1,7 @@
 #pragma once
 // Figure files (README "Figures"): several views, each a scene (inline or a file) with a
 // caption, laid out in a grid under a title; and the convention card of a camera. The views
-// are rendered and composed by `quatcam figure` (cli/figure_command.cpp, figure/layout.h).
+// are rendered and composed by `quatcam figure` (pipeline/figure_job.h, figure/layout.h).
 //
 //   figure: {title: '...', columns: 2, gap: 24, caption_size: 20, title_size: 28,
 //            background: '#ffffff'}

@@ -241,7 +241,7 @@ void collect_cameras(const aiScene& ai, const std::map<std::string, std::size_t>
     camera.node_from_camera.linear() = node_from_camera_rotation;
     camera.node_from_camera.translation() = position;
     // assimp documents mHorizontalFOV as HALF the horizontal angle, but assimp 5.2.5's glTF 2,
-    // Collada and FBX importers store the FULL angle (tests/scene/model_test.cpp checks glTF's
+    // Collada and FBX importers store the FULL angle (tests/model/model_test.cpp checks glTF's
     // and Collada's); taken as the full angle. fov_y = 2 atan(tan(hfov / 2) / aspect); without an
     // aspect (0) the horizontal angle is taken as the vertical one.
     camera.aspect = c.mAspect;
@@ -324,7 +324,7 @@ std::vector<ModelInfo::CameraInfo> camera_infos(const aiScene& ai) {
     ModelInfo::CameraInfo camera;
     camera.name = c.mName.C_Str();
     // assimp documents mHorizontalFOV as HALF the horizontal angle, but assimp 5.2.5's glTF 2
-    // and Collada importers store the FULL angle (tests/scene/model_test.cpp checks both files'
+    // and Collada importers store the FULL angle (tests/model/model_test.cpp checks both files'
     // own yfov). Taken as the full angle here; glTF's fields are read from the file afterwards.
     camera.horizontal_fov_deg = c.mHorizontalFOV * 180.0 / M_PI;
     camera.aspect = c.mAspect;
