@@ -376,7 +376,7 @@ TEST(SceneAnimation, DrawsThePartsAtTheirAnimatedNodes) {
 TEST(SceneAnimation, ErrorsNameTheAnimationsThatExist) {
   const std::string unknown = gltf_scene("    animation: spinn\n");
   scene::test::expect_scene_error_at(unknown, "spinn", "has no animation 'spinn' (animations: 0 'spin', 1 'nudge')");
-  scene::test::expect_scene_error_at(gltf_scene("    animation: 7\n"), "7", "has no animation 7 (animations: 0 'spin', 1 'nudge')");
+  scene::test::expect_scene_error_at(gltf_scene("    animation: 7\n"), "7\n", "has no animation 7 (animations: 0 'spin', 1 'nudge')");
   scene::test::expect_scene_error_at(gltf_scene("    animation: {name: spin, index: 0}\n"), "{name", "both name and index");
   scene::test::expect_scene_error_at(gltf_scene("    animation: {name: spin, speed: 0}\n"), "0}", "speed must be positive");
   scene::test::expect_scene_error_at("objects:\n  - primitive: cube\n    animation: spin\n", "spin", "has no model");
