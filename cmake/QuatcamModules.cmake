@@ -52,8 +52,8 @@ set(QUATCAM_THIRD_PARTY_scene "Eigen/;yaml-cpp/;fmt/")
 set(QUATCAM_USES_compare "base;math;image;text;poses")
 set(QUATCAM_THIRD_PARTY_compare "Eigen/;nlohmann/;fmt/;quatcam_version.h;${_posix}")
 
-set(QUATCAM_USES_figure "base;math;camera;anim;image;text;document;diagram;poses;scene;render/draw_list.h;scene/detail/diagram_elements.h")
-set(QUATCAM_THIRD_PARTY_figure "Eigen/;yaml-cpp/;fmt/")
+set(QUATCAM_USES_figure "base;math;camera;anim;image;text;document;diagram;poses;scene;render/draw_list.h")
+set(QUATCAM_THIRD_PARTY_figure "Eigen/;fmt/")
 
 set(QUATCAM_USES_pipeline "base;math;camera;anim;image;text;document;render;diagram;model;poses;scene;compare;figure")
 set(QUATCAM_THIRD_PARTY_pipeline "Eigen/;fmt/;nlohmann/;quatcam_version.h;${_posix}")

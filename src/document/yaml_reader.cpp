@@ -199,4 +199,54 @@ Value Map::require(std::string_view key) const {
   self_.fail(fmt::format("{} needs '{}'", what_, key));
 }
 
+namespace {
+
+bool has_merge(const YAML::Node& node) {
+  if (node.IsSequence()) {
+    for (const auto& item : node) if (has_merge(item)) return true;
+  } else if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if ((kv.first.IsScalar() && kv.first.Scalar() == "<<") || has_merge(kv.second)) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+YAML::Node with_merges(const YAML::Node& node) {
+  // Untouched where there is nothing to merge, so values keep their file:line:column.
+  if (!has_merge(node)) return node;
+  if (node.IsSequence()) {
+    YAML::Node out(YAML::NodeType::Sequence);
+    for (const auto& item : node) out.push_back(with_merges(item));
+    return out;
+  }
+  if (!node.IsMap()) return node;
+  const YAML::Node merge = node["<<"];
+  YAML::Node out(YAML::NodeType::Map);
+  for (const auto& kv : node) {
+    if (kv.first.IsScalar() && kv.first.Scalar() == "<<") continue;
+    out[kv.first] = with_merges(kv.second);
+  }
+  if (!merge) return out;
+  std::vector<YAML::Node> sources;
+  if (merge.IsSequence()) for (const auto& m : merge) sources.push_back(m);
+  else sources.push_back(merge);
+  for (const YAML::Node& source : sources) {
+    if (!source.IsMap()) continue;  // the scene parser reports `<<` itself then
+    for (const auto& kv : source) {
+      const std::string key = kv.first.as<std::string>();
+      if (!out[key]) out[key] = YAML::Clone(kv.second);
+    }
+  }
+  if (merge && !out["<<"]) {
+    // a non-mapping merge value stays, so the scene reports the bad key where it is
+    bool all_maps = true;
+    for (const YAML::Node& source : sources) all_maps = all_maps && source.IsMap();
+    if (!all_maps) out["<<"] = merge;
+  }
+  return out;
+}
+
 }  // namespace quatcam::document

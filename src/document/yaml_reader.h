@@ -97,4 +97,11 @@ std::size_t edit_distance(std::string_view a, std::string_view b);
 /// " (did you mean 'x'?)" for a close match, else " (expected one of: a, b, c)".
 std::string suggestion(std::string_view key, std::initializer_list<std::string_view> known);
 
+/// YAML's merge key, which yaml-cpp does not apply: `<<: *anchor` (or a list of anchors)
+/// in a mapping adds the anchored mapping's keys that the mapping does not give itself, so
+/// the views of one figure share a camera and lights. Returns `node` with
+/// merges applied, recursively; `node` itself when it has none (so its values keep their
+/// file:line:column). A non-mapping merge value stays, for the reader to report where it is.
+YAML::Node with_merges(const YAML::Node& node);
+
 }  // namespace quatcam::document

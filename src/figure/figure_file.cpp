@@ -1,7 +1,6 @@
 #include "figure/figure_file.h"
 
 #include <fmt/format.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cerrno>
 #include <cmath>
@@ -19,7 +18,6 @@
 #include "math/rotation.h"
 #include "poses/camera_path.h"
 #include "poses/trajectory.h"
-#include "scene/detail/diagram_elements.h"
 
 namespace quatcam::figure {
 namespace {
@@ -41,56 +39,6 @@ double size_in(const Value& v, const char* what, double lo, double hi) {
   const double x = v.as_double(what);
   if (!(x >= lo && x <= hi)) v.fail(fmt::format("{} {} is outside {}…{}", what, x, lo, hi));
   return x;
-}
-
-/// YAML's merge key, which yaml-cpp does not apply: `<<: *anchor` (or a list of anchors)
-/// in a mapping adds the anchored mapping's keys that the mapping does not give itself, so
-/// the views of one figure share a camera and lights. Applied to the mapping given (a view's
-/// inline scene) and, recursively, to the mappings inside it.
-bool has_merge(const YAML::Node& node) {
-  if (node.IsSequence()) {
-    for (const auto& item : node) if (has_merge(item)) return true;
-  } else if (node.IsMap()) {
-    for (const auto& kv : node) {
-      if ((kv.first.IsScalar() && kv.first.Scalar() == "<<") || has_merge(kv.second)) return true;
-    }
-  }
-  return false;
-}
-
-YAML::Node with_merges(const YAML::Node& node) {
-  // Untouched where there is nothing to merge, so values keep their file:line:column.
-  if (!has_merge(node)) return node;
-  if (node.IsSequence()) {
-    YAML::Node out(YAML::NodeType::Sequence);
-    for (const auto& item : node) out.push_back(with_merges(item));
-    return out;
-  }
-  if (!node.IsMap()) return node;
-  const YAML::Node merge = node["<<"];
-  YAML::Node out(YAML::NodeType::Map);
-  for (const auto& kv : node) {
-    if (kv.first.IsScalar() && kv.first.Scalar() == "<<") continue;
-    out[kv.first] = with_merges(kv.second);
-  }
-  if (!merge) return out;
-  std::vector<YAML::Node> sources;
-  if (merge.IsSequence()) for (const auto& m : merge) sources.push_back(m);
-  else sources.push_back(merge);
-  for (const YAML::Node& source : sources) {
-    if (!source.IsMap()) continue;  // the scene parser reports `<<` itself then
-    for (const auto& kv : source) {
-      const std::string key = kv.first.as<std::string>();
-      if (!out[key]) out[key] = YAML::Clone(kv.second);
-    }
-  }
-  if (merge && !out["<<"]) {
-    // a non-mapping merge value stays, so the scene reports the bad key where it is
-    bool all_maps = true;
-    for (const YAML::Node& source : sources) all_maps = all_maps && source.IsMap();
-    if (!all_maps) out["<<"] = merge;
-  }
-  return out;
 }
 
 }  // namespace
@@ -137,7 +85,7 @@ Figure parse_figure(const std::string& text, const std::filesystem::path& file) 
       view.scene = scene::load_scene(dir / path);
     } else if (scene_value.is_map()) {
       // Inline: read in place, so its errors name this file's lines.
-      view.scene = scene::detail::parse_scene_node(with_merges(scene_value.node()), file);
+      view.scene = scene::parse_scene_value(scene_value, file);
     } else {
       scene_value.fail(fmt::format("scene is {}; expected a scene file's path or an inline scene (a mapping)",
                                    scene_value.describe()));
@@ -255,39 +203,16 @@ Figure convention_card_figure(const CardCamera& camera) {
       axes_beside ? Eigen::Vector3d(c - 1.1 * kDepth * gl_x + 0.25 * kDepth * gl_y + 0.3 * kDepth * gl_z)
                   : Eigen::Vector3d::Zero();
   const CardView viewer = card_view(camera, kDepth, axes_at, kCardFovYDeg, 1024.0 / 768.0);
-  const auto vec = [](const Eigen::Vector3d& v) {
-    YAML::Node n(YAML::NodeType::Sequence);
-    for (int i = 0; i < 3; ++i) n.push_back(v[i]);
-    return n;
-  };
-  YAML::Node root;
-  root["render"]["width"] = 1024;
-  root["render"]["height"] = 768;
-  root["render"]["background"] = "#ffffff";
-  root["camera"]["fov_y_deg"] = kCardFovYDeg;
-  root["camera"]["near"] = 0.05;
-  root["camera"]["position"] = vec(viewer.eye);
-  root["camera"]["orientation"]["look_at"] = vec(viewer.target);
-  root["camera"]["orientation"]["up"] = vec(gl_y);
-  YAML::Node card;
-  card["position"] = vec(c);
-  YAML::Node wxyz(YAML::NodeType::Sequence);
-  wxyz.push_back(q.w());
-  wxyz.push_back(q.x());
-  wxyz.push_back(q.y());
-  wxyz.push_back(q.z());
-  card["orientation"]["wxyz"] = wxyz;
-  card["intrinsics"]["fx"] = camera.intrinsics.fx;
-  card["intrinsics"]["fy"] = camera.intrinsics.fy;
-  card["intrinsics"]["cx"] = camera.intrinsics.cx;
-  card["intrinsics"]["cy"] = camera.intrinsics.cy;
-  card["width"] = camera.width;
-  card["height"] = camera.height;
-  card["depth"] = kDepth;
-  if (axes_beside) card["world_axes_at"] = vec(axes_at);
-  YAML::Node element;
-  element["camera_card"] = card;
-  root["diagrams"].push_back(element);
+  scene::CardSceneSpec spec;
+  spec.file = "card";
+  spec.fov_y_deg = kCardFovYDeg;
+  spec.viewer = math::Pose{math::look_at(viewer.eye, viewer.target, gl_y), viewer.eye};
+  spec.card.world_from_camera = camera.world_from_camera;
+  spec.card.intrinsics = camera.intrinsics;
+  spec.card.width = camera.width;
+  spec.card.height = camera.height;
+  spec.card.depth_m = kDepth;
+  if (axes_beside) spec.card.world_axes_at = axes_at;
   Figure figure;
   figure.file = "card";
   figure.columns = 1;
@@ -299,7 +224,7 @@ Figure convention_card_figure(const CardCamera& camera) {
   }
   figure.title = fmt::format("Camera conventions of {}", source);
   FigureView view;
-  view.scene = scene::detail::parse_scene_node(root, "card");
+  view.scene = scene::card_scene(spec);
   view.caption = std::string("OpenGL (glTF, quatcam): x right, y up, looks along −z.   OpenCV (COLMAP): x right, "
                              "y down, looks along +z.   Pixels (u, v): u right, v down, (0, 0) the top-left pixel.") +
                  (camera.intrinsics_known ? "" : "   The pose file holds no intrinsics: 45° vertical field of view at 640×480 assumed.");

@@ -839,8 +839,7 @@ void add_corner_labels(Output& out, const diagram::CameraCard& card) {
   }
 }
 
-void expand_camera_card(const document::Value& value, Output& out) {
-  const CameraCardInput in = read_camera_card(value);
+void add_camera_card(Output& out, const CameraCardInput& in) {
   const diagram::CameraCard& card = in.card;
   add_card_frame(out, in);
   add_card_axes(out, in);
@@ -860,6 +859,8 @@ void expand_camera_card(const document::Value& value, Output& out) {
     if (in.world_axes_at) world.parent_from_object.translation = *in.world_axes_at;
   }
 }
+
+void expand_camera_card(const document::Value& value, Output& out) { add_camera_card(out, read_camera_card(value)); }
 
 /// The scene camera's pose when `camera:` gives a position and an orientation (no target,
 /// orbit or keyframes); nullopt otherwise, or when they do not parse (the scene parser reports
@@ -978,6 +979,26 @@ ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name)
   }
   root.remove("diagrams");
   return expanded;
+}
+
+ExpandedDiagrams expand_camera_card(const CameraCardElement& element, const std::optional<math::Pose>& view,
+                                    const std::string& file_name) {
+  Output out;
+  out.view = view;
+  out.loc = SourceLoc{file_name, 0, 0};
+  out.prefix = "camera_card0";
+  CameraCardInput in;
+  // Normalised as a written orientation is (so a card renders the same either way).
+  in.pose = math::Pose{math::normalized_within(element.world_from_camera.rotation, 1e-6, out.loc),
+                       element.world_from_camera.translation};
+  in.k = element.intrinsics;
+  in.width = element.width;
+  in.height = element.height;
+  in.depth = element.depth_m;
+  in.world_axes_at = element.world_axes_at;
+  in.card = diagram::camera_card(in.pose, in.k, in.width, in.height, in.depth);
+  add_camera_card(out, in);
+  return ExpandedDiagrams{std::move(out.objects), std::move(out.labels)};
 }
 
 void build_diagram_mesh(ObjectSpec& object) {

@@ -388,11 +388,51 @@ void resolve_names(Scene& scene, const PendingNames& pending) {
   }
 }
 
+/// Appends generated diagram objects after the scene's own (as if listed last; they name
+/// nothing), then resolves every name and model key and finishes the diagrams (traces, ghosts).
+void add_generated_objects(Scene& scene, std::vector<ObjectSpec> generated, std::set<std::string>& names,
+                           PendingNames& pending) {
+  for (ObjectSpec& object : generated) {
+    detail::build_diagram_mesh(object);
+    if (!names.insert(object.name).second) {
+      throw InputError(object.loc, fmt::format("duplicate object name '{}'; names must be unique", object.name));
+    }
+    pending.object_targets.emplace_back();
+    pending.parents.emplace_back();
+    pending.animations.emplace_back();
+    scene.objects.push_back(std::move(object));
+  }
+  resolve_names(scene, pending);
+  detail::resolve_model_keys(scene, pending.animations, pending.model_camera);
+  detail::finish_diagrams(scene);
+}
+
 }  // namespace
 
 Scene parse_scene(const std::string& text, const std::filesystem::path& file) {
   return detail::parse_scene_node(document::load_document(text, file.string(), "malformed YAML/JSON"),
                                   file);
+}
+
+Scene parse_scene_value(const document::Value& value, const std::filesystem::path& file) {
+  return detail::parse_scene_node(document::with_merges(value.node()), file);
+}
+
+Scene card_scene(const CardSceneSpec& spec) {
+  Scene scene;
+  scene.file = spec.file;
+  scene.render.width = spec.width;
+  scene.render.height = spec.height;
+  scene.render.background = image::srgb_to_linear(Eigen::Vector3f(1.0f, 1.0f, 1.0f));
+  scene.camera.fov_y_deg = spec.fov_y_deg;
+  scene.camera.near_m = spec.near_m;
+  scene.camera.world_from_camera = spec.viewer;
+  detail::ExpandedDiagrams card = detail::expand_camera_card(spec.card, spec.viewer, spec.file.string());
+  std::set<std::string> names;
+  PendingNames pending;
+  add_generated_objects(scene, std::move(card.objects), names, pending);
+  scene.labels = std::move(card.labels);
+  return scene;
 }
 
 Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& file) {
@@ -429,20 +469,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
       scene.objects.push_back(std::move(object));
     }
   }
-  // The diagrams' objects follow the user's, as if listed last; they name nothing.
-  for (ObjectSpec& object : diagrams.objects) {
-    detail::build_diagram_mesh(object);
-    if (!names.insert(object.name).second) {
-      throw InputError(object.loc, fmt::format("duplicate object name '{}'; names must be unique", object.name));
-    }
-    pending.object_targets.emplace_back();
-    pending.parents.emplace_back();
-    pending.animations.emplace_back();
-    scene.objects.push_back(std::move(object));
-  }
-  resolve_names(scene, pending);
-  detail::resolve_model_keys(scene, pending.animations, pending.model_camera);
-  detail::finish_diagrams(scene);
+  add_generated_objects(scene, std::move(diagrams.objects), names, pending);
   if (auto v = map.find("labels")) scene.labels = detail::parse_world_labels(*v);
   scene.labels.insert(scene.labels.end(), diagrams.labels.begin(), diagrams.labels.end());
   if (auto v = map.find("lights")) {

@@ -20,6 +20,10 @@
 #include "model/model.h"
 #include "render/draw_list.h"
 
+namespace quatcam::document {
+class Value;
+}  // namespace quatcam::document
+
 namespace quatcam::scene {
 
 /// Default values of a scene file, documented in the README's reference.
@@ -163,6 +167,40 @@ Scene load_scene(const std::filesystem::path& file);
 
 /// Parses a scene from text, as if read from `file` (models resolve relative to it).
 Scene parse_scene(const std::string& text, const std::filesystem::path& file);
+
+/// Parses an inline scene: the mapping `value` inside another document (a figure file's view)
+/// read as a scene file named `file`, after YAML merge keys (`<<: *anchor`) are applied
+/// (document::with_merges). Errors keep the enclosing document's line:column. Throws as
+/// parse_scene.
+Scene parse_scene_value(const document::Value& value, const std::filesystem::path& file);
+
+/// The values of one `camera_card` diagram element (README "Figure diagrams"), typed: the
+/// camera the card shows, its intrinsics for an image width x height, the frustum's depth and
+/// where the world axes stand (absent: at the origin).
+struct CameraCardElement {
+  math::Pose world_from_camera;   ///< OpenGL camera frame; a unit rotation
+  camera::Intrinsics intrinsics;  ///< in pixels of width x height
+  int width = 640;
+  int height = 480;
+  double depth_m = 1.0;  ///< > 0
+  std::optional<Eigen::Vector3d> world_axes_at;
+};
+
+/// A scene that shows one camera card, built in code (no document is written or parsed): an
+/// image width x height on a white background, seen by a perspective camera (fov_y_deg, near_m)
+/// at `viewer`, holding the objects and labels that a scene file's
+/// `diagrams: [{camera_card: …}]` with the same values gives. `file` names the scene.
+/// Throws InputError (naming `file`) when the values make a degenerate shape.
+struct CardSceneSpec {
+  std::filesystem::path file;
+  int width = 1024;
+  int height = 768;
+  double fov_y_deg = 40.0;
+  double near_m = 0.05;
+  math::Pose viewer;  ///< world_from_camera of the viewing camera, OpenGL frame
+  CameraCardElement card;
+};
+Scene card_scene(const CardSceneSpec& spec);
 
 /// The poses of everything at time t_s: the one function of time that rendering and pose
 /// export share. Static scenes ignore t_s.

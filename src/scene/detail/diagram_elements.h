@@ -33,6 +33,12 @@ struct ExpandedDiagrams {
 /// axis, a zero axis and so on.
 ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name);
 
+/// The objects and world labels of one camera_card element given by value (card_scene), named
+/// camera_card0.…, as expand_diagrams makes them from the written element; labels are placed
+/// for the camera `view` when given. Generated things name `file_name` without a line.
+ExpandedDiagrams expand_camera_card(const CameraCardElement& element, const std::optional<math::Pose>& view,
+                                    const std::string& file_name);
+
 /// Builds the mesh of an object from expand_diagrams, as it joins the scene (so errors come in
 /// the order of the objects). First refuses, with the scene parser's messages, a shape that the
 /// element's values make degenerate (an arrow shorter than its head, an arc of no angle, two
