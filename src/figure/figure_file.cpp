@@ -66,7 +66,7 @@ Figure parse_figure(const std::string& text, const std::filesystem::path& file) 
     if (auto v = fm.find("title_size")) figure.title_size_px = size_in(*v, "title_size", 4.0, 400.0);
     if (auto v = fm.find("background")) {
       // parse_color gives linear RGB; the layout works in sRGB bytes.
-      figure.background_srgb = image::linear_to_srgb(document::parse_color(*v, "background"));
+      figure.background = image::linear_to_srgb8(document::parse_color(*v, "background"));
     }
   }
   const Value views = map.require("views");

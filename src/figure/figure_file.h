@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "image/color.h"
 #include "math/pose.h"
 #include "render/draw_list.h"
 #include "scene/scene.h"
@@ -44,7 +45,7 @@ struct Figure {
   int gap_px = kDefaultFigureGapPx;
   double caption_size_px = kDefaultCaptionSizePx;
   double title_size_px = kDefaultTitleSizePx;
-  Eigen::Vector3f background_srgb{1.0f, 1.0f, 1.0f};  ///< sRGB 0…1 (white for print)
+  image::Rgb background{255, 255, 255};  ///< 8-bit sRGB (white for print)
   std::vector<FigureView> views;  ///< at least one
 };
 

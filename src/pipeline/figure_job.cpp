@@ -20,14 +20,6 @@
 namespace quatcam::pipeline {
 namespace {
 
-image::Rgb to_rgb8(const Eigen::Vector3f& srgb) {
-  image::Rgb rgb{};
-  for (int c = 0; c < 3; ++c) {
-    rgb[static_cast<std::size_t>(c)] = static_cast<std::uint8_t>(std::lround(std::clamp(srgb[c], 0.0f, 1.0f) * 255.0f));
-  }
-  return rgb;
-}
-
 /// The grid style of `figure`, its pixel sizes times `scale`.
 figure::FigureStyle figure_style(const figure::Figure& figure, double scale) {
   figure::FigureStyle style;
@@ -36,7 +28,7 @@ figure::FigureStyle figure_style(const figure::Figure& figure, double scale) {
   style.caption_size_px = figure.caption_size_px * scale;
   style.title_size_px = figure.title_size_px * scale;
   style.title = figure.title;
-  style.background = to_rgb8(figure.background_srgb);
+  style.background = figure.background;
   return style;
 }
 

@@ -18,11 +18,14 @@
 #include "base/error.h"
 #include "math/math_test_support.h"
 #include "math/quaternion.h"
+#include "support/expect_error.h"
 
 namespace quatcam::anim {
 namespace {
 
+using math::test::expect_near_vector;
 using math::test::expect_same_rotation;
+using quatcam::test::expect_precondition_error;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
@@ -39,41 +42,6 @@ double deg(double degrees) { return degrees * kPi / 180.0; }
 /// The turn by angle_rad about +z, written out: wxyz(cos(θ/2), 0, 0, sin(θ/2)).
 Eigen::Quaterniond about_z(double angle_rad) {
   return math::from_wxyz(std::cos(angle_rad / 2), 0.0, 0.0, std::sin(angle_rad / 2));
-}
-
-void expect_near_vector(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected,
-                        double tolerance,
-                        std::source_location where = std::source_location::current()) {
-  const double error = (actual - expected).norm();
-  if (!(error <= tolerance)) {
-    ADD_FAILURE_AT(where.file_name(), static_cast<int>(where.line()))
-        << "(" << actual.transpose() << ") != (" << expected.transpose() << "): |a-b| = " << error
-        << " > " << tolerance;
-  }
-}
-
-template <typename F>
-void expect_precondition_error(F&& f, const std::vector<std::string>& details,
-                               std::source_location where = std::source_location::current()) {
-  const auto fail = [&](const std::string& message) {
-    ADD_FAILURE_AT(where.file_name(), static_cast<int>(where.line())) << message;
-  };
-  try {
-    f();
-  } catch (const PreconditionError& e) {
-    const std::string what = e.what();
-    if (what.find("precondition of sample failed") == std::string::npos) {
-      fail(what + " does not name sample");
-    }
-    for (const std::string& detail : details) {
-      if (what.find(detail) == std::string::npos) fail(what + " lacks '" + detail + "'");
-    }
-    return;
-  } catch (const std::exception& e) {
-    fail(std::string("expected quatcam::PreconditionError, got: ") + e.what());
-    return;
-  }
-  fail("expected quatcam::PreconditionError, nothing was thrown");
 }
 
 /// Three keys at uneven times 0, 1 and 3 s.
@@ -225,26 +193,27 @@ TEST(KeyChannel, OneKeyHoldsEverywhere) {
 
 TEST(KeyChannel, BrokenChannelsAreNamed) {
   KeyChannel<Eigen::Vector3d> empty;
-  expect_precondition_error([&] { sample(empty, 0.0); },
-                            {"0 times and 0 values; expected as many, at least one"});
+  expect_precondition_error([&] { sample(empty, 0.0); }, "sample",
+                            "0 times and 0 values; expected as many, at least one");
   auto uneven = vector_channel(KeyInterpolation::linear);
   uneven.values.pop_back();
-  expect_precondition_error([&] { sample(uneven, 0.5); }, {"3 times and 2 values"});
+  expect_precondition_error([&] { sample(uneven, 0.5); }, "sample", "3 times and 2 values");
   auto no_tangents = turn_channel(KeyInterpolation::cubic_spline, {0.0, deg(90), deg(180)});
-  expect_precondition_error([&] { sample(no_tangents, 0.5); },
-                            {"a cubic_spline channel needs an in and an out tangent per key"});
+  expect_precondition_error([&] { sample(no_tangents, 0.5); }, "sample",
+                            "a cubic_spline channel needs an in and an out tangent per key");
   // A NaN time is in order with nothing: the segment [1, 2] it starts cannot be sampled.
   auto nan_time = vector_channel(KeyInterpolation::linear);
   nan_time.times_s[1] = kNan;
-  expect_precondition_error([&] { sample(nan_time, 0.5); }, {"key times out of order at key 1"});
+  expect_precondition_error([&] { sample(nan_time, 0.5); }, "sample",
+                            "key times out of order at key 1");
   // q and -q with zero tangents: the Hermite sum 0.5 q + 0.5 (-q) is exactly zero at s = 1/2.
   auto opposite = turn_channel(KeyInterpolation::cubic_spline, {0.0, 0.0, 0.0});
   opposite.values[1] = math::from_wxyz(-1.0, 0.0, 0.0, 0.0);
   const Eigen::Quaterniond zero(Eigen::Vector4d::Zero());
   opposite.in_tangents.assign(3, zero);
   opposite.out_tangents.assign(3, zero);
-  expect_precondition_error([&] { sample(opposite, 0.5); },
-                            {"cubic rotation of zero or non-finite length at t = 0.5 s"});
+  expect_precondition_error([&] { sample(opposite, 0.5); }, "sample",
+                            "cubic rotation of zero or non-finite length at t = 0.5 s");
 }
 
 }  // namespace

@@ -29,6 +29,7 @@
 namespace quatcam::anim {
 namespace {
 
+using math::test::expect_near_vector;
 using math::test::expect_same_rotation;
 using math::test::WorstCase;
 
@@ -59,17 +60,6 @@ Eigen::Quaterniond about_y(double angle_rad) {
 }
 Eigen::Quaterniond about_x(double angle_rad) {
   return math::from_wxyz(std::cos(angle_rad / 2), std::sin(angle_rad / 2), 0.0, 0.0);
-}
-
-void expect_near_vector(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected,
-                        double tolerance,
-                        std::source_location where = std::source_location::current()) {
-  const double error = (actual - expected).norm();
-  if (!(error <= tolerance)) {
-    ADD_FAILURE_AT(where.file_name(), static_cast<int>(where.line()))
-        << "(" << actual.transpose() << ") != (" << expected.transpose() << "): |a-b| = " << error
-        << " > " << tolerance;
-  }
 }
 
 template <typename F>

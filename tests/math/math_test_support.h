@@ -209,4 +209,16 @@ class WorstCase {
   bool failed_ = false;
 };
 
+/// |actual - expected| <= tolerance, reported at the caller with both vectors and the distance.
+inline void expect_near_vector(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected,
+                        double tolerance,
+                        std::source_location where = std::source_location::current()) {
+  const double error = (actual - expected).norm();
+  if (!(error <= tolerance)) {
+    ADD_FAILURE_AT(where.file_name(), static_cast<int>(where.line()))
+        << "(" << actual.transpose() << ") != (" << expected.transpose() << "): |a-b| = " << error
+        << " > " << tolerance;
+  }
+}
+
 }  // namespace quatcam::math::test
