@@ -29,7 +29,7 @@ void add_figure_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
       "Render a figure file (views of scenes in a grid, with captions and a title) into one PNG, "
       "or with --card the convention card of a scene's or pose file's camera. Prints the "
       "written file's path on stdout.");
-  cmd->add_option("figure", options->figure_file, "Figure file (YAML), see README 'Figures'");
+  cmd->add_option("figure", options->figure_file, "Figure file (YAML), see docs/figures.md");
   cmd->add_option("--card", options->card_file,
                   "Scene (.yaml) or pose file (quatcam poses.json, TUM, COLMAP images.txt) whose camera the "
                   "convention card shows");

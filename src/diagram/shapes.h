@@ -10,7 +10,7 @@
 // for the small bars of frustums and the balls of points). The plane is the
 // one open shape: a double-sided quad (two faces with opposite normals), closed in that sense.
 //
-// Scene syntax (README "Diagram primitives"): an object gives exactly one of `model`,
+// Scene syntax (docs/scene-files.md "Diagram primitives"): an object gives exactly one of `model`,
 // `primitive` or one shape key below; placement, motion, parent and material work as for any
 // object (material.opacity < 1 makes it translucent).
 //   arrow:   {from: [x,y,z], to: [x,y,z]} | {origin: [..], vector: [..]}, shaft_radius,

@@ -1,5 +1,5 @@
 #pragma once
-// Figure files (README "Figures"): several views, each a scene (inline or a file) with a
+// Figure files (docs/figures.md): several views, each a scene (inline or a file) with a
 // caption, laid out in a grid under a title; and the convention card of a camera. The views
 // are rendered and composed by `quatcam figure` (pipeline/figure_job.h, figure/layout.h).
 //

@@ -26,7 +26,7 @@ class Value;
 
 namespace quatcam::scene {
 
-/// Default values of a scene file, documented in the README's reference.
+/// Default values of a scene file, documented in docs/scene-files.md.
 inline constexpr int kDefaultWidth = 640;
 inline constexpr int kDefaultHeight = 480;
 inline constexpr int kDefaultSamples = 4;
@@ -174,7 +174,7 @@ Scene parse_scene(const std::string& text, const std::filesystem::path& file);
 /// parse_scene.
 Scene parse_scene_value(const document::Value& value, const std::filesystem::path& file);
 
-/// The values of one `camera_card` diagram element (README "Figure diagrams"), typed: the
+/// The values of one `camera_card` diagram element (docs/scene-files.md "Figure diagrams"), typed: the
 /// camera the card shows, its intrinsics for an image width x height, the frustum's depth and
 /// where the world axes stand (absent: at the origin).
 struct CameraCardElement {

@@ -313,7 +313,7 @@ case_keyframes_out_of_order() {
   expect_error 2 "scene.yaml:6:11: " "out of order" out
 }
 
-# The worked example of the README's "Poses out" section.
+# The worked example of the "Poses out" section (docs/formats.md).
 case_readme_pose_example() {
   printf 'render: {width: 640, height: 480}\ncamera:\n  intrinsics: {fx: 500, fy: 500, cx: 319.5, cy: 239.5}\n  position: [1, 2, 3]\n  orientation: {axis: [0, 1, 0], angle_deg: 90}\n' >ex.yaml
   run poses ex.yaml --format tum
@@ -326,7 +326,7 @@ case_readme_pose_example() {
   grep -q '\[-1.0, 0.0, 2.220446049250313e-16, 3.0\]' nerf/transforms.json || fail "nerf matrix: $(cat nerf/transforms.json)"
 }
 
-# The examples of the README's "The quaternion calculator" section, word for word.
+# The examples of the docs/quat.md, word for word.
 case_readme_quat_examples() {
   run quat mul "{axis: [0,0,1], angle_deg: 90}" "{axis: [1,0,0], angle_deg: 90}"
   [ "$(head -n 1 out.txt)" = "0.5000000000000001 + 0.5i + 0.4999999999999999j + 0.5k" ] || fail "mul: $(cat out.txt)"

@@ -1,5 +1,5 @@
 #pragma once
-// The figure-level `diagrams:` of a scene file (README "Figure diagrams"): a few plain
+// The figure-level `diagrams:` of a scene file (docs/scene-files.md "Figure diagrams"): a few plain
 // parameters per entry (an axis, an angle, two orientations, an Euler sequence) expanded, when
 // the scene is read, into ordinary diagram objects and labels (diagram/shapes.h), built directly
 // (no YAML is written), whose geometry is computed by diagram/figure_geometry.h with the math module. Change θ and the whole figure follows.
