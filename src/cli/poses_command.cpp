@@ -4,26 +4,21 @@
 
 #include <optional>
 
-#include "anim/timeline.h"
 #include "base/atomic_file.h"
 #include "base/error.h"
 #include "cli/commands.h"
-#include "pipeline/frame_range.h"
+#include "cli/input_options.h"
+#include "pipeline/scene_input.h"
 #include "poses/pose_formats.h"
-#include "scene/pose_sequence.h"
-#include "scene/scene.h"
 
 namespace quatcam::cli {
 namespace {
 
-struct PosesOptions {
-  std::string scene_file;
+struct PosesOptions : pipeline::InputOptions {
   std::string format = "json";
   std::optional<std::string> output;
   std::optional<std::string> times;  // kitti: the times file
   std::optional<std::string> frames;
-  std::optional<int> width;
-  std::optional<int> height;
 };
 
 void emit(const std::optional<std::string>& output, const std::string& text) {
@@ -39,13 +34,7 @@ int run_poses(const PosesOptions& options) {
   if (options.times && options.format != "kitti") {
     throw InputError(fmt::format("--times writes KITTI's times file; it goes with --format kitti, not {}", options.format));
   }
-  const scene::Scene scene = scene::load_scene(options.scene_file);
-  const int width = options.width.value_or(scene.render.width);
-  const int height = options.height.value_or(scene.render.height);
-  if (width < 1 || height < 1) throw InputError(fmt::format("image size {}x{} must be at least 1x1", width, height));
-  const anim::Timeline timeline = scene::timeline(scene);
-  const anim::FrameRange range = pipeline::selected_frames(options.frames, timeline.frame_count);
-  const poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, width, height);
+  const poses::PoseSequence poses = pipeline::pose_sequence_of(options, options.frames);
 
   if (options.format == "json") {
     emit(options.output, poses::to_quatcam_json(poses));
@@ -84,7 +73,9 @@ void add_poses_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_co
       "poses",
       "Compute every frame's poses without rendering. json, tum and kitti go to stdout (or -o FILE); "
       "nerf (transforms.json) and colmap (cameras.txt, images.txt, points3D.txt) into -o DIR.");
-  cmd->add_option("scene", options->scene_file, "Scene file (YAML or JSON)")->required();
+  cmd->add_option("scene", options->input,
+                  "Scene file (.yaml, .yml, .json), or a model file posed as `render MODEL` poses it")
+      ->required();
   cmd->add_option("--format", options->format,
                   "json: quatcam's (camera-to-world, OpenGL camera axes, wxyz); tum: TUM RGB-D "
                   "(camera-to-world of the OpenCV optical frame, qx qy qz qw); kitti: KITTI odometry "
@@ -96,8 +87,9 @@ void add_poses_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_co
   cmd->add_option("-o,--output", options->output, "Output file (json, tum, kitti) or folder (nerf, colmap)");
   cmd->add_option("--times", options->times, "kitti: also write KITTI's times file (one time in seconds per frame) here");
   cmd->add_option("--frames", options->frames, "Frames A:B (end exclusive; A:, :B and A work too)");
-  cmd->add_option("--width", options->width, "Image width for the intrinsics (default render.width)");
-  cmd->add_option("--height", options->height, "Image height for the intrinsics (default render.height)");
+  // The size and model options of `render`, so that `poses` describes exactly its frames.
+  add_size_options(*cmd, *options);
+  add_model_options(*cmd, *options);
   cmd->callback([options, &exit_code] { exit_code = run_poses(*options); });
 }
 

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/input_options.h"
 #include "pipeline/render_job.h"
 
 namespace quatcam::cli {
@@ -38,15 +39,13 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
       ->required();
   cmd->add_option("-o,--output", options->output_dir, "Folder for the frames (created if missing)")
       ->required();
-  cmd->add_option("--width", options->width, "Image width in pixels (overrides render.width)");
-  cmd->add_option("--height", options->height, "Image height in pixels (overrides render.height)");
+  add_size_options(*cmd, *options);
   cmd->add_option("--samples", options->samples,
                   "Multisamples per pixel, 1 = no anti-aliasing (overrides render.samples; at "
                   "most GL_MAX_SAMPLES, 4 on llvmpipe)");
-  cmd->add_option("--scale", options->scale,
-                  "Integer 1…8: the same picture at N times the width and height, labels and "
-                  "other pixel sizes N times larger, PNG resolution 96 N dpi (overrides "
-                  "render.scale and render.dpi)");
+  cmd->add_option("--background", options->background,
+                  "Background '#rrggbb', 'r,g,b' (sRGB, 0…1) or 'transparent' (RGBA frames), "
+                  "overriding render.background");
   cmd->add_option("--frames", options->frames,
                   "Frames A:B to render (end exclusive; A:, :B and a single A work too); frame i "
                   "is at t = i / fps");
@@ -57,15 +56,7 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_flag("--no-frames", options->no_frames,
                 "Write no PNG frames, only the --video (and DIR/poses.json)")
       ->needs(video);
-  cmd->add_option("--fps", options->fps,
-                  "Frames per second, overriding render.fps (a model: its animation or turntable)");
-  cmd->add_option("--turntable", options->turntable,
-                  "Model file only: N frames of one orbit around the auto-framed model");
-  cmd->add_option("--animation", options->animation,
-                  "Model file only: the animation to play, by name (default: the first)");
-  cmd->add_option("--camera", options->camera,
-                  "Model file only: the model's camera to look through, by name (default: the "
-                  "first; none: auto-framed)");
+  add_model_options(*cmd, *options);
   cmd->callback([options, &flags, &exit_code] { exit_code = run_render(*options, flags); });
 }
 

@@ -173,19 +173,9 @@ Eigen::Vector3f parse_color(const Value& value, std::string_view what) {
   Eigen::Vector3f srgb;
   if (value.is_scalar()) {
     const std::string text = value.as_string(what);
-    auto hex = [](char c) -> int {
-      if (c >= '0' && c <= '9') return c - '0';
-      if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-      if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-      return -1;
-    };
-    bool ok = text.size() == 7 && text[0] == '#';
-    for (std::size_t i = 1; ok && i < 7; ++i) ok = hex(text[i]) >= 0;
-    if (!ok) value.fail(fmt::format("expected a colour '#rrggbb' or [r, g, b] for {}, got '{}'", what, text));
-    for (int c = 0; c < 3; ++c) {
-      const auto i = static_cast<std::size_t>(1 + 2 * c);
-      srgb[c] = static_cast<float>(hex(text[i]) * 16 + hex(text[i + 1])) / 255.0f;
-    }
+    const std::optional<Eigen::Vector3f> hex = image::parse_hex_srgb(text);
+    if (!hex) value.fail(fmt::format("expected a colour '#rrggbb' or [r, g, b] for {}, got '{}'", what, text));
+    srgb = *hex;
   } else {
     const std::vector<double> rgb = value.as_doubles(3, what);
     for (int c = 0; c < 3; ++c) {

@@ -34,4 +34,22 @@ Rgb linear_to_srgb8(const Eigen::Vector3f& linear) {
   return {linear_to_srgb8(linear.x()), linear_to_srgb8(linear.y()), linear_to_srgb8(linear.z())};
 }
 
+std::optional<Eigen::Vector3f> parse_hex_srgb(std::string_view text) {
+  auto hex = [](char c) -> int {
+    if (c >= '0' && c <= '9') return c - '0';
+    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
+    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
+    return -1;
+  };
+  bool ok = text.size() == 7 && text[0] == '#';
+  for (std::size_t i = 1; ok && i < 7; ++i) ok = hex(text[i]) >= 0;
+  if (!ok) return std::nullopt;
+  Eigen::Vector3f srgb;
+  for (int c = 0; c < 3; ++c) {
+    const auto i = static_cast<std::size_t>(1 + 2 * c);
+    srgb[c] = static_cast<float>(hex(text[i]) * 16 + hex(text[i + 1])) / 255.0f;
+  }
+  return srgb;
+}
+
 }  // namespace quatcam::image

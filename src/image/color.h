@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 namespace quatcam::image {
 
@@ -28,5 +30,9 @@ Eigen::Vector3f linear_to_srgb(const Eigen::Vector3f& linear);
 std::uint8_t linear_to_srgb8(float linear);
 /// linear_to_srgb8 of each channel, (r, g, b).
 Rgb linear_to_srgb8(const Eigen::Vector3f& linear);
+
+/// The sRGB colour (r, g, b in 0…1) of the text '#rrggbb' (hex digits in either case); nullopt
+/// for any other text.
+std::optional<Eigen::Vector3f> parse_hex_srgb(std::string_view text);
 
 }  // namespace quatcam::image

@@ -13,11 +13,11 @@
 #include "math/quaternion.h"
 #include "pipeline/frame_range.h"
 #include "pipeline/output_size.h"
+#include "pipeline/view_warning.h"
 #include "poses/pose_formats.h"
 #include "quatcam_version.h"
 #include "render/context.h"
 #include "render/renderer.h"
-#include "scene/model_scene.h"
 #include "scene/pose_sequence.h"
 #include "scene/scene.h"
 
@@ -25,39 +25,6 @@ namespace quatcam::pipeline {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-/// Most frames per second --fps takes.
-constexpr double kMaxFps = 1000.0;
-
-/// The scene to render: the scene file, or a model file made into a scene (scene_from_model);
-/// scene::is_scene_file tells them apart by extension. --fps replaces render.fps.
-scene::Scene load_render_input(const RenderJobOptions& options) {
-  if (options.fps && !(std::isfinite(*options.fps) && *options.fps > 0.0 && *options.fps <= kMaxFps)) {
-    throw InputError(fmt::format("--fps {} is outside (0, {}]", *options.fps, kMaxFps));
-  }
-  const std::filesystem::path input = options.input;
-  if (scene::is_scene_file(input)) {
-    const char* model_only = options.turntable ? "--turntable" : options.animation ? "--animation" : options.camera ? "--camera" : nullptr;
-    if (model_only) {
-      throw InputError(fmt::format("{} applies to a model file; '{}' is a scene file (.yaml, .yml, "
-                                   ".json), whose camera and motion are its own",
-                                   model_only, options.input));
-    }
-    scene::Scene scene = scene::load_scene(input);
-    if (options.fps) scene.render.fps = *options.fps;
-    return scene;
-  }
-  scene::ModelSceneOptions model;
-  // The auto-framing needs the aspect; the sizes are checked as effective_size checks them.
-  check_overrides({options.width, options.height, std::nullopt, std::nullopt});
-  if (options.width) model.width = *options.width;
-  if (options.height) model.height = *options.height;
-  if (options.fps) model.fps = *options.fps;
-  model.turntable_frames = options.turntable;
-  model.animation = options.animation;
-  model.camera = options.camera;
-  return scene::scene_from_model(input, model);
-}
 
 std::string format_g17(double v) { return fmt::format("{:.17g}", v); }
 
@@ -131,11 +98,9 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
     written.push_back(file);
     if (on_file_written) on_file_written(file);
   };
-  scene::Scene scene = load_render_input(options);
-  const OutputSize out = effective_size(scene.render, {options.width, options.height, options.samples, options.scale});
-  scene.render.scale = out.scale;
-  scene.render.dpi = out.dpi;
-  const render::RenderSize& size = out.size;
+  PreparedScene prepared = prepare_scene(options);
+  const scene::Scene& scene = prepared.scene;
+  const render::RenderSize& size = prepared.out.size;
   const anim::Timeline timeline = scene::timeline(scene);
   const anim::FrameRange range = selected_frames(options.frames, timeline.frame_count);
   // The one pose pass, before any file exists: a path that runs into its look-at target fails
@@ -158,10 +123,13 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   if (video_plan) open_video(*options.video, *video_plan, options.verbose, video);
   render::Renderer renderer(context);
   const int total = static_cast<int>(poses.frames.size());
+  EmptyViewLog empty_views;
   for (int i = 0; i < total; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const poses::FrameRecord& frame = poses.frames[k];
-    const image::Image pixels = renderer.render(scene::build_draw_list(scene, frame_poses[k], size.width, size.height), size);
+    const render::DrawList list = scene::build_draw_list(scene, frame_poses[k], size.width, size.height);
+    empty_views.check(frame.frame, list, size.width, size.height);
+    const image::Image pixels = renderer.render(list, size);
     if (!options.no_frames) {
       const std::filesystem::path file = out_dir / frame.file;
       image::write_png(file, pixels, frame_text(scene, gl, frame), scene.render.dpi);
@@ -178,6 +146,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   base::write_file_atomic(poses_file, poses::to_quatcam_json(poses));
   wrote(poses_file);
   if (options.progress) fmt::print(stderr, "\n");
+  if (!empty_views.empty()) fmt::print(stderr, "quatcam: warning: {}\n", empty_views.message(options.input, total));
   if (options.verbose) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
     fmt::print(stderr, "quatcam: rendered {} frame(s) of {}x{} ({} samples) in {:.3f} s\n",

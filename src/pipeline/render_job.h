@@ -9,23 +9,17 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/scene_input.h"
+
 namespace quatcam::pipeline {
 
-/// What the command line asks of a render run; absent values come from the scene file.
-struct RenderJobOptions {
-  std::string input;       ///< scene file (.yaml, .yml, .json) or model file (anything assimp reads)
+/// What the command line asks of a render run: what to draw and at what size (InputOptions,
+/// shared with `poses`), and where and how to write it; absent values come from the scene file.
+struct RenderJobOptions : InputOptions {
   std::string output_dir;  ///< folder of the frames and poses.json (created if missing)
-  std::optional<int> width;    ///< --width (model files: also the auto-framing's aspect)
-  std::optional<int> height;   ///< --height
-  std::optional<int> samples;  ///< --samples
-  std::optional<int> scale;    ///< --scale
   std::optional<std::string> frames;     ///< --frames A:B
   std::optional<std::string> video;      ///< --video FILE (.mp4, .webm, .gif)
   bool no_frames = false;                ///< the video (and poses.json) only
-  std::optional<double> fps;             ///< replaces render.fps (0, 1000]
-  std::optional<int> turntable;          ///< model files only: frames of one orbit
-  std::optional<std::string> animation;  ///< model files only: animation by name
-  std::optional<std::string> camera;     ///< model files only: camera by name
   bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
   bool progress = false;  ///< a progress line on stderr after each frame
 };

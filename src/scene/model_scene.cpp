@@ -142,6 +142,41 @@ anim::ScrewTrack turntable_track(const math::Pose& start, const Eigen::Vector3d&
   return anim::ScrewTrack(std::move(keys));
 }
 
+/// The camera of the F3D-style options: at `position` (or the framing's, moved with the
+/// target), looking at `target` (or the box's centre) with `up` (or +Y); near and far from
+/// the box's corners as seen from there.
+void place_camera(CameraSpec& camera, const ModelSceneOptions& options, const Framing& framing,
+                  const Eigen::AlignedBox3d& bounds, const SourceLoc& loc) {
+  const Eigen::Vector3d target = options.camera_target.value_or(framing.centre);
+  const Eigen::Vector3d eye = options.camera_position.value_or(
+      framing.world_from_camera.translation + (target - framing.centre));
+  const Eigen::Vector3d up = options.camera_up.value_or(Eigen::Vector3d::UnitY());
+  if (!math::look_at_defined(eye, target, up)) {
+    throw InputError(loc, fmt::format("--camera-position [{}, {}, {}], --camera-target [{}, {}, {}] "
+                                      "and --up [{}, {}, {}] place no camera: the target must "
+                                      "differ from the position and up must not point along "
+                                      "the view",
+                                      eye.x(), eye.y(), eye.z(), target.x(), target.y(), target.z(),
+                                      up.x(), up.y(), up.z()));
+  }
+  camera.world_from_camera.translation = eye;
+  camera.world_from_camera.rotation = math::look_at(eye, target, up);
+  const Eigen::Vector3d forward = (target - eye).normalized();
+  double nearest = std::numeric_limits<double>::infinity();
+  double farthest = 0.0;
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner = bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
+    const double depth = (corner - eye).dot(forward);
+    if (depth > 0.0) nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, (corner - eye).norm());
+  }
+  // A camera inside the box (or with the box behind it) gets a near plane of a thousandth of
+  // the box's size: close things show, and the depth range stays usable.
+  const double min_near = 1e-3 * framing.radius_m;
+  camera.near_m = std::isfinite(nearest) ? std::max(0.5 * nearest, min_near) : min_near;
+  camera.far_m = std::max(2.0 * farthest, 2.0 * camera.near_m);
+}
+
 }  // namespace
 
 bool is_scene_file(const fs::path& file) {
@@ -223,6 +258,15 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
   if (options.turntable_frames && (*options.turntable_frames < 1 || *options.turntable_frames > kMaxTurntableFrames)) {
     throw InputError(fmt::format("--turntable {} is outside 1…{}", *options.turntable_frames, kMaxTurntableFrames));
   }
+  if (options.fov_y_deg && !(*options.fov_y_deg > 0.0 && *options.fov_y_deg < 180.0)) {
+    throw InputError(fmt::format("--fov {} is outside (0, 180) degrees", *options.fov_y_deg));
+  }
+  const bool placed = options.camera_position || options.camera_target || options.camera_up;
+  if (placed && (options.camera || options.turntable_frames)) {
+    throw InputError(fmt::format("{} and --camera-position/--camera-target/--up all place the "
+                                 "camera; give one",
+                                 options.camera ? "--camera" : "--turntable"));
+  }
   Scene scene;
   scene.file = file;
   scene.render.width = options.width;
@@ -249,10 +293,11 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
     scene.render.duration_s = animation->duration_s;
   }
 
-  if (const std::optional<std::size_t> camera_index = choose_camera(*model, options, loc)) {
+  const std::optional<std::size_t> camera_index = placed ? std::nullopt : choose_camera(*model, options, loc);
+  if (camera_index) {
     const model::ModelCamera& camera = model->cameras[*camera_index];
     scene.camera.from_model = CameraFromModel{0, *camera_index, loc};
-    scene.camera.fov_y_deg = camera.fov_y_rad / kDegToRad;
+    scene.camera.fov_y_deg = options.fov_y_deg.value_or(camera.fov_y_rad / kDegToRad);
     scene.camera.near_m = camera.near_m;
     scene.camera.world_from_camera = rigid_pose(model::camera_transform(*model, *camera_index, model::model_from_nodes(*model, nullptr, 0.0)));
     if (camera.far_m) {
@@ -271,9 +316,13 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
     return scene;
   }
 
-  scene.camera.fov_y_deg = kDefaultFovYDeg;
+  scene.camera.fov_y_deg = options.fov_y_deg.value_or(kDefaultFovYDeg);
   const Framing framing = frame_bounds(bounds, camera_intrinsics(scene, options.width, options.height),
                                        options.width, options.height, loc, options.turntable_frames.value_or(1));
+  if (placed) {
+    place_camera(scene.camera, options, framing, bounds, loc);
+    return scene;
+  }
   scene.camera.world_from_camera = framing.world_from_camera;
   scene.camera.near_m = framing.near_m;
   scene.camera.far_m = framing.far_m;

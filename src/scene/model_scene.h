@@ -86,6 +86,17 @@ struct ModelSceneOptions {
   /// `--camera NAME`: the model's camera to look through; default its first perspective camera,
   /// auto-framing when it has none. Not with turntable_frames.
   std::optional<std::string> camera;
+  /// F3D's camera options (`--camera-position`, `--camera-target`, `--up`; world, metres): a
+  /// camera placed by hand instead of the model's own. Any of them given: the camera sits at
+  /// camera_position (default: the auto-framing's position, moved with the target), looks at
+  /// camera_target (default: the centre of the model's box) with camera_up (default +Y) up.
+  /// Not with `camera` or turntable_frames.
+  std::optional<Eigen::Vector3d> camera_position;
+  std::optional<Eigen::Vector3d> camera_target;
+  std::optional<Eigen::Vector3d> camera_up;
+  /// `--fov DEG`: the vertical field of view, 0 < DEG < 180, of the auto-framed, placed or
+  /// model camera (default the model camera's, else kDefaultFovYDeg).
+  std::optional<double> fov_y_deg;
 };
 
 /// Most frames a turntable takes (an hour at 24 fps): a larger N is an input error.
@@ -103,8 +114,9 @@ inline constexpr int kMaxTurntableFrames = 24 * 3600;
 /// The timeline: the turntable's N frames; else the played animation's duration; else one frame.
 /// Throws InputError (naming the file, and the option) for a model assimp does not read (as
 /// load_model), an unknown animation or camera name (listing those there are), an
-/// orthographic camera, --camera with --turntable, a turntable N outside 1 ... 86400, or an
-/// animation without node channels.
+/// orthographic camera, --camera with --turntable, a turntable N outside 1 ... 86400, an
+/// animation without node channels, --fov outside (0, 180), a placed camera with --camera or
+/// --turntable, or one whose look-at is undefined (target at the position, up along the view).
 Scene scene_from_model(const std::filesystem::path& file, const ModelSceneOptions& options);
 
 }  // namespace quatcam::scene

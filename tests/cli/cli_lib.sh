@@ -12,11 +12,22 @@ enter_temp_dir() {
 }
 
 # begin_case QUATCAM CASE: sets $QUATCAM and $CASE (the arguments every case script gets
-# first from tests/cli/CMakeLists.txt), then enter_temp_dir.
+# first from tests/cli/CMakeLists.txt), then enter_temp_dir. The script must end with run_case:
+# a script that returns without having run its case fails (a case that never runs must not
+# pass).
 begin_case() {
   QUATCAM=$1
   CASE=$2
+  CASE_RAN=
   enter_temp_dir
+  trap 'status=$?; rm -rf "$TMP"; if [ "$status" -eq 0 ] && [ -z "$CASE_RAN" ]; then echo "FAIL [$CASE]: case_$CASE never ran (end the script with run_case)" >&2; exit 1; fi' EXIT
+}
+
+# run_case: runs the function case_$CASE of the script, the last line of every case script.
+run_case() {
+  declare -F "case_$CASE" >/dev/null || fail "no function case_$CASE in $0"
+  "case_$CASE"
+  CASE_RAN=1
 }
 
 # fail MESSAGE...: prints "FAIL [CASE]: MESSAGE" (without " [CASE]" when CASE is unset) on

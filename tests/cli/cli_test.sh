@@ -475,4 +475,4 @@ case_compare_report() {
   expect_error 2 "" "--report applies to images"
 }
 
-"case_$CASE"
+run_case

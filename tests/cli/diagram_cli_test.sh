@@ -67,4 +67,4 @@ case_flythrough_figure_renders() {
   echo ok
 }
 
-"case_$CASE"
+run_case

@@ -69,4 +69,4 @@ case_errors_are_located() {
   expect_error 2 "missing.yaml" "no such file" out.png
 }
 
-"case_$CASE"
+run_case

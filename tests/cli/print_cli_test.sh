@@ -55,4 +55,4 @@ case_scale_errors() {
   expect_error 2 "both.yaml:3:[0-9][0-9]*: " "render has both scale and dpi" e
 }
 
-"case_$CASE"
+run_case

@@ -154,4 +154,4 @@ case_render_model_options_refused_for_scene_files() {
   [ ! -e out ] || fail "output folder created for a bad model"
 }
 
-"case_$CASE"
+run_case

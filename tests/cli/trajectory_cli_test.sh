@@ -117,4 +117,4 @@ case_malformed_trajectory_line() {
   expect_error 2 "bad.tum:2:9: " "has norm 0.70710678" out
 }
 
-"case_$CASE"
+run_case

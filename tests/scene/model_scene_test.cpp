@@ -272,6 +272,73 @@ TEST(ModelScene, ModelFileErrorsNameTheFile) {
                            "--camera and --turntable both place the camera", bunny().string());
 }
 
+// F3D's camera options: the camera sits where it is put and looks at the target with the up
+// given; a target alone moves the auto-framed camera with it; the box's corners lie between the
+// near and far planes.
+TEST(ModelScene, APlacedCameraLooksAtTheTargetFromThePosition) {
+  ModelSceneOptions options;
+  options.camera_position = Eigen::Vector3d(3.0, 2.0, 4.0);
+  options.camera_target = Eigen::Vector3d(0.0, 0.5, 0.0);
+  const Scene scene = scene_from_model(bunny(), options);
+  const math::Pose& pose = scene.camera.world_from_camera;
+  constexpr double kTol = 1e-12;
+  EXPECT_NEAR((pose.translation - *options.camera_position).norm(), 0.0, kTol);
+  test::expect_same_rotation(pose.rotation, math::look_at(*options.camera_position, *options.camera_target, Eigen::Vector3d::UnitY()), kTol);
+  EXPECT_EQ(*scene.camera.fov_y_deg, kDefaultFovYDeg);
+  const model::Model& model = *scene.models.at(bunny());
+  for (int c = 0; c < 8; ++c) {
+    const Eigen::Vector3d corner = model.bounds.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c));
+    const double depth = -(pose.inverse() * corner).z();
+    EXPECT_GT(depth, scene.camera.near_m) << "corner " << c;
+    EXPECT_LT(depth, scene.camera.far_m) << "corner " << c;
+  }
+
+  // The target alone: the auto-framed camera moved by target - centre, still looking at it.
+  ModelSceneOptions target_only;
+  target_only.camera_target = model.bounds.center() + Eigen::Vector3d(0.25, 0.0, 0.0);
+  target_only.fov_y_deg = 30.0;
+  const Scene moved = scene_from_model(bunny(), target_only);
+  ModelSceneOptions fov_only;
+  fov_only.fov_y_deg = 30.0;
+  const Scene framed = scene_from_model(bunny(), fov_only);
+  EXPECT_EQ(*framed.camera.fov_y_deg, 30.0);
+  EXPECT_NEAR((moved.camera.world_from_camera.translation - framed.camera.world_from_camera.translation -
+               Eigen::Vector3d(0.25, 0.0, 0.0)).norm(), 0.0, kTol);
+  test::expect_same_rotation(moved.camera.world_from_camera.rotation, framed.camera.world_from_camera.rotation, 1e-9);
+
+  // --up turns the camera about its view axis: the image's up is +X made perpendicular to the view.
+  options.camera_up = Eigen::Vector3d(1.0, 0.0, 0.0);
+  const Scene rolled = scene_from_model(bunny(), options);
+  const Eigen::Vector3d image_up = rolled.camera.world_from_camera.rotation * Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d view = (*options.camera_target - *options.camera_position).normalized();
+  const Eigen::Vector3d expected_up = (Eigen::Vector3d::UnitX() - Eigen::Vector3d::UnitX().dot(view) * view).normalized();
+  EXPECT_NEAR((image_up - expected_up).norm(), 0.0, kTol) << image_up.transpose();
+}
+
+TEST(ModelScene, APlacedCameraRefusesWhatPlacesNoCamera) {
+  ModelSceneOptions options;
+  options.camera_position = Eigen::Vector3d(1.0, 1.0, 1.0);
+  options.camera_target = Eigen::Vector3d(1.0, 1.0, 1.0);
+  test::expect_input_error([&] { scene_from_model(bunny(), options); }, 0, 0,
+                           "place no camera: the target must differ from the position", bunny().string());
+  options.camera_target = Eigen::Vector3d(1.0, 5.0, 1.0);  // straight up: up along the view
+  test::expect_input_error([&] { scene_from_model(bunny(), options); }, 0, 0, "up must not point along the view",
+                           bunny().string());
+  options.camera_target.reset();
+  options.turntable_frames = 8;
+  test::expect_input_error([&] { scene_from_model(bunny(), options); }, 0, 0,
+                           "--turntable and --camera-position/--camera-target/--up all place the camera", "");
+  options.turntable_frames.reset();
+  options.camera = "main";
+  test::expect_input_error([&] { scene_from_model(bunny(), options); }, 0, 0,
+                           "--camera and --camera-position/--camera-target/--up all place the camera", "");
+  for (const double fov : {0.0, 180.0, -5.0, std::nan("")}) {
+    ModelSceneOptions bad_fov;
+    bad_fov.fov_y_deg = fov;
+    test::expect_input_error([&] { scene_from_model(bunny(), bad_fov); }, 0, 0, "is outside (0, 180) degrees", "");
+  }
+}
+
 TEST(ModelScene, SceneFilesAreToldFromModelsByExtension) {
   for (const char* scene : {"a.yaml", "dir/B.YML", "c.json", "d.Json"}) EXPECT_TRUE(is_scene_file(scene)) << scene;
   for (const char* model : {"m.gltf", "m.glb", "m.obj", "m.fbx", "m.dae", "m", "m.yaml.glb"})

@@ -1,0 +1,29 @@
+#pragma once
+// The warning for frames that show nothing: a camera looking away from every object (a camera
+// given only a position looks along -Z) renders the background alone, which is never what the
+// author meant, yet it is not an error (a fly-through may pass through empty sky).
+
+#include <string>
+#include <vector>
+
+#include "render/draw_list.h"
+
+namespace quatcam::pipeline {
+
+/// Collects the frames whose draw list has nothing in view (render::anything_in_view).
+class EmptyViewLog {
+ public:
+  /// Notes `frame` (its global number) when nothing of `list` is in view at width x height.
+  void check(int frame, const render::DrawList& list, int width, int height);
+  bool empty() const { return frames_.empty(); }
+  /// One line (no "quatcam: warning: " prefix, no newline): "SOURCE: nothing is in the camera's
+  /// view in frames 0–3, 7 (5 of 8); at frame 0 it is at [x, y, z] looking along [dx, dy, dz]:
+  /// give the camera an orientation, e.g. orientation: {look_at: [0, 0, 0]}". "" when empty().
+  std::string message(const std::string& source, int frame_count) const;
+
+ private:
+  std::vector<int> frames_;
+  camera::Camera first_camera_;  // at the first empty frame
+};
+
+}  // namespace quatcam::pipeline
