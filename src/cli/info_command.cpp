@@ -112,6 +112,20 @@ void print_text(const model::ModelInfo& info) {
   }
 }
 
+/// The JSON text of `info`. Names in model files are bytes, not always UTF-8 (OBJ files from
+/// Windows tools hold Latin-1): invalid sequences become U+FFFD, and a warning says so.
+std::string json_text(const model::ModelInfo& info) {
+  const nlohmann::ordered_json json = to_json(info);
+  try {
+    return json.dump(2);
+  } catch (const nlohmann::json::type_error&) {
+    fmt::print(stderr, "quatcam: warning: {}: some names are not valid UTF-8; their invalid bytes "
+                       "are replaced by U+FFFD in the JSON\n",
+               info.file.string());
+    return json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  }
+}
+
 }  // namespace
 
 void add_info_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_code) {
@@ -125,7 +139,7 @@ void add_info_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_cod
   cmd->callback([options, &exit_code] {
     const model::ModelInfo info = model::inspect_model(options->model_file);
     if (options->json) {
-      fmt::print("{}\n", to_json(info).dump(2));
+      fmt::print("{}\n", json_text(info));
     } else {
       print_text(info);
     }

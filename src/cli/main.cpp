@@ -9,6 +9,7 @@
 
 #include "base/error.h"
 #include "cli/commands.h"
+#include "model/model.h"
 #include "quatcam_version.h"
 
 namespace {
@@ -37,6 +38,10 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", flags.quiet, "No progress or informational output on stderr");
   app.add_flag("-v,--verbose", flags.verbose,
                "More diagnostics on stderr (GL_VERSION, GL_RENDERER, timings)");
+  // assimp's own messages: with --verbose on stderr, prefixed; else dropped.
+  quatcam::model::set_import_log([&flags](const std::filesystem::path& file, const std::string& line) {
+    if (flags.verbose) fmt::print(stderr, "quatcam: assimp: {}: {}\n", file.string(), line);
+  });
   int exit_code = 0;
   quatcam::cli::add_render_command(app, flags, exit_code);
   quatcam::cli::add_poses_command(app, flags, exit_code);

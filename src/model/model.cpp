@@ -1,16 +1,22 @@
 #include "model/model.h"
 
+#include <assimp/DefaultLogger.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/LogStream.hpp>
 #include <assimp/importerdesc.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <fmt/format.h>
 
+#include <unistd.h>
+
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <map>
 
 #include "math/quaternion.h"
@@ -48,23 +54,131 @@ void check_readable(const std::filesystem::path& file, const SourceLoc& loc) {
   }
 }
 
-/// Imports with `flags`; the importer owns the scene. Throws InputError as documented.
-const aiScene* import(Assimp::Importer& importer, const std::filesystem::path& file,
-                      unsigned flags, const SourceLoc& loc) {
-  check_readable(file, loc);
-  const std::string ext = lower(file.extension().string());
-  if (ext.empty() || !importer.IsExtensionSupported(ext)) {
-    throw InputError(loc, fmt::format("unsupported model format '{}' of '{}' (assimp {} reads "
-                                      "none such; see `assimp listext`)",
-                                      ext.empty() ? "(no extension)" : ext, file.string(), "5.2"));
+/// assimp's messages while it reads a file: its logger's warnings and errors, and whatever its
+/// importers print themselves on stdout or stderr (openddl-parser, used by the OpenGEX
+/// importer, prints there), captured so that nothing foreign reaches the terminal. The capture
+/// lasts as long as the object; quatcam reads one file at a time, on one thread.
+/// The sink set_import_log sets.
+ImportLog& import_log() {
+  static ImportLog log;
+  return log;
+}
+
+class AssimpCapture {
+ public:
+  explicit AssimpCapture(const std::filesystem::path& file) : file_(file) {
+    Assimp::DefaultLogger::create("", Assimp::Logger::NORMAL, 0);  // no default streams
+    stream_ = new Stream(*this);  // the logger owns and deletes attached streams
+    Assimp::DefaultLogger::get()->attachStream(stream_, Assimp::Logger::Warn | Assimp::Logger::Err);
+    std::fflush(stdout);
+    std::fflush(stderr);
+    std::cout.flush();
+    std::cerr.flush();
+    sink_ = std::tmpfile();
+    if (sink_) {
+      saved_stdout_ = dup(STDOUT_FILENO);
+      saved_stderr_ = dup(STDERR_FILENO);
+      dup2(fileno(sink_), STDOUT_FILENO);
+      dup2(fileno(sink_), STDERR_FILENO);
+    }
   }
-  const aiScene* scene = importer.ReadFile(file.string(), flags);
-  if (!scene || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !scene->mRootNode) {
+  AssimpCapture(const AssimpCapture&) = delete;
+  AssimpCapture& operator=(const AssimpCapture&) = delete;
+  ~AssimpCapture() {
+    std::cout.flush();
+    std::cerr.flush();
+    std::fflush(stdout);
+    std::fflush(stderr);
+    if (sink_) {
+      dup2(saved_stdout_, STDOUT_FILENO);
+      dup2(saved_stderr_, STDERR_FILENO);
+      close(saved_stdout_);
+      close(saved_stderr_);
+      std::rewind(sink_);
+      std::string line;
+      for (int ch = std::fgetc(sink_); ch != EOF; ch = std::fgetc(sink_)) {
+        if (ch == '\n') {
+          add(line);
+          line.clear();
+        } else {
+          line.push_back(static_cast<char>(ch));
+        }
+      }
+      add(line);
+      std::fclose(sink_);
+    }
+    Assimp::DefaultLogger::kill();
+    if (import_log()) {
+      for (const std::string& message : lines_) import_log()(file_, message);
+    }
+  }
+
+ private:
+  struct Stream : Assimp::LogStream {
+    explicit Stream(AssimpCapture& capture) : owner(capture) {}
+    void write(const char* message) override {
+      std::string text = message;
+      while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+      owner.add(text);
+    }
+    AssimpCapture& owner;
+  };
+  void add(const std::string& line) {
+    if (!line.empty()) lines_.push_back(line);
+  }
+  std::filesystem::path file_;
+  std::vector<std::string> lines_;  // delivered once stdout and stderr are back
+  Stream* stream_ = nullptr;
+  std::FILE* sink_ = nullptr;
+  int saved_stdout_ = -1;
+  int saved_stderr_ = -1;
+};
+
+/// What import() read: the scene (owned by the importer) and whether the glTF 2 importer read
+/// it (the fix-ups apply to glTF 2 only; other versions stay assimp's).
+struct Imported {
+  const aiScene* scene = nullptr;
+  bool gltf2 = false;
+};
+
+/// The description of the importer that read the file; empty when assimp does not say.
+std::string importer_name(const Assimp::Importer& importer) {
+  if (const int index = importer.GetPropertyInteger("importerIndex", -1); index >= 0) {
+    if (const aiImporterDesc* desc = importer.GetImporterInfo(static_cast<std::size_t>(index)))
+      return desc->mName;
+  }
+  return {};
+}
+
+/// Imports with `flags`; the importer owns the scene. assimp picks the reader by the extension
+/// and, failing that, by the content (an extension-less STL or 3DS file reads). A file without
+/// meshes (cameras or lights only, which assimp flags incomplete) is accepted; load_model then
+/// says whether it holds anything to draw or look through. Throws InputError as documented.
+Imported import(Assimp::Importer& importer, const std::filesystem::path& file, unsigned flags,
+                const SourceLoc& loc) {
+  check_readable(file, loc);
+  Imported out;
+  {
+    const AssimpCapture capture(file);
+    out.scene = importer.ReadFile(file.string(), flags);
+  }
+  const aiScene* scene = out.scene;
+  // AI_SCENE_FLAGS_INCOMPLETE marks a scene without (complete) meshes, such as a file of
+  // cameras or lights only: read on, load_model decides whether anything is drawable.
+  if (!scene || !scene->mRootNode) {
     std::string why = importer.GetErrorString();
+    if (why.find("No suitable reader found") != std::string::npos) {
+      const std::string ext = lower(file.extension().string());
+      throw InputError(loc, fmt::format("unsupported model format: assimp {} has no reader for '{}' "
+                                        "(neither its extension '{}' nor its content is one it "
+                                        "reads; see `assimp listext`)",
+                                        "5.2", file.string(), ext.empty() ? "(none)" : ext));
+    }
     if (why.empty()) why = "the file holds no complete scene";
     throw InputError(loc, fmt::format("assimp cannot load '{}': {}", file.string(), why));
   }
-  return scene;
+  out.gltf2 = importer_name(importer) == "glTF2 Importer";
+  return out;
 }
 
 Eigen::Vector3f color_of(const aiColor4D& c) { return {c.r, c.g, c.b}; }
@@ -102,7 +216,9 @@ std::shared_ptr<render::Mesh> mesh_of(const aiMesh& m) {
   }
   mesh->normals.reserve(m.mNumVertices);
   for (unsigned i = 0; i < m.mNumVertices; ++i) {
-    Eigen::Vector3f n(m.mNormals[i].x, m.mNormals[i].y, m.mNormals[i].z);
+    // An incomplete scene may skip the normals step: any unit vector then.
+    const Eigen::Vector3f n = m.HasNormals() ? Eigen::Vector3f(m.mNormals[i].x, m.mNormals[i].y, m.mNormals[i].z)
+                                             : Eigen::Vector3f::Zero();
     // A degenerate face gives a zero or NaN normal; any unit vector shades it harmlessly.
     const float length = n.norm();
     mesh->normals.push_back(std::isfinite(length) && length > 0.0f ? Eigen::Vector3f(n / length)
@@ -253,8 +369,8 @@ void collect_cameras(const aiScene& ai, const std::map<std::string, std::size_t>
   }
 }
 
-/// Nodes, animations, cameras (and the glTF corrections) of an imported scene.
-std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, Model& model, const SourceLoc& loc) {
+/// Nodes, animations, cameras (and, for glTF 2, the corrections) of an imported scene.
+std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, bool gltf2, Model& model, const SourceLoc& loc) {
   std::map<const aiNode*, std::size_t> node_index;
   collect_nodes(*ai.mRootNode, std::nullopt, model, node_index);
   // Channels and cameras name their node. Names may repeat in a hierarchy; the first node in
@@ -263,20 +379,11 @@ std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, Model& m
   for (std::size_t i = 0; i < model.nodes.size(); ++i) node_by_name.emplace(model.nodes[i].name, i);
   collect_animations(ai, node_by_name, model.file, model);
   collect_cameras(ai, node_by_name, model);
-  if (is_gltf_file(model.file)) apply_gltf_fixups(model, loc);
+  if (gltf2) apply_gltf_fixups(model, loc);
   return node_index;
 }
 
 // ---- inspect_model's steps ---------------------------------------------------------------------
-
-/// The description of the importer that read the file; empty when assimp does not say.
-std::string importer_name(const Assimp::Importer& importer) {
-  if (const int index = importer.GetPropertyInteger("importerIndex", -1); index >= 0) {
-    if (const aiImporterDesc* desc = importer.GetImporterInfo(static_cast<std::size_t>(index)))
-      return desc->mName;
-  }
-  return {};
-}
 
 /// info.meshes, one per assimp mesh, and the vertex and triangle totals.
 void add_mesh_infos(const aiScene& ai, ModelInfo& info) {
@@ -398,12 +505,12 @@ std::string interpolation_summary(const ModelAnimation& animation) {
 
 /// The structure as load_model builds it (glTF cameras and sampler modes from the file itself):
 /// the corrections, glTF's camera fields and every animation's interpolation modes.
-void add_structure_infos(const aiScene& ai, const SourceLoc& loc, ModelInfo& info) {
+void add_structure_infos(const aiScene& ai, bool gltf2, const SourceLoc& loc, ModelInfo& info) {
   Model structure;
   structure.file = info.file;
-  build_structure(ai, structure, loc);
+  build_structure(ai, gltf2, structure, loc);
   info.corrections = structure.corrections;
-  if (is_gltf_file(info.file)) {
+  if (gltf2) {
     for (std::size_t i = 0; i < info.cameras.size() && i < structure.cameras.size(); ++i) {
       ModelInfo::CameraInfo& camera = info.cameras[i];
       const ModelCamera& fixed = structure.cameras[i];
@@ -421,6 +528,8 @@ void add_structure_infos(const aiScene& ai, const SourceLoc& loc, ModelInfo& inf
 }
 
 }  // namespace
+
+void set_import_log(ImportLog log) { import_log() = std::move(log); }
 
 std::optional<std::size_t> find_animation(const Model& model, std::string_view name) {
   for (std::size_t i = 0; i < model.animations.size(); ++i) {
@@ -443,10 +552,10 @@ std::shared_ptr<const Model> load_model_structure(const std::filesystem::path& f
   Assimp::Importer importer;
   const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
   const SourceLoc loc{file.string(), 0, 0};
-  const aiScene* ai = import(importer, file, flags, loc);
+  const Imported imported = import(importer, file, flags, loc);
   auto model = std::make_shared<Model>();
   model->file = file;
-  build_structure(*ai, *model, loc);
+  build_structure(*imported.scene, imported.gltf2, *model, loc);
   return model;
 }
 
@@ -457,11 +566,12 @@ std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const
   const unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                          aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
                          aiProcess_ValidateDataStructure | aiProcess_FindInvalidData;
-  const aiScene* ai = import(importer, file, flags, loc);
+  const Imported imported = import(importer, file, flags, loc);
+  const aiScene* ai = imported.scene;
 
   auto model = std::make_shared<Model>();
   model->file = file;
-  const std::map<const aiNode*, std::size_t> node_index = build_structure(*ai, *model, loc);
+  const std::map<const aiNode*, std::size_t> node_index = build_structure(*ai, imported.gltf2, *model, loc);
   std::vector<std::shared_ptr<const render::Mesh>> meshes(ai->mNumMeshes);
   std::vector<render::Material> materials(ai->mNumMaterials);
   for (unsigned i = 0; i < ai->mNumMaterials; ++i) materials[i] = material_of(*ai->mMaterials[i]);
@@ -483,7 +593,7 @@ std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const
            model->parts.push_back(std::move(part));
          }
        });
-  if (model->parts.empty()) {
+  if (model->parts.empty() && model->cameras.empty()) {
     throw InputError(loc, fmt::format("model file '{}' holds no triangles to draw", file.string()));
   }
   return model;
@@ -493,7 +603,8 @@ ModelInfo inspect_model(const std::filesystem::path& file) {
   Assimp::Importer importer;
   const unsigned flags = aiProcess_Triangulate | aiProcess_SortByPType | aiProcess_ValidateDataStructure;
   const SourceLoc loc{file.string(), 0, 0};
-  const aiScene* ai = import(importer, file, flags, loc);
+  const Imported imported = import(importer, file, flags, loc);
+  const aiScene* ai = imported.scene;
 
   ModelInfo info;
   info.file = file;
@@ -504,7 +615,7 @@ ModelInfo inspect_model(const std::filesystem::path& file) {
   info.cameras = camera_infos(*ai);
   info.lights = light_infos(*ai);
   info.animations = animation_infos(*ai);
-  add_structure_infos(*ai, loc, info);
+  add_structure_infos(*ai, imported.gltf2, loc, info);
   walk(*ai->mRootNode, Eigen::Affine3d::Identity(),
        [&](const aiNode& node, const Eigen::Affine3d& model_from_node) {
          ++info.nodes;

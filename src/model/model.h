@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -97,10 +98,21 @@ std::optional<std::size_t> find_animation(const Model& model, std::string_view n
 /// The index of the camera called `name` (ModelCamera::name, else its node's name), or nullopt.
 std::optional<std::size_t> find_camera(const Model& model, std::string_view name);
 
+/// Receives assimp's messages while a model file is read, one line at a time: its logger's
+/// warnings and errors, and whatever its importers print on stdout or stderr themselves (which
+/// is captured, so nothing foreign reaches the terminal).
+using ImportLog = std::function<void(const std::filesystem::path& file, const std::string& line)>;
+
+/// Where assimp's messages go from now on; none by default (dropped). `quatcam --verbose` sets
+/// one that prints them on stderr. Not thread-safe: set it before files are read.
+void set_import_log(ImportLog log);
+
 /// Imports a model file with assimp: triangulated, normals computed where the file has none
-/// (smooth up to 80 degrees between faces), points and lines dropped. `loc` is where the scene
-/// names the file. Throws InputError for a missing or unreadable file, an extension assimp does
-/// not read, a file assimp rejects (its message passed on) or one without triangles.
+/// (smooth up to 80 degrees between faces), points and lines dropped. assimp chooses its reader
+/// by the extension, else by the content; the glTF fix-ups apply to what its glTF 2 reader read.
+/// `loc` is where the scene names the file. Throws InputError for a missing or unreadable file,
+/// one no reader of assimp takes, a file assimp rejects (its message passed on) or one with
+/// neither triangles nor cameras (a cameras-only file loads, with no parts).
 std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const SourceLoc& loc);
 
 /// What assimp found in a model file.

@@ -274,6 +274,11 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
   scene.render.fps = options.fps;
   scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
   const std::shared_ptr<const model::Model> model = model::load_model(file, loc);
+  if (model->parts.empty()) {
+    throw InputError(loc, fmt::format("'{}' holds no triangles to draw, only {} camera(s); use it "
+                                      "in a scene as camera: {{from_model: OBJECT}}",
+                                      file.string(), model->cameras.size()));
+  }
   scene.models.emplace(file, model);
 
   ObjectSpec object;

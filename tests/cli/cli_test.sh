@@ -196,7 +196,7 @@ case_unsupported_model_format() {
   echo 'not a model' >thing.xyz
   echo '  - {name: thing, model: thing.xyz}' >>scene.yaml
   run render scene.yaml -o out
-  expect_error 2 "scene.yaml:8:26: " "unsupported model format '.xyz'" out
+  expect_error 2 "scene.yaml:8:26: " "unsupported model format: assimp 5.2 has no reader for 'thing.xyz' (neither its extension '.xyz' nor its content" out
 }
 
 case_model_rejected_by_assimp() {

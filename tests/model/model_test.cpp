@@ -12,6 +12,7 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "base/error.h"
 #include "model/model.h"
@@ -251,14 +252,45 @@ TEST(ModelError, DirectoryIsAnError) {
   expect_model_error(kAssimp / "OBJ", "it is a directory");
 }
 
-TEST(ModelError, UnsupportedExtensionIsAnError) {
+// assimp chooses a reader by the extension, else by the content: only what no reader takes is
+// unsupported (issue 17: extension-less files that assimp reads were refused).
+TEST(ModelError, AFileNoReaderTakesIsUnsupported) {
   const fs::path dir = scratch_dir("unsupported_extension");
   const fs::path file = dir / "x.xyz";
   std::ofstream(file) << "1 2 3\n4 5 6\n";
-  expect_model_error(file, "unsupported model format '.xyz'");
+  expect_model_error(file, fmt::format("unsupported model format: assimp 5.2 has no reader for '{}' (neither its "
+                                       "extension '.xyz' nor its content",
+                                       file.string()));
   const fs::path bare = dir / "no_extension";
-  std::ofstream(bare) << "v 0 0 0\n";
-  expect_model_error(bare, "unsupported model format '(no extension)'");
+  std::ofstream(bare) << "1 2 3\n";
+  expect_model_error(bare, "neither its extension '(none)' nor its content");
+}
+
+TEST(ModelLoad, TheFormatComesFromTheContentWhenTheNameHasNone) {
+  const std::shared_ptr<const Model> stl = load_model(kAssimp / "STL" / "formatDetection", {});
+  EXPECT_EQ(stl->parts.size(), 1u);
+  const ModelInfo info = inspect_model(kAssimp / "3DS" / "testFormatDetection");
+  EXPECT_EQ(info.format, "Discreet 3DS Importer");
+  EXPECT_EQ(info.total_triangles, 1368u);
+}
+
+TEST(ModelLoad, GltfOneIsLeftToAssimpAndCamerasOnlyFilesLoad) {
+  const std::shared_ptr<const Model> box = load_model(kAssimp / "glTF" / "BoxTextured-glTF" / "BoxTextured.gltf", {});
+  EXPECT_FALSE(box->parts.empty());
+  EXPECT_TRUE(box->corrections.empty());  // the glTF 2 fix-ups did not run
+  const std::shared_ptr<const Model> cameras = load_model(kAssimp / "Collada" / "cameras.dae", {});
+  EXPECT_EQ(cameras->cameras.size(), 3u);
+}
+
+// assimp's messages go to the sink set_import_log sets, never to the terminal.
+TEST(ModelLoad, AssimpsMessagesGoToTheImportLog) {
+  std::vector<std::string> lines;
+  set_import_log([&](const fs::path& file, const std::string& line) { lines.push_back(file.filename().string() + ": " + line); });
+  EXPECT_THROW((void)load_model(kAssimp / "OpenGEX" / "empty_camera.ogex", {}), InputError);
+  set_import_log({});
+  bool parser_line = false;
+  for (const std::string& line : lines) parser_line = parser_line || line == "empty_camera.ogex: nullptr returned by creating DDLNode.";
+  EXPECT_TRUE(parser_line) << testing::PrintToString(lines);
 }
 
 TEST(ModelError, FileAssimpRejectsPassesItsMessageOn) {
