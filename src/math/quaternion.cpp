@@ -95,7 +95,7 @@ Eigen::Quaterniond normalized(const Eigen::Quaterniond& q) {
 }
 
 Eigen::Quaterniond normalized_within(const Eigen::Quaterniond& q, double tolerance,
-                                     const SourceLoc& loc) {
+                                     const SourceLoc& loc, NormalisationReport* report) {
   if (!all_finite(q)) {
     throw InputError(loc, "quaternion " + to_string_wxyz(q) +
                               " has a NaN or infinite part; expected a unit quaternion");
@@ -105,12 +105,59 @@ Eigen::Quaterniond normalized_within(const Eigen::Quaterniond& q, double toleran
     throw InputError(loc, "quaternion " + to_string_wxyz(q) +
                               " is zero; a rotation needs a unit quaternion");
   }
-  if (!(std::abs(n - 1.0) <= tolerance)) {
+  const double correction = std::abs(n - 1.0);
+  if (!(correction <= tolerance)) {
     throw InputError(loc, "quaternion " + to_string_wxyz(q) + " has norm " + format_norm(q) +
                               "; expected a unit quaternion (norm within " +
-                              format_part(tolerance) + " of 1)");
+                              format_part(tolerance) + " of 1): normalise it");
   }
+  if (report) report->note_quaternion(correction, loc);
   return scale(1.0 / n, q);
+}
+
+namespace {
+void note(NormalisationReport& report, int& count, double correction, const SourceLoc& at) {
+  if (!(correction > kUnitTolerance)) return;  // rounding, not a correction worth a line
+  ++count;
+  if (correction > report.largest_correction) {
+    report.largest_correction = correction;
+    report.largest_at = at;
+  }
+}
+}  // namespace
+
+void NormalisationReport::note_quaternion(double correction, const SourceLoc& at) {
+  note(*this, quaternions, correction, at);
+}
+
+void NormalisationReport::note_matrix(double correction, const SourceLoc& at) {
+  note(*this, matrices, correction, at);
+}
+
+void NormalisationReport::merge(const NormalisationReport& other) {
+  quaternions += other.quaternions;
+  matrices += other.matrices;
+  if (other.largest_correction > largest_correction) {
+    largest_correction = other.largest_correction;
+    largest_at = other.largest_at;
+  }
+}
+
+std::string to_string(const NormalisationReport& report) {
+  if (report.empty()) return "";
+  auto count = [](int n, const char* one, const char* many) {
+    return std::to_string(n) + " " + (n == 1 ? one : many);
+  };
+  std::string what;
+  if (report.quaternions > 0) what = count(report.quaternions, "quaternion", "quaternions");
+  if (report.matrices > 0) {
+    if (!what.empty()) what += " and ";
+    what += count(report.matrices, "rotation matrix", "rotation matrices");
+  }
+  std::string text = "normalised " + what + "; largest correction " +
+                     format_part(report.largest_correction);
+  if (!report.largest_at.file.empty()) text += " at " + to_string(report.largest_at);
+  return text;
 }
 
 namespace detail {

@@ -21,9 +21,39 @@
 
 namespace quatcam::math {
 
-/// CONVENTIONS: a quaternion whose norm differs from 1 by at most 1e-6 counts as unit length;
-/// normalized_within uses it for input, require_unit for preconditions inside the library.
+/// Inside the library a quaternion whose norm differs from 1 by at most 1e-6 counts as unit
+/// length: require_unit and every precondition use it. A bound on rounding, not an input rule.
 inline constexpr double kUnitTolerance = 1e-6;
+
+/// CONVENTIONS' input rule: an orientation given as input (scene file, command line, trajectory
+/// or model file) whose norm differs from 1 by at most 1e-3 is normalised; farther off is an
+/// input error. 1e-3 because published data rounds: TUM RGB-D prints 4 decimals (|q| off 1 by
+/// up to ~2e-4), people type 0.7071 for sqrt(1/2) (off by 7e-5), model files store floats.
+/// A rotation matrix within 1e-3 of orthonormal is projected to the nearest rotation.
+inline constexpr double kInputUnitTolerance = 1e-3;
+
+/// What reading one input normalised, for `--verbose` (CONVENTIONS: "reports the largest
+/// correction"). A loader fills one and returns it with what it read; the command prints
+/// to_string(report) when it is verbose. Corrections up to kUnitTolerance are rounding (a value
+/// written with 17 digits, an exact 1): they are applied but not counted.
+struct NormalisationReport {
+  int quaternions = 0;              ///< quaternions whose norm was off 1 by more than kUnitTolerance
+  int matrices = 0;                 ///< matrices projected that were off orthonormal by more
+  double largest_correction = 0.0;  ///< the largest | 1 − |q| |, or ‖M − R‖ (Frobenius) of a matrix
+  SourceLoc largest_at;             ///< where the largest correction was made
+
+  /// Counts a correction (ignored up to kUnitTolerance) and keeps the largest one's place.
+  void note_quaternion(double correction, const SourceLoc& at);
+  void note_matrix(double correction, const SourceLoc& at);
+  /// Adds `other`'s counts; keeps the larger of the two largest corrections.
+  void merge(const NormalisationReport& other);
+  bool empty() const { return quaternions == 0 && matrices == 0; }
+};
+
+/// One line for stderr without the "quatcam: " prefix, e.g. "normalised 12 quaternions;
+/// largest correction 4.3e-05 at groundtruth.txt:1:37" ("… 3 quaternions and 1 rotation
+/// matrix; …"). An empty report gives "".
+std::string to_string(const NormalisationReport& report);
 
 // ---- construction and text ------------------------------------------------------------------
 
@@ -125,11 +155,13 @@ bool is_unit(const Eigen::Quaterniond& q, double tolerance = kUnitTolerance);
 /// (input uses normalized_within instead). Throws PreconditionError for zero, NaN or infinite q.
 Eigen::Quaterniond normalized(const Eigen::Quaterniond& q);
 
-/// The loader's one normalisation (CONVENTIONS): returns q / |q| when | |q| − 1 | <= tolerance.
-/// Otherwise throws InputError(loc, ...) whose message names the value as wxyz(...) and its norm;
-/// a zero quaternion, or one with a NaN or infinite part, is an InputError too.
+/// The loader's one normalisation (CONVENTIONS): returns q / |q| when | |q| − 1 | <= tolerance
+/// (input uses kInputUnitTolerance) and notes the correction | |q| − 1 | in `report` when given.
+/// Otherwise throws InputError(loc, ...) whose message names the value as wxyz(...), its norm
+/// and the remedy ("normalise it"); a zero quaternion, or one with a NaN or infinite part, is an
+/// InputError that says so (NaN is never reported as a norm).
 Eigen::Quaterniond normalized_within(const Eigen::Quaterniond& q, double tolerance,
-                                     const SourceLoc& loc);
+                                     const SourceLoc& loc, NormalisationReport* report = nullptr);
 
 namespace detail {
 /// A number with 8 significant digits as in to_string_wxyz ("0.70710678", "0", "-1e-09", "nan").

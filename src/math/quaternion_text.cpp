@@ -423,10 +423,11 @@ Eigen::Quaterniond from_matrix_entry(Parser& p, const Braces& b) {
     const std::vector<double> row = need_numbers(p, m.items[i], 3, "matrix row");
     for (std::size_t j = 0; j < 3; ++j) r(static_cast<int>(i), static_cast<int>(j)) = row[j];
   }
-  if (!is_rotation_matrix(r, 1e-6)) {
-    p.fail(m.pos, "a rotation matrix (orthonormal to 1e-6, determinant +1)");
+  // CONVENTIONS' input rule: within 1e-3 of orthonormal, projected to the nearest rotation.
+  if (!is_rotation_matrix(r, kInputUnitTolerance)) {
+    p.fail(m.pos, "a rotation matrix (orthonormal to 1e-3, determinant +1)");
   }
-  return from_rotation_matrix(r);
+  return from_rotation_matrix(nearest_rotation(r));
 }
 
 /// `{...}`: the form is chosen by the first key (named parts, explicit order, axis-angle,

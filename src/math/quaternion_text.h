@@ -16,9 +16,11 @@
 //   {wxyz: [..]}  {xyzw: [..]}                explicit order in braces
 //   {axis: [ux, uy, uz], angle_deg: 90}       or angle_rad; the axis need not be unit, not zero
 //   {euler_deg: [a, b, c], order: ZYX}        or euler_rad; SciPy's names (ZYX intrinsic, zyx extrinsic)
-//   {matrix: [[r00, r01, r02], [..], [..]]}   rows of a rotation matrix (orthonormal to 1e-6, det +1)
-// The first four give the quaternion as written (no normalisation: callers that need a rotation
-// apply normalized_within); axis–angle, Euler and matrix give a unit quaternion.
+//   {matrix: [[r00, r01, r02], [..], [..]]}   rows of a rotation matrix (orthonormal to 1e-3, det +1;
+//                                             projected to the nearest rotation, CONVENTIONS)
+// The first four give the quaternion as written (no normalisation: algebra such as `quat mul`
+// works on the numbers given; callers that need a rotation apply normalized_within with
+// kInputUnitTolerance); axis–angle, Euler and matrix give a unit quaternion.
 // Eigen stores the result as coeffs() = (x, y, z, w).
 
 #include <Eigen/Core>

@@ -1,5 +1,7 @@
 #include "math/rotation.h"
 
+#include <Eigen/SVD>
+
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -130,6 +132,30 @@ bool is_rotation_matrix(const Eigen::Matrix3d& m, double tolerance) {
   const Eigen::Matrix3d gram = m.transpose() * m - Eigen::Matrix3d::Identity();
   if (!(gram.cwiseAbs().maxCoeff() <= tolerance)) return false;
   return m.determinant() > 0.0;
+}
+
+Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Eigen::Matrix3d& u = svd.matrixU();
+  const Eigen::Matrix3d& v = svd.matrixV();
+  // d flips the axis of the smallest singular value when U Vᵀ is a reflection.
+  const double d = (u * v.transpose()).determinant() < 0.0 ? -1.0 : 1.0;
+  return u * Eigen::Vector3d(1.0, 1.0, d).asDiagonal() * v.transpose();
+}
+
+Eigen::Quaterniond rotation_within(const Eigen::Matrix3d& m, double tolerance, const SourceLoc& loc,
+                                   std::string_view what, NormalisationReport* report) {
+  if (!is_rotation_matrix(m, tolerance)) {
+    const double gram = (m.transpose() * m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+    throw InputError(loc, std::string(what) + " is not a rotation: max |RᵀR − I| = " +
+                              detail::format_number(gram) + ", det = " +
+                              detail::format_number(m.determinant()) +
+                              "; expected orthonormal rows to " + detail::format_number(tolerance) +
+                              " and determinant +1");
+  }
+  const Eigen::Matrix3d r = nearest_rotation(m);
+  if (report) report->note_matrix((m - r).norm(), loc);
+  return from_rotation_matrix(r);
 }
 
 Eigen::Quaterniond from_rotation_matrix(const Eigen::Matrix3d& m) {

@@ -63,6 +63,20 @@ Eigen::Matrix3d rodrigues_matrix(const Eigen::Vector3d& unit_axis, double angle_
 /// det(m) > 0 (orthonormal forces det = ±1, so this means det = +1). Never throws.
 bool is_rotation_matrix(const Eigen::Matrix3d& m, double tolerance = 1e-6);
 
+/// The rotation nearest to m in the Frobenius norm, the orthogonal polar factor of m:
+/// R = U diag(1, 1, d) Vᵀ from the SVD m = U Σ Vᵀ, with d = sign det(U Vᵀ) so that det R = +1
+/// (Higham, "Computing the polar decomposition", SIAM J. Sci. Stat. Comput. 7(4), 1986).
+/// Exact (to rounding) for a rotation. Precondition, not checked: m finite.
+Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m);
+
+/// The input rule for rotation matrices (CONVENTIONS): when m is finite, orthonormal to
+/// `tolerance` (input uses kInputUnitTolerance; every entry of mᵀm − I within it) and
+/// det(m) > 0, returns the unit quaternion of nearest_rotation(m) and notes ‖m − R‖ (Frobenius)
+/// in `report` when given. Otherwise throws InputError(loc, "<what> is not a rotation: max
+/// |RᵀR − I| = …, det = …; expected …").
+Eigen::Quaterniond rotation_within(const Eigen::Matrix3d& m, double tolerance, const SourceLoc& loc,
+                                   std::string_view what, NormalisationReport* report = nullptr);
+
 /// The unit quaternion of a rotation matrix by Shepperd's method (J. Guidance and Control 1(3),
 /// 1978): the largest of 4w², 4x², 4y², 4z² (from the trace and the diagonal) is taken by a square
 /// root, the other parts from the off-diagonal sums and differences divided by it, so accuracy

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "base/error.h"
+#include "math/quaternion.h"
 #include "model/model.h"
 
 namespace quatcam::model {
@@ -32,9 +33,9 @@ bool is_gltf_file(const std::filesystem::path& file);
 /// Throws InputError(loc, ...) for malformed JSON or a glTF structure that breaks the spec.
 void apply_gltf_fixups(Model& model, const SourceLoc& loc);
 
-/// Tolerance on the norm of a rotation key in a model file: files store 32-bit floats, often
-/// rounded further by exporters, so CONVENTIONS' 1e-6 for typed-in values would reject good
-/// files; a key farther off than 1e-3 is an InputError.
-inline constexpr double kModelUnitTolerance = 1e-3;
+/// Tolerance on the norm of a rotation key in a model file: CONVENTIONS' input rule, the same
+/// for every input (files store 32-bit floats, often rounded further by exporters); a key
+/// farther off than 1e-3 is an InputError.
+inline constexpr double kModelUnitTolerance = math::kInputUnitTolerance;
 
 }  // namespace quatcam::model

@@ -26,6 +26,7 @@ using test::kSeed;
 using test::Random;
 using test::WorstCase;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 // Random test quaternions have parts in [−2, 2): products reach ~16 and the rounding of one
 // product is ~16 · 2⁻⁵³ ≈ 2e-15. Relative errors are used where sizes vary.
@@ -92,6 +93,56 @@ TEST(QuaternionUnit, NormalizedWithinRejectsFartherOffNamingValueAndNorm) {
     EXPECT_THAT(e.message(), HasSubstr("norm 0.99999040"));
     EXPECT_THAT(e.message(), HasSubstr("expected a unit quaternion (norm within 1e-6 of 1)"));
   }
+}
+
+TEST(QuaternionUnit, InputToleranceNormalisesUpTo1em3ExactlyToUnit) {
+  const SourceLoc loc{"groundtruth.txt", 1, 37};
+  // 1 + 0.999e-3 and 1 − 0.999e-3: inside the input rule's bound (1e-3 itself is not a double).
+  for (const double n : {1.0 + 0.999e-3, 1.0 - 0.999e-3}) {
+    NormalisationReport report;
+    const Eigen::Quaterniond q = normalized_within(from_wxyz(n, 0.0, 0.0, 0.0), kInputUnitTolerance, loc, &report);
+    EXPECT_NEAR(q.w(), 1.0, 1e-15);  // unit to one rounding of x · (1 / x)
+    EXPECT_EQ(report.quaternions, 1);
+    EXPECT_NEAR(report.largest_correction, 0.999e-3, 1e-15);
+    EXPECT_EQ(to_string(report.largest_at), "groundtruth.txt:1:37");
+  }
+  // TUM RGB-D's first ground-truth line prints 4 decimals: |q| = 0.99995728…, normalised.
+  const Eigen::Quaterniond tum = from_xyzw(0.6574, 0.6126, -0.2949, -0.3248);
+  EXPECT_NEAR(norm(normalized_within(tum, kInputUnitTolerance, loc)), 1.0, 1e-15);
+}
+
+TEST(QuaternionUnit, InputToleranceRefuses1point1em3NamingValueNormAndRemedy) {
+  const SourceLoc loc{"scene.yaml", 3, 7};
+  expect_input_error([&] { (void)normalized_within(from_wxyz(1.0011, 0, 0, 0), kInputUnitTolerance, loc); }, loc,
+                     "quaternion wxyz(1.0011, 0, 0, 0) has norm 1.001");
+  expect_input_error([&] { (void)normalized_within(from_wxyz(1.0011, 0, 0, 0), kInputUnitTolerance, loc); }, loc,
+                     "; expected a unit quaternion (norm within 0.001 of 1): normalise it");
+  // NaN is never reported as a norm (in particular not as "norm 0").
+  try {
+    (void)normalized_within(from_wxyz(std::nan(""), 0, 0, 0), kInputUnitTolerance, loc);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.message(), Not(HasSubstr("norm")));
+  }
+}
+
+TEST(NormalisationReport, CountsCorrectionsBeyondRoundingAndKeepsTheLargest) {
+  NormalisationReport report;
+  EXPECT_TRUE(report.empty());
+  EXPECT_EQ(to_string(report), "");
+  report.note_quaternion(2e-16, {"a.txt", 1, 1});  // rounding: applied, not counted
+  EXPECT_TRUE(report.empty());
+  report.note_quaternion(4.3e-5, {"a.txt", 2, 5});
+  report.note_quaternion(1e-5, {"a.txt", 3, 5});
+  NormalisationReport other;
+  other.note_matrix(2e-4, {"b.yaml", 7, 3});
+  report.merge(other);
+  EXPECT_EQ(report.quaternions, 2);
+  EXPECT_EQ(report.matrices, 1);
+  EXPECT_EQ(to_string(report), "normalised 2 quaternions and 1 rotation matrix; largest correction 0.0002 at b.yaml:7:3");
+  NormalisationReport one;
+  one.note_quaternion(4.3e-5, {"groundtruth.txt", 1, 37});
+  EXPECT_EQ(to_string(one), "normalised 1 quaternion; largest correction 4.3e-5 at groundtruth.txt:1:37");
 }
 
 TEST(QuaternionUnit, NormalizedWithinRejectsZeroNanAndInfinity) {

@@ -129,7 +129,7 @@ TEST(QuaternionTextErrors, EachMistakeHasItsMessage) {
       {"{axis: [0, 0, 1], angle_deg: 1, angle_rad: 1}", 33, "angle_deg or angle_rad, not both"},
       {"{euler_deg: [1, 2, 3], order: ZZY}", 31, "an Euler order: three of x, y, z"},
       {"{euler_deg: [1, 2, 3]}", 22, "'order: ..' with the Euler angles"},
-      {"{matrix: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}", 10, "a rotation matrix (orthonormal to 1e-6, determinant +1)"},
+      {"{matrix: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}", 10, "a rotation matrix (orthonormal to 1e-3, determinant +1)"},
       {"{matrix: [[1, 0, 0], [0, 1, 0]]}", 10, "three rows of three numbers for 'matrix'"},
   };
   for (const Case& c : cases) {
