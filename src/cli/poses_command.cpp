@@ -35,11 +35,12 @@ void emit(const std::optional<std::string>& output, const std::string& text) {
   }
 }
 
-int run_poses(const PosesOptions& options) {
+int run_poses(const PosesOptions& options, bool verbose) {
   if (options.times && options.format != "kitti") {
     throw InputError(fmt::format("--times writes KITTI's times file; it goes with --format kitti, not {}", options.format));
   }
   const scene::Scene scene = scene::load_scene(options.scene_file);
+  if (verbose && !scene.normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(scene.normalisations));
   const int width = options.width.value_or(scene.render.width);
   const int height = options.height.value_or(scene.render.height);
   if (width < 1 || height < 1) throw InputError(fmt::format("image size {}x{} must be at least 1x1", width, height));
@@ -78,7 +79,7 @@ int run_poses(const PosesOptions& options) {
 
 }  // namespace
 
-void add_poses_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_code) {
+void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) {
   auto options = std::make_shared<PosesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "poses",
@@ -98,7 +99,7 @@ void add_poses_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_co
   cmd->add_option("--frames", options->frames, "Frames A:B (end exclusive; A:, :B and A work too)");
   cmd->add_option("--width", options->width, "Image width for the intrinsics (default render.width)");
   cmd->add_option("--height", options->height, "Image height for the intrinsics (default render.height)");
-  cmd->callback([options, &exit_code] { exit_code = run_poses(*options); });
+  cmd->callback([options, &flags, &exit_code] { exit_code = run_poses(*options, flags.verbose); });
 }
 
 }  // namespace quatcam::cli

@@ -51,13 +51,14 @@ double read_number(const std::string& text, const std::string& name) {
   return qm::parse_number(text, argument(name));
 }
 
-// A quaternion used as a rotation: within 1e-6 of unit length (CONVENTIONS), or any non-zero
-// quaternion when the user asked for --normalize.
+// A quaternion used as a rotation: normalised when within 1e-3 of unit length (CONVENTIONS'
+// input rule: 0.7071+0.7071k is a quarter turn), or any non-zero quaternion when the user asked
+// for --normalize.
 Eigen::Quaterniond as_rotation(const Eigen::Quaterniond& q, const std::string& name, bool normalize) {
   const SourceLoc loc = argument(name);
   if (normalize && std::isfinite(qm::norm(q)) && qm::norm(q) > 0.0) return qm::normalized(q);
   try {
-    return qm::normalized_within(q, qm::kUnitTolerance, loc);
+    return qm::normalized_within(q, qm::kInputUnitTolerance, loc);
   } catch (const InputError& e) {
     if (normalize || !(qm::norm(q) > 0.0) || !std::isfinite(qm::norm(q))) throw;
     throw InputError(loc, e.message() + "; pass --normalize to use q/|q|");
@@ -148,7 +149,7 @@ void print_result(const Eigen::Quaterniond& q, const QuatOptions& o) {
 
 void show(const Eigen::Quaterniond& q, const QuatOptions& o, const qm::EulerSequence& seq) {
   const double n = qm::norm(q);
-  const bool unit = qm::is_unit(q);
+  const bool unit = qm::is_unit(q, qm::kInputUnitTolerance);  // counts as unit for input
   const bool rotation_defined = std::isfinite(n) && n > 0.0;
   Json j;
   j["quaternion"] = json_quaternion(q);
@@ -163,9 +164,9 @@ void show(const Eigen::Quaterniond& q, const QuatOptions& o, const qm::EulerSequ
     fmt::print("norm         {}{}\n", num(n), unit ? " (unit)" : "");
   }
   if (rotation_defined) {
-    // S_q(p) = q p q⁻¹ is a rotation for every non-zero q: the rotation of q/|q|, said so when
-    // |q| is off 1 beyond the conventions' bound.
-    const Eigen::Quaterniond r = unit ? qm::normalized_within(q, qm::kUnitTolerance, {}) : qm::normalized(q);
+    // S_q(p) = q p q⁻¹ is a rotation for every non-zero q: the rotation of q/|q| (the input
+    // rule's normalisation within 1e-3), said so when |q| is off 1 beyond it.
+    const Eigen::Quaterniond r = qm::normalized(q);
     const qm::AxisAngle aa = qm::to_axis_angle(r);
     const qm::EulerAngles e = qm::to_euler(r, seq);
     const Eigen::Matrix3d m = qm::to_rotation_matrix(r);
@@ -179,7 +180,7 @@ void show(const Eigen::Quaterniond& q, const QuatOptions& o, const qm::EulerSequ
                                         {"gimbal_lock", e.gimbal_lock}}}};
     if (!o.json) {
       if (!unit) {
-        fmt::print("rotation     of q/|q| (|q| = {} is not within 1e-6 of 1)\n", num(n));
+        fmt::print("rotation     of q/|q| (|q| = {} is not within 1e-3 of 1)\n", num(n));
       }
       fmt::print("axis-angle   {} {} about {}\n", num(angle_out(aa.angle_rad, o)), angle_unit(o),
                  list(aa.unit_axis));
@@ -344,13 +345,9 @@ void run_from_matrix(const QuatOptions& o) {
         "quat from-matrix takes one matrix '[[r00, r01, r02], [..], [..]]' or 9 numbers by rows, got {} arguments",
         o.args.size()));
   }
-  if (!qm::is_rotation_matrix(m, 1e-6)) {
-    const double off = (m.transpose() * m - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
-    throw InputError(argument("M"), fmt::format("the matrix is not a rotation: |MᵀM − I| reaches {}, det = {}; "
-                                                "expected orthonormal to 1e-6 with determinant +1",
-                                                num(off), num(m.determinant())));
-  }
-  show(qm::from_rotation_matrix(m), o, qm::parse_euler_order(o.euler, argument("--euler")));
+  // CONVENTIONS' input rule: orthonormal to 1e-3, projected to the nearest rotation.
+  show(qm::rotation_within(m, qm::kInputUnitTolerance, argument("M"), "the matrix"), o,
+       qm::parse_euler_order(o.euler, argument("--euler")));
 }
 
 struct Spec {
@@ -400,7 +397,7 @@ void add_quat_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) {
     if (spec.angles) sub->add_flag("--rad", options->rad, "Angles in radians (default degrees)");
     if (spec.rotation) {
       sub->add_flag("--normalize", options->normalize,
-                    "Use q/|q| for any non-zero q (default: |q| must be within 1e-6 of 1)");
+                    "Use q/|q| for any non-zero q (default: |q| must be within 1e-3 of 1, and is normalised)");
     }
     if (spec.euler) sub->add_option("--euler", options->euler, "Euler order to print (default ZYX)");
     if (spec.long_way) sub->add_flag("--long-way", options->long_way, "Keep Q2's sign: the longer arc");

@@ -42,7 +42,7 @@ bool keys_are(const Map& map, std::initializer_list<std::string_view> required,
 }
 
 Eigen::Quaterniond unit(const Eigen::Quaterniond& q, const Value& where) {
-  return math::normalized_within(q, math::kUnitTolerance, where.loc());
+  return math::normalized_within(q, math::kInputUnitTolerance, where.loc(), where.normalisations());
 }
 
 Eigen::Quaterniond parse_look_at(const Map& map, const Eigen::Vector3d& position) {
@@ -77,13 +77,7 @@ Eigen::Quaterniond parse_matrix(const Value& value) {
     const std::vector<double> row = rows[static_cast<std::size_t>(r)].as_doubles(3, "a matrix row");
     for (int c = 0; c < 3; ++c) m(r, c) = row[static_cast<std::size_t>(c)];
   }
-  if (!math::is_rotation_matrix(m, 1e-6)) {
-    const double orthonormality = (m.transpose() * m - Eigen::Matrix3d::Identity()).norm();
-    value.fail(fmt::format("matrix is not a rotation: |RᵀR − I| = {:.3g}, det = {:.6g}; expected "
-                           "orthonormal rows to 1e-6 and determinant +1",
-                           orthonormality, m.determinant()));
-  }
-  return math::from_rotation_matrix(m);
+  return math::rotation_within(m, math::kInputUnitTolerance, value.loc(), "matrix", value.normalisations());
 }
 
 }  // namespace
@@ -181,7 +175,7 @@ Eigen::Vector3f parse_color(const Value& value, std::string_view what) {
     };
     bool ok = text.size() == 7 && text[0] == '#';
     for (std::size_t i = 1; ok && i < 7; ++i) ok = hex(text[i]) >= 0;
-    if (!ok) value.fail(fmt::format("expected a colour '#rrggbb' or [r, g, b] for {}, got '{}'", what, text));
+    if (!ok) value.fail(fmt::format("expected a colour '#rrggbb' or [r, g, b] for {}, got '{}'", what, quote_excerpt(text)));
     for (int c = 0; c < 3; ++c) {
       const auto i = static_cast<std::size_t>(1 + 2 * c);
       srgb[c] = static_cast<float>(hex(text[i]) * 16 + hex(text[i + 1])) / 255.0f;

@@ -1,5 +1,6 @@
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -22,7 +23,27 @@ std::string Value::describe() const {
   if (is_null()) return "nothing (null)";
   if (node_.IsMap()) return "a mapping";
   if (node_.IsSequence()) return fmt::format("a sequence of {}", node_.size());
-  return fmt::format("'{}'", node_.Scalar());
+  return fmt::format("'{}'", quote_excerpt(node_.Scalar()));
+}
+
+std::string quote_excerpt(std::string_view text) {
+  std::string out;
+  std::size_t shown = 0;  // characters shown, a UTF-8 sequence counting as one
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    const bool continuation = (byte & 0xC0) == 0x80;
+    if (!continuation) {
+      if (shown == kQuoteLimit) return out + "…";
+      ++shown;
+    }
+    switch (text[i]) {
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\t': out += "\\t"; break;
+      default: out += text[i];
+    }
+  }
+  return out;
 }
 
 void Value::fail(const std::string& message) const { throw InputError(loc(), message); }
@@ -77,7 +98,7 @@ std::vector<Value> Value::as_sequence(std::string_view what) const {
   if (!is_sequence()) fail(fmt::format("expected a sequence for {}, got {}", what, describe()));
   std::vector<Value> items;
   items.reserve(node_.size());
-  for (const YAML::Node& item : node_) items.emplace_back(item, file_);
+  for (const YAML::Node& item : node_) items.emplace_back(item, file_, normalisations_);
   return items;
 }
 
@@ -122,7 +143,46 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   return row[b.size()];
 }
 
+namespace {
+
+/// Names that users bring from other tools (Blender, glTF, three.js, OpenCV) for a key that
+/// quatcam spells otherwise. An alias applies where `when` is a known key (so `width` under the
+/// camera, whose keys include fov_y_deg, points to render), and its hint replaces the nearest
+/// spelling, which can point the wrong way (`fov` is 2 edits from `far`). docs/scene-files.md
+/// lists the table.
+struct KeyAlias {
+  std::string_view alias;
+  std::string_view when;
+  std::string_view hint;
+};
+
+constexpr KeyAlias kKeyAliases[] = {
+    {"fov", "fov_y_deg", "did you mean 'fov_y_deg'? the vertical field of view in degrees"},
+    {"fovy", "fov_y_deg", "did you mean 'fov_y_deg'? the vertical field of view in degrees"},
+    {"fov_y", "fov_y_deg", "did you mean 'fov_y_deg'? the vertical field of view in degrees"},
+    {"fov_deg", "fov_y_deg", "did you mean 'fov_y_deg'? the vertical field of view in degrees"},
+    {"yfov", "fov_y_deg", "did you mean 'fov_y_deg'? the vertical field of view in degrees"},
+    {"rotation", "orientation", "did you mean 'orientation'?"},
+    {"quaternion", "orientation", "did you mean 'orientation'? e.g. orientation: {w: 1, x: 0, y: 0, z: 0}"},
+    {"rot", "orientation", "did you mean 'orientation'?"},
+    {"pos", "position", "did you mean 'position'?"},
+    {"translation", "position", "did you mean 'position'?"},
+    {"location", "position", "did you mean 'position'?"},
+    {"lookat", "target", "did you mean orientation: {look_at: [x, y, z]}? (or target: [x, y, z] | NAME, which follows it in time)"},
+    {"look_at", "target", "did you mean orientation: {look_at: [x, y, z]}? (or target: [x, y, z] | NAME, which follows it in time)"},
+    {"width", "fov_y_deg", "the image size belongs to render: render: {width: ..., height: ...}"},
+    {"height", "fov_y_deg", "the image size belongs to render: render: {width: ..., height: ...}"},
+    {"resolution", "fov_y_deg", "the image size belongs to render: render: {width: ..., height: ...}"},
+    {"colour", "color", "did you mean 'color'?"},
+};
+
+}  // namespace
+
 std::string suggestion(std::string_view key, std::initializer_list<std::string_view> known) {
+  for (const KeyAlias& alias : kKeyAliases) {
+    if (alias.alias != key) continue;
+    if (std::find(known.begin(), known.end(), alias.when) != known.end()) return fmt::format(" ({})", alias.hint);
+  }
   std::string_view best;
   std::size_t best_distance = std::numeric_limits<std::size_t>::max();
   for (std::string_view candidate : known) {
@@ -153,7 +213,7 @@ Map::Map(const Value& value, std::string_view what, std::initializer_list<std::s
     bool ok = false;
     for (std::string_view k : known) ok = ok || k == key;
     if (!ok) {
-      key_value.fail(fmt::format("unknown key '{}' in {}{}", key, what, suggestion(key, known)));
+      key_value.fail(fmt::format("unknown key '{}' in {}{}", quote_excerpt(key), what, suggestion(key, known)));
     }
     for (std::size_t i = 0; i < keys_.size(); ++i) {
       if (keys_[i] == key) {
@@ -175,8 +235,8 @@ std::optional<Value> Map::find(std::string_view key) const {
       // A key with no value ("position:") is null and marked at the next token: report it at
       // the key, but keep it null so that "expected a number, got nothing" reads true.
       if (!value_nodes_[i].IsDefined() || value_nodes_[i].IsNull())
-        return Value(value_nodes_[i], &self_.file(), key_nodes_[i].Mark());
-      return Value(value_nodes_[i], &self_.file());
+        return Value(value_nodes_[i], &self_.file(), key_nodes_[i].Mark(), self_.normalisations());
+      return self_.sibling(value_nodes_[i]);
     }
   }
   return std::nullopt;

@@ -13,22 +13,32 @@
 #include <vector>
 
 #include "base/error.h"
+#include "math/quaternion.h"
 
 namespace quatcam::document {
 
-/// A yaml node with the file it came from.
+/// A yaml node with the file it came from, and the report that the file's reader keeps of the
+/// orientations it normalised (CONVENTIONS; nullptr: not reported). Values taken from a value
+/// (items, map entries) share its file and report.
 class Value {
  public:
-  Value(YAML::Node node, const std::string* file) : node_(std::move(node)), file_(file) {}
+  Value(YAML::Node node, const std::string* file, math::NormalisationReport* normalisations = nullptr)
+      : node_(std::move(node)), file_(file), normalisations_(normalisations) {}
   /// A value reported at `where` instead of its own mark: a key without a value ("width:")
   /// is null, and yaml-cpp gives a null the position of the next token, not of the key.
-  Value(YAML::Node node, const std::string* file, YAML::Mark where)
-      : node_(std::move(node)), file_(file), where_(where) {}
+  Value(YAML::Node node, const std::string* file, YAML::Mark where,
+        math::NormalisationReport* normalisations = nullptr)
+      : node_(std::move(node)), file_(file), where_(where), normalisations_(normalisations) {}
 
   const YAML::Node& node() const { return node_; }
   SourceLoc loc() const;
   const std::string& file() const { return *file_; }
-  /// "a mapping", "a sequence of 3", "the string 'abc'", "nothing (null)" — for messages.
+  /// Where normalisations of this document's orientations are noted (nullptr: nowhere).
+  math::NormalisationReport* normalisations() const { return normalisations_; }
+  /// A value of the same document (file and report) for `node`, e.g. node()["key"].
+  Value sibling(YAML::Node node) const { return Value(std::move(node), file_, normalisations_); }
+  /// "a mapping", "a sequence of 3", "'abc'" (a scalar, quoted; at most kQuoteLimit characters
+  /// of it, on one line), "nothing (null)" — for messages.
   std::string describe() const;
   [[noreturn]] void fail(const std::string& message) const;
 
@@ -50,7 +60,16 @@ class Value {
   YAML::Node node_;
   const std::string* file_;
   std::optional<YAML::Mark> where_;
+  math::NormalisationReport* normalisations_ = nullptr;
 };
+
+/// The most characters of user text that an error message quotes (CONVENTIONS: one line).
+inline constexpr std::size_t kQuoteLimit = 40;
+
+/// `text` for quoting in a message: at most kQuoteLimit characters (cut at a UTF-8 character
+/// boundary, "…" appended when cut), line breaks and tabs shown as \n, \r, \t, so the message
+/// stays one short line whatever the input (an OBJ file given as a scene is 2 MB of lines).
+std::string quote_excerpt(std::string_view text);
 
 /// A mapping whose keys are checked against a known set: an unknown key is an error that names
 /// it and suggests the nearest known one; a duplicate key is an error too.
@@ -94,7 +113,9 @@ YAML::Node load_document(const std::string& text, const std::string& file_name,
 /// Levenshtein edit distance, for suggestions.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
-/// " (did you mean 'x'?)" for a close match, else " (expected one of: a, b, c)".
+/// " (did you mean 'x'?)" for a close match, else " (expected one of: a, b, c)"; a known alias
+/// from another tool (fov, rotation, pos, look_at, width under the camera, ...) gets its direct
+/// hint instead (the table is in yaml_reader.cpp).
 std::string suggestion(std::string_view key, std::initializer_list<std::string_view> known);
 
 /// YAML's merge key, which yaml-cpp does not apply: `<<: *anchor` (or a list of anchors)

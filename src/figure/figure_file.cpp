@@ -114,28 +114,20 @@ CardCamera read_card_camera(const std::filesystem::path& file, int frame) {
     card.height = scene.render.height;
     card.intrinsics = scene::camera_intrinsics(scene, card.width, card.height);
     card.source = fmt::format("{}, frame {} (t = {:g} s)", file.filename().string(), frame, t_s);
+    card.normalisations = scene.normalisations;
     return card;
   }
   card.intrinsics_known = false;
   card.intrinsics = camera::intrinsics_from_fov_y(45.0 * std::numbers::pi / 180.0, card.width, card.height);
-  if (file.filename() == "images.txt") {
-    poses::TrajectoryOptions options;
-    options.format = poses::TrajectoryFormat::colmap;
-    const poses::Trajectory t = poses::read_trajectory(file, options);
-    if (static_cast<std::size_t>(frame) >= t.samples.size()) {
-      throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the file's {} pose(s)", frame, t.samples.size()));
-    }
-    card.world_from_camera = t.samples[static_cast<std::size_t>(frame)].pose;
-    card.source = fmt::format("{} (COLMAP), image {}", file.filename().string(), frame);
-    return card;
-  }
   const poses::CameraPath path = poses::read_camera_path(file);
   if (static_cast<std::size_t>(frame) >= path.samples.size()) {
     throw InputError(SourceLoc{name, 0, 0}, fmt::format("frame {} is beyond the file's {} pose(s)", frame, path.samples.size()));
   }
   const poses::CameraSample& s = path.samples[static_cast<std::size_t>(frame)];
   card.world_from_camera = s.world_from_camera;
-  card.source = fmt::format("{} ({}), frame {} (t = {:g} s)", file.filename().string(), path.format, s.frame, s.time_s);
+  card.normalisations = path.normalisations;
+  card.source = path.has_times ? fmt::format("{} ({}), frame {} (t = {:g} s)", file.filename().string(), path.format, s.frame, s.time_s)
+                               : fmt::format("{} (COLMAP), image {}", file.filename().string(), s.frame);
   return card;
 }
 

@@ -64,11 +64,12 @@ struct CardCamera {
   int height = 480;
   std::string source;  ///< e.g. "poses.json, frame 0 (t = 0 s)"
   bool intrinsics_known = true;  ///< false: a pose file without intrinsics (45° assumed)
+  math::NormalisationReport normalisations;  ///< what reading the file normalised, for --verbose
 };
 
 /// The camera of frame `frame` of a scene file (.yaml, .yml), or of a pose file: quatcam's
-/// poses.json or TUM (poses/camera_path.h), COLMAP images.txt (poses/trajectory.h; the file
-/// named images.txt). Pose files hold no intrinsics: a 45° vertical field of view at 640 x 480
+/// poses.json, TUM or COLMAP images.txt (poses/camera_path.h, which tells them by content;
+/// frame N of images.txt is its Nth image in IMAGE_ID order). Pose files hold no intrinsics: a 45° vertical field of view at 640 x 480
 /// is assumed and the card says so. Throws InputError for an unreadable file or a frame
 /// outside the file's frames.
 CardCamera read_card_camera(const std::filesystem::path& file, int frame);

@@ -10,6 +10,7 @@
 #include "figure/figure_file.h"
 #include "figure/layout.h"
 #include "image/png_io.h"
+#include "math/quaternion.h"
 #include "pipeline/output_size.h"
 #include "quatcam_version.h"
 #include "render/context.h"
@@ -40,8 +41,17 @@ std::filesystem::path run_figure_job(const FigureJobOptions& options) {
   }
   const SizeOverrides overrides{std::nullopt, std::nullopt, options.samples, options.scale};
   check_overrides(overrides);
-  figure::Figure figure = options.figure_file ? figure::load_figure(*options.figure_file)
-                                             : figure::convention_card_figure(figure::read_card_camera(*options.card_file, options.frame));
+  math::NormalisationReport normalisations;
+  figure::Figure figure;
+  if (options.figure_file) {
+    figure = figure::load_figure(*options.figure_file);
+    for (const figure::FigureView& view : figure.views) normalisations.merge(view.scene.normalisations);
+  } else {
+    const figure::CardCamera card = figure::read_card_camera(*options.card_file, options.frame);
+    normalisations = card.normalisations;
+    figure = figure::convention_card_figure(card);
+  }
+  if (options.verbose && !normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(normalisations));
   render::Context context;
   const render::ContextInfo& gl = context.info();
   if (options.verbose) fmt::print(stderr, "quatcam: GL_RENDERER {}\n", gl.gl_renderer);

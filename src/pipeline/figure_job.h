@@ -16,7 +16,7 @@ struct FigureJobOptions {
   int frame = 0;                           ///< the frame of card_file's camera
   std::optional<int> scale;                ///< --scale: every view and the text N times the pixels
   std::optional<int> samples;              ///< --samples: replaces each view's render.samples
-  bool verbose = false;                    ///< GL_RENDERER on stderr
+  bool verbose = false;                    ///< GL_RENDERER and the input's normalisations on stderr
 };
 
 /// Renders every view at time 0 (each view's size as effective_size gives it, GL_MAX_SAMPLES

@@ -132,6 +132,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
     if (on_file_written) on_file_written(file);
   };
   scene::Scene scene = load_render_input(options);
+  if (options.verbose && !scene.normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(scene.normalisations));
   const OutputSize out = effective_size(scene.render, {options.width, options.height, options.samples, options.scale});
   scene.render.scale = out.scale;
   scene.render.dpi = out.dpi;

@@ -34,6 +34,8 @@ double number_at(const Json& value, const std::string& at, const std::string& fi
 }
 
 CameraPath parse_json(std::string_view text, const std::string& file) {
+  CameraPath path;
+  path.format = "json";
   Json doc;
   try {
     doc = Json::parse(text);
@@ -42,7 +44,6 @@ CameraPath parse_json(std::string_view text, const std::string& file) {
   }
   const Json& frames = member(doc, "frames", "the pose file", file);
   if (!frames.is_array()) throw InputError(SourceLoc{file}, "\"frames\" must be an array");
-  CameraPath path{"json", {}};
   for (std::size_t i = 0; i < frames.size(); ++i) {
     const std::string at = fmt::format("frames[{}]", i);
     const Json& frame = frames[i];
@@ -67,28 +68,37 @@ CameraPath parse_json(std::string_view text, const std::string& file) {
     const double y = number_at(member(q, "y", q_at, file), q_at + ".y", file);
     const double z = number_at(member(q, "z", q_at, file), q_at + ".z", file);
     sample.world_from_camera.rotation =
-        math::normalized_within(math::from_wxyz(w, x, y, z), math::kUnitTolerance,
-                                SourceLoc{file});
+        math::normalized_within(math::from_wxyz(w, x, y, z), math::kInputUnitTolerance,
+                                SourceLoc{file}, &path.normalisations);
     path.samples.push_back(sample);
   }
   return path;
 }
 
-// TUM is read by the trajectory reader (one reader per format): camera-to-world of the OpenCV
-// optical frame, xyzw, turned into the OpenGL camera frame there.
-CameraPath parse_tum(std::string_view text, const std::string& file) {
-  CameraPath path{"tum", {}};
+// TUM and COLMAP are read by the trajectory reader (one reader per format), which turns their
+// OpenCV camera frame (COLMAP: world-to-camera) into world_from_camera of the OpenGL frame.
+CameraPath parse_lines(std::string_view text, const std::string& file, TrajectoryFormat format) {
+  CameraPath path;
+  path.format = std::string(to_string(format));
   TrajectoryOptions options;
-  options.format = TrajectoryFormat::tum;
+  options.format = format;
   options.role = TrajectoryRole::camera;
-  for (const TrajectorySample& s : parse_trajectory(text, file, options).samples) {
+  if (format == TrajectoryFormat::colmap) {
+    // images.txt holds no times and a camera path needs only the order of its images: any
+    // rate orders them by IMAGE_ID; the times it gives are dropped.
+    options.rate_hz = 1.0;
+    path.has_times = false;
+  }
+  const Trajectory trajectory = parse_trajectory(text, file, options);
+  for (const TrajectorySample& s : trajectory.samples) {
     CameraSample sample;
     sample.frame = static_cast<int>(path.samples.size());
     sample.line = s.loc.line;
-    sample.time_s = s.t_s;
+    sample.time_s = path.has_times ? s.t_s : 0.0;
     sample.world_from_camera = s.pose;
     path.samples.push_back(sample);
   }
+  path.normalisations = trajectory.normalisations;
   return path;
 }
 
@@ -97,7 +107,8 @@ CameraPath parse_tum(std::string_view text, const std::string& file) {
 CameraPath parse_camera_path(std::string_view text, const std::string& file) {
   const auto first = text.find_first_not_of(" \t\r\n");
   if (first != std::string_view::npos && text[first] == '{') return parse_json(text, file);
-  return parse_tum(text, file);
+  if (looks_like_colmap_images(text)) return parse_lines(text, file, TrajectoryFormat::colmap);
+  return parse_lines(text, file, TrajectoryFormat::tum);
 }
 
 CameraPath read_camera_path(const std::filesystem::path& path) {

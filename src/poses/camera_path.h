@@ -1,6 +1,6 @@
 #pragma once
-// Camera paths read back from the pose files that `quatcam poses` writes (quatcam's json or
-// TUM, see pose_formats.h), for pose goldens and convention cards.
+// Camera paths read back from the pose files that `quatcam poses` writes (quatcam's json,
+// TUM or COLMAP's images.txt, see pose_formats.h), for pose goldens and convention cards.
 //
 // Both formats are read into one frame: world_from_camera of the OpenGL camera frame
 // (looks along −Z, +Y up; camera-to-world). TUM holds the OpenCV optical frame, so its
@@ -13,12 +13,15 @@
 #include <vector>
 
 #include "math/pose.h"
+#include "math/quaternion.h"
 
 namespace quatcam::poses {
 
 /// One camera pose read back: frame index (json "frame"; TUM: the line's position among the
-/// pose lines, from 0), time in seconds, world_from_camera (OpenGL camera frame) and the line
-/// of the file it came from (TUM; 0 for json, which nlohmann reads without lines).
+/// pose lines, from 0; COLMAP: the image's position in IMAGE_ID order, from 0), time in seconds
+/// (0 where the file holds none: see CameraPath::has_times), world_from_camera (OpenGL camera
+/// frame) and the line of the file it came from (TUM, COLMAP; 0 for json, which nlohmann reads
+/// without lines).
 struct CameraSample {
   int frame = 0;
   double time_s = 0.0;
@@ -26,16 +29,21 @@ struct CameraSample {
   int line = 0;
 };
 
-/// A camera path and the format it was read from ("json" or "tum").
+/// A camera path and the format it was read from ("json", "tum" or "colmap").
 struct CameraPath {
   std::string format;
   std::vector<CameraSample> samples;
+  bool has_times = true;  ///< false for COLMAP's images.txt, which holds none (time_s is 0)
+  math::NormalisationReport normalisations;  ///< what the input rule corrected, for --verbose
 };
 
-/// Reads a pose file: quatcam's json when its first non-blank character is '{', else TUM
-/// ("timestamp tx ty tz qx qy qz qw" per line, '#' comment lines and blank lines skipped).
-/// Quaternions within 1e-6 of unit length are normalised (math::normalized_within), farther
-/// off is an error. `file` names the source in errors.
+/// Reads a pose file, its format told by its content: quatcam's json when its first non-blank
+/// character is '{'; COLMAP's images.txt when its first data line has the 10 fields of an image
+/// line (poses::looks_like_colmap_images; world-to-camera of the OpenCV frame, read by the
+/// trajectory reader; no times, so none are asked for); else TUM ("timestamp tx ty tz qx qy
+/// qz qw" per line, '#' comment lines and blank lines skipped).
+/// Quaternions within 1e-3 of unit length are normalised (math::normalized_within, CONVENTIONS'
+/// input rule), farther off is an error. `file` names the source in errors.
 /// Throws InputError(file[:line], ...) for text that is not JSON, a json file without
 /// "frames" or a frame lacking "frame", "time", "camera.position" or "camera.orientation"
 /// {w, x, y, z} (naming the missing key as frames[i].camera.position), and for TUM as the

@@ -114,27 +114,24 @@ double number(const Field& field, const std::string& file, int line, std::string
   const auto [end, ec] = std::from_chars(first, last, value, std::chars_format::general);
   if (ec != std::errc() || end != last || field.text.empty())
     throw InputError(at(file, line, field.column),
-                     fmt::format("'{}' is not a number (expected {})", field.text, what));
+                     fmt::format("'{}' is not a number (expected {})", document::quote_excerpt(field.text), what));
   if (!std::isfinite(value))
     throw InputError(at(file, line, field.column),
                      fmt::format("{} = {} is not finite", what, field.text));
   return value;
 }
 
-Eigen::Quaterniond unit_quaternion(const Eigen::Quaterniond& q, const SourceLoc& loc) {
-  return math::normalized_within(q, math::kUnitTolerance, loc);
+/// A quaternion read from a file under CONVENTIONS' input rule (normalised within 1e-3).
+Eigen::Quaterniond unit_quaternion(const Eigen::Quaterniond& q, const SourceLoc& loc,
+                                   math::NormalisationReport& report) {
+  return math::normalized_within(q, math::kInputUnitTolerance, loc, &report);
 }
 
-/// The rotation of a matrix read from a file: a rotation to 1e-6 (CONVENTIONS) or an error.
-Eigen::Quaterniond rotation_of(const Eigen::Matrix3d& r, const SourceLoc& loc) {
-  if (!math::is_rotation_matrix(r, 1e-6)) {
-    const double orthonormality = (r.transpose() * r - Eigen::Matrix3d::Identity()).norm();
-    throw InputError(loc, fmt::format("the rotation part is not a rotation: |RᵀR − I| = {:.3g}, "
-                                      "det = {:.6g}; expected orthonormal rows to 1e-6 and "
-                                      "determinant +1",
-                                      orthonormality, r.determinant()));
-  }
-  return math::from_rotation_matrix(r);
+/// The rotation of a matrix read from a file under the input rule: orthonormal to 1e-3 and
+/// projected to the nearest rotation, or an error.
+Eigen::Quaterniond rotation_of(const Eigen::Matrix3d& r, const SourceLoc& loc,
+                               math::NormalisationReport& report) {
+  return math::rotation_within(r, math::kInputUnitTolerance, loc, "the rotation part", &report);
 }
 
 [[noreturn]] void fail_at(const SourceLoc& loc, const std::string& message) {
@@ -186,7 +183,8 @@ void for_each_data_line(const std::vector<Line>& lines, std::size_t first, const
 
 // ---- TUM --------------------------------------------------------------------------------------
 
-std::vector<RawSample> read_tum(std::string_view text, const std::string& file) {
+std::vector<RawSample> read_tum(std::string_view text, const std::string& file,
+                                math::NormalisationReport& report) {
   std::vector<RawSample> out;
   for_each_data_line(split_lines(text), 0, file, split_white, [&](const FieldLine& line) {
     line.expect_count(8, "a TUM line has 8 numbers 'timestamp tx ty tz qx qy qz qw'");
@@ -197,7 +195,7 @@ std::vector<RawSample> read_tum(std::string_view text, const std::string& file) 
     s.t_file_s = v[0];
     s.pose.translation = Eigen::Vector3d(v[1], v[2], v[3]);
     // TUM stores xyzw.
-    s.pose.rotation = unit_quaternion(math::from_xyzw(v[4], v[5], v[6], v[7]), line.loc(4));
+    s.pose.rotation = unit_quaternion(math::from_xyzw(v[4], v[5], v[6], v[7]), line.loc(4), report);
     s.loc = s.time_loc = line.loc();
     out.push_back(s);
   });
@@ -218,7 +216,7 @@ std::string read_text(const std::filesystem::path& path, const SourceLoc& given_
 }
 
 std::vector<RawSample> read_kitti(std::string_view text, const std::string& file,
-                                  const TrajectoryOptions& options) {
+                                  const TrajectoryOptions& options, math::NormalisationReport& report) {
   std::vector<RawSample> out;
   for_each_data_line(split_lines(text), 0, file, split_white, [&](const FieldLine& line) {
     line.expect_count(12, "a KITTI pose line has 12 numbers, the rows of the 3x4 matrix [R | t]");
@@ -228,7 +226,7 @@ std::vector<RawSample> read_kitti(std::string_view text, const std::string& file
         m(r, c) = line.number_at(static_cast<std::size_t>(4 * r + c),
                                  fmt::format("row {} column {} of the pose matrix", r + 1, c + 1));
     RawSample s;
-    s.pose.rotation = rotation_of(m.leftCols<3>(), line.loc());
+    s.pose.rotation = rotation_of(m.leftCols<3>(), line.loc(), report);
     s.pose.translation = m.col(3);
     s.loc = s.time_loc = line.loc();
     out.push_back(s);
@@ -263,7 +261,7 @@ std::vector<RawSample> read_kitti(std::string_view text, const std::string& file
 // ---- COLMAP -----------------------------------------------------------------------------------
 
 std::vector<RawSample> read_colmap(std::string_view text, const std::string& file,
-                                   double rate_hz) {
+                                   double rate_hz, math::NormalisationReport& report) {
   struct Image {
     long long id = 0;
     RawSample sample;
@@ -286,14 +284,14 @@ std::vector<RawSample> read_colmap(std::string_view text, const std::string& fil
       const char* last = first + id_text.size();
       const auto [end, ec] = std::from_chars(first, last, id);
       if (ec != std::errc() || end != last || id < 1)
-        fail_at(loc, fmt::format("IMAGE_ID '{}' is not a positive integer", id_text));
+        fail_at(loc, fmt::format("IMAGE_ID '{}' is not a positive integer", document::quote_excerpt(id_text)));
     }
     static constexpr std::array<const char*, 7> kNames{"QW", "QX", "QY", "QZ", "TX", "TY", "TZ"};
     const std::array<double, 7> v = f.numbers_at(1, kNames);
     Image image;
     image.id = id;
     // COLMAP stores QW QX QY QZ (Hamilton, w first).
-    image.sample.pose.rotation = unit_quaternion(math::from_wxyz(v[0], v[1], v[2], v[3]), f.loc(1));
+    image.sample.pose.rotation = unit_quaternion(math::from_wxyz(v[0], v[1], v[2], v[3]), f.loc(1), report);
     image.sample.pose.translation = Eigen::Vector3d(v[4], v[5], v[6]);
     image.sample.loc = image.sample.time_loc = loc;
 
@@ -325,15 +323,16 @@ std::vector<RawSample> read_colmap(std::string_view text, const std::string& fil
 
 // ---- nerfstudio -------------------------------------------------------------------------------
 
-std::vector<RawSample> read_nerfstudio(std::string_view text, const std::string& file) {
+std::vector<RawSample> read_nerfstudio(std::string_view text, const std::string& file,
+                                       math::NormalisationReport& report) {
   const YAML::Node doc = document::load_document(std::string(text), file, "not valid JSON");
-  const document::Value root(doc, &file);
+  const document::Value root(doc, &file, &report);
   if (!root.is_map()) root.fail("a nerfstudio camera path is a JSON object with \"camera_path\"");
   auto member = [&](const document::Value& object, const char* key) {
     const YAML::Node node = object.node()[key];
     if (!node.IsDefined() || node.IsNull())
       object.fail(fmt::format("the camera path lacks \"{}\"", key));
-    return document::Value(node, &file);
+    return object.sibling(node);
   };
   for (const char* key : {"render_width", "render_height"}) {
     const document::Value v = member(root, key);
@@ -353,7 +352,7 @@ std::vector<RawSample> read_nerfstudio(std::string_view text, const std::string&
     const std::vector<double> m = matrix_value.as_doubles(16, "camera_to_world (a 4x4 matrix, row-major)");
     const YAML::Node fov_node = camera.node()["fov"];
     if (fov_node.IsDefined() && !fov_node.IsNull()) {
-      const document::Value fov(fov_node, &file);
+      const document::Value fov = camera.sibling(fov_node);
       const double fov_deg = fov.as_double("fov");
       if (!(fov_deg > 0.0 && fov_deg < 180.0))
         fov.fail(fmt::format("fov = {} must be between 0 and 180 degrees (exclusive)", fov_deg));
@@ -370,7 +369,7 @@ std::vector<RawSample> read_nerfstudio(std::string_view text, const std::string&
                                     m[12], m[13], m[14], m[15]));
     RawSample s;
     s.loc = s.time_loc = camera.loc();
-    s.pose.rotation = rotation_of(r, matrix_value.loc());
+    s.pose.rotation = rotation_of(r, matrix_value.loc(), report);
     s.pose.translation = Eigen::Vector3d(m[3], m[7], m[11]);
     s.t_file_s = static_cast<double>(i) / fps;
     out.push_back(s);
@@ -529,7 +528,7 @@ double csv_time_divisor(const HeaderColumn& time_column, const Line& header_line
 }
 
 std::vector<RawSample> read_csv(std::string_view text, const std::string& file,
-                                const TrajectoryOptions& options) {
+                                const TrajectoryOptions& options, math::NormalisationReport& report) {
   const std::vector<Line> lines = split_lines(text);
   std::size_t k = 0;
   while (k < lines.size() && trim(lines[k].text).empty()) ++k;
@@ -553,7 +552,7 @@ std::vector<RawSample> read_csv(std::string_view text, const std::string& file,
     s.t_file_s = v[0] / divisor;
     s.pose.translation = Eigen::Vector3d(v[1], v[2], v[3]);
     // Each part from its named column: no order is assumed.
-    s.pose.rotation = unit_quaternion(math::from_wxyz(v[4], v[5], v[6], v[7]), line.loc(index[4]));
+    s.pose.rotation = unit_quaternion(math::from_wxyz(v[4], v[5], v[6], v[7]), line.loc(index[4]), report);
     s.loc = s.time_loc = line.loc();
     out.push_back(s);
   });
@@ -574,7 +573,7 @@ FileConventions conventions(const TrajectoryOptions& options) {
   return {};
 }
 
-void check_options(const TrajectoryOptions& options) {
+void check_options(const TrajectoryOptions& options, const std::string& file) {
   constexpr std::string_view kFunction = "parse_trajectory";
   if (!std::isfinite(options.time_offset_s))
     throw PreconditionError(kFunction, fmt::format("time_offset_s = {} is not finite", options.time_offset_s));
@@ -594,8 +593,9 @@ void check_options(const TrajectoryOptions& options) {
     const std::string why = fixed_by_format(options.format, key, options.role);
     if (is_given && !why.empty()) throw PreconditionError(kFunction, why);
   }
-  // What a format needs and the scene must say: an input error at the scene's trajectory.
-  const SourceLoc& loc = options.given_at;
+  // What a format needs and the scene must say: an input error at the scene's trajectory (or,
+  // read without a scene, at the file itself).
+  const SourceLoc loc = options.given_at.file.empty() ? SourceLoc{file} : options.given_at;
   switch (options.format) {
     case TrajectoryFormat::kitti:
       if (options.rate_hz.has_value() == options.times_file.has_value())
@@ -700,20 +700,21 @@ std::string fixed_by_format(TrajectoryFormat format, std::string_view key, Traje
 
 Trajectory parse_trajectory(std::string_view text, const std::string& file,
                             const TrajectoryOptions& options) {
-  check_options(options);
+  check_options(options, file);
+  Trajectory out{options.format, file, {}, {}};
+  math::NormalisationReport& report = out.normalisations;
   std::vector<RawSample> raw;
   switch (options.format) {
-    case TrajectoryFormat::tum: raw = read_tum(text, file); break;
-    case TrajectoryFormat::kitti: raw = read_kitti(text, file, options); break;
-    case TrajectoryFormat::colmap: raw = read_colmap(text, file, *options.rate_hz); break;
-    case TrajectoryFormat::nerfstudio: raw = read_nerfstudio(text, file); break;
-    case TrajectoryFormat::csv: raw = read_csv(text, file, options); break;
+    case TrajectoryFormat::tum: raw = read_tum(text, file, report); break;
+    case TrajectoryFormat::kitti: raw = read_kitti(text, file, options, report); break;
+    case TrajectoryFormat::colmap: raw = read_colmap(text, file, *options.rate_hz, report); break;
+    case TrajectoryFormat::nerfstudio: raw = read_nerfstudio(text, file, report); break;
+    case TrajectoryFormat::csv: raw = read_csv(text, file, options, report); break;
   }
   if (raw.empty())
     fail_at(SourceLoc{file}, fmt::format("the {} trajectory holds no pose", to_string(options.format)));
 
   const FileConventions c = conventions(options);
-  Trajectory out{options.format, file, {}};
   out.samples.reserve(raw.size());
   for (const RawSample& r : raw) {
     TrajectorySample s;
@@ -736,6 +737,14 @@ Trajectory parse_trajectory(std::string_view text, const std::string& file,
     out.samples.push_back(s);
   }
   return out;
+}
+
+bool looks_like_colmap_images(std::string_view text) {
+  for (const Line& line : split_lines(text)) {
+    if (skipped(line.text)) continue;
+    return split_white(line.text).size() == 10;
+  }
+  return false;
 }
 
 Trajectory read_trajectory(const std::filesystem::path& path, const TrajectoryOptions& options) {

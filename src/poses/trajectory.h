@@ -28,7 +28,7 @@
 //   kitti       12 numbers a line, the rows of the 3×4 matrix [R | t] row-major: the pose of the
 //               camera in the world (KITTI odometry: camera i in the frame of camera 0), i.e.
 //               camera-to-world, OpenCV camera axes (KITTI's cameras: x right, y down, z
-//               forward). R must be a rotation (orthonormal to 1e-6, det +1); blank and '#'
+//               forward). R must be a rotation (orthonormal to 1e-3, det +1); blank and '#'
 //               lines are skipped (KITTI has none; numpy-based tools allow them). No times in the
 //               file: exactly one of `times` (a file of one time in seconds a line, KITTI's
 //               times.txt, as many as poses) and `rate` (Hz: sample i at i / rate).
@@ -47,7 +47,7 @@
 //               vertical field of view in degrees) in (0, 180) where present; they are
 //               checked, not applied: the scene's camera keeps its own intrinsics. "render_time"
 //               (a dynamic scene's normalised time) is not read. The last row of each matrix
-//               must be (0, 0, 0, 1) and R a rotation, both to 1e-6.
+//               must be (0, 0, 0, 1) to 1e-6 and R a rotation to 1e-3.
 //   csv         comma-separated; the first line that is not blank is a header naming the
 //               columns (a leading '#' and a unit in brackets, "#timestamp [ns]", are not part
 //               of the name); every data line has as many fields as the header (blank and '#'
@@ -63,8 +63,11 @@
 //
 // Numbers: every field must be a whole finite number (std::from_chars, so the shortest
 // round-trip decimals that quatcam writes read back as the same doubles). A quaternion whose
-// norm is within 1e-6 of 1 is normalised (math::normalized_within); farther off, zero or
-// non-finite is an error naming the value, its norm and where it is. Times must increase
+// norm is within 1e-3 of 1 (math::kInputUnitTolerance: TUM RGB-D prints 4 decimals) is
+// normalised (math::normalized_within), a rotation matrix within 1e-3 of orthonormal is
+// projected to the nearest rotation (math::rotation_within), each noted in
+// Trajectory::normalisations; farther off, zero or non-finite is an error naming the value, its
+// norm and where it is. Times must increase
 // strictly after the mapping (time_scale > 0 keeps the order of the file).
 //
 // Errors: InputError with file:line:column of the trajectory file (the field's column) for a
@@ -81,6 +84,7 @@
 
 #include "base/error.h"
 #include "math/pose.h"
+#include "math/quaternion.h"
 
 namespace quatcam::poses {
 
@@ -142,6 +146,7 @@ struct Trajectory {
   TrajectoryFormat format = TrajectoryFormat::tum;
   std::string file;
   std::vector<TrajectorySample> samples;
+  math::NormalisationReport normalisations;  ///< what the input rule corrected, for --verbose
 };
 
 /// Reads `text` as the trajectory `file` (the name for errors) in `options.format`; a KITTI
@@ -149,6 +154,11 @@ struct Trajectory {
 /// file without any pose), PreconditionError for options that break the struct's contract.
 Trajectory parse_trajectory(std::string_view text, const std::string& file,
                             const TrajectoryOptions& options);
+
+/// True when the first line of `text` that is not blank or a '#' comment has the 10 fields of a
+/// COLMAP image line ("IMAGE_ID QW QX QY QZ TX TY TZ CAMERA_ID NAME"): a TUM line has 8, a
+/// KITTI line 12, and a JSON file starts with '{'. Content, not the file's name, decides.
+bool looks_like_colmap_images(std::string_view text);
 
 /// parse_trajectory of a file's contents. Throws InputError at options.given_at (or naming the
 /// path) when it cannot be read, and as parse_trajectory.

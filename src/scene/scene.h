@@ -17,6 +17,7 @@
 #include "diagram/shapes.h"
 #include "image/color.h"
 #include "math/pose.h"
+#include "math/quaternion.h"
 #include "model/model.h"
 #include "render/draw_list.h"
 
@@ -158,6 +159,9 @@ struct Scene {
   std::vector<render::Light> lights;  ///< empty: the default rig (see default_light_rig)
   std::map<std::filesystem::path, std::shared_ptr<const model::Model>> models;
   std::vector<diagram::LabelSpec> labels;  ///< top-level `labels:`, anchors in world coordinates
+  /// The orientations of the scene file and its trajectory files that reading normalised
+  /// (CONVENTIONS' input rule), for `--verbose`.
+  math::NormalisationReport normalisations;
 };
 
 /// Reads, checks and loads a scene file and its models. Throws InputError with

@@ -4,6 +4,7 @@
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
 ASSETS=$3
+TEST_DATA=$6
 begin_case "$1" "$2"
 
 write_figure() {
@@ -67,6 +68,43 @@ case_errors_are_located() {
   expect_error 2 "" "exactly one of" out.png
   run figure missing.yaml -o out.png
   expect_error 2 "missing.yaml" "no such file" out.png
+  # Label markup is checked when the scene is read, at the label: no output, one short line.
+  printf "views:\n  - {scene: {objects: [{primitive: cube, label: 'v_'}]}}\n" >label.yaml
+  run figure label.yaml -o out.png
+  expect_error 2 "label.yaml:2:49: " "label 'v_': " out.png
+  # A model file given where a scene is expected: the error quotes a few dozen characters.
+  for i in $(seq 1 20000); do echo "v 0.2965 0.1234 -0.5678"; done >bunny.yaml
+  run figure --card bunny.yaml -o out.png
+  expect_error 2 "bunny.yaml:1:1: " "expected a mapping for the scene, got 'v 0.2965" out.png
+  [ "$(wc -c <err.txt)" -lt 200 ] || fail "error line of $(wc -c <err.txt) bytes"
+}
+
+# COLMAP's images.txt is told by its content (the file in tests/data is not named images.txt)
+# and needs no rate: frame N is the Nth image in IMAGE_ID order.
+case_card_of_colmap_images() {
+  cp "$TEST_DATA/trajectories/colmap_images.txt" colmap_images.txt
+  cp colmap_images.txt images.txt
+  for f in colmap_images.txt images.txt; do
+    run figure --card "$f" --frame 1 -o "card_$f.png"
+    [ "$rc" -eq 0 ] || fail "COLMAP card of $f: exit $rc: $(cat err.txt)"
+    [ -s "card_$f.png" ] || fail "no card_$f.png"
+  done
+  run figure --card images.txt --frame 2 -o out.png
+  expect_error 2 "images.txt: " "frame 2 is beyond the file's 2 pose(s)" out.png
+}
+
+# TUM RGB-D's 4-decimal quaternions load (CONVENTIONS: within 1e-3 normalised) and --verbose
+# reports the largest correction and where it was made.
+case_verbose_reports_normalisation() {
+  cp "$TEST_DATA/trajectories/tum_rgbd_4_decimals.txt" groundtruth.txt
+  run figure --card groundtruth.txt -o card.png
+  [ "$rc" -eq 0 ] || fail "TUM card: exit $rc: $(cat err.txt)"
+  grep -q "normalised" err.txt && fail "normalisation reported without --verbose: $(cat err.txt)"
+  run --verbose figure --card groundtruth.txt -o card.png
+  [ "$rc" -eq 0 ] || fail "TUM card --verbose: exit $rc: $(cat err.txt)"
+  grep -qF "quatcam: normalised 1 quaternion; largest correction 4.27" err.txt || fail "no report: $(cat err.txt)"
+  grep -qF "at groundtruth.txt:4:40" err.txt || fail "report lacks the place: $(cat err.txt)"
+  echo "ok: $(grep normalised err.txt)"
 }
 
 "case_$CASE"

@@ -29,8 +29,12 @@ expect_near() {
 # ---- the written form and show ----------------------------------------------------------------
 run quat show 0.7071+0.7071k
 expect_ok "quaternion   0.7071 + 0i + 0j + 0.7071k" "wxyz         [0.7071, 0, 0, 0.7071]" \
-  "xyzw         [0, 0, 0.7071, 0.7071]" "rotation     of q/|q|" "axis-angle   90 deg about [0, 0, 1]" \
+  "xyzw         [0, 0, 0.7071, 0.7071]" "axis-angle   90 deg about [0, 0, 1]" \
   "euler ZYX    [90, 0, 0] deg" "M(q)         [0.7071, 0, 0, -0.7071]"
+# Within 1e-3 of unit length q is normalised silently; beyond, show says it turns by q/|q|.
+grep -qF "rotation     of q/|q|" out.txt && fail "0.7071+0.7071k is unit to 1e-3: $(cat out.txt)"
+run quat show 0.7+0.7k
+expect_ok "rotation     of q/|q| (|q| = 0.98994949" "is not within 1e-3 of 1)"
 
 # The IMU reading of the course (ROS order x, y, z, w): roll 77.859°, pitch −3.3225°, yaw 0.2748°.
 run quat show 'xyzw:[-0.628151834011, 0.0210457909852, -0.0200814530253, -0.777546823025]' --json
@@ -105,9 +109,16 @@ run quat from-matrix -1 0 0 0 -1 0 0 0 1 --json   # 180° about z: w = 0, z = 1
 expect_near "$(json_number z)" 1 1e-15
 
 # ---- bad input: one line, exit 2 --------------------------------------------------------------
-run quat rotate 0.7071+0.7071k 1 0 0
-expect_error 2 "" "argument Q: quaternion wxyz(0.7071, 0, 0, 0.7071) has norm 0.9999904"
+run quat rotate 0.7+0.7k 1 0 0
+expect_error 2 "" "argument Q: quaternion wxyz(0.7, 0, 0, 0.7) has norm 0.98994949"
 grep -qF -- "pass --normalize" err.txt || fail "stderr lacks 'pass --normalize': $(cat err.txt)"
+# CONVENTIONS: within 1e-3 of unit length a rotation is normalised (0.7071 typed for sqrt(1/2)).
+run quat rotate 0.7071+0.7071k 1 0 0 --json
+[ "$rc" -eq 0 ] || fail "rotate 0.7071+0.7071k: $(cat err.txt)"
+expect_near "$(grep -o '\[[^]]*\]' out.txt | cut -d, -f2)" 1 1e-15
+# Algebra stays exact on the numbers given: no normalisation in mul.
+run quat mul 0.7071 1 --json
+expect_near "$(json_number w)" 0.7071 0
 run quat show 0.5+x
 expect_error 2 "" "argument Q: cannot read quaternion '0.5+x': expected a number, or i, j, k (column 5)"
 run quat rotate 0 1 0 0

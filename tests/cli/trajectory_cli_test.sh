@@ -100,6 +100,31 @@ case_colmap_round_trip() {
   same_poses back.json source.json
 }
 
+# CONVENTIONS: a quaternion typed with 4 decimals (0.7071 for sqrt(1/2)) is normalised, and
+# --verbose says where the largest correction was; poses writes unit quaternions.
+case_four_decimal_quaternions_are_normalised() {
+  cat >scene.yaml <<'YAML'
+render: {width: 64, height: 48, samples: 1, fps: 4, duration: 0.5}
+camera:
+  position: [0, 0, 5]
+  orientation: {w: 0.7071, x: 0, y: 0.7071, z: 0}
+objects:
+  - {primitive: cube}
+YAML
+  run poses scene.yaml --format tum
+  [ "$rc" -eq 0 ] || fail "poses: exit $rc: $(cat err.txt)"
+  [ ! -s err.txt ] || fail "stderr without --verbose: $(cat err.txt)"
+  run --verbose poses scene.yaml --format tum
+  [ "$rc" -eq 0 ] || fail "poses --verbose: exit $rc: $(cat err.txt)"
+  grep -qF "quatcam: normalised 1 quaternion; largest correction 9.5" err.txt || fail "no report: $(cat err.txt)"
+  grep -qF "at scene.yaml:4:16" err.txt || fail "report lacks the place: $(cat err.txt)"
+  # Beyond 1e-3 it is an error naming the value, its norm and the remedy.
+  sed -i 's/w: 0.7071, x: 0, y: 0.7071/w: 0.7, x: 0, y: 0.7/' scene.yaml
+  run poses scene.yaml
+  expect_error 2 "scene.yaml:4:16: " "quaternion wxyz(0.7, 0, 0.7, 0) has norm 0.98994949"
+  grep -qF "normalise it" err.txt || fail "no remedy: $(cat err.txt)"
+}
+
 case_malformed_trajectory_line() {
   write_source_scene
   run poses source.yaml --format tum -o traj.tum

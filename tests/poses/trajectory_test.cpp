@@ -19,6 +19,7 @@
 
 #include "base/error.h"
 #include "math/pose.h"
+#include "poses/camera_path.h"
 #include "poses/pose_formats.h"
 #include "poses/trajectory.h"
 #include "scene/scene.h"
@@ -109,13 +110,39 @@ TEST(Trajectory, NonUnitQuaternionIsReportedWithItsLineOrNormalisedWithinTheBoun
   // (0, 0, 0.5, 0.5) has norm 0.70710678: the error names the value and its norm at qx's column.
   expect_input_error([&] { read_trajectory(file, options(TrajectoryFormat::tum)); }, 3, 11, "norm 0.70710678", file);
   expect_input_error([&] { read_trajectory(file, options(TrajectoryFormat::tum)); }, 3, 11, "wxyz(0.5, 0, 0, 0.5)", file);
-  // Within 1e-6 of unit: normalised.
+  // Within 1e-3 of unit (CONVENTIONS' input rule): normalised; beyond it an error.
   const Trajectory t =
-      parse_trajectory("0 0 0 0 0 0 0 1.0000009\n", "p.tum", options(TrajectoryFormat::tum, TrajectoryRole::object));
+      parse_trajectory("0 0 0 0 0 0 0 1.0009\n", "p.tum", options(TrajectoryFormat::tum, TrajectoryRole::object));
   EXPECT_NEAR(t.samples[0].pose.rotation.norm(), 1.0, 1e-15);
   expect_input_error(
-      [] { parse_trajectory("0 0 0 0 0 0 0 1.0000011\n", "p.tum", options(TrajectoryFormat::tum)); }, 1, 9,
-      "norm", "p.tum");
+      [] { parse_trajectory("0 0 0 0 0 0 0 1.0011\n", "p.tum", options(TrajectoryFormat::tum)); }, 1, 9,
+      "has norm 1.001", "p.tum");
+  expect_input_error(
+      [] { parse_trajectory("0 0 0 0 0 0 0 1.0011\n", "p.tum", options(TrajectoryFormat::tum)); }, 1, 9,
+      "normalise it", "p.tum");
+}
+
+TEST(Trajectory, RealTumGroundTruthWithFourDecimalsLoadsAndReportsItsCorrection) {
+  // A TUM RGB-D groundtruth.txt line as published, 4 decimals (issue 18): |q| = 0.99995728…
+  const std::string line = "1305031102.175304 1.3405 0.6266 1.6575 0.6574 0.6126 -0.2949 -0.3248\n";
+  const Trajectory t = parse_trajectory(line, "groundtruth.txt", options(TrajectoryFormat::tum));
+  ASSERT_EQ(t.samples.size(), 1u);
+  EXPECT_NEAR(t.samples[0].pose.rotation.norm(), 1.0, 1e-15);
+  EXPECT_EQ(t.normalisations.quaternions, 1);
+  const double n = std::sqrt(0.6574 * 0.6574 + 0.6126 * 0.6126 + 0.2949 * 0.2949 + 0.3248 * 0.3248);
+  EXPECT_NEAR(t.normalisations.largest_correction, 1.0 - n, 1e-15);
+  EXPECT_EQ(quatcam::to_string(t.normalisations.largest_at), "groundtruth.txt:1:40");  // qx's column
+}
+
+TEST(Trajectory, NearlyOrthonormalKittiMatrixIsProjectedFartherOffAnError) {
+  TrajectoryOptions o = options(TrajectoryFormat::kitti);
+  o.rate_hz = 10.0;
+  // R = I with a 9e-4 skew: within 1e-3 of orthonormal, projected to the nearest rotation.
+  const Trajectory t = parse_trajectory("1 0.0009 0 0 0 1 0 0 0 0 1 0\n", "poses.txt", o);
+  EXPECT_NEAR(t.samples[0].pose.rotation.norm(), 1.0, 1e-15);
+  EXPECT_EQ(t.normalisations.matrices, 1);
+  expect_input_error([&] { parse_trajectory("1 0.0011 0 0 0 1 0 0 0 0 1 0\n", "poses.txt", o); }, 1, 1,
+                     "the rotation part is not a rotation: max |RᵀR − I| = 0.0011", "poses.txt");
 }
 
 TEST(Trajectory, TimesMustIncrease) {
@@ -202,6 +229,29 @@ TEST(Trajectory, ColmapErrors) {
   TrajectoryOptions no_rate = options(TrajectoryFormat::colmap);
   no_rate.given_at = SourceLoc{"scene.yaml", 3, 5};
   expect_input_error([&] { parse_trajectory("", "images.txt", no_rate); }, 3, 5, "give rate: HZ");
+  // Read without a scene, the error names the file itself.
+  expect_input_error([&] { parse_trajectory("", "images.txt", options(TrajectoryFormat::colmap)); }, 0, 0,
+                     "give rate: HZ", "images.txt");
+}
+
+TEST(CameraPath, ColmapImagesAreToldByContentAndNeedNoRate) {
+  // tests/data's COLMAP file is not named images.txt: its 10-field image lines tell it.
+  const std::string text = "# comment\n2 1 0 0 0 0 0 5 1 b.png\n\n1 1 0 0 0 0 0 3 1 a.png\n\n";
+  EXPECT_TRUE(looks_like_colmap_images(text));
+  EXPECT_FALSE(looks_like_colmap_images("# t tx ty tz qx qy qz qw\n0 1 2 3 0 0 0 1\n"));
+  const CameraPath path = parse_camera_path(text, "colmap_images.txt");
+  EXPECT_EQ(path.format, "colmap");
+  EXPECT_FALSE(path.has_times);
+  ASSERT_EQ(path.samples.size(), 2u);
+  // Frame N is the Nth image in IMAGE_ID order; world-to-camera inverted (t = −R^T t_wc).
+  EXPECT_EQ(path.samples[0].frame, 0);
+  EXPECT_EQ(path.samples[0].line, 4);
+  scene::test::expect_near_vector(path.samples[0].world_from_camera.translation, Eigen::Vector3d(0, 0, -3), 0.0);
+  EXPECT_EQ(path.samples[1].line, 2);
+  const CameraPath file = read_camera_path(data("colmap_images.txt"));
+  EXPECT_EQ(file.format, "colmap");
+  EXPECT_EQ(file.samples.size(), 2u);
+  EXPECT_EQ(read_camera_path(data("tum_groundtruth.txt")).format, "tum");
 }
 
 // ---- nerfstudio --------------------------------------------------------------------------------
