@@ -546,7 +546,7 @@ std::vector<int> read_methods(const document::Map& map) {
     if (name == "slerp") methods.push_back(0);
     else if (name == "nlerp") methods.push_back(1);
     else if (name == "euler") methods.push_back(2);
-    else item.fail(fmt::format("unknown method '{}'{}", name, document::suggestion(name, {"slerp", "nlerp", "euler"})));
+    else item.fail(fmt::format("unknown method '{}'{}", document::quote_excerpt(name), document::suggestion(name, {"slerp", "nlerp", "euler"})));
   }
   return methods;
 }
@@ -900,7 +900,7 @@ void expand_entry(const document::Value& item, std::size_t i, const std::string&
   else if (key == "camera_card") expand_camera_card(element, out);
   else {
     const document::Value key_value(entry->first, &file_name);
-    key_value.fail(fmt::format("unknown diagram element '{}'{}", key,
+    key_value.fail(fmt::format("unknown diagram element '{}'{}", document::quote_excerpt(key),
                                document::suggestion(key, {"rodrigues", "gimbal", "interpolation", "composition",
                                                 "axis_angle", "quaternion_circle", "camera_card"})));
   }
@@ -963,10 +963,11 @@ void check_triad(const diagram::Triad& t, const SourceLoc& loc) {
 
 }  // namespace
 
-ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name) {
+ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name,
+                                 math::NormalisationReport* normalisations) {
   ExpandedDiagrams expanded;
   if (!root.IsMap() || !root["diagrams"]) return expanded;
-  const document::Value diagrams(root["diagrams"], &file_name);
+  const document::Value diagrams(root["diagrams"], &file_name, normalisations);
   const std::vector<document::Value> items = diagrams.as_sequence("diagrams");
   const std::optional<math::Pose> view = fixed_camera(root, file_name);
   for (std::size_t i = 0; i < items.size(); ++i) {

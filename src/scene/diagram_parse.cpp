@@ -9,6 +9,7 @@
 #include "document/values.h"
 #include "image/color.h"
 #include "scene/scene.h"
+#include "text/font.h"
 
 namespace quatcam::scene::detail {
 namespace {
@@ -346,7 +347,7 @@ diagram::LabelSpec parse_label(const document::Value& value, bool world) {
     } else {
       const std::string name = v->as_string("at");
       const auto anchor = anchor_named(name);
-      if (!anchor) v->fail(fmt::format("unknown anchor '{}'{}", name, document::suggestion(name, {"origin", "start", "middle", "end"})));
+      if (!anchor) v->fail(fmt::format("unknown anchor '{}'{}", document::quote_excerpt(name), document::suggestion(name, {"origin", "start", "middle", "end"})));
       label.at = *anchor;
     }
   }
@@ -366,7 +367,7 @@ diagram::LabelSpec parse_label(const document::Value& value, bool world) {
     const std::string name = v->as_string("align");
     const auto align = align_named(name);
     if (!align) {
-      v->fail(fmt::format("unknown align '{}'{}", name,
+      v->fail(fmt::format("unknown align '{}'{}", document::quote_excerpt(name),
                           document::suggestion(name, {"center", "left", "right", "top", "bottom", "top_left",
                                             "top_right", "bottom_left", "bottom_right"})));
     }
@@ -468,6 +469,20 @@ void check_label_anchors(const std::vector<diagram::LabelSpec>& labels, const di
                                 "tubes, polylines, traces, cylinders and cones have them); expected at: origin or "
                                 "a point [x, y, z]");
   }
+}
+
+void check_label_texts(const Scene& scene) {
+  auto check = [](const diagram::LabelSpec& label) {
+    if (!(label.size_px > 0.0f)) return;  // the size's own check reports it
+    try {
+      text::measure_markup(text::default_font(), label.text, label.size_px);
+    } catch (const InputError& e) {
+      throw InputError(label.loc, fmt::format("label '{}': {}", document::quote_excerpt(label.text), e.message()));
+    }
+  };
+  for (const ObjectSpec& object : scene.objects)
+    for (const diagram::LabelSpec& label : object.labels) check(label);
+  for (const diagram::LabelSpec& label : scene.labels) check(label);
 }
 
 std::vector<diagram::LabelSpec> parse_world_labels(const document::Value& value) {

@@ -35,7 +35,7 @@ anim::Easing parse_easing(const document::Value& v) {
   if (name == "in") return anim::Easing::in;
   if (name == "out") return anim::Easing::out;
   if (name == "in_out") return anim::Easing::in_out;
-  v.fail(fmt::format("unknown easing '{}'{}", name, document::suggestion(name, {"none", "in", "out", "in_out"})));
+  v.fail(fmt::format("unknown easing '{}'{}", document::quote_excerpt(name), document::suggestion(name, {"none", "in", "out", "in_out"})));
 }
 
 Eigen::Vector3d parse_scale(const document::Value& v) {
@@ -83,6 +83,10 @@ struct Interpolation {
   anim::OrientationInterpolation orientation = anim::OrientationInterpolation::slerp;
   anim::VectorInterpolation scale = anim::VectorInterpolation::linear;
   bool screw = false;
+  /// Where an orientation-only interpolation was given (`interpolation: squad`, or the
+  /// `orientation:` of its mapping): a target, which sets the orientation, refuses it there.
+  std::optional<SourceLoc> orientation_given_at;
+  std::string orientation_name;
 };
 
 std::optional<anim::OrientationInterpolation> orientation_named(std::string_view n) {
@@ -116,8 +120,10 @@ Interpolation parse_interpolation(const document::Value& v) {
       out.orientation = anim::OrientationInterpolation::step;
     } else if (auto o = orientation_named(name)) {
       out.orientation = *o;
+      out.orientation_given_at = v.loc();
+      out.orientation_name = name;
     } else {
-      v.fail(fmt::format("unknown interpolation '{}'{}", name,
+      v.fail(fmt::format("unknown interpolation '{}'{}", document::quote_excerpt(name),
                          document::suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler"})));
     }
     return out;
@@ -128,7 +134,7 @@ Interpolation parse_interpolation(const document::Value& v) {
       const std::string name = c->as_string(channel);
       const auto interp = vector_named(name);
       if (!interp) {
-        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, name, document::suggestion(name, {"linear", "cubic", "step"})));
+        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, document::quote_excerpt(name), document::suggestion(name, {"linear", "cubic", "step"})));
       }
       (std::string_view(channel) == "position" ? out.position : out.scale) = *interp;
       if (std::string_view(channel) == "position") out.position_given = true;
@@ -138,10 +144,12 @@ Interpolation parse_interpolation(const document::Value& v) {
     const std::string name = c->as_string("orientation");
     const auto interp = orientation_named(name);
     if (!interp) {
-      c->fail(fmt::format("unknown orientation interpolation '{}'{}", name,
+      c->fail(fmt::format("unknown orientation interpolation '{}'{}", document::quote_excerpt(name),
                           document::suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler"})));
     }
     out.orientation = *interp;
+    out.orientation_given_at = c->loc();
+    out.orientation_name = name;
   }
   return out;
 }
@@ -191,7 +199,7 @@ E named(const document::Value& v, std::string_view what, std::initializer_list<s
   for (const auto& [n, e] : names) {
     if (n == name) return e;
   }
-  v.fail(fmt::format("unknown {} '{}'{}", what, name, document::suggestion(name, known)));
+  v.fail(fmt::format("unknown {} '{}'{}", what, document::quote_excerpt(name), document::suggestion(name, known)));
 }
 
 /// `trajectory: {file, format, time_offset, time_scale, ...}` (see trajectory.h): the file's
@@ -214,7 +222,7 @@ poses::TrajectoryOptions parse_trajectory_options(const document::Value& v, pose
   const std::string format_name = format_value.as_string("format");
   const auto format = poses::trajectory_format_named(format_name);
   if (!format) {
-    format_value.fail(fmt::format("unknown trajectory format '{}'{}", format_name,
+    format_value.fail(fmt::format("unknown trajectory format '{}'{}", document::quote_excerpt(format_name),
                                   document::suggestion(format_name, {"tum", "kitti", "colmap", "nerfstudio", "csv"})));
   }
   options.format = *format;
@@ -300,7 +308,9 @@ Motion motion_from_trajectory(const document::Map& map, const document::Value& t
   Motion motion;
   std::filesystem::path path;
   const poses::TrajectoryOptions options = parse_trajectory_options(trajectory, role, path);
-  trajectory_motion(poses::read_trajectory(path, options), motion);
+  const poses::Trajectory read = poses::read_trajectory(path, options);
+  if (math::NormalisationReport* report = trajectory.normalisations()) report->merge(read.normalisations);
+  trajectory_motion(read, motion);
   return motion;
 }
 
@@ -489,6 +499,14 @@ Motion parse_motion(const document::Map& map, const math::Pose& rest, std::optio
   const std::vector<anim::RotationKey> rotation_keys =
       rotation_keys_of(map, keys, motion, rest, rotation_sources);
   set_target(map, !rotation_keys.empty(), orbit_centre, target_name, motion);
+  if (motion.target && interp.orientation_given_at) {
+    // A target sets the orientation at every time: nothing is left to interpolate.
+    throw InputError(*interp.orientation_given_at,
+                     fmt::format("interpolation {} turns between orientation keys, but {} sets the "
+                                 "orientation at every time; remove one",
+                                 interp.orientation_name,
+                                 map.has("target") ? "target" : "the orbit looks at its centre and"));
+  }
 
   if (interp.screw) {
     set_screw(map, keys, rotation_keys, position_keys, motion);

@@ -146,7 +146,7 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
     if (name == "orthographic") {
       out.projection = camera::Projection::orthographic;
     } else if (name != "perspective") {
-      v->fail(fmt::format("projection must be perspective or orthographic, got '{}'", name));
+      v->fail(fmt::format("projection must be perspective or orthographic, got '{}'", document::quote_excerpt(name)));
     }
   }
   if (out.projection == camera::Projection::orthographic) {
@@ -237,7 +237,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
     const std::string name = primitive_value.as_string("primitive");
     const auto primitive = primitive_named(name);
     if (!primitive) {
-      primitive_value.fail(fmt::format("unknown primitive '{}'{}", name,
+      primitive_value.fail(fmt::format("unknown primitive '{}'{}", document::quote_excerpt(name),
                          document::suggestion(name, {"cube", "sphere", "cylinder", "cone", "plane"})));
     }
     object.source = *primitive;
@@ -292,7 +292,7 @@ render::Light parse_light(const Value& value) {
     if (map.has("direction")) map.get("direction").fail("an ambient light has no direction");
     if (map.has("position")) map.get("position").fail("an ambient light has no position");
   } else {
-    type_value.fail(fmt::format("unknown light type '{}'{}", type,
+    type_value.fail(fmt::format("unknown light type '{}'{}", document::quote_excerpt(type),
                                 document::suggestion(type, {"directional", "point", "ambient"})));
   }
   if (auto v = map.find("color")) light.color = document::parse_color(*v, "color");
@@ -437,13 +437,15 @@ Scene card_scene(const CardSceneSpec& spec) {
 
 Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& file) {
   const std::string file_name = file.string();
-  // Figure-level `diagrams:` become ordinary objects and labels (scene/detail/diagram_elements.h).
-  detail::ExpandedDiagrams diagrams = detail::expand_diagrams(root, file_name);
-  const Value doc(root, &file_name);
-  if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "scene file is empty; expected a mapping with render, camera, objects, lights");
-  const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "labels"});
-
   Scene scene;
+  // Every value of the document notes the orientations it normalises in the scene's report.
+  // Figure-level `diagrams:` become ordinary objects and labels (scene/detail/diagram_elements.h).
+  detail::ExpandedDiagrams diagrams = detail::expand_diagrams(root, file_name, &scene.normalisations);
+  const Value doc(root, &file_name, &scene.normalisations);
+  if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "scene file is empty; expected a mapping with render, camera, objects, lights");
+  // `diagrams` was expanded (and removed) above; it stays in the list that a typo is shown.
+  const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "labels", "diagrams"});
+
   scene.file = file;
   scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
   if (auto v = map.find("render")) parse_render(*v, scene.render);
@@ -472,6 +474,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
   add_generated_objects(scene, std::move(diagrams.objects), names, pending);
   if (auto v = map.find("labels")) scene.labels = detail::parse_world_labels(*v);
   scene.labels.insert(scene.labels.end(), diagrams.labels.begin(), diagrams.labels.end());
+  detail::check_label_texts(scene);
   if (auto v = map.find("lights")) {
     const std::vector<Value> items = v->as_sequence("lights");
     if (items.size() > static_cast<std::size_t>(render::kMaxLights)) {

@@ -795,6 +795,31 @@ camera:
   target: [0, 0, 0]
 )",
                         "[0, 0, 0]", "target and keyframes with orientations both set the orientation");
+  // An orientation interpolation with a target would be ignored: an error at the interpolation.
+  expect_scene_error_at(R"(
+camera:
+  keyframes: [{t: 0, position: [0, 0, 5]}, {t: 1, position: [1, 0, 5]}]
+  target: [0, 0, 0]
+  interpolation: squad
+)",
+                        "squad", "interpolation squad turns between orientation keys, but target sets the orientation");
+  expect_scene_error_at(R"(
+objects:
+  - primitive: cube
+    keyframes: [{t: 0, position: [0, 0, 5]}, {t: 1, position: [1, 0, 5]}]
+    target: [0, 0, 0]
+    interpolation: {position: cubic, orientation: nlerp}
+)",
+                        "nlerp", "interpolation nlerp turns between orientation keys");
+  expect_scene_error_at(R"(
+camera:
+  orbit: {radius: 2, end: 3}
+  interpolation: slerp
+)",
+                        "slerp", "the orbit looks at its centre");
+  // A position interpolation beside a target is what it says.
+  EXPECT_NO_THROW((void)parse("camera:\n  keyframes: [{t: 0, position: [0, 0, 5]}, {t: 1, position: [1, 0, 5]}]\n"
+                              "  target: [0, 0, 0]\n  interpolation: {position: cubic}\n"));
 }
 
 TEST(MotionError, OrbitNeedsAnEndAndAPositiveRadius) {

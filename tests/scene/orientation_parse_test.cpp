@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <numbers>
 #include <ostream>
 #include <string>
@@ -188,14 +189,31 @@ TEST(OrientationParse, NearlyUnitQuaternionIsNormalisedSilently) {
   }
 }
 
-TEST(OrientationParse, ClearlyNonUnitQuaternionIsAnError) {
-  // |q| = 1 + 1e-3 is far beyond the 1e-6 that is normalised.
-  expect_scene_error(cube_with("{w: 1.001, x: 0, y: 0, z: 0}"), kLine, kColumn,
-                     "quaternion wxyz(1.001, 0, 0, 0) has norm 1.00");
-  const std::string seq = "{wxyz: [1.001, 0, 0, 0]}";
+TEST(OrientationParse, TypedFourDecimalQuaternionIsNormalisedAndReported) {
+  // CONVENTIONS' input rule: people type 0.7071 for sqrt(1/2); |q| = 0.99999040 is within 1e-3.
+  const Scene scene = parse(cube_with("{w: 0.7071, x: 0, y: 0.7071, z: 0}"));
+  const Eigen::Quaterniond q = scene.objects.at(0).parent_from_object.rotation;
+  EXPECT_NEAR(math::norm(q), 1.0, 1e-15);  // one division
+  expect_same_rotation(q, math::from_axis_angle(Eigen::Vector3d::UnitY(), std::numbers::pi / 2), 1e-15);
+  EXPECT_EQ(scene.normalisations.quaternions, 1);
+  EXPECT_NEAR(scene.normalisations.largest_correction, 1.0 - std::sqrt(2 * 0.7071 * 0.7071), 1e-15);
+  EXPECT_EQ(scene.normalisations.largest_at.line, kLine);
+  EXPECT_EQ(scene.normalisations.largest_at.column, kColumn);
+}
+
+TEST(OrientationParse, QuaternionAtTheInputBoundIsNormalisedBeyondItAnError) {
+  // |q| = 1 + 1e-3 (to rounding: 1.0009999 keeps clear of the bound) is accepted and normalised.
+  const Scene scene = parse(cube_with("{w: 1.0009999, x: 0, y: 0, z: 0}"));
+  EXPECT_NEAR(scene.objects.at(0).parent_from_object.rotation.w(), 1.0, 1e-15);  // one rounding
+  // 1 + 1.1e-3 is beyond the input rule's 1e-3: an error that names value, norm and remedy.
+  expect_scene_error(cube_with("{w: 1.0011, x: 0, y: 0, z: 0}"), kLine, kColumn,
+                     "quaternion wxyz(1.0011, 0, 0, 0) has norm 1.001");
+  expect_scene_error(cube_with("{w: 1.0011, x: 0, y: 0, z: 0}"), kLine, kColumn,
+                     "(norm within 0.001 of 1): normalise it");
+  const std::string seq = "{wxyz: [1.0011, 0, 0, 0]}";
   expect_scene_error(cube_with(seq), kLine, column_of(seq, "["), "has norm 1.00");
-  const std::string xyzw = "{xyzw: [0, 0, 0, 1.001]}";
-  expect_scene_error(cube_with(xyzw), kLine, column_of(xyzw, "["), "wxyz(1.001, 0, 0, 0) has norm");
+  const std::string xyzw = "{xyzw: [0, 0, 0, 1.0011]}";
+  expect_scene_error(cube_with(xyzw), kLine, column_of(xyzw, "["), "wxyz(1.0011, 0, 0, 0) has norm");
 }
 
 TEST(OrientationError, NonUnitQuaternionNamesValueAndNorm) {
@@ -308,9 +326,22 @@ TEST(OrientationError, NonRotationMatrixIsAnError) {
   // A reflection is orthonormal but has determinant -1.
   const std::string reflection = "{matrix: [[1, 0, 0], [0, 1, 0], [0, 0, -1]]}";
   expect_scene_error(cube_with(reflection), kLine, column_of(reflection, "[["), "det = -1");
-  // Off orthonormal by 1e-3, far beyond the 1e-6 that is accepted.
-  const std::string skewed = "{matrix: [[1, 0.001, 0], [0, 1, 0], [0, 0, 1]]}";
-  expect_scene_error(cube_with(skewed), kLine, column_of(skewed, "[["), "matrix is not a rotation");
+  // Off orthonormal by 1.1e-3 (an entry of RᵀR − I), beyond the 1e-3 that is projected.
+  const std::string skewed = "{matrix: [[1, 0.0011, 0], [0, 1, 0], [0, 0, 1]]}";
+  expect_scene_error(cube_with(skewed), kLine, column_of(skewed, "[["),
+                     "matrix is not a rotation: max |RᵀR − I| = 0.0011");
+}
+
+TEST(OrientationParse, NearlyOrthonormalMatrixIsProjectedToTheNearestRotation) {
+  // A 90° turn about z printed with 4 decimals, and skewed by 9e-4: within 1e-3, projected.
+  const std::string rounded = "{matrix: [[0, -1, 0], [1, 0.0009, 0], [0, 0, 1]]}";
+  const Scene scene = parse(cube_with(rounded));
+  const Eigen::Quaterniond q = scene.objects.at(0).parent_from_object.rotation;
+  EXPECT_NEAR(math::norm(q), 1.0, 1e-15);
+  EXPECT_TRUE(math::is_rotation_matrix(math::to_rotation_matrix(q), 1e-14));
+  // The nearest rotation of [[0, -1], [1, e]] turns by 90° − e/2 (to first order in e).
+  expect_same_rotation(q, math::from_axis_angle(Eigen::Vector3d::UnitZ(), std::numbers::pi / 2 - 0.00045), 1e-9);
+  EXPECT_EQ(scene.normalisations.matrices, 1);
 }
 
 TEST(OrientationError, WrongMatrixShapeIsAnError) {

@@ -375,6 +375,33 @@ TEST(SceneError, UnknownNestedKeySuggestsNearest) {
                         "unknown key 'colour' in material (did you mean 'color'?)");
 }
 
+TEST(SceneError, KeysFromOtherToolsGetADirectHint) {
+  // `fov` is 2 edits from `far`: the alias table points at fov_y_deg instead.
+  expect_scene_error("camera:\n  fov: 60\n", 2, 3,
+                     "unknown key 'fov' in camera (did you mean 'fov_y_deg'? the vertical field of view in degrees)");
+  expect_scene_error("camera:\n  fovy: 60\n", 2, 3, "did you mean 'fov_y_deg'?");
+  expect_scene_error("objects:\n  - {primitive: cube, rotation: {w: 1, x: 0, y: 0, z: 0}}\n", 2, 23,
+                     "unknown key 'rotation' in object (did you mean 'orientation'?)");
+  expect_scene_error("objects:\n  - {primitive: cube, quaternion: [1, 0, 0, 0]}\n", 2, 23, "did you mean 'orientation'?");
+  expect_scene_error("objects:\n  - {primitive: cube, pos: [0, 0, 0]}\n", 2, 23, "did you mean 'position'?");
+  expect_scene_error("camera:\n  translation: [0, 0, 5]\n", 2, 3, "did you mean 'position'?");
+  expect_scene_error("camera:\n  look_at: [0, 0, 0]\n", 2, 3, "did you mean orientation: {look_at: [x, y, z]}?");
+  expect_scene_error("camera:\n  lookat: [0, 0, 0]\n", 2, 3, "did you mean orientation: {look_at: [x, y, z]}?");
+  expect_scene_error("camera:\n  width: 640\n", 2, 3,
+                     "unknown key 'width' in camera (the image size belongs to render: render: {width: ..., height: ...})");
+}
+
+TEST(SceneError, TopLevelKeyListNamesDiagrams) {
+  expect_scene_error("banana: 1\n", 1, 1, "(expected one of: render, camera, objects, lights, labels, diagrams)");
+}
+
+TEST(SceneError, LabelMarkupIsCheckedWhenTheSceneIsReadAtTheLabel) {
+  // A `_` before the end has no subscript: an error at the label's place, before any output.
+  expect_scene_error_at("objects:\n  - {primitive: cube, label: 'v_'}\n", "'v_'", "label 'v_': ");
+  // A glyph the label font lacks (U+4E00, a CJK ideograph: DejaVu Sans has none).
+  expect_scene_error_at("labels:\n  - {text: \"a \\u4E00\", at: [0, 0, 0]}\n", "{text", "no glyph for U+4E00");
+}
+
 TEST(SceneError, FarOffUnknownKeyListsTheExpectedKeys) {
   expect_scene_error(
       "objects:\n"

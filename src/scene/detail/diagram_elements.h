@@ -30,8 +30,10 @@ struct ExpandedDiagrams {
 /// entries. Generated object names start with the element's key and its index ("rodrigues0.v"),
 /// so they do not clash with names a user picks. Throws InputError at the offending value
 /// (file:line:column of `file_name`) for an unknown element or key, a wrong type, a v along the
-/// axis, a zero axis and so on.
-ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name);
+/// axis, a zero axis and so on. Orientations normalised by the input rule are noted in
+/// `normalisations` (when not nullptr).
+ExpandedDiagrams expand_diagrams(YAML::Node& root, const std::string& file_name,
+                                 math::NormalisationReport* normalisations = nullptr);
 
 /// The objects and world labels of one camera_card element given by value (card_scene), named
 /// camera_card0.…, as expand_diagrams makes them from the written element; labels are placed

@@ -37,6 +37,11 @@ std::vector<diagram::LabelSpec> parse_object_labels(const document::Value& value
 void check_label_anchors(const std::vector<diagram::LabelSpec>& labels, const diagram::Shape* shape);
 /// Top-level `labels:`: a sequence of mappings, each with `text` and `at: [x, y, z]` (world).
 std::vector<diagram::LabelSpec> parse_world_labels(const document::Value& value);
+/// Checks that every label of the scene (objects' and world labels, those of diagrams too) can
+/// be drawn: its markup parses and the label font has each of its glyphs. Throws InputError at
+/// the label's place with the markup's message, so a bad label fails when the scene is read,
+/// before any output exists.
+void check_label_texts(const Scene& scene);
 
 /// `ghost:` {count, from, to} | {times: [...]} | {poses: [{position, orientation}, ...]},
 /// with `opacity: [first, last]`.
