@@ -41,12 +41,12 @@ set(QUATCAM_USES_diagram "base;math;camera;image/color.h;render/draw_list.h")
 set(QUATCAM_THIRD_PARTY_diagram "Eigen/;fmt/")
 
 set(QUATCAM_USES_model "base;math;anim;camera;render/draw_list.h")
-set(QUATCAM_THIRD_PARTY_model "Eigen/;assimp/;nlohmann/;fmt/")
+set(QUATCAM_THIRD_PARTY_model "Eigen/;assimp/;nlohmann/;fmt/;${_posix}")  # POSIX: capturing what assimp prints
 
 set(QUATCAM_USES_poses "base;math;camera;document")
 set(QUATCAM_THIRD_PARTY_poses "Eigen/;nlohmann/;fmt/")
 
-set(QUATCAM_USES_scene "base;math;camera;anim;image/color.h;document;diagram;model;poses;render/draw_list.h")
+set(QUATCAM_USES_scene "base;math;camera;anim;image/color.h;text;document;diagram;model;poses;render/draw_list.h")
 set(QUATCAM_THIRD_PARTY_scene "Eigen/;yaml-cpp/;fmt/")
 
 set(QUATCAM_USES_compare "base;math;image;text;poses")

@@ -8,6 +8,7 @@
 #include "base/error.h"
 #include "cli/commands.h"
 #include "cli/input_options.h"
+#include "math/quaternion.h"
 #include "pipeline/scene_input.h"
 #include "poses/pose_formats.h"
 
@@ -30,11 +31,13 @@ void emit(const std::optional<std::string>& output, const std::string& text) {
   }
 }
 
-int run_poses(const PosesOptions& options) {
+int run_poses(const PosesOptions& options, bool verbose) {
   if (options.times && options.format != "kitti") {
     throw InputError(fmt::format("--times writes KITTI's times file; it goes with --format kitti, not {}", options.format));
   }
-  const poses::PoseSequence poses = pipeline::pose_sequence_of(options, options.frames);
+  const pipeline::PreparedScene prepared = pipeline::prepare_scene(options);
+  if (verbose && !prepared.scene.normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(prepared.scene.normalisations));
+  const poses::PoseSequence poses = pipeline::pose_sequence_of(prepared, options.frames);
 
   if (options.format == "json") {
     emit(options.output, poses::to_quatcam_json(poses));
@@ -67,7 +70,7 @@ int run_poses(const PosesOptions& options) {
 
 }  // namespace
 
-void add_poses_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_code) {
+void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) {
   auto options = std::make_shared<PosesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "poses",
@@ -90,7 +93,7 @@ void add_poses_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_co
   // The size and model options of `render`, so that `poses` describes exactly its frames.
   add_size_options(*cmd, *options);
   add_model_options(*cmd, *options);
-  cmd->callback([options, &exit_code] { exit_code = run_poses(*options); });
+  cmd->callback([options, &flags, &exit_code] { exit_code = run_poses(*options, flags.verbose); });
 }
 
 }  // namespace quatcam::cli

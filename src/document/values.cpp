@@ -42,7 +42,7 @@ bool keys_are(const Map& map, std::initializer_list<std::string_view> required,
 }
 
 Eigen::Quaterniond unit(const Eigen::Quaterniond& q, const Value& where) {
-  return math::normalized_within(q, math::kUnitTolerance, where.loc());
+  return math::normalized_within(q, math::kInputUnitTolerance, where.loc(), where.normalisations());
 }
 
 Eigen::Quaterniond parse_look_at(const Map& map, const Eigen::Vector3d& position) {
@@ -77,13 +77,7 @@ Eigen::Quaterniond parse_matrix(const Value& value) {
     const std::vector<double> row = rows[static_cast<std::size_t>(r)].as_doubles(3, "a matrix row");
     for (int c = 0; c < 3; ++c) m(r, c) = row[static_cast<std::size_t>(c)];
   }
-  if (!math::is_rotation_matrix(m, 1e-6)) {
-    const double orthonormality = (m.transpose() * m - Eigen::Matrix3d::Identity()).norm();
-    value.fail(fmt::format("matrix is not a rotation: |RᵀR − I| = {:.3g}, det = {:.6g}; expected "
-                           "orthonormal rows to 1e-6 and determinant +1",
-                           orthonormality, m.determinant()));
-  }
-  return math::from_rotation_matrix(m);
+  return math::rotation_within(m, math::kInputUnitTolerance, value.loc(), "matrix", value.normalisations());
 }
 
 }  // namespace
@@ -174,7 +168,7 @@ Eigen::Vector3f parse_color(const Value& value, std::string_view what) {
   if (value.is_scalar()) {
     const std::string text = value.as_string(what);
     const std::optional<Eigen::Vector3f> hex = image::parse_hex_srgb(text);
-    if (!hex) value.fail(fmt::format("expected a colour '#rrggbb' or [r, g, b] for {}, got '{}'", what, text));
+    if (!hex) value.fail(fmt::format("expected a colour '#rrggbb' or [r, g, b] for {}, got '{}'", what, quote_excerpt(text)));
     srgb = *hex;
   } else {
     const std::vector<double> rgb = value.as_doubles(3, what);

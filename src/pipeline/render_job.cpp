@@ -101,6 +101,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   PreparedScene prepared = prepare_scene(options);
   const scene::Scene& scene = prepared.scene;
   const render::RenderSize& size = prepared.out.size;
+  if (options.verbose && !scene.normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(scene.normalisations));
   const anim::Timeline timeline = scene::timeline(scene);
   const anim::FrameRange range = selected_frames(options.frames, timeline.frame_count);
   // The one pose pass, before any file exists: a path that runs into its look-at target fails

@@ -50,7 +50,7 @@ PreparedScene prepare_scene(const InputOptions& options);
 
 /// `poses`: every selected frame's poses (`frames` as --frames takes it) of the prepared scene,
 /// with the intrinsics of its effective size: exactly what `render` writes in poses.json.
-poses::PoseSequence pose_sequence_of(const InputOptions& options, const std::optional<std::string>& frames);
+poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const std::optional<std::string>& frames);
 
 /// `--background` text: '#rrggbb', 'r,g,b' with components in 0…1 (sRGB), or 'transparent'
 /// (nullopt). Returns LINEAR RGB. Throws InputError naming --background and what it takes.
