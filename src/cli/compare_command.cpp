@@ -63,6 +63,7 @@ compare::CompareRequest compare_options(const CLI::App& cmd, const CompareArgs& 
 }  // namespace
 
 void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) {
+  (void)flags;  // compare prints results only (stdout); it has no progress to silence
   auto args = std::make_shared<CompareArgs>();
   CLI::App* cmd = app.add_subcommand(
       "compare",
@@ -115,13 +116,14 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
   cmd->add_option(
       "--max-angle-deg", args->max_angle_deg,
       "Pose files: pass with a rotation angle of at most A degrees per frame (default 0)");
-  cmd->add_flag("--json", args->json, "Print one JSON object instead of a line of text");
+  cmd->add_flag("--json", args->json,
+                "Print one JSON object instead of lines of text; its \"written\" lists the files "
+                "written");
 
-  cmd->callback([args, cmd, &flags, &exit_code] {
+  cmd->callback([args, cmd, &exit_code] {
+    // The figures, then the files written (as render prints its frames): results, on stdout.
     const compare::CompareResult result = compare::run_compare(compare_options(*cmd, *args));
     fmt::print("{}", result.text);
-    if (!flags.quiet)
-      for (const std::string& note : result.notes) fmt::print(stderr, "quatcam: {}\n", note);
     exit_code = result.exit_code;
   });
 }

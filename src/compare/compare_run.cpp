@@ -137,10 +137,23 @@ compare::Report empty_report(const CompareRequest& args) {
   return report;
 }
 
-/// Writes the report into args.report and returns its note.
+/// Writes the report into args.report and returns the path of its index.html.
 std::string write_report(const CompareRequest& args, const compare::Report& report) {
   compare::write_report(*args.report, report);
-  return fmt::format("wrote report {}", (std::filesystem::path(*args.report) / "index.html").string());
+  return (std::filesystem::path(*args.report) / "index.html").string();
+}
+
+/// The text of an image mode: `json` with "written" added, or the figures' `lines` followed by
+/// the written paths, one a line.
+std::string image_text(const CompareRequest& args, nlohmann::json json, const std::string& lines,
+                       const std::vector<std::string>& written) {
+  if (args.json) {
+    json["written"] = written;
+    return fmt::format("{}\n", json.dump());
+  }
+  std::string text = lines;
+  for (const std::string& path : written) text += path + "\n";
+  return text;
 }
 
 }  // namespace
@@ -208,15 +221,15 @@ CompareResult compare_image_files(const CompareRequest& args) {
   const compare::Comparison comparison = compare::compare_files(
       args.actual, args.expected, image_options(args), diff, diff_text(args), side_by_side);
   CompareResult result;
-  result.text = args.json ? fmt::format("{}\n", to_json(comparison, args.actual, args.expected).dump())
-                          : fmt::format("{}\n", to_string(comparison));
-  if (!diff.empty()) result.notes.push_back(fmt::format("wrote difference image {}", diff));
-  if (!side_by_side.empty()) result.notes.push_back(fmt::format("wrote side-by-side image {}", side_by_side));
+  if (!diff.empty()) result.written.push_back(diff);
+  if (!side_by_side.empty()) result.written.push_back(side_by_side);
   if (args.report) {
     compare::Report report = empty_report(args);
     report.entries.push_back({args.actual, args.actual, args.expected, comparison});
-    result.notes.push_back(write_report(args, report));
+    result.written.push_back(write_report(args, report));
   }
+  result.text = image_text(args, to_json(comparison, args.actual, args.expected),
+                           fmt::format("{}\n", to_string(comparison)), result.written);
   result.exit_code = comparison.passed ? 0 : 1;
   return result;
 }
@@ -227,7 +240,11 @@ CompareResult compare_folders(const CompareRequest& args) {
       compare::compare_directories(args.actual, args.expected, image_options(args),
                                  args.diff.value_or(""), args.side_by_side.value_or(""), diff_text(args));
   CompareResult result;
-  result.text = args.json ? fmt::format("{}\n", to_json(d, args).dump()) : directory_text(d);
+  // compare_directories wrote an image for each failing file, into each folder given.
+  for (const std::optional<std::string>& folder : {args.diff, args.side_by_side})
+    if (folder && !folder->empty())
+      for (const compare::FileComparison& f : d.files)
+        if (!f.comparison.passed) result.written.push_back((std::filesystem::path(*folder) / f.name).string());
   if (args.report) {
     compare::Report report = empty_report(args);
     for (const compare::FileComparison& f : d.files)
@@ -235,8 +252,9 @@ CompareResult compare_folders(const CompareRequest& args) {
                                 std::filesystem::path(args.expected) / f.name, f.comparison});
     report.only_in_actual = d.only_in_actual;
     report.only_in_expected = d.only_in_expected;
-    result.notes.push_back(write_report(args, report));
+    result.written.push_back(write_report(args, report));
   }
+  result.text = image_text(args, to_json(d, args), directory_text(d), result.written);
   result.exit_code = d.passed ? 0 : 1;
   return result;
 }

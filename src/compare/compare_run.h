@@ -34,9 +34,16 @@ struct CompareRequest {
 
 /// What a comparison produced.
 struct CompareResult {
-  std::string text;                ///< for stdout: whole lines, each ending in '\n'
-  std::vector<std::string> notes;  ///< informational lines for stderr (files written), no '\n'
-  int exit_code = 0;               ///< 0 within tolerance, 1 beyond it (or a size mismatch)
+  /// For stdout, whole lines each ending in '\n': the figures (one line for two images, a line
+  /// per file and the summary for folders or pose files), then the path of every file written,
+  /// one a line, in the order of `written`. With --json one object instead, whose "written"
+  /// lists the same paths (image modes).
+  std::string text;
+  /// The files written, in this order: --diff's image (folders: one per failing file), then
+  /// --side-by-side's (likewise), then the report's index.html. Paths as given on the command
+  /// line, joined with the folder's file names.
+  std::vector<std::string> written;
+  int exit_code = 0;  ///< 0 within tolerance, 1 beyond it (or a size mismatch)
 };
 
 /// Chooses the mode: two folders when either is a folder, two images when either is a PNG
@@ -49,8 +56,7 @@ CompareResult run_compare(const CompareRequest& options);
 /// option given, for tolerances out of range (scene::validate) and unreadable files.
 CompareResult compare_pose_files(const CompareRequest& options);
 
-/// Two PNG images: one line of figures, or JSON; the notes name the difference, side-by-side
-/// and report files written. Throws InputError as check_image_options does, and for
+/// Two PNG images: one line of figures and the files written, or JSON. Throws InputError as check_image_options does, and for
 /// unreadable images.
 CompareResult compare_image_files(const CompareRequest& options);
 

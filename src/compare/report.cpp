@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
+#include <sstream>
 #include <utility>
 
 #include "base/atomic_file.h"
+#include "base/error.h"
 #include "image/downscale.h"
 #include "image/png_io.h"
 
@@ -76,6 +79,20 @@ void append_one_side(std::string& html, std::string_view side,
   html += "</ul>\n";
 }
 
+const char* kind_name(Thumbnail kind) {
+  return kind == Thumbnail::expected ? "expected" : kind == Thumbnail::actual ? "actual" : "diff";
+}
+
+// The compared file's bytes at `to`, written atomically: the full-size image is what was
+// compared, whatever its bit depth or colour type.
+void copy_file_atomic(const std::filesystem::path& from, const std::filesystem::path& to) {
+  std::ifstream in(from, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  if (!in || !bytes) throw InputError(fmt::format("cannot read '{}' for the report", from.string()));
+  base::write_file_atomic(to, bytes.str());
+}
+
 }  // namespace
 
 std::vector<ReportEntry> report_order(std::vector<ReportEntry> entries) {
@@ -100,10 +117,11 @@ std::string html_escape(std::string_view text) {
 }
 
 std::string thumbnail_name(std::size_t index, Thumbnail kind) {
-  const char* suffix = kind == Thumbnail::expected ? "expected"
-                       : kind == Thumbnail::actual ? "actual"
-                                                   : "diff";
-  return fmt::format("{:04}-{}.png", index + 1, suffix);
+  return fmt::format("{:04}-{}.png", index + 1, kind_name(kind));
+}
+
+std::string full_size_name(std::size_t index, Thumbnail kind) {
+  return fmt::format("{:04}-{}-full.png", index + 1, kind_name(kind));
 }
 
 std::string report_html(const Report& report) {
@@ -134,7 +152,8 @@ std::string report_html(const Report& report) {
     for (const auto& [kind, alt] : {std::pair{Thumbnail::expected, "expected"},
                                     std::pair{Thumbnail::actual, "actual"},
                                     std::pair{Thumbnail::difference, "difference"}})
-      html += fmt::format("<td><img src=\"{}\" alt=\"{}\"></td>", thumbnail_name(i, kind), alt);
+      html += fmt::format("<td><a href=\"{}\"><img src=\"{}\" alt=\"{}\"></a></td>",
+                          full_size_name(i, kind), thumbnail_name(i, kind), alt);
     html += "<td>";
     append_figures(html, e.comparison);
     html += "</td></tr>\n";
@@ -157,6 +176,9 @@ void write_report(const std::filesystem::path& dir, const Report& report) {
               image::downscale_box(image::to_image8(actual), kThumbnailMaxWidth));
     image::write_png(dir / thumbnail_name(i, Thumbnail::difference),
               image::downscale_box(diff, kThumbnailMaxWidth));
+    copy_file_atomic(e.expected, dir / full_size_name(i, Thumbnail::expected));
+    copy_file_atomic(e.actual, dir / full_size_name(i, Thumbnail::actual));
+    image::write_png(dir / full_size_name(i, Thumbnail::difference), diff);
   }
   base::write_file_atomic(dir / "index.html", report_html(report));
 }

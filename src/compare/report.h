@@ -2,10 +2,11 @@
 // The HTML report of `quatcam compare ... --report DIR`: every comparison of a run as
 // thumbnails (expected, actual, difference) with its figures, failures first.
 //
-// The folder holds index.html and three PNG thumbnails per comparison, named by the row's
-// position in the report (thumbnail_name), never by the compared file's name, so any name is
-// safe. index.html is self-contained: inline CSS, no script, no external link; it refers only
-// to the thumbnails beside it.
+// The folder holds index.html and, per comparison, three PNG thumbnails and the three images
+// at full size (each thumbnail links to its full-size image), named by the row's position in
+// the report (thumbnail_name, full_size_name), never by the compared file's name, so any name
+// is safe. The folder is self-contained: index.html has inline CSS, no script, no external
+// link; it refers only to the images beside it, so the folder can be moved or archived whole.
 
 #include <cstddef>
 #include <filesystem>
@@ -54,10 +55,15 @@ enum class Thumbnail { expected, actual, difference };
 /// four digits.
 std::string thumbnail_name(std::size_t index, Thumbnail kind);
 
+/// File name of the full-size image a thumbnail links to: "NNNN-expected-full.png",
+/// "NNNN-actual-full.png" or "NNNN-diff-full.png" (NNNN as in thumbnail_name).
+std::string full_size_name(std::size_t index, Thumbnail kind);
+
 /// index.html for `report`: the title; a summary line "N compared, F failed, P passed; A only in
 /// actual, E only in expected" followed by those names; then one row per entry in report_order,
 /// each with its name, PASSED or FAILED, the three thumbnails (thumbnail_name of its position,
-/// alt text "expected", "actual", "difference") and its figures: size, max delta, mean delta,
+/// alt text "expected", "actual", "difference"), each a link to its full_size_name, and its
+/// figures: size, max delta, mean delta,
 /// differing pixels with the fraction and the threshold, PSNR ("inf (identical)" when empty),
 /// SSIM ("n/a" when empty), anti-aliased pixels ignored (with ignore_antialiasing) — or, for a
 /// size mismatch, both sizes. Every name and the title are html_escape'd. Deterministic: the
@@ -67,8 +73,9 @@ std::string report_html(const Report& report);
 /// Writes the report into `dir` (which must exist): for each entry in report_order, reads its
 /// two PNGs (read_png16), and writes the thumbnails of expected, actual and diff_image (with the
 /// comparison's threshold and ignore_antialiasing) as 8-bit PNGs shrunk by downscale_box to at
-/// most kThumbnailMaxWidth wide; then index.html (report_html) last, so it only appears once
-/// every thumbnail it shows is there. Every file is written atomically (write_png,
+/// most kThumbnailMaxWidth wide, and the full-size images: byte copies of the two compared
+/// files and the difference image as an 8-bit PNG; then index.html (report_html) last, so it
+/// only appears once every image it shows is there. Every file is written atomically (write_png,
 /// write_file_atomic). Throws InputError for an unreadable PNG, Error when a file cannot be
 /// written (naming it).
 void write_report(const std::filesystem::path& dir, const Report& report);

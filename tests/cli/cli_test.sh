@@ -370,7 +370,9 @@ case_compare_ignore_antialiasing_and_side_by_side() {
   [ "$loose" -lt "$strict" ] || fail "ignoring anti-aliasing should count fewer: $loose vs $strict"
   run compare moved.png ref.png --ignore-antialiasing --side-by-side sbs.png
   grep -q 'anti-aliased pixels ignored' out.txt || fail "line lacks the ignored count: $(cat out.txt)"
-  grep -q 'wrote side-by-side image sbs.png' err.txt || fail "stderr: $(cat err.txt)"
+  # The figures line, then the file written, on stdout like every subcommand's results.
+  [ "$(sed -n 2p out.txt)" = "sbs.png" ] && [ "$(wc -l <out.txt)" -eq 2 ] || fail "stdout: $(cat out.txt)"
+  [ ! -s err.txt ] || fail "stderr: $(cat err.txt)"
   # expected | actual | difference: 3 panels of 64 and two 4-pixel gaps (200), or wider for the
   # caption text; labels and caption add rows.
   set -- $(png_size sbs.png)
@@ -394,7 +396,9 @@ case_compare_directories() {
   grep -q '^FAIL sub/changed.png: ' out.txt || fail "no FAIL line: $(cat out.txt)"
   grep -q '^ONLY IN ACTUAL only_a.png$' out.txt || fail "only_a: $(cat out.txt)"
   grep -q '^ONLY IN EXPECTED only_b.png$' out.txt || fail "only_b: $(cat out.txt)"
-  [ "$(tail -n 1 out.txt)" = "2 compared: 1 passed, 1 failed; 1 only in actual, 1 only in expected: failed" ] || fail "summary: $(tail -n 1 out.txt)"
+  # The summary, then the file written (compare prints the files it writes last).
+  [ "$(tail -n 2 out.txt)" = "2 compared: 1 passed, 1 failed; 1 only in actual, 1 only in expected: failed
+diffs/sub/changed.png" ] || fail "summary: $(tail -n 2 out.txt)"
   [ -f diffs/sub/changed.png ] && [ ! -f diffs/same.png ] || fail "diffs: $(find diffs)"
   run compare same1 same2 --json
   [ "$rc" -eq 0 ] || fail "same folders: exit $rc: $(cat out.txt) $(cat err.txt)"
@@ -447,7 +451,8 @@ case_compare_report() {
   cp ref.png a/only_a.png
   run compare a b --report rep
   [ "$rc" -eq 1 ] || fail "exit $rc: $(cat out.txt) $(cat err.txt)"
-  grep -q "^quatcam: wrote report rep/index.html$" err.txt || fail "stderr: $(cat err.txt)"
+  [ "$(tail -n 1 out.txt)" = "rep/index.html" ] || fail "stdout: $(cat out.txt)"
+  [ ! -s err.txt ] || fail "stderr: $(cat err.txt)"
   html=rep/index.html
   grep -q '2 compared, 1 failed, 1 passed; 1 only in actual, 0 only in expected' $html || fail "summary: $(cat $html)"
   grep -qF 'x&lt;y&amp;&quot;z&quot;.png' $html || fail "name not escaped: $(cat $html)"

@@ -1,5 +1,6 @@
 #include "compare/report.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -213,23 +214,37 @@ TEST(Downscale, RefusesBadArguments) {
   }
 }
 
-TEST(Report, WritesThumbnailsAndIndex) {
+// A report of one row written into a scratch folder: two 600x300 images one pixel apart.
+struct WrittenReport {
+  image::Image actual, expected;
+  Report report;
+  fs::path out;  // the report folder
+};
+
+WrittenReport write_one_row_report(const std::string& name) {
   const fs::path dir = image::scratch_dir();
-  image::Image expected(600, 300, 3);
-  image::Image actual = expected;
-  actual.row(10)[30] = 90;
-  image::write_png(dir / "expected.png", expected);
-  image::write_png(dir / "actual.png", actual);
-  const fs::path out = dir / "report";
-  fs::create_directories(out);
+  WrittenReport r;
+  r.expected = image::Image(600, 300, 3);
+  r.actual = r.expected;
+  r.actual.row(10)[30] = 90;
+  image::write_png(dir / "expected.png", r.expected);
+  image::write_png(dir / "actual.png", r.actual);
+  r.out = dir / "report";
+  fs::create_directories(r.out);
   ReportEntry e;
-  e.name = "a<b&\"c\".png";
+  e.name = name;
   e.actual = dir / "actual.png";
   e.expected = dir / "expected.png";
-  e.comparison = compare(actual, expected, {});
-  Report report;
-  report.entries = {e};
-  write_report(out, report);
+  e.comparison = compare(r.actual, r.expected, {});
+  r.report.entries = {e};
+  write_report(r.out, r.report);
+  return r;
+}
+
+TEST(Report, WritesThumbnailsAndIndex) {
+  const WrittenReport written = write_one_row_report("a<b&\"c\".png");
+  const fs::path& out = written.out;
+  const Report& report = written.report;
   for (const Thumbnail kind : {Thumbnail::expected, Thumbnail::actual, Thumbnail::difference}) {
     const image::Image thumb = image::read_png(out / thumbnail_name(0, kind));
     EXPECT_EQ(thumb.width, 200) << thumbnail_name(0, kind);  // f = ceil(600 / 256) = 3
@@ -238,6 +253,34 @@ TEST(Report, WritesThumbnailsAndIndex) {
   EXPECT_EQ(read_text(out / "index.html"), report_html(report));
   for (const auto& file : fs::directory_iterator(out))
     EXPECT_EQ(file.path().filename().string().find(".tmp"), std::string::npos) << file.path();
+}
+
+TEST(Report, EachThumbnailLinksToItsFullSizeImage) {
+  Report report;
+  report.entries = {entry("pass.png", true), entry("fail.png", false)};
+  const std::string html = report_html(report);
+  for (const std::size_t row : {std::size_t{0}, std::size_t{1}})
+    for (const Thumbnail kind : {Thumbnail::expected, Thumbnail::actual, Thumbnail::difference}) {
+      const std::string link = fmt::format("<a href=\"{}\"><img src=\"{}\"",
+                                           full_size_name(row, kind), thumbnail_name(row, kind));
+      EXPECT_NE(html.find(link), std::string::npos) << link << "\n" << html;
+    }
+  EXPECT_EQ(full_size_name(0, Thumbnail::expected), "0001-expected-full.png");
+  EXPECT_EQ(full_size_name(41, Thumbnail::actual), "0042-actual-full.png");
+  EXPECT_EQ(full_size_name(12344, Thumbnail::difference), "12345-diff-full.png");
+}
+
+TEST(Report, WritesFullSizeImagesBesideTheThumbnails) {
+  const WrittenReport written = write_one_row_report("x.png");
+  const fs::path& out = written.out;
+  const ReportEntry& e = written.report.entries[0];
+  // The compared files themselves, byte for byte, and the difference image at full size.
+  EXPECT_EQ(read_text(out / full_size_name(0, Thumbnail::expected)), read_text(e.expected));
+  EXPECT_EQ(read_text(out / full_size_name(0, Thumbnail::actual)), read_text(e.actual));
+  const image::Image diff = image::read_png(out / full_size_name(0, Thumbnail::difference));
+  EXPECT_EQ(diff.width, 600);
+  EXPECT_EQ(diff.height, 300);
+  EXPECT_EQ(diff.pixels, diff_image(written.actual, written.expected, 0).pixels);
 }
 
 TEST(Report, UnreadableImageThrowsInputErrorAndWritesNoIndex) {
