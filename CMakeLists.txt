@@ -72,9 +72,29 @@ target_link_libraries(quatcam_lib
 # Third-party headers are SYSTEM includes: their warnings never fail our build.
 set_target_properties(quatcam_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# ---- help topics: docs (or marked parts of them) become strings of the executable ----------
+include(QuatcamHelpTopics)
+set(QUATCAM_HELP_FILES "")
+foreach(entry IN LISTS QUATCAM_HELP_TOPICS)
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 1 file)
+  list(APPEND QUATCAM_HELP_FILES "${CMAKE_CURRENT_SOURCE_DIR}/${file}")
+endforeach()
+list(REMOVE_DUPLICATES QUATCAM_HELP_FILES)
+set(QUATCAM_EMBEDDED_HELP "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_help.cpp")
+add_custom_command(
+  OUTPUT "${QUATCAM_EMBEDDED_HELP}"
+  COMMAND "${CMAKE_COMMAND}" "-DOUTPUT=${QUATCAM_EMBEDDED_HELP}"
+          "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_help.cmake"
+  DEPENDS ${QUATCAM_HELP_FILES} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_help.cmake"
+          "${CMAKE_CURRENT_SOURCE_DIR}/cmake/QuatcamHelpTopics.cmake"
+  COMMENT "Embedding help topics"
+  VERBATIM)
+
 # ---- the executable ------------------------------------------------------------------------
 file(GLOB QUATCAM_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp")
-add_executable(quatcam ${QUATCAM_CLI_SOURCES})
+add_executable(quatcam ${QUATCAM_CLI_SOURCES} "${QUATCAM_EMBEDDED_HELP}")
 target_include_directories(quatcam PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(quatcam PRIVATE quatcam_lib quatcam_warnings CLI11::CLI11 fmt::fmt
                       nlohmann_json::nlohmann_json)

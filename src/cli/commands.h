@@ -19,7 +19,33 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
 void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 void add_info_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
-void add_quat_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
+/// `flags` is written too: the calculator's own parser reads -q/--quiet and -v/--verbose after
+/// its arguments (`quatcam quat show Q -v`), where the other subcommands fall through to main's.
+void add_quat_command(CLI::App& app, GlobalFlags& flags, int& exit_code);
 void add_figure_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
+
+/// `quatcam help [TOPIC]`: the overview (usage, subcommands, topics) with no TOPIC; the --help
+/// of a subcommand, the text of a help topic (cli/help_topics.h), or both for a name that is
+/// both, on stdout. An unknown TOPIC throws InputError naming the topics and subcommands.
+void add_help_command(CLI::App& app, int& exit_code);
+
+/// Ends each subcommand's --help with its examples (each one a doc-tested command of the
+/// README or docs/) and the help topic that says more; ends the overview with a pointer to
+/// `quatcam help`. Call after every add_*_command.
+void add_examples(CLI::App& app);
+
+/// The overview of `quatcam --help` (or of `quatcam quat --help` for the quat app): usage,
+/// flags, subcommands, whatever is selected.
+std::string overview(CLI::App& app);
+
+/// After parsing: the command that was given without one of its subcommands (`quatcam`,
+/// `quatcam -q`, `quatcam quat`), whose overview main prints as the usage; nullptr when the
+/// command line names a complete command.
+CLI::App* unfinished_command(CLI::App& app);
+
+/// Throws InputError "unknown subcommand 'rendr' (did you mean 'render'?); the subcommands are
+/// ..." when the first argument that is not a flag names no subcommand of `app`. Nothing when
+/// there is no such argument (main then prints the usage).
+void check_subcommand_name(CLI::App& app, int argc, char** argv);
 
 }  // namespace quatcam::cli

@@ -31,7 +31,9 @@ int main(int argc, char** argv) {
                "tolerance, 2 bad input or any failure.",
                "quatcam"};
   app.set_version_flag("--version", "quatcam " QUATCAM_VERSION);
-  app.require_subcommand(1);
+  // At most one subcommand; none is answered below with the usage (not CLI11's "A subcommand
+  // is required"), an unknown one by check_subcommand_name before CLI11 reads it as an extra.
+  app.require_subcommand(0, 1);
   app.fallthrough();
   quatcam::cli::GlobalFlags flags;
   app.add_flag("-q,--quiet", flags.quiet, "No progress or informational output on stderr");
@@ -44,9 +46,19 @@ int main(int argc, char** argv) {
   quatcam::cli::add_compare_command(app, flags, exit_code);
   quatcam::cli::add_quat_command(app, flags, exit_code);
   quatcam::cli::add_figure_command(app, flags, exit_code);
+  quatcam::cli::add_help_command(app, exit_code);
+  quatcam::cli::add_examples(app);
 
   try {
+    quatcam::cli::check_subcommand_name(app, argc, argv);
     app.parse(argc, argv);
+    if (CLI::App* unfinished = quatcam::cli::unfinished_command(app)) {
+      // Bare `quatcam` (or only global flags, or `quatcam quat`): the usage, on stderr since it
+      // is no result, and exit 2 as for any usage error (CONVENTIONS allows 0, 1 for compare's
+      // verdict, and 2).
+      fmt::print(stderr, "{}", quatcam::cli::overview(*unfinished));
+      return 2;
+    }
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -363,14 +363,13 @@ struct Spec {
 
 }  // namespace
 
-void add_quat_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) {
-  (void)flags;  // the calculator prints results only; nothing to silence
+void add_quat_command(CLI::App& app, GlobalFlags& flags, int& exit_code) {
   CLI::App* quat = app.add_subcommand(
       "quat",
       "Quaternion calculator. Q is any notation: 0.7071+0.7071k, wxyz:[w,x,y,z], xyzw:[x,y,z,w], "
       "{w: ..,x: ..,y: ..,z: ..}, {axis: [..], angle_deg: ..}, {euler_deg: [..], order: ZYX}, "
       "{matrix: [[..],[..],[..]]}. Arguments may start with '-' (-i, -0.5+0.5k): no -- needed.");
-  quat->require_subcommand(1);
+  quat->require_subcommand(0, 1);  // none: main prints quat's usage (unfinished_command)
   const Spec specs[] = {
       {"show", "Q", "Print wxyz, xyzw, norm, axis-angle, matrix, Euler angles, M(q)", run_show, true, false, true, false},
       {"mul", "Q1 Q2 [Q3 ...]", "Hamilton product Q1 Q2 ... (\"Q2 then Q1\" as rotations)", run_mul, false, false, false, false},
@@ -397,6 +396,11 @@ void add_quat_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) {
     sub->allow_extras(true);
     sub->fallthrough(false);
     sub->add_flag("--json", options->json, "Print one JSON object");
+    // The global flags, which the other subcommands leave to main's parser: here an unknown
+    // word stays an argument (no fallthrough), so they are declared again. -q and -v cannot be
+    // quaternions, and CLI11 still reads -0.5 or -0.5+0.5i as an argument (a digit after '-').
+    sub->add_flag("-q,--quiet", flags.quiet, "As before the subcommand: no informational output");
+    sub->add_flag("-v,--verbose", flags.verbose, "As before the subcommand: more diagnostics");
     if (spec.angles) sub->add_flag("--rad", options->rad, "Angles in radians (default degrees)");
     if (spec.rotation) {
       sub->add_flag("--normalize", options->normalize,
