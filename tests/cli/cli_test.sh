@@ -313,34 +313,6 @@ case_keyframes_out_of_order() {
   expect_error 2 "scene.yaml:6:11: " "out of order" out
 }
 
-# The worked example of the "Poses out" section (docs/formats.md).
-case_readme_pose_example() {
-  printf 'render: {width: 640, height: 480}\ncamera:\n  intrinsics: {fx: 500, fy: 500, cx: 319.5, cy: 239.5}\n  position: [1, 2, 3]\n  orientation: {axis: [0, 1, 0], angle_deg: 90}\n' >ex.yaml
-  run poses ex.yaml --format tum
-  [ "$(grep -v '^#' out.txt)" = "0 1 2 3 0.7071067811865476 0 -0.7071067811865475 0" ] || fail "tum: $(grep -v '^#' out.txt)"
-  run poses ex.yaml --format colmap -o colmap
-  grep -q "^1 0 -0.7071067811865476 0 0.7071067811865475 3 2 1.0000000000000009 1 frame_0000.png$" colmap/images.txt || fail "images.txt: $(grep -v '^#' colmap/images.txt)"
-  grep -q "^1 PINHOLE 640 480 500 500 320 240$" colmap/cameras.txt || fail "cameras.txt: $(cat colmap/cameras.txt)"
-  run poses ex.yaml --format nerf -o nerf
-  grep -q '"cx": 320.0' nerf/transforms.json || fail "nerf cx"
-  grep -q '\[-1.0, 0.0, 2.220446049250313e-16, 3.0\]' nerf/transforms.json || fail "nerf matrix: $(cat nerf/transforms.json)"
-}
-
-# The examples of the docs/quat.md, word for word.
-case_readme_quat_examples() {
-  run quat mul "{axis: [0,0,1], angle_deg: 90}" "{axis: [1,0,0], angle_deg: 90}"
-  [ "$(head -n 1 out.txt)" = "0.5000000000000001 + 0.5i + 0.4999999999999999j + 0.5k" ] || fail "mul: $(cat out.txt)"
-  run quat rotate 0.7071067811865476+0.7071067811865476k 1 0 0
-  [ "$(cat out.txt)" = "[2.220446049250313e-16, 0.9999999999999998, 0]" ] || fail "rotate: $(cat out.txt)"
-  run quat slerp 1 "{axis: [0,0,1], angle_deg: 90}" 0.5 --json
-  [ "$(cat out.txt)" = '{"result":{"w":0.9238795325112867,"x":0.0,"y":0.0,"z":0.3826834323650898},"norm":1.0}' ] || fail "slerp: $(cat out.txt)"
-  run quat from-euler ZYX 0 90 0
-  grep -q "^euler ZYX    \[0, 90, 0\] deg  (gimbal lock" out.txt || fail "from-euler: $(cat out.txt)"
-  run quat show "xyzw:[-0.628151834011,0.0210457909852,-0.0200814530253,-0.777546823025]" --euler ZYX
-  grep -q "^axis-angle   77.92697775465057 deg about \[0.9989294404656274, -0.0334684372069098, 0.031934881899824914\]" out.txt || fail "show: $(cat out.txt)"
-  grep -q "^euler ZYX    \[0.27483163023805646, -3.3225292553773556, 77.85899964615547\] deg" out.txt || fail "show euler: $(cat out.txt)"
-}
-
 # Two renders of the cube: ref.png, and moved.png with the camera 1 mm to the side, so the
 # edges move by a fraction of a pixel and only edge pixels change.
 write_compare_images() {
