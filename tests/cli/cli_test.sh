@@ -31,8 +31,7 @@ case_help() {
 }
 
 case_usage_errors() {
-  run
-  expect_error 2 "" "subcommand"
+  # Bare quatcam prints its usage (exit 2): help_cli_test.sh, no_subcommand_prints_usage.
   run render
   expect_error 2 "" "scene"
   run render scene.yaml -o out --frobnicate
