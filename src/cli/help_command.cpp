@@ -37,7 +37,7 @@ const std::vector<Examples>& examples() {
        "scene"},
       {"poses",
        {"quatcam poses assets/demo/demo.yaml --format tum --frames 0:3",
-        "quatcam poses ex.yaml --format colmap -o colmap"},
+        "quatcam poses assets/demo/demo.yaml --format colmap -o colmap --frames 0:2"},
        "formats"},
       {"info", {"quatcam info tests/data/gltf/animated_rotations.gltf"}, "cli"},
       {"compare",
