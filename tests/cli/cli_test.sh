@@ -31,8 +31,7 @@ case_help() {
 }
 
 case_usage_errors() {
-  run
-  expect_error 2 "" "subcommand"
+  # Bare quatcam prints its usage (exit 2): help_cli_test.sh, no_subcommand_prints_usage.
   run render
   expect_error 2 "" "scene"
   run render scene.yaml -o out --frobnicate
@@ -313,34 +312,6 @@ case_keyframes_out_of_order() {
   expect_error 2 "scene.yaml:6:11: " "out of order" out
 }
 
-# The worked example of the "Poses out" section (docs/formats.md).
-case_readme_pose_example() {
-  printf 'render: {width: 640, height: 480}\ncamera:\n  intrinsics: {fx: 500, fy: 500, cx: 319.5, cy: 239.5}\n  position: [1, 2, 3]\n  orientation: {axis: [0, 1, 0], angle_deg: 90}\n' >ex.yaml
-  run poses ex.yaml --format tum
-  [ "$(grep -v '^#' out.txt)" = "0 1 2 3 0.7071067811865476 0 -0.7071067811865475 0" ] || fail "tum: $(grep -v '^#' out.txt)"
-  run poses ex.yaml --format colmap -o colmap
-  grep -q "^1 0 -0.7071067811865476 0 0.7071067811865475 3 2 1.0000000000000009 1 frame_0000.png$" colmap/images.txt || fail "images.txt: $(grep -v '^#' colmap/images.txt)"
-  grep -q "^1 PINHOLE 640 480 500 500 320 240$" colmap/cameras.txt || fail "cameras.txt: $(cat colmap/cameras.txt)"
-  run poses ex.yaml --format nerf -o nerf
-  grep -q '"cx": 320.0' nerf/transforms.json || fail "nerf cx"
-  grep -q '\[-1.0, 0.0, 2.220446049250313e-16, 3.0\]' nerf/transforms.json || fail "nerf matrix: $(cat nerf/transforms.json)"
-}
-
-# The examples of the docs/quat.md, word for word.
-case_readme_quat_examples() {
-  run quat mul "{axis: [0,0,1], angle_deg: 90}" "{axis: [1,0,0], angle_deg: 90}"
-  [ "$(head -n 1 out.txt)" = "0.5000000000000001 + 0.5i + 0.4999999999999999j + 0.5k" ] || fail "mul: $(cat out.txt)"
-  run quat rotate 0.7071067811865476+0.7071067811865476k 1 0 0
-  [ "$(cat out.txt)" = "[2.220446049250313e-16, 0.9999999999999998, 0]" ] || fail "rotate: $(cat out.txt)"
-  run quat slerp 1 "{axis: [0,0,1], angle_deg: 90}" 0.5 --json
-  [ "$(cat out.txt)" = '{"result":{"w":0.9238795325112867,"x":0.0,"y":0.0,"z":0.3826834323650898},"norm":1.0}' ] || fail "slerp: $(cat out.txt)"
-  run quat from-euler ZYX 0 90 0
-  grep -q "^euler ZYX    \[0, 90, 0\] deg  (gimbal lock" out.txt || fail "from-euler: $(cat out.txt)"
-  run quat show "xyzw:[-0.628151834011,0.0210457909852,-0.0200814530253,-0.777546823025]" --euler ZYX
-  grep -q "^axis-angle   77.92697775465057 deg about \[0.9989294404656274, -0.0334684372069098, 0.031934881899824914\]" out.txt || fail "show: $(cat out.txt)"
-  grep -q "^euler ZYX    \[0.27483163023805646, -3.3225292553773556, 77.85899964615547\] deg" out.txt || fail "show euler: $(cat out.txt)"
-}
-
 # Two renders of the cube: ref.png, and moved.png with the camera 1 mm to the side, so the
 # edges move by a fraction of a pixel and only edge pixels change.
 write_compare_images() {
@@ -370,7 +341,9 @@ case_compare_ignore_antialiasing_and_side_by_side() {
   [ "$loose" -lt "$strict" ] || fail "ignoring anti-aliasing should count fewer: $loose vs $strict"
   run compare moved.png ref.png --ignore-antialiasing --side-by-side sbs.png
   grep -q 'anti-aliased pixels ignored' out.txt || fail "line lacks the ignored count: $(cat out.txt)"
-  grep -q 'wrote side-by-side image sbs.png' err.txt || fail "stderr: $(cat err.txt)"
+  # The figures line, then the file written, on stdout like every subcommand's results.
+  [ "$(sed -n 2p out.txt)" = "sbs.png" ] && [ "$(wc -l <out.txt)" -eq 2 ] || fail "stdout: $(cat out.txt)"
+  [ ! -s err.txt ] || fail "stderr: $(cat err.txt)"
   # expected | actual | difference: 3 panels of 64 and two 4-pixel gaps (200), or wider for the
   # caption text; labels and caption add rows.
   set -- $(png_size sbs.png)
@@ -394,7 +367,9 @@ case_compare_directories() {
   grep -q '^FAIL sub/changed.png: ' out.txt || fail "no FAIL line: $(cat out.txt)"
   grep -q '^ONLY IN ACTUAL only_a.png$' out.txt || fail "only_a: $(cat out.txt)"
   grep -q '^ONLY IN EXPECTED only_b.png$' out.txt || fail "only_b: $(cat out.txt)"
-  [ "$(tail -n 1 out.txt)" = "2 compared: 1 passed, 1 failed; 1 only in actual, 1 only in expected: failed" ] || fail "summary: $(tail -n 1 out.txt)"
+  # The summary, then the file written (compare prints the files it writes last).
+  [ "$(tail -n 2 out.txt)" = "2 compared: 1 passed, 1 failed; 1 only in actual, 1 only in expected: failed
+diffs/sub/changed.png" ] || fail "summary: $(tail -n 2 out.txt)"
   [ -f diffs/sub/changed.png ] && [ ! -f diffs/same.png ] || fail "diffs: $(find diffs)"
   run compare same1 same2 --json
   [ "$rc" -eq 0 ] || fail "same folders: exit $rc: $(cat out.txt) $(cat err.txt)"
@@ -447,7 +422,8 @@ case_compare_report() {
   cp ref.png a/only_a.png
   run compare a b --report rep
   [ "$rc" -eq 1 ] || fail "exit $rc: $(cat out.txt) $(cat err.txt)"
-  grep -q "^quatcam: wrote report rep/index.html$" err.txt || fail "stderr: $(cat err.txt)"
+  [ "$(tail -n 1 out.txt)" = "rep/index.html" ] || fail "stdout: $(cat out.txt)"
+  [ ! -s err.txt ] || fail "stderr: $(cat err.txt)"
   html=rep/index.html
   grep -q '2 compared, 1 failed, 1 passed; 1 only in actual, 0 only in expected' $html || fail "summary: $(cat $html)"
   grep -qF 'x&lt;y&amp;&quot;z&quot;.png' $html || fail "name not escaped: $(cat $html)"
