@@ -73,4 +73,4 @@ case_report_links_thumbnails_to_full_size_images() {
   echo "ok: report"
 }
 
-"case_$CASE"
+run_case

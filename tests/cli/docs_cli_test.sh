@@ -174,4 +174,4 @@ case_help_examples_are_doc_tested() {
   echo "ok: $count examples"
 }
 
-"case_$CASE"
+run_case

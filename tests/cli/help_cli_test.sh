@@ -137,4 +137,4 @@ case_quat_global_flags_after_arguments() {
   echo "ok: global flags after quat's arguments"
 }
 
-"case_$CASE"
+run_case
