@@ -1,6 +1,5 @@
 #include "anim/timeline.h"
 
-#include <charconv>
 #include <cmath>
 #include <string>
 
@@ -33,44 +32,6 @@ double frame_time(const Timeline& timeline, int frame) {
                                               std::to_string(timeline.frame_count) + ")");
   }
   return timeline.start_s + frame / timeline.fps;
-}
-
-}  // namespace quatcam::anim
-
-namespace quatcam::anim {
-namespace {
-
-bool parse_int(std::string_view text, int& out) {
-  if (text.empty()) return false;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
-  return ec == std::errc() && end == text.data() + text.size();
-}
-
-}  // namespace
-
-FrameRange parse_frame_range(std::string_view text, int frame_count) {
-  const std::string shown(text);
-  const auto colon = text.find(':');
-  FrameRange range{0, frame_count};
-  bool ok = true;
-  if (colon == std::string_view::npos) {
-    ok = parse_int(text, range.begin);
-    range.end = range.begin + 1;
-  } else {
-    const std::string_view a = text.substr(0, colon);
-    const std::string_view b = text.substr(colon + 1);
-    if (!a.empty()) ok = parse_int(a, range.begin);
-    if (ok && !b.empty()) ok = parse_int(b, range.end);
-  }
-  if (!ok) {
-    throw InputError("--frames '" + shown + "' is not a frame range; expected A:B (end exclusive), A:, :B or A");
-  }
-  if (range.begin < 0 || range.end > frame_count || range.begin >= range.end) {
-    throw InputError("--frames '" + shown + "' is outside the scene's frames 0:" +
-                     std::to_string(frame_count) + " (or empty); expected 0 <= A < B <= " +
-                     std::to_string(frame_count));
-  }
-  return range;
 }
 
 }  // namespace quatcam::anim

@@ -3,7 +3,6 @@
 // (CONVENTIONS.md, "Time and frames").
 
 #include <optional>
-#include <string_view>
 
 namespace quatcam::anim {
 
@@ -23,15 +22,11 @@ Timeline make_timeline(double fps, std::optional<double> duration_s, double star
 /// t_i = start + i / fps. Throws PreconditionError for i outside [0, frame_count).
 double frame_time(const Timeline& timeline, int frame);
 
-/// The frames [begin, end) of a timeline to produce.
+/// The frames [begin, end) of a timeline to produce (pipeline/frame_range.h reads them from
+/// the command line).
 struct FrameRange {
   int begin = 0;
   int end = 0;  ///< exclusive
 };
-
-/// Parses `--frames A:B` (end exclusive; `A:` to the end, `:B` from 0, `A` the single frame A)
-/// against a timeline of frame_count frames. Throws InputError naming the text unless
-/// 0 <= A < B <= frame_count and both are integers.
-FrameRange parse_frame_range(std::string_view text, int frame_count);
 
 }  // namespace quatcam::anim

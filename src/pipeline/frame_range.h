@@ -1,16 +1,37 @@
 #pragma once
-// Which frames of a timeline a run produces: the whole timeline, or a --frames range.
+// Which frames of a timeline a run produces: the whole timeline, a --frames range (end
+// exclusive, as Python slices), or Blender's inclusive --start / --end.
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "anim/timeline.h"
 
 namespace quatcam::pipeline {
 
-/// The frames to produce of a timeline of frame_count frames: all of them, [0, frame_count),
-/// without `frames`; else anim::parse_frame_range(*frames, frame_count) (`A:B` end exclusive,
-/// `A:`, `:B`, `A`). Throws InputError naming the text as parse_frame_range does.
+/// Parses `--frames A:B` (end exclusive; `A:` to the end, `:B` from 0, `A` the single frame A)
+/// against a timeline of frame_count frames. Throws InputError naming the text: "is not a frame
+/// range" unless A and B are integers; "ends before it starts" for B < A; "is empty" for
+/// A = B; "is outside the scene's frames 0:N" unless 0 <= A < B <= frame_count.
+anim::FrameRange parse_frame_range(std::string_view text, int frame_count);
+
+/// The frame options of a command: `--frames A:B`, or `--start A` and/or `--end B` (Blender's
+/// frame range: both inclusive, so --start 2 --end 4 is --frames 2:5). Absent: the whole
+/// timeline (--start alone runs to the last frame, --end alone from frame 0).
+struct FrameSelection {
+  std::optional<std::string> frames;  ///< --frames A:B
+  std::optional<int> start;           ///< --start A, the first frame
+  std::optional<int> end;             ///< --end B, the last frame (inclusive)
+};
+
+/// The frames to produce of a timeline of frame_count frames: [0, frame_count) when nothing is
+/// selected, parse_frame_range for --frames, else [start, end + 1). Throws InputError for
+/// --frames with --start or --end ("give one of them"), for --end before --start and for a
+/// frame outside 0 … frame_count − 1 (naming the option, the value and the scene's frames).
+anim::FrameRange selected_frames(const FrameSelection& selection, int frame_count);
+
+/// selected_frames of --frames alone (commands without --start / --end).
 anim::FrameRange selected_frames(const std::optional<std::string>& frames, int frame_count);
 
 }  // namespace quatcam::pipeline

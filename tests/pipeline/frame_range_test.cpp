@@ -34,14 +34,63 @@ TEST(SelectedFrames, ParsesEveryForm) {
 
 TEST(SelectedFrames, RangeOutsideTheTimelineNamesTheTextAndTheFrames) {
   expect_input_error([] { (void)selected_frames(std::string("5:30"), 24); }, {},
-                     "--frames '5:30' is outside the scene's frames 0:24 (or empty); expected 0 <= A < B <= 24");
+                     "--frames '5:30' is outside the scene's frames 0:24 (0 … 23); expected 0 <= A < B <= 24");
+  expect_input_error([] { (void)selected_frames(std::string("-1:3"), 24); }, {},
+                     "--frames '-1:3' is outside the scene's frames 0:24 (0 … 23); expected 0 <= A < B <= 24");
+  expect_input_error([] { (void)selected_frames(std::string("1"), 1); }, {},
+                     "--frames '1' is outside the scene's frames 0 (its only frame); expected 0 <= A < B <= 1");
+}
+
+TEST(SelectedFrames, EndBeforeStartSaysSo) {
+  // Issue 18: "--frames 10:5 should say that the end is before the start" (it said "outside").
+  expect_input_error([] { (void)selected_frames(std::string("10:5"), 24); }, {},
+                     "--frames '10:5' ends before it starts: the end 5 is before the start 10; expected A:B with A < B "
+                     "(end exclusive)");
+  expect_input_error([] { (void)selected_frames(std::string("30:5"), 24); }, {},
+                     "--frames '30:5' ends before it starts: the end 5 is before the start 30; expected A:B with A < B "
+                     "(end exclusive)");
+}
+
+TEST(SelectedFrames, EmptyRangeSaysTheEndIsExclusive) {
   expect_input_error([] { (void)selected_frames(std::string("3:3"), 24); }, {},
-                     "--frames '3:3' is outside the scene's frames 0:24 (or empty); expected 0 <= A < B <= 24");
+                     "--frames '3:3' is empty: the end 3 is exclusive; expected A:B with A < B (3:4 is the frame 3 alone)");
 }
 
 TEST(SelectedFrames, TextThatIsNoRangeSaysWhatIsExpected) {
   expect_input_error([] { (void)selected_frames(std::string("a:b"), 24); }, {},
                      "--frames 'a:b' is not a frame range; expected A:B (end exclusive), A:, :B or A");
+}
+
+TEST(SelectedFrames, StartAndEndAreInclusiveAsInBlender) {
+  const auto expect_range = [](std::optional<int> start, std::optional<int> end, int begin, int stop) {
+    const anim::FrameRange range = selected_frames(FrameSelection{std::nullopt, start, end}, 24);
+    EXPECT_EQ(range.begin, begin);
+    EXPECT_EQ(range.end, stop);
+  };
+  expect_range(2, 4, 2, 5);
+  expect_range(7, 7, 7, 8);
+  expect_range(20, std::nullopt, 20, 24);
+  expect_range(std::nullopt, 3, 0, 4);
+  expect_range(std::nullopt, std::nullopt, 0, 24);
+  expect_range(0, 23, 0, 24);
+}
+
+TEST(SelectedFrames, StartAndEndOutOfOrderOrOutsideAreRefused) {
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, 10, 5}, 24); }, {},
+                     "--end 5 is before --start 10; expected --start A --end B with A <= B (both inclusive)");
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, std::nullopt, 24}, 24); }, {},
+                     "--end 24 is outside the scene's frames 0:24 (0 … 23); expected 0 <= end <= 23");
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, -1, std::nullopt}, 24); }, {},
+                     "--start -1 is outside the scene's frames 0:24 (0 … 23); expected 0 <= start <= 23");
+}
+
+TEST(SelectedFrames, FramesWithStartOrEndIsRefused) {
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::string("0:2"), 1, std::nullopt}, 24); }, {},
+                     "--frames 0:2 and --start select the same thing; give --frames A:B (end exclusive) or --start A "
+                     "--end B (both inclusive), not both");
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::string("0:2"), std::nullopt, 1}, 24); }, {},
+                     "--frames 0:2 and --end select the same thing; give --frames A:B (end exclusive) or --start A "
+                     "--end B (both inclusive), not both");
 }
 
 const char* const kMovingScene = R"(
