@@ -89,19 +89,28 @@ void write_file_atomic(const fs::path& path, std::string_view bytes) {
   out.commit();
 }
 
-std::filesystem::path prepare_output_folder(const std::string& dir) {
-  if (dir.empty()) throw InputError("output folder (-o) is empty");
+std::filesystem::path prepare_output_folder(const std::string& dir, std::string_view role) {
+  if (dir.empty()) throw InputError(fmt::format("{} is empty", role));
   const std::filesystem::path path(dir);
   std::error_code ec;
-  if (std::filesystem::exists(path, ec) && !std::filesystem::is_directory(path, ec)) {
-    throw InputError(fmt::format("cannot write to output folder '{}': it is a file, not a folder", dir));
+  // The nearest part of the path that exists must be a folder: "a/b/c" with a file "a" names "a".
+  for (std::filesystem::path part = path; !part.empty(); part = part.parent_path()) {
+    if (std::filesystem::exists(part, ec)) {
+      if (!std::filesystem::is_directory(part, ec)) {
+        throw InputError(part == path ? fmt::format("cannot write to {} '{}': it is a file, not a folder", role, dir)
+                                      : fmt::format("cannot create {} '{}': '{}' is a file, not a folder", role, dir,
+                                                    part.string()));
+      }
+      break;
+    }
+    if (part == part.parent_path()) break;
   }
   std::filesystem::create_directories(path, ec);
-  if (ec) throw InputError(fmt::format("cannot create output folder '{}': {}", dir, ec.message()));
+  if (ec) throw InputError(fmt::format("cannot create {} '{}': {}", role, dir, ec.message()));
   std::string probe = (path / ".quatcam-write-test-XXXXXX").string();
   const int fd = mkstemp(probe.data());
   if (fd < 0) {
-    throw InputError(fmt::format("cannot write to output folder '{}': {}", dir, std::strerror(errno)));
+    throw InputError(fmt::format("cannot write to {} '{}': {}", role, dir, std::strerror(errno)));
   }
   close(fd);
   std::filesystem::remove(probe, ec);

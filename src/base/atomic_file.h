@@ -22,9 +22,11 @@ namespace quatcam::base {
 void write_file_atomic(const std::filesystem::path& path, std::string_view bytes);
 
 /// Creates `dir` (and its parents) when missing and proves it writable by creating and removing
-/// a file in it, before any output is produced. Throws InputError naming the folder and the
-/// reason (empty name, a file in the way, creation failed, not writable).
-std::filesystem::path prepare_output_folder(const std::string& dir);
+/// a file in it, before any output is produced. `role` names the folder in messages ("output
+/// folder (-o)", "--video's folder"). Throws InputError naming the role, the folder and the
+/// reason: empty name, a file in the way (the file named, also when it is one of the parents:
+/// "'a' is a file, not a folder"), creation failed, not writable.
+std::filesystem::path prepare_output_folder(const std::string& dir, std::string_view role = "output folder");
 
 /// The mechanism under write_file_atomic, for writers that stream into a FILE* (write_png hands
 /// it to libpng). The constructor creates the temporary file in the target's folder (exclusive

@@ -1,5 +1,6 @@
 #include "base/atomic_file.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -140,6 +141,25 @@ TEST(AtomicFile, SecondCommitIsAPreconditionError) {
   expect_precondition_error([&] { (void)out.commit(); }, "AtomicFile::commit",
                             "a.txt' was already committed");
   EXPECT_EQ(folder_entries(dir), std::vector<fs::path>{"a.txt"});
+}
+
+TEST(PrepareOutputFolder, AFileInTheWayIsNamedWithTheFoldersRole) {
+  const fs::path dir = image::scratch_dir();
+  const fs::path file = dir / "afile";
+  write_file_atomic(file, "a file");
+  // Issue 18: `--video afile/x.mp4` blamed "the output folder"; the message names the role.
+  quatcam::test::expect_input_error([&] { (void)prepare_output_folder(file.string(), "--video's folder"); }, {},
+                                    fmt::format("cannot write to --video's folder '{}': it is a file, not a folder",
+                                                file.string()));
+  // A file among the parents is named itself, not only the folder that could not be made.
+  const fs::path below = file / "sub" / "deeper";
+  quatcam::test::expect_input_error([&] { (void)prepare_output_folder(below.string(), "--video's folder"); }, {},
+                                    fmt::format("cannot create --video's folder '{}': '{}' is a file, not a folder",
+                                                below.string(), file.string()));
+  quatcam::test::expect_input_error([&] { (void)prepare_output_folder(""); }, {}, "output folder is empty");
+  EXPECT_EQ(file_text(file), "a file");
+  EXPECT_EQ(prepare_output_folder((dir / "made" / "here").string()), dir / "made" / "here");
+  EXPECT_TRUE(fs::is_directory(dir / "made" / "here"));
 }
 
 }  // namespace
