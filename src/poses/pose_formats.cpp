@@ -7,10 +7,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <string_view>
 
 #include "base/error.h"
+#include "document/yaml_reader.h"
 #include "math/pose.h"
 #include "math/quaternion.h"
 #include "math/rotation.h"
@@ -51,7 +54,9 @@ void check_sequence(const PoseSequence& sequence, std::string_view function, Nam
   if (!std::isfinite(sequence.fps) || sequence.fps <= 0.0)
     fail(function, fmt::format("fps = {} must be positive and finite", sequence.fps));
   const camera::Intrinsics& k = sequence.intrinsics;
-  if (!(std::isfinite(k.fx) && k.fx > 0.0 && std::isfinite(k.fy) && k.fy > 0.0))
+  // An orthographic camera has no focal length (and quatcam's json read back gives none).
+  const bool pinhole = sequence.projection == camera::Projection::perspective;
+  if (pinhole && !(std::isfinite(k.fx) && k.fx > 0.0 && std::isfinite(k.fy) && k.fy > 0.0))
     fail(function, fmt::format("focal lengths fx = {}, fy = {} must be positive and finite",
                                k.fx, k.fy));
   require_finite(function, "intrinsics.cx", k.cx);
@@ -200,13 +205,177 @@ void refuse_orthographic(const PoseSequence& sequence, std::string_view format) 
   }
 }
 
+// ---- reading quatcam's json back -----------------------------------------------------------
+
+// The document module reads JSON (as YAML) with file:line:column; its number conversion is
+// correctly rounded, so the shortest round-trip decimals written above read back bit for bit.
+using document::Map;
+using document::Value;
+
+Eigen::Quaterniond quaternion_of(const Value& value, std::string_view what) {
+  const Map q(value, what, {"w", "x", "y", "z"});
+  const Eigen::Quaterniond out = math::from_wxyz(q.require("w").as_double("w"), q.require("x").as_double("x"),
+                                                 q.require("y").as_double("y"), q.require("z").as_double("z"));
+  // Checked as the writer requires, and kept as written: normalising would change the bits.
+  const double norm = out.norm();
+  if (!(std::abs(norm - 1.0) <= math::kUnitTolerance)) {
+    value.fail(fmt::format("{} wxyz({}, {}, {}, {}) has norm {}; expected a unit quaternion (within {} of 1)", what,
+                           out.w(), out.x(), out.y(), out.z(), number(norm), math::kUnitTolerance));
+  }
+  return out;
+}
+
+// Frame `index` of "frames"; `indices` collects the frame numbers seen, each once.
+FrameRecord frame_of(const Value& value, std::size_t index, std::set<int>& indices) {
+  const std::string what = fmt::format("frames[{}]", index);
+  const Map f(value, what, {"frame", "time", "file", "camera", "objects"});
+  FrameRecord frame;
+  const Value number_value = f.require("frame");
+  frame.frame = number_value.as_int(what + ".frame");
+  if (frame.frame < 0) number_value.fail(fmt::format("{}.frame = {} is negative", what, frame.frame));
+  if (!indices.insert(frame.frame).second) {
+    number_value.fail(fmt::format("{}.frame = {} appears twice in frames", what, frame.frame));
+  }
+  frame.t_s = f.require("time").as_double(what + ".time");
+  frame.file = f.require("file").as_string(what + ".file");
+  const Map camera(f.require("camera"), what + ".camera", {"position", "orientation", "camera_to_world"});
+  (void)camera.require("camera_to_world");
+  frame.world_from_camera = math::Pose{quaternion_of(camera.require("orientation"), what + ".camera.orientation"),
+                                       camera.require("position").as_vec3(what + ".camera.position")};
+  const Value objects = f.require("objects");
+  if (!objects.is_map()) objects.fail(fmt::format("expected a mapping of object names for {}.objects, got {}", what, objects.describe()));
+  std::set<std::string> names;
+  for (const auto& entry : objects.node()) {
+    const Value key(entry.first, &value.file());
+    const std::string name = key.as_string(what + ".objects key");
+    if (!names.insert(name).second) key.fail(fmt::format("object '{}' appears twice in {}.objects", name, what));
+    const std::string at = fmt::format("{}.objects.{}", what, name);
+    const Map o(Value(entry.second, &value.file()), at, {"position", "orientation", "scale"});
+    frame.objects.push_back(ObjectPose{name,
+                                       math::Pose{quaternion_of(o.require("orientation"), at + ".orientation"),
+                                                  o.require("position").as_vec3(at + ".position")},
+                                       o.require("scale").as_vec3(at + ".scale")});
+  }
+  return frame;
+}
+
 }  // namespace
+
+PoseSequence parse_quatcam_json(std::string_view text, const std::string& file) {
+  const Value root(document::load_document(std::string(text), file, "not quatcam's poses json"), &file);
+  const Map doc(root, "quatcam's poses json",
+                {"scene", "width", "height", "fps", "projection", "ortho_height_m", "intrinsics", "conventions", "frames"});
+  PoseSequence sequence;
+  if (const auto scene = doc.find("scene")) sequence.scene = scene->as_string("scene");
+  const auto positive_int = [&](const char* key) {
+    const Value v = doc.require(key);
+    const int out = v.as_int(key);
+    if (out <= 0) v.fail(fmt::format("{} must be positive, got {}", key, out));
+    return out;
+  };
+  sequence.width = positive_int("width");
+  sequence.height = positive_int("height");
+  sequence.fps = document::positive(doc.require("fps"), "fps");
+  const bool orthographic = doc.has("projection");
+  if (orthographic) {
+    const Value projection = doc.get("projection");
+    if (projection.as_string("projection") != "orthographic") {
+      projection.fail(fmt::format("expected \"orthographic\" for projection (a perspective camera has none), got {}",
+                                  projection.describe()));
+    }
+    sequence.projection = camera::Projection::orthographic;
+    sequence.ortho_height_m = document::positive(doc.require("ortho_height_m"), "ortho_height_m");
+    const Map k(doc.require("intrinsics"), "intrinsics", {"cx", "cy"});
+    sequence.intrinsics.cx = k.require("cx").as_double("cx");
+    sequence.intrinsics.cy = k.require("cy").as_double("cy");
+  } else {
+    if (doc.has("ortho_height_m")) doc.get("ortho_height_m").fail("ortho_height_m belongs to \"projection\": \"orthographic\"");
+    const Map k(doc.require("intrinsics"), "intrinsics", {"fx", "fy", "cx", "cy"});
+    sequence.intrinsics.fx = document::positive(k.require("fx"), "fx");
+    sequence.intrinsics.fy = document::positive(k.require("fy"), "fy");
+    sequence.intrinsics.cx = k.require("cx").as_double("cx");
+    sequence.intrinsics.cy = k.require("cy").as_double("cy");
+  }
+  (void)doc.require("conventions");
+  std::set<int> indices;
+  const std::vector<Value> frames = doc.require("frames").as_sequence("frames");
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    sequence.frames.push_back(frame_of(frames[i], i, indices));
+  }
+  return sequence;
+}
+
+PoseSequence read_quatcam_json(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  if (in) text << in.rdbuf();
+  if (!in || in.bad()) throw InputError(SourceLoc{path.string()}, "cannot read the pose file");
+  return parse_quatcam_json(text.str(), path.string());
+}
+
+std::string sequence_mismatch(const PoseSequence& existing, const PoseSequence& run) {
+  const auto differs = [](std::string_view what, const auto& there, const auto& now) {
+    return fmt::format("{} {} there, {} now", what, there, now);
+  };
+  if (existing.scene != run.scene) return differs("scene", fmt::format("'{}'", existing.scene), fmt::format("'{}'", run.scene));
+  if (existing.width != run.width || existing.height != run.height) {
+    return differs("image size", fmt::format("{}x{}", existing.width, existing.height),
+                   fmt::format("{}x{}", run.width, run.height));
+  }
+  if (existing.fps != run.fps) return differs("fps", number(existing.fps), number(run.fps));
+  const auto projection_name = [](camera::Projection p) {
+    return p == camera::Projection::orthographic ? "orthographic" : "perspective";
+  };
+  if (existing.projection != run.projection) {
+    return differs("projection", projection_name(existing.projection), projection_name(run.projection));
+  }
+  // ortho_height_m and (below) fx, fy are written, and so compared, only where they apply.
+  const bool orthographic = run.projection == camera::Projection::orthographic;
+  if (orthographic && existing.ortho_height_m != run.ortho_height_m) {
+    return differs("ortho_height_m", number(existing.ortho_height_m), number(run.ortho_height_m));
+  }
+  const camera::Intrinsics& a = existing.intrinsics;
+  const camera::Intrinsics& b = run.intrinsics;
+  if ((!orthographic && (a.fx != b.fx || a.fy != b.fy)) || a.cx != b.cx || a.cy != b.cy) {
+    const auto text = [&](const camera::Intrinsics& k) {
+      return orthographic ? fmt::format("cx {} cy {}", number(k.cx), number(k.cy))
+                          : fmt::format("fx {} fy {} cx {} cy {}", number(k.fx), number(k.fy), number(k.cx), number(k.cy));
+    };
+    return differs("intrinsics", text(a), text(b));
+  }
+  if (run.frames.empty()) return "";
+  const auto names = [](const FrameRecord& frame) {
+    std::string out;
+    for (const ObjectPose& object : frame.objects) out += (out.empty() ? "'" : ", '") + object.name + "'";
+    return out.empty() ? std::string("none") : out;
+  };
+  const std::string now = names(run.frames.front());
+  for (const FrameRecord& frame : existing.frames) {
+    if (const std::string there = names(frame); there != now) {
+      return differs(fmt::format("objects (frame {})", frame.frame), there, now);
+    }
+  }
+  return "";
+}
+
+PoseSequence merged_sequence(const PoseSequence& existing, const PoseSequence& run) {
+  std::set<int> in_run;
+  for (const FrameRecord& frame : run.frames) in_run.insert(frame.frame);
+  PoseSequence out = run;
+  for (const FrameRecord& frame : existing.frames) {
+    if (!in_run.count(frame.frame)) out.frames.push_back(frame);
+  }
+  std::stable_sort(out.frames.begin(), out.frames.end(),
+                   [](const FrameRecord& x, const FrameRecord& y) { return x.frame < y.frame; });
+  return out;
+}
 
 std::string to_quatcam_json(const PoseSequence& sequence) {
   constexpr std::string_view kFunction = "to_quatcam_json";
   check_sequence(sequence, kFunction, Names::any);
 
   Json out = Json::object();
+  if (!sequence.scene.empty()) out["scene"] = sequence.scene;
   out["width"] = sequence.width;
   out["height"] = sequence.height;
   out["fps"] = sequence.fps;

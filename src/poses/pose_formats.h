@@ -30,7 +30,9 @@
 //     so it shares COLMAP's convention.
 
 #include <Eigen/Core>
+#include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "camera/camera.h"
@@ -58,9 +60,13 @@ struct FrameRecord {
   std::vector<ObjectPose> objects;
 };
 
-/// A whole sequence: image size in pixels, frames per second, intrinsics (pixels, OpenCV pixel
-/// convention) and the frames in output order.
+/// A whole sequence: the scene it came from, image size in pixels, frames per second,
+/// intrinsics (pixels, OpenCV pixel convention) and the frames in output order.
 struct PoseSequence {
+  /// The scene (or model) file, as a path relative to the folder of the poses file (render's
+  /// poses.json, so that a later run into that folder can tell whether it renders the same
+  /// scene); empty: not recorded (quatcam's json then has no "scene" key).
+  std::string scene;
   int width = 0;
   int height = 0;
   double fps = 0.0;
@@ -75,13 +81,13 @@ struct PoseSequence {
 
 // Preconditions of every function below (PreconditionError naming the function and the value,
 // e.g. "frames[3].world_from_camera.rotation = wxyz(...) has norm 1.1, not within 1e-6 of 1"):
-// width, height > 0; fps > 0 and finite; fx, fy > 0 and cx, cy finite; every time, position
+// width, height > 0; fps > 0 and finite; fx, fy > 0 (perspective only) and cx, cy finite; every time, position
 // and scale finite; every rotation unit to 1e-6 (math::kUnitTolerance); object names unique
 // within a frame. Formats that name files (nerf, colmap) also need a non-empty file name per
 // frame; COLMAP reads the name up to the first space, so colmap refuses a name with white space.
 
 /// quatcam's json:
-///   {"width", "height", "fps", "intrinsics": {"fx", "fy", "cx", "cy"}, "conventions": {...},
+///   {["scene",] "width", "height", "fps", "intrinsics": {"fx", "fy", "cx", "cy"}, "conventions": {...},
 ///    "frames": [{"frame", "time", "file",
 ///                "camera": {"position": [x, y, z], "orientation": {"w", "x", "y", "z"},
 ///                           "camera_to_world": [[4], [4], [4], [4]] (rows)},
@@ -92,6 +98,32 @@ struct PoseSequence {
 /// Keys in this order; two-space indentation, arrays of numbers on one line (a matrix row by
 /// row); ends with a newline.
 std::string to_quatcam_json(const PoseSequence& sequence);
+
+/// Reads quatcam's json back whole, exactly: to_quatcam_json(parse_quatcam_json(text)) == text
+/// for every text to_quatcam_json wrote (numbers read as the doubles they were written from;
+/// quaternions are checked, never normalised). "camera_to_world" and "conventions" are
+/// required but not read (they follow from the rest). `file` names the source in errors.
+/// Throws InputError at file:line:column of the offending value: text that is not JSON, a
+/// missing or unknown key (with a suggestion), a value of the wrong type, a size, fps or focal
+/// length that is not positive, a negative frame index, a frame index given twice, a rotation
+/// not unit to 1e-6 (math::kUnitTolerance), an object named twice in a frame.
+PoseSequence parse_quatcam_json(std::string_view text, const std::string& file);
+
+/// Why `existing` (a poses file read back) and `run` (a render's new frames) cannot be one
+/// sequence, or "" when they can: the first of scene, width, height, fps, projection,
+/// ortho_height_m (orthographic only), intrinsics (fx, fy: perspective only; cx, cy) that differs, or object names (in order) that
+/// differ between a frame of `existing` and run's first frame; e.g. "scene 'a.yaml' there,
+/// 'b.yaml' now". Values compare exactly (they round-trip exactly).
+std::string sequence_mismatch(const PoseSequence& existing, const PoseSequence& run);
+
+/// `run` with the frames of `existing` that run does not hold added, all in increasing frame
+/// order: the record of a folder that held `existing` and received `run`. Frames are taken as
+/// they are; check sequence_mismatch first.
+PoseSequence merged_sequence(const PoseSequence& existing, const PoseSequence& run);
+
+/// parse_quatcam_json of a file's contents. Throws InputError naming the file when it cannot be
+/// read, and as parse_quatcam_json.
+PoseSequence read_quatcam_json(const std::filesystem::path& path);
 
 /// TUM RGB-D trajectory (https://cvg.cit.tum.de/data/datasets/rgbd-dataset/file_formats): header
 /// comment lines ("# ...", stating the frame and the line format), then one line per frame

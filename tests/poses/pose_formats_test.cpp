@@ -662,5 +662,136 @@ TEST(PoseFormats, OrthographicCameraIsDescribedByJsonAndRefusedByPinholeFormats)
                      "only; expected --format json, tum or kitti");
   EXPECT_NO_THROW(to_tum(sequence));  // poses only: the projection does not matter
 }
+// ---- quatcam json read back -----------------------------------------------------------------
+
+// Every kind of value the writer writes: a scene, objects, awkward numbers, several frames.
+PoseSequence full_sequence() {
+  PoseSequence sequence = hand_sequence();
+  sequence.scene = "../scenes/demo scene.yaml";
+  sequence.intrinsics.cx = kAwkward[0];
+  sequence.intrinsics.cy = kAwkward[1];
+  sequence.frames.clear();
+  for (std::size_t i = 0; i < kAwkward.size(); ++i) {
+    FrameRecord frame = turned_frame();
+    frame.frame = 3 + 2 * static_cast<int>(i);
+    frame.t_s = kAwkward[i];
+    frame.file = fmt::format("shot_{:03d}.png", frame.frame);
+    frame.world_from_camera.translation = {kAwkward[i], -kAwkward[i], 0.5};
+    frame.objects.push_back({"box", math::Pose{math::from_wxyz(kS, 0.0, 0.0, kS), {4.0, kAwkward[i], 6.0}},
+                             {1.0, 2.0, kAwkward[i]}});
+    frame.objects.push_back({"ball \"one\"", math::Pose{}, {0.5, 0.5, 0.5}});
+    sequence.frames.push_back(frame);
+  }
+  return sequence;
+}
+
+TEST(PoseJsonRead, ReadsBackWhatWasWrittenByteForByte) {
+  const std::string text = to_quatcam_json(full_sequence());
+  const PoseSequence back = parse_quatcam_json(text, "poses.json");
+  EXPECT_EQ(back.scene, "../scenes/demo scene.yaml");
+  EXPECT_EQ(back.width, 640);
+  EXPECT_EQ(back.fps, 24.0);
+  EXPECT_EQ(back.intrinsics.cy, kAwkward[1]);
+  ASSERT_EQ(back.frames.size(), kAwkward.size());
+  EXPECT_EQ(back.frames[1].frame, 5);
+  EXPECT_EQ(back.frames[1].file, "shot_005.png");
+  EXPECT_EQ(back.frames[1].t_s, kAwkward[1]);
+  ASSERT_EQ(back.frames[1].objects.size(), 2u);
+  EXPECT_EQ(back.frames[1].objects[1].name, "ball \"one\"");
+  EXPECT_EQ(back.frames[1].objects[0].scale.z(), kAwkward[1]);
+  EXPECT_EQ(to_quatcam_json(back), text);
+}
+
+TEST(PoseJsonRead, OrthographicAndSceneLessDocumentsReadBackByteForByte) {
+  PoseSequence sequence = hand_sequence();
+  sequence.projection = camera::Projection::orthographic;
+  sequence.ortho_height_m = 3.5;
+  const std::string text = to_quatcam_json(sequence);
+  const PoseSequence back = parse_quatcam_json(text, "poses.json");
+  EXPECT_EQ(back.projection, camera::Projection::orthographic);
+  EXPECT_EQ(back.ortho_height_m, 3.5);
+  EXPECT_TRUE(back.scene.empty());
+  EXPECT_EQ(to_quatcam_json(back), text);
+  EXPECT_EQ(text.find("\"scene\""), std::string::npos);  // written only when known
+}
+
+TEST(PoseJsonRead, ErrorsNameFileLineAndColumn) {
+  const std::string good = to_quatcam_json(full_sequence());
+  const auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  // yaml-cpp places an unclosed mapping at its start.
+  expect_input_error([] { (void)parse_quatcam_json("{\"width\": ", "p.json"); }, SourceLoc{"p.json", 1, 1},
+                     "not quatcam's poses json");
+  // Line 3 is "  "width": 640,": the value's column.
+  expect_input_error([&] { (void)parse_quatcam_json(replaced("\"width\": 640", "\"width\": \"wide\""), "p.json"); },
+                     SourceLoc{"p.json", 3, 12}, "expected an integer for width");
+  expect_input_error([&] { (void)parse_quatcam_json(replaced("\"width\": 640", "\"width\": -640"), "p.json"); },
+                     SourceLoc{"p.json", 3, 12}, "width must be positive, got -640");
+  expect_input_error([&] { (void)parse_quatcam_json(replaced("\"width\": 640", "\"widht\": 640"), "p.json"); },
+                     SourceLoc{"p.json", 3, 3}, "widht");
+  const std::string non_unit = replaced("\"w\": 0.7071067811865476", "\"w\": 0.8");
+  // Line 29 is '        "orientation": {' of frame 0's camera: the mapping's column.
+  expect_input_error([&] { (void)parse_quatcam_json(non_unit, "p.json"); }, SourceLoc{"p.json", 29, 24},
+                     "frames[0].camera.orientation wxyz(0.8, 0, 0.7071067811865476, 0) has norm 1.0677078252031311; "
+                     "expected a unit quaternion (within 1e-06 of 1)");
+  // Line 66 is '      "frame": 3,' of frames[1].
+  expect_input_error([&] { (void)parse_quatcam_json(replaced("\"frame\": 5,", "\"frame\": 3,"), "p.json"); },
+                     SourceLoc{"p.json", 66, 16}, "frames[1].frame = 3 appears twice in frames");
+}
+
+TEST(PoseJsonRead, AFileThatCannotBeReadIsAnInputErrorNamingIt) {
+  expect_input_error([] { (void)read_quatcam_json("/nonexistent/poses.json"); },
+                     SourceLoc{"/nonexistent/poses.json"}, "cannot read the pose file");
+}
+
+TEST(PoseJsonMerge, SameRenderSettingsMatchAndEachDifferenceIsNamed) {
+  const PoseSequence base = full_sequence();
+  EXPECT_EQ(sequence_mismatch(base, base), "");
+  const auto mismatch = [&](auto change) {
+    PoseSequence other = base;
+    change(other);
+    return sequence_mismatch(base, other);
+  };
+  EXPECT_EQ(mismatch([](PoseSequence& s) { s.scene = "other.yaml"; }),
+            "scene '../scenes/demo scene.yaml' there, 'other.yaml' now");
+  EXPECT_EQ(mismatch([](PoseSequence& s) { s.height = 481; }), "image size 640x480 there, 640x481 now");
+  EXPECT_EQ(mismatch([](PoseSequence& s) { s.fps = 25; }), "fps 24 there, 25 now");
+  EXPECT_EQ(mismatch([](PoseSequence& s) { s.intrinsics.fx = 101; }),
+            "intrinsics fx 100 fy 100 cx 0.1 cy 0.3333333333333333 there, fx 101 fy 100 cx 0.1 cy "
+            "0.3333333333333333 now");
+  EXPECT_EQ(mismatch([](PoseSequence& s) { s.projection = camera::Projection::orthographic; }),
+            "projection perspective there, orthographic now");
+  EXPECT_EQ(mismatch([](PoseSequence& s) { s.ortho_height_m = 7; }), "");  // not written for a pinhole camera
+  PoseSequence ortho = base;
+  ortho.projection = camera::Projection::orthographic;
+  ortho.ortho_height_m = 2;
+  PoseSequence taller = ortho;
+  taller.ortho_height_m = 3;
+  taller.intrinsics.fx = 5;  // not written for an orthographic camera
+  EXPECT_EQ(sequence_mismatch(ortho, taller), "ortho_height_m 2 there, 3 now");
+  EXPECT_EQ(mismatch([](PoseSequence& s) { s.frames.front().objects.pop_back(); }),
+            "objects (frame 3) 'box', 'ball \"one\"' there, 'box' now");
+}
+
+TEST(PoseJsonMerge, FramesOfBothInFrameOrderTheNewReplacingTheOld) {
+  PoseSequence existing = hand_sequence();
+  existing.frames = {identity_frame(0, 0.0, "a0.png"), identity_frame(1, 1 / 24.0, "old.png"),
+                     identity_frame(4, 4 / 24.0, "a4.png")};
+  PoseSequence run = hand_sequence();
+  run.scene = "s.yaml";
+  run.frames = {identity_frame(2, 2 / 24.0, "a2.png"), identity_frame(1, 1 / 24.0, "new.png")};
+  const PoseSequence merged = merged_sequence(existing, run);
+  EXPECT_EQ(merged.scene, "s.yaml");  // the run's header
+  ASSERT_EQ(merged.frames.size(), 4u);
+  EXPECT_EQ(merged.frames[0].file, "a0.png");
+  EXPECT_EQ(merged.frames[1].file, "new.png");
+  EXPECT_EQ(merged.frames[2].file, "a2.png");
+  EXPECT_EQ(merged.frames[3].file, "a4.png");
+}
+
 }  // namespace
 }  // namespace quatcam::poses
