@@ -1,24 +1,52 @@
 // `quatcam render SCENE|MODEL -o DIR`: renders every frame of a scene (or of a model file made
-// into a scene by scene::scene_from_model) to DIR/frame_NNNN.png and, with --video, into a video.
-// The work is pipeline::run_render_job; this file maps options and prints the files written.
+// into a scene by scene::scene_from_model) to DIR/frame_NNNN.png (or a -o pattern) and, with
+// --video, into a video. The work is pipeline::run_render_job; this file maps options and
+// prints the files written.
 
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <string_view>
 
+#include "base/error.h"
 #include "cli/commands.h"
 #include "pipeline/render_job.h"
 
 namespace quatcam::cli {
 namespace {
 
+/// QUATCAM_PROGRESS_INTERVAL: seconds between the progress lines off a terminal (default 5;
+/// 0 prints one per frame, which is how the tests see them without waiting).
+double progress_interval_s() {
+  const char* text = std::getenv("QUATCAM_PROGRESS_INTERVAL");
+  if (!text) return 5.0;
+  const std::string_view view(text);
+  double seconds = -1.0;
+  const auto [end, ec] = std::from_chars(view.data(), view.data() + view.size(), seconds);
+  if (ec != std::errc() || end != view.data() + view.size() || !std::isfinite(seconds) || seconds < 0.0) {
+    throw InputError(fmt::format("QUATCAM_PROGRESS_INTERVAL='{}' is not a number of seconds >= 0", view));
+  }
+  return seconds;
+}
+
 int run_render(pipeline::RenderJobOptions options, const GlobalFlags& flags) {
   options.verbose = flags.verbose;
-  options.progress = !flags.quiet && isatty(STDERR_FILENO);
-  // Each path is printed as soon as its file is complete, so a failure later still lists them.
-  pipeline::run_render_job(options, [](const std::filesystem::path& file) { fmt::print("{}\n", file.string()); });
+  options.progress_interval_s = progress_interval_s();
+  options.progress = flags.quiet                  ? pipeline::Progress::none
+                     : isatty(STDERR_FILENO) != 0 ? pipeline::Progress::terminal
+                                                  : pipeline::Progress::log;
+  // Each path is printed (and flushed, stdout may be a pipe) as soon as its file is complete, so
+  // a failure later still lists them.
+  pipeline::run_render_job(options, [](const std::filesystem::path& file) {
+    fmt::print("{}\n", file.string());
+    std::fflush(stdout);
+  });
   return 0;
 }
 
@@ -31,13 +59,34 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
       "Render a scene file, or a model file on its own (its camera and animation, or "
       "auto-framed), to PNG frames DIR/frame_0000.png, ... (one frame for a static scene), "
       "optionally a video (--video, with ffmpeg), and DIR/poses.json with every frame's exact "
-      "camera and object poses. Prints each written file's path on stdout.");
+      "camera and object poses. Prints each written file's path on stdout. A later run into the "
+      "same folder (another --frames range, --no-overwrite to resume) adds its frames to "
+      "poses.json; one of another scene or other settings is refused.\n"
+      "Examples:\n"
+      "  quatcam render scene.yaml -o out\n"
+      "  quatcam render scene.yaml -o out/shot_####.png --start 1 --end 48\n"
+      "  quatcam render scene.yaml -o out --frames 48: --no-overwrite\n"
+      "  quatcam render scene.yaml -o out --video out/clip.mp4");
   cmd->add_option("scene", options->input,
                   "Scene file (.yaml, .yml, .json), or a model file (anything assimp reads: .glb, "
                   ".gltf, .obj, .fbx, ...) rendered on its own")
       ->required();
-  cmd->add_option("-o,--output", options->output_dir, "Folder for the frames (created if missing)")
+  cmd->add_option("-o,--output", options->output,
+                  "Folder for the frames (created if missing), or a file name pattern: "
+                  "DIR/name_####.png (Blender: # run = zero-padded frame number) or "
+                  "DIR/name_%04d.png (ffmpeg); poses.json goes into its folder")
       ->required();
+  cmd->add_option("--start-number", options->start_number,
+                  "Added to the frame number in file names (ffmpeg's -start_number; default 0): "
+                  "--start-number 1 names frame 0 ..._0001.png");
+  CLI::Option* overwrite =
+      cmd->add_flag_callback("--overwrite", [options] { options->overwrite = pipeline::Overwrite::everything; },
+                             "Replace existing frames (the default) and also a poses.json of another "
+                             "scene or other settings, which is otherwise refused");
+  cmd->add_flag_callback("--no-overwrite", [options] { options->overwrite = pipeline::Overwrite::nothing; },
+                         "Keep frames already in the folder, rendering only the missing ones (resume); "
+                         "poses.json still lists them all")
+      ->excludes(overwrite);
   cmd->add_option("--width", options->width, "Image width in pixels (overrides render.width)");
   cmd->add_option("--height", options->height, "Image height in pixels (overrides render.height)");
   cmd->add_option("--samples", options->samples,
@@ -47,9 +96,17 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
                   "Integer 1…8: the same picture at N times the width and height, labels and "
                   "other pixel sizes N times larger, PNG resolution 96 N dpi (overrides "
                   "render.scale and render.dpi)");
-  cmd->add_option("--frames", options->frames,
-                  "Frames A:B to render (end exclusive; A:, :B and a single A work too); frame i "
-                  "is at t = i / fps");
+  CLI::Option* frames = cmd->add_option(
+      "--frames", options->frames.frames,
+      "Frames A:B to render (end exclusive; A:, :B and a single A work too); frame i is at "
+      "t = i / fps; files keep their global numbers");
+  cmd->add_option("--start", options->frames.start,
+                  "First frame to render (Blender's start frame, inclusive; not with --frames)")
+      ->excludes(frames);
+  cmd->add_option("--end", options->frames.end,
+                  "Last frame to render (Blender's end frame, inclusive: --start 2 --end 4 is "
+                  "--frames 2:5; not with --frames)")
+      ->excludes(frames);
   CLI::Option* video = cmd->add_option(
       "--video", options->video,
       "Also encode the frames into a video FILE with ffmpeg: .mp4 (H.264, even width and height), "

@@ -12,6 +12,7 @@
 #include "image/video_writer.h"
 #include "math/quaternion.h"
 #include "pipeline/frame_range.h"
+#include "pipeline/output_names.h"
 #include "pipeline/output_size.h"
 #include "poses/pose_formats.h"
 #include "quatcam_version.h"
@@ -105,7 +106,6 @@ std::optional<VideoPlan> plan_video(const RenderJobOptions& options, const scene
 /// Starts ffmpeg for the video into `video`; frames are piped to it as they are rendered.
 void open_video(const std::filesystem::path& video_file, const VideoPlan& plan, bool verbose,
                 std::optional<image::VideoWriter>& video) {
-  base::prepare_output_folder(video_file.has_parent_path() ? video_file.parent_path().string() : ".");
   video.emplace(video_file, plan.format, plan.settings, plan.ffmpeg);
   if (verbose) {
     std::string command = plan.ffmpeg.string();
@@ -114,24 +114,113 @@ void open_video(const std::filesystem::path& video_file, const VideoPlan& plan, 
   }
 }
 
-void print_progress(int done, int total, Clock::time_point started) {
-  const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-  const double fps = done / elapsed;
-  fmt::print(stderr, "\rquatcam: frame {}/{}, {:.1f} frames/s, {:.0f} s left   ", done, total, fps,
-             (total - done) / fps);
+/// Progress on stderr: Progress::terminal rewrites one line in place and clears it before a
+/// file's path goes to stdout (the two share the terminal); Progress::log prints a plain line
+/// every interval_s seconds and one at the end.
+class ProgressReport {
+ public:
+  ProgressReport(Progress mode, double interval_s, int total)
+      : mode_(mode), interval_s_(interval_s), total_(total), started_(Clock::now()), last_(started_) {}
+  ProgressReport(const ProgressReport&) = delete;
+  ProgressReport& operator=(const ProgressReport&) = delete;
+  /// A run that fails leaves no half line: main's error line starts on a clean one.
+  ~ProgressReport() {
+    try {
+      clear();
+    } catch (...) {  // stderr gone: nothing left to tidy
+    }
+  }
+
+  /// Before a line goes to stdout: the terminal's progress line is cleared.
+  void clear() {
+    if (mode_ == Progress::terminal && showing_) fmt::print(stderr, "\r\033[K");
+    showing_ = false;
+  }
+
+  /// After frame `frame` (global number), the done-th of total.
+  void frame_done(int frame, int done) {
+    const auto now = Clock::now();
+    const std::string line = progress_line(frame, done, total_, std::chrono::duration<double>(now - started_).count());
+    if (mode_ == Progress::terminal) {
+      fmt::print(stderr, "\r\033[K{}", line);
+      showing_ = true;
+      last_line_ = line;
+    } else if (mode_ == Progress::log &&
+               (done == total_ || std::chrono::duration<double>(now - last_).count() >= interval_s_)) {
+      fmt::print(stderr, "{}\n", line);
+      last_ = now;
+    }
+  }
+
+  /// At the end: the terminal's last line is shown again (files may have cleared it) and ended.
+  void finish() {
+    if (mode_ == Progress::terminal && !last_line_.empty()) fmt::print(stderr, "\r\033[K{}\n", last_line_);
+    showing_ = false;
+  }
+
+ private:
+  Progress mode_;
+  double interval_s_;
+  int total_;
+  Clock::time_point started_;
+  Clock::time_point last_;
+  bool showing_ = false;
+  std::string last_line_;
+};
+
+/// The poses.json beside the frames: the run's frames merged into an existing one (see
+/// run_render_job's checks), or the run's frames alone.
+poses::PoseSequence folder_record(const std::filesystem::path& poses_file, const poses::PoseSequence& run,
+                                  const OutputNames& names, int frame_count, Overwrite overwrite) {
+  std::error_code ec;
+  if (!std::filesystem::exists(poses_file, ec)) return run;
+  const std::string remedy = fmt::format("render into another folder, or give --overwrite to replace {}",
+                                         poses_file.string());
+  poses::PoseSequence existing;
+  try {
+    existing = poses::read_quatcam_json(poses_file);
+  } catch (const InputError& e) {
+    if (overwrite == Overwrite::everything) return run;
+    throw InputError(e.loc(), fmt::format("{} (the poses.json of the output folder, which this render would "
+                                          "update); {}", e.message(), remedy));
+  }
+  std::string mismatch = poses::sequence_mismatch(existing, run);
+  for (const poses::FrameRecord& frame : existing.frames) {
+    if (!mismatch.empty()) break;
+    const std::string name = output_file_name(names, frame.frame, frame_count);
+    if (frame.file != name) {
+      mismatch = fmt::format("frame {} is '{}' there, '{}' now (another -o pattern or --start-number)", frame.frame,
+                             frame.file, name);
+    }
+  }
+  if (mismatch.empty()) return poses::merged_sequence(existing, run);
+  if (overwrite == Overwrite::everything) return run;
+  throw InputError(SourceLoc{poses_file.string()},
+                   fmt::format("holds the poses of another render, which this one would mix with its own ({}); {}",
+                               mismatch, remedy));
 }
 
 }  // namespace
 
+std::string progress_line(int frame, int done, int total, double elapsed_s) {
+  if (done < 1 || done > total) {
+    throw PreconditionError("progress_line", fmt::format("{} frames done of {}", done, total));
+  }
+  const double fps = elapsed_s > 0.0 ? done / elapsed_s : 0.0;
+  const std::string head = fmt::format("quatcam: frame {} ({}/{}), {:.1f} frames/s", frame, done, total, fps);
+  if (done == total) return fmt::format("{}, done in {:.1f} s", head, elapsed_s);
+  return fmt::format("{}, {:.1f} s left", head, (total - done) * elapsed_s / done);
+}
+
 std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& options,
                                                   const FileWritten& on_file_written) {
   const auto started = Clock::now();
-  std::vector<std::filesystem::path> written;
-  const auto wrote = [&](const std::filesystem::path& file) {
-    written.push_back(file);
-    if (on_file_written) on_file_written(file);
-  };
+  if (!(std::isfinite(options.progress_interval_s) && options.progress_interval_s >= 0.0)) {
+    throw PreconditionError("run_render_job",
+                            fmt::format("progress_interval_s = {} is not finite and >= 0", options.progress_interval_s));
+  }
   scene::Scene scene = load_render_input(options);
+  const OutputNames names = parse_output_names(options.output, options.start_number);
   const OutputSize out = effective_size(scene.render, {options.width, options.height, options.samples, options.scale});
   scene.render.scale = out.scale;
   scene.render.dpi = out.dpi;
@@ -141,7 +230,15 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   // The one pose pass, before any file exists: a path that runs into its look-at target fails
   // here. Its poses are drawn below and recorded in poses.json.
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
-  const poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
+  poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
+  // Relative to the folder of poses.json, so that any working folder gives the same text.
+  // Lexically (the folder may not exist yet; symbolic links are not resolved).
+  const std::filesystem::path scene_from_folder = std::filesystem::absolute(scene.file).lexically_normal().lexically_relative(
+      std::filesystem::absolute(names.folder).lexically_normal());
+  poses.scene = (scene_from_folder.empty() ? scene.file : scene_from_folder).generic_string();
+  for (poses::FrameRecord& frame : poses.frames) frame.file = output_file_name(names, frame.frame, timeline.frame_count);
+  const std::filesystem::path poses_file = names.folder / "poses.json";
+  const poses::PoseSequence record = folder_record(poses_file, poses, names, timeline.frame_count, options.overwrite);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
 
   render::Context context;
@@ -153,35 +250,55 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   check_samples(size.samples, options.samples.has_value(), scene.render, gl.max_samples, gl.gl_renderer);
   render::check_render_size(size, gl);
 
-  const std::filesystem::path out_dir = base::prepare_output_folder(options.output_dir);
+  // The video's folder first: a file in its way is reported before the frames' folder exists.
+  if (options.video) {
+    const std::filesystem::path video_file(*options.video);
+    base::prepare_output_folder(video_file.has_parent_path() ? video_file.parent_path().string() : ".",
+                                "--video's folder");
+  }
+  base::prepare_output_folder(names.folder.string());
   std::optional<image::VideoWriter> video;
   if (video_plan) open_video(*options.video, *video_plan, options.verbose, video);
   render::Renderer renderer(context);
   const int total = static_cast<int>(poses.frames.size());
+  ProgressReport progress(options.progress, options.progress_interval_s, total);
+  std::vector<std::filesystem::path> written;
+  const auto wrote = [&](const std::filesystem::path& file) {
+    progress.clear();
+    written.push_back(file);
+    if (on_file_written) on_file_written(file);
+  };
+  int kept = 0;
   for (int i = 0; i < total; ++i) {
     const auto k = static_cast<std::size_t>(i);
     const poses::FrameRecord& frame = poses.frames[k];
-    const image::Image pixels = renderer.render(scene::build_draw_list(scene, frame_poses[k], size.width, size.height), size);
-    if (!options.no_frames) {
-      const std::filesystem::path file = out_dir / frame.file;
-      image::write_png(file, pixels, frame_text(scene, gl, frame), scene.render.dpi);
-      wrote(file);
+    const std::filesystem::path file = names.folder / frame.file;
+    // --no-overwrite: a frame on disk is this frame already (poses.json was checked above).
+    std::error_code ec;
+    const bool keep = options.overwrite == Overwrite::nothing && !options.no_frames && std::filesystem::exists(file, ec);
+    kept += keep ? 1 : 0;
+    if (!keep || video) {
+      const image::Image pixels = renderer.render(scene::build_draw_list(scene, frame_poses[k], size.width, size.height), size);
+      if (!options.no_frames && !keep) {
+        image::write_png(file, pixels, frame_text(scene, gl, frame), scene.render.dpi);
+        wrote(file);
+      }
+      if (video) video->write_frame(pixels);
     }
-    if (video) video->write_frame(pixels);
-    if (options.progress) print_progress(i + 1, total, started);
+    progress.frame_done(frame.frame, i + 1);
   }
   if (video) {
     video->finish();
     wrote(video->target());
   }
-  const std::filesystem::path poses_file = out_dir / "poses.json";
-  base::write_file_atomic(poses_file, poses::to_quatcam_json(poses));
+  base::write_file_atomic(poses_file, poses::to_quatcam_json(record));
   wrote(poses_file);
-  if (options.progress) fmt::print(stderr, "\n");
+  progress.finish();
   if (options.verbose) {
     const double elapsed = std::chrono::duration<double>(Clock::now() - started).count();
-    fmt::print(stderr, "quatcam: rendered {} frame(s) of {}x{} ({} samples) in {:.3f} s\n",
-               total, size.width, size.height, size.samples, elapsed);
+    fmt::print(stderr, "quatcam: rendered {} frame(s) of {}x{} ({} samples) in {:.3f} s{}\n", total - kept, size.width,
+               size.height, size.samples, elapsed,
+               kept ? fmt::format("; kept {} frame(s) already on disk (--no-overwrite)", kept) : "");
   }
   return written;
 }

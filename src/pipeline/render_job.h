@@ -1,7 +1,11 @@
 #pragma once
-// `render`: a scene file, or a model file made into a scene, into PNG frames DIR/frame_NNNN.png,
-// an optional video and DIR/poses.json. Each frame's poses are computed once (before anything
-// is written, so a bad path fails early), then drawn, encoded and recorded.
+// `render`: a scene file, or a model file made into a scene, into PNG frames DIR/frame_NNNN.png
+// (or named by a pattern, output_names.h), an optional video and DIR/poses.json. Each frame's
+// poses are computed once (before anything is written, so a bad path fails early), then drawn,
+// encoded and recorded. poses.json describes every frame this scene rendered into the folder:
+// a run into a folder that holds one merges its frames into it (a --frames range, a shard and a
+// resumed run give the bytes of the whole run), and refuses a poses.json of another scene or of
+// other settings.
 
 #include <filesystem>
 #include <functional>
@@ -9,17 +13,35 @@
 #include <string>
 #include <vector>
 
+#include "pipeline/frame_range.h"
+
 namespace quatcam::pipeline {
+
+/// What becomes of files already in the output folder.
+enum class Overwrite {
+  frames,      ///< the default: frames are replaced; a poses.json of another render is refused
+  everything,  ///< --overwrite: frames are replaced, and so is a poses.json of another render
+  nothing,     ///< --no-overwrite: frames already on disk are kept (not rendered again: resume)
+};
+
+/// Progress on stderr (never on stdout, where the written files are listed).
+enum class Progress {
+  none,      ///< --quiet
+  terminal,  ///< one line rewritten in place ("\r\033[K"), cleared before each file is reported
+  log,       ///< a plain line every progress_interval_s seconds and at the end (CI logs)
+};
 
 /// What the command line asks of a render run; absent values come from the scene file.
 struct RenderJobOptions {
-  std::string input;       ///< scene file (.yaml, .yml, .json) or model file (anything assimp reads)
-  std::string output_dir;  ///< folder of the frames and poses.json (created if missing)
+  std::string input;   ///< scene file (.yaml, .yml, .json) or model file (anything assimp reads)
+  std::string output;  ///< -o: the frames' folder (created if missing) or a pattern (output_names.h)
+  int start_number = 0;                  ///< --start-number: added to the number in file names
+  Overwrite overwrite = Overwrite::frames;  ///< --overwrite / --no-overwrite
   std::optional<int> width;    ///< --width (model files: also the auto-framing's aspect)
   std::optional<int> height;   ///< --height
   std::optional<int> samples;  ///< --samples
   std::optional<int> scale;    ///< --scale
-  std::optional<std::string> frames;     ///< --frames A:B
+  FrameSelection frames;                 ///< --frames A:B, or --start A / --end B
   std::optional<std::string> video;      ///< --video FILE (.mp4, .webm, .gif)
   bool no_frames = false;                ///< the video (and poses.json) only
   std::optional<double> fps;             ///< replaces render.fps (0, 1000]
@@ -27,18 +49,27 @@ struct RenderJobOptions {
   std::optional<std::string> animation;  ///< model files only: animation by name
   std::optional<std::string> camera;     ///< model files only: camera by name
   bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
-  bool progress = false;  ///< a progress line on stderr after each frame
+  Progress progress = Progress::none;
+  double progress_interval_s = 5.0;  ///< Progress::log: seconds between lines (0: every frame)
 };
+
+/// The progress line after `done` of `total` frames, the last one done being `frame` (its global
+/// number), `elapsed_s` seconds after the start:
+///   "quatcam: frame 11 (2/3), 4.2 frames/s, 0.2 s left"   while frames remain,
+///   "quatcam: frame 12 (3/3), 4.2 frames/s, done in 0.7 s"  after the last.
+/// Throws PreconditionError unless 1 <= done <= total.
+std::string progress_line(int frame, int done, int total, double elapsed_s);
 
 /// Called with each file's path as soon as it is complete.
 using FileWritten = std::function<void(const std::filesystem::path&)>;
 
 /// Runs the whole render. Returns the files written, in order: each frame's PNG (unless
-/// no_frames), the video (with `video`), then poses.json; `on_file_written` (when set) is told
-/// of each as it is written. Writes nothing on stdout; diagnostics (verbose, progress) go to
-/// stderr. Checks everything that can fail early before a file is written: the options, the
-/// scene, every frame's poses, the video format and ffmpeg, GL_MAX_SAMPLES and the size limits,
-/// the output folders. Throws InputError for bad input (option or scene location named) and
+/// no_frames, or kept by Overwrite::nothing), the video (with `video`), then poses.json;
+/// `on_file_written` (when set) is told of each as it is written. Writes nothing on stdout;
+/// diagnostics (verbose, progress) go to stderr. Checks everything that can fail early before a
+/// file is written: the options, the scene, every frame's poses, the output names, an existing
+/// poses.json (readable, and of this scene and these settings, unless Overwrite::everything),
+/// the video format and ffmpeg, GL_MAX_SAMPLES and the size limits, the output folders. Throws InputError for bad input (option or scene location named) and
 /// quatcam::Error for failures of GL, ffmpeg or the disk.
 std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& options,
                                                   const FileWritten& on_file_written = {});
