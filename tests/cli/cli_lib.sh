@@ -70,3 +70,18 @@ expect_absent() {
 png_size() {
   od -An -tu1 -j16 -N8 "$1" | awk '{printf "%d %d\n", $1*16777216+$2*65536+$3*256+$4, $5*16777216+$6*65536+$7*256+$8}'
 }
+
+# write_moving_scene [FILE]: a small animated scene in FILE (scene.yaml): 1 s at 4 fps, four
+# frames of 64 x 48, the camera moving along x from (0, 0, 3) to (1, 0, 3) past a cube.
+write_moving_scene() {
+  cat >"${1:-scene.yaml}" <<YAML
+render: {width: 64, height: 48, samples: 1, fps: 4}
+camera:
+  fov_y_deg: 45
+  keyframes:
+    - {t: 0, position: [0, 0, 3]}
+    - {t: 1, position: [1, 0, 3]}
+objects:
+  - {name: box, primitive: cube}
+YAML
+}

@@ -238,20 +238,6 @@ case_demo_scene_renders() {
   [ "$(ls demo | tr '\n' ' ')" = "frame_0000.png frame_0001.png poses.json " ] || fail "files: $(ls demo)"
 }
 
-# A small animated scene: 1 s at 4 fps, the camera moving along x.
-write_moving_scene() {
-  cat >scene.yaml <<YAML
-render: {width: 64, height: 48, samples: 1, fps: 4}
-camera:
-  fov_y_deg: 45
-  keyframes:
-    - {t: 0, position: [0, 0, 3]}
-    - {t: 1, position: [1, 0, 3]}
-objects:
-  - {name: box, primitive: cube}
-YAML
-}
-
 case_render_writes_poses_json_beside_the_frames() {
   write_moving_scene
   run render scene.yaml -o out --quiet

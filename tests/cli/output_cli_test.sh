@@ -5,26 +5,8 @@
 # on and off a terminal.
 # Usage: output_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
-. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, expect_absent
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, expect_absent, write_moving_scene
 begin_case "$1" "$2"
-
-# Four frames (fps 4, one second) of a camera sliding along x past a turning cube.
-write_moving_scene() {
-  cat >"${1:-scene.yaml}" <<YAML
-render: {width: 32, height: 24, samples: 1, fps: 4, duration: 1}
-camera:
-  fov_y_deg: 45
-  keyframes:
-    - {t: 0, position: [0, 0, 3]}
-    - {t: 1, position: [1, 0, 3]}
-objects:
-  - name: box
-    primitive: cube
-    keyframes:
-      - {t: 0, orientation: {axis: [0, 1, 0], angle_deg: 0}}
-      - {t: 1, orientation: {axis: [0, 1, 0], angle_deg: 90}}
-YAML
-}
 
 files() { ls -A "$1" | tr '\n' ' '; }
 
@@ -56,7 +38,7 @@ case_another_scene_or_other_settings_are_refused() {
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
   cp out/poses.json before.json
   run render scene.yaml -o out --frames 2:4 --width 40
-  expect_error 2 "out/poses.json: " "image size 32x24 there, 40x24 now"
+  expect_error 2 "out/poses.json: " "image size 64x48 there, 40x48 now"
   grep -qF "render into another folder, or give --overwrite to replace out/poses.json" err.txt || fail "no remedy: $(cat err.txt)"
   [ "$(files out)" = "frame_0000.png frame_0001.png poses.json " ] || fail "files: $(files out)"
   cmp -s out/poses.json before.json || fail "poses.json changed by a refused run"
@@ -76,12 +58,12 @@ case_another_scene_or_other_settings_are_refused() {
 
 case_an_unreadable_poses_json_is_refused_not_replaced() {
   write_moving_scene
-  mkdir out && echo '{"width": 32, "frames": [' >out/poses.json
+  mkdir out && echo '{"width": 64, "frames": [' >out/poses.json
   run render scene.yaml -o out
   expect_error 2 "out/poses.json:2:1: " "not quatcam's poses json" out
   grep -qF "(the poses.json of the output folder, which this render would update); render into another folder, or give --overwrite" err.txt || fail "no remedy: $(cat err.txt)"
-  [ "$(cat out/poses.json)" = '{"width": 32, "frames": [' ] || fail "poses.json replaced"
-  echo '{"width": 32}' >out/poses.json
+  [ "$(cat out/poses.json)" = '{"width": 64, "frames": [' ] || fail "poses.json replaced"
+  echo '{"width": 64}' >out/poses.json
   run render scene.yaml -o out
   expect_error 2 "out/poses.json:1:1: " "needs 'height'" out
   run render scene.yaml -o out --overwrite --quiet
