@@ -174,6 +174,11 @@ poses::PoseSequence folder_record(const std::filesystem::path& poses_file, const
                                   const OutputNames& names, int frame_count, Overwrite overwrite) {
   std::error_code ec;
   if (!std::filesystem::exists(poses_file, ec)) return run;
+  // Not even --overwrite could replace a folder: refused before anything is rendered.
+  if (!std::filesystem::is_regular_file(poses_file, ec)) {
+    throw InputError(SourceLoc{poses_file.string()}, "is in the way of the frames' poses.json and is not a file; "
+                                                     "expected a file or nothing there");
+  }
   const std::string remedy = fmt::format("render into another folder, or give --overwrite to replace {}",
                                          poses_file.string());
   poses::PoseSequence existing;
@@ -189,7 +194,7 @@ poses::PoseSequence folder_record(const std::filesystem::path& poses_file, const
     if (!mismatch.empty()) break;
     const std::string name = output_file_name(names, frame.frame, frame_count);
     if (frame.file != name) {
-      mismatch = fmt::format("frame {} is '{}' there, '{}' now (another -o pattern or --start-number)", frame.frame,
+      mismatch = fmt::format("frame {} is '{}' there, '{}' now: another -o pattern or --start-number", frame.frame,
                              frame.file, name);
     }
   }

@@ -48,7 +48,7 @@ case_another_scene_or_other_settings_are_refused() {
   run render other.yaml -o out --frames 2:4
   expect_error 2 "out/poses.json: " "scene '../scene.yaml' there, '../other.yaml' now"
   run render scene.yaml -o out/f_####.png --frames 2:4
-  expect_error 2 "out/poses.json: " "frame 0 is 'frame_0000.png' there, 'f_0000.png' now (another -o pattern or --start-number)"
+  expect_error 2 "out/poses.json: " "frame 0 is 'frame_0000.png' there, 'f_0000.png' now: another -o pattern or --start-number"
   # --overwrite: this render's poses.json replaces the other one.
   run render other.yaml -o out --frames 2:4 --overwrite --quiet
   [ "$rc" -eq 0 ] || fail "--overwrite: exit $rc: $(cat err.txt)"
@@ -69,6 +69,9 @@ case_an_unreadable_poses_json_is_refused_not_replaced() {
   run render scene.yaml -o out --overwrite --quiet
   [ "$rc" -eq 0 ] || fail "--overwrite: exit $rc: $(cat err.txt)"
   [ "$(grep -c '"frame":' out/poses.json)" -eq 4 ] || fail "poses.json not rewritten"
+  mkdir -p folder/poses.json
+  run render scene.yaml -o folder --overwrite
+  expect_error 2 "folder/poses.json: " "is in the way of the frames' poses.json and is not a file" folder
 }
 
 case_output_patterns_as_blender_and_ffmpeg() {
