@@ -168,6 +168,18 @@ class ProgressReport {
   std::string last_line_;
 };
 
+/// What poses.json says of where a run's frames come from and go: the scene relative to the
+/// folder of poses.json (so that any working folder gives the same text; lexically, as the
+/// folder may not exist yet: symbolic links are not resolved) and each frame's file name.
+void name_frames(poses::PoseSequence& poses, const std::filesystem::path& scene_file, const OutputNames& names,
+                 int frame_count) {
+  const std::filesystem::path scene_from_folder =
+      std::filesystem::absolute(scene_file).lexically_normal().lexically_relative(
+          std::filesystem::absolute(names.folder).lexically_normal());
+  poses.scene = (scene_from_folder.empty() ? scene_file : scene_from_folder).generic_string();
+  for (poses::FrameRecord& frame : poses.frames) frame.file = output_file_name(names, frame.frame, frame_count);
+}
+
 /// The poses.json beside the frames: the run's frames merged into an existing one (see
 /// run_render_job's checks), or the run's frames alone.
 poses::PoseSequence folder_record(const std::filesystem::path& poses_file, const poses::PoseSequence& run,
@@ -236,12 +248,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   // here. Its poses are drawn below and recorded in poses.json.
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
   poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
-  // Relative to the folder of poses.json, so that any working folder gives the same text.
-  // Lexically (the folder may not exist yet; symbolic links are not resolved).
-  const std::filesystem::path scene_from_folder = std::filesystem::absolute(scene.file).lexically_normal().lexically_relative(
-      std::filesystem::absolute(names.folder).lexically_normal());
-  poses.scene = (scene_from_folder.empty() ? scene.file : scene_from_folder).generic_string();
-  for (poses::FrameRecord& frame : poses.frames) frame.file = output_file_name(names, frame.frame, timeline.frame_count);
+  name_frames(poses, scene.file, names, timeline.frame_count);
   const std::filesystem::path poses_file = names.folder / "poses.json";
   const poses::PoseSequence record = folder_record(poses_file, poses, names, timeline.frame_count, options.overwrite);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
