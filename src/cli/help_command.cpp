@@ -33,7 +33,9 @@ const std::vector<Examples>& examples() {
   static const std::vector<Examples> kExamples = {
       {"render",
        {"quatcam render assets/demo/demo.yaml -o out/demo --frames 0:2 --width 320 --height 240",
-        "quatcam render assets/figures/rodrigues.yaml -o out"},
+        "quatcam render assets/demo/demo.yaml -o out/chunks --frames 0:5 --width 64 --height 48 --no-overwrite",
+        "quatcam render assets/demo/demo.yaml -o out/shots/shot_###.png --start 1 --end 2 --width 64 --height 48",
+        "quatcam render /usr/share/glmark2/models/bunny.obj -o out/bunny --resolution 640x360 --camera-position 0,0.2,1.5 --background transparent"},
        "scene"},
       {"poses",
        {"quatcam poses assets/demo/demo.yaml --format tum --frames 0:3",

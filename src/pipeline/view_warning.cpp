@@ -7,12 +7,13 @@
 namespace quatcam::pipeline {
 
 void EmptyViewLog::check(int frame, const render::DrawList& list, int width, int height) {
+  ++checked_;
   if (render::anything_in_view(list, width, height)) return;
   if (frames_.empty()) first_camera_ = list.camera;
   frames_.push_back(frame);
 }
 
-std::string EmptyViewLog::message(const std::string& source, int frame_count) const {
+std::string EmptyViewLog::message(const std::string& source) const {
   if (frames_.empty()) return "";
   // Runs of consecutive frames as "a–b".
   std::string runs;
@@ -25,7 +26,7 @@ std::string EmptyViewLog::message(const std::string& source, int frame_count) co
   }
   const Eigen::Vector3d eye = first_camera_.world_from_camera.translation();
   const Eigen::Vector3d view = first_camera_.world_from_camera.rotation() * -Eigen::Vector3d::UnitZ();
-  const std::string which = frame_count == 1 ? "the frame" : fmt::format("frame{} {} ({} of {})", frames_.size() == 1 ? "" : "s", runs, frames_.size(), frame_count);
+  const std::string which = checked_ == 1 ? "the frame" : fmt::format("frame{} {} ({} of {})", frames_.size() == 1 ? "" : "s", runs, frames_.size(), checked_);
   return fmt::format("{}: nothing is in the camera's view in {}; at frame {} it is at [{:.4g}, {:.4g}, {:.4g}] "
                      "looking along [{:.4g}, {:.4g}, {:.4g}]: give the camera an orientation, e.g. "
                      "orientation: {{look_at: [0, 0, 0]}}",

@@ -17,12 +17,14 @@ class EmptyViewLog {
   void check(int frame, const render::DrawList& list, int width, int height);
   bool empty() const { return frames_.empty(); }
   /// One line (no "quatcam: warning: " prefix, no newline): "SOURCE: nothing is in the camera's
-  /// view in frames 0–3, 7 (5 of 8); at frame 0 it is at [x, y, z] looking along [dx, dy, dz]:
-  /// give the camera an orientation, e.g. orientation: {look_at: [0, 0, 0]}". "" when empty().
-  std::string message(const std::string& source, int frame_count) const;
+  /// view in frames 0–3, 7 (5 of 8 checked); at frame 0 it is at [x, y, z] looking along
+  /// [dx, dy, dz]: give the camera an orientation, e.g. orientation: {look_at: [0, 0, 0]}"
+  /// ("in the frame" when one frame was checked). "" when empty().
+  std::string message(const std::string& source) const;
 
  private:
   std::vector<int> frames_;
+  int checked_ = 0;  // frames check() was given
   camera::Camera first_camera_;  // at the first empty frame
 };
 

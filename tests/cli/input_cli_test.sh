@@ -11,6 +11,13 @@ begin_case "$1" "$2"
 
 BUNNY=$GLMARK2_MODELS/bunny.obj
 
+# same_poses A B: two poses.json files hold the same poses: equal but for "scene", which names
+# the scene relative to each file's own folder.
+same_poses() {
+  cmp -s <(grep -v '^  "scene": ' "$1") <(grep -v '^  "scene": ' "$2") ||
+    fail "$1 and $2 differ: $(diff <(grep -v '^  "scene": ' "$1") <(grep -v '^  "scene": ' "$2") | head -5)"
+}
+
 # png_color_type FILE: the IHDR colour type (2 RGB, 6 RGBA), byte 25 of the file.
 png_color_type() { od -An -tu1 -j25 -N1 "$1" | tr -d ' '; }
 
@@ -23,7 +30,7 @@ case_poses_describe_the_frames_render_writes() {
   [ "$(png_size out/frame_0000.png)" = "200 150" ] || fail "frame size $(png_size out/frame_0000.png)"
   run poses scene.yaml -o poses.json
   [ "$rc" -eq 0 ] || fail "poses: $(cat err.txt)"
-  cmp -s poses.json out/poses.json || fail "poses.json of poses and of render differ: $(diff poses.json out/poses.json | head -5)"
+  same_poses poses.json out/poses.json
   run poses scene.yaml --format colmap -o colmap
   grep -q "^1 PINHOLE 200 150 181.06601717798213 181.06601717798213 100 75$" colmap/cameras.txt || fail "cameras.txt: $(grep -v '^#' colmap/cameras.txt)"
   # --scale replaces the dpi, for both commands.
@@ -37,14 +44,14 @@ case_poses_of_a_model_file() {
   [ "$rc" -eq 0 ] || fail "render: $(cat err.txt)"
   run poses "$BUNNY" --resolution 80x60 -o poses.json
   [ "$rc" -eq 0 ] || fail "poses: $(cat err.txt)"
-  cmp -s poses.json out/poses.json || fail "poses.json of poses and of render differ: $(diff poses.json out/poses.json | head -5)"
+  same_poses poses.json out/poses.json
   run poses "$BUNNY" --turntable 4 --format tum
   [ "$rc" -eq 0 ] || fail "turntable: $(cat err.txt)"
   [ "$(grep -vc '^#' out.txt)" -eq 4 ] || fail "4 turntable poses expected: $(cat out.txt)"
 }
 
 case_f3d_camera_options_place_the_camera() {
-  run render "$BUNNY" -o out --resolution 80x60 --samples 1 --camera-position 0,0.1,2 --camera-target 0,0.1,0 --fov 30
+  run -q render "$BUNNY" -o out --resolution 80x60 --samples 1 --camera-position 0,0.1,2 --camera-target 0,0.1,0 --fov 30
   [ "$rc" -eq 0 ] || fail "render: $(cat err.txt)"
   [ "$(png_size out/frame_0000.png)" = "80 60" ] || fail "frame size $(png_size out/frame_0000.png)"
   [ ! -s err.txt ] || fail "stderr: $(cat err.txt)"
@@ -100,13 +107,14 @@ case_background_option_replaces_the_scenes() {
 # rendered an empty view without a word.
 case_a_camera_that_sees_nothing_is_warned_about() {
   printf 'render: {width: 32, height: 24, samples: 1}\ncamera: {position: [4, 2, 2]}\nobjects:\n  - {primitive: cube}\n' >away.yaml
-  run render away.yaml -o out
+  # A warning, not progress: --quiet keeps it.
+  run -q render away.yaml -o out
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
   [ "$(cat out.txt)" = "$(printf 'out/frame_0000.png\nout/poses.json')" ] || fail "stdout: $(cat out.txt)"
   [ "$(wc -l <err.txt)" -eq 1 ] || fail "one warning line expected: $(cat err.txt)"
   grep -qF "quatcam: warning: away.yaml: nothing is in the camera's view in the frame; at frame 0 it is at [4, 2, 2] looking along [0, 0, -1]: give the camera an orientation, e.g. orientation: {look_at: [0, 0, 0]}" err.txt || fail "warning: $(cat err.txt)"
   sed -i 's/position: \[4, 2, 2\]}/position: [4, 2, 2], orientation: {look_at: [0, 0, 0]}}/' away.yaml
-  run render away.yaml -o out
+  run -q render away.yaml -o out
   [ "$rc" -eq 0 ] && [ ! -s err.txt ] || fail "look_at: exit $rc, stderr: $(cat err.txt)"
   # A camera that turns away (22.5° a frame; the cube leaves the 58° wide view after frame 1):
   # the frames without it are named.
