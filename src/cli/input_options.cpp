@@ -57,6 +57,20 @@ void add_size_options(CLI::App& cmd, pipeline::InputOptions& options) {
                  "Frames per second, overriding render.fps (a model: its animation or turntable)");
 }
 
+void add_frame_options(CLI::App& cmd, pipeline::FrameSelection& frames, const std::string& what) {
+  CLI::Option* range = cmd.add_option(
+      "--frames", frames.frames,
+      fmt::format("Frames A:B to {} (end exclusive; A:, :B and a single A work too); frame i is at "
+                  "t = i / fps; files keep their global numbers",
+                  what));
+  cmd.add_option("--start", frames.start, "First frame (Blender's start frame, inclusive; not with --frames)")
+      ->excludes(range);
+  cmd.add_option("--end", frames.end,
+                 "Last frame (Blender's end frame, inclusive: --start 2 --end 4 is --frames 2:5; not "
+                 "with --frames)")
+      ->excludes(range);
+}
+
 void add_model_options(CLI::App& cmd, pipeline::InputOptions& options) {
   cmd.add_option("--turntable", options.turntable,
                  "Model file only: N frames of one orbit around the auto-framed model");

@@ -5,12 +5,19 @@
 
 #include <CLI/CLI.hpp>
 
+#include <string>
+
+#include "pipeline/frame_range.h"
 #include "pipeline/scene_input.h"
 
 namespace quatcam::cli {
 
 /// --width, --height, --resolution WxH, --scale and --fps.
 void add_size_options(CLI::App& cmd, pipeline::InputOptions& options);
+
+/// --frames A:B, or Blender's --start A / --end B (not with --frames). `what` says what is done
+/// with the frames ("render", "pose").
+void add_frame_options(CLI::App& cmd, pipeline::FrameSelection& frames, const std::string& what);
 
 /// The model-file options: --turntable, --animation, --camera, and F3D's --camera-position,
 /// --camera-target, --up and --fov.

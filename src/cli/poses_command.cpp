@@ -19,7 +19,7 @@ struct PosesOptions : pipeline::InputOptions {
   std::string format = "json";
   std::optional<std::string> output;
   std::optional<std::string> times;  // kitti: the times file
-  std::optional<std::string> frames;
+  pipeline::FrameSelection frames;
 };
 
 void emit(const std::optional<std::string>& output, const std::string& text) {
@@ -89,7 +89,7 @@ void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) 
       ->default_str("json");
   cmd->add_option("-o,--output", options->output, "Output file (json, tum, kitti) or folder (nerf, colmap)");
   cmd->add_option("--times", options->times, "kitti: also write KITTI's times file (one time in seconds per frame) here");
-  cmd->add_option("--frames", options->frames, "Frames A:B (end exclusive; A:, :B and A work too)");
+  add_frame_options(*cmd, options->frames, "pose");
   // The size and model options of `render`, so that `poses` describes exactly its frames.
   add_size_options(*cmd, *options);
   add_model_options(*cmd, *options);

@@ -90,17 +90,7 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_option("--background", options->background,
                   "Background '#rrggbb', 'r,g,b' (sRGB, 0…1) or 'transparent' (RGBA frames), "
                   "overriding render.background");
-  CLI::Option* frames = cmd->add_option(
-      "--frames", options->frames.frames,
-      "Frames A:B to render (end exclusive; A:, :B and a single A work too); frame i is at "
-      "t = i / fps; files keep their global numbers");
-  cmd->add_option("--start", options->frames.start,
-                  "First frame to render (Blender's start frame, inclusive; not with --frames)")
-      ->excludes(frames);
-  cmd->add_option("--end", options->frames.end,
-                  "Last frame to render (Blender's end frame, inclusive: --start 2 --end 4 is "
-                  "--frames 2:5; not with --frames)")
-      ->excludes(frames);
+  add_frame_options(*cmd, options->frames, "render");
   CLI::Option* video = cmd->add_option(
       "--video", options->video,
       "Also encode the frames into a video FILE with ffmpeg: .mp4 (H.264, even width and height), "

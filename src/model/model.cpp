@@ -531,6 +531,11 @@ void add_structure_infos(const aiScene& ai, bool gltf2, const SourceLoc& loc, Mo
 
 void set_import_log(ImportLog log) { import_log() = std::move(log); }
 
+bool has_model_extension(const std::filesystem::path& file) {
+  const std::string ext = lower(file.extension().string());
+  return !ext.empty() && Assimp::Importer().IsExtensionSupported(ext);
+}
+
 std::optional<std::size_t> find_animation(const Model& model, std::string_view name) {
   for (std::size_t i = 0; i < model.animations.size(); ++i) {
     if (model.animations[i].name == name) return i;

@@ -98,6 +98,10 @@ std::optional<std::size_t> find_animation(const Model& model, std::string_view n
 /// The index of the camera called `name` (ModelCamera::name, else its node's name), or nullopt.
 std::optional<std::size_t> find_camera(const Model& model, std::string_view name);
 
+/// Whether assimp has a reader for files with `file`'s extension (case-insensitive); false for
+/// none. Tells a model file from a scene, figure or pose file where a command takes one kind only.
+bool has_model_extension(const std::filesystem::path& file);
+
 /// Receives assimp's messages while a model file is read, one line at a time: its logger's
 /// warnings and errors, and whatever its importers print on stdout or stderr themselves (which
 /// is captured, so nothing foreign reaches the terminal).

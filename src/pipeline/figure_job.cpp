@@ -13,6 +13,8 @@
 #include "math/quaternion.h"
 #include "pipeline/output_size.h"
 #include "quatcam_version.h"
+#include "model/model.h"
+#include "pipeline/view_warning.h"
 #include "render/context.h"
 #include "render/renderer.h"
 #include "scene/scene.h"
@@ -41,6 +43,14 @@ std::filesystem::path run_figure_job(const FigureJobOptions& options) {
   }
   const SizeOverrides overrides{std::nullopt, std::nullopt, options.samples, options.scale};
   check_overrides(overrides);
+  // A model file is not YAML: say what it is instead of quoting it as a bad figure or pose file.
+  const std::string& input = options.figure_file ? *options.figure_file : *options.card_file;
+  if (model::has_model_extension(input)) {
+    throw InputError(SourceLoc{input, 0, 0},
+                     fmt::format("this is a model file; {} takes {} (render a model with `quatcam render {} -o DIR`)",
+                                 options.figure_file ? "figure" : "--card", options.figure_file ? "a figure file (YAML)" : "a scene or pose file",
+                                 input));
+  }
   math::NormalisationReport normalisations;
   figure::Figure figure;
   if (options.figure_file) {
@@ -58,14 +68,23 @@ std::filesystem::path run_figure_job(const FigureJobOptions& options) {
   render::Renderer renderer(context);
   std::vector<image::Image> views;
   std::vector<std::string> captions;
+  int view_number = 0;
   for (figure::FigureView& view : figure.views) {
+    ++view_number;
     scene::Scene& s = view.scene;
     const OutputSize out = effective_size(s.render, overrides);
     s.render.scale = out.scale;
     s.render.dpi = out.dpi;
     check_samples(out.size.samples, options.samples.has_value(), s.render, gl.max_samples, gl.gl_renderer);
     render::check_render_size(out.size, gl);
-    views.push_back(renderer.render(scene::build_draw_list(s, scene::poses_at(s, 0.0), out.size.width, out.size.height), out.size));
+    const render::DrawList list = scene::build_draw_list(s, scene::poses_at(s, 0.0), out.size.width, out.size.height);
+    EmptyViewLog empty_view;
+    empty_view.check(0, list, out.size.width, out.size.height);
+    if (!empty_view.empty()) {
+      fmt::print(stderr, "quatcam: warning: {}\n",
+                 empty_view.message(fmt::format("{} view {}{}", input, view_number, view.caption.empty() ? "" : fmt::format(" ('{}')", view.caption))));
+    }
+    views.push_back(renderer.render(list, out.size));
     captions.push_back(view.caption);
   }
   const double scale = options.scale ? *options.scale : 1.0;

@@ -106,7 +106,7 @@ PreparedScene prepare_scene(const InputOptions& options) {
   return prepared;
 }
 
-poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const std::optional<std::string>& frames) {
+poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const FrameSelection& frames) {
   const anim::Timeline timeline = scene::timeline(prepared.scene);
   const anim::FrameRange range = selected_frames(frames, timeline.frame_count);
   return scene::pose_sequence(prepared.scene, timeline, range, prepared.out.size.width, prepared.out.size.height);

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "pipeline/frame_range.h"
 #include "pipeline/output_size.h"
 #include "poses/pose_formats.h"
 #include "scene/scene.h"
@@ -48,9 +49,9 @@ struct PreparedScene {
 /// model-only options given with a scene file, and for errors of the file.
 PreparedScene prepare_scene(const InputOptions& options);
 
-/// `poses`: every selected frame's poses (`frames` as --frames takes it) of the prepared scene,
-/// with the intrinsics of its effective size: exactly what `render` writes in poses.json.
-poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const std::optional<std::string>& frames);
+/// `poses`: every selected frame's poses of the prepared scene, with the intrinsics of its
+/// effective size: exactly what `render` writes in poses.json.
+poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const FrameSelection& frames);
 
 /// `--background` text: '#rrggbb', 'r,g,b' with components in 0…1 (sRGB), or 'transparent'
 /// (nullopt). Returns LINEAR RGB. Throws InputError naming --background and what it takes.

@@ -443,6 +443,13 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
   detail::ExpandedDiagrams diagrams = detail::expand_diagrams(root, file_name, &scene.normalisations);
   const Value doc(root, &file_name, &scene.normalisations);
   if (doc.is_null()) throw InputError(SourceLoc{file_name, 1, 1}, "scene file is empty; expected a mapping with render, camera, objects, lights");
+  // A figure file (figure.h) is YAML too: say so rather than "unknown key 'figure'".
+  if (doc.is_map() && (root["views"] || root["figure"])) {
+    throw InputError(SourceLoc{file_name, 1, 1},
+                     fmt::format("this is a figure file (it has {}:), not a scene; render it with "
+                                 "`quatcam figure {} -o OUT.png`",
+                                 root["views"] ? "views" : "figure", file_name));
+  }
   // `diagrams` was expanded (and removed) above; it stays in the list that a typo is shown.
   const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "labels", "diagrams"});
 

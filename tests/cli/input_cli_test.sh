@@ -132,4 +132,52 @@ YAML
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
   grep -qF "quatcam: warning: turn.yaml: nothing is in the camera's view in frames 2–3 (2 of 4)" err.txt || fail "warning: $(cat err.txt)"
 }
+# poses takes render's frame options, Blender's inclusive --start/--end among them.
+case_poses_takes_start_and_end() {
+  cat >moving.yaml <<'YAML'
+render: {width: 32, height: 24, fps: 4, duration: 2}
+camera:
+  keyframes:
+    - {t: 0, position: [0, 0, 3]}
+    - {t: 2, position: [2, 0, 3]}
+YAML
+  run poses moving.yaml --format tum --start 2 --end 4
+  [ "$(grep -vc '^#' out.txt)" -eq 3 ] || fail "frames 2…4: $(cat out.txt)"
+  [ "$(grep -v '^#' out.txt | head -n 1 | cut -d' ' -f1)" = 0.5 ] || fail "frame 2 at t 0.5: $(cat out.txt)"
+  run poses moving.yaml --format tum --start 2 --frames 0:3
+  expect_error 2 "" "excludes"
+  run poses moving.yaml --format tum --frames 5:2
+  expect_error 2 "" "ends before it starts"
+}
+
+# Issue 18 defect 4 / issue 17: a model file given to figure, and a figure file given to render,
+# say what they are and which command takes them (not a 2.4 MB quote of the file).
+case_files_given_to_the_wrong_command_say_what_they_are() {
+  run figure "$BUNNY" -o f.png
+  expect_error 2 "$BUNNY: " "this is a model file; figure takes a figure file (YAML) (render a model with \`quatcam render $BUNNY -o DIR\`)" f.png
+  [ "$(wc -c <err.txt)" -lt 300 ] || fail "long error: $(wc -c <err.txt) bytes"
+  run figure --card "$BUNNY" -o f.png
+  expect_error 2 "$BUNNY: " "this is a model file; --card takes a scene or pose file" f.png
+  printf "figure: {title: T}\nviews:\n  - scene: {camera: {position: [0, 0, 3]}}\n" >t.figure.yaml
+  run render t.figure.yaml -o out
+  expect_error 2 "t.figure.yaml:1:1: " "this is a figure file (it has views:), not a scene; render it with \`quatcam figure t.figure.yaml -o OUT.png\`" out
+  expect_absent out
+}
+
+# Issue 18 defect 7: the docs' figure snippet rendered an empty view without a word.
+case_a_figure_view_that_sees_nothing_is_warned_about() {
+  cat >away.figure.yaml <<'YAML'
+views:
+  - caption: 'Away'
+    scene: {render: {width: 32, height: 24, samples: 1}, camera: {position: [4, 2, 2]}, objects: [{primitive: cube}]}
+  - caption: 'At it'
+    scene: {render: {width: 32, height: 24, samples: 1}, camera: {position: [4, 2, 2], orientation: {look_at: [0, 0, 0]}}, objects: [{primitive: cube}]}
+YAML
+  run figure away.figure.yaml -o f.png
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(cat out.txt)" = f.png ] || fail "stdout: $(cat out.txt)"
+  [ "$(wc -l <err.txt)" -eq 1 ] || fail "one warning expected: $(cat err.txt)"
+  grep -qF "quatcam: warning: away.figure.yaml view 1 ('Away'): nothing is in the camera's view in the frame; at frame 0 it is at [4, 2, 2] looking along [0, 0, -1]" err.txt || fail "warning: $(cat err.txt)"
+}
+
 run_case

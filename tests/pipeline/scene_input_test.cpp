@@ -56,14 +56,14 @@ TEST(PrepareScene, PosesDescribeTheFramesAtTheirDpiAndScale) {
   const PreparedScene prepared = prepare_scene(options);
   EXPECT_EQ(prepared.out.size.width, 200);
   EXPECT_EQ(prepared.out.size.height, 150);
-  const poses::PoseSequence poses = pose_sequence_of(prepare_scene(options), std::nullopt);
+  const poses::PoseSequence poses = pose_sequence_of(prepare_scene(options), FrameSelection{});
   EXPECT_EQ(poses.width, 200);
   EXPECT_EQ(poses.height, 150);
   const camera::Intrinsics expected = camera::intrinsics_from_fov_y(45.0 * std::numbers::pi / 180.0, 200, 150);
   EXPECT_DOUBLE_EQ(poses.intrinsics.fx, expected.fx);
   EXPECT_DOUBLE_EQ(poses.intrinsics.cy, expected.cy);
   options.scale = 2;  // --scale replaces the dpi: 128 x 96
-  EXPECT_EQ(pose_sequence_of(prepare_scene(options), std::nullopt).width, 128);
+  EXPECT_EQ(pose_sequence_of(prepare_scene(options), FrameSelection{}).width, 128);
 }
 
 TEST(PrepareScene, AppliesTheBackgroundAndRefusesModelOptionsForAScene) {
@@ -90,7 +90,7 @@ TEST(PrepareScene, PlacesAModelsCameraAsAsked) {
   options.camera_position = Eigen::Vector3d(0.0, 0.0, 4.0);
   options.width = 80;
   options.height = 60;
-  const poses::PoseSequence poses = pose_sequence_of(prepare_scene(options), std::nullopt);
+  const poses::PoseSequence poses = pose_sequence_of(prepare_scene(options), FrameSelection{});
   ASSERT_EQ(poses.frames.size(), 1u);
   EXPECT_EQ(poses.frames[0].world_from_camera.translation, Eigen::Vector3d(0.0, 0.0, 4.0));
   EXPECT_EQ(poses.width, 80);
