@@ -21,7 +21,7 @@ namespace {
 struct CompareArgs {
   std::string actual;
   std::string expected;
-  int threshold = 0;
+  double threshold = 0.0;
   long max_differing_pixels = 0;
   double max_differing_fraction = 0.0;
   double max_mean_delta = 0.0;
@@ -70,9 +70,10 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
       "Compare two PNG images (8- or 16-bit; grey, grey+alpha, RGB, RGBA or palette) and print "
       "max delta, mean delta, differing pixels, PSNR and SSIM. Exit 0 within tolerance, 1 "
       "beyond it or for a size mismatch, 2 for unreadable files or bad options. Deltas are in "
-      "0..255 units; images with different channel counts are compared as RGBA. Given two "
-      "folders, compares every PNG present in both (one line each and a summary) and lists "
-      "those present on one side only (exit 1 if any differ or is on one side only). Given two "
+      "0..255 units, exact for 16-bit images (one 16-bit level is 1/257); images with different "
+      "channel counts are compared as RGBA. Given two folders, compares every PNG present in "
+      "both (one line each and a summary) and lists those present on one side only (exit 1 if "
+      "any differ or is on one side only). Given two "
       "pose files (quatcam's json or TUM, as `quatcam poses` writes them), reports per frame "
       "the camera's position error and rotation angle (q and -q equal).");
   cmd->add_option("actual", args->actual, "The image under test (PNG), or a folder of them")
@@ -80,7 +81,8 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
   cmd->add_option("expected", args->expected, "The reference image (PNG), or a folder of them")
       ->required();
   cmd->add_option("--threshold", args->threshold,
-                  "Per-channel delta (0..255) that still counts as equal (default 0)");
+                  "Per-channel delta (0..255, fractions allowed: one 16-bit level is 1/257 = "
+                  "0.00389...) that still counts as equal (default 0)");
   CLI::Option* max_pixels = cmd->add_option(
       "--max-differing-pixels", args->max_differing_pixels,
       "Pass with at most N pixels differing beyond the threshold (default 0)");

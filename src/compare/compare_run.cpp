@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <numbers>
 
@@ -23,6 +24,13 @@ nlohmann::json or_null(const std::optional<T>& value) {
   return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
 }
 
+// A figure in 0..255 units (max_delta, threshold): a JSON integer when it is one, as every
+// figure of an 8-bit comparison is ("max_delta":3, never 3.0), else the exact double (one
+// 16-bit level: 0.0038910505836575876, 1/257 to the last digit).
+nlohmann::json units_json(double value) {
+  return value == std::floor(value) ? nlohmann::json(static_cast<long>(value)) : nlohmann::json(value);
+}
+
 // max_delta, mean_delta, differing_pixels, differing_fraction, psnr (null when identical),
 // ssim (null below 11x11), width, height, passed; and a few more. With a size mismatch the
 // figures are null: there are none.
@@ -37,8 +45,8 @@ nlohmann::json to_json(const compare::Comparison& c, const std::string& actual,
   out["expected_width"] = c.expected_width;
   out["expected_height"] = c.expected_height;
   out["size_mismatch"] = c.size_mismatch;
-  out["threshold"] = c.threshold;
-  out["max_delta"] = figures ? nlohmann::json(c.max_delta) : nlohmann::json(nullptr);
+  out["threshold"] = units_json(c.threshold);
+  out["max_delta"] = figures ? units_json(c.max_delta) : nlohmann::json(nullptr);
   out["mean_delta"] = figures ? nlohmann::json(c.mean_delta) : nlohmann::json(nullptr);
   out["differing_pixels"] = figures ? nlohmann::json(c.differing_pixels) : nlohmann::json(nullptr);
   out["differing_fraction"] =
@@ -128,7 +136,8 @@ CompareOptions image_options(const CompareRequest& args) {
 std::vector<image::PngText> diff_text(const CompareRequest& args) {
   return {{"Software", "quatcam " QUATCAM_VERSION},
           {"Description", fmt::format("quatcam compare: '{}' against '{}', threshold {}",
-                                      args.actual, args.expected, args.threshold.value_or(0))}};
+                                      args.actual, args.expected,
+                                      threshold_text(args.threshold.value_or(0.0)))}};
 }
 
 compare::Report empty_report(const CompareRequest& args) {

@@ -17,7 +17,9 @@ struct CompareRequest {
   std::string actual;    ///< the image, folder or pose file under test
   std::string expected;  ///< the reference
   // Images and folders.
-  std::optional<int> threshold;  ///< per-channel delta (0..255) still counted equal; default 0
+  /// Per-channel delta (0..255 units, fractional allowed: one 16-bit level is 1/257) still
+  /// counted equal; default 0.
+  std::optional<double> threshold;
   std::optional<long> max_differing_pixels;
   std::optional<double> max_differing_fraction;
   std::optional<double> max_mean_delta;

@@ -30,11 +30,11 @@ constexpr double kSsimC2 = (0.03 * 255.0) * (0.03 * 255.0);
 
 // Returns the problem with `options`, or "" when there is none.
 std::string options_problem(const CompareOptions& options) {
-  if (options.threshold < 0 || options.threshold > 255)
+  // Written as !(in range) so that NaN is refused too.
+  if (!(options.threshold >= 0.0 && options.threshold <= 255.0))
     return fmt::format("threshold {} must be 0..255", options.threshold);
   if (options.max_differing_pixels && *options.max_differing_pixels < 0)
     return fmt::format("max differing pixels {} must be >= 0", *options.max_differing_pixels);
-  // Written as !(in range) so that NaN is refused too.
   if (options.max_differing_fraction &&
       !(*options.max_differing_fraction >= 0.0 && *options.max_differing_fraction <= 1.0))
     return fmt::format("max differing fraction {} must be in [0, 1]",
@@ -56,9 +56,25 @@ void check_image(const char* function, const char* which, const image::Image16& 
                                                   image.channels));
 }
 
-void check_threshold(const char* function, int threshold) {
-  if (threshold < 0 || threshold > 255)
+void check_threshold(const char* function, double threshold) {
+  if (!(threshold >= 0.0 && threshold <= 255.0))  // NaN too
     throw PreconditionError(function, fmt::format("threshold {} must be 0..255", threshold));
+}
+
+// A 16-bit delta of d levels in 0..255 units, as Comparison::max_delta reports it.
+double in_8bit_units(int delta16) { return delta16 / kPer8; }
+
+// The largest 16-bit delta that still counts as equal under `threshold` (0..255 units): the
+// largest d in 0..65535 with in_8bit_units(d) <= threshold. The inner loops compare integers
+// against it, and a channel differs exactly when in_8bit_units(d) > threshold, so a threshold
+// equal to a reported max_delta passes that image (division rounds monotonically, so d > limit
+// and in_8bit_units(d) > threshold agree for every d). floor(threshold * 257) is within one of
+// the answer; the loops settle the rounding. The caller has checked threshold is in 0..255.
+int equal_limit16(double threshold) {
+  int limit = std::clamp(static_cast<int>(std::floor(threshold * kPer8)), 0, 65535);
+  while (limit < 65535 && in_8bit_units(limit + 1) <= threshold) ++limit;
+  while (limit > 0 && in_8bit_units(limit) > threshold) --limit;
+  return limit;
 }
 
 // First sample of pixel (x, y); the caller keeps (x, y) inside the image.
@@ -218,7 +234,7 @@ bool judge(const Comparison& c, const CompareOptions& options) {
 
 // Heat scale for a differing pixel: yellow just above the threshold, red at 255, logarithmic
 // in the excess so that small deltas stand out as clearly as large ones.
-void heat(double delta, int threshold, std::uint8_t* rgb) {
+void heat(double delta, double threshold, std::uint8_t* rgb) {
   const double excess = std::max(0.0, delta - threshold);
   const double span = 255.0 - threshold;  // > 0: a pixel differs only when threshold < 255
   const double t = std::clamp(std::log1p(excess) / std::log1p(span), 0.0, 1.0);
@@ -237,17 +253,32 @@ std::uint8_t dimmed(const std::uint16_t* p, int channels) {
   return static_cast<std::uint8_t>(std::lround(32.0 + over_grey / 3.0));
 }
 
-// Six significant digits, more when that would round a value below 1 up to "1": the line must
-// never claim identity that is not there.
-std::string ssim_text(double ssim) {
+// `value` with six significant digits, or more (up to 17, which reads back exactly) until
+// acceptable(text) holds.
+template <typename Acceptable>
+std::string six_digits_or_more(double value, Acceptable acceptable) {
   for (int digits = 6; digits < 17; ++digits) {
-    std::string text = fmt::format("{:.{}g}", ssim, digits);
-    if (ssim == 1.0 || text != "1") return text;
+    std::string text = fmt::format("{:.{}g}", value, digits);
+    if (acceptable(text)) return text;
   }
-  return fmt::format("{:.17g}", ssim);
+  return fmt::format("{:.17g}", value);
 }
 
 }  // namespace
+
+std::string delta_text(double delta) {
+  if (delta == std::floor(delta)) return fmt::format("{}", delta);  // "3", not "3.0"
+  // Never below the value: given back as --threshold, the text passes the same image.
+  return six_digits_or_more(delta, [delta](const std::string& text) {
+    return std::strtod(text.c_str(), nullptr) >= delta;
+  });
+}
+
+std::string threshold_text(double threshold) { return fmt::format("{}", threshold); }
+
+std::string ssim_text(double ssim) {
+  return six_digits_or_more(ssim, [ssim](const std::string& text) { return ssim == 1.0 || text != "1"; });
+}
 
 void validate(const CompareOptions& options) {
   const std::string problem = options_problem(options);
@@ -284,7 +315,7 @@ Comparison compare(const image::Image16& actual_in, const image::Image16& expect
 
   const std::size_t pixel_count = static_cast<std::size_t>(a.width) * static_cast<std::size_t>(a.height);
   const auto channels = static_cast<std::size_t>(a.channels);
-  const int threshold16 = options.threshold * 257;
+  const int threshold16 = equal_limit16(options.threshold);
   // Sums in integers: |d| <= 65535, so d^2 < 2^32 and 2^28 pixels x 4 channels of it stay
   // below 2^62.
   std::uint64_t sum = 0;
@@ -315,7 +346,7 @@ Comparison compare(const image::Image16& actual_in, const image::Image16& expect
 
   const double samples = static_cast<double>(pixel_count * channels);
   c.max_delta_16 = max16;
-  c.max_delta = (max16 + 256) / 257;  // ceil(max16 / 257)
+  c.max_delta = in_8bit_units(max16);
   c.mean_delta = static_cast<double>(sum) / kPer8 / samples;
   c.differing_pixels = differing;
   c.antialiased_pixels = antialiased_count;
@@ -347,15 +378,16 @@ std::string to_string(const Comparison& c) {
   return fmt::format(
       "{}x{}: {} of {} pixels differ ({:.4g}%) beyond threshold {}{}, max delta {}, mean delta "
       "{:.4g}, {}, {}: {}",
-      c.width, c.height, c.differing_pixels, total, 100.0 * c.differing_fraction, c.threshold,
-      ignored, c.max_delta, c.mean_delta, psnr, ssim, verdict);
+      c.width, c.height, c.differing_pixels, total, 100.0 * c.differing_fraction,
+      threshold_text(c.threshold), ignored, delta_text(c.max_delta), c.mean_delta, psnr, ssim,
+      verdict);
 }
 
 std::ostream& operator<<(std::ostream& out, const Comparison& comparison) {
   return out << to_string(comparison);
 }
 
-image::Image diff_image(const image::Image16& actual_in, const image::Image16& expected_in, int threshold,
+image::Image diff_image(const image::Image16& actual_in, const image::Image16& expected_in, double threshold,
                  bool ignore_antialiasing) {
   check_threshold("diff_image", threshold);
   check_image("diff_image", "actual", actual_in);
@@ -364,7 +396,7 @@ image::Image diff_image(const image::Image16& actual_in, const image::Image16& e
   const image::Image16& a = form.actual();
   const image::Image16& b = form.expected();
   const auto channels = static_cast<std::size_t>(a.channels);
-  const int threshold16 = threshold * 257;
+  const int threshold16 = equal_limit16(threshold);
 
   image::Image out(std::max(a.width, b.width), std::max(a.height, b.height), 3);
   for (int y = 0; y < out.height; ++y) {
@@ -388,7 +420,7 @@ image::Image diff_image(const image::Image16& actual_in, const image::Image16& e
         dst[1] = 128;
         dst[2] = 255;
       } else if (pixel_max > threshold16) {
-        heat(pixel_max / kPer8, threshold, dst);
+        heat(in_8bit_units(pixel_max), threshold, dst);
       } else {
         dst[0] = dst[1] = dst[2] = dimmed(pb, b.channels);
       }
@@ -397,12 +429,12 @@ image::Image diff_image(const image::Image16& actual_in, const image::Image16& e
   return out;
 }
 
-image::Image diff_image(const image::Image& actual, const image::Image& expected, int threshold,
+image::Image diff_image(const image::Image& actual, const image::Image& expected, double threshold,
                  bool ignore_antialiasing) {
   return diff_image(image::to_image16(actual), image::to_image16(expected), threshold, ignore_antialiasing);
 }
 
-bool is_antialiased(const image::Image16& a, const image::Image16& b, int x, int y, int threshold) {
+bool is_antialiased(const image::Image16& a, const image::Image16& b, int x, int y, double threshold) {
   check_threshold("is_antialiased", threshold);
   check_image("is_antialiased", "a", a);
   check_image("is_antialiased", "b", b);
@@ -414,7 +446,7 @@ bool is_antialiased(const image::Image16& a, const image::Image16& b, int x, int
   if (x < 0 || y < 0 || x >= a.width || y >= a.height)
     throw PreconditionError("is_antialiased", fmt::format("pixel ({}, {}) outside {}x{}", x, y,
                                                           a.width, a.height));
-  return antialiased(a, b, x, y, threshold * 257);
+  return antialiased(a, b, x, y, equal_limit16(threshold));
 }
 
 std::vector<std::string> caption_lines(const Comparison& c) {
@@ -427,10 +459,10 @@ std::vector<std::string> caption_lines(const Comparison& c) {
   const long total = long{c.width} * long{c.height};
   std::string differing = fmt::format("DIFFERING {} OF {} PX ({:.4g}%) > THRESHOLD {}",
                                       c.differing_pixels, total, 100.0 * c.differing_fraction,
-                                      c.threshold);
+                                      threshold_text(c.threshold));
   if (c.ignore_antialiasing) differing += fmt::format(", {} AA IGNORED", c.antialiased_pixels);
   lines.push_back(differing);
-  lines.push_back(fmt::format("MAX DELTA {}  MEAN {:.4g}", c.max_delta, c.mean_delta));
+  lines.push_back(fmt::format("MAX DELTA {}  MEAN {:.4g}", delta_text(c.max_delta), c.mean_delta));
   lines.push_back(fmt::format("PSNR {}  SSIM {}", c.psnr ? fmt::format("{:.2f} DB", *c.psnr) : "INF",
                               c.ssim ? ssim_text(*c.ssim) : "N/A"));
   return lines;

@@ -2,8 +2,11 @@
 // Comparing two images: the figures (max and mean delta, differing pixels, PSNR, SSIM), the
 // verdict against tolerances, and a difference image a person can read at a glance.
 //
-// Units: every delta is in 0..255 units, also for 16-bit images (a 16-bit delta d counts as
-// d / 257). 8-bit images are compared exactly; 16-bit images through Image16 without rounding.
+// Units: every delta and threshold is in 0..255 units, also for 16-bit images: a 16-bit delta
+// of d levels counts as exactly d / 257 (one 16-bit level is 255 / 65535 = 1/257 = 0.00389...),
+// so figures are fractional where a 16-bit image differs by other than a multiple of 257 levels,
+// and integers, as before, for 8-bit images. 8-bit images are compared exactly; 16-bit images
+// through Image16 without rounding.
 // Channels: two images with the same channel count are compared as they are; with different
 // counts both are first converted to RGBA (grey g -> (g, g, g), missing alpha opaque), and
 // alpha counts as a channel like any other.
@@ -25,7 +28,9 @@ namespace quatcam::compare {
 /// and within max_differing_fraction (when neither is given: no differing pixel at all),
 /// mean_delta <= max_mean_delta (when given), ssim >= min_ssim (when given), and equal sizes.
 struct CompareOptions {
-  int threshold = 0;  ///< per-channel delta (0..255) still counted equal
+  /// Per-channel delta (0..255 units, fractional allowed) still counted equal: a channel whose
+  /// 16-bit delta is d levels differs when d / 257.0 > threshold.
+  double threshold = 0.0;
   std::optional<long> max_differing_pixels;
   std::optional<double> max_differing_fraction;  ///< 0..1, share of all pixels
   std::optional<double> max_mean_delta;          ///< 0..255 units
@@ -45,8 +50,8 @@ struct CompareOptions {
 /// "Anti-aliased pixel and intensity slope detector", 2009, simplified to this stated rule.)
 /// Neighbours outside the image do not exist. a and b must have the same size and channels.
 /// Throws PreconditionError for images that differ in size or channels, (x, y) outside them or
-/// a threshold outside 0..255.
-bool is_antialiased(const image::Image16& a, const image::Image16& b, int x, int y, int threshold);
+/// a threshold outside 0..255 (or NaN).
+bool is_antialiased(const image::Image16& a, const image::Image16& b, int x, int y, double threshold);
 
 /// Throws InputError naming the option and its value unless threshold is 0..255,
 /// max_differing_pixels >= 0, max_differing_fraction in [0, 1], max_mean_delta in [0, 255] and
@@ -61,12 +66,13 @@ struct Comparison {
   int expected_width = 0;
   int expected_height = 0;
   bool size_mismatch = false;
-  int threshold = 0;  ///< the options' threshold the figures were counted with
+  double threshold = 0.0;  ///< the options' threshold the figures were counted with
   int channels = 0;  ///< channels compared: the common count, or 4 after converting to RGBA
-  /// Largest per-channel difference in 0..255 units, rounded up: ceil(max_delta_16 / 257), so
-  /// it is exact for 8-bit images, never 0 when the images differ, and
-  /// max_delta > threshold exactly when differing_pixels > 0.
-  int max_delta = 0;
+  /// Largest per-channel difference in 0..255 units, exactly max_delta_16 / 257.0: an integer
+  /// for 8-bit images, k / 257 for a 16-bit delta of k levels (1/257 for one level, 1 for 257),
+  /// never 0 when the images differ, and max_delta > threshold exactly when
+  /// differing_pixels > 0.
+  double max_delta = 0.0;
   int max_delta_16 = 0;     ///< largest per-channel difference in 16-bit units (0..65535)
   double mean_delta = 0.0;  ///< mean |difference| over all channels of all pixels, 0..255 units
   long differing_pixels = 0;  ///< pixels with any channel delta > threshold (less those ignored)
@@ -97,11 +103,27 @@ Comparison compare(const image::Image& actual, const image::Image& expected, con
 /// As compare(const Image&, ...), for 16-bit images (or any mix, via to_image16).
 Comparison compare(const image::Image16& actual, const image::Image16& expected, const CompareOptions& options);
 
+/// A delta in 0..255 units as the line, the captions and the HTML report print it: an integer
+/// as an integer ("3", never "3.0": every 8-bit figure), else six significant digits, more where
+/// six would round the value down, so that the text given back as --threshold passes the same
+/// image and a 16-bit level never reads as its neighbour or as an integer (one 16-bit level,
+/// 1/257, reads "0.003891051"; 100 + 1/257 reads "100.004").
+std::string delta_text(double delta);
+
+/// A threshold as the line, the captions and the HTML report print it: the shortest text that
+/// reads back as the same number ("8", "0.5", "0.0039"), so it shows what was given.
+std::string threshold_text(double threshold);
+
+/// SSIM as the line, the captions and the HTML report print it: six significant digits, more
+/// when six would round a value below 1 up to "1" (the text never claims identity that is not
+/// there).
+std::string ssim_text(double ssim);
+
 /// One readable line, e.g. "4x4: 1 of 16 pixels differ (6.25%) beyond threshold 0, max delta 3,
-/// mean delta 0.0625, PSNR 55.40 dB, SSIM n/a (below 11x11): failed"; PSNR reads "inf
-/// (identical)" when empty; SSIM has six significant digits, more when six would round a value
-/// below 1 up to "1". With ignore_antialiasing, ", N anti-aliased pixels ignored" follows the
-/// threshold. A size mismatch reads "size mismatch: actual 8x6, expected 8x7: failed".
+/// mean delta 0.0625, PSNR 55.40 dB, SSIM n/a (below 11x11): failed"; the threshold as
+/// threshold_text, the max delta as delta_text, SSIM as ssim_text; PSNR reads "inf
+/// (identical)" when empty. With ignore_antialiasing, ", N anti-aliased pixels ignored" follows
+/// the threshold. A size mismatch reads "size mismatch: actual 8x6, expected 8x7: failed".
 std::string to_string(const Comparison& comparison);
 
 /// Prints to_string(comparison).
@@ -117,12 +139,13 @@ std::ostream& operator<<(std::ostream& out, const Comparison& comparison);
 /// (max width x max height), pixels present on one side only in magenta (255, 0, 255).
 /// With ignore_antialiasing, a differing pixel that is_antialiased is painted blue
 /// (0, 128, 255) instead, so the ignored pixels can be seen.
-/// Throws PreconditionError for a threshold outside 0..255 or an empty image.
-image::Image diff_image(const image::Image& actual, const image::Image& expected, int threshold,
+/// The threshold is in 0..255 units, fractional allowed, and decides as in compare().
+/// Throws PreconditionError for a threshold outside 0..255 (or NaN) or an empty image.
+image::Image diff_image(const image::Image& actual, const image::Image& expected, double threshold,
                  bool ignore_antialiasing = false);
 
 /// As diff_image(const Image&, ...), for 16-bit images (threshold still in 0..255 units).
-image::Image diff_image(const image::Image16& actual, const image::Image16& expected, int threshold,
+image::Image diff_image(const image::Image16& actual, const image::Image16& expected, double threshold,
                  bool ignore_antialiasing = false);
 
 /// The figures as short caption lines (upper case, for the built-in font of caption.h):
@@ -130,6 +153,7 @@ image::Image diff_image(const image::Image16& actual, const image::Image16& expe
 ///   "DIFFERING 1 OF 16 PX (6.25%) > THRESHOLD 0" (+ ", 3 AA IGNORED" with ignore_antialiasing),
 ///   "MAX DELTA 3  MEAN 0.0625",
 ///   "PSNR 55.40 DB  SSIM N/A";
+/// threshold, max delta and SSIM as threshold_text, delta_text and ssim_text;
 /// for a size mismatch "FAILED" and "SIZE MISMATCH: ACTUAL 8X6, EXPECTED 8X7".
 std::vector<std::string> caption_lines(const Comparison& comparison);
 

@@ -36,16 +36,6 @@ bool by_verdict_then_name(const ReportEntry& a, const ReportEntry& b) {
   return a.name < b.name;
 }
 
-// As compare.cpp's SSIM text: six significant digits, more when six would round a value below
-// 1 up to "1", so the report never claims identity that is not there.
-std::string ssim_text(double ssim) {
-  for (int digits = 6; digits < 17; ++digits) {
-    std::string text = fmt::format("{:.{}g}", ssim, digits);
-    if (ssim == 1.0 || text != "1") return text;
-  }
-  return fmt::format("{:.17g}", ssim);
-}
-
 void append_figures(std::string& html, const Comparison& c) {
   html += "<ul class=\"figures\">";
   const auto item = [&html](std::string_view label, const std::string& value) {
@@ -57,11 +47,12 @@ void append_figures(std::string& html, const Comparison& c) {
   } else {
     const long total = long{c.width} * long{c.height};
     item("size", fmt::format("{}x{}", c.width, c.height));
-    item("max delta", fmt::format("{}", c.max_delta));
+    item("max delta", delta_text(c.max_delta));
     item("mean delta", fmt::format("{:.4g}", c.mean_delta));
     item("differing pixels", fmt::format("{} of {} ({:.4g}%) beyond threshold {}",
                                          c.differing_pixels, total,
-                                         100.0 * c.differing_fraction, c.threshold));
+                                         100.0 * c.differing_fraction,
+                                         threshold_text(c.threshold)));
     item("PSNR", c.psnr ? fmt::format("{:.2f} dB", *c.psnr) : std::string("inf (identical)"));
     item("SSIM", c.ssim ? ssim_text(*c.ssim) : std::string("n/a (below 11x11)"));
     if (c.ignore_antialiasing)

@@ -63,9 +63,9 @@ std::string full_size_name(std::size_t index, Thumbnail kind);
 /// actual, E only in expected" followed by those names; then one row per entry in report_order,
 /// each with its name, PASSED or FAILED, the three thumbnails (thumbnail_name of its position,
 /// alt text "expected", "actual", "difference"), each a link to its full_size_name, and its
-/// figures: size, max delta, mean delta,
-/// differing pixels with the fraction and the threshold, PSNR ("inf (identical)" when empty),
-/// SSIM ("n/a" when empty), anti-aliased pixels ignored (with ignore_antialiasing) — or, for a
+/// figures: size, max delta (delta_text: fractional for 16-bit deltas), mean delta,
+/// differing pixels with the fraction and the threshold (threshold_text), PSNR ("inf
+/// (identical)" when empty), SSIM (ssim_text; "n/a" when empty), anti-aliased pixels ignored (with ignore_antialiasing) — or, for a
 /// size mismatch, both sizes. Every name and the title are html_escape'd. Deterministic: the
 /// same report gives the same bytes. Never throws but for allocation.
 std::string report_html(const Report& report);

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <utility>
 
 #include "base/error.h"
 #include "image/image.h"
@@ -190,7 +192,7 @@ TEST(Compare, SixteenBitImagesCompareWithoutRounding) {
   actual.pixels[5] = 30001;  // one 16-bit level
   const Comparison c = compare(actual, expected, {});
   EXPECT_EQ(c.max_delta_16, 1);
-  EXPECT_EQ(c.max_delta, 1);  // rounded up: never 0 when the images differ
+  EXPECT_EQ(c.max_delta, 1.0 / 257.0);  // exact: one 16-bit level, never 0 when they differ
   EXPECT_NEAR(c.mean_delta, 1.0 / 257.0 / 8.0, kFigureTol);
   EXPECT_EQ(c.differing_pixels, 1);
   ASSERT_TRUE(c.psnr.has_value());
@@ -203,6 +205,132 @@ TEST(Compare, SixteenBitImagesCompareWithoutRounding) {
   EXPECT_TRUE(compare(actual, expected, one).passed);
   // The 8-bit reading of the same pair cannot see the difference; the 16-bit one did.
   EXPECT_TRUE(compare(image::to_image8(actual), image::to_image8(expected), {}).passed);
+}
+
+// A 4x2 grey 16-bit image of 30000 with one pixel raised by `levels` 16-bit levels.
+std::pair<image::Image16, image::Image16> sixteen_bit_pair(int levels) {
+  image::Image16 expected(4, 2, 1);
+  std::fill(expected.pixels.begin(), expected.pixels.end(), std::uint16_t{30000});
+  image::Image16 actual = expected;
+  actual.pixels[5] = static_cast<std::uint16_t>(30000 + levels);
+  return {actual, expected};
+}
+
+TEST(Compare, SixteenBitDeltasAreExactOnTheEightBitScale) {
+  // One level and 257 levels used to both report max delta 1.
+  const auto [one_a, one_b] = sixteen_bit_pair(1);
+  const auto [full_a, full_b] = sixteen_bit_pair(257);
+  const Comparison one = compare(one_a, one_b, {});
+  const Comparison full = compare(full_a, full_b, {});
+  EXPECT_EQ(one.max_delta, 1.0 / 257.0);  // exactly representable as the same division
+  EXPECT_EQ(full.max_delta, 1.0);
+  EXPECT_EQ(full.max_delta_16, 257);
+  EXPECT_NEAR(full.mean_delta, 1.0 / 8.0, kFigureTol);
+  EXPECT_FALSE(one.passed);
+  EXPECT_FALSE(full.passed);
+
+  // A threshold of half an 8-bit level passes the first and fails the second.
+  CompareOptions half;
+  half.threshold = 0.5;
+  const Comparison one_half = compare(one_a, one_b, half);
+  const Comparison full_half = compare(full_a, full_b, half);
+  EXPECT_TRUE(one_half.passed) << one_half;
+  EXPECT_EQ(one_half.differing_pixels, 0);
+  EXPECT_FALSE(full_half.passed) << full_half;
+  EXPECT_EQ(full_half.differing_pixels, 1);
+  EXPECT_EQ(full_half.threshold, 0.5);
+
+  // Boundaries of 0.5 = 128.5 levels: 128 levels are within, 129 beyond.
+  const auto [in_a, in_b] = sixteen_bit_pair(128);
+  const auto [out_a, out_b] = sixteen_bit_pair(129);
+  EXPECT_TRUE(compare(in_a, in_b, half).passed);
+  EXPECT_FALSE(compare(out_a, out_b, half).passed);
+}
+
+TEST(Compare, ThresholdEqualToTheMaxDeltaPassesForEverySixteenBitDelta) {
+  // Every delta 0..65535 levels: the reported max delta, given back as the threshold, passes;
+  // the next double below it fails; and delta_text, read back as a threshold, passes too.
+  image::Image16 expected(1, 1, 1);
+  expected.pixels[0] = 0;
+  image::Image16 actual = expected;
+  for (int levels = 0; levels <= 65535; ++levels) {
+    actual.pixels[0] = static_cast<std::uint16_t>(levels);
+    CompareOptions options;
+    const Comparison c = compare(actual, expected, options);
+    ASSERT_EQ(c.max_delta, levels / 257.0) << levels;
+    options.threshold = c.max_delta;
+    ASSERT_TRUE(compare(actual, expected, options).passed) << levels;
+    if (levels > 0) {
+      options.threshold = std::nextafter(c.max_delta, 0.0);
+      ASSERT_FALSE(compare(actual, expected, options).passed) << levels;
+    }
+    options.threshold = std::strtod(delta_text(c.max_delta).c_str(), nullptr);
+    ASSERT_TRUE(compare(actual, expected, options).passed) << levels << ": " << delta_text(c.max_delta);
+  }
+}
+
+TEST(Compare, DeltaTextIsExactForIntegersAndNeverBelowOrAmbiguous) {
+  EXPECT_EQ(delta_text(0.0), "0");
+  EXPECT_EQ(delta_text(3.0), "3");  // 8-bit figures read as before, no ".0"
+  EXPECT_EQ(delta_text(255.0), "255");
+  EXPECT_EQ(delta_text(1.0 / 257.0), "0.003891051");
+  EXPECT_EQ(delta_text(100.0 + 1.0 / 257.0), "100.004");
+  // 254.99610894...: six digits (254.996) and seven (254.9961) would read below it.
+  EXPECT_EQ(delta_text(65534.0 / 257.0), "254.99611");
+  for (int levels = 1; levels <= 65535; ++levels) {
+    const double delta = levels / 257.0;
+    const std::string text = delta_text(delta);
+    const double back = std::strtod(text.c_str(), nullptr);
+    // Never below the value, and nearer to it than to the next level: no level reads as another.
+    ASSERT_GE(back, delta) << levels << ": " << text;
+    ASSERT_LT(back, (levels + 1) / 257.0) << levels << ": " << text;
+    ASSERT_EQ(text.find('.') == std::string::npos, levels % 257 == 0) << levels << ": " << text;
+  }
+  EXPECT_EQ(threshold_text(8.0), "8");
+  EXPECT_EQ(threshold_text(0.5), "0.5");
+  EXPECT_EQ(threshold_text(0.0039), "0.0039");
+}
+
+TEST(Compare, FractionalThresholdsReadInTheLineAndCaption) {
+  const auto [a, b] = sixteen_bit_pair(1);
+  CompareOptions half;
+  half.threshold = 0.5;
+  const Comparison c = compare(a, b, half);
+  EXPECT_EQ(to_string(c),
+            "4x2: 0 of 8 pixels differ (0%) beyond threshold 0.5, max delta 0.003891051, mean "
+            "delta 0.0004864, PSNR 105.36 dB, SSIM n/a (below 11x11): passed");
+  EXPECT_EQ(caption_lines(c),
+            (std::vector<std::string>{"PASSED", "DIFFERING 0 OF 8 PX (0%) > THRESHOLD 0.5",
+                                      "MAX DELTA 0.003891051  MEAN 0.0004864",
+                                      "PSNR 105.36 DB  SSIM N/A"}));
+}
+
+TEST(Compare, FractionalThresholdsAreValidated) {
+  CompareOptions options;
+  options.threshold = 255.5;
+  expect_input_error([&] { validate(options); }, kNoSourceLoc, "threshold 255.5 must be 0..255");
+  options.threshold = std::nan("");
+  expect_input_error([&] { validate(options); }, kNoSourceLoc, "threshold nan must be 0..255");
+  options.threshold = 254.5;
+  EXPECT_NO_THROW(validate(options));
+  const image::Image16 a = image::to_image16(filled(2, 2, 1, 0));
+  expect_precondition_error([&] { (void)diff_image(a, a, -0.25); }, "diff_image",
+                            "threshold -0.25 must be 0..255");
+  expect_precondition_error([&] { (void)is_antialiased(a, a, 0, 0, std::nan("")); },
+                            "is_antialiased", "threshold nan must be 0..255");
+}
+
+TEST(DiffImage, FractionalThresholdDecidesAsCompareDoes) {
+  // 129 levels is beyond 0.5 (128.5 levels), 128 is within: heat-coloured or dimmed grey.
+  for (const int levels : {128, 129}) {
+    const auto [a, b] = sixteen_bit_pair(levels);
+    const image::Image diff = diff_image(a, b, 0.5);
+    const std::uint8_t* changed = diff.row(1) + 1 * 3;  // pixel 5 of a 4-wide image: (1, 1)
+    EXPECT_EQ(changed[0] == changed[1] && changed[1] == changed[2], levels == 128) << levels;
+    CompareOptions half;
+    half.threshold = 0.5;
+    EXPECT_EQ(compare(a, b, half).passed, levels == 128);
+  }
 }
 
 TEST(Compare, EightBitMatchesItsSixteenBitWidening) {

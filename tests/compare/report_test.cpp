@@ -124,6 +124,17 @@ TEST(Report, ShowsEveryFigure) {
     EXPECT_NE(html.find(figure), std::string::npos) << figure << "\n" << html;
 }
 
+TEST(Report, ShowsSixteenBitDeltasAndFractionalThresholds) {
+  ReportEntry e = entry("f16.png", true);
+  e.comparison.max_delta = 1.0 / 257.0;  // one 16-bit level
+  e.comparison.threshold = 0.5;
+  Report report;
+  report.entries = {e};
+  const std::string html = report_html(report);
+  for (const char* figure : {"max delta: 0.003891051", "beyond threshold 0.5"})
+    EXPECT_NE(html.find(figure), std::string::npos) << figure << "\n" << html;
+}
+
 TEST(Report, ShowsIdenticalAndSizeMismatch) {
   ReportEntry same = entry("same.png", true);  // psnr and ssim empty: identical, below 11x11
   ReportEntry sizes = entry("sizes.png", false);
