@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "base/error.h"
+#include "base/interrupt.h"
 
 namespace quatcam::base {
 namespace {
@@ -27,15 +28,18 @@ constexpr int kTempNameAttempts = 100;
 
 // A name in the target's folder that no one else uses: ".NAME.tmp-XXXXXXXXXXXXXXXX", opened with
 // "x" (exclusive create), retried on a clash. `temp` is set only once the file is ours, so the
-// guard that removes it never touches someone else's file.
+// guard that removes it never touches someone else's file. Created and registered under one
+// CleanupLock: a second Ctrl-C (base/interrupt.h) removes every temporary file that exists.
 std::FILE* open_temp_file(const fs::path& target, fs::path& temp) {
   thread_local std::mt19937_64 random{std::random_device{}()};
   int error = 0;
   for (int attempt = 0; attempt < kTempNameAttempts; ++attempt) {
     const fs::path candidate = target.parent_path() /
                                fmt::format(".{}.tmp-{:016x}", target.filename().string(), random());
+    const CleanupLock held;
     errno = 0;
     if (std::FILE* file = std::fopen(candidate.c_str(), "wbx")) {
+      register_temporary_file(held, candidate);
       temp = candidate;
       return file;
     }
@@ -57,8 +61,10 @@ AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
 AtomicFile::~AtomicFile() {
   if (file_) std::fclose(file_);
   if (!committed_ && !temp_.empty()) {
+    const CleanupLock held;
     std::error_code ignored;  // a destructor never throws; nothing else can be done here
     fs::remove(temp_, ignored);
+    forget_temporary_file(held, temp_);
   }
 }
 
@@ -74,7 +80,11 @@ void AtomicFile::commit() {
     throw Error(fmt::format("cannot write '{}': {}", target_.string(), errno_text(errno)));
 
   std::error_code ec;
-  fs::rename(temp_, target_, ec);
+  {
+    const CleanupLock held;
+    fs::rename(temp_, target_, ec);
+    if (!ec) forget_temporary_file(held, temp_);
+  }
   if (ec)
     throw Error(fmt::format("cannot write '{}': cannot rename the temporary file '{}' to it: {}",
                             target_.string(), temp_.string(), ec.message()));
