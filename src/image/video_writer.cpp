@@ -23,6 +23,7 @@
 
 #include "base/atomic_file.h"
 #include "base/error.h"
+#include "base/interrupt.h"
 
 namespace quatcam::image {
 
@@ -247,21 +248,32 @@ VideoWriter::VideoWriter(fs::path target, VideoFormat format, const VideoSetting
   posix_spawn_file_actions_adddup2(&actions, err_pipe[1], STDERR_FILENO);
   posix_spawnattr_t attr;
   posix_spawnattr_init(&attr);
-  // ffmpeg starts with default signal handling and nothing blocked, whatever this process does.
+  // ffmpeg starts with default signal handling and nothing blocked, whatever this process does
+  // (main blocks SIGINT and SIGTERM and ignores SIGXFSZ, base/interrupt.h).
   sigset_t none, defaults;
   sigemptyset(&none);
   sigemptyset(&defaults);
-  sigaddset(&defaults, SIGPIPE);
+  for (const int signal_number : {SIGPIPE, SIGXFSZ, SIGINT, SIGTERM}) sigaddset(&defaults, signal_number);
   posix_spawnattr_setsigmask(&attr, &none);
   posix_spawnattr_setsigdefault(&attr, &defaults);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF);
+  // Its own process group: Ctrl-C on a terminal reaches quatcam only, which stops after the
+  // current frame and then kills ffmpeg itself (an ffmpeg that got the SIGINT too would end the
+  // video early and be reported as a failure).
+  posix_spawnattr_setpgroup(&attr, 0);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGMASK | POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETPGROUP);
 
   std::vector<char*> argv;
   const std::string program = ffmpeg.string();
   argv.push_back(const_cast<char*>(program.c_str()));
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
-  const int spawned = ::posix_spawnp(&pid_, program.c_str(), &actions, &attr, argv.data(), environ);
+  int spawned = 0;
+  {
+    // Started and registered under one lock: a second Ctrl-C kills every ffmpeg that runs.
+    const base::CleanupLock held;
+    spawned = ::posix_spawnp(&pid_, program.c_str(), &actions, &attr, argv.data(), environ);
+    if (spawned == 0) base::register_child_process(held, pid_);
+  }
   posix_spawn_file_actions_destroy(&actions);
   posix_spawnattr_destroy(&attr);
   ::close(in_pipe[0]);
@@ -285,9 +297,7 @@ VideoWriter::~VideoWriter() {
   close_fd(stdin_fd_);
   if (pid_ > 0) {
     ::kill(pid_, SIGKILL);  // not finished: the partial video is discarded anyway
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) == -1 && errno == EINTR) {
-    }
+    (void)reap();
   }
   close_fd(stderr_fd_);
   // file_'s destructor removes the temporary file unless it was committed.
@@ -314,20 +324,46 @@ void VideoWriter::drain_stderr() {
   }
 }
 
-int VideoWriter::wait_for_exit() {
-  if (stderr_fd_ >= 0) {
-    ::fcntl(stderr_fd_, F_SETFL, ::fcntl(stderr_fd_, F_GETFL) & ~O_NONBLOCK);
-    drain_stderr();  // blocking now: reads until ffmpeg closes stderr at exit
+int VideoWriter::reap() noexcept {
+  // Waits without reaping, then reaps and forgets ffmpeg under the cleanup lock: its pid is never
+  // registered after it could be reused, and the lock is not held while ffmpeg takes its time.
+  siginfo_t info{};
+  while (::waitid(P_PID, static_cast<id_t>(pid_), &info, WEXITED | WNOWAIT) == -1 && errno == EINTR) {
   }
   int status = 0;
-  while (::waitpid(pid_, &status, 0) == -1) {
-    if (errno != EINTR) {
-      status = -1;
-      break;
+  {
+    const base::CleanupLock held;
+    while (::waitpid(pid_, &status, 0) == -1) {
+      if (errno != EINTR) {
+        status = -1;
+        break;
+      }
     }
+    base::forget_child_process(held, pid_);
   }
   pid_ = -1;
   return status;
+}
+
+void VideoWriter::throw_if_interrupted(short interrupt_events) const {
+  if (interrupt_events == 0) return;
+  if (const int signal_number = base::interrupt_signal()) throw base::Interrupted(signal_number);
+}
+
+int VideoWriter::wait_for_exit() {
+  // Reads ffmpeg's stderr until it closes it at exit; a stop asked meanwhile (Ctrl-C) ends the
+  // wait: the caller's destructor then kills ffmpeg and removes the temporary file.
+  while (stderr_fd_ >= 0) {
+    pollfd fds[2] = {{stderr_fd_, POLLIN, 0}, {base::interrupt_fd(), POLLIN, 0}};
+    const int ready = ::poll(fds, fds[1].fd >= 0 ? 2 : 1, -1);
+    if (ready < 0) {
+      if (errno == EINTR) continue;
+      break;  // cannot wait on the pipe: waitpid below still tells how ffmpeg ended
+    }
+    throw_if_interrupted(fds[1].revents);
+    if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) drain_stderr();
+  }
+  return reap();
 }
 
 void VideoWriter::throw_failure(int wait_status, const char* when) {
@@ -360,14 +396,16 @@ void VideoWriter::write_frame(const Image& frame) {
   const std::uint8_t* data = frame.pixels.data();
   std::size_t left = frame.pixels.size();
   while (left > 0) {
-    pollfd fds[2] = {{stdin_fd_, POLLOUT, 0}, {stderr_fd_, POLLIN, 0}};
-    const int ready = ::poll(fds, stderr_fd_ >= 0 ? 2 : 1, -1);
+    // ffmpeg may take long to read a frame (a slow codec): a stop asked meanwhile ends the wait.
+    pollfd fds[3] = {{stdin_fd_, POLLOUT, 0}, {base::interrupt_fd(), POLLIN, 0}, {stderr_fd_, POLLIN, 0}};
+    const int ready = ::poll(fds, stderr_fd_ >= 0 ? 3 : 2, -1);
     if (ready < 0) {
       if (errno == EINTR) continue;
       throw Error(fmt::format("cannot write '{}': poll on the pipe to ffmpeg: {}",
                               file_->target().string(), errno_text(errno)));
     }
-    if (stderr_fd_ >= 0 && (fds[1].revents & (POLLIN | POLLHUP))) drain_stderr();
+    throw_if_interrupted(fds[1].revents);
+    if (stderr_fd_ >= 0 && (fds[2].revents & (POLLIN | POLLHUP))) drain_stderr();
     if (fds[0].revents & (POLLOUT | POLLERR | POLLHUP)) {
       const ssize_t n = ::write(stdin_fd_, data, left);
       if (n > 0) {

@@ -82,7 +82,11 @@ std::vector<std::string> ffmpeg_arguments(VideoFormat format, const VideoSetting
 /// with status 0, renames the temporary file over the target. A writer destroyed without a
 /// successful finish() kills ffmpeg and removes the temporary file: the target is never left
 /// half-written. SIGPIPE is blocked for the calling thread while writing to the pipe, so an
-/// ffmpeg that dies early is reported as an error, never kills this process. Not copyable.
+/// ffmpeg that dies early is reported as an error, never kills this process. ffmpeg runs in its
+/// own process group (Ctrl-C on a terminal reaches quatcam only) and is registered with
+/// base/interrupt.h, so a stop at once kills it before its temporary file is removed; a stop
+/// asked while write_frame() or finish() waits on ffmpeg ends the wait with base::Interrupted.
+/// Not copyable.
 class VideoWriter {
  public:
   /// Checks `settings` (check_video_settings), creates the temporary file and starts `ffmpeg`.
@@ -96,12 +100,14 @@ class VideoWriter {
   ~VideoWriter();
 
   /// Sends one frame. Throws PreconditionError when its size or channels differ from the
-  /// settings, or after finish(); quatcam::Error "ffmpeg failed while encoding 'FILE' (exit
+  /// settings, or after finish(); base::Interrupted when a stop is asked meanwhile;
+  /// quatcam::Error "ffmpeg failed while encoding 'FILE' (exit
   /// status N): ITS STDERR" when ffmpeg has stopped reading (it exited or crashed).
   void write_frame(const Image& frame);
 
   /// Ends the video: closes ffmpeg's stdin, waits for it, and renames the temporary file to the
-  /// target. Throws quatcam::Error with ffmpeg's exit status or signal and its stderr when it
+  /// target. Throws base::Interrupted when a stop is asked meanwhile, quatcam::Error with
+  /// ffmpeg's exit status or signal and its stderr when it
   /// failed, or when the rename fails; PreconditionError before any frame or when called twice.
   void finish();
 
@@ -112,7 +118,13 @@ class VideoWriter {
   /// Reads what ffmpeg has written to stderr so far (non-blocking), keeping the last 16 KiB.
   void drain_stderr();
   /// Waits for ffmpeg to exit (reading the rest of its stderr) and returns the wait status.
+  /// Throws base::Interrupted when a stop is asked meanwhile (base/interrupt.h).
   int wait_for_exit();
+  /// Waits for ffmpeg to end, reaps it and forgets its pid; returns the wait status (-1: unknown).
+  int reap() noexcept;
+  /// Throws base::Interrupted when `interrupt_events` (poll's revents of base::interrupt_fd())
+  /// are set and a stop was asked.
+  void throw_if_interrupted(short interrupt_events) const;
   /// quatcam::Error describing a failed ffmpeg from its wait status and stderr.
   [[noreturn]] void throw_failure(int wait_status, const char* when);
 
