@@ -8,6 +8,7 @@
 #include <string>
 
 #include "base/error.h"
+#include "base/interrupt.h"
 #include "cli/commands.h"
 #include "model/model.h"
 #include "quatcam_version.h"
@@ -26,10 +27,18 @@ void print_error(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First, before Mesa or anything else starts a thread: SIGINT and SIGTERM go to quatcam's own
+  // signal thread, which removes temporary files before the process ends (base/interrupt.h).
+  try {
+    quatcam::base::install_interrupt_handling();
+  } catch (const quatcam::Error& e) {
+    print_error(e.what());
+    return 2;
+  }
   CLI::App app{"quatcam " QUATCAM_VERSION
                ": render 3D scenes headlessly (OSMesa) and pose cameras and objects with "
                "quaternions.\nExit codes: 0 success, 1 compare found differences beyond "
-               "tolerance, 2 bad input or any failure.",
+               "tolerance, 2 bad input or any failure, 130 / 143 stopped by SIGINT (Ctrl-C) / SIGTERM.",
                "quatcam"};
   app.set_version_flag("--version", "quatcam " QUATCAM_VERSION);
   // At most one subcommand; none is answered below with the usage (not CLI11's "A subcommand
@@ -70,6 +79,11 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const quatcam::base::Interrupted& e) {
+    // A stop asked by SIGINT or SIGTERM and honoured (render: after the current frame): one
+    // line, then the process ends by that signal, so the shell sees 130 or 143.
+    fmt::print(stderr, "quatcam: {}\n", e.what());
+    quatcam::base::end_by_signal(e.signal_number());
   } catch (const CLI::ParseError& e) {
     print_error(fmt::format("{} (see quatcam --help)", e.what()));
     return 2;

@@ -8,6 +8,7 @@
 #include "anim/timeline.h"
 #include "base/atomic_file.h"
 #include "base/error.h"
+#include "base/interrupt.h"
 #include "image/png_io.h"
 #include "image/video_writer.h"
 #include "math/quaternion.h"
@@ -147,12 +148,12 @@ void name_frames(poses::PoseSequence& poses, const std::filesystem::path& scene_
   for (poses::FrameRecord& frame : poses.frames) frame.file = output_file_name(names, frame.frame, frame_count);
 }
 
-/// The poses.json beside the frames: the run's frames merged into an existing one (see
-/// run_render_job's checks), or the run's frames alone.
-poses::PoseSequence folder_record(const std::filesystem::path& poses_file, const poses::PoseSequence& run,
-                                  const OutputNames& names, int frame_count, Overwrite overwrite) {
+/// The poses.json already beside the frames whose frames the run's record keeps (see
+/// run_render_job's checks); none when there is none, or when --overwrite replaces it.
+std::optional<poses::PoseSequence> kept_record(const std::filesystem::path& poses_file, const poses::PoseSequence& run,
+                                               const OutputNames& names, int frame_count, Overwrite overwrite) {
   std::error_code ec;
-  if (!std::filesystem::exists(poses_file, ec)) return run;
+  if (!std::filesystem::exists(poses_file, ec)) return std::nullopt;
   // Not even --overwrite could replace a folder: refused before anything is rendered.
   if (!std::filesystem::is_regular_file(poses_file, ec)) {
     throw InputError(SourceLoc{poses_file.string()}, "is in the way of the frames' poses.json and is not a file; "
@@ -164,7 +165,7 @@ poses::PoseSequence folder_record(const std::filesystem::path& poses_file, const
   try {
     existing = poses::read_quatcam_json(poses_file);
   } catch (const InputError& e) {
-    if (overwrite == Overwrite::everything) return run;
+    if (overwrite == Overwrite::everything) return std::nullopt;
     throw InputError(e.loc(), fmt::format("{} (the poses.json of the output folder, which this render would "
                                           "update); {}", e.message(), remedy));
   }
@@ -177,14 +178,32 @@ poses::PoseSequence folder_record(const std::filesystem::path& poses_file, const
                              frame.file, name);
     }
   }
-  if (mismatch.empty()) return poses::merged_sequence(existing, run);
-  if (overwrite == Overwrite::everything) return run;
+  if (mismatch.empty()) return existing;
+  if (overwrite == Overwrite::everything) return std::nullopt;
   throw InputError(SourceLoc{poses_file.string()},
                    fmt::format("holds the poses of another render, which this one would mix with its own ({}); {}",
                                mismatch, remedy));
 }
 
+/// The poses.json of the folder after `run`: its frames merged into those kept.
+poses::PoseSequence folder_record(const std::optional<poses::PoseSequence>& kept, const poses::PoseSequence& run) {
+  return kept ? poses::merged_sequence(*kept, run) : run;
+}
+
 }  // namespace
+
+std::string interruption_line(const InterruptedRender& run) {
+  const std::string head = fmt::format("interrupted by {}", base::signal_name(run.signal_number));
+  const std::string video = run.video ? fmt::format("; {} not written", *run.video) : "";
+  if (run.frames_done == 0) return fmt::format("{} before a frame was done: nothing written{}", head, video);
+  const int earlier = run.frames_listed - run.frames_done;
+  return fmt::format("{} after frame {}: {} of {} frames done, {} lists them{}{}{}", head, run.last_frame,
+                     run.frames_done, run.frames_total, run.poses_file,
+                     earlier > 0 ? fmt::format(" and {} frame{} of earlier runs", earlier, earlier == 1 ? "" : "s") : "",
+                     video,
+                     run.frames_done < run.frames_total ? "; the same command with --no-overwrite renders the rest"
+                                                        : "");
+}
 
 std::string progress_line(int frame, int done, int total, double elapsed_s) {
   if (done < 1 || done > total) {
@@ -216,8 +235,17 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
   name_frames(poses, scene.file, names, timeline.frame_count);
   const std::filesystem::path poses_file = names.folder / "poses.json";
-  const poses::PoseSequence record = folder_record(poses_file, poses, names, timeline.frame_count, options.overwrite);
+  const std::optional<poses::PoseSequence> kept_poses =
+      kept_record(poses_file, poses, names, timeline.frame_count, options.overwrite);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
+  const int total = static_cast<int>(poses.frames.size());
+  // Ctrl-C or SIGTERM from here on stops after the current frame (base/interrupt.h); what the run
+  // then leaves is said by interruption_line.
+  const base::DeferredInterrupts deferred(
+      "the frames on disk are whole, " + poses_file.string() +
+      " is not updated (the same command with --no-overwrite renders the rest and lists them all)");
+  InterruptedRender stop{0, 0, total, 0, poses_file.string(), 0, options.video};
+  if ((stop.signal_number = base::interrupt_signal()) != 0) throw base::Interrupted(stop.signal_number, interruption_line(stop));
 
   render::Context context;
   const render::ContextInfo& gl = context.info();
@@ -238,7 +266,6 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   std::optional<image::VideoWriter> video;
   if (video_plan) open_video(*options.video, *video_plan, options.verbose, video);
   render::Renderer renderer(context);
-  const int total = static_cast<int>(poses.frames.size());
   ProgressReport progress(options.progress, options.progress_interval_s, total);
   std::vector<std::filesystem::path> written;
   const auto wrote = [&](const std::filesystem::path& file) {
@@ -248,32 +275,57 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   };
   int kept = 0;
   EmptyViewLog empty_views;
-  for (int i = 0; i < total; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    const poses::FrameRecord& frame = poses.frames[k];
-    const std::filesystem::path file = names.folder / frame.file;
-    // --no-overwrite: a frame on disk is this frame already (poses.json was checked above).
-    std::error_code ec;
-    const bool keep = options.overwrite == Overwrite::nothing && !options.no_frames && std::filesystem::exists(file, ec);
-    kept += keep ? 1 : 0;
-    if (!keep || video) {
-      const render::DrawList list = scene::build_draw_list(scene, frame_poses[k], size.width, size.height);
-      empty_views.check(frame.frame, list, size.width, size.height);
-      const image::Image pixels = renderer.render(list, size);
-      if (!options.no_frames && !keep) {
-        image::write_png(file, pixels, frame_text(scene, gl, frame), scene.render.dpi);
-        wrote(file);
+  try {
+    // A stop asked (Ctrl-C) ends the loop before the next frame.
+    for (int i = 0; i < total && base::interrupt_signal() == 0; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const poses::FrameRecord& frame = poses.frames[k];
+      const std::filesystem::path file = names.folder / frame.file;
+      // --no-overwrite: a frame on disk is this frame already (poses.json was checked above).
+      std::error_code ec;
+      const bool keep = options.overwrite == Overwrite::nothing && !options.no_frames && std::filesystem::exists(file, ec);
+      kept += keep ? 1 : 0;
+      std::optional<image::Image> pixels;
+      if (!keep || video) {
+        const render::DrawList list = scene::build_draw_list(scene, frame_poses[k], size.width, size.height);
+        empty_views.check(frame.frame, list, size.width, size.height);
+        pixels = renderer.render(list, size);
+        if (!options.no_frames && !keep) {
+          image::write_png(file, *pixels, frame_text(scene, gl, frame), scene.render.dpi);
+          wrote(file);
+        }
       }
-      if (video) video->write_frame(pixels);
+      if (!options.no_frames) {  // this frame is on disk, whole: an interrupted run lists it
+        stop.frames_done = i + 1;
+        stop.last_frame = frame.frame;
+      }
+      if (video) video->write_frame(*pixels);
+      progress.frame_done(frame.frame, i + 1);
     }
-    progress.frame_done(frame.frame, i + 1);
+    if (video && base::interrupt_signal() == 0) {
+      video->finish();
+      wrote(video->target());
+      stop.video.reset();
+    }
+  } catch (const base::Interrupted&) {
+    // A wait on ffmpeg ended by a stop: handled below like a stop between frames.
   }
-  if (video) {
-    video->finish();
-    wrote(video->target());
+  if ((stop.signal_number = base::interrupt_signal()) != 0 && video) {
+    video.reset();  // kills ffmpeg and removes its temporary file
   }
-  base::write_file_atomic(poses_file, poses::to_quatcam_json(record));
-  wrote(poses_file);
+  // Interrupted, poses.json lists the frames done (and keeps those of earlier runs), no more.
+  poses::PoseSequence done = poses;
+  if (stop.signal_number != 0) done.frames.resize(static_cast<std::size_t>(stop.frames_done));
+  const poses::PoseSequence record = folder_record(kept_poses, done);
+  if (stop.signal_number == 0 || stop.frames_done > 0) {
+    base::write_file_atomic(poses_file, poses::to_quatcam_json(record));
+    wrote(poses_file);
+  }
+  if (stop.signal_number != 0) {
+    progress.clear();
+    stop.frames_listed = static_cast<int>(record.frames.size());
+    throw base::Interrupted(stop.signal_number, interruption_line(stop));
+  }
   progress.finish();
   if (!empty_views.empty()) fmt::print(stderr, "quatcam: warning: {}\n", empty_views.message(options.input));
   if (options.verbose) {

@@ -53,6 +53,25 @@ struct RenderJobOptions : InputOptions {
 /// Throws PreconditionError unless 1 <= done <= total.
 std::string progress_line(int frame, int done, int total, double elapsed_s);
 
+/// What an interrupted render leaves, for interruption_line.
+struct InterruptedRender {
+  int signal_number = 0;  ///< SIGINT or SIGTERM
+  int frames_done = 0;    ///< this run's first frames, on disk whole (written, or kept by --no-overwrite)
+  int frames_total = 0;   ///< this run's frames
+  int last_frame = 0;     ///< the global number of the last frame done (frames_done > 0)
+  std::string poses_file;  ///< the poses.json written (frames_done > 0)
+  int frames_listed = 0;   ///< the frames it lists: the frames done and those of earlier runs
+  std::optional<std::string> video;  ///< --video, which an interrupted run does not write
+};
+
+/// The one line (without "quatcam: ") that an interrupted render prints on stderr, e.g.
+///   "interrupted by SIGINT after frame 11: 12 of 120 frames done, out/poses.json lists them;
+///    the same command with --no-overwrite renders the rest"
+/// with ", and 8 frames of earlier runs" after "them" when poses.json lists more, and
+/// "; out.mp4 not written" for a video; with no frame done:
+///   "interrupted by SIGTERM before a frame was done: nothing written; out.mp4 not written".
+std::string interruption_line(const InterruptedRender& run);
+
 /// Called with each file's path as soon as it is complete.
 using FileWritten = std::function<void(const std::filesystem::path&)>;
 
@@ -64,6 +83,11 @@ using FileWritten = std::function<void(const std::filesystem::path&)>;
 /// poses.json (readable, and of this scene and these settings, unless Overwrite::everything),
 /// the video format and ffmpeg, GL_MAX_SAMPLES and the size limits, the output folders. Throws InputError for bad input (option or scene location named) and
 /// quatcam::Error for failures of GL, ffmpeg or the disk.
+/// SIGINT and SIGTERM (base/interrupt.h, with install_interrupt_handling) stop the run after the
+/// current frame, or during a wait on ffmpeg: the video and every temporary file are removed,
+/// the frames done stay whole, poses.json is written for them (merged as above) and
+/// base::Interrupted is thrown with interruption_line. A second signal stops at once, removing
+/// the temporary files; the frames on disk are whole, poses.json is not updated.
 std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& options,
                                                   const FileWritten& on_file_written = {});
 
