@@ -1,8 +1,9 @@
-// The parts of a render run that need no GL: the progress line.
+// The parts of a render run that need no GL: the progress line, the line of an interrupted run.
 
 #include "pipeline/render_job.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include "base/error.h"
 
@@ -20,6 +21,26 @@ TEST(ProgressLine, CountsWithTheGlobalFrameNumberAndThisRunsShare) {
 TEST(ProgressLine, DoneOutsideOneToTotalIsAPreconditionError) {
   EXPECT_THROW((void)progress_line(0, 0, 3, 1.0), PreconditionError);
   EXPECT_THROW((void)progress_line(0, 4, 3, 1.0), PreconditionError);
+}
+
+TEST(InterruptionLine, SaysTheFramesDoneWhatPosesJsonListsAndHowToResume) {
+  InterruptedRender run{SIGINT, 12, 120, 11, "out/poses.json", 12, std::nullopt};
+  EXPECT_EQ(interruption_line(run),
+            "interrupted by SIGINT after frame 11: 12 of 120 frames done, out/poses.json lists them; "
+            "the same command with --no-overwrite renders the rest");
+  // Frames of earlier runs (a --frames 100:120 run into the folder before), and a video.
+  run = {SIGTERM, 1, 10, 40, "o/poses.json", 21, "v.mp4"};
+  EXPECT_EQ(interruption_line(run),
+            "interrupted by SIGTERM after frame 40: 1 of 10 frames done, o/poses.json lists them and 20 frames of "
+            "earlier runs; v.mp4 not written; the same command with --no-overwrite renders the rest");
+  run.frames_listed = 2;
+  EXPECT_NE(interruption_line(run).find("lists them and 1 frame of earlier runs;"), std::string::npos);
+  // Every frame done, stopped while ffmpeg finished the video: nothing left to render.
+  run = {SIGINT, 4, 4, 3, "o/poses.json", 4, "v.gif"};
+  EXPECT_EQ(interruption_line(run),
+            "interrupted by SIGINT after frame 3: 4 of 4 frames done, o/poses.json lists them; v.gif not written");
+  run = {SIGINT, 0, 4, 0, "o/poses.json", 0, std::nullopt};
+  EXPECT_EQ(interruption_line(run), "interrupted by SIGINT before a frame was done: nothing written");
 }
 
 }  // namespace
