@@ -6,25 +6,19 @@
 # an output folder that cannot be written is refused before rendering.
 # Usage: interrupt_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
-. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, expect_absent, write_moving_scene
 begin_case "$1" "$2"
 
 # Job control: a background job of a script otherwise starts with SIGINT ignored, which quatcam
 # (as every program) leaves ignored.
 set -m
 
-# A long render: 20 s at 24 fps, 480 frames of 160 x 120; interrupted long before its end.
+# A long render: write_moving_scene's second at 480 fps, 480 frames of 64 x 48; interrupted long
+# before its end.
 write_long_scene() {
-  cat >scene.yaml <<YAML
-render: {width: 160, height: 120, samples: 1, fps: 24, duration: 20}
-camera:
-  fov_y_deg: 45
-  keyframes:
-    - {t: 0, position: [0, 0, 3]}
-    - {t: 20, position: [1, 0, 3]}
-objects:
-  - {name: box, primitive: cube}
-YAML
+  write_moving_scene
+  sed -i 's/fps: 4}/fps: 480}/' scene.yaml
+  grep -q 'fps: 480}' scene.yaml || fail "write_moving_scene changed: $(head -1 scene.yaml)"
 }
 
 # start_render ARGS...: `quatcam render ARGS...` in the background; $pid is its process.
