@@ -130,10 +130,14 @@ case_an_unwritable_output_folder_is_refused_before_rendering() {
   mkdir locked
   chmod 555 locked
   if [ "$(id -u)" -eq 0 ]; then
-    # root writes anywhere: run as nobody, who may read the scene and enter the temporary folder.
+    # root writes anywhere: run as nobody, who may read the scene and enter the temporary folder,
+    # with a copy of the executable in it (the build folder may lie in a folder nobody may not
+    # enter, such as a clone in a mktemp -d folder; shaders are embedded, so the copy runs).
     chmod 755 "$TMP"
+    cp "$QUATCAM" "$TMP/quatcam-copy"
+    chmod 755 "$TMP/quatcam-copy"
     setpriv --reuid=65534 --regid=65534 --clear-groups -- env HOME="$TMP" \
-      "$QUATCAM" render scene.yaml -o locked >out.txt 2>err.txt
+      "$TMP/quatcam-copy" render scene.yaml -o locked >out.txt 2>err.txt
     rc=$?
   else
     run render scene.yaml -o locked
