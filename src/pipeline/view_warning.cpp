@@ -8,7 +8,13 @@ namespace quatcam::pipeline {
 
 void EmptyViewLog::check(int frame, const render::DrawList& list, int width, int height) {
   ++checked_;
-  if (render::anything_in_view(list, width, height)) return;
+  // Meshes are shared between frames: each box is computed once, not once a frame.
+  const auto bounds = [this](const std::shared_ptr<const render::Mesh>& mesh) {
+    CachedBounds& cached = bounds_[mesh.get()];
+    if (cached.mesh.lock() != mesh) cached = {mesh, render::mesh_bounds(*mesh)};
+    return cached.box;
+  };
+  if (render::anything_in_view(list, width, height, bounds)) return;
   if (frames_.empty()) first_camera_ = list.camera;
   frames_.push_back(frame);
 }

@@ -3,7 +3,9 @@
 // given only a position looks along -Z) renders the background alone, which is never what the
 // author meant, yet it is not an error (a fly-through may pass through empty sky).
 
+#include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "render/draw_list.h"
@@ -23,6 +25,13 @@ class EmptyViewLog {
   std::string message(const std::string& source) const;
 
  private:
+  /// Each mesh's box, computed once; the weak pointer tells a mesh from a later one at the same
+  /// address (a mesh made for one frame only).
+  struct CachedBounds {
+    std::weak_ptr<const render::Mesh> mesh;
+    Eigen::AlignedBox3d box;
+  };
+  std::unordered_map<const render::Mesh*, CachedBounds> bounds_;
   std::vector<int> frames_;
   int checked_ = 0;  // frames check() was given
   camera::Camera first_camera_;  // at the first empty frame

@@ -31,6 +31,13 @@ struct Mesh {
   std::vector<std::uint32_t> indices;
 };
 
+/// The box of a mesh's positions in its own frame (empty for a mesh without vertices).
+inline Eigen::AlignedBox3d mesh_bounds(const Mesh& mesh) {
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3f& p : mesh.positions) box.extend(p.cast<double>());
+  return box;
+}
+
 /// Surface appearance. base_color is linear RGB.
 struct Material {
   Eigen::Vector3f base_color{0.8f, 0.8f, 0.8f};

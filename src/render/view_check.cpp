@@ -20,13 +20,12 @@ bool all_outside_one_plane(const std::array<Eigen::Vector4d, N>& clip) {
 
 }  // namespace
 
-bool anything_in_view(const DrawList& list, int width, int height) {
+bool anything_in_view(const DrawList& list, int width, int height, const MeshBounds& bounds) {
   const Eigen::Matrix4d clip_from_world =
       camera::clip_from_camera(list.camera, width, height) * list.camera.world_from_camera.inverse().matrix();
   for (const DrawItem& item : list.items) {
     if (!item.mesh || item.mesh->positions.empty() || item.material.opacity <= 0.0f) continue;
-    Eigen::AlignedBox3d box;
-    for (const Eigen::Vector3f& p : item.mesh->positions) box.extend(p.cast<double>());
+    const Eigen::AlignedBox3d box = bounds ? bounds(item.mesh) : mesh_bounds(*item.mesh);
     const Eigen::Matrix4d clip_from_object = clip_from_world * item.world_from_object.matrix();
     std::array<Eigen::Vector4d, 8> clip;
     for (std::size_t c = 0; c < 8; ++c) {

@@ -38,13 +38,6 @@ std::string name_list(const Items& items, Name name) {
   return out.empty() ? std::string("none") : out;
 }
 
-/// The box of mesh positions (the mesh's own frame).
-Eigen::AlignedBox3d mesh_bounds(const render::Mesh& mesh) {
-  Eigen::AlignedBox3d box;
-  for (const Eigen::Vector3f& p : mesh.positions) box.extend(p.cast<double>());
-  return box;
-}
-
 /// The box holding `box` mapped by `transform`: its eight corners mapped and boxed.
 void extend_by_corners(Eigen::AlignedBox3d& out, const Eigen::AlignedBox3d& box, const Eigen::Affine3d& transform) {
   for (int c = 0; c < 8; ++c) out.extend(transform * box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)));
@@ -244,7 +237,7 @@ Eigen::AlignedBox3d animated_bounds(const model::Model& model, const model::Mode
   if (!animation) return model.bounds;
   if (samples < 1) throw PreconditionError("animated_bounds", fmt::format("samples {}; expected >= 1", samples));
   std::vector<Eigen::AlignedBox3d> part_boxes;
-  for (const model::ModelPart& part : model.parts) part_boxes.push_back(mesh_bounds(*part.mesh));
+  for (const model::ModelPart& part : model.parts) part_boxes.push_back(render::mesh_bounds(*part.mesh));
   Eigen::AlignedBox3d box;
   for (const double a_s : sample_times(*animation, samples)) {
     const std::vector<Eigen::Affine3d> parts = model::part_transforms(model, model::model_from_nodes(model, animation, a_s));
