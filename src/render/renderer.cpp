@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 #include <unordered_map>
 
 #include "base/error.h"
 #include "image/color.h"
+#include "image/srgb_encoder.h"
 #include "render/detail/gl.h"
 #include "render/program.h"
 #include "text/font.h"
@@ -238,27 +240,33 @@ struct DrawQueues {
   std::vector<Pending> translucent;
 };
 
-/// The read-back frame (RGBA floats, linear light, rows bottom first) as an 8-bit sRGB image,
-/// rows top first: RGB, or RGBA with straight alpha when `transparent` (the colours, drawn
-/// premultiplied by coverage, are divided by alpha).
-image::Image encode_frame(const std::vector<float>& readback, const RenderSize& size,
+/// The read-back frame (RGBA halfs, binary16 bit patterns, linear light, rows bottom first) as
+/// an 8-bit sRGB image, rows top first: RGB, or RGBA with straight alpha when `transparent` (the
+/// colours, drawn premultiplied by coverage, are divided by alpha). Every sample is what
+/// image::linear_to_srgb8 gives for the sample's float value (Srgb8Encoder: a table, exactly).
+image::Image encode_frame(const std::vector<std::uint16_t>& readback, const RenderSize& size,
                           bool transparent) {
+  const image::Srgb8Encoder& srgb = image::Srgb8Encoder::instance();
   const auto w = static_cast<std::size_t>(size.width);
   const auto h = static_cast<std::size_t>(size.height);
   const int channels = transparent ? 4 : 3;
   image::Image out(size.width, size.height, channels);
   for (std::size_t y = 0; y < h; ++y) {
     // GL rows run bottom to top; images top to bottom.
-    const float* src = readback.data() + (h - 1 - y) * w * 4;
+    const std::uint16_t* src = readback.data() + (h - 1 - y) * w * 4;
     std::uint8_t* dst = out.row(static_cast<int>(y));
-    for (std::size_t x = 0; x < w; ++x, src += 4, dst += channels) {
-      if (channels == 4) {
-        const float alpha = std::clamp(src[3], 0.0f, 1.0f);
+    if (channels == 4) {
+      for (std::size_t x = 0; x < w; ++x, src += 4, dst += 4) {
+        const float alpha = std::clamp(image::half_to_float(src[3]), 0.0f, 1.0f);
         const float inv = alpha > 0.0f ? 1.0f / alpha : 0.0f;
-        for (int c = 0; c < 3; ++c) dst[c] = image::linear_to_srgb8(src[c] * inv);
+        for (int c = 0; c < 3; ++c) dst[c] = srgb.encode(image::half_to_float(src[c]) * inv);
         dst[3] = static_cast<std::uint8_t>(std::lround(alpha * 255.0f));
-      } else {
-        for (int c = 0; c < 3; ++c) dst[c] = image::linear_to_srgb8(src[c]);
+      }
+    } else {
+      for (std::size_t x = 0; x < w; ++x, src += 4, dst += 3) {
+        dst[0] = srgb.encode_half(src[0]);
+        dst[1] = srgb.encode_half(src[1]);
+        dst[2] = srgb.encode_half(src[2]);
       }
     }
   }
@@ -272,7 +280,8 @@ struct Renderer::Impl {
   Program mesh_program{"mesh.vert", "mesh.frag"};
   std::unordered_map<const Mesh*, GpuMesh> meshes;
   Framebuffers framebuffers;
-  std::vector<float> readback;
+  std::vector<std::uint16_t> readback;  // RGBA halfs of the last frame (encode_frame)
+  RenderTimes times;
   std::optional<text::Font> font;  // loaded with the first label, so scenes without need no font
 
   ~Impl() {
@@ -420,7 +429,8 @@ struct Renderer::Impl {
   }
 
   /// Resolves the multisampled frame (when samples > 1) and reads it into `readback` as RGBA
-  /// floats, rows bottom first. Throws quatcam::Error when GL reports a failure.
+  /// halfs, rows bottom first: the RGBA16F samples as stored, half the bytes of floats and
+  /// no conversion on the way. Throws quatcam::Error when GL reports a failure.
   void read_back(const RenderSize& size) {
     const Framebuffers& fb = framebuffers;
     GLuint read_fbo = fb.draw_fbo;
@@ -436,7 +446,7 @@ struct Renderer::Impl {
     const auto w = static_cast<std::size_t>(size.width);
     const auto h = static_cast<std::size_t>(size.height);
     readback.resize(w * h * 4);
-    glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_FLOAT, readback.data());
+    glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_HALF_FLOAT, readback.data());
     check_gl("reading the frame back");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
@@ -481,14 +491,29 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
     throw InputError(fmt::format("{} lights given; at most {} are supported",
                                  draw_list.lights.size(), kMaxLights));
   }
+  RenderTimes& times = impl_->times;
+  auto lap = std::chrono::steady_clock::now();
+  const auto add_lap = [&lap](double& seconds) {
+    const auto now = std::chrono::steady_clock::now();
+    seconds += std::chrono::duration<double>(now - lap).count();
+    lap = now;
+  };
   impl_->prepare_framebuffer(draw_list, size);
   const FrameTransforms frame = impl_->set_camera_and_lights(draw_list, size);
-  impl_->draw_items(impl_->queue_items(draw_list, frame.camera_from_world), frame);
+  const DrawQueues queues = impl_->queue_items(draw_list, frame.camera_from_world);
+  add_lap(times.upload_s);
+  impl_->draw_items(queues, frame);
+  add_lap(times.draw_s);
   impl_->read_back(size);
+  add_lap(times.readback_s);
   image::Image out = encode_frame(impl_->readback, size, draw_list.transparent_background);
   draw_labels(draw_list, out);
+  add_lap(times.encode_s);
+  ++times.frames;
   return out;
 }
+
+const RenderTimes& Renderer::times() const noexcept { return impl_->times; }
 
 void Renderer::draw_labels(const DrawList& draw_list, image::Image& out) {
   if (draw_list.labels.empty()) return;

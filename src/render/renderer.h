@@ -15,6 +15,16 @@ namespace quatcam::render {
 /// before any allocation, so a typo in a size never exhausts memory.
 inline constexpr long long kMaxFramebufferSamples = 1LL << 27;
 
+/// Seconds spent in each stage of Renderer::render, summed over the frames rendered (steady
+/// clock). llvmpipe draws when the frame is read back, so `readback` holds most of the drawing.
+struct RenderTimes {
+  double upload_s = 0.0;    ///< meshes not yet on the GPU, and the draw queues
+  double draw_s = 0.0;      ///< issuing the GL draw calls
+  double readback_s = 0.0;  ///< resolve and glReadPixels (waits for the rasteriser)
+  double encode_s = 0.0;    ///< linear RGBA halfs to 8-bit sRGB, labels
+  int frames = 0;
+};
+
 class Renderer {
  public:
   /// Compiles the embedded mesh shaders; throws quatcam::Error naming the shader and the log.
@@ -35,6 +45,9 @@ class Renderer {
   /// [0, 1], a label size <= 0, outline < 0, pixel_scale <= 0 or ortho_height_m <= 0, and quatcam::Error when GL
   /// reports a failure.
   image::Image render(const DrawList& draw_list, const RenderSize& size);
+
+  /// Where the time of the frames rendered so far went.
+  const RenderTimes& times() const noexcept;
 
  private:
   /// Composites draw_list.labels over the read-back frame (see Label in draw_list.h).
