@@ -36,10 +36,13 @@ namespace fs = std::filesystem;
 constexpr png_uint_32 kMaxReadSide = 65535;
 constexpr std::size_t kMaxReadPixels = std::size_t{1} << 28;
 
+// PngCompression::fast: zlib level 1 with the Paeth filter alone (see png_io.h for why).
+constexpr int kFastZlibLevel = 1;
+constexpr int kFastFilters = PNG_FILTER_PAETH;
+
 // Filled by the libpng callbacks; trivially destructible, so it may live across setjmp.
 struct PngFailure {
   char message[512] = {};
-  int saved_errno = 0;  // errno of a failed fwrite/fflush, 0 when libpng itself complained
 };
 
 void on_png_error(png_structp png, png_const_charp message) {
@@ -56,24 +59,29 @@ void on_png_warning(png_structp, png_const_charp) {}
 // ---- writing ---------------------------------------------------------------------------------
 
 struct WriteSink {
-  std::FILE* file = nullptr;
-  PngFailure* failure = nullptr;
+  std::string* bytes = nullptr;
 };
 
-void write_to_file(png_structp png, png_bytep data, std::size_t length) {
+void write_to_memory(png_structp png, png_bytep data, std::size_t length) {
   auto* sink = static_cast<WriteSink*>(png_get_io_ptr(png));
-  if (std::fwrite(data, 1, length, sink->file) != length) {
-    sink->failure->saved_errno = errno;
-    png_error(png, "write failed");
-  }
+  sink->bytes->append(reinterpret_cast<const char*>(data), length);
 }
 
-void flush_file(png_structp png) {
-  auto* sink = static_cast<WriteSink*>(png_get_io_ptr(png));
-  if (std::fflush(sink->file) != 0) {
-    sink->failure->saved_errno = errno;
-    png_error(png, "flush failed");
+void flush_memory(png_structp) {}
+
+/// zlib level and libpng row filters of each PngCompression (see png_io.h).
+struct DeflateSettings {
+  int level;
+  int filters;
+};
+
+DeflateSettings deflate_settings(PngCompression compression) {
+  switch (compression) {
+    case PngCompression::fast: return {kFastZlibLevel, kFastFilters};
+    case PngCompression::small: return {9, PNG_ALL_FILTERS};
+    case PngCompression::standard: break;
   }
+  return {6, PNG_ALL_FILTERS};
 }
 
 struct WriteJob {
@@ -86,18 +94,20 @@ struct WriteJob {
   int text_count;
   WriteSink* sink;
   png_uint_32 pixels_per_metre;  // pHYs; 0: none
+  DeflateSettings deflate;
 };
 
 // No object with a destructor in this frame (see the note at the top).
 bool write_png_c(png_structp png, png_infop info, const WriteJob* job) {
   if (setjmp(png_jmpbuf(png))) return false;
-  png_set_write_fn(png, job->sink, write_to_file, flush_file);
+  png_set_write_fn(png, job->sink, write_to_memory, flush_memory);
   png_set_IHDR(png, info, job->width, job->height, job->bit_depth, job->color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // Fixed settings, so the bytes never depend on a library default: zlib level 6 (zlib's
-  // default) and libpng's adaptive choice among all five filters, which is deterministic.
-  png_set_compression_level(png, 6);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_ALL_FILTERS);
+  // Fixed settings, so the bytes never depend on a library default (PngCompression::standard:
+  // zlib level 6, zlib's default, and libpng's adaptive choice among all five filters, which
+  // is deterministic).
+  png_set_compression_level(png, job->deflate.level);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, job->deflate.filters);
   if (job->text_count > 0) png_set_text(png, info, job->text, job->text_count);
   if (job->pixels_per_metre > 0) {
     png_set_pHYs(png, info, job->pixels_per_metre, job->pixels_per_metre, PNG_RESOLUTION_METER);
@@ -139,9 +149,9 @@ void check_text(const std::vector<PngText>& text) {
 
 std::string errno_text(int error) { return std::generic_category().message(error); }
 
-void write_png_bytes(const fs::path& path, int width, int height, int channels, int bit_depth,
-                     const std::uint8_t* bytes, const std::vector<PngText>& text,
-                     std::optional<double> dpi) {
+std::string encode_png_bytes(int width, int height, int channels, int bit_depth, const std::uint8_t* bytes,
+                             const std::vector<PngText>& text, std::optional<double> dpi,
+                             PngCompression compression) {
   check_text(text);
   if (dpi && !(*dpi > 0.0 && *dpi <= 1e6)) {
     throw PreconditionError("write_png", fmt::format("dpi {} must be within (0, 1e6]", *dpi));
@@ -172,19 +182,13 @@ void write_png_bytes(const fs::path& path, int width, int height, int channels, 
   static constexpr int kColorTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
                                         PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
 
-  // Whole or not at all: libpng streams into a temporary file beside `path`, renamed over it by
-  // commit(); an exception on the way removes the temporary file (AtomicFile's destructor).
-  // Throws Error for a path without a file name or a folder where no file can be created.
-  base::AtomicFile out(path);
-
+  std::string encoded;
   PngFailure failure;
-  WriteSink sink{out.file(), &failure};
+  WriteSink sink{&encoded};
   WriteStructGuard png;
   png.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, on_png_error, on_png_warning);
   if (png.png) png.info = png_create_info_struct(png.png);
-  if (!png.png || !png.info)
-    throw Error(fmt::format("cannot write '{}': libpng could not start (out of memory)",
-                            path.string()));
+  if (!png.png || !png.info) throw Error("cannot encode a PNG: libpng could not start (out of memory)");
 
   const WriteJob job{static_cast<png_uint_32>(width),
                      static_cast<png_uint_32>(height),
@@ -194,14 +198,12 @@ void write_png_bytes(const fs::path& path, int width, int height, int channels, 
                      chunks.data(),
                      static_cast<int>(chunks.size()),
                      &sink,
-                     pixels_per_metre};
+                     pixels_per_metre,
+                     deflate_settings(compression)};
   if (!write_png_c(png.png, png.info, &job)) {
-    const std::string reason =
-        failure.saved_errno != 0 ? errno_text(failure.saved_errno) : std::string(failure.message);
-    throw Error(fmt::format("cannot write '{}': {}", path.string(), reason));
+    throw Error(fmt::format("cannot encode a PNG of {}x{} pixels: {}", width, height, failure.message));
   }
-
-  out.commit();  // closes (a full disk shows up here) and renames; throws Error naming path
+  return encoded;
 }
 
 void check_writable(const char* function, int width, int height, int channels,
@@ -382,26 +384,52 @@ Decoded decode(const fs::path& path) {
 
 }  // namespace
 
+std::optional<PngCompression> parse_png_compression(std::string_view name) {
+  if (name == "fast") return PngCompression::fast;
+  if (name == "default") return PngCompression::standard;
+  if (name == "small") return PngCompression::small;
+  return std::nullopt;
+}
+
+std::string_view png_compression_name(PngCompression compression) {
+  switch (compression) {
+    case PngCompression::fast: return "fast";
+    case PngCompression::small: return "small";
+    case PngCompression::standard: break;
+  }
+  return "default";
+}
+
 std::ostream& operator<<(std::ostream& out, const PngText& text) {
   return out << fmt::format("{{\"{}\", \"{}\"}}", text.key, text.value);
 }
 
+std::string encode_png(const Image& image, const std::vector<PngText>& text, std::optional<double> dpi,
+                       PngCompression compression) {
+  check_writable("encode_png", image.width, image.height, image.channels, image.pixels.size());
+  return encode_png_bytes(image.width, image.height, image.channels, 8, image.pixels.data(), text, dpi,
+                          compression);
+}
+
 void write_png(const fs::path& path, const Image& image, const std::vector<PngText>& text,
-               std::optional<double> dpi) {
+               std::optional<double> dpi, PngCompression compression) {
   check_writable("write_png", image.width, image.height, image.channels, image.pixels.size());
-  write_png_bytes(path, image.width, image.height, image.channels, 8, image.pixels.data(), text,
-                  dpi);
+  // Whole or not at all: the file is encoded in memory, then written to a temporary file
+  // beside `path` and renamed over it.
+  base::write_file_atomic(path, encode_png_bytes(image.width, image.height, image.channels, 8,
+                                                 image.pixels.data(), text, dpi, compression));
 }
 
 void write_png(const fs::path& path, const Image16& image, const std::vector<PngText>& text,
-               std::optional<double> dpi) {
+               std::optional<double> dpi, PngCompression compression) {
   check_writable("write_png", image.width, image.height, image.channels, image.pixels.size());
   std::vector<std::uint8_t> bytes(image.pixels.size() * 2);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     bytes[2 * i] = static_cast<std::uint8_t>(image.pixels[i] >> 8);  // PNG is big-endian
     bytes[2 * i + 1] = static_cast<std::uint8_t>(image.pixels[i] & 0xff);
   }
-  write_png_bytes(path, image.width, image.height, image.channels, 16, bytes.data(), text, dpi);
+  base::write_file_atomic(path, encode_png_bytes(image.width, image.height, image.channels, 16, bytes.data(),
+                                                 text, dpi, compression));
 }
 
 Image16 read_png16(const fs::path& path) {

@@ -6,9 +6,11 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "image/image.h"
+#include "image/png_compression.h"
 
 namespace quatcam::image {
 
@@ -30,8 +32,8 @@ std::ostream& operator<<(std::ostream& out, const PngText& text);
 /// Whole or not at all: writes a temporary file in the same folder, then renames it over `path`;
 /// on any failure the temporary file is removed and nothing is left at `path` that was not
 /// there before. (Atomic against failures of this process, not against a power cut: no fsync.)
-/// Deterministic: no tIME chunk, fixed zlib level and filters, so the same image and text give
-/// a byte-identical file.
+/// Deterministic: no tIME chunk, fixed zlib level and filters (`compression`), so the same
+/// image, text and compression give a byte-identical file.
 /// With `dpi`, a pHYs chunk records the resolution so that print and layout software sizes the
 /// image (width / dpi inches): pixels per metre round(dpi / 0.0254), both axes, unit metre
 /// (PNG has no per-inch unit; read_png_dpi gives back dpi within 0.0254/2 dpi). Without, no
@@ -40,11 +42,21 @@ std::ostream& operator<<(std::ostream& out, const PngText& text);
 /// quatcam::Error naming the path and the reason (errno text, or libpng's message) when the
 /// file cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image,
-               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt);
+               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt,
+               PngCompression compression = PngCompression::standard);
 
-/// As write_png(path, const Image&, text, dpi), writing a 16-bit PNG.
+/// As write_png(path, const Image&, text, dpi, compression), writing a 16-bit PNG.
 void write_png(const std::filesystem::path& path, const Image16& image,
-               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt);
+               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt,
+               PngCompression compression = PngCompression::standard);
+
+/// The bytes write_png(path, image, text, dpi, compression) writes, in memory: for encoding on
+/// worker threads and writing the files in order elsewhere (base::write_file_atomic). Safe to
+/// call from several threads at once. Throws PreconditionError as write_png does, and
+/// quatcam::Error when libpng fails (out of memory).
+std::string encode_png(const Image& image, const std::vector<PngText>& text = {},
+                       std::optional<double> dpi = std::nullopt,
+                       PngCompression compression = PngCompression::standard);
 
 /// The resolution a PNG's pHYs chunk records, in dots per inch (pixels per metre x 0.0254,
 /// the horizontal value), or nullopt without a pHYs chunk or with one of unknown unit (aspect

@@ -39,7 +39,7 @@ int parse_size(const Value& v, std::string_view what) {
 
 void parse_render(const Value& value, RenderSettings& out) {
   const Map map(value, "render", {"width", "height", "samples", "background", "fps", "duration",
-                                  "scale", "dpi"});
+                                  "scale", "dpi", "png"});
   if (auto v = map.find("width")) {
     out.width = parse_size(*v, "width");
     out.width_loc = v->loc();
@@ -67,6 +67,15 @@ void parse_render(const Value& value, RenderSettings& out) {
     if (*out.duration_s * out.fps > kMaxFrames) {
       v->fail(fmt::format("duration {} s at {} fps gives more than {} frames", *out.duration_s,
                           out.fps, kMaxFrames));
+    }
+  }
+  if (auto v = map.find("png")) {
+    const Map png(*v, "png", {"compression"});
+    if (auto c = png.find("compression")) {
+      const std::string name = c->as_string("compression");
+      const std::optional<image::PngCompression> compression = image::parse_png_compression(name);
+      if (!compression) c->fail(fmt::format("png compression '{}' is unknown; expected fast, default or small", name));
+      out.png_compression = *compression;
     }
   }
   if (map.has("scale") && map.has("dpi")) {

@@ -16,6 +16,7 @@
 #include "base/error.h"
 #include "diagram/shapes.h"
 #include "image/color.h"
+#include "image/png_compression.h"
 #include "math/pose.h"
 #include "math/quaternion.h"
 #include "model/model.h"
@@ -52,6 +53,8 @@ struct RenderSettings {
   /// absent when neither is given (no pHYs chunk).
   std::optional<double> dpi;
   SourceLoc scale_loc;  ///< where scale or dpi is given
+  /// `render.png: {compression: fast | default | small}` (image/png_compression.h).
+  image::PngCompression png_compression = image::PngCompression::standard;
 };
 
 /// The resolution that render.width x render.height stand for: 96 dpi (CSS pixels), so a
