@@ -98,6 +98,17 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_flag("--no-frames", options->no_frames,
                 "Write no PNG frames, only the --video (and DIR/poses.json)")
       ->needs(video);
+  cmd->add_option_function<std::string>(
+         "--png-compression",
+         [options](const std::string& name) { options->png_compression = image::parse_png_compression(name); },
+         "PNG compression of the frames, overriding render.png.compression: fast (zlib 1, about twice "
+         "as fast to encode, files about 10 % larger), default (zlib 6) or small (zlib 9); see "
+         "docs/performance.md")
+      ->check(CLI::IsMember({"fast", "default", "small"}));
+  cmd->add_option("--threads", options->threads,
+                  "PNG encoder threads beside rendering (default: one per core; 0 encodes between "
+                  "frames); the files are the same for any number")
+      ->check(CLI::Range(0, 256));
   add_model_options(*cmd, *options);
   cmd->callback([options, &flags, &exit_code] { exit_code = run_render(*options, flags); });
 }

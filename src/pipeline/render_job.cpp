@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -13,6 +14,7 @@
 #include "image/video_writer.h"
 #include "math/quaternion.h"
 #include "pipeline/frame_range.h"
+#include "pipeline/frame_writer.h"
 #include "pipeline/output_names.h"
 #include "pipeline/output_size.h"
 #include "pipeline/view_warning.h"
@@ -190,6 +192,18 @@ poses::PoseSequence folder_record(const std::optional<poses::PoseSequence>& kept
   return kept ? poses::merged_sequence(*kept, run) : run;
 }
 
+/// --verbose: where the time went, the start-up once and the frames per frame (milliseconds).
+std::string timing_line(double load_s, double context_s, double draw_list_s, const render::RenderTimes& render,
+                        const FrameWriterTimes& png) {
+  const double n = std::max(1, render.frames);
+  const auto ms = [n](double seconds) { return fmt::format("{:.2f}", 1e3 * seconds / n); };
+  return fmt::format("timings: load {:.3f} s, GL context and shaders {:.3f} s; per frame ({} frames), ms: draw list {}, "
+                     "upload {}, draw {}, readback {}, sRGB {}, PNG encode {} (on the encoder threads), write {}, "
+                     "waiting for the encoders {}",
+                     load_s, context_s, render.frames, ms(draw_list_s), ms(render.upload_s), ms(render.draw_s),
+                     ms(render.readback_s), ms(render.encode_s), ms(png.encode_s), ms(png.write_s), ms(png.wait_s));
+}
+
 }  // namespace
 
 std::string interruption_line(const InterruptedRender& run) {
@@ -241,12 +255,14 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const int total = static_cast<int>(poses.frames.size());
   // Ctrl-C or SIGTERM from here on stops after the current frame (base/interrupt.h); what the run
   // then leaves is said by interruption_line.
+  const double load_s = std::chrono::duration<double>(Clock::now() - started).count();
   const base::DeferredInterrupts deferred(
       "the frames on disk are whole, " + poses_file.string() +
       " is not updated (the same command with --no-overwrite renders the rest and lists them all)");
   InterruptedRender stop{0, 0, total, 0, poses_file.string(), 0, options.video};
   if ((stop.signal_number = base::interrupt_signal()) != 0) throw base::Interrupted(stop.signal_number, interruption_line(stop));
 
+  const auto context_started = Clock::now();
   render::Context context;
   const render::ContextInfo& gl = context.info();
   if (options.verbose) {
@@ -266,6 +282,8 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   std::optional<image::VideoWriter> video;
   if (video_plan) open_video(*options.video, *video_plan, options.verbose, video);
   render::Renderer renderer(context);
+  const double context_s = std::chrono::duration<double>(Clock::now() - context_started).count();
+  double draw_list_s = 0.0;
   ProgressReport progress(options.progress, options.progress_interval_s, total);
   std::vector<std::filesystem::path> written;
   const auto wrote = [&](const std::filesystem::path& file) {
@@ -275,6 +293,16 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   };
   int kept = 0;
   EmptyViewLog empty_views;
+  const image::PngCompression compression = options.png_compression.value_or(scene.render.png_compression);
+  // Frames are encoded on worker threads while the next one renders and written here, in
+  // order: a frame on disk means every earlier one of this run is done too.
+  FrameWriter frames(options.threads.value_or(default_encoder_threads()), [&](int i, const std::filesystem::path* file) {
+    if (file) wrote(*file);
+    if (!options.no_frames) {  // this frame is on disk, whole: an interrupted run lists it
+      stop.frames_done = i + 1;
+      stop.last_frame = poses.frames[static_cast<std::size_t>(i)].frame;
+    }
+  });
   try {
     // A stop asked (Ctrl-C) ends the loop before the next frame.
     for (int i = 0; i < total && base::interrupt_signal() == 0; ++i) {
@@ -285,23 +313,26 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
       std::error_code ec;
       const bool keep = options.overwrite == Overwrite::nothing && !options.no_frames && std::filesystem::exists(file, ec);
       kept += keep ? 1 : 0;
+      std::optional<FramePng> png;
       std::optional<image::Image> pixels;
       if (!keep || video) {
+        const auto list_started = Clock::now();
         const render::DrawList list = scene::build_draw_list(scene, frame_poses[k], size.width, size.height);
         empty_views.check(frame.frame, list, size.width, size.height);
+        draw_list_s += std::chrono::duration<double>(Clock::now() - list_started).count();
         pixels = renderer.render(list, size);
         if (!options.no_frames && !keep) {
-          image::write_png(file, *pixels, frame_text(scene, gl, frame), scene.render.dpi);
-          wrote(file);
+          // The video needs the pixels too: the encoder gets a copy then, else the frame itself.
+          png = FramePng{file, video ? *pixels : std::move(*pixels), frame_text(scene, gl, frame), scene.render.dpi,
+                         compression};
         }
       }
-      if (!options.no_frames) {  // this frame is on disk, whole: an interrupted run lists it
-        stop.frames_done = i + 1;
-        stop.last_frame = frame.frame;
-      }
+      frames.submit(i, std::move(png));
       if (video) video->write_frame(*pixels);
       progress.frame_done(frame.frame, i + 1);
     }
+    // Stopped or not, the frames rendered are finished and written.
+    frames.finish();
     if (video && base::interrupt_signal() == 0) {
       video->finish();
       wrote(video->target());
@@ -309,6 +340,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
     }
   } catch (const base::Interrupted&) {
     // A wait on ffmpeg ended by a stop: handled below like a stop between frames.
+    frames.finish();
   }
   if ((stop.signal_number = base::interrupt_signal()) != 0 && video) {
     video.reset();  // kills ffmpeg and removes its temporary file
@@ -333,6 +365,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
     fmt::print(stderr, "quatcam: rendered {} frame(s) of {}x{} ({} samples) in {:.3f} s{}\n", total - kept, size.width,
                size.height, size.samples, elapsed,
                kept ? fmt::format("; kept {} frame(s) already on disk (--no-overwrite)", kept) : "");
+    fmt::print(stderr, "quatcam: {}\n", timing_line(load_s, context_s, draw_list_s, renderer.times(), frames.times()));
   }
   return written;
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "image/png_compression.h"
 #include "pipeline/frame_range.h"
 #include "pipeline/scene_input.h"
 
@@ -41,6 +42,11 @@ struct RenderJobOptions : InputOptions {
   FrameSelection frames;                 ///< --frames A:B, or --start A / --end B
   std::optional<std::string> video;      ///< --video FILE (.mp4, .webm, .gif)
   bool no_frames = false;                ///< the video (and poses.json) only
+  /// --png-compression: overrides the scene's render.png.compression (default: standard).
+  std::optional<image::PngCompression> png_compression;
+  /// --threads: PNG encoder threads (0: encode between frames on the rendering thread);
+  /// absent: default_encoder_threads() (frame_writer.h). The files do not depend on it.
+  std::optional<int> threads;
   bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
   Progress progress = Progress::none;
   double progress_interval_s = 5.0;  ///< Progress::log: seconds between lines (0: every frame)

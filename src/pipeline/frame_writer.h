@@ -1,0 +1,94 @@
+#pragma once
+// PNG frames encoded on worker threads while the next frame renders, written in frame order.
+
+#include <condition_variable>
+#include <deque>
+#include <filesystem>
+#include <functional>
+#include <future>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "image/image.h"
+#include "image/png_io.h"
+
+namespace quatcam::pipeline {
+
+/// One frame's PNG: where it goes and what goes in it (image::encode_png's arguments).
+struct FramePng {
+  std::filesystem::path file;
+  image::Image pixels;
+  std::vector<image::PngText> text;
+  std::optional<double> dpi;
+  image::PngCompression compression = image::PngCompression::standard;
+};
+
+/// Seconds spent in each stage, summed over the frames (encoding over every worker thread).
+struct FrameWriterTimes {
+  double encode_s = 0.0;  ///< image::encode_png, in memory
+  double write_s = 0.0;   ///< base::write_file_atomic, on the submitting thread
+  double wait_s = 0.0;    ///< the submitting thread waiting for a frame still being encoded
+};
+
+/// The number of encoder threads of a run that names none: the machine's cores
+/// (std::thread::hardware_concurrency), at least 1. llvmpipe renders on as many threads, so
+/// encoding and rendering share the cores while each waits for the other.
+int default_encoder_threads();
+
+/// Encodes frames with image::encode_png on `threads` worker threads (0: on the submitting
+/// thread, in submit()) and writes each with base::write_file_atomic (whole or not at all),
+/// always on the submitting thread and in submission order, so a file on disk means every
+/// earlier frame is on disk too. At most max_pending() frames are held at once (waiting,
+/// encoding or encoded): submit() blocks while that many are, so memory does not grow with the
+/// frame count. The bytes of a frame do not depend on the thread count.
+class FrameWriter {
+ public:
+  /// Told of each frame in submission order, on the submitting thread: its index as given to
+  /// submit() and the file written, or nullptr for a frame submitted without a PNG.
+  using FrameDone = std::function<void(int index, const std::filesystem::path* written)>;
+
+  /// Starts the worker threads. Throws PreconditionError for threads < 0.
+  FrameWriter(int threads, FrameDone done);
+  /// Stops the workers; frames not yet written are dropped (encoded in memory only, they leave
+  /// no file behind). Never throws.
+  ~FrameWriter();
+  FrameWriter(const FrameWriter&) = delete;
+  FrameWriter& operator=(const FrameWriter&) = delete;
+
+  /// Queues frame `index` (nullopt: nothing to write, e.g. a frame kept on disk; it is still
+  /// reported in its turn), then writes every frame whose turn has come and whose PNG is
+  /// encoded, waiting for the oldest while more than max_pending() are held. Rethrows an
+  /// encoding or writing failure (quatcam::Error naming the file).
+  void submit(int index, std::optional<FramePng> png);
+  /// Waits for and writes every frame queued. Rethrows as submit() does.
+  void finish();
+
+  /// The most frames held at once: 2 x threads + 1 (1 without threads).
+  std::size_t max_pending() const noexcept { return max_pending_; }
+  const FrameWriterTimes& times() const noexcept { return times_; }
+
+ private:
+  struct Slot {
+    int index;
+    std::filesystem::path file;
+    std::optional<std::future<std::string>> png;  // none: nothing to write
+  };
+  void write_front();
+  void worker();
+
+  FrameDone done_;
+  std::size_t max_pending_;
+  std::deque<Slot> slots_;  // submission order
+  FrameWriterTimes times_;
+
+  std::mutex mutex_;
+  std::condition_variable work_ready_;
+  std::deque<std::packaged_task<std::string()>> work_;  // guarded by mutex_
+  bool stopping_ = false;                              // guarded by mutex_
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace quatcam::pipeline
