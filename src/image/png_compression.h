@@ -10,9 +10,9 @@ namespace quatcam::image {
 /// How hard write_png and encode_png (png_io.h) compress. Each setting is deterministic (the
 /// same image gives the same bytes on every run and thread), and `standard` gives the files of
 /// every quatcam before the setting existed.
-///  - fast: zlib level 1 and the Paeth row filter alone, for renders at the speed of the GPU;
+///  - fast: zlib level 4 and the Sub row filter alone, for renders at the speed of the GPU;
 ///  - standard ("default"): zlib level 6 and libpng's adaptive choice among all five filters;
-///  - small: zlib level 9 and the adaptive filters, for archives.
+///  - small: zlib level 9 and the adaptive filters, for archives (several times slower).
 /// Measured speeds and sizes: docs/performance.md.
 enum class PngCompression { fast, standard, small };
 

@@ -36,9 +36,11 @@ namespace fs = std::filesystem;
 constexpr png_uint_32 kMaxReadSide = 65535;
 constexpr std::size_t kMaxReadPixels = std::size_t{1} << 28;
 
-// PngCompression::fast: zlib level 1 with the Paeth filter alone (see png_io.h for why).
-constexpr int kFastZlibLevel = 1;
-constexpr int kFastFilters = PNG_FILTER_PAETH;
+// PngCompression::fast: zlib level 4 with the Sub filter alone. On rendered frames (smooth
+// shading, flat background) this measured about 3x faster than level 6 with all five filters,
+// for files about 7 % larger (docs/performance.md); zlib 1 is faster still but 50 % larger.
+constexpr int kFastZlibLevel = 4;
+constexpr int kFastFilters = PNG_FILTER_SUB;
 
 // Filled by the libpng callbacks; trivially destructible, so it may live across setjmp.
 struct PngFailure {
@@ -465,6 +467,26 @@ Image read_png(const fs::path& path) {
 }
 
 std::vector<PngText> read_png_text(const fs::path& path) { return decode(path).text; }
+
+bool is_complete_png(const fs::path& path) {
+  constexpr unsigned char kHead[16] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  constexpr unsigned char kEnd[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xae, 0x42, 0x60, 0x82};
+  std::ifstream in(path, std::ios::binary);
+  char head[sizeof kHead] = {};
+  char end[sizeof kEnd] = {};
+  if (!in.read(head, sizeof head)) return false;
+  // Signature + IHDR (8 + 25 bytes), at least, before the IEND chunk.
+  if (!in.seekg(0, std::ios::end)) return false;
+  const std::streamoff size = in.tellg();
+  if (size < 33 + static_cast<std::streamoff>(sizeof kEnd)) return false;
+  if (!in.seekg(size - static_cast<std::streamoff>(sizeof kEnd)) || !in.read(end, sizeof end)) return false;
+  const auto same = [](const char* got, const unsigned char* want, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (static_cast<unsigned char>(got[i]) != want[i]) return false;
+    return true;
+  };
+  return same(head, kHead, sizeof kHead) && same(end, kEnd, sizeof kEnd);
+}
 
 std::optional<double> read_png_dpi(const fs::path& path) { return decode(path).dpi; }
 

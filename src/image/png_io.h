@@ -82,6 +82,14 @@ Image16 read_png16(const std::filesystem::path& path);
 /// is not named .png). Never throws. For choosing between image and other comparisons.
 bool is_png_file(const std::filesystem::path& path);
 
+/// Whether `path` is a whole PNG file as far as its ends show: the 8-byte PNG signature at the
+/// start, an IHDR chunk next and the 12-byte IEND chunk (length 0, "IEND", its CRC) at the
+/// end. A file cut short anywhere (a copy interrupted, a disk full, another program's write)
+/// lacks the IEND chunk at its end; quatcam's own writes are atomic and never leave one. Reads
+/// 33 bytes, not the image: damage inside a file of the right ends is not detected (read_png
+/// does that). False for a file that cannot be read. Never throws.
+bool is_complete_png(const std::filesystem::path& path);
+
 /// The text chunks of a PNG (tEXt, zTXt and iTXt, before and after the image data), in file
 /// order. tEXt and zTXt are Latin-1 in the file and returned as UTF-8. Throws as read_png does.
 std::vector<PngText> read_png_text(const std::filesystem::path& path);

@@ -66,7 +66,9 @@ TEST(HalfToFloat, IsExactForEveryHalf) {
     const float got = half_to_float(static_cast<std::uint16_t>(h));
     if (e == 31) {
       EXPECT_EQ(std::isnan(got), m != 0) << std::hex << h;
-      if (m == 0) EXPECT_EQ(got, sign * std::numeric_limits<float>::infinity()) << std::hex << h;
+      if (m == 0) {
+        EXPECT_EQ(got, static_cast<float>(sign) * std::numeric_limits<float>::infinity()) << std::hex << h;
+      }
       continue;
     }
     const double expected = e == 0 ? sign * std::ldexp(m, -24) : sign * std::ldexp(1024 + m, e - 25);
