@@ -69,6 +69,13 @@ void add_frame_options(CLI::App& cmd, pipeline::FrameSelection& frames, const st
                  "Last frame (Blender's end frame, inclusive: --start 2 --end 4 is --frames 2:5; not "
                  "with --frames)")
       ->excludes(range);
+  cmd.add_option("--shard", frames.shard,
+                 fmt::format("K/N: only the K-th (0 … N-1) of N contiguous blocks of the frames (of --frames, "
+                             "--start/--end, or all), for {}ing a job on N machines; files keep their global "
+                             "numbers{}",
+                             what, what == "render" ? " and the poses go to poses.shard-K-of-N.json (joined by "
+                                                      "`quatcam poses --merge`)"
+                                                    : ""));
 }
 
 void add_model_options(CLI::App& cmd, pipeline::InputOptions& options) {

@@ -2,13 +2,16 @@
 
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "base/atomic_file.h"
 #include "base/error.h"
 #include "cli/commands.h"
 #include "cli/input_options.h"
 #include "math/quaternion.h"
+#include "pipeline/poses_merge.h"
 #include "pipeline/scene_input.h"
 #include "poses/pose_formats.h"
 
@@ -20,6 +23,7 @@ struct PosesOptions : pipeline::InputOptions {
   std::optional<std::string> output;
   std::optional<std::string> times;  // kitti: the times file
   pipeline::FrameSelection frames;
+  std::vector<std::string> merge;  // --merge: poses files to join instead of a scene
 };
 
 void emit(const std::optional<std::string>& output, const std::string& text) {
@@ -31,7 +35,21 @@ void emit(const std::optional<std::string>& output, const std::string& text) {
   }
 }
 
+/// --merge A B ... -o OUT: the shards' poses files joined into OUT (quatcam's json).
+int run_merge(const PosesOptions& options) {
+  if (!options.input.empty()) {
+    throw InputError(fmt::format("--merge joins poses files; give them after --merge, not the scene '{}'", options.input));
+  }
+  if (!options.output) throw InputError("--merge writes a poses file: give it with -o FILE (e.g. -o out/poses.json)");
+  if (options.format != "json") throw InputError(fmt::format("--merge writes quatcam's json, not --format {}", options.format));
+  std::vector<std::filesystem::path> inputs(options.merge.begin(), options.merge.end());
+  emit(options.output, poses::to_quatcam_json(pipeline::merge_pose_files(inputs, *options.output)));
+  return 0;
+}
+
 int run_poses(const PosesOptions& options, bool verbose) {
+  if (!options.merge.empty()) return run_merge(options);
+  if (options.input.empty()) throw InputError("poses needs a scene or model file (or --merge FILES -o FILE)");
   if (options.times && options.format != "kitti") {
     throw InputError(fmt::format("--times writes KITTI's times file; it goes with --format kitti, not {}", options.format));
   }
@@ -77,8 +95,12 @@ void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) 
       "Compute every frame's poses without rendering. json, tum and kitti go to stdout (or -o FILE); "
       "nerf (transforms.json) and colmap (cameras.txt, images.txt, points3D.txt) into -o DIR.");
   cmd->add_option("scene", options->input,
-                  "Scene file (.yaml, .yml, .json), or a model file posed as `render MODEL` poses it")
-      ->required();
+                  "Scene file (.yaml, .yml, .json), or a model file posed as `render MODEL` poses it");
+  cmd->add_option("--merge", options->merge,
+                  "Instead of a scene: join these poses files of `render --shard K/N` (poses.shard-K-of-N.json) "
+                  "or of --frames chunks into the poses.json of the whole run, written to -o FILE; the "
+                  "files must be of one scene and settings")
+      ->expected(1, -1);
   cmd->add_option("--format", options->format,
                   "json: quatcam's (camera-to-world, OpenGL camera axes, wxyz); tum: TUM RGB-D "
                   "(camera-to-world of the OpenCV optical frame, qx qy qz qw); kitti: KITTI odometry "

@@ -79,9 +79,14 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
       cmd->add_flag_callback("--overwrite", [options] { options->overwrite = pipeline::Overwrite::everything; },
                              "Replace existing frames (the default) and also a poses.json of another "
                              "scene or other settings, which is otherwise refused");
+  cmd->add_flag_callback(
+                             "--skip-existing", [options] { options->overwrite = pipeline::Overwrite::nothing; },
+                             "Keep the whole frames already in the folder, rendering only the missing and "
+                             "partial ones (a PNG without its IEND chunk at the end): resume; poses.json still "
+                             "lists them all")
+                         ->excludes(overwrite);
   cmd->add_flag_callback("--no-overwrite", [options] { options->overwrite = pipeline::Overwrite::nothing; },
-                         "Keep frames already in the folder, rendering only the missing ones (resume); "
-                         "poses.json still lists them all")
+                         "The same as --skip-existing")
       ->excludes(overwrite);
   add_size_options(*cmd, *options);
   cmd->add_option("--samples", options->samples,
@@ -101,8 +106,8 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_option_function<std::string>(
          "--png-compression",
          [options](const std::string& name) { options->png_compression = image::parse_png_compression(name); },
-         "PNG compression of the frames, overriding render.png.compression: fast (zlib 1, about twice "
-         "as fast to encode, files about 10 % larger), default (zlib 6) or small (zlib 9); see "
+         "PNG compression of the frames, overriding render.png.compression: fast (zlib 4, Sub filter: "
+         "encodes about 3x faster, files a few % larger), default (zlib 6) or small (zlib 9, slow); see "
          "docs/performance.md")
       ->check(CLI::IsMember({"fast", "default", "small"}));
   cmd->add_option("--threads", options->threads,

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <optional>
+#include <utility>
 
 #include "base/error.h"
 
@@ -55,7 +57,26 @@ anim::FrameRange parse_frame_range(std::string_view text, int frame_count) {
   return range;
 }
 
-anim::FrameRange selected_frames(const FrameSelection& selection, int frame_count) {
+namespace {
+
+/// K and N of "K/N", or nullopt.
+std::optional<std::pair<int, int>> parse_shard(std::string_view text) {
+  const std::size_t slash = text.find('/');
+  if (slash == std::string_view::npos) return std::nullopt;
+  const auto number = [](std::string_view part) -> std::optional<int> {
+    int value = 0;
+    const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (part.empty() || ec != std::errc() || end != part.data() + part.size()) return std::nullopt;
+    return value;
+  };
+  const std::optional<int> k = number(text.substr(0, slash));
+  const std::optional<int> n = number(text.substr(slash + 1));
+  if (!k || !n || *n < 1 || *k < 0 || *k >= *n) return std::nullopt;
+  return std::pair{*k, *n};
+}
+
+/// selected_frames before --shard.
+anim::FrameRange selected_frames_unsharded(const FrameSelection& selection, int frame_count) {
   if (selection.frames && (selection.start || selection.end)) {
     throw InputError(fmt::format("--frames {} and {} select the same thing; give --frames A:B (end exclusive) or "
                                  "--start A --end B (both inclusive), not both",
@@ -81,8 +102,42 @@ anim::FrameRange selected_frames(const FrameSelection& selection, int frame_coun
   return {start, end + 1};
 }
 
+}  // namespace
+
+anim::FrameRange shard_range(std::string_view text, const anim::FrameRange& range) {
+  const std::optional<std::pair<int, int>> shard = parse_shard(text);
+  if (!shard) {
+    throw InputError(fmt::format("--shard '{}' is not K/N; expected whole numbers with 0 <= K < N, e.g. --shard 0/4 "
+                                 "for the first of 4 shards",
+                                 text));
+  }
+  const auto [k, n] = *shard;
+  const long long length = range.end - range.begin;
+  const auto bound = [&](int i) { return range.begin + static_cast<int>(length * i / n); };
+  // More shards than frames would leave some without a frame: refused for every K alike, so a
+  // job array fails in all its tasks, not in some.
+  if (n > length) {
+    throw InputError(fmt::format("--shard {}: the {} frame{} {}:{} make at most {} shard{}; expected N <= {}", text,
+                                 length, length == 1 ? "" : "s", range.begin, range.end, length,
+                                 length == 1 ? "" : "s", length));
+  }
+  return {bound(k), bound(k + 1)};
+}
+
+std::string poses_file_name(const FrameSelection& selection) {
+  if (!selection.shard) return "poses.json";
+  const auto shard = parse_shard(*selection.shard);
+  if (!shard) return "poses.json";  // refused by shard_range before any file is named
+  return fmt::format("poses.shard-{}-of-{}.json", shard->first, shard->second);
+}
+
+anim::FrameRange selected_frames(const FrameSelection& selection, int frame_count) {
+  const anim::FrameRange range = selected_frames_unsharded(selection, frame_count);
+  return selection.shard ? shard_range(*selection.shard, range) : range;
+}
+
 anim::FrameRange selected_frames(const std::optional<std::string>& frames, int frame_count) {
-  return selected_frames(FrameSelection{frames, std::nullopt, std::nullopt}, frame_count);
+  return selected_frames(FrameSelection{frames, std::nullopt, std::nullopt, std::nullopt}, frame_count);
 }
 
 }  // namespace quatcam::pipeline

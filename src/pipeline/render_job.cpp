@@ -248,7 +248,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
   poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
   name_frames(poses, scene.file, names, timeline.frame_count);
-  const std::filesystem::path poses_file = names.folder / "poses.json";
+  const std::filesystem::path poses_file = names.folder / poses_file_name(options.frames);
   const std::optional<poses::PoseSequence> kept_poses =
       kept_record(poses_file, poses, names, timeline.frame_count, options.overwrite);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
@@ -309,9 +309,9 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
       const auto k = static_cast<std::size_t>(i);
       const poses::FrameRecord& frame = poses.frames[k];
       const std::filesystem::path file = names.folder / frame.file;
-      // --no-overwrite: a frame on disk is this frame already (poses.json was checked above).
-      std::error_code ec;
-      const bool keep = options.overwrite == Overwrite::nothing && !options.no_frames && std::filesystem::exists(file, ec);
+      // --skip-existing: a whole PNG on disk is this frame already (poses.json was checked
+      // above); a partial one (image::is_complete_png) is rendered again.
+      const bool keep = options.overwrite == Overwrite::nothing && !options.no_frames && image::is_complete_png(file);
       kept += keep ? 1 : 0;
       std::optional<FramePng> png;
       std::optional<image::Image> pixels;

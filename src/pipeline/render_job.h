@@ -23,7 +23,8 @@ namespace quatcam::pipeline {
 enum class Overwrite {
   frames,      ///< the default: frames are replaced; a poses.json of another render is refused
   everything,  ///< --overwrite: frames are replaced, and so is a poses.json of another render
-  nothing,     ///< --no-overwrite: frames already on disk are kept (not rendered again: resume)
+  nothing,     ///< --skip-existing (--no-overwrite): whole PNG frames on disk are kept (not rendered
+               ///< again: resume); missing and partial ones (image::is_complete_png) are rendered
 };
 
 /// Progress on stderr (never on stdout, where the written files are listed).
