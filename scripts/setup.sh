@@ -18,6 +18,9 @@ packages=(
   ffmpeg
   # real models used by the tests
   assimp-testmodels glmark2-data
+  # render farms, tested on a one-node cluster (tests/cli/farm_cli_test.sh): Slurm and its
+  # munge authentication, GNU parallel; bc for bench/run.sh's arithmetic
+  slurm-wlm munge parallel bc
 )
 
 missing=()

@@ -3,6 +3,8 @@
 # so a new case cannot silently not run. A script without case functions runs as one test
 # (quat_cli_test.sh: cli.quat). Every script gets the same arguments:
 #   QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
+# A case that exits 77 is reported as skipped (farm_cli_test.sh without Slurm or parallel), not
+# as passed.
 file(GLOB cli_scripts CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh")
 foreach(script IN LISTS cli_scripts)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${script}")
@@ -26,6 +28,6 @@ foreach(script IN LISTS cli_scripts)
     string(REGEX REPLACE "^case_([a-z0-9_]+)\\(\\).*" "\\1" case "${line}")
     add_test(NAME ${prefix}${case}
              COMMAND bash "${script}" "$<TARGET_FILE:quatcam>" ${case} ${arguments})
-    set_tests_properties(${prefix}${case} PROPERTIES LABELS cli)
+    set_tests_properties(${prefix}${case} PROPERTIES LABELS cli SKIP_RETURN_CODE 77)
   endforeach()
 endforeach()
