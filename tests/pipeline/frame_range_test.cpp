@@ -3,7 +3,10 @@
 
 #include "pipeline/frame_range.h"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "pipeline/pipeline_test_support.h"
 #include "scene/pose_sequence.h"
@@ -63,7 +66,7 @@ TEST(SelectedFrames, TextThatIsNoRangeSaysWhatIsExpected) {
 
 TEST(SelectedFrames, StartAndEndAreInclusiveAsInBlender) {
   const auto expect_range = [](std::optional<int> start, std::optional<int> end, int begin, int stop) {
-    const anim::FrameRange range = selected_frames(FrameSelection{std::nullopt, start, end}, 24);
+    const anim::FrameRange range = selected_frames(FrameSelection{std::nullopt, start, end, std::nullopt}, 24);
     EXPECT_EQ(range.begin, begin);
     EXPECT_EQ(range.end, stop);
   };
@@ -76,19 +79,19 @@ TEST(SelectedFrames, StartAndEndAreInclusiveAsInBlender) {
 }
 
 TEST(SelectedFrames, StartAndEndOutOfOrderOrOutsideAreRefused) {
-  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, 10, 5}, 24); }, {},
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, 10, 5, std::nullopt}, 24); }, {},
                      "--end 5 is before --start 10; expected --start A --end B with A <= B (both inclusive)");
-  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, std::nullopt, 24}, 24); }, {},
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, std::nullopt, 24, std::nullopt}, 24); }, {},
                      "--end 24 is outside the scene's frames 0:24 (0 … 23); expected 0 <= end <= 23");
-  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, -1, std::nullopt}, 24); }, {},
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::nullopt, -1, std::nullopt, std::nullopt}, 24); }, {},
                      "--start -1 is outside the scene's frames 0:24 (0 … 23); expected 0 <= start <= 23");
 }
 
 TEST(SelectedFrames, FramesWithStartOrEndIsRefused) {
-  expect_input_error([] { (void)selected_frames(FrameSelection{std::string("0:2"), 1, std::nullopt}, 24); }, {},
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::string("0:2"), 1, std::nullopt, std::nullopt}, 24); }, {},
                      "--frames 0:2 and --start select the same thing; give --frames A:B (end exclusive) or --start A "
                      "--end B (both inclusive), not both");
-  expect_input_error([] { (void)selected_frames(FrameSelection{std::string("0:2"), std::nullopt, 1}, 24); }, {},
+  expect_input_error([] { (void)selected_frames(FrameSelection{std::string("0:2"), std::nullopt, 1, std::nullopt}, 24); }, {},
                      "--frames 0:2 and --end select the same thing; give --frames A:B (end exclusive) or --start A "
                      "--end B (both inclusive), not both");
 }
@@ -147,6 +150,38 @@ TEST(PosePass, PosesOfAnotherLengthAreAPreconditionError) {
   } catch (const PreconditionError& e) {
     EXPECT_NE(std::string(e.what()).find("2 frame poses for the frames 0:3"), std::string::npos) << e.what();
   }
+}
+
+TEST(ShardRange, TheShardsOfARangeAreContiguousBlocksThatCoverIt) {
+  for (const anim::FrameRange range : {anim::FrameRange{0, 4}, anim::FrameRange{3, 10}, anim::FrameRange{0, 120}}) {
+    const int length = range.end - range.begin;
+    for (int n = 1; n <= std::min(length, 13); ++n) {
+      int next = range.begin;
+      for (int k = 0; k < n; ++k) {
+        const anim::FrameRange shard = shard_range(fmt::format("{}/{}", k, n), range);
+        EXPECT_EQ(shard.begin, next) << k << "/" << n;  // contiguous, in order, no gap or overlap
+        EXPECT_GE(shard.end - shard.begin, length / n);  // as even as can be
+        EXPECT_LE(shard.end - shard.begin, length / n + 1);
+        next = shard.end;
+      }
+      EXPECT_EQ(next, range.end) << n << " shards";
+    }
+  }
+  EXPECT_EQ(selected_frames(FrameSelection{std::string("2:6"), std::nullopt, std::nullopt, std::string("1/2")}, 10).begin, 4);
+  EXPECT_EQ(poses_file_name(FrameSelection{std::nullopt, std::nullopt, std::nullopt, std::string("1/2")}),
+            "poses.shard-1-of-2.json");
+  EXPECT_EQ(poses_file_name(FrameSelection{}), "poses.json");
+}
+
+TEST(ShardRange, RefusesWhatIsNotKOfNAndMoreShardsThanFrames) {
+  for (const char* text : {"2/2", "-1/2", "1", "a/2", "1/0", "1/2/3", "", "0/ 2"}) {
+    expect_input_error([&] { (void)shard_range(text, {0, 4}); }, {},
+                       fmt::format("--shard '{}' is not K/N; expected whole numbers with 0 <= K < N, e.g. --shard 0/4 "
+                                   "for the first of 4 shards",
+                                   text));
+  }
+  expect_input_error([] { (void)shard_range("0/5", {0, 4}); }, {},
+                     "--shard 0/5: the 4 frames 0:4 make at most 4 shards; expected N <= 4");
 }
 
 }  // namespace

@@ -56,7 +56,9 @@ TEST(FrameWriter, WritesInSubmissionOrderTheBytesOfWritePngForAnyThreadCount) {
     FrameWriter writer(threads, [&](int index, const fs::path* file) {
       order.push_back(index);
       // A frame reported is on disk, whole, and so is every one before it.
-      if (file) EXPECT_TRUE(fs::exists(*file)) << *file;
+      if (file) {
+        EXPECT_TRUE(fs::exists(*file)) << *file;
+      }
     });
     for (int i = 0; i < kFrames; ++i) {
       if (i == 5) {
