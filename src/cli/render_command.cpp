@@ -107,7 +107,7 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
          "--png-compression",
          [options](const std::string& name) { options->png_compression = image::parse_png_compression(name); },
          "PNG compression of the frames, overriding render.png.compression: fast (zlib 4, Sub filter: "
-         "encodes about 3x faster, files a few % larger), default (zlib 6) or small (zlib 9, slow); see "
+         "encodes about 3x faster, files up to 20 % larger), default (zlib 6) or small (zlib 9, slow); see "
          "docs/performance.md")
       ->check(CLI::IsMember({"fast", "default", "small"}));
   cmd->add_option("--threads", options->threads,

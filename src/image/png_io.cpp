@@ -38,7 +38,7 @@ constexpr std::size_t kMaxReadPixels = std::size_t{1} << 28;
 
 // PngCompression::fast: zlib level 4 with the Sub filter alone. On rendered frames (smooth
 // shading, flat background) this measured about 3x faster than level 6 with all five filters,
-// for files about 7 % larger (docs/performance.md); zlib 1 is faster still but 50 % larger.
+// for files 7 to 20 % larger (docs/performance.md); zlib 1 is barely faster and 50 % larger.
 constexpr int kFastZlibLevel = 4;
 constexpr int kFastFilters = PNG_FILTER_SUB;
 
