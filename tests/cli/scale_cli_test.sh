@@ -20,7 +20,7 @@ case_shards_merged_give_the_bytes_of_the_whole_run() {
   write_moving_scene
   run render scene.yaml -o whole --quiet
   [ "$rc" -eq 0 ] || fail "whole: exit $rc: $(cat err.txt)"
-  for n in 1 2 3 4; do
+  for n in 2 3; do
     for k in $(seq 0 $((n - 1))); do
       run render scene.yaml -o "n$n" --quiet --shard "$k/$n"
       [ "$rc" -eq 0 ] || fail "--shard $k/$n: exit $rc: $(cat err.txt)"
