@@ -79,15 +79,17 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
       cmd->add_flag_callback("--overwrite", [options] { options->overwrite = pipeline::Overwrite::everything; },
                              "Replace existing frames (the default) and also a poses.json of another "
                              "scene or other settings, which is otherwise refused");
-  cmd->add_flag_callback(
-                             "--skip-existing", [options] { options->overwrite = pipeline::Overwrite::nothing; },
-                             "Keep the whole frames already in the folder, rendering only the missing and "
-                             "partial ones (a PNG without its IEND chunk at the end): resume; poses.json still "
-                             "lists them all")
-                         ->excludes(overwrite);
-  cmd->add_flag_callback("--no-overwrite", [options] { options->overwrite = pipeline::Overwrite::nothing; },
-                         "The same as --skip-existing")
-      ->excludes(overwrite);
+  CLI::Option* keep = cmd->add_flag_callback(
+      "--no-overwrite", [options] { options->overwrite = pipeline::Overwrite::nothing; },
+      "Keep every file already in the folder, rendering only the missing frames (resume); poses.json still "
+      "lists them all");
+  keep->excludes(overwrite);
+  cmd->add_flag_callback("--skip-existing", [options] { options->overwrite = pipeline::Overwrite::partial; },
+                         "Keep the whole frames already in the folder, rendering the missing and partial ones "
+                         "(a PNG without its IEND chunk at the end, e.g. a copy cut short): resume a shard or "
+                         "a run; poses.json still lists them all")
+      ->excludes(overwrite)
+      ->excludes(keep);
   add_size_options(*cmd, *options);
   cmd->add_option("--samples", options->samples,
                   "Multisamples per pixel, 1 = no anti-aliasing (overrides render.samples; at "

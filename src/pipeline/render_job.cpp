@@ -309,9 +309,12 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
       const auto k = static_cast<std::size_t>(i);
       const poses::FrameRecord& frame = poses.frames[k];
       const std::filesystem::path file = names.folder / frame.file;
-      // --skip-existing: a whole PNG on disk is this frame already (poses.json was checked
-      // above); a partial one (image::is_complete_png) is rendered again.
-      const bool keep = options.overwrite == Overwrite::nothing && !options.no_frames && image::is_complete_png(file);
+      // --no-overwrite: a frame on disk is this frame already (poses.json was checked above);
+      // --skip-existing: a whole PNG is, a partial one (image::is_complete_png) is rendered again.
+      std::error_code ec;
+      const bool keep = !options.no_frames &&
+                        ((options.overwrite == Overwrite::nothing && std::filesystem::exists(file, ec)) ||
+                         (options.overwrite == Overwrite::partial && image::is_complete_png(file)));
       kept += keep ? 1 : 0;
       std::optional<FramePng> png;
       std::optional<image::Image> pixels;

@@ -23,8 +23,9 @@ namespace quatcam::pipeline {
 enum class Overwrite {
   frames,      ///< the default: frames are replaced; a poses.json of another render is refused
   everything,  ///< --overwrite: frames are replaced, and so is a poses.json of another render
-  nothing,     ///< --skip-existing (--no-overwrite): whole PNG frames on disk are kept (not rendered
-               ///< again: resume); missing and partial ones (image::is_complete_png) are rendered
+  nothing,     ///< --no-overwrite: frames already on disk are kept (not rendered again: resume)
+  partial,     ///< --skip-existing: whole PNG frames on disk are kept (not rendered again: resume);
+               ///< missing and partial ones (image::is_complete_png) are rendered
 };
 
 /// Progress on stderr (never on stdout, where the written files are listed).
@@ -39,7 +40,7 @@ enum class Progress {
 struct RenderJobOptions : InputOptions {
   std::string output;  ///< -o: the frames' folder (created if missing) or a pattern (output_names.h)
   int start_number = 0;                  ///< --start-number: added to the number in file names
-  Overwrite overwrite = Overwrite::frames;  ///< --overwrite / --no-overwrite
+  Overwrite overwrite = Overwrite::frames;  ///< --overwrite / --no-overwrite / --skip-existing
   FrameSelection frames;                 ///< --frames A:B, or --start A / --end B
   std::optional<std::string> video;      ///< --video FILE (.mp4, .webm, .gif)
   bool no_frames = false;                ///< the video (and poses.json) only

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Command-line tests of a job split across processes: --shard K/N (contiguous blocks, each with
 # its own poses.shard-K-of-N.json), `quatcam poses --merge` joining them into the whole run's
-# poses.json, and --skip-existing redoing missing and partial frames.
+# poses.json, and --skip-existing redoing missing and partial frames (where --no-overwrite keeps
+# any file).
 # Usage: scale_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, write_moving_scene
@@ -88,11 +89,13 @@ case_skip_existing_redoes_missing_and_partial_frames() {
     fail "expected frames 1 to 3 rendered again: $(cat out.txt)"
   [ "$(date -r out/frame_0000.png +%Y)" = 2001 ] || fail "the whole frame 0 was written again"
   same_frames out whole
-  # --no-overwrite is the same option.
+  # --no-overwrite keeps any file, whole or not.
   head -c 100 whole/frame_0002.png >out/frame_0002.png
   run render scene.yaml -o out --no-overwrite
-  [ "$(tr '\n' ' ' <out.txt)" = "out/frame_0002.png out/poses.json " ] || fail "--no-overwrite: $(cat out.txt)"
-  same_frames out whole
+  [ "$(tr '\n' ' ' <out.txt)" = "out/poses.json " ] || fail "--no-overwrite: $(cat out.txt)"
+  [ "$(wc -c <out/frame_0002.png)" -eq 100 ] || fail "--no-overwrite replaced a partial frame"
+  run render scene.yaml -o out --skip-existing --no-overwrite
+  expect_error 2 "" "--skip-existing"
 }
 
 run_case
