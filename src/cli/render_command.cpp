@@ -79,10 +79,17 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
       cmd->add_flag_callback("--overwrite", [options] { options->overwrite = pipeline::Overwrite::everything; },
                              "Replace existing frames (the default) and also a poses.json of another "
                              "scene or other settings, which is otherwise refused");
-  cmd->add_flag_callback("--no-overwrite", [options] { options->overwrite = pipeline::Overwrite::nothing; },
-                         "Keep frames already in the folder, rendering only the missing ones (resume); "
-                         "poses.json still lists them all")
-      ->excludes(overwrite);
+  CLI::Option* keep = cmd->add_flag_callback(
+      "--no-overwrite", [options] { options->overwrite = pipeline::Overwrite::nothing; },
+      "Keep every file already in the folder, rendering only the missing frames (resume); poses.json still "
+      "lists them all");
+  keep->excludes(overwrite);
+  cmd->add_flag_callback("--skip-existing", [options] { options->overwrite = pipeline::Overwrite::partial; },
+                         "Keep the whole frames already in the folder, rendering the missing and partial ones "
+                         "(a PNG without its IEND chunk at the end, e.g. a copy cut short): resume a shard or "
+                         "a run; poses.json still lists them all")
+      ->excludes(overwrite)
+      ->excludes(keep);
   add_size_options(*cmd, *options);
   cmd->add_option("--samples", options->samples,
                   "Multisamples per pixel, 1 = no anti-aliasing (overrides render.samples; at "
@@ -98,6 +105,17 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_flag("--no-frames", options->no_frames,
                 "Write no PNG frames, only the --video (and DIR/poses.json)")
       ->needs(video);
+  cmd->add_option_function<std::string>(
+         "--png-compression",
+         [options](const std::string& name) { options->png_compression = image::parse_png_compression(name); },
+         "PNG compression of the frames, overriding render.png.compression: fast (zlib 4, Sub filter: "
+         "encodes about 3x faster, files up to 20 % larger), default (zlib 6) or small (zlib 9, slow); see "
+         "docs/performance.md")
+      ->check(CLI::IsMember({"fast", "default", "small"}));
+  cmd->add_option("--threads", options->threads,
+                  "PNG encoder threads beside rendering (default: one per core; 0 encodes between "
+                  "frames); the files are the same for any number")
+      ->check(CLI::Range(0, 256));
   add_model_options(*cmd, *options);
   cmd->callback([options, &flags, &exit_code] { exit_code = run_render(*options, flags); });
 }

@@ -6,9 +6,11 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "image/image.h"
+#include "image/png_compression.h"
 
 namespace quatcam::image {
 
@@ -30,8 +32,8 @@ std::ostream& operator<<(std::ostream& out, const PngText& text);
 /// Whole or not at all: writes a temporary file in the same folder, then renames it over `path`;
 /// on any failure the temporary file is removed and nothing is left at `path` that was not
 /// there before. (Atomic against failures of this process, not against a power cut: no fsync.)
-/// Deterministic: no tIME chunk, fixed zlib level and filters, so the same image and text give
-/// a byte-identical file.
+/// Deterministic: no tIME chunk, fixed zlib level and filters (`compression`), so the same
+/// image, text and compression give a byte-identical file.
 /// With `dpi`, a pHYs chunk records the resolution so that print and layout software sizes the
 /// image (width / dpi inches): pixels per metre round(dpi / 0.0254), both axes, unit metre
 /// (PNG has no per-inch unit; read_png_dpi gives back dpi within 0.0254/2 dpi). Without, no
@@ -40,11 +42,21 @@ std::ostream& operator<<(std::ostream& out, const PngText& text);
 /// quatcam::Error naming the path and the reason (errno text, or libpng's message) when the
 /// file cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image,
-               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt);
+               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt,
+               PngCompression compression = PngCompression::standard);
 
-/// As write_png(path, const Image&, text, dpi), writing a 16-bit PNG.
+/// As write_png(path, const Image&, text, dpi, compression), writing a 16-bit PNG.
 void write_png(const std::filesystem::path& path, const Image16& image,
-               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt);
+               const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt,
+               PngCompression compression = PngCompression::standard);
+
+/// The bytes write_png(path, image, text, dpi, compression) writes, in memory: for encoding on
+/// worker threads and writing the files in order elsewhere (base::write_file_atomic). Safe to
+/// call from several threads at once. Throws PreconditionError as write_png does, and
+/// quatcam::Error when libpng fails (out of memory).
+std::string encode_png(const Image& image, const std::vector<PngText>& text = {},
+                       std::optional<double> dpi = std::nullopt,
+                       PngCompression compression = PngCompression::standard);
 
 /// The resolution a PNG's pHYs chunk records, in dots per inch (pixels per metre x 0.0254,
 /// the horizontal value), or nullopt without a pHYs chunk or with one of unknown unit (aspect
@@ -69,6 +81,14 @@ Image16 read_png16(const std::filesystem::path& path);
 /// or the file starts with the 8-byte PNG signature. False for a file that cannot be read (and
 /// is not named .png). Never throws. For choosing between image and other comparisons.
 bool is_png_file(const std::filesystem::path& path);
+
+/// Whether `path` is a whole PNG file as far as its ends show: the 8-byte PNG signature at the
+/// start, an IHDR chunk next and the 12-byte IEND chunk (length 0, "IEND", its CRC) at the
+/// end. A file cut short anywhere (a copy interrupted, a disk full, another program's write)
+/// lacks the IEND chunk at its end; quatcam's own writes are atomic and never leave one. Reads
+/// 33 bytes, not the image: damage inside a file of the right ends is not detected (read_png
+/// does that). False for a file that cannot be read. Never throws.
+bool is_complete_png(const std::filesystem::path& path);
 
 /// The text chunks of a PNG (tEXt, zTXt and iTXt, before and after the image data), in file
 /// order. tEXt and zTXt are Latin-1 in the file and returned as UTF-8. Throws as read_png does.

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "image/png_compression.h"
 #include "pipeline/frame_range.h"
 #include "pipeline/scene_input.h"
 
@@ -23,6 +24,8 @@ enum class Overwrite {
   frames,      ///< the default: frames are replaced; a poses.json of another render is refused
   everything,  ///< --overwrite: frames are replaced, and so is a poses.json of another render
   nothing,     ///< --no-overwrite: frames already on disk are kept (not rendered again: resume)
+  partial,     ///< --skip-existing: whole PNG frames on disk are kept (not rendered again: resume);
+               ///< missing and partial ones (image::is_complete_png) are rendered
 };
 
 /// Progress on stderr (never on stdout, where the written files are listed).
@@ -37,10 +40,15 @@ enum class Progress {
 struct RenderJobOptions : InputOptions {
   std::string output;  ///< -o: the frames' folder (created if missing) or a pattern (output_names.h)
   int start_number = 0;                  ///< --start-number: added to the number in file names
-  Overwrite overwrite = Overwrite::frames;  ///< --overwrite / --no-overwrite
+  Overwrite overwrite = Overwrite::frames;  ///< --overwrite / --no-overwrite / --skip-existing
   FrameSelection frames;                 ///< --frames A:B, or --start A / --end B
   std::optional<std::string> video;      ///< --video FILE (.mp4, .webm, .gif)
   bool no_frames = false;                ///< the video (and poses.json) only
+  /// --png-compression: overrides the scene's render.png.compression (default: standard).
+  std::optional<image::PngCompression> png_compression;
+  /// --threads: PNG encoder threads (0: encode between frames on the rendering thread);
+  /// absent: default_encoder_threads() (frame_writer.h). The files do not depend on it.
+  std::optional<int> threads;
   bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
   Progress progress = Progress::none;
   double progress_interval_s = 5.0;  ///< Progress::log: seconds between lines (0: every frame)
