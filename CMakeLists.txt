@@ -28,6 +28,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# Texture decoding: stb_image, header-only (Debian libstb-dev), compiled in src/image/texture_decode.cpp.
+find_path(QUATCAM_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
 # ---- warnings and sanitizers, scoped to our own targets ------------------------------------
 add_library(quatcam_warnings INTERFACE)

@@ -26,7 +26,7 @@ set(QUATCAM_USES_anim "base;math")
 set(QUATCAM_THIRD_PARTY_anim "Eigen/;fmt/")
 
 set(QUATCAM_USES_image "base")
-set(QUATCAM_THIRD_PARTY_image "Eigen/;png.h;fmt/;${_posix}")
+set(QUATCAM_THIRD_PARTY_image "Eigen/;png.h;stb/;fmt/;${_posix}")  # stb/: texture decoding (libstb-dev)
 
 set(QUATCAM_USES_text "base;image")
 set(QUATCAM_THIRD_PARTY_text "ft2build.h;freetype/;fmt/")
@@ -40,7 +40,7 @@ set(QUATCAM_THIRD_PARTY_render "Eigen/;GL/;fmt/;${_posix}")
 set(QUATCAM_USES_diagram "base;math;camera;image/color.h;render/draw_list.h")
 set(QUATCAM_THIRD_PARTY_diagram "Eigen/;fmt/")
 
-set(QUATCAM_USES_model "base;math;anim;camera;render/draw_list.h")
+set(QUATCAM_USES_model "base;math;anim;camera;image;render/draw_list.h")  # image: textures decoded at import
 set(QUATCAM_THIRD_PARTY_model "Eigen/;assimp/;nlohmann/;fmt/;${_posix}")  # POSIX: capturing what assimp prints
 
 set(QUATCAM_USES_poses "base;math;camera;document")

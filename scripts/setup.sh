@@ -14,6 +14,8 @@ packages=(
   libfreetype-dev fonts-dejavu-core
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # texture decoding of model files (stb_image.h)
+  libstb-dev
   # video out (`render --video`) and its tests (ffprobe)
   ffmpeg
   # real models used by the tests

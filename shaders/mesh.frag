@@ -1,18 +1,38 @@
 #version 330 core
-// Lights a surface in linear RGB: Lambert diffuse plus normalised Blinn-Phong specular with a
-// Schlick Fresnel term, metallic workflow (F0 = 0.04 for dielectrics, the base colour for metals).
+// Lights a surface in linear RGB with one of two BRDFs (render::Brdf, render/draw_list.h):
+//  - classic (u_brdf 0): Lambert diffuse plus normalised Blinn-Phong specular with a Schlick
+//    Fresnel term, metallic workflow (F0 = 0.04 for dielectrics, the base colour for metals);
+//    quatcam's own look, for figures and primitives;
+//  - gltf (u_brdf 1): the glTF 2.0 metallic-roughness BRDF of the specification's Appendix B
+//    (Lambert + GGX with the height-correlated Smith visibility + Schlick Fresnel, dielectric and
+//    metal mixed by metallic), with base colour, metallic-roughness, normal, occlusion and
+//    emissive textures, alpha modes and vertex colours.
 // Output stays linear; the renderer encodes sRGB when it reads the pixels back. The output is
-// premultiplied by u_opacity (1 for opaque items), blended as ONE, ONE_MINUS_SRC_ALPHA.
+// premultiplied by its alpha (u_opacity, times the base alpha under glTF blending), blended as
+// ONE, ONE_MINUS_SRC_ALPHA.
 
 const int kMaxLights = 16;  // keep equal to Renderer::kMaxLights
 const int kDirectional = 0;
 const int kPoint = 1;
 const int kAmbient = 2;
 const float kPi = 3.14159265358979;
+// Texture slots, also the texture units they are bound to (renderer.cpp kTextureSlots).
+const int kBaseColor = 0;
+const int kMetallicRoughness = 1;
+const int kNormal = 2;
+const int kOcclusion = 3;
+const int kEmissive = 4;
+const int kSlots = 5;
+const int kAlphaOpaque = 0;
+const int kAlphaMask = 1;
+const int kAlphaBlend = 2;
 
 in vec3 v_position_world;
 in vec3 v_normal_world;
+in vec4 v_tangent_world;
 in vec4 v_color;
+in vec2 v_uv0;
+in vec2 v_uv1;
 
 uniform vec3 u_camera_position_world;
 uniform vec3 u_base_color;
@@ -25,14 +45,37 @@ uniform int u_light_type[kMaxLights];
 uniform vec3 u_light_vector[kMaxLights];  // directional: direction of travel; point: position
 uniform vec3 u_light_radiance[kMaxLights];  // colour times intensity
 
+uniform int u_brdf;  // 0 classic, 1 gltf
+uniform float u_base_alpha;
+uniform vec3 u_emissive;
+uniform float u_normal_scale;
+uniform float u_occlusion_strength;
+uniform int u_alpha_mode;
+uniform float u_alpha_cutoff;
+uniform bool u_has_tangents;
+uniform sampler2D u_texture[kSlots];
+uniform bool u_has_texture[kSlots];
+uniform int u_uv_set[kSlots];
+uniform mat3 u_uv_transform[kSlots];  // mesh (u, v) to image (s, t), t = 0 at the top row
+
 out vec4 o_color;
 
-void main() {
+vec2 mesh_uv(int slot) { return u_uv_set[slot] == 1 ? v_uv1 : v_uv0; }
+
+// A texture's value at this fragment (all five are sampled with the same code: GLSL 3.30 needs
+// constant indices into sampler arrays, so each slot is spelt out).
+vec4 sample_slot(int slot) {
+  vec2 st = (u_uv_transform[slot] * vec3(mesh_uv(slot), 1.0)).xy;
+  if (slot == kBaseColor) return texture(u_texture[kBaseColor], st);
+  if (slot == kMetallicRoughness) return texture(u_texture[kMetallicRoughness], st);
+  if (slot == kNormal) return texture(u_texture[kNormal], st);
+  if (slot == kOcclusion) return texture(u_texture[kOcclusion], st);
+  return texture(u_texture[kEmissive], st);
+}
+
+vec4 classic() {
   vec3 base = u_base_color * v_color.rgb;
-  if (u_unlit) {
-    o_color = vec4(base * u_opacity, u_opacity);
-    return;
-  }
+  if (u_unlit) return vec4(base * u_opacity, u_opacity);
   vec3 n = normalize(v_normal_world);
   if (!gl_FrontFacing) n = -n;  // two-sided: models with open or flipped faces still read well
   vec3 to_eye = normalize(u_camera_position_world - v_position_world);
@@ -69,5 +112,124 @@ void main() {
     vec3 specular = fresnel * normalisation * pow(n_dot_h, shininess);
     radiance += (diffuse_color / kPi + specular) * irradiance * n_dot_l;
   }
-  o_color = vec4(radiance * u_opacity, u_opacity);
+  return vec4(radiance * u_opacity, u_opacity);
 }
+
+// The shading normal: the interpolated one (flipped on back faces), perturbed by the normal map
+// in the frame (T, B, N) of the vertex tangents, or, without them, of the cotangent frame of the
+// screen-space derivatives (Schueler, "Followup: Normal Mapping Without Precomputed Tangents",
+// 2013). B points along +v of Mesh::uvs, the image's up, where a normal map's +Y points.
+vec3 shading_normal() {
+  vec3 n = normalize(v_normal_world);
+  if (!gl_FrontFacing) n = -n;
+  if (!u_has_texture[kNormal]) return n;
+  vec3 t;
+  vec3 b;
+  if (u_has_tangents && dot(v_tangent_world.xyz, v_tangent_world.xyz) > 0.0) {
+    t = normalize(v_tangent_world.xyz - n * dot(n, v_tangent_world.xyz));
+    b = cross(n, t) * (v_tangent_world.w < 0.0 ? -1.0 : 1.0);
+    if (!gl_FrontFacing) b = -b;
+  } else {
+    vec2 uv = mesh_uv(kNormal);
+    vec3 dp1 = dFdx(v_position_world);
+    vec3 dp2 = dFdy(v_position_world);
+    vec2 duv1 = dFdx(uv);
+    vec2 duv2 = dFdy(uv);
+    vec3 dp2perp = cross(dp2, n);
+    vec3 dp1perp = cross(n, dp1);
+    t = dp2perp * duv1.x + dp1perp * duv2.x;
+    b = dp2perp * duv1.y + dp1perp * duv2.y;
+    float scale = max(dot(t, t), dot(b, b));
+    if (!(scale > 0.0)) return n;  // no texture-coordinate gradient: nothing to perturb along
+    scale = inversesqrt(scale);
+    t *= scale;
+    b *= scale;
+  }
+  vec3 m = sample_slot(kNormal).xyz * 2.0 - 1.0;
+  m.xy *= u_normal_scale;
+  vec3 perturbed = t * m.x + b * m.y + n * m.z;
+  return dot(perturbed, perturbed) > 0.0 ? normalize(perturbed) : n;
+}
+
+// Karis' analytic fit of the split-sum environment BRDF ("Physically Based Shading on Mobile",
+// 2014): the share of a uniform surround that the specular lobe reflects, for the ambient lights.
+vec3 ambient_specular(vec3 f0, float roughness, float n_dot_v) {
+  const vec4 c0 = vec4(-1.0, -0.0275, -0.572, 0.022);
+  const vec4 c1 = vec4(1.0, 0.0425, 1.04, -0.04);
+  vec4 r = roughness * c0 + c1;
+  float a004 = min(r.x * r.x, exp2(-9.28 * n_dot_v)) * r.x + r.y;
+  vec2 ab = vec2(-1.04, 1.04) * a004 + r.zw;
+  return f0 * ab.x + ab.y;
+}
+
+vec4 gltf() {
+  vec4 base = vec4(u_base_color, u_base_alpha) * v_color;
+  if (u_has_texture[kBaseColor]) base *= sample_slot(kBaseColor);
+  float alpha = 1.0;
+  if (u_alpha_mode == kAlphaMask) {
+    if (base.a < u_alpha_cutoff) discard;
+  } else if (u_alpha_mode == kAlphaBlend) {
+    alpha = base.a;
+  }
+  alpha *= u_opacity;
+  if (alpha <= 0.5 / 255.0) discard;  // nothing visible; keeps the depth pass out of holes
+  vec3 emitted = u_emissive;
+  if (u_has_texture[kEmissive]) emitted *= sample_slot(kEmissive).rgb;
+  if (u_unlit) return vec4(base.rgb * alpha, alpha);
+
+  float roughness = u_roughness;
+  float metallic = u_metallic;
+  if (u_has_texture[kMetallicRoughness]) {
+    vec4 mr = sample_slot(kMetallicRoughness);
+    roughness *= mr.g;
+    metallic *= mr.b;
+  }
+  roughness = clamp(roughness, 0.0, 1.0);
+  metallic = clamp(metallic, 0.0, 1.0);
+  float occlusion = 1.0;
+  if (u_has_texture[kOcclusion]) occlusion = 1.0 + u_occlusion_strength * (sample_slot(kOcclusion).r - 1.0);
+
+  vec3 n = shading_normal();
+  vec3 v = normalize(u_camera_position_world - v_position_world);
+  float n_dot_v = max(dot(n, v), 1e-4);
+  vec3 c_diff = mix(base.rgb, vec3(0.0), metallic);
+  vec3 f0 = mix(vec3(0.04), base.rgb, metallic);
+  // alpha = roughness^2 (glTF), kept above 0 so that a mirror's highlight stays finite.
+  float a = max(roughness * roughness, 1e-3);
+  float a2 = a * a;
+
+  vec3 radiance = vec3(0.0);
+  for (int i = 0; i < u_light_count; ++i) {
+    if (u_light_type[i] == kAmbient) {
+      radiance += (c_diff + ambient_specular(f0, roughness, n_dot_v)) * u_light_radiance[i] * occlusion;
+      continue;
+    }
+    vec3 l;
+    vec3 irradiance = u_light_radiance[i];
+    if (u_light_type[i] == kDirectional) {
+      l = normalize(-u_light_vector[i]);
+    } else {
+      vec3 d = u_light_vector[i] - v_position_world;
+      float d2 = max(dot(d, d), 1e-8);
+      l = d * inversesqrt(d2);
+      irradiance /= d2;
+    }
+    float n_dot_l = dot(n, l);
+    if (n_dot_l <= 0.0) continue;
+    vec3 h = normalize(l + v);
+    float n_dot_h = max(dot(n, h), 0.0);
+    float v_dot_h = max(dot(v, h), 0.0);
+    vec3 f = f0 + (1.0 - f0) * pow(1.0 - v_dot_h, 5.0);
+    float dd = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+    float d_ggx = a2 / (kPi * dd * dd);
+    float vis = 0.5 / (n_dot_l * sqrt(n_dot_v * n_dot_v * (1.0 - a2) + a2) +
+                       n_dot_v * sqrt(n_dot_l * n_dot_l * (1.0 - a2) + a2));
+    vec3 f_diffuse = (1.0 - f) * c_diff / kPi;
+    vec3 f_specular = f * d_ggx * vis;
+    radiance += (f_diffuse + f_specular) * irradiance * n_dot_l;
+  }
+  radiance += emitted;
+  return vec4(radiance * alpha, alpha);
+}
+
+void main() { o_color = u_brdf == 1 ? gltf() : classic(); }

@@ -1,6 +1,7 @@
 #include "model/model.h"
 
 #include <assimp/DefaultLogger.hpp>
+#include <assimp/GltfMaterial.h>
 #include <assimp/Importer.hpp>
 #include <assimp/LogStream.hpp>
 #include <assimp/importerdesc.h>
@@ -11,6 +12,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -18,7 +20,9 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <span>
 
+#include "image/texture_decode.h"
 #include "math/quaternion.h"
 #include "math/rotation.h"
 #include "model/gltf_fixups.h"
@@ -183,12 +187,177 @@ Imported import(Assimp::Importer& importer, const std::filesystem::path& file, u
 
 Eigen::Vector3f color_of(const aiColor4D& c) { return {c.r, c.g, c.b}; }
 
-render::Material material_of(const aiMaterial& m) {
+std::string material_name(const aiMaterial& m) {
+  const std::string name = m.GetName().C_Str();
+  return name.empty() ? "(unnamed)" : name;
+}
+
+/// The texture drawn in place of one that is missing or cannot be decoded: a magenta and black
+/// checker of 8 x 8 squares, which no one takes for a real surface.
+std::shared_ptr<const image::Image> fallback_texture() {
+  static const std::shared_ptr<const image::Image> checker = [] {
+    constexpr int kSide = 64;
+    constexpr int kSquare = 8;
+    auto out = std::make_shared<image::Image>(kSide, kSide, 4);
+    for (int y = 0; y < kSide; ++y) {
+      std::uint8_t* row = out->row(y);
+      for (int x = 0; x < kSide; ++x) {
+        const bool magenta = ((x / kSquare) + (y / kSquare)) % 2 == 0;
+        row[4 * x + 0] = magenta ? 255 : 0;
+        row[4 * x + 1] = 0;
+        row[4 * x + 2] = magenta ? 255 : 0;
+        row[4 * x + 3] = 255;
+      }
+    }
+    return out;
+  }();
+  return checker;
+}
+
+/// glTF's texture transform (KHR_texture_transform) from assimp's aiUVTransform. assimp's glTF 2
+/// importer turns the file's offset o, rotation r and scale s into mScaling = s, mRotation = -r
+/// and mTranslation = (s_u / 2 (1 - cos r - sin r) + o_u, s_v / 2 (cos r - sin r - 1) + 1 - s_v
+/// - o_v) (glTF2Importer.cpp, assimp 5.2.5); this undoes it and composes glTF's
+/// T(o) R(r) S(s) with the flip of v that takes Mesh::uvs (v up) to glTF's image coordinates.
+Eigen::Matrix3f uv_transform_of(const aiUVTransform& t) {
+  const float sx = t.mScaling.x;
+  const float sy = t.mScaling.y;
+  const float r = -t.mRotation;
+  const float c = std::cos(r);
+  const float s = std::sin(r);
+  const float ox = t.mTranslation.x - 0.5f * sx * (1.0f - c - s);
+  const float oy = -(t.mTranslation.y - 0.5f * sy * (c - s - 1.0f) - 1.0f + sy);
+  Eigen::Matrix3f translation = Eigen::Matrix3f::Identity();
+  translation(0, 2) = ox;
+  translation(1, 2) = oy;
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();  // glTF's: [cos sin; -sin cos]
+  rotation(0, 0) = c;
+  rotation(0, 1) = s;
+  rotation(1, 0) = -s;
+  rotation(1, 1) = c;
+  const Eigen::Matrix3f scale = Eigen::Vector3f(sx, sy, 1.0f).asDiagonal();
+  return translation * rotation * scale * render::TextureRef{}.uv_transform;
+}
+
+render::TextureWrap wrap_of(int mode) {
+  switch (mode) {
+    case aiTextureMapMode_Clamp:
+    case aiTextureMapMode_Decal: return render::TextureWrap::clamp_to_edge;
+    case aiTextureMapMode_Mirror: return render::TextureWrap::mirrored_repeat;
+    default: return render::TextureWrap::repeat;
+  }
+}
+
+/// The textures of one import, decoded once per file or embedded image and shared by the
+/// materials that use them. A texture that cannot be read or decoded becomes fallback_texture()
+/// and one warning per material and texture.
+class TextureLoader {
+ public:
+  TextureLoader(const aiScene& ai, const std::filesystem::path& model_file, std::vector<std::string>& warnings)
+      : ai_(ai), model_file_(model_file), warnings_(warnings) {}
+
+  /// The first texture of `type` in `m`, or an empty reference when it has none; `failed` is
+  /// set when it had one that could not be loaded (then the reference holds the fallback).
+  render::TextureRef load(const aiMaterial& m, aiTextureType type, bool& failed) {
+    render::TextureRef ref;
+    aiString path;
+    if (m.GetTextureCount(type) == 0 || m.Get(AI_MATKEY_TEXTURE(type, 0), path) != AI_SUCCESS) return ref;
+    int uv_source = 0;
+    if (m.Get(AI_MATKEY_UVWSRC(type, 0), uv_source) == AI_SUCCESS) ref.uv_set = uv_source;
+    if (ref.uv_set < 0 || ref.uv_set >= render::kMaxUvSets) {
+      warn(m, fmt::format("texture '{}' uses texture-coordinate set {}; quatcam reads sets 0 and 1: set 0 is used",
+                          path.C_Str(), ref.uv_set));
+      ref.uv_set = 0;
+    }
+    int mode = aiTextureMapMode_Wrap;
+    if (m.Get(AI_MATKEY_MAPPINGMODE_U(type, 0), mode) == AI_SUCCESS) ref.wrap_u = wrap_of(mode);
+    mode = aiTextureMapMode_Wrap;
+    if (m.Get(AI_MATKEY_MAPPINGMODE_V(type, 0), mode) == AI_SUCCESS) ref.wrap_v = wrap_of(mode);
+    aiUVTransform transform;
+    if (m.Get(AI_MATKEY_UVTRANSFORM(type, 0), transform) == AI_SUCCESS) ref.uv_transform = uv_transform_of(transform);
+    const std::string key = path.C_Str();
+    auto it = cache_.find(key);
+    if (it == cache_.end()) it = cache_.emplace(key, decode(key)).first;
+    if (it->second.image) {
+      ref.image = it->second.image;
+    } else {
+      failed = true;
+      ref.image = fallback_texture();
+      warn(m, fmt::format("{}; it is drawn as a magenta and black checker", it->second.error));
+    }
+    return ref;
+  }
+
+ private:
+  struct Decoded {
+    std::shared_ptr<const image::Image> image;  // null: failed, see error
+    std::string error;
+  };
+
+  Decoded decode(const std::string& path) {
+    try {
+      if (const aiTexture* embedded = ai_.GetEmbeddedTexture(path.c_str())) return {decode_embedded(*embedded, path), {}};
+      if (!path.empty() && path[0] == '*') {
+        return {nullptr, fmt::format("embedded texture '{}' is not in the file ({} embedded)", path, ai_.mNumTextures)};
+      }
+      // Paths are relative to the model file; OBJ and 3DS files written on Windows use '\'.
+      std::string relative = path;
+      for (char& c : relative) c = c == '\\' ? '/' : c;
+      const std::filesystem::path file = model_file_.parent_path() / std::filesystem::path(relative);
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(file, ec)) {
+        return {nullptr, fmt::format("texture '{}' cannot be read: no such file", file.string())};
+      }
+      return {std::make_shared<const image::Image>(image::decode_texture_file(file)), {}};
+    } catch (const InputError& e) {
+      return {nullptr, e.what()};
+    }
+  }
+
+  std::shared_ptr<const image::Image> decode_embedded(const aiTexture& t, const std::string& path) {
+    if (t.mHeight == 0) {  // compressed: mWidth bytes of a PNG, JPEG, … file
+      const auto* bytes = reinterpret_cast<const std::uint8_t*>(t.pcData);
+      return std::make_shared<const image::Image>(image::decode_texture(
+          std::span<const std::uint8_t>(bytes, t.mWidth), fmt::format("'{}' embedded in '{}'", path, model_file_.string())));
+    }
+    // Uncompressed: mWidth x mHeight aiTexels (b, g, r, a), rows top first.
+    auto out = std::make_shared<image::Image>(static_cast<int>(t.mWidth), static_cast<int>(t.mHeight), 4);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(t.mWidth) * t.mHeight; ++i) {
+      const aiTexel& texel = t.pcData[i];
+      std::uint8_t* dst = out->pixels.data() + 4 * i;
+      dst[0] = texel.r;
+      dst[1] = texel.g;
+      dst[2] = texel.b;
+      dst[3] = texel.a;
+    }
+    return out;
+  }
+
+  void warn(const aiMaterial& m, const std::string& what) {
+    std::string line = fmt::format("model '{}', material '{}': {}", model_file_.string(), material_name(m), what);
+    if (std::find(warnings_.begin(), warnings_.end(), line) == warnings_.end()) warnings_.push_back(std::move(line));
+  }
+
+  const aiScene& ai_;
+  std::filesystem::path model_file_;
+  std::vector<std::string>& warnings_;
+  std::map<std::string, Decoded> cache_;
+};
+
+/// An assimp material as render::Material, drawn with the glTF BRDF. glTF 2's metallic-roughness
+/// fields map one to one; the classic materials of OBJ, FBX, Collada and 3DS map as
+/// docs/materials.md tabulates (diffuse colour and map to the base colour, shininess to
+/// roughness, opacity, normal maps). Without `textures` (inspect_model) no texture is read.
+render::Material material_of(const aiMaterial& m, TextureLoader* textures) {
   render::Material out;
+  out.brdf = render::Brdf::gltf;
   aiColor4D color;
+  aiString alpha_mode;
+  const bool gltf = m.Get(AI_MATKEY_GLTF_ALPHAMODE, alpha_mode) == AI_SUCCESS;
   // glTF's base colour factor first, then the classic diffuse colour. Both are linear factors.
   if (m.Get(AI_MATKEY_BASE_COLOR, color) == AI_SUCCESS) {
     out.base_color = color_of(color);
+    if (gltf) out.base_alpha = color.a;
   } else if (m.Get(AI_MATKEY_COLOR_DIFFUSE, color) == AI_SUCCESS) {
     out.base_color = color_of(color);
   }
@@ -196,13 +365,50 @@ render::Material material_of(const aiMaterial& m) {
   if (m.Get(AI_MATKEY_ROUGHNESS_FACTOR, value) == AI_SUCCESS) {
     out.roughness = value;
   } else if (m.Get(AI_MATKEY_SHININESS, value) == AI_SUCCESS && value > 0.0f) {
-    // Blinn-Phong exponent n to roughness r: the inverse of n = 2 / r^4 - 2 in mesh.frag.
+    // Blinn-Phong exponent n to roughness r: GGX alpha = r^2 = sqrt(2 / (n + 2)) (Walter et al.
+    // 2007's Beckmann equivalence), also the inverse of n = 2 / r^4 - 2 of the classic BRDF.
     out.roughness = std::pow(2.0f / (value + 2.0f), 0.25f);
   }
   if (m.Get(AI_MATKEY_METALLIC_FACTOR, value) == AI_SUCCESS) out.metallic = value;
+  // KHR_materials_unlit: assimp 5.2.5's glTF 2 importer sets the unlit shading model.
   int shading = 0;
   if (m.Get(AI_MATKEY_SHADING_MODEL, shading) == AI_SUCCESS && shading == aiShadingMode_Unlit) {
     out.unlit = true;
+  }
+  if (m.Get(AI_MATKEY_COLOR_EMISSIVE, color) == AI_SUCCESS) out.emissive = color_of(color);
+  if (m.Get(AI_MATKEY_EMISSIVE_INTENSITY, value) == AI_SUCCESS) out.emissive *= value;
+  if (gltf) {
+    const std::string mode = alpha_mode.C_Str();
+    out.alpha_mode = mode == "MASK" ? render::AlphaMode::mask : mode == "BLEND" ? render::AlphaMode::blend : render::AlphaMode::opaque;
+    if (m.Get(AI_MATKEY_GLTF_ALPHACUTOFF, value) == AI_SUCCESS) out.alpha_cutoff = value;
+    int two_sided = 0;
+    out.double_sided = m.Get(AI_MATKEY_TWOSIDED, two_sided) == AI_SUCCESS && two_sided != 0;
+  } else if (m.Get(AI_MATKEY_OPACITY, value) == AI_SUCCESS && value >= 0.0f && value < 1.0f) {
+    // Classic formats: a whole-material opacity (OBJ d, 3DS transparency), drawn translucent.
+    out.opacity = value;
+  }
+  if (!textures) return out;
+  bool failed = false;
+  out.base_color_texture = textures->load(m, aiTextureType_BASE_COLOR, failed);
+  if (!out.base_color_texture) out.base_color_texture = textures->load(m, aiTextureType_DIFFUSE, failed);
+  if (gltf) {
+    out.metallic_roughness_texture = textures->load(m, aiTextureType_UNKNOWN, failed);  // glTF metallicRoughnessTexture (GltfMaterial.h)
+    out.occlusion_texture = textures->load(m, aiTextureType_LIGHTMAP, failed);
+    if (m.Get(AI_MATKEY_GLTF_TEXTURE_STRENGTH(aiTextureType_LIGHTMAP, 0), value) == AI_SUCCESS) out.occlusion_strength = value;
+    if (m.Get(AI_MATKEY_GLTF_TEXTURE_SCALE(aiTextureType_NORMALS, 0), value) == AI_SUCCESS) out.normal_scale = value;
+  }
+  out.normal_texture = textures->load(m, aiTextureType_NORMALS, failed);
+  out.emissive_texture = textures->load(m, aiTextureType_EMISSIVE, failed);
+  if (failed) {
+    // The loud fallback: the checker as the base colour, nothing else that could hide it.
+    render::Material loud;
+    loud.brdf = render::Brdf::gltf;
+    loud.base_color = Eigen::Vector3f::Ones();
+    loud.roughness = 1.0f;
+    loud.base_color_texture.image = fallback_texture();
+    loud.base_color_texture.uv_set = out.base_color_texture.uv_set;
+    loud.double_sided = out.double_sided;
+    return loud;
   }
   return out;
 }
@@ -229,6 +435,32 @@ std::shared_ptr<render::Mesh> mesh_of(const aiMesh& m) {
     for (unsigned i = 0; i < m.mNumVertices; ++i) {
       const aiColor4D& c = m.mColors[0][i];
       mesh->colors.emplace_back(c.r, c.g, c.b, c.a);
+    }
+  }
+  for (unsigned set = 0; set < static_cast<unsigned>(render::kMaxUvSets); ++set) {
+    if (!m.HasTextureCoords(set)) continue;
+    std::vector<Eigen::Vector2f>& uvs = mesh->uvs[set];
+    uvs.reserve(m.mNumVertices);
+    for (unsigned i = 0; i < m.mNumVertices; ++i) uvs.emplace_back(m.mTextureCoords[set][i].x, m.mTextureCoords[set][i].y);
+  }
+  if (m.HasTangentsAndBitangents()) {
+    // aiProcess_CalcTangentSpace: tangent along +u, bitangent along +v (of assimp's v-up
+    // coordinates). The handedness w tells a mirrored mapping; a degenerate tangent (no UV
+    // gradient: assimp writes NaN or zero) becomes zero, which mesh.frag replaces per pixel.
+    mesh->tangents.reserve(m.mNumVertices);
+    for (unsigned i = 0; i < m.mNumVertices; ++i) {
+      const Eigen::Vector3f n = mesh->normals[i];
+      const Eigen::Vector3f t(m.mTangents[i].x, m.mTangents[i].y, m.mTangents[i].z);
+      const Eigen::Vector3f b(m.mBitangents[i].x, m.mBitangents[i].y, m.mBitangents[i].z);
+      const Eigen::Vector3f ortho = t - n * n.dot(t);
+      const float length = ortho.norm();
+      if (!(std::isfinite(length) && length > 1e-12f) || !b.allFinite()) {
+        mesh->tangents.emplace_back(Eigen::Vector4f::Zero());
+        continue;
+      }
+      const float w = n.cross(ortho).dot(b) < 0.0f ? -1.0f : 1.0f;
+      const Eigen::Vector3f unit = ortho / length;
+      mesh->tangents.emplace_back(unit.x(), unit.y(), unit.z(), w);
     }
   }
   mesh->indices.reserve(3u * m.mNumFaces);
@@ -410,7 +642,7 @@ std::vector<ModelInfo::MaterialInfo> material_infos(const aiScene& ai) {
     const aiMaterial& m = *ai.mMaterials[i];
     ModelInfo::MaterialInfo material;
     material.name = m.GetName().C_Str();
-    material.base_color = material_of(m).base_color;
+    material.base_color = material_of(m, nullptr).base_color;
     for (int type = aiTextureType_NONE; type <= AI_TEXTURE_TYPE_MAX; ++type) {
       const auto t = static_cast<aiTextureType>(type);
       for (unsigned k = 0; k < m.GetTextureCount(t); ++k) {
@@ -569,8 +801,9 @@ std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
   importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
   const unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
-                         aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                         aiProcess_ValidateDataStructure | aiProcess_FindInvalidData;
+                         aiProcess_CalcTangentSpace | aiProcess_JoinIdenticalVertices |
+                         aiProcess_SortByPType | aiProcess_ValidateDataStructure |
+                         aiProcess_FindInvalidData;
   const Imported imported = import(importer, file, flags, loc);
   const aiScene* ai = imported.scene;
 
@@ -579,7 +812,8 @@ std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const
   const std::map<const aiNode*, std::size_t> node_index = build_structure(*ai, imported.gltf2, *model, loc);
   std::vector<std::shared_ptr<const render::Mesh>> meshes(ai->mNumMeshes);
   std::vector<render::Material> materials(ai->mNumMaterials);
-  for (unsigned i = 0; i < ai->mNumMaterials; ++i) materials[i] = material_of(*ai->mMaterials[i]);
+  TextureLoader textures(*ai, file, model->warnings);
+  for (unsigned i = 0; i < ai->mNumMaterials; ++i) materials[i] = material_of(*ai->mMaterials[i], &textures);
   for (unsigned i = 0; i < ai->mNumMeshes; ++i) {
     if (ai->mMeshes[i]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) meshes[i] = mesh_of(*ai->mMeshes[i]);
   }

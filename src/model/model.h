@@ -91,6 +91,10 @@ struct Model {
   std::vector<ModelAnimation> animations;
   std::vector<ModelCamera> cameras;
   std::vector<ModelCorrection> corrections;  ///< empty for files assimp reads right
+  /// Problems that load_model drew around, one line each without a prefix, e.g. "model 'a.obj',
+  /// material 'skin': texture 'skin.png' cannot be read: no such file; it is drawn as a magenta
+  /// and black checker". Callers print them (or, strict, refuse the model).
+  std::vector<std::string> warnings;
 };
 
 /// The index of the animation called `name` in model.animations, or nullopt.
@@ -112,7 +116,11 @@ using ImportLog = std::function<void(const std::filesystem::path& file, const st
 void set_import_log(ImportLog log);
 
 /// Imports a model file with assimp: triangulated, normals computed where the file has none
-/// (smooth up to 80 degrees between faces), points and lines dropped. assimp chooses its reader
+/// (smooth up to 80 degrees between faces), tangents computed where it has texture coordinates,
+/// points and lines dropped. Materials use the glTF BRDF (docs/materials.md); their textures
+/// are read (embedded, or files relative to `file`) and decoded once per file; one that is
+/// missing or cannot be decoded is replaced by a magenta and black checker and named in
+/// Model::warnings. assimp chooses its reader
 /// by the extension, else by the content; the glTF fix-ups apply to what its glTF 2 reader read.
 /// `loc` is where the scene names the file. Throws InputError for a missing or unreadable file,
 /// one no reader of assimp takes, a file assimp rejects (its message passed on) or one with

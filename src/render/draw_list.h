@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "camera/camera.h"
+#include "image/image.h"
 
 namespace quatcam::render {
 
@@ -21,6 +22,9 @@ inline constexpr int kMaxImageSide = 16384;
 /// Lights one frame takes (the uniform arrays of shaders/mesh.frag).
 inline constexpr int kMaxLights = 16;
 
+/// Texture-coordinate sets a mesh may carry (glTF's TEXCOORD_0 and TEXCOORD_1).
+inline constexpr int kMaxUvSets = 2;
+
 /// Triangle mesh in its own (object) frame. Every per-vertex array has positions.size()
 /// entries or is empty; indices hold three entries per triangle.
 struct Mesh {
@@ -28,6 +32,14 @@ struct Mesh {
   std::vector<Eigen::Vector3f> positions;
   std::vector<Eigen::Vector3f> normals;  ///< unit length; the renderer requires them
   std::vector<Eigen::Vector4f> colors;   ///< linear RGBA vertex colours, or empty
+  /// Texture coordinates (u, v) per set, as assimp gives them: v = 0 at the image's BOTTOM row
+  /// (OpenGL's and OBJ's convention; assimp flips glTF's top-left origin on import).
+  std::vector<Eigen::Vector2f> uvs[kMaxUvSets];
+  /// Object-frame tangents along +u, unit, orthogonal to the normal, with the handedness in w
+  /// (+1 or -1: bitangent = w * cross(normal, tangent)), or empty. Normal maps use them; a
+  /// mesh without tangents gets them per pixel from the screen-space derivatives of its
+  /// positions and texture coordinates.
+  std::vector<Eigen::Vector4f> tangents;
   std::vector<std::uint32_t> indices;
 };
 
@@ -37,6 +49,40 @@ inline Eigen::AlignedBox3d mesh_bounds(const Mesh& mesh) {
   for (const Eigen::Vector3f& p : mesh.positions) box.extend(p.cast<double>());
   return box;
 }
+
+/// How a texture is repeated outside [0, 1] along one axis (glTF's sampler wrap modes).
+enum class TextureWrap { repeat, clamp_to_edge, mirrored_repeat };
+
+/// One texture of a material: an 8-bit RGBA image (rows top first, straight alpha; shared, so
+/// renderers upload it once and cache it by pointer, as they do meshes), the texture-coordinate
+/// set it is sampled with, its wrap modes and its coordinate transform. Sampled with mipmaps and
+/// trilinear filtering. Colour textures (base colour, emissive) hold sRGB values, the others
+/// linear data; the renderer decodes each as its slot requires.
+struct TextureRef {
+  std::shared_ptr<const image::Image> image;  ///< 4 channels; null: no texture
+  int uv_set = 0;                             ///< 0 … kMaxUvSets - 1
+  TextureWrap wrap_u = TextureWrap::repeat;
+  TextureWrap wrap_v = TextureWrap::repeat;
+  /// Image coordinates (s, t) from the mesh's (u, v): (s, t, 1) = uv_transform (u, v, 1), with
+  /// s = 0 at the left edge, t = 0 at the TOP row. The default flips v (Mesh::uvs has v = 0 at
+  /// the bottom); KHR_texture_transform's offset, rotation and scale compose onto it.
+  Eigen::Matrix3f uv_transform = (Eigen::Matrix3f() << 1, 0, 0, 0, -1, 1, 0, 0, 1).finished();
+  explicit operator bool() const { return image != nullptr; }
+};
+
+/// Which lighting model draws a material.
+///  - classic: quatcam's own look, kept for figures, primitives and diagrams: Lambert diffuse
+///    plus normalised Blinn-Phong (exponent 2 / r^4 - 2) with Schlick Fresnel. Uses base_color,
+///    roughness, metallic, unlit and opacity only.
+///  - gltf: the glTF 2.0 specification's metallic-roughness BRDF (Appendix B): Lambert diffuse
+///    plus GGX (Trowbridge-Reitz) distribution with alpha = roughness^2, the height-correlated
+///    Smith visibility and Schlick Fresnel, mixed between dielectric (F0 = 0.04) and metal (F0 =
+///    base colour) by metallic; with every texture, emission, alpha mode and side of Material.
+enum class Brdf { classic, gltf };
+
+/// glTF's alpha modes. opaque ignores alpha; mask draws where alpha >= alpha_cutoff and
+/// discards the rest (no blending); blend draws the item as translucent (see opacity).
+enum class AlphaMode { opaque, mask, blend };
 
 /// Surface appearance. base_color is linear RGB.
 struct Material {
@@ -62,8 +108,40 @@ struct Material {
   /// Limits (no order-independent transparency): the order is per item, not per triangle, so
   /// interpenetrating or interleaved translucent items can be ordered wrongly where they
   /// overlap, and a translucent item hides the parts of later (nearer-centred) translucent
-  /// items that lie behind its surface. Vertex-colour alpha is ignored, as before.
+  /// items that lie behind its surface. Vertex-colour alpha is ignored, as before (Brdf::classic;
+  /// under Brdf::gltf it is part of the base colour's alpha, as glTF's COLOR_0 is).
   float opacity = 1.0f;
+
+  // The rest is read by Brdf::gltf only.
+  Brdf brdf = Brdf::classic;
+  /// Base colour alpha: the factor's alpha times the texture's and the vertex colour's alpha
+  /// is the surface's alpha, used by alpha_mode (opaque ignores it). opacity multiplies it.
+  float base_alpha = 1.0f;
+  TextureRef base_color_texture;  ///< sRGB RGB and linear alpha, times base_color and base_alpha
+  /// Linear data: green holds roughness, blue metallic (glTF), times the factors above.
+  TextureRef metallic_roughness_texture;
+  /// Tangent-space normal map, linear: n = normalize(((2 rgb - 1) * (scale, scale, 1))).
+  TextureRef normal_texture;
+  float normal_scale = 1.0f;
+  /// Ambient occlusion in the red channel, linear: 1 + strength (r - 1) darkens the ambient
+  /// lights' contribution (not the direct lights', as glTF says).
+  TextureRef occlusion_texture;
+  float occlusion_strength = 1.0f;
+  /// Emitted radiance, linear RGB (the factor times KHR_materials_emissive_strength), times the
+  /// sRGB emissive_texture; added after lighting, also when unlit is false.
+  Eigen::Vector3f emissive{0.0f, 0.0f, 0.0f};
+  TextureRef emissive_texture;
+  AlphaMode alpha_mode = AlphaMode::opaque;
+  float alpha_cutoff = 0.5f;  ///< AlphaMode::mask's threshold
+  /// Both faces drawn (the back one with its normal flipped); false culls faces whose winding
+  /// (counter-clockwise = front) turns away from the camera, as glTF's doubleSided false asks.
+  bool double_sided = true;
+
+  /// Whether the item is drawn in the translucent pass: opacity < 1, or alpha_mode blend under
+  /// Brdf::gltf.
+  bool translucent() const {
+    return opacity < 1.0f || (brdf == Brdf::gltf && alpha_mode == AlphaMode::blend);
+  }
 };
 
 /// One mesh placed in the world. The mesh is shared: renderers may cache GPU buffers per mesh.

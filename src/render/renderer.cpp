@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <map>
 #include <optional>
 #include <unordered_map>
 
@@ -16,11 +18,14 @@
 namespace quatcam::render {
 namespace {
 
-// Interleaved vertex layout of the mesh buffers: position, normal, colour.
+// Interleaved vertex layout of the mesh buffers: position, normal, colour, two texture-
+// coordinate sets and the tangent (zero when the mesh has none).
 struct Vertex {
   float position[3];
   float normal[3];
   float color[4];
+  float uv[kMaxUvSets][2];
+  float tangent[4];
 };
 
 struct GpuMesh {
@@ -30,6 +35,7 @@ struct GpuMesh {
   GLuint ibo = 0;
   GLsizei index_count = 0;
   Eigen::Vector3d centre_object = Eigen::Vector3d::Zero();  // of the positions' bounding box
+  bool has_tangents = false;
 };
 
 void release(GpuMesh& gpu) {
@@ -41,12 +47,16 @@ void release(GpuMesh& gpu) {
 
 void check_mesh(const Mesh& mesh) {
   const std::size_t n = mesh.positions.size();
-  if (mesh.normals.size() != n || (!mesh.colors.empty() && mesh.colors.size() != n) ||
-      mesh.indices.size() % 3 != 0) {
+  const auto optional_ok = [n](std::size_t size) { return size == 0 || size == n; };
+  if (mesh.normals.size() != n || !optional_ok(mesh.colors.size()) ||
+      !optional_ok(mesh.uvs[0].size()) || !optional_ok(mesh.uvs[1].size()) ||
+      !optional_ok(mesh.tangents.size()) || mesh.indices.size() % 3 != 0) {
     throw PreconditionError(
         "Renderer::render",
-        fmt::format("mesh '{}': {} positions, {} normals, {} colours, {} indices", mesh.name, n,
-                    mesh.normals.size(), mesh.colors.size(), mesh.indices.size()));
+        fmt::format("mesh '{}': {} positions, {} normals, {} colours, {} and {} texture "
+                    "coordinates, {} tangents, {} indices",
+                    mesh.name, n, mesh.normals.size(), mesh.colors.size(), mesh.uvs[0].size(),
+                    mesh.uvs[1].size(), mesh.tangents.size(), mesh.indices.size()));
   }
   for (std::uint32_t index : mesh.indices) {
     if (index >= n) {
@@ -66,9 +76,15 @@ GpuMesh upload(const std::shared_ptr<const Mesh>& mesh) {
       v.normal[k] = mesh->normals[i][k];
     }
     for (int k = 0; k < 4; ++k) v.color[k] = mesh->colors.empty() ? 1.0f : mesh->colors[i][k];
+    for (int set = 0; set < kMaxUvSets; ++set) {
+      const std::vector<Eigen::Vector2f>& uvs = mesh->uvs[set];
+      for (int k = 0; k < 2; ++k) v.uv[set][k] = uvs.empty() ? 0.0f : uvs[i][k];
+    }
+    for (int k = 0; k < 4; ++k) v.tangent[k] = mesh->tangents.empty() ? 0.0f : mesh->tangents[i][k];
   }
   GpuMesh gpu;
   gpu.source = mesh;
+  gpu.has_tangents = !mesh->tangents.empty();
   if (!mesh->positions.empty()) {
     Eigen::Vector3f lo = mesh->positions.front();
     Eigen::Vector3f hi = lo;
@@ -100,8 +116,73 @@ GpuMesh upload(const std::shared_ptr<const Mesh>& mesh) {
   glEnableVertexAttribArray(2);
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
                         reinterpret_cast<const void*>(offsetof(Vertex, color)));
+  for (int set = 0; set < kMaxUvSets; ++set) {
+    const auto location = static_cast<GLuint>(3 + set);
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, 2, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(Vertex, uv) + sizeof(float[2]) * static_cast<std::size_t>(set)));
+  }
+  glEnableVertexAttribArray(5);
+  glVertexAttribPointer(5, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<const void*>(offsetof(Vertex, tangent)));
   glBindVertexArray(0);
   return gpu;
+}
+
+// ---- textures ----------------------------------------------------------------------------------
+
+/// The texture slots of a Material, in the order of mesh.frag's kBaseColor … kEmissive, which
+/// are also the texture units they are bound to; colour slots are sampled as sRGB.
+struct TextureSlot {
+  const TextureRef Material::*texture;
+  bool srgb;
+};
+constexpr TextureSlot kTextureSlots[] = {
+    {&Material::base_color_texture, true},  {&Material::metallic_roughness_texture, false},
+    {&Material::normal_texture, false},     {&Material::occlusion_texture, false},
+    {&Material::emissive_texture, true},
+};
+constexpr int kTextureSlotCount = static_cast<int>(std::size(kTextureSlots));
+
+/// An image on the GPU: decoded as sRGB or linear, with its full mipmap chain.
+struct GpuTexture {
+  std::weak_ptr<const image::Image> source;  // expired -> the image is gone, re-upload
+  GLuint id = 0;
+};
+
+void release(GpuTexture& gpu) {
+  if (gpu.id) glDeleteTextures(1, &gpu.id);
+  gpu = GpuTexture{};
+}
+
+GpuTexture upload(const std::shared_ptr<const image::Image>& image, bool srgb) {
+  if (image->channels != 4 || image->pixels.size() != image->row_samples() * static_cast<std::size_t>(image->height)) {
+    throw PreconditionError("Renderer::render",
+                            fmt::format("texture of {}x{} pixels has {} channels; 4 (RGBA) are required",
+                                        image->width, image->height, image->channels));
+  }
+  GpuTexture gpu;
+  gpu.source = image;
+  glGenTextures(1, &gpu.id);
+  glBindTexture(GL_TEXTURE_2D, gpu.id);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  // Rows top first, as image::Image holds them: t = 0 is the top row (TextureRef::uv_transform).
+  glTexImage2D(GL_TEXTURE_2D, 0, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image->width, image->height,
+               0, GL_RGBA, GL_UNSIGNED_BYTE, image->pixels.data());
+  glGenerateMipmap(GL_TEXTURE_2D);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);  // trilinear
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return gpu;
+}
+
+GLint gl_wrap(TextureWrap wrap) {
+  switch (wrap) {
+    case TextureWrap::clamp_to_edge: return GL_CLAMP_TO_EDGE;
+    case TextureWrap::mirrored_repeat: return GL_MIRRORED_REPEAT;
+    case TextureWrap::repeat: break;
+  }
+  return GL_REPEAT;
 }
 
 /// Framebuffers for one size: a multisampled one to draw in (when samples > 1) and a
@@ -271,13 +352,50 @@ struct Renderer::Impl {
   Context* context = nullptr;
   Program mesh_program{"mesh.vert", "mesh.frag"};
   std::unordered_map<const Mesh*, GpuMesh> meshes;
+  /// By image and colour space (an image used as colour and as data is uploaded twice).
+  std::map<std::pair<const image::Image*, bool>, GpuTexture> textures;
   Framebuffers framebuffers;
   std::vector<float> readback;
   std::optional<text::Font> font;  // loaded with the first label, so scenes without need no font
 
   ~Impl() {
     for (auto& [key, gpu] : meshes) release(gpu);
+    for (auto& [key, gpu] : textures) release(gpu);
     release(framebuffers);
+  }
+
+  GLuint gpu_texture(const std::shared_ptr<const image::Image>& image, bool srgb) {
+    const std::pair<const image::Image*, bool> key{image.get(), srgb};
+    auto it = textures.find(key);
+    if (it != textures.end() && it->second.source.lock() == image) return it->second.id;
+    if (it != textures.end()) {
+      release(it->second);
+      textures.erase(it);
+    }
+    return textures.emplace(key, upload(image, srgb)).first->second.id;
+  }
+
+  /// Binds the material's textures to their units with their wrap modes and sets the slot
+  /// uniforms (has, uv set, transform) of mesh.frag.
+  void bind_textures(const Material& m) {
+    Program& program = mesh_program;
+    for (int slot = 0; slot < kTextureSlotCount; ++slot) {
+      const TextureRef& ref = m.*kTextureSlots[slot].texture;
+      const std::string index = fmt::format("[{}]", slot);
+      const bool has = m.brdf == Brdf::gltf && static_cast<bool>(ref);
+      glUniform1i(program.uniform("u_has_texture" + index), has ? 1 : 0);
+      if (!has) continue;
+      if (ref.uv_set < 0 || ref.uv_set >= kMaxUvSets) {
+        throw PreconditionError("Renderer::render", fmt::format("texture uv_set {} is outside 0…{}", ref.uv_set, kMaxUvSets - 1));
+      }
+      glActiveTexture(static_cast<GLenum>(GL_TEXTURE0 + slot));
+      glBindTexture(GL_TEXTURE_2D, gpu_texture(ref.image, kTextureSlots[slot].srgb));
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, gl_wrap(ref.wrap_u));
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, gl_wrap(ref.wrap_v));
+      glUniform1i(program.uniform("u_uv_set" + index), ref.uv_set);
+      glUniformMatrix3fv(program.uniform("u_uv_transform" + index), 1, GL_FALSE, ref.uv_transform.data());
+    }
+    glActiveTexture(GL_TEXTURE0);
   }
 
   const GpuMesh& gpu_mesh(const std::shared_ptr<const Mesh>& mesh) {
@@ -320,6 +438,9 @@ struct Renderer::Impl {
   FrameTransforms set_camera_and_lights(const DrawList& draw_list, const RenderSize& size) {
     Program& program = mesh_program;
     glUseProgram(program.id());
+    for (int slot = 0; slot < kTextureSlotCount; ++slot) {
+      glUniform1i(program.uniform(fmt::format("u_texture[{}]", slot)), slot);
+    }
     const camera::Camera& camera = draw_list.camera;
     const FrameTransforms frame{camera::clip_from_camera(camera, size.width, size.height),
                                 camera.world_from_camera.inverse().matrix()};
@@ -356,7 +477,7 @@ struct Renderer::Impl {
       const GpuMesh& gpu = gpu_mesh(item.mesh);
       // Camera depth along the view: the GL camera looks along -Z.
       const double depth_m = -(camera_from_world * (item.world_from_object * gpu.centre_object).homogeneous()).z();
-      (item.material.opacity < 1.0f ? queues.translucent : queues.opaque).push_back({&item, &gpu, depth_m});
+      (item.material.translucent() ? queues.translucent : queues.opaque).push_back({&item, &gpu, depth_m});
     }
     std::stable_sort(queues.translucent.begin(), queues.translucent.end(),
                      [](const Pending& a, const Pending& b) { return a.depth_m > b.depth_m; });
@@ -386,6 +507,26 @@ struct Renderer::Impl {
     glUniform1f(program.uniform("u_metallic"), m.metallic);
     glUniform1i(program.uniform("u_unlit"), m.unlit ? 1 : 0);
     glUniform1f(program.uniform("u_opacity"), m.opacity);
+    glUniform1i(program.uniform("u_brdf"), m.brdf == Brdf::gltf ? 1 : 0);
+    glUniform1f(program.uniform("u_base_alpha"), m.base_alpha);
+    glUniform3fv(program.uniform("u_emissive"), 1, m.emissive.data());
+    glUniform1f(program.uniform("u_normal_scale"), m.normal_scale);
+    glUniform1f(program.uniform("u_occlusion_strength"), m.occlusion_strength);
+    glUniform1i(program.uniform("u_alpha_mode"), m.alpha_mode == AlphaMode::mask    ? 1
+                                                 : m.alpha_mode == AlphaMode::blend ? 2
+                                                                                    : 0);
+    glUniform1f(program.uniform("u_alpha_cutoff"), m.alpha_cutoff);
+    glUniform1i(program.uniform("u_has_tangents"), gpu.has_tangents ? 1 : 0);
+    bind_textures(m);
+    // Single-sided: cull the faces turned away. A mirroring transform (negative determinant)
+    // turns the winding round, so the front face is then the clockwise one.
+    if (m.double_sided || m.brdf != Brdf::gltf) {
+      glDisable(GL_CULL_FACE);
+    } else {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+      glFrontFace(item.world_from_object.linear().determinant() < 0.0 ? GL_CW : GL_CCW);
+    }
     glBindVertexArray(gpu.vao);
     glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
   }
@@ -416,6 +557,8 @@ struct Renderer::Impl {
       glDepthFunc(GL_LESS);
     }
     glBindVertexArray(0);
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
     check_gl("drawing the frame");
   }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -185,14 +186,38 @@ float unit_interval(const Value& v, std::string_view what) {
   return static_cast<float>(x);
 }
 
+/// `text` as one of `names` (their index), or fails at `v` listing them.
+template <std::size_t N>
+std::size_t one_of(const Value& v, std::string_view what, const std::array<std::string_view, N>& names) {
+  const std::string text = v.as_string(what);
+  for (std::size_t i = 0; i < N; ++i) {
+    if (text == names[i]) return i;
+  }
+  std::string list;
+  for (std::size_t i = 0; i < N; ++i) list += fmt::format("{}{}", i == 0 ? "" : i + 1 == N ? " or " : ", ", names[i]);
+  v.fail(fmt::format("{} must be {}, got '{}'", what, list, text));
+}
+
 MaterialOverride parse_material(const Value& value) {
-  const Map map(value, "material", {"color", "roughness", "metallic", "unlit", "opacity"});
+  const Map map(value, "material", {"color", "roughness", "metallic", "unlit", "opacity", "brdf",
+                                    "emissive", "alpha_mode", "alpha_cutoff", "double_sided"});
   MaterialOverride m;
   if (auto v = map.find("color")) m.base_color = document::parse_color(*v, "color");
   if (auto v = map.find("roughness")) m.roughness = unit_interval(*v, "roughness");
   if (auto v = map.find("metallic")) m.metallic = unit_interval(*v, "metallic");
   if (auto v = map.find("unlit")) m.unlit = v->as_bool("unlit");
   if (auto v = map.find("opacity")) m.opacity = unit_interval(*v, "opacity");
+  if (auto v = map.find("brdf")) {
+    m.brdf = one_of(*v, "brdf", std::array<std::string_view, 2>{"classic", "gltf"}) == 0 ? render::Brdf::classic
+                                                                                          : render::Brdf::gltf;
+  }
+  if (auto v = map.find("emissive")) m.emissive = document::parse_color(*v, "emissive");
+  if (auto v = map.find("alpha_mode")) {
+    constexpr render::AlphaMode kModes[] = {render::AlphaMode::opaque, render::AlphaMode::mask, render::AlphaMode::blend};
+    m.alpha_mode = kModes[one_of(*v, "alpha_mode", std::array<std::string_view, 3>{"opaque", "mask", "blend"})];
+  }
+  if (auto v = map.find("alpha_cutoff")) m.alpha_cutoff = unit_interval(*v, "alpha_cutoff");
+  if (auto v = map.find("double_sided")) m.double_sided = v->as_bool("double_sided");
   return m;
 }
 
@@ -335,6 +360,11 @@ render::Material apply(const MaterialOverride& o, render::Material m) {
   if (o.metallic) m.metallic = *o.metallic;
   if (o.unlit) m.unlit = *o.unlit;
   if (o.opacity) m.opacity = *o.opacity;
+  if (o.brdf) m.brdf = *o.brdf;
+  if (o.emissive) m.emissive = *o.emissive;
+  if (o.alpha_mode) m.alpha_mode = *o.alpha_mode;
+  if (o.alpha_cutoff) m.alpha_cutoff = *o.alpha_cutoff;
+  if (o.double_sided) m.double_sided = *o.double_sided;
   return m;
 }
 

@@ -119,6 +119,11 @@ struct MaterialOverride {
   std::optional<float> metallic;
   std::optional<bool> unlit;
   std::optional<float> opacity;  ///< `opacity` in [0, 1] (render::Material::opacity)
+  std::optional<render::Brdf> brdf;              ///< `brdf: classic | gltf`
+  std::optional<Eigen::Vector3f> emissive;       ///< `emissive`, linear RGB
+  std::optional<render::AlphaMode> alpha_mode;   ///< `alpha_mode: opaque | mask | blend`
+  std::optional<float> alpha_cutoff;             ///< `alpha_cutoff` in [0, 1]
+  std::optional<bool> double_sided;              ///< `double_sided`
 };
 
 /// `animation:` of an object — which of its model's animations plays, and how. The model's
