@@ -99,6 +99,9 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
                 "Write no PNG frames, only the --video (and DIR/poses.json)")
       ->needs(video);
   add_model_options(*cmd, *options);
+  cmd->add_flag("--strict", options->strict,
+                "Refuse (exit 2, nothing written) a model whose texture is missing or cannot be "
+                "decoded, instead of a warning and a magenta and black checker");
   cmd->callback([options, &flags, &exit_code] { exit_code = run_render(*options, flags); });
 }
 

@@ -216,7 +216,7 @@ std::shared_ptr<const image::Image> fallback_texture() {
 
 /// glTF's texture transform (KHR_texture_transform) from assimp's aiUVTransform. assimp's glTF 2
 /// importer turns the file's offset o, rotation r and scale s into mScaling = s, mRotation = -r
-/// and mTranslation = (s_u / 2 (1 - cos r - sin r) + o_u, s_v / 2 (cos r - sin r - 1) + 1 - s_v
+/// and mTranslation = (s_u / 2 (1 - cos r + sin r) + o_u, s_v / 2 (cos r + sin r - 1) + 1 - s_v
 /// - o_v) (glTF2Importer.cpp, assimp 5.2.5); this undoes it and composes glTF's
 /// T(o) R(r) S(s) with the flip of v that takes Mesh::uvs (v up) to glTF's image coordinates.
 Eigen::Matrix3f uv_transform_of(const aiUVTransform& t) {
@@ -225,8 +225,8 @@ Eigen::Matrix3f uv_transform_of(const aiUVTransform& t) {
   const float r = -t.mRotation;
   const float c = std::cos(r);
   const float s = std::sin(r);
-  const float ox = t.mTranslation.x - 0.5f * sx * (1.0f - c - s);
-  const float oy = -(t.mTranslation.y - 0.5f * sy * (c - s - 1.0f) - 1.0f + sy);
+  const float ox = t.mTranslation.x - 0.5f * sx * (1.0f - c + s);
+  const float oy = -(t.mTranslation.y - 0.5f * sy * (c + s - 1.0f) - 1.0f + sy);
   Eigen::Matrix3f translation = Eigen::Matrix3f::Identity();
   translation(0, 2) = ox;
   translation(1, 2) = oy;
@@ -249,8 +249,8 @@ render::TextureWrap wrap_of(int mode) {
 }
 
 /// The textures of one import, decoded once per file or embedded image and shared by the
-/// materials that use them. A texture that cannot be read or decoded becomes fallback_texture()
-/// and one warning per material and texture.
+/// materials that use them. A texture that cannot be read, decoded or used becomes
+/// fallback_texture() and one warning per material and texture.
 class TextureLoader {
  public:
   TextureLoader(const aiScene& ai, const std::filesystem::path& model_file, std::vector<std::string>& warnings)
@@ -265,9 +265,12 @@ class TextureLoader {
     int uv_source = 0;
     if (m.Get(AI_MATKEY_UVWSRC(type, 0), uv_source) == AI_SUCCESS) ref.uv_set = uv_source;
     if (ref.uv_set < 0 || ref.uv_set >= render::kMaxUvSets) {
-      warn(m, fmt::format("texture '{}' uses texture-coordinate set {}; quatcam reads sets 0 and 1: set 0 is used",
+      warn(m, fmt::format("texture '{}' uses texture-coordinate set {}; quatcam reads sets 0 and 1",
                           path.C_Str(), ref.uv_set));
+      failed = true;
       ref.uv_set = 0;
+      ref.image = fallback_texture();
+      return ref;
     }
     int mode = aiTextureMapMode_Wrap;
     if (m.Get(AI_MATKEY_MAPPINGMODE_U(type, 0), mode) == AI_SUCCESS) ref.wrap_u = wrap_of(mode);
@@ -283,7 +286,7 @@ class TextureLoader {
     } else {
       failed = true;
       ref.image = fallback_texture();
-      warn(m, fmt::format("{}; it is drawn as a magenta and black checker", it->second.error));
+      warn(m, it->second.error);
     }
     return ref;
   }

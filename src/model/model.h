@@ -91,9 +91,10 @@ struct Model {
   std::vector<ModelAnimation> animations;
   std::vector<ModelCamera> cameras;
   std::vector<ModelCorrection> corrections;  ///< empty for files assimp reads right
-  /// Problems that load_model drew around, one line each without a prefix, e.g. "model 'a.obj',
-  /// material 'skin': texture 'skin.png' cannot be read: no such file; it is drawn as a magenta
-  /// and black checker". Callers print them (or, strict, refuse the model).
+  /// The textures that load_model could not use, one line each without a prefix, e.g. "model
+  /// 'a.obj', material 'skin': texture 'skin.png' cannot be read: no such file". Each such
+  /// material is drawn as a magenta and black checker; callers print the lines (or, strict,
+  /// refuse the model).
   std::vector<std::string> warnings;
 };
 

@@ -224,6 +224,10 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   }
   PreparedScene prepared = prepare_scene(options);
   scene::Scene& scene = prepared.scene;
+  for (const std::string& warning : scene::model_warnings(scene)) {
+    if (options.strict) throw InputError(fmt::format("{} (--strict refuses a material it cannot draw)", warning));
+    fmt::print(stderr, "quatcam: warning: {}; the material is drawn as a magenta and black checker\n", warning);
+  }
   if (options.verbose && !scene.normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(scene.normalisations));
   const OutputNames names = parse_output_names(options.output, options.start_number);
   const render::RenderSize& size = prepared.out.size;

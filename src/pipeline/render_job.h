@@ -42,6 +42,9 @@ struct RenderJobOptions : InputOptions {
   std::optional<std::string> video;      ///< --video FILE (.mp4, .webm, .gif)
   bool no_frames = false;                ///< the video (and poses.json) only
   bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
+  /// --strict: a model warning (scene::model_warnings: a texture missing or undecodable) is an
+  /// InputError before anything is written, instead of a warning line and a checker.
+  bool strict = false;
   Progress progress = Progress::none;
   double progress_interval_s = 5.0;  ///< Progress::log: seconds between lines (0: every frame)
 };

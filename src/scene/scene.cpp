@@ -646,6 +646,12 @@ camera::Intrinsics camera_intrinsics(const Scene& scene, int width, int height) 
   return camera::intrinsics_from_fov_y(fov_y_deg * std::numbers::pi / 180.0, width, height);
 }
 
+std::vector<std::string> model_warnings(const Scene& scene) {
+  std::vector<std::string> out;
+  for (const auto& [path, model] : scene.models) out.insert(out.end(), model->warnings.begin(), model->warnings.end());
+  return out;
+}
+
 std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera) {
   // Directions of travel in the OpenGL camera frame (the camera looks along -Z).
   struct RigLight {

@@ -238,6 +238,11 @@ anim::Timeline timeline(const Scene& scene);
 /// f' = f s, c' = (c + 0.5) s - 0.5 with s = new/old per axis.
 camera::Intrinsics camera_intrinsics(const Scene& scene, int width, int height);
 
+/// The warnings of the scene's models (model::Model::warnings: textures that are missing or
+/// cannot be decoded, their materials drawn as a checker), in the order of the models' paths,
+/// one line each without a prefix.
+std::vector<std::string> model_warnings(const Scene& scene);
+
 /// Lights used when a scene gives none: key, fill and rim directional lights fixed to the
 /// camera (so any model is lit from where it is seen) plus a little ambient light.
 std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera);

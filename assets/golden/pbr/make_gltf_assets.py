@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Writes the small glTF files of the PBR goldens (alpha_modes.gltf, normal_map_plane.gltf),
+everything embedded as data URIs. Run from this folder; the output is committed, so the tests
+need no Python. Deterministic: the same bytes every run."""
+import base64
+import json
+import math
+import struct
+import zlib
+
+
+def png(width, height, rgba_of):
+    """An 8-bit RGBA PNG of rgba_of(x, y) -> (r, g, b, a), rows top first."""
+    raw = b"".join(b"\0" + bytes(c for x in range(width) for c in rgba_of(x, y)) for y in range(height))
+    def chunk(kind, data):
+        return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", zlib.crc32(kind + data) & 0xffffffff)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+
+
+def data_uri(mime, data):
+    return f"data:{mime};base64," + base64.b64encode(data).decode()
+
+
+class Gltf:
+    def __init__(self):
+        self.doc = {"asset": {"version": "2.0", "generator": "quatcam assets/golden/pbr/make_gltf_assets.py"},
+                    "scene": 0, "scenes": [{"nodes": []}], "nodes": [], "meshes": [], "materials": [],
+                    "textures": [], "images": [], "samplers": [{"wrapS": 10497, "wrapT": 10497}],
+                    "accessors": [], "bufferViews": [], "buffers": []}
+        self.blob = bytearray()
+
+    def accessor(self, fmt, values, kind, ctype, target, minmax=False):
+        offset = len(self.blob)
+        for v in values:
+            self.blob += struct.pack("<" + fmt, *v) if isinstance(v, tuple) else struct.pack("<" + fmt, v)
+        while len(self.blob) % 4:
+            self.blob += b"\0"
+        self.doc["bufferViews"].append({"buffer": 0, "byteOffset": offset, "byteLength": len(self.blob) - offset, "target": target})
+        acc = {"bufferView": len(self.doc["bufferViews"]) - 1, "componentType": ctype, "count": len(values), "type": kind}
+        if minmax:
+            acc["min"] = [min(v[i] for v in values) for i in range(3)]
+            acc["max"] = [max(v[i] for v in values) for i in range(3)]
+        self.doc["accessors"].append(acc)
+        return len(self.doc["accessors"]) - 1
+
+    def texture(self, png_bytes):
+        self.doc["images"].append({"uri": data_uri("image/png", png_bytes)})
+        self.doc["textures"].append({"source": len(self.doc["images"]) - 1, "sampler": 0})
+        return len(self.doc["textures"]) - 1
+
+    def quad(self, name, centre, size, material):
+        """A square in the XY plane facing +Z, texture (0, 0) at its top-left corner."""
+        cx, cy, cz = centre
+        h = size / 2
+        positions = [(cx - h, cy + h, cz), (cx + h, cy + h, cz), (cx + h, cy - h, cz), (cx - h, cy - h, cz)]
+        uvs = [(0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0)]
+        attributes = {"POSITION": self.accessor("3f", positions, "VEC3", 5126, 34962, True),
+                      "NORMAL": self.accessor("3f", [(0.0, 0.0, 1.0)] * 4, "VEC3", 5126, 34962),
+                      "TEXCOORD_0": self.accessor("2f", uvs, "VEC2", 5126, 34962)}
+        indices = self.accessor("H", [0, 3, 2, 0, 2, 1], "SCALAR", 5123, 34963)
+        self.doc["meshes"].append({"name": name, "primitives": [{"attributes": attributes, "indices": indices, "material": material}]})
+        self.doc["nodes"].append({"name": name, "mesh": len(self.doc["meshes"]) - 1})
+        self.doc["scenes"][0]["nodes"].append(len(self.doc["nodes"]) - 1)
+
+    def material(self, spec):
+        self.doc["materials"].append(spec)
+        return len(self.doc["materials"]) - 1
+
+    def write(self, path):
+        self.doc["buffers"].append({"byteLength": len(self.blob), "uri": data_uri("application/octet-stream", bytes(self.blob))})
+        for key in ("textures", "images"):
+            if not self.doc[key]:
+                del self.doc[key]
+        with open(path, "w") as out:
+            json.dump(self.doc, out, indent=1)
+            out.write("\n")
+
+
+def alpha_modes():
+    """Three quads with one RGBA texture (a disc whose alpha falls from 1 at the centre to 0 at
+    the rim, on a transparent corner) as OPAQUE, MASK (cutoff 0.5) and BLEND, in front of a
+    striped backdrop."""
+    g = Gltf()
+    def disc(x, y):
+        r = math.hypot(x + 0.5 - 32, y + 0.5 - 32) / 30
+        a = max(0.0, min(1.0, 1.0 - r))
+        return (230, 120, 30, round(255 * a))
+    tex = g.texture(png(64, 64, disc))
+    stripes = g.texture(png(64, 64, lambda x, y: (40, 90, 200, 255) if (x // 8) % 2 == 0 else (235, 235, 235, 255)))
+    backdrop = g.material({"name": "backdrop", "pbrMetallicRoughness": {"baseColorTexture": {"index": stripes}, "metallicFactor": 0.0, "roughnessFactor": 0.9}})
+    g.quad("backdrop", (0.0, 0.0, -0.5), 4.0, backdrop)
+    for i, (mode, x) in enumerate((("OPAQUE", -1.2), ("MASK", 0.0), ("BLEND", 1.2))):
+        spec = {"name": mode.lower(), "alphaMode": mode, "doubleSided": True,
+                "pbrMetallicRoughness": {"baseColorTexture": {"index": tex}, "metallicFactor": 0.0, "roughnessFactor": 0.6}}
+        if mode == "MASK":
+            spec["alphaCutoff"] = 0.5
+        g.quad(mode.lower(), (x, 0.0, 0.0), 1.0, g.material(spec))
+    g.write("alpha_modes.gltf")
+
+
+def normal_map_plane():
+    """One grey quad with a normal map of 4 x 4 round bumps (tangent space, +Y up in the image),
+    to be lit by a grazing light."""
+    g = Gltf()
+    def bumps(x, y):
+        cell = 32
+        u = ((x % cell) + 0.5) / cell * 2 - 1
+        v = ((y % cell) + 0.5) / cell * 2 - 1
+        r2 = u * u + v * v
+        if r2 >= 0.64:
+            n = (0.0, 0.0, 1.0)
+        else:
+            # a spherical cap of radius 0.8: normal (u, -v, sqrt(0.64 - r2)) normalised; image
+            # rows run down while tangent-space +Y runs up, hence -v.
+            z = math.sqrt(0.64 - r2)
+            length = math.sqrt(r2 + z * z)
+            n = (u / length, -v / length, z / length)
+        return tuple(round(255 * (c * 0.5 + 0.5)) for c in n) + (255,)
+    normal = g.texture(png(128, 128, bumps))
+    plane = g.material({"name": "bumps", "normalTexture": {"index": normal, "scale": 1.0},
+                        "pbrMetallicRoughness": {"baseColorFactor": [0.7, 0.7, 0.7, 1.0], "metallicFactor": 0.0, "roughnessFactor": 0.5}})
+    g.quad("plane", (0.0, 0.0, 0.0), 2.0, plane)
+    g.write("normal_map_plane.gltf")
+
+
+if __name__ == "__main__":
+    alpha_modes()
+    normal_map_plane()
