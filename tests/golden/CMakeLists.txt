@@ -92,3 +92,35 @@ endforeach()
 quatcam_add_golden_test(animation.gltf_camera_frame_24 SCENE "${assets}/golden/animation/gltf_camera.yaml"
                         FRAME 24 GOLDEN "${goldens}/animation/gltf_camera_frame_24.png"
                         THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+
+# Textures and the glTF metallic-roughness BRDF (docs/materials.md). The textured box of
+# assimp-testmodels in its three forms: external PNG, .glb and data URIs (the .gltf's sampler
+# mirrors u and clamps v, the .glb's repeats, so their top faces differ); auto-framed. Flat
+# faces with a texture's edges: 0.5 %.
+foreach(variant gltf glb embedded)
+  if(variant STREQUAL "gltf")
+    set(box "${testmodels}/glTF2/BoxTextured-glTF/BoxTextured.gltf")
+  elseif(variant STREQUAL "glb")
+    set(box "${testmodels}/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb")
+  else()
+    set(box "${testmodels}/glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf")
+  endif()
+  quatcam_add_golden_test(pbr.box_textured_${variant} SCENE "${box}"
+                          GOLDEN "${goldens}/pbr/box_textured_${variant}.png"
+                          ARGS --width 320 --height 240
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+endforeach()
+# Spheres of roughness 0 … 1 by metallic 0, 0.5, 1; highlights are small and bright, so their
+# rims differ most across CPUs: 0.5 %.
+# KHR_texture_transform (Khronos' TextureTransformTest): every arrow points at its green marker.
+# Alpha modes OPAQUE, MASK and BLEND of one texture over stripes. A normal-mapped plane under a
+# grazing light. A texture file that is missing: the magenta and black checker.
+foreach(case metallic_roughness_grid texture_transform alpha_modes normal_map_plane)
+  quatcam_add_golden_test(pbr.${case} SCENE "${assets}/golden/pbr/${case}.yaml"
+                          GOLDEN "${goldens}/pbr/${case}.png"
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+endforeach()
+quatcam_add_golden_test(pbr.missing_texture SCENE "${assets}/golden/pbr/missing_texture.gltf"
+                        GOLDEN "${goldens}/pbr/missing_texture.png"
+                        ARGS --width 320 --height 240
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
