@@ -143,6 +143,18 @@ TEST(ModelMaterial, MissingTextureWarnsOnceAndDrawsTheChecker) {
   EXPECT_EQ(m.base_color, Eigen::Vector3f::Ones());
 }
 
+TEST(ModelMaterial, ClassicOpacityMakesTheItemTranslucent) {
+  const auto model = load_model(kAssimp / "3DS/cubes_with_alpha.3DS", kLoc);
+  int translucent = 0;
+  for (const ModelPart& p : model->parts) {
+    if (p.material.translucent()) {
+      ++translucent;
+      EXPECT_FLOAT_EQ(p.material.opacity, 0.83f);  // the material 'Transparent'
+    }
+  }
+  EXPECT_GT(translucent, 0);
+}
+
 TEST(ModelMaterial, AlphaModesAndCutoffAreRead) {
   const auto model = load_model(kPbrAssets / "alpha_modes.gltf", kLoc);
   std::map<std::string, const render::Material*> by_mesh;
