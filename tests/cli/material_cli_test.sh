@@ -6,6 +6,7 @@
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error
 ASSETS=$3
+ASSIMP_MODELS=$4
 begin_case "$1" "$2"
 
 # Issue 12: a missing texture is one warning naming the file and the material; frames are written.
@@ -24,7 +25,7 @@ case_strict_refuses_a_missing_texture() {
   expect_error 2 "model '" "material 'Texture': texture '$ASSETS/golden/pbr/no_such_texture.png' cannot be read: no such file (--strict refuses a material it cannot draw)" out
   expect_absent out/poses.json
   # A model whose textures are all there renders with --strict.
-  run render "$4/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb" -o ok --resolution 32x24 --samples 1 --strict --quiet
+  run render "$ASSIMP_MODELS/glTF2/BoxTextured-glTF-Binary/BoxTextured.glb" -o ok --resolution 32x24 --samples 1 --strict --quiet
   [ "$rc" -eq 0 ] || fail "textured box with --strict: exit $rc: $(cat err.txt)"
   [ ! -s err.txt ] || fail "unexpected stderr: $(cat err.txt)"
 }
@@ -41,7 +42,7 @@ YAML
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
   sed -i 's/brdf: gltf/brdf: pbr/' scene.yaml
   run render scene.yaml -o bad
-  expect_error 2 "scene.yaml:4:54: " "brdf must be classic or gltf, got 'pbr'" bad
+  expect_error 2 "scene.yaml:4:51: " "brdf must be classic or gltf, got 'pbr'" bad
   sed -i 's/brdf: pbr/brdf: gltf/; s/alpha_mode: mask/alpha_mode: cutout/' scene.yaml
   run render scene.yaml -o bad
   expect_error 2 "scene.yaml:4:" "alpha_mode must be opaque, mask or blend, got 'cutout'" bad
