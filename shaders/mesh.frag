@@ -73,6 +73,20 @@ vec4 sample_slot(int slot) {
   return texture(u_texture[kEmissive], st);
 }
 
+// Direct light i (directional or point) at this fragment: the unit direction towards the light
+// and the irradiance it brings (point lights fall off as 1/d^2).
+void direct_light(int i, out vec3 to_light, out vec3 irradiance) {
+  irradiance = u_light_radiance[i];
+  if (u_light_type[i] == kDirectional) {
+    to_light = normalize(-u_light_vector[i]);
+  } else {
+    vec3 d = u_light_vector[i] - v_position_world;
+    float d2 = max(dot(d, d), 1e-8);
+    to_light = d * inversesqrt(d2);
+    irradiance /= d2;
+  }
+}
+
 vec4 classic() {
   vec3 base = u_base_color * v_color.rgb;
   if (u_unlit) return vec4(base * u_opacity, u_opacity);
@@ -93,15 +107,8 @@ vec4 classic() {
       continue;
     }
     vec3 to_light;
-    vec3 irradiance = u_light_radiance[i];
-    if (u_light_type[i] == kDirectional) {
-      to_light = normalize(-u_light_vector[i]);
-    } else {
-      vec3 d = u_light_vector[i] - v_position_world;
-      float d2 = max(dot(d, d), 1e-8);
-      to_light = d * inversesqrt(d2);
-      irradiance /= d2;
-    }
+    vec3 irradiance;
+    direct_light(i, to_light, irradiance);
     float n_dot_l = max(dot(n, to_light), 0.0);
     if (n_dot_l <= 0.0) continue;
     vec3 h = normalize(to_light + to_eye);
@@ -205,15 +212,8 @@ vec4 gltf() {
       continue;
     }
     vec3 l;
-    vec3 irradiance = u_light_radiance[i];
-    if (u_light_type[i] == kDirectional) {
-      l = normalize(-u_light_vector[i]);
-    } else {
-      vec3 d = u_light_vector[i] - v_position_world;
-      float d2 = max(dot(d, d), 1e-8);
-      l = d * inversesqrt(d2);
-      irradiance /= d2;
-    }
+    vec3 irradiance;
+    direct_light(i, l, irradiance);
     float n_dot_l = dot(n, l);
     if (n_dot_l <= 0.0) continue;
     vec3 h = normalize(l + v);

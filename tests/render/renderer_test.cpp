@@ -670,3 +670,80 @@ TEST(Renderer, SceneAtScaleTwoDownscaledMatchesScaleOne) {
 
 }  // namespace
 }  // namespace quatcam::render
+
+namespace quatcam::render {
+namespace {
+
+/// square() with texture coordinates (u, v) = (0, 0) at its bottom-left corner, (1, 1) at its
+/// top-right (Mesh::uvs: v up).
+std::shared_ptr<const Mesh> textured_square(float half, float z) {
+  auto mesh = std::make_shared<Mesh>(*square(half, z));
+  mesh->uvs[0] = {{0.0f, 0.0f}, {1.0f, 0.0f}, {1.0f, 1.0f}, {0.0f, 1.0f}};
+  return mesh;
+}
+
+/// A 2 x 2 RGBA texture: top row red, green; bottom row blue, white (sRGB values 255 or 0,
+/// and a mid-grey sRGB 188 in the white's place when `grey`).
+std::shared_ptr<const image::Image> quadrants(bool grey = false) {
+  auto image = std::make_shared<image::Image>(2, 2, 4);
+  const std::uint8_t w = grey ? 188 : 255;
+  image->pixels = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, w, w, w, 255};
+  return image;
+}
+
+Material gltf_unlit_textured(std::shared_ptr<const image::Image> image) {
+  Material m;
+  m.brdf = Brdf::gltf;
+  m.unlit = true;
+  m.base_color = Eigen::Vector3f::Ones();
+  m.base_color_texture.image = std::move(image);
+  m.base_color_texture.wrap_u = m.base_color_texture.wrap_v = TextureWrap::clamp_to_edge;
+  return m;
+}
+
+TEST(RendererTextures, ImageTopRowIsAtTheSquaresTopAndColourTexturesDecodeAsSrgb) {
+  Renderer renderer(context());
+  DrawList list = empty_scene(64, 64);
+  list.items.push_back({textured_square(0.8f, -2.0f), Eigen::Affine3d::Identity(), gltf_unlit_textured(quadrants(true))});
+  const image::Image out = renderer.render(list, {64, 64, 1});
+  const auto at = [&](int x, int y) { return pixel_at(out, x, y); };
+  // The square (half-size 0.8 at 2 m, fov 0.8 rad: 0.8 / (2 tan 0.4) of the half-image) spans
+  // about pixels 2 … 62; its outer quarters are pure texels (clamp to edge, bilinear between
+  // texel centres only in the middle half). Top-left red, top-right green, bottom-left blue,
+  // bottom-right grey 188, which an sRGB texture gives back unchanged (a linear upload would
+  // brighten it to 225).
+  EXPECT_EQ(at(9, 9)[0], 255);
+  EXPECT_EQ(at(9, 9)[1], 0);
+  EXPECT_EQ(at(54, 9)[1], 255);
+  EXPECT_EQ(at(54, 9)[0], 0);
+  EXPECT_EQ(at(9, 54)[2], 255);
+  EXPECT_EQ(at(9, 54)[0], 0);
+  EXPECT_NEAR(at(54, 54)[0], 188, kBlendTolerance);
+}
+
+TEST(RendererTextures, MaskDiscardsBelowTheCutoffAndSingleSidedBackFacesAreCulled) {
+  Renderer renderer(context());
+  DrawList list = empty_scene(32, 32);
+  list.background = {0.0f, 0.0f, 1.0f};
+  Material mask;
+  mask.brdf = Brdf::gltf;
+  mask.unlit = true;
+  mask.base_color = {1.0f, 0.0f, 0.0f};
+  mask.base_alpha = 0.4f;
+  mask.alpha_mode = AlphaMode::mask;
+  mask.alpha_cutoff = 0.5f;
+  list.items.push_back({square(5.0f, -2.0f), Eigen::Affine3d::Identity(), mask});
+  EXPECT_EQ(pixel_at(renderer.render(list, {32, 32, 1}), 16, 16)[2], 255);  // discarded: background
+  list.items.back().material.alpha_cutoff = 0.3f;
+  EXPECT_EQ(pixel_at(renderer.render(list, {32, 32, 1}), 16, 16)[0], 255);  // kept, opaque red
+  // Turned half round about Y the square shows its back: culled when single-sided.
+  list.items.back().world_from_object =
+      Eigen::Translation3d(0, 0, -2) * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()) * Eigen::Translation3d(0, 0, 2);
+  list.items.back().material.double_sided = false;
+  EXPECT_EQ(pixel_at(renderer.render(list, {32, 32, 1}), 16, 16)[2], 255);
+  list.items.back().material.double_sided = true;
+  EXPECT_EQ(pixel_at(renderer.render(list, {32, 32, 1}), 16, 16)[0], 255);
+}
+
+}  // namespace
+}  // namespace quatcam::render
