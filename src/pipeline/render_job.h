@@ -50,6 +50,9 @@ struct RenderJobOptions : InputOptions {
   /// absent: default_encoder_threads() (frame_writer.h). The files do not depend on it.
   std::optional<int> threads;
   bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
+  /// --strict: a model warning (scene::model_warnings: a texture missing or undecodable) is an
+  /// InputError before anything is written, instead of a warning line and a checker.
+  bool strict = false;
   Progress progress = Progress::none;
   double progress_interval_s = 5.0;  ///< Progress::log: seconds between lines (0: every frame)
 };

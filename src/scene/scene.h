@@ -122,6 +122,11 @@ struct MaterialOverride {
   std::optional<float> metallic;
   std::optional<bool> unlit;
   std::optional<float> opacity;  ///< `opacity` in [0, 1] (render::Material::opacity)
+  std::optional<render::Brdf> brdf;              ///< `brdf: classic | gltf`
+  std::optional<Eigen::Vector3f> emissive;       ///< `emissive`, linear RGB
+  std::optional<render::AlphaMode> alpha_mode;   ///< `alpha_mode: opaque | mask | blend`
+  std::optional<float> alpha_cutoff;             ///< `alpha_cutoff` in [0, 1]
+  std::optional<bool> double_sided;              ///< `double_sided`
 };
 
 /// `animation:` of an object — which of its model's animations plays, and how. The model's
@@ -235,6 +240,11 @@ anim::Timeline timeline(const Scene& scene);
 /// given for render.width x render.height; another size scales them so the framing stays:
 /// f' = f s, c' = (c + 0.5) s - 0.5 with s = new/old per axis.
 camera::Intrinsics camera_intrinsics(const Scene& scene, int width, int height);
+
+/// The warnings of the scene's models (model::Model::warnings: textures that are missing or
+/// cannot be decoded, their materials drawn as a checker), in the order of the models' paths,
+/// one line each without a prefix.
+std::vector<std::string> model_warnings(const Scene& scene);
 
 /// Lights used when a scene gives none: key, fill and rim directional lights fixed to the
 /// camera (so any model is lit from where it is seen) plus a little ambient light.
