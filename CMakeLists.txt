@@ -13,6 +13,7 @@ option(QUATCAM_WERROR "Treat warnings in quatcam's own code as errors" ON)
 option(QUATCAM_SANITIZE "Build library, executable and tests with ASan + UBSan" OFF)
 option(QUATCAM_BUILD_TESTS "Build the test suite" ON)
 option(QUATCAM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(QUATCAM_FUZZ "Build only the libFuzzer targets of tests/fuzz (CXX=clang++-14, own build folder)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
@@ -39,6 +40,13 @@ if(QUATCAM_SANITIZE)
   target_compile_options(quatcam_sanitize INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(quatcam_sanitize INTERFACE -fsanitize=address,undefined)
+endif()
+
+# ---- fuzzing: a build of its own (scripts/fuzz.sh), the parsers' modules and the targets only --
+if(QUATCAM_FUZZ)
+  include(QuatcamModules)
+  add_subdirectory(tests/fuzz)
+  return()
 endif()
 
 # ---- shaders: every file in shaders/ becomes a string in a generated source ----------------

@@ -55,5 +55,7 @@ endforeach()
 set_tests_properties(architecture.module_includes PROPERTIES LABELS unit)
 
 add_subdirectory(cli)
+add_subdirectory(corpus)
+add_subdirectory(fuzz)
 add_subdirectory(golden)
 add_subdirectory(package)

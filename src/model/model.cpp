@@ -21,6 +21,7 @@
 
 #include "math/quaternion.h"
 #include "math/rotation.h"
+#include "model/detail/import_settings.h"
 #include "model/gltf_fixups.h"
 
 namespace quatcam::model {
@@ -566,12 +567,8 @@ std::shared_ptr<const Model> load_model_structure(const std::filesystem::path& f
 
 std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const SourceLoc& loc) {
   Assimp::Importer importer;
-  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
-                         aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
-                         aiProcess_ValidateDataStructure | aiProcess_FindInvalidData;
-  const Imported imported = import(importer, file, flags, loc);
+  detail::configure_draw_import(importer);
+  const Imported imported = import(importer, file, detail::kDrawImportFlags, loc);
   const aiScene* ai = imported.scene;
 
   auto model = std::make_shared<Model>();
