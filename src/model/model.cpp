@@ -9,8 +9,10 @@
 #include <assimp/scene.h>
 #include <fmt/format.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -18,6 +20,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <new>
 
 #include "math/quaternion.h"
 #include "math/rotation.h"
@@ -135,6 +138,80 @@ class AssimpCapture {
   int saved_stderr_ = -1;
 };
 
+ImportLimits& limits_in_force() {
+  static ImportLimits limits;
+  return limits;
+}
+
+/// "4 GiB", "512 MiB": a byte count for messages.
+std::string bytes_text(unsigned long long bytes) {
+  if (bytes >= (1ull << 30) && bytes % (1ull << 30) == 0) return fmt::format("{} GiB", bytes >> 30);
+  return fmt::format("{} MiB", bytes >> 20);
+}
+
+/// The process's address space now (VmSize, /proc/self/statm's first field, in pages); 0 when
+/// it cannot be read.
+unsigned long long address_space_bytes() {
+  std::ifstream statm("/proc/self/statm");
+  unsigned long long pages = 0;
+  if (!(statm >> pages)) return 0;
+  return pages * static_cast<unsigned long long>(sysconf(_SC_PAGESIZE));
+}
+
+/// While it lives, the address space may grow by at most `budget` bytes (RLIMIT_AS lowered, never
+/// above the hard limit), so that an allocation for more data than memory holds throws
+/// std::bad_alloc in assimp instead of the process being killed for memory. assimp reads on
+/// the calling thread; the soft limit is put back on destruction.
+class AddressSpaceCap {
+ public:
+  explicit AddressSpaceCap(unsigned long long budget) {
+    const unsigned long long now = address_space_bytes();
+    if (now == 0 || getrlimit(RLIMIT_AS, &saved_) != 0) return;
+    const unsigned long long wanted = now + budget;
+    const unsigned long long hard = saved_.rlim_max == RLIM_INFINITY ? wanted : saved_.rlim_max;
+    rlimit capped = saved_;
+    capped.rlim_cur = std::min(wanted, hard);
+    capped.rlim_cur = std::min<unsigned long long>(capped.rlim_cur, saved_.rlim_cur);
+    available_ = capped.rlim_cur > now ? capped.rlim_cur - now : 0;
+    active_ = setrlimit(RLIMIT_AS, &capped) == 0;
+  }
+  AddressSpaceCap(const AddressSpaceCap&) = delete;
+  AddressSpaceCap& operator=(const AddressSpaceCap&) = delete;
+  ~AddressSpaceCap() {
+    if (active_) setrlimit(RLIMIT_AS, &saved_);
+  }
+  /// What the import could take (the budget, or less under a lower `ulimit -v`).
+  unsigned long long available() const { return available_; }
+
+ private:
+  rlimit saved_{};
+  unsigned long long available_ = 0;
+  bool active_ = false;
+};
+
+/// The error for an import that ran out of the memory it may use.
+InputError out_of_memory(const SourceLoc& loc, const std::filesystem::path& file, unsigned long long available) {
+  return InputError(loc, fmt::format("cannot import '{}': it needs more than the {} of memory a model import may "
+                                     "use (the file declares more data than fits; docs/reliability.md)",
+                                     file.string(), bytes_text(available)));
+}
+
+/// Refuses a scene whose summed geometry exceeds the limits, before anything is copied.
+void check_geometry(const aiScene& scene, const std::filesystem::path& file, const SourceLoc& loc) {
+  unsigned long long vertices = 0;
+  unsigned long long faces = 0;
+  for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+    vertices += scene.mMeshes[i]->mNumVertices;
+    faces += scene.mMeshes[i]->mNumFaces;
+  }
+  const ImportLimits& limits = limits_in_force();
+  if (vertices > limits.vertices || faces > limits.triangles) {
+    throw InputError(loc, fmt::format("model file '{}' exceeds the model limit: {} vertices and {} faces, at most {} "
+                                      "and {} (docs/reliability.md)",
+                                      file.string(), vertices, faces, limits.vertices, limits.triangles));
+  }
+}
+
 /// What import() read: the scene (owned by the importer) and whether the glTF 2 importer read
 /// it (the fix-ups apply to glTF 2 only; other versions stay assimp's).
 struct Imported {
@@ -159,9 +236,20 @@ Imported import(Assimp::Importer& importer, const std::filesystem::path& file, u
                 const SourceLoc& loc) {
   check_readable(file, loc);
   Imported out;
+  unsigned long long available = 0;
+  bool out_of_memory_thrown = false;
   {
     const AssimpCapture capture(file);
-    out.scene = importer.ReadFile(file.string(), flags);
+    const AddressSpaceCap cap(limits_in_force().import_bytes);
+    available = cap.available();
+    try {
+      out.scene = importer.ReadFile(file.string(), flags);
+    } catch (const std::bad_alloc&) {  // post-processing steps do not catch it themselves
+      out_of_memory_thrown = true;
+    }
+  }
+  if (out_of_memory_thrown || (!out.scene && std::string_view(importer.GetErrorString()).find("bad_alloc") != std::string_view::npos)) {
+    throw out_of_memory(loc, file, available);
   }
   const aiScene* scene = out.scene;
   // AI_SCENE_FLAGS_INCOMPLETE marks a scene without (complete) meshes, such as a file of
@@ -178,6 +266,7 @@ Imported import(Assimp::Importer& importer, const std::filesystem::path& file, u
     if (why.empty()) why = "the file holds no complete scene";
     throw InputError(loc, fmt::format("assimp cannot load '{}': {}", file.string(), why));
   }
+  check_geometry(*scene, file, loc);
   out.gltf2 = importer_name(importer) == "glTF2 Importer";
   return out;
 }
@@ -531,6 +620,9 @@ void add_structure_infos(const aiScene& ai, bool gltf2, const SourceLoc& loc, Mo
 }  // namespace
 
 void set_import_log(ImportLog log) { import_log() = std::move(log); }
+
+void set_import_limits(const ImportLimits& limits) { limits_in_force() = limits; }
+const ImportLimits& import_limits() { return limits_in_force(); }
 
 bool has_model_extension(const std::filesystem::path& file) {
   const std::string ext = lower(file.extension().string());

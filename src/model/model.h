@@ -111,12 +111,32 @@ using ImportLog = std::function<void(const std::filesystem::path& file, const st
 /// one that prints them on stderr. Not thread-safe: set it before files are read.
 void set_import_log(ImportLog log);
 
+/// The limits on one imported model file (docs/reliability.md "Hostile models"), so that a file
+/// declaring more data than memory holds is refused with an InputError, not killed for memory.
+struct ImportLimits {
+  /// Address space assimp may take while it reads one file, beyond what the process uses when
+  /// the import starts (RLIMIT_AS is lowered to that for the import, never above the hard
+  /// limit already set, e.g. by `ulimit -v`). Default 4 GiB.
+  unsigned long long import_bytes = 4ull << 30;
+  /// Summed over the file's meshes after import, checked before quatcam copies any of them:
+  /// vertices (40 bytes each in a render::Mesh) and triangles. Defaults 50 and 100 million.
+  unsigned long long vertices = 50'000'000;
+  unsigned long long triangles = 100'000'000;
+};
+
+/// The limits every import from now on obeys (the defaults above until set). Not thread-safe:
+/// set them before files are read.
+void set_import_limits(const ImportLimits& limits);
+/// The limits in force.
+const ImportLimits& import_limits();
+
 /// Imports a model file with assimp: triangulated, normals computed where the file has none
 /// (smooth up to 80 degrees between faces), points and lines dropped. assimp chooses its reader
 /// by the extension, else by the content; the glTF fix-ups apply to what its glTF 2 reader read.
 /// `loc` is where the scene names the file. Throws InputError for a missing or unreadable file,
-/// one no reader of assimp takes, a file assimp rejects (its message passed on) or one with
-/// neither triangles nor cameras (a cameras-only file loads, with no parts).
+/// one no reader of assimp takes, a file assimp rejects (its message passed on), one beyond the
+/// import_limits (naming the limit) or one with neither triangles nor cameras (a cameras-only
+/// file loads, with no parts).
 std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const SourceLoc& loc);
 
 /// What assimp found in a model file.

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The corpus sweep (docs/reliability.md): `quatcam info FILE` and a one-frame 160x120
-# `quatcam render FILE` over every file under the given folders (assimp-testmodels,
+# `quatcam render FILE` (one sample per pixel) over every file under the given folders (assimp-testmodels,
 # glmark2-data's models: models, textures and side files alike, invalid/ included), each
 # command under a time and a memory cap, in parallel. A file passes when
 #   - no command crashed (signal), hung (time cap) or ran out of memory (memory cap);
@@ -64,7 +64,7 @@ sweep_one() {
   capped "$checker" "$file" >/dev/null 2>&1 && assimp=loads || assimp=refuses
   capped "$quatcam" info "$file" >"$work/info.out" 2>"$work/info.err"
   info_rc=$?
-  capped "$quatcam" render "$file" -o "$work/frames" --frames 0:1 --width 160 --height 120 \
+  capped "$quatcam" render "$file" -o "$work/frames" --frames 0:1 --width 160 --height 120 --samples 1 \
     >"$work/render.out" 2>"$work/render.err"
   render_rc=$?
   verdict=""
@@ -130,8 +130,8 @@ shift 3
 for dir in "$@"; do
   [ -d "$dir" ] || { echo "FAIL: corpus folder '$dir' is missing (scripts/setup.sh installs it)" >&2; exit 1; }
 done
-export -f capped check_command outcome_of sweep_one
-export time_cap memory_cap_kb
+# llvmpipe draws on the calling thread: the sweep already runs a file per CPU.
+export LP_NUM_THREADS=0
 find "$@" -type f -print0 | sort -z |
   xargs -0 -n 1 -P "${SWEEP_JOBS:-$(nproc)}" bash "${BASH_SOURCE[0]}" --one "$quatcam" "$checker" |
   sort -t $'\t' -k6 >"$results.tmp" && mv "$results.tmp" "$results"

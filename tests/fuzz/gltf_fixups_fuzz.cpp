@@ -13,8 +13,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const bool glb = fuzz::as_text(data, size).substr(0, 4) == "glTF";
   model::Model model;
   model.file = fuzz::input_file(data, size, glb ? "input.glb" : "input.gltf");
-  model.nodes.push_back({.name = "ROOT"});
-  for (int i = 0; i < 8; ++i) model.nodes.push_back({.name = "nodes[" + std::to_string(i) + "]", .parent = 0});
+  model.nodes.resize(9);
+  model.nodes[0].name = "ROOT";
+  for (std::size_t i = 1; i < model.nodes.size(); ++i) {
+    model.nodes[i].name = "nodes[" + std::to_string(i - 1) + "]";
+    model.nodes[i].parent = 0;
+  }
   fuzz::expect_answer([&] { model::apply_gltf_fixups(model, SourceLoc{model.file.string(), 0, 0}); });
   return 0;
 }

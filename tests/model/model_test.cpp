@@ -350,5 +350,17 @@ TEST(SceneModels, ModelPathsResolveRelativeToTheSceneFile) {
   EXPECT_EQ(list.items[0].mesh, model.parts[0].mesh);
 }
 
+// Issue 17: a model beyond the geometry limits is refused after assimp's import, before any
+// of it is copied, naming the counts and the limits.
+TEST(ModelLimits, GeometryBeyondTheLimitsIsRefusedNamingThem) {
+  const ImportLimits saved = import_limits();
+  ImportLimits small = saved;
+  small.vertices = 1000;  // glmark2's bunny has 35,017 vertices after import
+  set_import_limits(small);
+  expect_model_error(kGlmark2 / "bunny.obj", "exceeds the model limit: 35017 vertices and 69666 faces, at most 1000 and 100000000");
+  set_import_limits(saved);
+  EXPECT_FALSE(load_model(kGlmark2 / "bunny.obj", {})->parts.empty());
+}
+
 }  // namespace
 }  // namespace quatcam::model::test
