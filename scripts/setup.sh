@@ -18,6 +18,8 @@ packages=(
   ffmpeg
   # real models used by the tests
   assimp-testmodels glmark2-data
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer's runtime
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
