@@ -263,6 +263,13 @@ Imported import(Assimp::Importer& importer, const std::filesystem::path& file, u
                                         "reads; see `assimp listext`)",
                                         "5.2", file.string(), ext.empty() ? "(none)" : ext));
     }
+    if (why == "No meshes remaining") {
+      // SortByPType removed the points and lines, or FindInvalidData the invalid meshes, that
+      // were all the file held: quatcam's choice, not the file's fault (info lists them).
+      throw InputError(loc, fmt::format("model file '{}' holds no triangles to draw (only points, lines or invalid "
+                                        "meshes, which quatcam does not draw; `quatcam info` lists them)",
+                                        file.string()));
+    }
     if (why.empty()) why = "the file holds no complete scene";
     throw InputError(loc, fmt::format("assimp cannot load '{}': {}", file.string(), why));
   }

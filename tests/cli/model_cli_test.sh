@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Command-line tests of reading real model files (assimp-testmodels): the format from the content
 # when the name has no extension, files of cameras only, glTF 1.0 left to assimp, names that are
-# not UTF-8, and assimp's own messages kept off the terminal (stderr with --verbose, prefixed).
+# not UTF-8, assimp's own messages kept off the terminal (stderr with --verbose, prefixed), and
+# files of points or lines only, which have nothing to draw.
 # Usage: model_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, png_size
@@ -70,6 +71,18 @@ case_assimps_own_messages_appear_with_verbose_only() {
   grep -qF "quatcam: assimp: $ASSIMP_MODELS/OpenGEX/empty_camera.ogex: nullptr returned by creating DDLNode." err.txt || fail "stderr: $(cat err.txt)"
   [ "$(grep -vc '^quatcam: assimp: \|^quatcam: error: ' err.txt)" -eq 0 ] || fail "unprefixed lines: $(cat err.txt)"
   [ "$(tail -n 1 err.txt | cut -c1-15)" = "quatcam: error:" ] || fail "the error line comes last: $(cat err.txt)"
+}
+
+
+# Issue 17 (corpus sweep): files of points or lines only loaded in `info` but `render` said
+# "assimp cannot load 'testpoints.obj': No meshes remaining", as if the file were broken.
+case_files_of_points_or_lines_say_there_is_nothing_to_draw() {
+  run info "$ASSIMP_MODELS/OBJ/testpoints.obj"
+  [ "$rc" -eq 0 ] || fail "info: exit $rc: $(cat err.txt)"
+  for file in OBJ/testpoints.obj OBJ/testline.obj AC/openLine.ac; do
+    run render "$ASSIMP_MODELS/$file" -o out --resolution 32x24 --samples 1
+    expect_error 2 "$ASSIMP_MODELS/$file: " "model file '$ASSIMP_MODELS/$file' holds no triangles to draw (only points, lines or invalid meshes" out
+  done
 }
 
 run_case

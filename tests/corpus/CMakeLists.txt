@@ -16,5 +16,5 @@ add_test(NAME corpus.reliability_doc
                  "${PROJECT_SOURCE_DIR}/docs/reliability.md" "${sweep_results}")
 # The sweep runs its files in parallel on every CPU: ctest -j counts it as all of them.
 set_tests_properties(corpus.sweep PROPERTIES LABELS cli FIXTURES_SETUP corpus_sweep
-                     PROCESSORS 2 RUN_SERIAL FALSE)
+                     PROCESSORS 2)
 set_tests_properties(corpus.reliability_doc PROPERTIES LABELS cli FIXTURES_REQUIRED corpus_sweep)

@@ -37,6 +37,7 @@ outcome_of() {
     *"holds no triangles to draw"*) echo "refused: nothing to draw (points, lines or an empty scene only)" ;;
     *"assimp cannot load"*) echo "refused: assimp rejects it (its reason in the line)" ;;
     *"exceeds the model limit"*) echo "refused: more geometry than the model limit" ;;
+    *"memory a model import may use"*) echo "refused: declares more data than an import may take (memory cap)" ;;
     *) echo "refused: other: ${line#quatcam: error: }" ;;
   esac
 }
