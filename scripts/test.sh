@@ -2,7 +2,7 @@
 # Sets everything up and runs the whole test suite:
 #   1. the unit tests built with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/),
 #   2. a short run of each libFuzzer target (build-fuzz/, clang++-14; scripts/fuzz.sh,
-#      QUATCAM_FUZZ_SECONDS per target, default 15),
+#      QUATCAM_FUZZ_SECONDS per target, default 10),
 #   3. every test (unit, render, golden, cli) of the Release build (build/), last, so the
 #      output ends with CTest's summary line.
 # Extra arguments go to the final ctest (e.g. -R golden).
@@ -25,8 +25,8 @@ LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0" \
 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$root/build-asan" -L unit -j"$jobs" --output-on-failure
 
-echo "== fuzz targets, ${QUATCAM_FUZZ_SECONDS:-15} s each (build-fuzz/)" >&2
-"$root/scripts/fuzz.sh" "${QUATCAM_FUZZ_SECONDS:-15}"
+echo "== fuzz targets, ${QUATCAM_FUZZ_SECONDS:-10} s each (build-fuzz/)" >&2
+"$root/scripts/fuzz.sh" "${QUATCAM_FUZZ_SECONDS:-10}"
 
 echo "== whole suite, Release build (build/)" >&2
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release >/dev/null

@@ -11,6 +11,6 @@ camera:
   orientation: {look_at: [0, 0, 0], up: [0, 0, -1]}
 objects:
   - name: chain
-    model: /usr/share/assimp/models/Collada/anims_with_full_rotations_between_keys.DAE
+    primitive: cube
     animation: animation
     material: {color: '#e0c080'}

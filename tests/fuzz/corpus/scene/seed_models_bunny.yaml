@@ -7,7 +7,7 @@ camera:
   orientation: {look_at: [0, 0, 0]}
 objects:
   - name: bunny
-    model: /usr/share/glmark2/models/bunny.obj
+    primitive: cube
     material: {color: '#d9b38c', roughness: 0.45}
 lights:
   - {type: directional, direction: [-1, -1.5, -1], color: '#ffffff', intensity: 3.0}

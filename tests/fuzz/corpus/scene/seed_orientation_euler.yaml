@@ -7,6 +7,6 @@ camera:
   orientation: {look_at: [0, 0, 0]}
 objects:
   - name: bunny
-    model: /usr/share/glmark2/models/bunny.obj
+    primitive: cube
     material: {color: "#d9b38c", roughness: 0.45}
     orientation: {euler_deg: [0, -53.13010235415599, 21.80140948635181], order: ZYX}

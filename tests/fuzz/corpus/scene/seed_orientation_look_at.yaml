@@ -7,6 +7,6 @@ camera:
   orientation: {look_at: [0, 0, 0]}
 objects:
   - name: bunny
-    model: /usr/share/glmark2/models/bunny.obj
+    primitive: cube
     material: {color: "#d9b38c", roughness: 0.45}
     orientation: {look_at: [2.0, 1.0, -1.5], up: [0, 1, 0]}

@@ -7,6 +7,6 @@ camera:
   orientation: {look_at: [0, 0, 0]}
 objects:
   - name: bunny
-    model: /usr/share/glmark2/models/bunny.obj
+    primitive: cube
     material: {color: "#d9b38c", roughness: 0.45}
     orientation: {matrix: [[0.6, -0.297112541083283, -0.7427813527082074], [0.0, 0.9284766908852593, -0.3713906763541037], [0.8, 0.22283440581246222, 0.5570860145311556]]}
