@@ -317,11 +317,33 @@ std::string latin1_to_utf8(const char* text) {
   return out;
 }
 
+/// Refuses a chunk whose declared length runs past the end of the file, before libpng sees it:
+/// libpng allocates and fills a buffer of the declared length first (a 93-byte file whose tEXt
+/// chunk claimed 704 MB took 690 MB and 9 s; found by tests/fuzz png_fuzz, the input is in its
+/// corpus). Each chunk is length (4 bytes, big-endian), type (4), data (length), CRC (4).
+void check_chunk_lengths(const fs::path& path, const std::vector<std::uint8_t>& file) {
+  std::size_t at = 8;  // after the signature
+  while (at + 8 <= file.size()) {
+    const std::size_t length = (std::size_t{file[at]} << 24) | (std::size_t{file[at + 1]} << 16) |
+                               (std::size_t{file[at + 2]} << 8) | std::size_t{file[at + 3]};
+    std::string type(reinterpret_cast<const char*>(file.data() + at + 4), 4);
+    for (char& c : type) c = std::isalpha(static_cast<unsigned char>(c)) ? c : '?';  // a type is 4 letters
+    if (length > file.size() - at - 8) {
+      throw_input(path, fmt::format("corrupt PNG: chunk '{}' at byte {} declares {} bytes, but the file "
+                                    "ends {} bytes after it (truncated or not a PNG)",
+                                    type, at, length, file.size() - at - 8));
+    }
+    if (type == "IEND") return;
+    at += 12 + length;
+  }
+}
+
 Decoded decode(const fs::path& path) {
   const std::vector<std::uint8_t> file = read_file(path);
   if (file.size() < 8 || png_sig_cmp(file.data(), 0, 8) != 0)
     throw_input(path, file.empty() ? "not a PNG file (the file is empty)"
                                    : "not a PNG file (no PNG signature)");
+  check_chunk_lengths(path, file);
 
   PngFailure failure;
   ReadStructGuard png;

@@ -300,6 +300,13 @@ TEST(PngIo, TruncatedPngIsAnInputErrorNamingTheFile) {
   }
 }
 
+// Found by the png fuzz target: a 93-byte file whose second tEXt chunk declares 704,643,152
+// bytes made libpng allocate and fill 690 MB (9 s) before it failed on the short read.
+TEST(PngIo, ChunkLongerThanTheFileIsRefusedBeforeLibpngAllocatesIt) {
+  const fs::path finding = fs::path(test::kSourceDir) / "tests/fuzz/corpus/png/finding_text_chunk_claims_2gb.png";
+  expect_input_error(finding, "corrupt PNG: chunk 'tEXt' at byte 68 declares 704643152 bytes, but the file ends 17 bytes after it");
+}
+
 TEST(PngIo, CorruptImageDataIsAnInputErrorWithLibpngsMessage) {
   const fs::path dir = scratch_dir();
   write_png(dir / "good.png", pattern8(40, 30, 3));
