@@ -23,6 +23,8 @@ packages=(
   # render farms, tested on a one-node cluster (tests/cli/farm_cli_test.sh): Slurm and its
   # munge authentication, GNU parallel; bc for bench/run.sh's arithmetic
   slurm-wlm munge parallel bc
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer's runtime
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()
