@@ -510,3 +510,287 @@ math::Pose ScrewTrack::at(double t_s) const {
 }
 
 }  // namespace quatcam::anim
+
+// ---- derivatives -------------------------------------------------------------------------------
+
+namespace quatcam::anim {
+namespace {
+
+using math::Jet;
+using math::QuaternionJet;
+using math::Vector3Jet;
+
+// eased() on a function u(t): the same polynomials, differentiated by the chain rule.
+Jet eased_jet(Easing easing, const Jet& u) {
+  switch (easing) {
+    case Easing::none:
+      return u;
+    case Easing::in:
+      return u * u;
+    case Easing::out:
+      return 1.0 - (1.0 - u) * (1.0 - u);
+    case Easing::in_out:
+      return u * u * (3.0 - 2.0 * u);
+  }
+  throw PreconditionError("ease", "unknown Easing " + std::to_string(static_cast<int>(easing)));
+}
+
+// s(t) = (t − t_i) / (t_{i+1} − t_i) on segment i, as a function of t.
+Jet local_parameter(const std::vector<double>& times_s, std::size_t i, double t_s) {
+  const double h = times_s[i + 1] - times_s[i];
+  return {(t_s - times_s[i]) / h, 1.0 / h, 0.0};
+}
+
+bool close(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  return (a - b).norm() <= kSideTolerance * std::max({1.0, a.norm(), b.norm()});
+}
+
+// How many derivatives two one-sided jets of a vector path share (see VectorMotion::order).
+int agreement(const Vector3Jet& left, const Vector3Jet& right) {
+  if (!close(left.v, right.v) || !close(left.d, right.d)) return 0;
+  return close(left.dd, right.dd) ? 2 : 1;
+}
+
+// The same for rotation paths: the same rotation (q or −q), then the same rates.
+int agreement(const QuaternionJet& left, const QuaternionJet& right) {
+  if (!close(left.v, right.v) && !close(left.v, -right.v)) return 0;
+  const math::AngularRates l = math::angular_rates(left), r = math::angular_rates(right);
+  if (!close(l.velocity_world, r.velocity_world)) return 0;
+  return close(l.acceleration_world, r.acceleration_world) ? 2 : 1;
+}
+
+// The jets of a keyed channel on both sides of t_s: inside a segment both are that segment's;
+// at key i the segment ending there (the held first value at key 0) and the one starting there
+// (the held last value at the last key); before the first key and after the last, the held value.
+template <typename JetT, typename Segment, typename HeldFirst, typename HeldLast>
+std::pair<JetT, JetT> sides(const std::vector<double>& times_s, double t_s, Segment segment,
+                            HeldFirst held_first, HeldLast held_last) {
+  const std::size_t n = times_s.size();
+  if (n == 1 || t_s < times_s.front()) return {held_first(), held_first()};
+  if (t_s > times_s.back()) return {held_last(), held_last()};
+  const detail::SegmentParameter at = locate(times_s, t_s);
+  if (at.u != 0.0) {
+    const JetT inside = segment(at.index, t_s);
+    return {inside, inside};
+  }
+  const std::size_t i = at.index;
+  return {i == 0 ? held_first() : segment(i - 1, t_s), i + 1 == n ? held_last() : segment(i, t_s)};
+}
+
+// cos(uθ) a + sin(uθ) ê, the slerp from a to b (as given: the arc is chosen by the caller) with
+// the formula of math::slerp, for a moving u.
+QuaternionJet slerp_jet(const Eigen::Quaterniond& a, const Eigen::Quaterniond& b, const Jet& u) {
+  const Eigen::Vector4d va = a.coeffs(), vb = b.coeffs();  // (x, y, z, w)
+  const double d = va.dot(vb);
+  const double theta = d >= 0.0 ? 2.0 * std::asin(0.5 * (va - vb).norm())
+                                : std::numbers::pi - 2.0 * std::asin(0.5 * (va + vb).norm());
+  const Eigen::Vector4d e = vb - d * va;
+  const double sin_theta = e.norm();
+  if (sin_theta == 0.0) return math::constant_jet<4>(va);  // b == a: slerp holds a
+  const Jet angle = theta * u;
+  return math::cos(angle) * va + math::sin(angle) * Eigen::Vector4d(e / sin_theta);
+}
+
+// Below this distance on S³ the general slerp of two moving ends divides by rounding; the
+// second-order expansion of the exponential replaces it (its error is of the order of this
+// distance times the rates, far below rounding of the rates at larger distances).
+constexpr double kSmallArc = 1e-7;
+
+// slerp(A, B, w) = A exp(w log(Ā B)) with A, B and w all moving (squad's outer slerp).
+QuaternionJet slerp_jet(const QuaternionJet& a, const QuaternionJet& b, const Jet& w) {
+  const Jet d = math::dot(a, b);
+  const QuaternionJet e = b - d * a;  // the part of B orthogonal to A, of length sin θ
+  const Jet e2 = math::dot(e, e);
+  if (e2.v < kSmallArc * kSmallArc) {
+    // A ≈ B: Ā B = exp(L) with L ≈ vec(Ā B) to second order, and exp(X) ≈ 1 + X + X²/2, exact in
+    // the value and both derivatives where A = B (squad's ends, where w = 0 too).
+    QuaternionJet l = math::multiply(math::conjugate(a), b);
+    l.v.w() = 0.0;
+    l.d.w() = 0.0;
+    l.dd.w() = 0.0;
+    const QuaternionJet x = w * l;
+    const QuaternionJet one = math::constant_jet<4>(Eigen::Vector4d(Eigen::Vector4d::UnitW()));
+    const QuaternionJet half_x2 = Jet{0.5, 0.0, 0.0} * math::multiply(x, x);
+    return math::multiply(a, one + x + half_x2);
+  }
+  const Jet sin_theta = math::sqrt(e2);
+  const Jet angle = w * math::atan2(sin_theta, d);
+  return math::cos(angle) * a + (math::sin(angle) / sin_theta) * e;
+}
+
+}  // namespace
+
+math::Vector3Jet VectorTrack::segment_jet(std::size_t i, const Jet& u) const {
+  const Eigen::Vector3d& p0 = keys_[i].value;
+  const Eigen::Vector3d& p1 = keys_[i + 1].value;
+  switch (interpolation_) {
+    case VectorInterpolation::linear:
+      return math::constant_jet<3>(p0) + u * Eigen::Vector3d(p1 - p0);
+    case VectorInterpolation::step:
+      return math::constant_jet<3>(p0);
+    case VectorInterpolation::cubic: {
+      // The Hermite basis of detail::hermite_basis as polynomials in the moving u.
+      const double h = times_s_[i + 1] - times_s_[i];
+      const Jet u2 = u * u, u3 = u2 * u;
+      const Jet h00 = 2.0 * u3 - 3.0 * u2 + 1.0, h10 = u3 - 2.0 * u2 + u;
+      const Jet h01 = 3.0 * u2 - 2.0 * u3, h11 = u3 - u2;
+      return h00 * p0 + h10 * Eigen::Vector3d(h * tangents_[i]) + h01 * p1 +
+             h11 * Eigen::Vector3d(h * tangents_[i + 1]);
+    }
+  }
+  throw PreconditionError("VectorTrack", "unknown VectorInterpolation");  // checked at construction
+}
+
+math::Vector3Jet VectorTrack::keyed_jet(std::size_t i, double t_s) const {
+  return segment_jet(i, eased_jet(keys_[i + 1].ease, local_parameter(times_s_, i, t_s)));
+}
+
+math::Vector3Jet VectorTrack::constant_speed_jet(double t_s) const {
+  // at()'s steps, each on functions of t: the linear distance, its share and easing, the chord of
+  // the arc-length table, then the curve at the table's time.
+  const double total = arc_length_.back();
+  const double t_first = times_s_.front(), t_last = times_s_.back();
+  const Jet s_linear = Jet{(t_s - t_first) / (t_last - t_first), 1.0 / (t_last - t_first), 0.0} * total;
+  const auto share_end = std::upper_bound(key_arc_length_.begin(), key_arc_length_.end(), s_linear.v);
+  auto i = static_cast<std::size_t>(share_end - key_arc_length_.begin()) - 1;
+  if (i + 1 >= keys_.size()) i = keys_.size() - 2;  // the last key: the end of the last share
+  const double share = key_arc_length_[i + 1] - key_arc_length_[i];
+  const Jet s = key_arc_length_[i] + eased_jet(keys_[i + 1].ease, (s_linear - key_arc_length_[i]) / share) * share;
+  const auto chord_end = std::upper_bound(arc_length_.begin() + 1, arc_length_.end() - 1, s.v);
+  const auto k = static_cast<std::size_t>(chord_end - arc_length_.begin()) - 1;
+  const double chord = arc_length_[k + 1] - arc_length_[k];
+  const Jet w = chord > 0.0 ? (s - arc_length_[k]) / chord : Jet{};
+  const Jet tau = arc_t_[k] + w * (arc_t_[k + 1] - arc_t_[k]);
+  // The curve's segment holding the table time (its last segment at the last key).
+  std::size_t j = locate(times_s_, tau.v).index;
+  if (j + 1 >= keys_.size()) j = keys_.size() - 2;
+  return segment_jet(j, (tau - times_s_[j]) / (times_s_[j + 1] - times_s_[j]));
+}
+
+VectorMotion VectorTrack::motion_at(double t_s) const {
+  require_time(t_s, "VectorTrack::at");
+  const auto first = [&] { return math::constant_jet<3>(keys_.front().value); };
+  const auto last = [&] { return math::constant_jet<3>(keys_.back().value); };
+  std::pair<Vector3Jet, Vector3Jet> jets;
+  if (constant_speed_ && arc_length_.back() > 0.0) {
+    // The re-timed path's breaks are its first and last key; inside, the table's pieces.
+    const std::vector<double> ends{times_s_.front(), times_s_.back()};
+    jets = sides<Vector3Jet>(ends, t_s, [&](std::size_t, double t) { return constant_speed_jet(t); }, first, last);
+  } else {
+    jets = sides<Vector3Jet>(times_s_, t_s, [&](std::size_t i, double t) { return keyed_jet(i, t); }, first, last);
+  }
+  VectorMotion motion;
+  motion.value = at(t_s);
+  motion.order = agreement(jets.first, jets.second);
+  if (motion.order >= 1) motion.velocity = jets.second.d;
+  if (motion.order >= 2) motion.acceleration = jets.second.dd;
+  return motion;
+}
+
+math::QuaternionJet RotationTrack::segment_jet(std::size_t i, double t_s) const {
+  const Jet u = eased_jet(keys_[i + 1].ease, local_parameter(times_s_, i, t_s));
+  const auto linear = [&](const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
+    return math::normalized(math::constant_jet(a) + u * Eigen::Vector4d(b.coeffs() - a.coeffs()));
+  };
+  switch (interpolation_) {
+    case OrientationInterpolation::slerp:
+      return slerp_jet(aligned_[i], aligned_[i + 1], u);
+    case OrientationInterpolation::nlerp:
+      return linear(aligned_[i], aligned_[i + 1]);
+    case OrientationInterpolation::componentwise:
+      return linear(keys_[i].value, keys_[i + 1].value);
+    case OrientationInterpolation::squad:
+      // squad = slerp(slerp(k_i, k_{i+1}, u), slerp(s_i⁺, s_{i+1}⁻, u), 2u(1 − u)).
+      return slerp_jet(slerp_jet(aligned_[i], aligned_[i + 1], u),
+                       slerp_jet(control_out_[i], control_in_[i + 1], u), 2.0 * u * (1.0 - u));
+    case OrientationInterpolation::step:
+      return math::constant_jet(keys_[i].value);
+    case OrientationInterpolation::euler: {
+      // math::from_euler: intrinsic q_A(a) q_B(b) q_C(c), extrinsic q_c(c) q_b(b) q_a(a).
+      std::array<QuaternionJet, 3> turns;
+      for (int k = 0; k < 3; ++k) {
+        const Jet angle = euler_rad_[i][k] + u * (euler_rad_[i + 1][k] - euler_rad_[i][k]);
+        turns[static_cast<std::size_t>(k)] = math::axis_angle_jet(
+            Eigen::Vector3d::Unit(euler_order_->axes[static_cast<std::size_t>(k)]), angle);
+      }
+      return euler_order_->intrinsic ? math::multiply(math::multiply(turns[0], turns[1]), turns[2])
+                                     : math::multiply(math::multiply(turns[2], turns[1]), turns[0]);
+    }
+  }
+  throw PreconditionError("RotationTrack::at", "unknown OrientationInterpolation");  // checked
+}
+
+RotationMotion RotationTrack::motion_at(double t_s) const {
+  require_time(t_s, "RotationTrack::at");
+  const auto first = [&] { return math::constant_jet(keys_.front().value); };
+  const auto last = [&] { return math::constant_jet(keys_.back().value); };
+  const auto [left, right] = sides<QuaternionJet>(
+      times_s_, t_s, [&](std::size_t i, double t) { return segment_jet(i, t); }, first, last);
+  RotationMotion motion;
+  motion.value = at(t_s);
+  motion.order = agreement(left, right);
+  const math::AngularRates rates = math::angular_rates(right);
+  if (motion.order >= 1) motion.rates.velocity_world = rates.velocity_world;
+  if (motion.order >= 2) motion.rates.acceleration_world = rates.acceleration_world;
+  return motion;
+}
+
+namespace {
+
+struct PoseJet {
+  Vector3Jet position;
+  QuaternionJet rotation;  // coeffs() order
+};
+
+// math::screw_power(motion, u) for a moving u: the same closed form, differentiated.
+PoseJet screw_power_jet(const math::Pose& motion, const Jet& u) {
+  const Eigen::Quaterniond q =
+      motion.rotation.w() < 0.0 ? math::scale(-1.0, motion.rotation) : motion.rotation;  // shorter way
+  const Eigen::Vector3d& translation = motion.translation;
+  const double n = q.vec().norm();
+  if (n == 0.0) {
+    return {u * translation, math::constant_jet(Eigen::Quaterniond::Identity())};  // pure slide
+  }
+  const Eigen::Vector3d axis = q.vec() / n;
+  const double half_theta = std::atan2(n, q.w());
+  const double h = translation.dot(axis);
+  const Eigen::Vector3d t_perp = translation - h * axis;
+  const Jet half_angle = half_theta * u;
+  const QuaternionJet rotation = math::axis_angle_jet(axis, 2.0 * half_angle);
+  const Jet rho = math::sin(half_angle) / n;
+  const Jet rest = half_theta * (1.0 - u);
+  const Vector3Jet moved = (h * u) * axis + rho * (math::cos(rest) * t_perp -
+                                                   math::sin(rest) * Eigen::Vector3d(axis.cross(t_perp)));
+  return {moved, rotation};
+}
+
+}  // namespace
+
+ScrewTrack::Motion ScrewTrack::motion_at(double t_s) const {
+  require_time(t_s, "ScrewTrack::at");
+  const auto held = [](const math::Pose& pose) {
+    return PoseJet{math::constant_jet<3>(pose.translation), math::constant_jet(pose.rotation)};
+  };
+  const auto segment = [&](std::size_t i, double t) {
+    const math::Pose& a = keys_[i].pose;
+    const Jet u = eased_jet(keys_[i + 1].ease, local_parameter(times_s_, i, t));
+    const PoseJet relative = screw_power_jet(a.inverse() * keys_[i + 1].pose, u);
+    // a * relative: position t_a + R_a p(u), rotation q_a q(u).
+    return PoseJet{math::constant_jet<3>(a.translation) + math::to_rotation_matrix(a.rotation) * relative.position,
+                   math::multiply(math::constant_jet(a.rotation), relative.rotation)};
+  };
+  const auto [left, right] = sides<PoseJet>(
+      times_s_, t_s, segment, [&] { return held(keys_.front().pose); }, [&] { return held(keys_.back().pose); });
+  Motion motion;
+  motion.value = at(t_s);
+  motion.rates.linear_order = agreement(left.position, right.position);
+  motion.rates.angular_order = agreement(left.rotation, right.rotation);
+  if (motion.rates.linear_order >= 1) motion.rates.velocity = right.position.d;
+  if (motion.rates.linear_order >= 2) motion.rates.acceleration = right.position.dd;
+  const math::AngularRates rates = math::angular_rates(right.rotation);
+  if (motion.rates.angular_order >= 1) motion.rates.angular_velocity_world = rates.velocity_world;
+  if (motion.rates.angular_order >= 2) motion.rates.angular_acceleration_world = rates.acceleration_world;
+  return motion;
+}
+
+}  // namespace quatcam::anim

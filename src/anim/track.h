@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "math/jet.h"
 #include "math/pose.h"
 #include "math/rotation.h"
 
@@ -60,6 +61,32 @@ struct RotationKey {
 /// u eased (see Easing). Throws PreconditionError for u outside [0, 1].
 double ease(Easing easing, double u);
 
+/// A position channel's value at t with its time derivatives (units per second, per second²),
+/// computed from the formula of the path (math/jet.h), chain rule through easing included.
+/// `order` counts the derivatives that exist at t: 2 velocity and acceleration; 1 the velocity
+/// only (the two sides of t disagree on the acceleration: a key of a C¹ cubic); 0 neither (a
+/// corner of a linear path, a step's jump). Inside a segment, before the first key and after the
+/// last (where the value holds) it is 2. Derivatives beyond `order` are 0.
+struct VectorMotion {
+  Eigen::Vector3d value = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  int order = 2;
+};
+
+/// An orientation channel's value at t with its world-frame angular velocity and acceleration
+/// (rad/s, rad/s²; q̇ = ½ ω_world q), `order` as in VectorMotion.
+struct RotationMotion {
+  Eigen::Quaterniond value = Eigen::Quaterniond::Identity();
+  math::AngularRates rates;
+  int order = 2;
+};
+
+/// Two sides of a time agree when their values (and derivatives) differ by at most this, relative
+/// to max(1, their size): they come from two segments' formulas, equal up to rounding where the
+/// path is smooth, and apart by the size of a jump where it is not.
+inline constexpr double kSideTolerance = 1e-9;
+
 /// A position or scale channel.
 class VectorTrack {
  public:
@@ -83,6 +110,11 @@ class VectorTrack {
   /// The value at t_s: the first key's value for t_s <= t_0, the last key's for t_s >= t_{n−1}
   /// (±infinity included), exact at every key time. Throws PreconditionError for a NaN t_s.
   Eigen::Vector3d at(double t_s) const;
+  /// at(t_s) with its velocity and acceleration (VectorMotion). A constant_speed path is
+  /// differentiated as it is sampled: through the piecewise-linear arc-length table, so its speed
+  /// is constant to the table's 0.1 % and its acceleration is that of the table's pieces.
+  /// Throws PreconditionError for a NaN t_s.
+  VectorMotion motion_at(double t_s) const;
   const std::vector<VectorKey>& keys() const { return keys_; }
   /// Path length from the first key to the last of the curve as interpolated (before any
   /// re-timing; easing does not change it): linear the sum of |p_{i+1} − p_i| (exact); cubic the
@@ -99,6 +131,12 @@ class VectorTrack {
   std::size_t chords_in_segment(std::size_t i) const;
   /// Fills arc_t_, arc_length_ and key_arc_length_.
   void build_arc_table();
+  /// The curve on segment i at the (un-eased) local parameter function u, with derivatives.
+  math::Vector3Jet segment_jet(std::size_t i, const math::Jet& u) const;
+  /// The keyed path at t_s on segment i (easing applied), t_s in [t_i, t_{i+1}].
+  math::Vector3Jet keyed_jet(std::size_t i, double t_s) const;
+  /// The constant-speed path at t_s in [t_0, t_{n−1}], as at() samples it.
+  math::Vector3Jet constant_speed_jet(double t_s) const;
   std::vector<VectorKey> keys_;
   std::vector<double> times_s_;            // keys_[i].t_s, for the segment search
   std::vector<Eigen::Vector3d> tangents_;  // cubic only: dp/dt at each key (units per second)
@@ -141,6 +179,11 @@ class RotationTrack {
   /// last for t_s >= t_{n−1} (±infinity included), the key itself at every key time.
   /// Throws PreconditionError for a NaN t_s.
   Eigen::Quaterniond at(double t_s) const;
+  /// at(t_s) with its angular velocity and acceleration (RotationMotion), from the formula of
+  /// each interpolation: slerp, nlerp, squad (its three slerps differentiated as functions of
+  /// their moving ends), componentwise, euler (the product of three turns), step.
+  /// Throws PreconditionError for a NaN t_s.
+  RotationMotion motion_at(double t_s) const;
   const std::vector<RotationKey>& keys() const { return keys_; }
 
  private:
@@ -152,6 +195,8 @@ class RotationTrack {
   void check_componentwise() const;
   void unwrap_euler();
   void make_squad_controls();
+  /// Segment i at t_s in [t_i, t_{i+1}] (easing applied), coeffs() order, with derivatives.
+  math::QuaternionJet segment_jet(std::size_t i, double t_s) const;
 
   std::vector<RotationKey> keys_;
   std::vector<double> times_s_;               // keys_[i].t_s, for the segment search
@@ -182,6 +227,15 @@ class ScrewTrack {
   /// The pose at t_s, clamped outside the keys, the key itself at every key time.
   /// Throws PreconditionError for a NaN t_s.
   math::Pose at(double t_s) const;
+  /// at(t_s) with the world velocity and acceleration of its origin and its world angular
+  /// velocity and acceleration, orders as in VectorMotion. Between keys i and i+1 the pose is
+  /// k_i (k̄_i k_{i+1})^u: math::screw_power differentiated in u, times du/dt.
+  /// Throws PreconditionError for a NaN t_s.
+  struct Motion {
+    math::Pose value;
+    math::PoseRates rates;
+  };
+  Motion motion_at(double t_s) const;
   const std::vector<PoseKey>& keys() const { return keys_; }
 
  private:

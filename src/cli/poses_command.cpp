@@ -20,6 +20,7 @@ struct PosesOptions : pipeline::InputOptions {
   std::optional<std::string> output;
   std::optional<std::string> times;  // kitti: the times file
   pipeline::FrameSelection frames;
+  bool derivatives = false;  // json: each pose's velocity, acceleration and angular rates
 };
 
 void emit(const std::optional<std::string>& output, const std::string& text) {
@@ -37,7 +38,12 @@ int run_poses(const PosesOptions& options, bool verbose) {
   }
   const pipeline::PreparedScene prepared = pipeline::prepare_scene(options);
   if (verbose && !prepared.scene.normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(prepared.scene.normalisations));
-  const poses::PoseSequence poses = pipeline::pose_sequence_of(prepared, options.frames);
+  if (options.derivatives && options.format != "json") {
+    throw InputError(fmt::format("--derivatives adds velocities to quatcam's json; it goes with --format json, not {}",
+                                 options.format));
+  }
+  const poses::PoseSequence poses = pipeline::pose_sequence_of(
+      prepared, options.frames, options.derivatives ? scene::Derivatives::yes : scene::Derivatives::no);
 
   if (options.format == "json") {
     emit(options.output, poses::to_quatcam_json(poses));
@@ -88,6 +94,10 @@ void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) 
       ->check(CLI::IsMember({"json", "tum", "kitti", "nerf", "colmap"}))
       ->default_str("json");
   cmd->add_option("-o,--output", options->output, "Output file (json, tum, kitti) or folder (nerf, colmap)");
+  cmd->add_flag("--derivatives", options->derivatives,
+                "json: add each camera's and object's velocity and acceleration (world, m/s, m/s^2) and angular "
+                "velocity and acceleration (world and body axes, rad/s, rad/s^2), null where the path has no "
+                "derivative at that time (docs/formats.md)");
   cmd->add_option("--times", options->times, "kitti: also write KITTI's times file (one time in seconds per frame) here");
   add_frame_options(*cmd, options->frames, "pose");
   // The size and model options of `render`, so that `poses` describes exactly its frames.

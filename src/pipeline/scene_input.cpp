@@ -106,10 +106,12 @@ PreparedScene prepare_scene(const InputOptions& options) {
   return prepared;
 }
 
-poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const FrameSelection& frames) {
+poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const FrameSelection& frames,
+                                     scene::Derivatives derivatives) {
   const anim::Timeline timeline = scene::timeline(prepared.scene);
   const anim::FrameRange range = selected_frames(frames, timeline.frame_count);
-  return scene::pose_sequence(prepared.scene, timeline, range, prepared.out.size.width, prepared.out.size.height);
+  return scene::pose_sequence(prepared.scene, timeline, range, prepared.out.size.width, prepared.out.size.height,
+                              derivatives);
 }
 
 }  // namespace quatcam::pipeline

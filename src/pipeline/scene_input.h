@@ -50,8 +50,10 @@ struct PreparedScene {
 PreparedScene prepare_scene(const InputOptions& options);
 
 /// `poses`: every selected frame's poses of the prepared scene, with the intrinsics of its
-/// effective size: exactly what `render` writes in poses.json.
-poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const FrameSelection& frames);
+/// effective size: exactly what `render` writes in poses.json (with every pose's time
+/// derivatives for `poses --derivatives`).
+poses::PoseSequence pose_sequence_of(const PreparedScene& prepared, const FrameSelection& frames,
+                                     scene::Derivatives derivatives = scene::Derivatives::no);
 
 /// `--background` text: '#rrggbb', 'r,g,b' with components in 0…1 (sRGB), or 'transparent'
 /// (nullopt). Returns LINEAR RGB. Throws InputError naming --background and what it takes.

@@ -111,6 +111,18 @@ Json quaternion_json(const Eigen::Quaterniond& q) {
   return out;
 }
 
+void add_rates_json(const math::PoseRates& rates, const Eigen::Quaterniond& unit_q, Json& out) {
+  const Eigen::Quaterniond q_bar = math::conjugate(unit_q);
+  const auto entry = [](bool exists, const Eigen::Vector3d& v) { return exists ? vector_json(v) : Json(nullptr); };
+  out["velocity"] = entry(rates.linear_order >= 1, rates.velocity);
+  out["acceleration"] = entry(rates.linear_order >= 2, rates.acceleration);
+  out["angular_velocity_world"] = entry(rates.angular_order >= 1, rates.angular_velocity_world);
+  out["angular_velocity_body"] = entry(rates.angular_order >= 1, math::rotate(q_bar, rates.angular_velocity_world));
+  out["angular_acceleration_world"] = entry(rates.angular_order >= 2, rates.angular_acceleration_world);
+  out["angular_acceleration_body"] =
+      entry(rates.angular_order >= 2, math::rotate(q_bar, rates.angular_acceleration_world));
+}
+
 Json rows_json(const Eigen::Matrix4d& m) {
   Json rows = Json::array();
   for (int r = 0; r < 4; ++r)
@@ -225,6 +237,28 @@ Eigen::Quaterniond quaternion_of(const Value& value, std::string_view what) {
   return out;
 }
 
+// The rate keys of a pose, when it has them (all six, or none): the world values and orders;
+// the body values follow from them.
+std::optional<math::PoseRates> rates_of(const Map& pose, const std::string& what) {
+  if (!pose.has("velocity")) return std::nullopt;  // the six keys of add_rates_json, or none
+  math::PoseRates rates;
+  const auto read = [&](const char* key, Eigen::Vector3d& out) {
+    const Value v = pose.require(key);
+    if (v.is_null()) return false;
+    out = v.as_vec3(what + "." + key);
+    return true;
+  };
+  Eigen::Vector3d body;
+  const bool velocity = read("velocity", rates.velocity), acceleration = read("acceleration", rates.acceleration);
+  const bool angular_velocity = read("angular_velocity_world", rates.angular_velocity_world);
+  (void)read("angular_velocity_body", body);
+  const bool angular_acceleration = read("angular_acceleration_world", rates.angular_acceleration_world);
+  (void)read("angular_acceleration_body", body);
+  rates.linear_order = velocity ? (acceleration ? 2 : 1) : 0;
+  rates.angular_order = angular_velocity ? (angular_acceleration ? 2 : 1) : 0;
+  return rates;
+}
+
 // Frame `index` of "frames"; `indices` collects the frame numbers seen, each once.
 FrameRecord frame_of(const Value& value, std::size_t index, std::set<int>& indices) {
   const std::string what = fmt::format("frames[{}]", index);
@@ -238,10 +272,12 @@ FrameRecord frame_of(const Value& value, std::size_t index, std::set<int>& indic
   }
   frame.t_s = f.require("time").as_double(what + ".time");
   frame.file = f.require("file").as_string(what + ".file");
-  const Map camera(f.require("camera"), what + ".camera", {"position", "orientation", "camera_to_world"});
+  const Map camera(f.require("camera"), what + ".camera", {"position", "orientation", "camera_to_world", "velocity", "acceleration", "angular_velocity_world", "angular_velocity_body",
+                    "angular_acceleration_world", "angular_acceleration_body"});
   (void)camera.require("camera_to_world");
   frame.world_from_camera = math::Pose{quaternion_of(camera.require("orientation"), what + ".camera.orientation"),
                                        camera.require("position").as_vec3(what + ".camera.position")};
+  frame.camera_rates = rates_of(camera, what + ".camera");
   const Value objects = f.require("objects");
   if (!objects.is_map()) objects.fail(fmt::format("expected a mapping of object names for {}.objects, got {}", what, objects.describe()));
   std::set<std::string> names;
@@ -250,11 +286,12 @@ FrameRecord frame_of(const Value& value, std::size_t index, std::set<int>& indic
     const std::string name = key.as_string(what + ".objects key");
     if (!names.insert(name).second) key.fail(fmt::format("object '{}' appears twice in {}.objects", name, what));
     const std::string at = fmt::format("{}.objects.{}", what, name);
-    const Map o(Value(entry.second, &value.file()), at, {"position", "orientation", "scale"});
+    const Map o(Value(entry.second, &value.file()), at, {"position", "orientation", "scale", "velocity", "acceleration", "angular_velocity_world", "angular_velocity_body",
+                    "angular_acceleration_world", "angular_acceleration_body"});
     frame.objects.push_back(ObjectPose{name,
                                        math::Pose{quaternion_of(o.require("orientation"), at + ".orientation"),
                                                   o.require("position").as_vec3(at + ".position")},
-                                       o.require("scale").as_vec3(at + ".scale")});
+                                       o.require("scale").as_vec3(at + ".scale"), rates_of(o, at)});
   }
   return frame;
 }
@@ -424,6 +461,7 @@ std::string to_quatcam_json(const PoseSequence& sequence) {
     camera["position"] = vector_json(frame.world_from_camera.translation);
     camera["orientation"] = quaternion_json(frame.world_from_camera.rotation);
     camera["camera_to_world"] = rows_json(frame.world_from_camera.matrix());
+    if (frame.camera_rates) add_rates_json(*frame.camera_rates, frame.world_from_camera.rotation, camera);
 
     Json objects = Json::object();
     for (const ObjectPose& object : frame.objects) {
@@ -431,6 +469,7 @@ std::string to_quatcam_json(const PoseSequence& sequence) {
       o["position"] = vector_json(object.world_from_object.translation);
       o["orientation"] = quaternion_json(object.world_from_object.rotation);
       o["scale"] = vector_json(object.scale);
+      if (object.rates) add_rates_json(*object.rates, object.world_from_object.rotation, o);
       objects[object.name] = std::move(o);
     }
 

@@ -31,11 +31,13 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "camera/camera.h"
+#include "math/jet.h"
 #include "math/pose.h"
 
 namespace quatcam::poses {
@@ -47,6 +49,7 @@ struct ObjectPose {
   std::string name;
   math::Pose world_from_object;
   Eigen::Vector3d scale{1, 1, 1};
+  std::optional<math::PoseRates> rates;  ///< `poses --derivatives`: the pose's time derivatives
 };
 
 /// One frame: index, time, the PNG file name beside the poses file ("frame_0000.png"), the
@@ -58,6 +61,7 @@ struct FrameRecord {
   std::string file;
   math::Pose world_from_camera;
   std::vector<ObjectPose> objects;
+  std::optional<math::PoseRates> camera_rates;  ///< `poses --derivatives`: the camera's rates
 };
 
 /// A whole sequence: the scene it came from, image size in pixels, frames per second,
@@ -93,6 +97,11 @@ struct PoseSequence {
 ///                           "camera_to_world": [[4], [4], [4], [4]] (rows)},
 ///                "objects": {NAME: {"position", "orientation": {"w", "x", "y", "z"},
 ///                                   "scale": [sx, sy, sz]}}}]}
+/// With rates (camera_rates, ObjectPose::rates) the camera and each object also hold, after their
+/// pose, "velocity", "acceleration" (world, m/s, m/s²), "angular_velocity_world",
+/// "angular_velocity_body", "angular_acceleration_world", "angular_acceleration_body" (rad/s,
+/// rad/s²; body = q̄ ω q): each [x, y, z], or null where math::PoseRates' order says the
+/// derivative does not exist at that time.
 /// Orientations are camera-to-world (object-to-world) in the OpenGL camera frame; intrinsics are
 /// quatcam's own (OpenCV pixel convention, not shifted). "conventions" states all this in words.
 /// Keys in this order; two-space indentation, arrays of numbers on one line (a matrix row by

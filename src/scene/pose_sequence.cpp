@@ -12,11 +12,11 @@ std::string frame_file_name(int frame, int frame_count) {
 }
 
 std::vector<ScenePoses> frame_poses(const Scene& scene, const anim::Timeline& timeline,
-                                    const anim::FrameRange& range) {
+                                    const anim::FrameRange& range, Derivatives derivatives) {
   std::vector<ScenePoses> poses;
   poses.reserve(static_cast<std::size_t>(std::max(range.end - range.begin, 0)));
   for (int frame = range.begin; frame < range.end; ++frame) {
-    poses.push_back(poses_at(scene, anim::frame_time(timeline, frame)));
+    poses.push_back(poses_at(scene, anim::frame_time(timeline, frame), derivatives));
   }
   return poses;
 }
@@ -42,8 +42,11 @@ poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& time
     out.t_s = at.t_s;
     out.file = frame_file_name(frame, timeline.frame_count);
     out.world_from_camera = at.world_from_camera;
+    out.camera_rates = at.camera_rates;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-      out.objects.push_back({scene.objects[i].name, at.world_from_object[i], at.scale[i]});
+      std::optional<math::PoseRates> rates;
+      if (at.camera_rates) rates = at.object_rates[i];
+      out.objects.push_back({scene.objects[i].name, at.world_from_object[i], at.scale[i], rates});
     }
     sequence.frames.push_back(std::move(out));
   }
@@ -51,8 +54,9 @@ poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& time
 }
 
 poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
-                           const anim::FrameRange& range, int width, int height) {
-  return pose_sequence(scene, timeline, range, frame_poses(scene, timeline, range), width, height);
+                           const anim::FrameRange& range, int width, int height,
+                           Derivatives derivatives) {
+  return pose_sequence(scene, timeline, range, frame_poses(scene, timeline, range, derivatives), width, height);
 }
 
 }  // namespace quatcam::scene

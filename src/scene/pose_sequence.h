@@ -15,21 +15,25 @@ namespace quatcam::scene {
 std::string frame_file_name(int frame, int frame_count);
 
 /// poses_at for each frame [range.begin, range.end) of `timeline`, at t_i = frame_time(i), in
-/// frame order: the one pose pass of a run, whose results are drawn and recorded.
+/// frame order: the one pose pass of a run, whose results are drawn and recorded (with their
+/// derivatives for Derivatives::yes).
 /// Throws InputError as poses_at does (a look-at target reached by its viewer).
 std::vector<ScenePoses> frame_poses(const Scene& scene, const anim::Timeline& timeline,
-                                    const anim::FrameRange& range);
+                                    const anim::FrameRange& range,
+                                    Derivatives derivatives = Derivatives::no);
 
 /// The pose record of the frames [range.begin, range.end) for an image of width x height, from
-/// their poses already computed (`poses[k]` is frame range.begin + k, as frame_poses gives).
+/// their poses already computed (`poses[k]` is frame range.begin + k, as frame_poses gives);
+/// poses with rates give records with rates.
 /// Throws PreconditionError unless poses.size() equals the range's length.
 poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
                            const anim::FrameRange& range, const std::vector<ScenePoses>& poses,
                            int width, int height);
 
 /// The same, computing the poses: pose_sequence(scene, timeline, range,
-/// frame_poses(scene, timeline, range), width, height).
+/// frame_poses(scene, timeline, range, derivatives), width, height).
 poses::PoseSequence pose_sequence(const Scene& scene, const anim::Timeline& timeline,
-                           const anim::FrameRange& range, int width, int height);
+                           const anim::FrameRange& range, int width, int height,
+                           Derivatives derivatives = Derivatives::no);
 
 }  // namespace quatcam::scene

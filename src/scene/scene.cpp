@@ -514,6 +514,83 @@ math::Pose local_pose(const Motion& motion, const math::Pose& rest, double t_s) 
   return pose;
 }
 
+/// A pose with its rates (zero rates of order 2 where none are asked for or nothing moves).
+struct BodyState {
+  math::Pose pose;
+  math::PoseRates rates;
+};
+
+/// local_pose with its derivatives when `rates`: the same values, from the tracks' motion_at.
+BodyState local_state(const Motion& motion, const math::Pose& rest, double t_s, bool rates) {
+  if (!rates) return {local_pose(motion, rest, t_s), {}};
+  if (motion.screw) {
+    const anim::ScrewTrack::Motion m = motion.screw->motion_at(t_s);
+    return {m.value, m.rates};
+  }
+  BodyState state{rest, {}};
+  if (motion.position) {
+    const anim::VectorMotion m = motion.position->motion_at(t_s);
+    state.pose.translation = m.value;
+    state.rates.velocity = m.velocity;
+    state.rates.acceleration = m.acceleration;
+    state.rates.linear_order = m.order;
+  }
+  if (motion.orientation) {
+    const anim::RotationMotion m = motion.orientation->motion_at(t_s);
+    state.pose.rotation = m.value;
+    state.rates.angular_velocity_world = m.rates.velocity_world;
+    state.rates.angular_acceleration_world = m.rates.acceleration_world;
+    state.rates.angular_order = m.order;
+  }
+  return state;
+}
+
+/// Zeroes the derivatives beyond the orders (PoseRates' rule).
+math::PoseRates truncated(math::PoseRates r) {
+  if (r.linear_order < 2) r.acceleration.setZero();
+  if (r.linear_order < 1) r.velocity.setZero();
+  if (r.angular_order < 2) r.angular_acceleration_world.setZero();
+  if (r.angular_order < 1) r.angular_velocity_world.setZero();
+  return r;
+}
+
+/// The rates of world_from_local = world_from_parent * parent_from_local, the local rates given
+/// in the parent's frame: with R the parent's rotation, r = R p_l and ω_l, v_l turned by R,
+///   ω = ω_p + R ω_l,                 α = α_p + ω_p × R ω_l + R α_l,
+///   v = v_p + ω_p × r + R v_l,       a = a_p + α_p × r + ω_p × (ω_p × r) + 2 ω_p × R v_l + R a_l.
+math::PoseRates composed_rates(const BodyState& parent, const BodyState& local) {
+  const math::PoseRates& p = parent.rates;
+  const math::PoseRates& l = local.rates;
+  const Eigen::Matrix3d rotation = math::to_rotation_matrix(parent.pose.rotation);
+  const Eigen::Vector3d r = rotation * local.pose.translation;
+  const Eigen::Vector3d v_l = rotation * l.velocity, w_l = rotation * l.angular_velocity_world;
+  math::PoseRates out;
+  out.angular_velocity_world = p.angular_velocity_world + w_l;
+  out.angular_acceleration_world = p.angular_acceleration_world + p.angular_velocity_world.cross(w_l) +
+                                   rotation * l.angular_acceleration_world;
+  out.velocity = p.velocity + p.angular_velocity_world.cross(r) + v_l;
+  out.acceleration = p.acceleration + p.angular_acceleration_world.cross(r) +
+                     p.angular_velocity_world.cross(p.angular_velocity_world.cross(r)) +
+                     2.0 * p.angular_velocity_world.cross(v_l) + rotation * l.acceleration;
+  out.angular_order = std::min(p.angular_order, l.angular_order);
+  out.linear_order = std::min({p.linear_order, p.angular_order, l.linear_order});
+  return truncated(out);
+}
+
+math::Vector3Jet position_jet(const BodyState& state) {
+  return {state.pose.translation, state.rates.velocity, state.rates.acceleration};
+}
+
+/// The angular rates of math::look_at(eye, point, up) as eye and point move: its columns
+/// x = (f × up)/|…|, y = x × f, z = −f with f = (point − eye)/|…|, differentiated.
+math::AngularRates look_at_rates(const math::Vector3Jet& eye, const math::Vector3Jet& point,
+                                 const Eigen::Vector3d& up) {
+  const math::Vector3Jet f = math::normalized(point - eye);
+  const math::Vector3Jet x = math::normalized(math::cross(f, math::constant_jet<3>(up)));
+  const math::Vector3Jet y = math::cross(x, f);
+  return math::angular_rates(x, y, math::constant_jet<3>(Eigen::Vector3d::Zero()) - f);
+}
+
 Eigen::Quaterniond look_at_target(const Motion::Target& target, const Eigen::Vector3d& eye,
                                   const Eigen::Vector3d& point, double t_s) {
   if (!math::look_at_defined(eye, point, target.up)) {
@@ -526,45 +603,74 @@ Eigen::Quaterniond look_at_target(const Motion::Target& target, const Eigen::Vec
   return math::look_at(eye, point, target.up);
 }
 
+/// Turns `state` to look at the target (a fixed point, or `target_state`'s origin).
+void aim(BodyState& state, const Motion::Target& target, const BodyState* target_state, double t_s,
+         bool rates) {
+  const BodyState fixed{math::Pose{Eigen::Quaterniond::Identity(), target.point.value_or(Eigen::Vector3d::Zero())}, {}};
+  const BodyState& aimed_at = target_state ? *target_state : fixed;
+  state.pose.rotation = look_at_target(target, state.pose.translation, aimed_at.pose.translation, t_s);
+  if (!rates) return;
+  const math::AngularRates turn = look_at_rates(position_jet(state), position_jet(aimed_at), target.up);
+  state.rates.angular_velocity_world = turn.velocity_world;
+  state.rates.angular_acceleration_world = turn.acceleration_world;
+  state.rates.angular_order = std::min(state.rates.linear_order, aimed_at.rates.linear_order);
+  state.rates = truncated(state.rates);
+}
+
 }  // namespace
 
-ScenePoses poses_at(const Scene& scene, double t_s) {
+ScenePoses poses_at(const Scene& scene, double t_s, Derivatives derivatives) {
+  const bool rates = derivatives == Derivatives::yes;
   ScenePoses poses;
   poses.t_s = t_s;
   const std::size_t n = scene.objects.size();
-  std::vector<math::Pose> local(n);
+  std::vector<BodyState> local(n);
   for (std::size_t i = 0; i < n; ++i) {
     const ObjectSpec& object = scene.objects[i];
-    local[i] = local_pose(object.motion, object.parent_from_object, t_s);
+    local[i] = local_state(object.motion, object.parent_from_object, t_s, rates);
     poses.scale.push_back(object.motion.scale ? object.motion.scale->at(t_s) : object.scale);
     poses.animation_t_s.push_back(detail::object_animation_time(scene, i, t_s));
   }
   // Final world poses in dependency order: a parent's final pose (after its own target) places
   // its children, and a target is the final position of the object it names. The scene was
   // checked when read to have no cycle through parents and targets.
-  std::vector<std::optional<math::Pose>> world(n);
-  auto final_pose = [&](std::size_t i, auto&& self) -> const math::Pose& {
+  std::vector<std::optional<BodyState>> world(n);
+  auto final_state = [&](std::size_t i, auto&& self) -> const BodyState& {
     if (!world[i]) {
       const ObjectSpec& object = scene.objects[i];
-      math::Pose pose = object.parent ? self(*object.parent, self) * local[i] : local[i];
-      if (const auto& target = object.motion.target) {
-        const Eigen::Vector3d point = target->point ? *target->point : self(*target->object, self).translation;
-        pose.rotation = look_at_target(*target, pose.translation, point, t_s);
+      BodyState state = local[i];
+      if (object.parent) {
+        const BodyState& parent = self(*object.parent, self);
+        state.pose = parent.pose * local[i].pose;
+        if (rates) state.rates = composed_rates(parent, local[i]);
       }
-      world[i] = pose;
+      if (const auto& target = object.motion.target) {
+        aim(state, *target, target->point ? nullptr : &self(*target->object, self), t_s, rates);
+      }
+      world[i] = state;
     }
     return *world[i];
   };
   poses.world_from_object.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) poses.world_from_object.push_back(final_pose(i, final_pose));
+  for (std::size_t i = 0; i < n; ++i) {
+    const BodyState& state = final_state(i, final_state);
+    poses.world_from_object.push_back(state.pose);
+    if (rates) poses.object_rates.push_back(state.rates);
+  }
 
   const Motion& cam = scene.camera.motion;
-  poses.world_from_camera = scene.camera.from_model ? detail::model_camera_pose(scene, poses)
-                                                    : local_pose(cam, scene.camera.world_from_camera, t_s);
-  if (cam.target) {
-    const Eigen::Vector3d point = cam.target->point ? *cam.target->point : poses.world_from_object[*cam.target->object].translation;
-    poses.world_from_camera.rotation = look_at_target(*cam.target, poses.world_from_camera.translation, point, t_s);
+  BodyState camera;
+  if (scene.camera.from_model) {
+    camera.pose = detail::model_camera_pose(scene, poses);
+    camera.rates.linear_order = camera.rates.angular_order = 0;  // not computed for model cameras
+  } else {
+    camera = local_state(cam, scene.camera.world_from_camera, t_s, rates);
   }
+  if (cam.target) {
+    aim(camera, *cam.target, cam.target->point ? nullptr : &*world[*cam.target->object], t_s, rates);
+  }
+  poses.world_from_camera = camera.pose;
+  if (rates) poses.camera_rates = camera.rates;
   return poses;
 }
 

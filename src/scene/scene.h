@@ -16,6 +16,7 @@
 #include "base/error.h"
 #include "diagram/shapes.h"
 #include "image/color.h"
+#include "math/jet.h"
 #include "math/pose.h"
 #include "math/quaternion.h"
 #include "model/model.h"
@@ -206,8 +207,17 @@ struct CardSceneSpec {
 };
 Scene card_scene(const CardSceneSpec& spec);
 
-/// The poses of everything at time t_s: the one function of time that rendering and pose
-/// export share. Static scenes ignore t_s.
+/// Whether poses_at also gives the time derivatives of every pose.
+enum class Derivatives { no, yes };
+
+/// The poses of everything at time t_s: the one function of time that rendering, pose export
+/// and motion ground truth share. Static scenes ignore t_s.
+/// With Derivatives::yes it gives, beside the same poses (the same bits), each pose's velocity,
+/// acceleration, angular velocity and angular acceleration (math::PoseRates, world frame),
+/// from the formulas of the tracks (anim::VectorTrack::motion_at, …) composed through parents
+/// (ω = ω_p + R_p ω_l, v = v_p + ω_p × r + R_p v_l, their derivatives likewise, r = R_p p_l) and
+/// look-at targets (the derivative of math::look_at's frame as the eye and target move). A
+/// camera from a model (`from_model`) has no derivatives (orders 0).
 /// Throws InputError (at the target's location) when a look-at target coincides with the
 /// position looking at it, or the view becomes parallel to `up`, at t_s.
 struct ScenePoses {
@@ -218,8 +228,11 @@ struct ScenePoses {
   /// One per Scene::objects entry: the model animation time (seconds, after speed and loop)
   /// of an object with `animation`, else nullopt.
   std::vector<std::optional<double>> animation_t_s;
+  /// Derivatives::yes only: the camera's rates, and one per Scene::objects entry.
+  std::optional<math::PoseRates> camera_rates;
+  std::vector<math::PoseRates> object_rates;
 };
-ScenePoses poses_at(const Scene& scene, double t_s);
+ScenePoses poses_at(const Scene& scene, double t_s, Derivatives derivatives = Derivatives::no);
 
 /// Whether anything in the scene moves (a keyframe track or a moving look-at target).
 bool is_animated(const Scene& scene);
