@@ -49,7 +49,7 @@ struct ObjectPose {
   std::string name;
   math::Pose world_from_object;
   Eigen::Vector3d scale{1, 1, 1};
-  std::optional<math::PoseRates> rates;  ///< `poses --derivatives`: the pose's time derivatives
+  std::optional<math::PoseRates> rates = std::nullopt;  ///< `poses --derivatives`: the pose's time derivatives
 };
 
 /// One frame: index, time, the PNG file name beside the poses file ("frame_0000.png"), the
@@ -61,7 +61,7 @@ struct FrameRecord {
   std::string file;
   math::Pose world_from_camera;
   std::vector<ObjectPose> objects;
-  std::optional<math::PoseRates> camera_rates;  ///< `poses --derivatives`: the camera's rates
+  std::optional<math::PoseRates> camera_rates = std::nullopt;  ///< `poses --derivatives`: the camera's rates
 };
 
 /// A whole sequence: the scene it came from, image size in pixels, frames per second,

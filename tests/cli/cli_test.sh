@@ -275,6 +275,20 @@ case_poses_json_and_tum_go_to_stdout_or_a_file() {
   [ "$(grep -vc '^#' traj.txt)" -eq 4 ] || fail "traj.txt should have 4 lines"
 }
 
+case_poses_derivatives_add_velocities_and_nulls_at_corners() {
+  write_moving_scene
+  run poses scene.yaml --derivatives
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  for key in velocity acceleration angular_velocity_world angular_velocity_body angular_acceleration_world angular_acceleration_body; do
+    grep -q "\"$key\"" out.txt || fail "no $key: $(head -c 2000 out.txt)"
+  done
+  # The moving scene's camera travels linearly between keys: null at a key (a corner), a number between.
+  grep -q '"velocity": null' out.txt || fail "no null velocity at a key"
+  grep -q '"velocity": \[' out.txt || fail "no velocity between keys"
+  run poses scene.yaml --derivatives --format tum
+  expect_error 2 "" "--derivatives adds velocities to quatcam's json"
+}
+
 case_poses_nerf_and_colmap_write_folders() {
   write_moving_scene
   run poses scene.yaml --format nerf -o nerf

@@ -702,6 +702,37 @@ TEST(PoseJsonRead, ReadsBackWhatWasWrittenByteForByte) {
   EXPECT_EQ(to_quatcam_json(back), text);
 }
 
+TEST(PoseJsonRead, RatesAreWrittenWithBodyAxesAndNullsAndReadBackByteForByte) {
+  PoseSequence sequence = full_sequence();
+  math::PoseRates camera;
+  camera.velocity = {1.0, kAwkward[1], 0.0};
+  camera.acceleration = {0.0, 2.0, 0.0};
+  camera.angular_velocity_world = {0.0, 0.0, 1.0};
+  camera.angular_acceleration_world = {0.0, kAwkward[0], 0.0};
+  math::PoseRates corner;  // a key of a C⁰ path: no velocity; a C¹ rotation: no angular acceleration
+  corner.linear_order = 0;
+  corner.angular_order = 1;
+  corner.angular_velocity_world = {0.5, 0.0, 0.0};
+  for (FrameRecord& frame : sequence.frames) {
+    frame.camera_rates = camera;
+    for (ObjectPose& object : frame.objects) object.rates = corner;
+  }
+  const std::string text = to_quatcam_json(sequence);
+  EXPECT_NE(text.find("\"velocity\": null"), std::string::npos);
+  EXPECT_NE(text.find("\"angular_acceleration_body\": null"), std::string::npos);
+  // The box turns 90° about z (wxyz(√½, 0, 0, √½)): world x is its body −y.
+  const nlohmann::json body = nlohmann::json::parse(text)["frames"][0]["objects"]["box"]["angular_velocity_body"];
+  EXPECT_NEAR(body[0].get<double>(), 0.0, 1e-15);  // one rotation of a vector: rounding only
+  EXPECT_NEAR(body[1].get<double>(), -0.5, 1e-15);
+  EXPECT_NEAR(body[2].get<double>(), 0.0, 1e-15);
+  const PoseSequence back = parse_quatcam_json(text, "poses.json");
+  ASSERT_TRUE(back.frames[0].camera_rates.has_value());
+  EXPECT_EQ(back.frames[0].camera_rates->velocity.y(), kAwkward[1]);
+  EXPECT_EQ(back.frames[0].objects[0].rates->linear_order, 0);
+  EXPECT_EQ(back.frames[0].objects[0].rates->angular_order, 1);
+  EXPECT_EQ(to_quatcam_json(back), text);
+}
+
 TEST(PoseJsonRead, OrthographicAndSceneLessDocumentsReadBackByteForByte) {
   PoseSequence sequence = hand_sequence();
   sequence.projection = camera::Projection::orthographic;

@@ -1,0 +1,272 @@
+// poses_at(t, Derivatives::yes): the velocities, accelerations and angular rates of every path
+// type against central finite differences of poses_at itself, on seeded random paths; the
+// orders (null in the json) where a path has no derivative; and the same poses as without.
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "math/math_test_support.h"
+#include "scene/scene.h"
+
+namespace quatcam::scene::test {
+namespace {
+
+using math::test::Random;
+
+// The finite differences below are Richardson-extrapolated central differences with steps h and
+// h/2: truncation O(h⁴) (1e-12 at h = 1e-3) and rounding of about 1e-16 |p| / h² (1e-9 for the
+// second derivative), both far below the 1e-6 asked for.
+constexpr double kStep = 1e-3;
+// Agreement asked for by the issue: 1e-6 relative, of max(1, |finite difference|) (a rate of
+// zero, the rest of a held key, has no scale of its own).
+constexpr double kRelative = 1e-6;
+// Sample times keep this far from every key, so that no difference stencil straddles a key.
+constexpr double kKeyMargin = 4.0 * kStep;
+
+// Key times, uneven on purpose (Catmull-Rom's and squad's time scaling is then exercised).
+const std::vector<double> kKeyTimes = {0.0, 0.7, 1.9, 3.0};
+
+std::string vec(const Eigen::Vector3d& v) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x(), v.y(), v.z()); }
+std::string quat(const Eigen::Quaterniond& q) {
+  return fmt::format("{{wxyz: [{:.17g}, {:.17g}, {:.17g}, {:.17g}]}}", q.w(), q.x(), q.y(), q.z());
+}
+
+// Keyframes at kKeyTimes with random positions and orientations (a random walk of turns under
+// 90° a key, so that every path type has a well-defined arc), optional easing per key.
+std::string keyframes(Random& random, bool positions, bool orientations, bool easing = false) {
+  std::string out = "    keyframes:\n";
+  Eigen::Quaterniond q = random.unit_quaternion();
+  const char* eases[] = {"in", "out", "in_out", "none"};
+  for (std::size_t i = 0; i < kKeyTimes.size(); ++i) {
+    out += fmt::format("      - {{t: {}", kKeyTimes[i]);
+    if (positions) out += ", position: " + vec(random.vector(2.0));
+    if (orientations) out += ", orientation: " + quat(q);
+    if (easing && i > 0) out += fmt::format(", ease: {}", eases[i % 4]);
+    out += "}\n";
+    q = math::normalized(math::multiply(q, math::from_axis_angle(random.unit_vector(), random.uniform(0.2, 1.4))));
+  }
+  return out;
+}
+
+// A scene whose camera looks at the origin from a fixed pose, with the given objects.
+std::string with_objects(const std::string& objects) {
+  return "render: {fps: 10, duration: 3}\ncamera: {position: [0, 1, 8], orientation: {look_at: [0, 0, 0]}}\n"
+         "objects:\n" + objects;
+}
+
+std::string object(const std::string& name, const std::string& body) {
+  return fmt::format("  - name: {}\n    primitive: cube\n{}", name, body);
+}
+
+struct Case {
+  std::string name;
+  std::function<std::string(Random&)> scene;
+  double step = kStep;
+  // Times where differences may be taken: all but kKeyMargin around kKeyTimes by default.
+  std::function<double(Random&)> time;
+};
+
+Case make_case(std::string name, std::function<std::string(Random&)> scene) {
+  Case c;
+  c.name = std::move(name);
+  c.scene = std::move(scene);
+  return c;
+}
+
+double time_between_keys(Random& random) {
+  for (;;) {
+    const double t = random.uniform(0.0, kKeyTimes.back());
+    bool near_key = false;
+    for (double key : kKeyTimes) near_key = near_key || std::abs(t - key) < kKeyMargin;
+    if (!near_key) return t;
+  }
+}
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  const auto keyed = [&](std::string name, std::string interpolation, bool easing = false) {
+    out.push_back(make_case(name, [=](Random& r) {
+                     return with_objects(object("a", keyframes(r, true, true, easing) +
+                                                         "    interpolation: " + interpolation + "\n"));
+                   }));
+  };
+  keyed("linear_slerp", "{position: linear, orientation: slerp}");
+  keyed("cubic_squad", "{position: cubic, orientation: squad}");
+  keyed("cubic_nlerp_eased", "{position: cubic, orientation: nlerp}", true);
+  keyed("linear_componentwise_eased", "{position: linear, orientation: componentwise}", true);
+  keyed("squad_eased", "{position: cubic, orientation: squad}", true);
+  keyed("step", "{position: step, orientation: step}");
+  keyed("screw", "screw");
+  keyed("screw_eased", "screw", true);
+  out.push_back(make_case("euler_intrinsic_and_extrinsic", [](Random& r) {
+                   return with_objects(
+                       object("a", keyframes(r, false, true) + "    interpolation: euler\n    euler_order: ZYX\n") +
+                       object("b", keyframes(r, false, true) + "    interpolation: euler\n    euler_order: zxz\n"));
+                 }));
+  out.push_back(make_case("constant_speed_linear", [](Random& r) {
+                   return with_objects(object("a", keyframes(r, true, false, true) +
+                                                       "    interpolation: {position: linear}\n    constant_speed: true\n"));
+                 }));
+  // A chain of parents, each moving and turning: the child's rates need the parent's α and ω².
+  out.push_back(make_case("parents", [](Random& r) {
+                   return with_objects(
+                       object("base", keyframes(r, true, true) + "    interpolation: {position: cubic, orientation: squad}\n") +
+                       object("arm", "    parent: base\n" + keyframes(r, true, true) +
+                                         "    interpolation: {position: cubic, orientation: slerp}\n") +
+                       object("tip", "    parent: arm\n    position: [0.5, 0.2, -0.3]\n"));
+                 }));
+  // Look-at: an object looking at another moving object, the camera moving and looking at it.
+  out.push_back(make_case("targets", [](Random& r) {
+                   const std::string objects =
+                       object("goal", keyframes(r, true, false) + "    interpolation: {position: cubic}\n") +
+                       object("watcher", keyframes(r, true, false) + "    interpolation: {position: cubic}\n    target: goal\n");
+                   return "render: {fps: 10, duration: 3}\ncamera:\n" + keyframes(r, true, false) +
+                          "    interpolation: {position: cubic}\n    target: watcher\nobjects:\n" + objects;
+                 }));
+  // An orbit is expanded into keys 0.5° apart with a cubic through them (scene-files.md): the
+  // differences are taken in the middle of one of those short segments, with a step to fit.
+  constexpr double kOrbitKeyStep = 3.0 / 720.0;  // one turn in 3 s, 720 keys
+  out.push_back({"orbit",
+                 [](Random&) {
+                   return std::string("render: {fps: 10, duration: 3}\ncamera:\n  orbit: {center: [0, 0.5, 0], radius: 4, "
+                                      "height: 1, turns: 1}\n");
+                 },
+                 kOrbitKeyStep / 16.0,
+                 [=](Random& r) { return (std::floor(r.uniform(1.0, 700.0)) + 0.5) * kOrbitKeyStep; }});
+  return out;
+}
+
+// The camera's and objects' poses at t, as world poses, in one list (camera first).
+std::vector<math::Pose> bodies(const ScenePoses& poses) {
+  std::vector<math::Pose> out{poses.world_from_camera};
+  out.insert(out.end(), poses.world_from_object.begin(), poses.world_from_object.end());
+  return out;
+}
+
+std::vector<math::PoseRates> rates(const ScenePoses& poses) {
+  std::vector<math::PoseRates> out{*poses.camera_rates};
+  out.insert(out.end(), poses.object_rates.begin(), poses.object_rates.end());
+  return out;
+}
+
+// First and second derivative of a vector function by Richardson-extrapolated central differences.
+template <typename F>
+std::pair<Eigen::Vector4d, Eigen::Vector4d> differences(F f, double t, double h) {
+  const auto d1 = [&](double s) { return Eigen::Vector4d((f(t + s) - f(t - s)) / (2.0 * s)); };
+  const auto d2 = [&](double s) { return Eigen::Vector4d((f(t + s) - 2.0 * f(t) + f(t - s)) / (s * s)); };
+  return {(4.0 * d1(h / 2.0) - d1(h)) / 3.0, (4.0 * d2(h / 2.0) - d2(h)) / 3.0};
+}
+
+::testing::AssertionResult agree(const Eigen::Vector3d& analytic, const Eigen::Vector3d& difference) {
+  const double error = (analytic - difference).norm();
+  if (error <= kRelative * std::max(1.0, difference.norm())) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "analytic " << vec(analytic) << " vs finite difference " << vec(difference)
+                                       << ", apart by " << error;
+}
+
+TEST(MotionDerivatives, MatchFiniteDifferencesOfPosesAtForEveryPathType) {
+  for (const Case& c : cases()) {
+    for (std::uint64_t seed = math::test::kSeed; seed < math::test::kSeed + 5; ++seed) {
+      Random random(seed);
+      const Scene scene = parse_scene(c.scene(random), "scene.yaml");
+      for (int sample = 0; sample < 20; ++sample) {
+        const double t = c.time ? c.time(random) : time_between_keys(random);
+        SCOPED_TRACE(fmt::format("case {}, seed {}, t = {:.17g}", c.name, seed, t));
+        const ScenePoses at = poses_at(scene, t, Derivatives::yes);
+        const std::vector<math::Pose> pose = bodies(at);
+        const std::vector<math::PoseRates> rate = rates(at);
+        for (std::size_t b = 0; b < pose.size(); ++b) {
+          SCOPED_TRACE(b == 0 ? std::string("camera") : scene.objects[b - 1].name);
+          ASSERT_EQ(rate[b].linear_order, 2);
+          ASSERT_EQ(rate[b].angular_order, 2);
+          const auto position = [&](double s) {
+            const Eigen::Vector3d p = bodies(poses_at(scene, s))[b].translation;
+            return Eigen::Vector4d(p.x(), p.y(), p.z(), 0.0);
+          };
+          // q(s) on the side of S³ of q(t), so that the differences see one smooth path.
+          const Eigen::Quaterniond q = pose[b].rotation;
+          const auto rotation = [&](double s) {
+            const Eigen::Quaterniond r = bodies(poses_at(scene, s))[b].rotation;
+            return Eigen::Vector4d(math::dot(r, q) < 0.0 ? Eigen::Vector4d(-r.coeffs()) : Eigen::Vector4d(r.coeffs()));
+          };
+          const auto [v, a] = differences(position, t, c.step);
+          EXPECT_TRUE(agree(rate[b].velocity, v.head<3>()));
+          EXPECT_TRUE(agree(rate[b].acceleration, a.head<3>()));
+          // ω_world = 2 vec(q̇ q̄), α_world = 2 vec(q̈ q̄) (coeffs() order in the 4-vectors).
+          const auto [dq, ddq] = differences(rotation, t, c.step);
+          const Eigen::Quaterniond q_bar = math::conjugate(q);
+          EXPECT_TRUE(agree(rate[b].angular_velocity_world, 2.0 * math::multiply(Eigen::Quaterniond(dq), q_bar).vec()));
+          EXPECT_TRUE(agree(rate[b].angular_acceleration_world, 2.0 * math::multiply(Eigen::Quaterniond(ddq), q_bar).vec()));
+        }
+      }
+    }
+  }
+}
+
+TEST(MotionDerivatives, GiveTheSamePosesAsWithout) {
+  for (const Case& c : cases()) {
+    Random random(math::test::kSeed);
+    const Scene scene = parse_scene(c.scene(random), "scene.yaml");
+    for (double t : {0.0, 0.35, 0.7, 1.0, 1.9, 2.5, 3.0, 4.0}) {
+      const ScenePoses with = poses_at(scene, t, Derivatives::yes), without = poses_at(scene, t);
+      EXPECT_FALSE(without.camera_rates.has_value());
+      const std::vector<math::Pose> a = bodies(with), b = bodies(without);
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        EXPECT_EQ(a[i].translation, b[i].translation) << c.name << " at " << t;  // the same bits
+        EXPECT_EQ(a[i].rotation.coeffs(), b[i].rotation.coeffs()) << c.name << " at " << t;
+      }
+    }
+  }
+}
+
+// The orders at and around keys of the scene of a case (seed kSeed), for the object "a".
+math::PoseRates object_rates_at(const std::string& interpolation, double t, bool easing = false) {
+  Random random(math::test::kSeed);
+  const Scene scene = parse_scene(
+      with_objects(object("a", keyframes(random, true, true, easing) + "    interpolation: " + interpolation + "\n")),
+      "scene.yaml");
+  return poses_at(scene, t, Derivatives::yes).object_rates[0];
+}
+
+TEST(MotionDerivatives, SayWhereAPathHasNoDerivative) {
+  // A key of a C⁰ path (linear, slerp): a corner, no velocity.
+  EXPECT_EQ(object_rates_at("{position: linear, orientation: slerp}", 0.7).linear_order, 0);
+  EXPECT_EQ(object_rates_at("{position: linear, orientation: slerp}", 0.7).angular_order, 0);
+  // A key of Catmull-Rom and squad (C¹): velocity yes, acceleration no.
+  const math::PoseRates c1 = object_rates_at("{position: cubic, orientation: squad}", 1.9);
+  EXPECT_EQ(c1.linear_order, 1);
+  EXPECT_EQ(c1.angular_order, 1);
+  EXPECT_EQ(c1.acceleration, Eigen::Vector3d::Zero());  // nothing beyond the order
+  // A step's key: a jump.
+  EXPECT_EQ(object_rates_at("{position: step, orientation: step}", 1.9).linear_order, 0);
+  // The first key, leaving a held value with speed: a corner; before it and after the last key
+  // the pose holds (order 2, rates 0).
+  EXPECT_EQ(object_rates_at("{position: cubic, orientation: squad}", 0.0).linear_order, 0);
+  const math::PoseRates held = object_rates_at("{position: cubic, orientation: squad}", 3.5);
+  EXPECT_EQ(held.linear_order, 2);
+  EXPECT_EQ(held.velocity, Eigen::Vector3d::Zero());
+  EXPECT_EQ(held.angular_velocity_world, Eigen::Vector3d::Zero());
+  // Easing `out` arrives at rest (u' = 0 at u = 1) and `in_out` leaves from rest: key 1, reached
+  // `out` and left by a segment eased `in_out`, has velocity 0 from both sides, but the
+  // acceleration jumps.
+  const math::PoseRates eased = object_rates_at("{position: linear, orientation: slerp}", 0.7, true);
+  EXPECT_EQ(eased.linear_order, 1);
+  EXPECT_EQ(eased.angular_order, 1);
+}
+
+TEST(MotionDerivatives, AStaticSceneHasZeroRates) {
+  const Scene scene = parse_scene(with_objects(object("a", "    position: [1, 2, 3]\n")), "scene.yaml");
+  const ScenePoses at = poses_at(scene, 1.0, Derivatives::yes);
+  EXPECT_EQ(at.camera_rates->linear_order, 2);
+  EXPECT_EQ(at.object_rates[0].velocity, Eigen::Vector3d::Zero());
+}
+
+}  // namespace
+}  // namespace quatcam::scene::test
