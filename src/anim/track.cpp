@@ -34,6 +34,9 @@ constexpr int kSpeedProbes = 128;
 // Cap of chords per segment: reached only near a point where the curve stops (|c'| -> 0), where
 // no density gives 0.1 %; 2^15 chords of 2 doubles each are 0.5 MiB per segment.
 constexpr std::size_t kMaxChordsPerSegment = std::size_t{1} << 15;
+// Chords per B-spline segment for its length (length() only; B-splines are not re-timed): the
+// chord sum of a smooth cubic falls short of its arc by O(1/chords²), 1e-5 relative or better.
+constexpr std::size_t kBsplineChords = 256;
 // The keys are unit only to kUnitTolerance (1e-6), so a chord between two quaternions (or from
 // one to the antipode of the other) shorter than that is decided by the keys' rounding, not by
 // the keys: its direction is not defined by the data.
@@ -84,6 +87,18 @@ void require_time(double t_s, std::string_view function) {
   if (std::isnan(t_s)) throw PreconditionError(function, "t_s is NaN");
 }
 
+// A uniform B-spline's keys: every interval within kEvenSpacing (relative) of the first.
+void require_even_times(const std::vector<double>& times_s, std::string_view function) {
+  for (std::size_t i = 2; i < times_s.size(); ++i) {
+    const double first = times_s[1] - times_s[0], here = times_s[i] - times_s[i - 1];
+    if (std::abs(here - first) > kEvenSpacing * first) {
+      throw PreconditionError(function, "bspline needs evenly spaced key times: " + key_name(i) + " is " +
+                                            number_text(here) + " s after " + key_name(i - 1) +
+                                            ", the first interval " + number_text(first) + " s");
+    }
+  }
+}
+
 // ease() without the range check, for u that the tracks computed themselves in [0, 1].
 double eased(Easing easing, double u) {
   switch (easing) {
@@ -107,6 +122,8 @@ std::string_view name(VectorInterpolation interpolation) {
       return "cubic";
     case VectorInterpolation::step:
       return "step";
+    case VectorInterpolation::bspline:
+      return "bspline";
   }
   throw PreconditionError("VectorTrack", "unknown VectorInterpolation " +
                                              std::to_string(static_cast<int>(interpolation)));
@@ -126,6 +143,8 @@ std::string_view name(OrientationInterpolation interpolation) {
       return "componentwise";
     case OrientationInterpolation::euler:
       return "euler";
+    case OrientationInterpolation::bspline:
+      return "bspline";
   }
   throw PreconditionError("RotationTrack", "unknown OrientationInterpolation " +
                                                std::to_string(static_cast<int>(interpolation)));
@@ -191,7 +210,11 @@ VectorTrack::VectorTrack(std::vector<VectorKey> sorted_keys, VectorInterpolation
                                                std::string(interpolation_name) +
                                                " interpolation: a step path has no speed");
   }
+  if (constant_speed_ && interpolation_ == VectorInterpolation::bspline) {
+    throw PreconditionError("VectorTrack", "constant_speed with bspline interpolation: a B-spline is not re-timed");
+  }
   times_s_ = key_times(keys_);
+  if (interpolation_ == VectorInterpolation::bspline) require_even_times(times_s_, "VectorTrack");
   const std::size_t n = keys_.size();
   if (interpolation_ == VectorInterpolation::cubic) {
     // Catmull-Rom tangents in time: m_i = (p_{i+1} − p_{i−1}) / (t_{i+1} − t_{i−1}) inside,
@@ -203,7 +226,10 @@ VectorTrack::VectorTrack(std::vector<VectorKey> sorted_keys, VectorInterpolation
       tangents_[i] = (keys_[hi].value - keys_[lo].value) / (times_s_[hi] - times_s_[lo]);
     }
   }
-  if (constant_speed_ || interpolation_ == VectorInterpolation::cubic) build_arc_table();
+  if (constant_speed_ || interpolation_ == VectorInterpolation::cubic ||
+      interpolation_ == VectorInterpolation::bspline) {
+    build_arc_table();
+  }
 }
 
 Eigen::Vector3d VectorTrack::segment_value(std::size_t i, double u) const {
@@ -221,17 +247,22 @@ Eigen::Vector3d VectorTrack::segment_value(std::size_t i, double u) const {
       const detail::HermiteBasis b = detail::hermite_basis(u);
       return b.h00 * p0 + (b.h10 * h) * tangents_[i] + b.h01 * p1 + (b.h11 * h) * tangents_[i + 1];
     }
+    case VectorInterpolation::bspline:
+      return segment_jet(i, math::Jet{u, 0.0, 0.0}).v;  // one formula for value and derivatives
   }
   throw PreconditionError("VectorTrack", "unknown VectorInterpolation");  // checked at construction
 }
 
 Eigen::Vector3d VectorTrack::curve_at(double t_s) const {
   const SegmentParameter segment = locate(times_s_, t_s);
-  if (segment.u == 0.0) return keys_[segment.index].value;
+  if (segment.u == 0.0 && !(interpolation_ == VectorInterpolation::bspline && segment.inside)) {
+    return keys_[segment.index].value;
+  }
   return segment_value(segment.index, segment.u);
 }
 
 std::size_t VectorTrack::chords_in_segment(std::size_t i) const {
+  if (interpolation_ == VectorInterpolation::bspline) return kBsplineChords;
   if (interpolation_ != VectorInterpolation::cubic) return 1;  // a straight chord is exact
   // The largest |c''(u)| / |c'(u)| over the probes, c the segment as a function of u.
   const double h = times_s_[i + 1] - times_s_[i];
@@ -281,7 +312,10 @@ Eigen::Vector3d VectorTrack::at(double t_s) const {
   require_time(t_s, "VectorTrack::at");
   if (!constant_speed_) {
     const SegmentParameter segment = locate(times_s_, t_s);
-    if (segment.u == 0.0) return keys_[segment.index].value;
+    // An approximating B-spline passes its inner keys' times away from the keys.
+    if (segment.u == 0.0 && !(interpolation_ == VectorInterpolation::bspline && segment.inside)) {
+      return keys_[segment.index].value;
+    }
     return segment_value(segment.index, eased(keys_[segment.index + 1].ease, segment.u));
   }
   const double total = arc_length_.back();
@@ -338,9 +372,27 @@ RotationTrack::RotationTrack(std::vector<RotationKey> sorted_keys,
     case OrientationInterpolation::euler:
       unwrap_euler();
       break;
+    case OrientationInterpolation::bspline:
+      require_even_times(times_s_, "RotationTrack");
+      align_arcs();
+      make_bspline_controls();
+      break;
     case OrientationInterpolation::step:
       break;
   }
+}
+
+void RotationTrack::make_bspline_controls() {
+  const std::size_t n = aligned_.size();
+  if (n < 2) return;  // one key: held
+  // Mirrored ends q_{−1} = q_0 q̄_1 q_0 and q_n = q_{n−1} q̄_{n−2} q_{n−1}: Ω_0 = Ω_1, Ω_n = Ω_{n−1}.
+  bspline_before_ = math::multiply(math::multiply(aligned_[0], math::conjugate(aligned_[1])), aligned_[0]);
+  const auto omega = [](const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) -> Eigen::Vector3d {
+    return math::log(math::multiply(math::conjugate(a), b)).vec();  // real part ln|·| ≈ 0
+  };
+  bspline_log_.assign(1, omega(bspline_before_, aligned_[0]));
+  for (std::size_t k = 1; k < n; ++k) bspline_log_.push_back(omega(aligned_[k - 1], aligned_[k]));
+  bspline_log_.push_back(bspline_log_.back());
 }
 
 void RotationTrack::check_keys() const {
@@ -462,9 +514,16 @@ Eigen::Quaterniond RotationTrack::at(double t_s) const {
   require_time(t_s, "RotationTrack::at");
   const SegmentParameter segment = locate(times_s_, t_s);
   const std::size_t i = segment.index;
+  if (interpolation_ == OrientationInterpolation::bspline && segment.inside) {
+    // One formula for value and derivatives; normalised against the rounding of three products.
+    const Eigen::Quaterniond q(Eigen::Vector4d(segment_jet(i, t_s).v));
+    return math::normalized(q);
+  }
   if (segment.u == 0.0) return aligned_.empty() ? keys_[i].value : aligned_[i];
   const double u = eased(keys_[i + 1].ease, segment.u);
   switch (interpolation_) {
+    case OrientationInterpolation::bspline:
+      break;  // inside, above
     case OrientationInterpolation::slerp:
       return math::slerp(aligned_[i], aligned_[i + 1], u, math::Arc::long_way);  // arc chosen above
     case OrientationInterpolation::nlerp:
@@ -628,6 +687,20 @@ math::Vector3Jet VectorTrack::segment_jet(std::size_t i, const Jet& u) const {
       return math::constant_jet<3>(p0) + u * Eigen::Vector3d(p1 - p0);
     case VectorInterpolation::step:
       return math::constant_jet<3>(p0);
+    case VectorInterpolation::bspline: {
+      const std::size_t n = keys_.size();
+      // c_{i−1} … c_{i+2}, mirrored beyond the ends (the header's formula).
+      const auto control = [&](std::ptrdiff_t k) -> Eigen::Vector3d {
+        if (k < 0) return 2.0 * keys_[0].value - keys_[1].value;
+        if (static_cast<std::size_t>(k) >= n) return 2.0 * keys_[n - 1].value - keys_[n - 2].value;
+        return keys_[static_cast<std::size_t>(k)].value;
+      };
+      const auto k = static_cast<std::ptrdiff_t>(i);
+      const Jet u2 = u * u, u3 = u2 * u, v = 1.0 - u;
+      const Jet b0 = (v * v * v) / 6.0, b1 = (3.0 * u3 - 6.0 * u2 + 4.0) / 6.0;
+      const Jet b2 = (-3.0 * u3 + 3.0 * u2 + 3.0 * u + 1.0) / 6.0, b3 = u3 / 6.0;
+      return b0 * control(k - 1) + b1 * control(k) + b2 * control(k + 1) + b3 * control(k + 2);
+    }
     case VectorInterpolation::cubic: {
       // The Hermite basis of detail::hermite_basis as polynomials in the moving u.
       const double h = times_s_[i + 1] - times_s_[i];
@@ -705,6 +778,21 @@ math::QuaternionJet RotationTrack::segment_jet(std::size_t i, double t_s) const 
                        slerp_jet(control_out_[i], control_in_[i + 1], u), 2.0 * u * (1.0 - u));
     case OrientationInterpolation::step:
       return math::constant_jet(keys_[i].value);
+    case OrientationInterpolation::bspline: {
+      // q(u) = q_{i−1} exp(B̃_1 Ω_i) exp(B̃_2 Ω_{i+1}) exp(B̃_3 Ω_{i+2}) (Kim, Kim & Shin 1995);
+      // exp(s Ω) is a turn by 2 s |Ω| about Ω / |Ω|.
+      const Jet u2 = u * u, u3 = u2 * u;
+      const std::array<Jet, 3> weights = {(5.0 + 3.0 * u - 3.0 * u2 + u3) / 6.0,
+                                          (1.0 + 3.0 * u + 3.0 * u2 - 2.0 * u3) / 6.0, u3 / 6.0};
+      QuaternionJet q = math::constant_jet(i == 0 ? bspline_before_ : aligned_[i - 1]);
+      for (std::size_t j = 0; j < 3; ++j) {
+        const Eigen::Vector3d& omega = bspline_log_[i + j];
+        const double half_angle = omega.norm();
+        if (half_angle == 0.0) continue;  // exp(0) = 1
+        q = math::multiply(q, math::axis_angle_jet(omega / half_angle, 2.0 * half_angle * weights[j]));
+      }
+      return q;
+    }
     case OrientationInterpolation::euler: {
       // math::from_euler: intrinsic q_A(a) q_B(b) q_C(c), extrinsic q_c(c) q_b(b) q_a(a).
       std::array<QuaternionJet, 3> turns;

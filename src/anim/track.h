@@ -28,8 +28,14 @@ enum class Easing { none, in, out, in_out };
 ///   cubic   Catmull-Rom as a cubic Hermite in time, tangents m_i = (p_{i+1} − p_{i−1}) /
 ///           (t_{i+1} − t_{i−1}) inside and one-sided differences at the ends: passes through
 ///           every key, velocity continuous (C¹) at every inner key, also for uneven key times;
-///   step    the earlier key's value until the next key's time.
-enum class VectorInterpolation { linear, cubic, step };
+///   step    the earlier key's value until the next key's time;
+///   bspline uniform cubic B-spline with the keys as CONTROL points (it passes through the first
+///           and last key only): on segment i, p(u) = Σ_j B_j(u) c_{i−1+j}, j = 0…3, with
+///           B_0 = (1 − u)³/6, B_1 = (3u³ − 6u² + 4)/6, B_2 = (−3u³ + 3u² + 3u + 1)/6, B_3 = u³/6,
+///           c_k = p_k and the mirrored ends c_{−1} = 2p_0 − p_1, c_n = 2p_{n−1} − p_{n−2}
+///           (zero acceleration at the ends). C² everywhere inside; the key times must be evenly
+///           spaced (a uniform spline in time).
+enum class VectorInterpolation { linear, cubic, step, bspline };
 
 /// Interpolation of an orientation channel.
 ///   slerp          constant angular speed along the arc (math::slerp), per segment;
@@ -39,8 +45,15 @@ enum class VectorInterpolation { linear, cubic, step };
 ///   step           the earlier key's value until the next key's time;
 ///   componentwise  each of w, x, y, z interpolated linearly on its own, then normalised, WITHOUT
 ///                  choosing a hemisphere (as some animation tools do; for teaching);
-///   euler          linear in the Euler angles of `euler_order` (for teaching).
-enum class OrientationInterpolation { slerp, squad, nlerp, step, componentwise, euler };
+///   euler          linear in the Euler angles of `euler_order` (for teaching);
+///   bspline        cumulative uniform cubic B-spline on unit quaternions with the keys as control
+///                  rotations (Kim, Kim & Shin 1995): on segment i
+///                  q(u) = q_{i−1} Π_{j=1…3} exp(B̃_j(u) Ω_{i−1+j}),  Ω_k = log(q̄_{k−1} q_k),
+///                  B̃_1 = (5 + 3u − 3u² + u³)/6, B̃_2 = (1 + 3u + 3u² − 2u³)/6, B̃_3 = u³/6
+///                  (the cumulative sums of B_j above), mirrored ends q_{−1} = q_0 q̄_1 q_0 and
+///                  q_n = q_{n−1} q̄_{n−2} q_{n−1}: C² on SO(3), passing through the first and
+///                  last key; key times evenly spaced.
+enum class OrientationInterpolation { slerp, squad, nlerp, step, componentwise, euler, bspline };
 
 /// One key of a position or scale channel. `ease` shapes the segment that ENDS at this key.
 struct VectorKey {
@@ -87,6 +100,10 @@ struct RotationMotion {
 /// path is smooth, and apart by the size of a jump where it is not.
 inline constexpr double kSideTolerance = 1e-9;
 
+/// B-spline key times count as evenly spaced when every interval is within this, relative, of
+/// the first (times typed in decimals, 0.1 apart, differ by rounding only).
+inline constexpr double kEvenSpacing = 1e-9;
+
 /// A position or scale channel.
 class VectorTrack {
  public:
@@ -103,7 +120,8 @@ class VectorTrack {
   /// near a point where the curve stops, a cusp, is that not reachable). Linear segments need no
   /// inner samples.
   /// Throws PreconditionError for no keys, unsorted, duplicate or non-finite times, non-finite
-  /// values, or constant_speed with VectorInterpolation::step (a step path has no speed).
+  /// values, constant_speed with VectorInterpolation::step (a step path has no speed) or bspline
+  /// (not re-timed), or bspline keys whose times are not evenly spaced (to kEvenSpacing).
   VectorTrack(std::vector<VectorKey> sorted_keys, VectorInterpolation interpolation,
               bool constant_speed = false);
 
@@ -195,6 +213,7 @@ class RotationTrack {
   void check_componentwise() const;
   void unwrap_euler();
   void make_squad_controls();
+  void make_bspline_controls();
   /// Segment i at t_s in [t_i, t_{i+1}] (easing applied), coeffs() order, with derivatives.
   math::QuaternionJet segment_jet(std::size_t i, double t_s) const;
 
@@ -204,6 +223,8 @@ class RotationTrack {
   std::vector<Eigen::Quaterniond> control_in_;   // squad: s_i⁻, ending segment i−1
   std::vector<Eigen::Quaterniond> control_out_;  // squad: s_i⁺, starting segment i
   std::vector<Eigen::Vector3d> euler_rad_;    // euler: each key's angles, unwrapped
+  Eigen::Quaterniond bspline_before_ = Eigen::Quaterniond::Identity();  // bspline: q_{−1}
+  std::vector<Eigen::Vector3d> bspline_log_;  // bspline: vec(Ω_k), k = 0 … n (Ω_0 from q_{−1})
   OrientationInterpolation interpolation_;
   std::optional<math::EulerSequence> euler_order_;
 };

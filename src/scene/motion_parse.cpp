@@ -97,6 +97,7 @@ std::optional<anim::OrientationInterpolation> orientation_named(std::string_view
   if (n == "step") return O::step;
   if (n == "componentwise") return O::componentwise;
   if (n == "euler") return O::euler;
+  if (n == "bspline") return O::bspline;
   return std::nullopt;
 }
 
@@ -105,6 +106,7 @@ std::optional<anim::VectorInterpolation> vector_named(std::string_view n) {
   if (n == "linear") return V::linear;
   if (n == "cubic") return V::cubic;
   if (n == "step") return V::step;
+  if (n == "bspline") return V::bspline;
   return std::nullopt;
 }
 
@@ -118,13 +120,18 @@ Interpolation parse_interpolation(const document::Value& v) {
       out.position = out.scale = anim::VectorInterpolation::step;
       out.position_given = true;
       out.orientation = anim::OrientationInterpolation::step;
+    } else if (name == "bspline") {
+      // Position and orientation both (scale stays linear): the C² path of docs/motion.md.
+      out.position = anim::VectorInterpolation::bspline;
+      out.position_given = true;
+      out.orientation = anim::OrientationInterpolation::bspline;
     } else if (auto o = orientation_named(name)) {
       out.orientation = *o;
       out.orientation_given_at = v.loc();
       out.orientation_name = name;
     } else {
       v.fail(fmt::format("unknown interpolation '{}'{}", document::quote_excerpt(name),
-                         document::suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler"})));
+                         document::suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler", "bspline"})));
     }
     return out;
   }
@@ -134,7 +141,7 @@ Interpolation parse_interpolation(const document::Value& v) {
       const std::string name = c->as_string(channel);
       const auto interp = vector_named(name);
       if (!interp) {
-        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, document::quote_excerpt(name), document::suggestion(name, {"linear", "cubic", "step"})));
+        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, document::quote_excerpt(name), document::suggestion(name, {"linear", "cubic", "step", "bspline"})));
       }
       (std::string_view(channel) == "position" ? out.position : out.scale) = *interp;
       if (std::string_view(channel) == "position") out.position_given = true;
@@ -145,7 +152,7 @@ Interpolation parse_interpolation(const document::Value& v) {
     const auto interp = orientation_named(name);
     if (!interp) {
       c->fail(fmt::format("unknown orientation interpolation '{}'{}", document::quote_excerpt(name),
-                          document::suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler"})));
+                          document::suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler", "bspline"})));
     }
     out.orientation = *interp;
     out.orientation_given_at = c->loc();
@@ -350,6 +357,21 @@ std::vector<anim::VectorKey> position_keys_of(const document::Map& map, const st
   return position_keys;
 }
 
+/// A uniform B-spline's keys are evenly spaced in time (anim::kEvenSpacing); else an error at
+/// `interpolation:` naming the first interval that differs.
+template <typename Key>
+void require_even_key_times(const document::Map& map, const std::vector<Key>& keys) {
+  for (std::size_t i = 2; i < keys.size(); ++i) {
+    const double first = keys[1].t_s - keys[0].t_s, here = keys[i].t_s - keys[i - 1].t_s;
+    if (std::abs(here - first) > anim::kEvenSpacing * first) {
+      map.get("interpolation").fail(fmt::format(
+          "bspline is a uniform B-spline: expected evenly spaced key times, but the key at t = {} comes {} s after "
+          "the one before and the second key {} s after the first",
+          keys[i].t_s, here, first));
+    }
+  }
+}
+
 /// The position track of `position_keys` (none without keys), re-timed by `constant_speed:`
 /// where the path allows it.
 void set_position_track(const document::Map& map, const std::vector<anim::VectorKey>& position_keys,
@@ -364,6 +386,10 @@ void set_position_track(const document::Map& map, const std::vector<anim::Vector
   if (constant_speed && interp.position == anim::VectorInterpolation::step) {
     map.get("constant_speed").fail("constant_speed needs a continuous path; position interpolation step jumps");
   }
+  if (constant_speed && interp.position == anim::VectorInterpolation::bspline) {
+    map.get("constant_speed").fail("constant_speed re-times Catmull-Rom and linear paths; a bspline keeps the keys' times");
+  }
+  if (interp.position == anim::VectorInterpolation::bspline) require_even_key_times(map, position_keys);
   if (!position_keys.empty()) {
     motion.position.emplace(position_keys, interp.position, constant_speed);
   }
@@ -511,6 +537,7 @@ Motion parse_motion(const document::Map& map, const math::Pose& rest, std::optio
   if (interp.screw) {
     set_screw(map, keys, rotation_keys, position_keys, motion);
   } else if (!rotation_keys.empty()) {
+    if (interp.orientation == anim::OrientationInterpolation::bspline) require_even_key_times(map, rotation_keys);
     set_orientation_track(keys, rotation_keys, rotation_sources, interp, euler_order, motion);
   }
   set_scale_track(map, keys, interp, motion);

@@ -38,14 +38,18 @@ std::string quat(const Eigen::Quaterniond& q) {
   return fmt::format("{{wxyz: [{:.17g}, {:.17g}, {:.17g}, {:.17g}]}}", q.w(), q.x(), q.y(), q.z());
 }
 
-// Keyframes at kKeyTimes with random positions and orientations (a random walk of turns under
+// Evenly spaced key times, as a uniform B-spline needs.
+const std::vector<double> kEvenKeyTimes = {0.0, 0.6, 1.2, 1.8, 2.4, 3.0};
+
+// Keyframes at `times` with random positions and orientations (a random walk of turns under
 // 90° a key, so that every path type has a well-defined arc), optional easing per key.
-std::string keyframes(Random& random, bool positions, bool orientations, bool easing = false) {
+std::string keyframes(Random& random, bool positions, bool orientations, bool easing = false,
+                      const std::vector<double>& times = kKeyTimes) {
   std::string out = "    keyframes:\n";
   Eigen::Quaterniond q = random.unit_quaternion();
   const char* eases[] = {"in", "out", "in_out", "none"};
-  for (std::size_t i = 0; i < kKeyTimes.size(); ++i) {
-    out += fmt::format("      - {{t: {}", kKeyTimes[i]);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    out += fmt::format("      - {{t: {}", times[i]);
     if (positions) out += ", position: " + vec(random.vector(2.0));
     if (orientations) out += ", orientation: " + quat(q);
     if (easing && i > 0) out += fmt::format(", ease: {}", eases[i % 4]);
@@ -105,6 +109,12 @@ std::vector<Case> cases() {
   keyed("step", "{position: step, orientation: step}");
   keyed("screw", "screw");
   keyed("screw_eased", "screw", true);
+  out.push_back(make_case("bspline", [](Random& r) {
+                   return with_objects(object("a", keyframes(r, true, true, false, kEvenKeyTimes) +
+                                                       "    interpolation: bspline\n") +
+                                       object("b", keyframes(r, true, true, true, kEvenKeyTimes) +
+                                                       "    interpolation: {position: bspline, orientation: bspline}\n"));
+                 }));
   out.push_back(make_case("euler_intrinsic_and_extrinsic", [](Random& r) {
                    return with_objects(
                        object("a", keyframes(r, false, true) + "    interpolation: euler\n    euler_order: ZYX\n") +
@@ -259,6 +269,68 @@ TEST(MotionDerivatives, SayWhereAPathHasNoDerivative) {
   const math::PoseRates eased = object_rates_at("{position: linear, orientation: slerp}", 0.7, true);
   EXPECT_EQ(eased.linear_order, 1);
   EXPECT_EQ(eased.angular_order, 1);
+}
+
+// The jump of acceleration and angular acceleration across each inner key of object "a", from
+// rates a hair before and after the key: the largest over the keys, relative to max(1, |rate|).
+struct Jumps {
+  double linear = 0.0;
+  double angular = 0.0;
+};
+Jumps acceleration_jumps(const std::string& interpolation) {
+  Random random(math::test::kSeed);
+  const Scene scene = parse_scene(
+      with_objects(object("a", keyframes(random, true, true, false, kEvenKeyTimes) + "    interpolation: " +
+                                   interpolation + "\n")),
+      "scene.yaml");
+  constexpr double kHair = 1e-9;  // s; the rates change by about |jerk| · 1e-9 over it
+  Jumps jumps;
+  for (std::size_t k = 1; k + 1 < kEvenKeyTimes.size(); ++k) {
+    const math::PoseRates before = poses_at(scene, kEvenKeyTimes[k] - kHair, Derivatives::yes).object_rates[0];
+    const math::PoseRates after = poses_at(scene, kEvenKeyTimes[k] + kHair, Derivatives::yes).object_rates[0];
+    const auto jump = [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+      return (a - b).norm() / std::max({1.0, a.norm(), b.norm()});
+    };
+    jumps.linear = std::max(jumps.linear, jump(before.acceleration, after.acceleration));
+    jumps.angular = std::max(jumps.angular, jump(before.angular_acceleration_world, after.angular_acceleration_world));
+  }
+  return jumps;
+}
+
+TEST(MotionDerivatives, BsplinesAreC2AcrossKeysWhileCatmullRomAndSquadJump) {
+  constexpr double kContinuous = 1e-6;  // the bound; the hair above moves rates by ~1e-8
+  const Jumps bspline = acceleration_jumps("bspline");
+  EXPECT_LE(bspline.linear, kContinuous);
+  EXPECT_LE(bspline.angular, kContinuous);
+  // The same keys through Catmull-Rom and squad: C¹, the accelerations jump at the keys.
+  const Jumps c1 = acceleration_jumps("{position: cubic, orientation: squad}");
+  EXPECT_GT(c1.linear, 1e-2);
+  EXPECT_GT(c1.angular, 1e-2);
+  // And at the key itself, a B-spline has both derivatives (order 2), Catmull-Rom only one.
+  Random random(math::test::kSeed);
+  const Scene scene = parse_scene(
+      with_objects(object("a", keyframes(random, true, true, false, kEvenKeyTimes) + "    interpolation: bspline\n")),
+      "scene.yaml");
+  const math::PoseRates at_key = poses_at(scene, kEvenKeyTimes[2], Derivatives::yes).object_rates[0];
+  EXPECT_EQ(at_key.linear_order, 2);
+  EXPECT_EQ(at_key.angular_order, 2);
+}
+
+TEST(MotionDerivatives, BsplinesStartAtTheFirstKeyAndEndAtTheLast) {
+  Random random(math::test::kSeed);
+  const std::string text =
+      with_objects(object("a", keyframes(random, true, true, false, kEvenKeyTimes) + "    interpolation: bspline\n"));
+  const Scene scene = parse_scene(text, "scene.yaml");
+  const anim::VectorTrack& track = *scene.objects[0].motion.position;
+  const anim::RotationTrack& turn = *scene.objects[0].motion.orientation;
+  // 1e-12 s inside the path: the curve has moved |v| 1e-12 (|v| < 10 m/s, 10 rad/s) from the key.
+  constexpr double kInside = 1e-12, kEnds = 1e-10;
+  EXPECT_LE((track.at(kInside) - track.keys().front().value).norm(), kEnds);
+  EXPECT_LE((track.at(3.0 - kInside) - track.keys().back().value).norm(), kEnds);
+  const Eigen::Vector4d last = turn.keys().back().value.coeffs(), end = turn.at(3.0 - kInside).coeffs();
+  EXPECT_LE(std::min((end - last).norm(), (end + last).norm()), kEnds);
+  // Inner keys are control points: the curve passes near, not through, them.
+  EXPECT_GT((track.at(1.2) - track.keys()[2].value).norm(), 1e-3);
 }
 
 TEST(MotionDerivatives, AStaticSceneHasZeroRates) {

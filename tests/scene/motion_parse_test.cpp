@@ -941,5 +941,48 @@ camera:
                         "true", "constant_speed");
 }
 
+TEST(MotionError, BsplineWithUnevenKeyTimesIsAnInputErrorAtTheInterpolation) {
+  expect_scene_error_at(R"(
+camera:
+  interpolation: bspline
+  keyframes:
+    - {t: 0, position: [0, 0, 5]}
+    - {t: 1, position: [0, 0, 6]}
+    - {t: 3, position: [0, 0, 7]}
+)",
+                        "bspline", "expected evenly spaced key times, but the key at t = 3 comes 2 s after");
+  expect_scene_error_at(R"(
+camera:
+  interpolation: {orientation: bspline}
+  keyframes:
+    - {t: 0, orientation: {w: 1, x: 0, y: 0, z: 0}}
+    - {t: 0.5, orientation: {axis: [0, 1, 0], angle_deg: 90}}
+    - {t: 0.75, orientation: {axis: [0, 1, 0], angle_deg: 100}}
+)",
+                        "{orientation", "uniform B-spline");
+  expect_scene_error_at(R"(
+camera:
+  interpolation: bspline
+  constant_speed: true
+  keyframes:
+    - {t: 0, position: [0, 0, 5]}
+    - {t: 1, position: [0, 0, 6]}
+)",
+                        "true", "a bspline keeps the keys' times");
+}
+
+TEST(Motion, BsplineKeyTimesTypedInDecimalsCountAsEven) {
+  // 0.1, 0.2, 0.3 are not evenly spaced in binary; their intervals differ by rounding only.
+  const Scene scene = parse(R"(
+camera:
+  interpolation: bspline
+  keyframes:
+    - {t: 0.1, position: [0, 0, 5]}
+    - {t: 0.2, position: [0, 0, 6]}
+    - {t: 0.3, position: [0, 1, 7]}
+)");
+  EXPECT_TRUE(scene.camera.motion.position.has_value());
+}
+
 }  // namespace
 }  // namespace quatcam::scene::test
