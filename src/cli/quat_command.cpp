@@ -36,6 +36,7 @@ struct QuatOptions {
   bool rad = false;        // angles in and out in radians
   bool normalize = false;  // explicitly use q/|q| for rotations, whatever |q|
   bool long_way = false;   // slerp: Arc::long_way
+  bool world = false;      // integrate: W in world axes (default body)
   std::string euler = "ZYX";
 };
 
@@ -350,12 +351,44 @@ void run_from_matrix(const QuatOptions& o) {
        qm::parse_euler_order(o.euler, argument("--euler")));
 }
 
+// Angular velocities print in deg/s (rad/s with --rad).
+std::string rate_key(const std::string& base, const QuatOptions& o) { return base + (o.rad ? "_rad_s" : "_deg_s"); }
+
+void run_omega(const QuatOptions& o) {
+  require_count(o, 3, "omega Q0 Q1 DT");
+  const Eigen::Quaterniond a = as_rotation(read_quaternion(o.args[0], "Q0"), "Q0", o.normalize);
+  const Eigen::Quaterniond b = as_rotation(read_quaternion(o.args[1], "Q1"), "Q1", o.normalize);
+  const double dt = read_number(o.args[2], "DT");
+  if (!(dt > 0.0) || !std::isfinite(dt)) {
+    throw InputError(argument("DT"), fmt::format("DT = {} s; expected a positive time in seconds", num(dt)));
+  }
+  const qm::AngularVelocity w = qm::angular_velocity_between(a, b, dt);
+  const Eigen::Vector3d body = angle_out(1.0, o) * w.body, world = angle_out(1.0, o) * w.world;
+  if (o.json) {
+    print_json(Json{{rate_key("angular_velocity_body", o), json_list(body)},
+                    {rate_key("angular_velocity_world", o), json_list(world)}});
+  } else {
+    fmt::print("body   {} {}/s\n", list(body), angle_unit(o));
+    fmt::print("world  {} {}/s\n", list(world), angle_unit(o));
+  }
+}
+
+void run_integrate(const QuatOptions& o) {
+  require_count(o, 5, "integrate Q WX WY WZ DT");
+  const Eigen::Quaterniond q = as_rotation(read_quaternion(o.args[0], "Q"), "Q", o.normalize);
+  const Eigen::Vector3d w(angle_in(read_number(o.args[1], "WX"), o), angle_in(read_number(o.args[2], "WY"), o),
+                          angle_in(read_number(o.args[3], "WZ"), o));
+  const double dt = read_number(o.args[4], "DT");
+  print_result(qm::integrate_angular_velocity(q, w, dt, o.world ? qm::RateFrame::world : qm::RateFrame::body), o);
+}
+
 struct Spec {
   const char* name;
   const char* args;
   const char* help;
   Action action;
   bool angles, rotation, euler, long_way;
+  bool frame = false;  // --world
 };
 
 }  // namespace
@@ -382,6 +415,8 @@ void add_quat_command(CLI::App& app, GlobalFlags& flags, int& exit_code) {
       {"from-euler", "ORDER A B C", "From Euler angles, SciPy's naming (ZYX intrinsic, zyx extrinsic)", run_from_euler, true, false, false, false},
       {"from-axis-angle", "AX AY AZ ANGLE", "From an axis (any length, not zero) and an angle", run_from_axis_angle, true, false, true, false},
       {"from-matrix", "M | R00 .. R22", "From a rotation matrix, by rows", run_from_matrix, true, false, true, false},
+      {"omega", "Q0 Q1 DT", "Constant angular velocity (deg/s) taking Q0 to Q1 in DT seconds, body and world axes", run_omega, true, true, false, false},
+      {"integrate", "Q WX WY WZ DT", "Q turned by the constant angular velocity W (deg/s, body axes unless --world) for DT seconds: q exp(W DT/2)", run_integrate, true, true, false, false, true},
   };
   for (const Spec& spec : specs) {
     auto options = std::make_shared<QuatOptions>();
@@ -405,6 +440,7 @@ void add_quat_command(CLI::App& app, GlobalFlags& flags, int& exit_code) {
     }
     if (spec.euler) sub->add_option("--euler", options->euler, "Euler order to print (default ZYX)");
     if (spec.long_way) sub->add_flag("--long-way", options->long_way, "Keep Q2's sign: the longer arc");
+    if (spec.frame) sub->add_flag("--world", options->world, "W is in world axes: exp(W DT/2) q");
     const Action action = spec.action;
     const std::string args_text = spec.args;
     sub->callback([options, action, sub, args_text, &exit_code] {

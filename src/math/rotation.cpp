@@ -326,6 +326,32 @@ double angular_distance(const Eigen::Quaterniond& unit_a, const Eigen::Quaternio
   return 4.0 * std::atan2((unit_a.coeffs() - b).stableNorm(), (unit_a.coeffs() + b).stableNorm());
 }
 
+AngularVelocity angular_velocity_between(const Eigen::Quaterniond& unit_q0,
+                                         const Eigen::Quaterniond& unit_q1, double dt_s) {
+  require_unit(unit_q0, "angular_velocity_between", "unit_q0");
+  require_unit(unit_q1, "angular_velocity_between", "unit_q1");
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
+    throw PreconditionError("angular_velocity_between",
+                            "dt_s = " + detail::format_number(dt_s) + " is not positive and finite");
+  }
+  const Eigen::Quaterniond q1 = dot(unit_q0, unit_q1) < 0.0 ? scale(-1.0, unit_q1) : unit_q1;  // shorter arc
+  AngularVelocity out;
+  out.body = (2.0 / dt_s) * log(multiply(conjugate(unit_q0), q1)).vec();
+  out.world = (2.0 / dt_s) * log(multiply(q1, conjugate(unit_q0))).vec();
+  return out;
+}
+
+Eigen::Quaterniond integrate_angular_velocity(const Eigen::Quaterniond& unit_q,
+                                              const Eigen::Vector3d& omega_rad_s, double dt_s,
+                                              RateFrame frame) {
+  require_unit(unit_q, "integrate_angular_velocity", "unit_q");
+  if (!omega_rad_s.allFinite() || !std::isfinite(dt_s)) {
+    throw PreconditionError("integrate_angular_velocity", "omega or dt_s is not finite");
+  }
+  const Eigen::Quaterniond turn = exp(pure(0.5 * dt_s * omega_rad_s));
+  return frame == RateFrame::body ? multiply(unit_q, turn) : multiply(turn, unit_q);
+}
+
 bool look_at_defined(const Eigen::Vector3d& eye, const Eigen::Vector3d& target,
                      const Eigen::Vector3d& up) {
   if (!eye.allFinite() || !target.allFinite() || !up.allFinite()) return false;

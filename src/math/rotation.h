@@ -165,6 +165,30 @@ EulerAngles to_euler(const Eigen::Quaterniond& unit_q, const EulerSequence& seq)
 /// by more than kUnitTolerance.
 double angular_distance(const Eigen::Quaterniond& unit_a, const Eigen::Quaterniond& unit_b);
 
+// ---- angular velocity ---------------------------------------------------------------------
+
+/// The constant angular velocity (rad/s) that turns unit_q0 into unit_q1 in dt_s seconds along
+/// the shorter arc: with q1' = ±q1 on q0's side (⟨q0|q1'⟩ >= 0),
+///   body:  ω_b = 2 vec(log(q̄0 q1')) / dt   (q̇ = ½ q ω_b, so q1' = q0 exp(½ ω_b dt)),
+///   world: ω_w = 2 vec(log(q1' q̄0)) / dt = q0 ω_b q̄0   (q̇ = ½ ω_w q).
+/// Throws PreconditionError for a non-unit input or dt_s that is not positive and finite.
+struct AngularVelocity {
+  Eigen::Vector3d body = Eigen::Vector3d::Zero();
+  Eigen::Vector3d world = Eigen::Vector3d::Zero();
+};
+AngularVelocity angular_velocity_between(const Eigen::Quaterniond& unit_q0,
+                                         const Eigen::Quaterniond& unit_q1, double dt_s);
+
+/// Which axes an angular velocity is given in.
+enum class RateFrame { body, world };
+
+/// Exact (exponential-map) integration of a constant angular velocity ω (rad/s) over dt_s from
+/// unit_q: body axes q exp(½ ω dt), world axes exp(½ ω dt) q. A negative dt_s integrates
+/// backwards. Throws PreconditionError for a non-unit q or a non-finite ω or dt_s.
+Eigen::Quaterniond integrate_angular_velocity(const Eigen::Quaterniond& unit_q,
+                                              const Eigen::Vector3d& omega_rad_s, double dt_s,
+                                              RateFrame frame);
+
 /// sin of the angle between `up` and the view direction below which look_at is undefined: the
 /// right vector f × up would then be dominated by rounding.
 inline constexpr double kLookAtParallelTolerance = 1e-6;

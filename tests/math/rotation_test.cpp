@@ -559,5 +559,31 @@ TEST(LookAt, UndefinedCasesArePreconditions) {
   }
 }
 
+TEST(AngularVelocity, OmegaAndIntegrateUndoEachOtherInBothFrames) {
+  Random random(kSeed);
+  constexpr double kTol = 1e-12;  // one log and one exp in double
+  for (int n = 0; n < kSamples; ++n) {
+    const Eigen::Quaterniond q0 = random.unit_quaternion(), q1 = random.unit_quaternion();
+    const double dt = random.uniform(0.01, 2.0);
+    const AngularVelocity w = angular_velocity_between(q0, q1, dt);
+    test::expect_same_rotation(integrate_angular_velocity(q0, w.body, dt, RateFrame::body), q1, kTol);
+    test::expect_same_rotation(integrate_angular_velocity(q0, w.world, dt, RateFrame::world), q1, kTol);
+    // ω_world = q0 ω_body q̄0, and the shorter arc: |ω| dt <= π.
+    EXPECT_LE((rotate(q0, w.body) - w.world).norm(), kTol * std::max(1.0, w.world.norm()));
+    EXPECT_LE(w.body.norm() * dt, std::numbers::pi + kTol);
+  }
+}
+
+TEST(AngularVelocity, AQuarterTurnAboutZInOneSecond) {
+  const Eigen::Quaterniond quarter = from_axis_angle(Eigen::Vector3d::UnitZ(), std::numbers::pi / 2.0);
+  const AngularVelocity w = angular_velocity_between(Eigen::Quaterniond::Identity(), quarter, 1.0);
+  EXPECT_NEAR(w.body.z(), std::numbers::pi / 2.0, 1e-15);
+  // −q1 is the same rotation: the same (shorter) arc.
+  EXPECT_NEAR(angular_velocity_between(Eigen::Quaterniond::Identity(), scale(-1.0, quarter), 1.0).body.z(),
+              std::numbers::pi / 2.0, 1e-15);
+  expect_precondition_error([&] { (void)angular_velocity_between(quarter, quarter, 0.0); }, "angular_velocity_between",
+                            "dt_s = 0 is not positive and finite");
+}
+
 }  // namespace
 }  // namespace quatcam::math
