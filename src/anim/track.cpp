@@ -99,8 +99,10 @@ void require_even_times(const std::vector<double>& times_s, std::string_view fun
   }
 }
 
-// ease() without the range check, for u that the tracks computed themselves in [0, 1].
-double eased(Easing easing, double u) {
+// ease() without the range check, for u that the tracks computed themselves in [0, 1]; T is
+// double, or math::Jet for a moving u (the same polynomials, differentiated by the chain rule).
+template <typename T>
+T eased(Easing easing, const T& u) {
   switch (easing) {
     case Easing::none:
       return u;
@@ -579,21 +581,6 @@ using math::Jet;
 using math::QuaternionJet;
 using math::Vector3Jet;
 
-// eased() on a function u(t): the same polynomials, differentiated by the chain rule.
-Jet eased_jet(Easing easing, const Jet& u) {
-  switch (easing) {
-    case Easing::none:
-      return u;
-    case Easing::in:
-      return u * u;
-    case Easing::out:
-      return 1.0 - (1.0 - u) * (1.0 - u);
-    case Easing::in_out:
-      return u * u * (3.0 - 2.0 * u);
-  }
-  throw PreconditionError("ease", "unknown Easing " + std::to_string(static_cast<int>(easing)));
-}
-
 // s(t) = (t − t_i) / (t_{i+1} − t_i) on segment i, as a function of t.
 Jet local_parameter(const std::vector<double>& times_s, std::size_t i, double t_s) {
   const double h = times_s[i + 1] - times_s[i];
@@ -715,7 +702,7 @@ math::Vector3Jet VectorTrack::segment_jet(std::size_t i, const Jet& u) const {
 }
 
 math::Vector3Jet VectorTrack::keyed_jet(std::size_t i, double t_s) const {
-  return segment_jet(i, eased_jet(keys_[i + 1].ease, local_parameter(times_s_, i, t_s)));
+  return segment_jet(i, eased(keys_[i + 1].ease, local_parameter(times_s_, i, t_s)));
 }
 
 math::Vector3Jet VectorTrack::constant_speed_jet(double t_s) const {
@@ -728,7 +715,7 @@ math::Vector3Jet VectorTrack::constant_speed_jet(double t_s) const {
   auto i = static_cast<std::size_t>(share_end - key_arc_length_.begin()) - 1;
   if (i + 1 >= keys_.size()) i = keys_.size() - 2;  // the last key: the end of the last share
   const double share = key_arc_length_[i + 1] - key_arc_length_[i];
-  const Jet s = key_arc_length_[i] + eased_jet(keys_[i + 1].ease, (s_linear - key_arc_length_[i]) / share) * share;
+  const Jet s = key_arc_length_[i] + eased(keys_[i + 1].ease, (s_linear - key_arc_length_[i]) / share) * share;
   const auto chord_end = std::upper_bound(arc_length_.begin() + 1, arc_length_.end() - 1, s.v);
   const auto k = static_cast<std::size_t>(chord_end - arc_length_.begin()) - 1;
   const double chord = arc_length_[k + 1] - arc_length_[k];
@@ -761,7 +748,7 @@ VectorMotion VectorTrack::motion_at(double t_s) const {
 }
 
 math::QuaternionJet RotationTrack::segment_jet(std::size_t i, double t_s) const {
-  const Jet u = eased_jet(keys_[i + 1].ease, local_parameter(times_s_, i, t_s));
+  const Jet u = eased(keys_[i + 1].ease, local_parameter(times_s_, i, t_s));
   const auto linear = [&](const Eigen::Quaterniond& a, const Eigen::Quaterniond& b) {
     return math::normalized(math::constant_jet(a) + u * Eigen::Vector4d(b.coeffs() - a.coeffs()));
   };
@@ -861,7 +848,7 @@ ScrewTrack::Motion ScrewTrack::motion_at(double t_s) const {
   };
   const auto segment = [&](std::size_t i, double t) {
     const math::Pose& a = keys_[i].pose;
-    const Jet u = eased_jet(keys_[i + 1].ease, local_parameter(times_s_, i, t));
+    const Jet u = eased(keys_[i + 1].ease, local_parameter(times_s_, i, t));
     const PoseJet relative = screw_power_jet(a.inverse() * keys_[i + 1].pose, u);
     // a * relative: position t_a + R_a p(u), rotation q_a q(u).
     return PoseJet{math::constant_jet<3>(a.translation) + math::to_rotation_matrix(a.rotation) * relative.position,
