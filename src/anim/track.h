@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "math/jet.h"
 #include "math/pose.h"
 #include "math/rotation.h"
 
@@ -27,8 +28,14 @@ enum class Easing { none, in, out, in_out };
 ///   cubic   Catmull-Rom as a cubic Hermite in time, tangents m_i = (p_{i+1} − p_{i−1}) /
 ///           (t_{i+1} − t_{i−1}) inside and one-sided differences at the ends: passes through
 ///           every key, velocity continuous (C¹) at every inner key, also for uneven key times;
-///   step    the earlier key's value until the next key's time.
-enum class VectorInterpolation { linear, cubic, step };
+///   step    the earlier key's value until the next key's time;
+///   bspline uniform cubic B-spline with the keys as CONTROL points (it passes through the first
+///           and last key only): on segment i, p(u) = Σ_j B_j(u) c_{i−1+j}, j = 0…3, with
+///           B_0 = (1 − u)³/6, B_1 = (3u³ − 6u² + 4)/6, B_2 = (−3u³ + 3u² + 3u + 1)/6, B_3 = u³/6,
+///           c_k = p_k and the mirrored ends c_{−1} = 2p_0 − p_1, c_n = 2p_{n−1} − p_{n−2}
+///           (zero acceleration at the ends). C² everywhere inside; the key times must be evenly
+///           spaced (a uniform spline in time).
+enum class VectorInterpolation { linear, cubic, step, bspline };
 
 /// Interpolation of an orientation channel.
 ///   slerp          constant angular speed along the arc (math::slerp), per segment;
@@ -38,8 +45,15 @@ enum class VectorInterpolation { linear, cubic, step };
 ///   step           the earlier key's value until the next key's time;
 ///   componentwise  each of w, x, y, z interpolated linearly on its own, then normalised, WITHOUT
 ///                  choosing a hemisphere (as some animation tools do; for teaching);
-///   euler          linear in the Euler angles of `euler_order` (for teaching).
-enum class OrientationInterpolation { slerp, squad, nlerp, step, componentwise, euler };
+///   euler          linear in the Euler angles of `euler_order` (for teaching);
+///   bspline        cumulative uniform cubic B-spline on unit quaternions with the keys as control
+///                  rotations (Kim, Kim & Shin 1995): on segment i
+///                  q(u) = q_{i−1} Π_{j=1…3} exp(B̃_j(u) Ω_{i−1+j}),  Ω_k = log(q̄_{k−1} q_k),
+///                  B̃_1 = (5 + 3u − 3u² + u³)/6, B̃_2 = (1 + 3u + 3u² − 2u³)/6, B̃_3 = u³/6
+///                  (the cumulative sums of B_j above), mirrored ends q_{−1} = q_0 q̄_1 q_0 and
+///                  q_n = q_{n−1} q̄_{n−2} q_{n−1}: C² on SO(3), passing through the first and
+///                  last key; key times evenly spaced.
+enum class OrientationInterpolation { slerp, squad, nlerp, step, componentwise, euler, bspline };
 
 /// One key of a position or scale channel. `ease` shapes the segment that ENDS at this key.
 struct VectorKey {
@@ -60,6 +74,36 @@ struct RotationKey {
 /// u eased (see Easing). Throws PreconditionError for u outside [0, 1].
 double ease(Easing easing, double u);
 
+/// A position channel's value at t with its time derivatives (units per second, per second²),
+/// computed from the formula of the path (math/jet.h), chain rule through easing included.
+/// `order` counts the derivatives that exist at t: 2 velocity and acceleration; 1 the velocity
+/// only (the two sides of t disagree on the acceleration: a key of a C¹ cubic); 0 neither (a
+/// corner of a linear path, a step's jump). Inside a segment, before the first key and after the
+/// last (where the value holds) it is 2. Derivatives beyond `order` are 0.
+struct VectorMotion {
+  Eigen::Vector3d value = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();
+  int order = 2;
+};
+
+/// An orientation channel's value at t with its world-frame angular velocity and acceleration
+/// (rad/s, rad/s²; q̇ = ½ ω_world q), `order` as in VectorMotion.
+struct RotationMotion {
+  Eigen::Quaterniond value = Eigen::Quaterniond::Identity();
+  math::AngularRates rates;
+  int order = 2;
+};
+
+/// Two sides of a time agree when their values (and derivatives) differ by at most this, relative
+/// to max(1, their size): they come from two segments' formulas, equal up to rounding where the
+/// path is smooth, and apart by the size of a jump where it is not.
+inline constexpr double kSideTolerance = 1e-9;
+
+/// B-spline key times count as evenly spaced when every interval is within this, relative, of
+/// the first (times typed in decimals, 0.1 apart, differ by rounding only).
+inline constexpr double kEvenSpacing = 1e-9;
+
 /// A position or scale channel.
 class VectorTrack {
  public:
@@ -76,13 +120,19 @@ class VectorTrack {
   /// near a point where the curve stops, a cusp, is that not reachable). Linear segments need no
   /// inner samples.
   /// Throws PreconditionError for no keys, unsorted, duplicate or non-finite times, non-finite
-  /// values, or constant_speed with VectorInterpolation::step (a step path has no speed).
+  /// values, constant_speed with VectorInterpolation::step (a step path has no speed) or bspline
+  /// (not re-timed), or bspline keys whose times are not evenly spaced (to kEvenSpacing).
   VectorTrack(std::vector<VectorKey> sorted_keys, VectorInterpolation interpolation,
               bool constant_speed = false);
 
   /// The value at t_s: the first key's value for t_s <= t_0, the last key's for t_s >= t_{n−1}
   /// (±infinity included), exact at every key time. Throws PreconditionError for a NaN t_s.
   Eigen::Vector3d at(double t_s) const;
+  /// at(t_s) with its velocity and acceleration (VectorMotion). A constant_speed path is
+  /// differentiated as it is sampled: through the piecewise-linear arc-length table, so its speed
+  /// is constant to the table's 0.1 % and its acceleration is that of the table's pieces.
+  /// Throws PreconditionError for a NaN t_s.
+  VectorMotion motion_at(double t_s) const;
   const std::vector<VectorKey>& keys() const { return keys_; }
   /// Path length from the first key to the last of the curve as interpolated (before any
   /// re-timing; easing does not change it): linear the sum of |p_{i+1} − p_i| (exact); cubic the
@@ -99,6 +149,12 @@ class VectorTrack {
   std::size_t chords_in_segment(std::size_t i) const;
   /// Fills arc_t_, arc_length_ and key_arc_length_.
   void build_arc_table();
+  /// The curve on segment i at the (un-eased) local parameter function u, with derivatives.
+  math::Vector3Jet segment_jet(std::size_t i, const math::Jet& u) const;
+  /// The keyed path at t_s on segment i (easing applied), t_s in [t_i, t_{i+1}].
+  math::Vector3Jet keyed_jet(std::size_t i, double t_s) const;
+  /// The constant-speed path at t_s in [t_0, t_{n−1}], as at() samples it.
+  math::Vector3Jet constant_speed_jet(double t_s) const;
   std::vector<VectorKey> keys_;
   std::vector<double> times_s_;            // keys_[i].t_s, for the segment search
   std::vector<Eigen::Vector3d> tangents_;  // cubic only: dp/dt at each key (units per second)
@@ -141,6 +197,11 @@ class RotationTrack {
   /// last for t_s >= t_{n−1} (±infinity included), the key itself at every key time.
   /// Throws PreconditionError for a NaN t_s.
   Eigen::Quaterniond at(double t_s) const;
+  /// at(t_s) with its angular velocity and acceleration (RotationMotion), from the formula of
+  /// each interpolation: slerp, nlerp, squad (its three slerps differentiated as functions of
+  /// their moving ends), componentwise, euler (the product of three turns), step.
+  /// Throws PreconditionError for a NaN t_s.
+  RotationMotion motion_at(double t_s) const;
   const std::vector<RotationKey>& keys() const { return keys_; }
 
  private:
@@ -152,6 +213,9 @@ class RotationTrack {
   void check_componentwise() const;
   void unwrap_euler();
   void make_squad_controls();
+  void make_bspline_controls();
+  /// Segment i at t_s in [t_i, t_{i+1}] (easing applied), coeffs() order, with derivatives.
+  math::QuaternionJet segment_jet(std::size_t i, double t_s) const;
 
   std::vector<RotationKey> keys_;
   std::vector<double> times_s_;               // keys_[i].t_s, for the segment search
@@ -159,6 +223,8 @@ class RotationTrack {
   std::vector<Eigen::Quaterniond> control_in_;   // squad: s_i⁻, ending segment i−1
   std::vector<Eigen::Quaterniond> control_out_;  // squad: s_i⁺, starting segment i
   std::vector<Eigen::Vector3d> euler_rad_;    // euler: each key's angles, unwrapped
+  Eigen::Quaterniond bspline_before_ = Eigen::Quaterniond::Identity();  // bspline: q_{−1}
+  std::vector<Eigen::Vector3d> bspline_log_;  // bspline: vec(Ω_k), k = 0 … n (Ω_0 from q_{−1})
   OrientationInterpolation interpolation_;
   std::optional<math::EulerSequence> euler_order_;
 };
@@ -182,6 +248,15 @@ class ScrewTrack {
   /// The pose at t_s, clamped outside the keys, the key itself at every key time.
   /// Throws PreconditionError for a NaN t_s.
   math::Pose at(double t_s) const;
+  /// at(t_s) with the world velocity and acceleration of its origin and its world angular
+  /// velocity and acceleration, orders as in VectorMotion. Between keys i and i+1 the pose is
+  /// k_i (k̄_i k_{i+1})^u: math::screw_power differentiated in u, times du/dt.
+  /// Throws PreconditionError for a NaN t_s.
+  struct Motion {
+    math::Pose value;
+    math::PoseRates rates;
+  };
+  Motion motion_at(double t_s) const;
   const std::vector<PoseKey>& keys() const { return keys_; }
 
  private:
