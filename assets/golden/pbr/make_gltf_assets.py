@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Writes the small glTF files of the PBR goldens (alpha_modes.gltf, normal_map_plane.gltf),
+"""Writes the small glTF files of the PBR goldens (alpha_modes.gltf, normal_map_plane.gltf,
+missing_texture.gltf),
 everything embedded as data URIs. Run from this folder; the output is committed, so the tests
 need no Python. Deterministic: the same bytes every run."""
 import base64
@@ -124,6 +125,47 @@ def normal_map_plane():
     g.write("normal_map_plane.gltf")
 
 
+def missing_texture():
+    """A unit cube whose one material ('Texture') takes its base
+    colour from no_such_texture.png, a file that does not exist: the missing-texture golden."""
+    g = Gltf()
+    image = len(g.doc["images"])
+    g.doc["images"].append({"uri": "no_such_texture.png"})
+    g.doc["textures"].append({"source": image, "sampler": 0})
+    material = g.material({"name": "Texture", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "metallicFactor": 0.0}})
+    positions, normals, uvs, indices = [], [], [], []
+    for axis in range(3):
+        for sign in (1.0, -1.0):
+            n = [0.0, 0.0, 0.0]
+            n[axis] = sign
+            u_axis, v_axis = [a for a in range(3) if a != axis]
+            base = len(positions)
+            for (u, v) in ((-0.5, 0.5), (0.5, 0.5), (0.5, -0.5), (-0.5, -0.5)):
+                p = [0.0, 0.0, 0.0]
+                p[axis] = 0.5 * sign
+                p[u_axis] = u * sign
+                p[v_axis] = v
+                positions.append(tuple(p))
+                normals.append(tuple(n))
+                uvs.append((u + 0.5, 0.5 - v))
+            a, b, c = (positions[base + i] for i in (0, 3, 2))
+            cross = [(b[(i + 1) % 3] - a[(i + 1) % 3]) * (c[(i + 2) % 3] - a[(i + 2) % 3])
+                     - (b[(i + 2) % 3] - a[(i + 2) % 3]) * (c[(i + 1) % 3] - a[(i + 1) % 3]) for i in range(3)]
+            if sum(x * y for x, y in zip(cross, n)) > 0:  # counter-clockwise seen from outside
+                indices += [base, base + 3, base + 2, base, base + 2, base + 1]
+            else:
+                indices += [base, base + 2, base + 3, base, base + 1, base + 2]
+    attributes = {"POSITION": g.accessor("3f", positions, "VEC3", 5126, 34962, True),
+                  "NORMAL": g.accessor("3f", normals, "VEC3", 5126, 34962),
+                  "TEXCOORD_0": g.accessor("2f", uvs, "VEC2", 5126, 34962)}
+    ind = g.accessor("H", indices, "SCALAR", 5123, 34963)
+    g.doc["meshes"].append({"name": "cube", "primitives": [{"attributes": attributes, "indices": ind, "material": material}]})
+    g.doc["nodes"].append({"name": "cube", "mesh": 0})
+    g.doc["scenes"][0]["nodes"].append(0)
+    g.write("missing_texture.gltf")
+
+
 if __name__ == "__main__":
     alpha_modes()
     normal_map_plane()
+    missing_texture()
