@@ -7,13 +7,15 @@
 # replays it in every build. Prints each target's last status line (executions/s, cov:, ft:).
 #   scripts/fuzz.sh [SECONDS] [TARGET...]      (targets: tests/fuzz/CMakeLists.txt)
 # Environment: QUATCAM_JOBS (build jobs, default: the number of CPUs), QUATCAM_FUZZ_RSS_MB
-# (libFuzzer's -rss_limit_mb, default 2048).
+# (libFuzzer's -rss_limit_mb, default 2048), QUATCAM_ASSIMP_MODELS (assimp-testmodels' folder,
+# whose small glTF 2 files seed gltf_fixups; default /usr/share/assimp/models).
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-60}
 [ "$#" -gt 0 ] && shift
 jobs=${QUATCAM_JOBS:-$(nproc)}
 build=$root/build-fuzz
+assimp_gltf2=${QUATCAM_ASSIMP_MODELS:-/usr/share/assimp/models}/glTF2
 targets=("$@")
 if [ ${#targets[@]} -eq 0 ]; then
   read -r -a targets < <(sed -n 's/^set(QUATCAM_FUZZ_TARGETS \(.*\))$/\1/p' "$root/tests/fuzz/CMakeLists.txt")
@@ -34,9 +36,17 @@ for target in "${targets[@]}"; do
   mkdir -p "$corpus" "$findings"
   echo "== $target: $seconds s" >&2
   log=$build/$target.log
+  # glTF seeds: the project's own files in the corpus, plus (read-only, never copied into the
+  # source tree) the small glTF 2 files of Debian's assimp-testmodels where they are installed.
+  seeds=()
+  if [ "$target" = gltf_fixups ] && [ -d "$assimp_gltf2" ]; then
+    seeds=("$build/seeds/$target")
+    mkdir -p "${seeds[0]}"
+    find "$assimp_gltf2" -type f \( -name '*.gltf' -o -name '*.glb' \) -size -16k -exec cp -t "${seeds[0]}" {} + 2>/dev/null || true
+  fi
   if "$build/tests/fuzz/${target}_fuzz" -max_total_time="$seconds" -rss_limit_mb="${QUATCAM_FUZZ_RSS_MB:-2048}" \
        -timeout=10 -print_final_stats=1 -artifact_prefix="$findings/" \
-       "$corpus" "$root/tests/fuzz/corpus/$target" >"$log" 2>&1; then
+       "$corpus" "$root/tests/fuzz/corpus/$target" "${seeds[@]}" >"$log" 2>&1; then
     grep -E '^#[0-9]+.*(DONE|pulse|NEW|REDUCE)' "$log" | tail -n 1 >&2 || true
     grep -E '^stat::(number_of_executed_units|average_exec_per_sec)' "$log" >&2 || true
   else
