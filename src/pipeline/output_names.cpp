@@ -85,9 +85,21 @@ OutputNames parse_output_names(const std::string& output, int start_number) {
       ++i;
     }
   }
-  if (!digits) bad_pattern(output, "names one file, without a place for the frame number ('#' or %d)");
+  if (!digits) {
+    names.single_file = true;
+    names.digits = 0;
+    return names;
+  }
   names.digits = *digits;
   return names;
+}
+
+void check_frame_count(const OutputNames& names, const std::string& output, int frame_count) {
+  if (names.single_file && frame_count != 1) {
+    bad_pattern(output, fmt::format("names one file, but the job renders {} frames: a name needs a place for the "
+                                    "frame number ('#' or %d)",
+                                    frame_count));
+  }
 }
 
 std::string output_file_name(const OutputNames& names, int frame, int frame_count) {
@@ -96,6 +108,7 @@ std::string output_file_name(const OutputNames& names, int frame, int frame_coun
   }
   const int number = frame + names.start_number;
   if (!names.pattern) return scene::frame_file_name(number, frame_count + names.start_number);
+  if (names.single_file) return names.prefix;
   return fmt::format("{}{:0{}}{}", names.prefix, number, names.digits, names.suffix);
 }
 

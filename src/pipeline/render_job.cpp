@@ -247,6 +247,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const render::RenderSize& size = prepared.out.size;
   const anim::Timeline timeline = scene::timeline(scene);
   const anim::FrameRange range = selected_frames(options.frames, timeline.frame_count);
+  check_frame_count(names, options.output, range.end - range.begin);
   // The one pose pass, before any file exists: a path that runs into its look-at target fails
   // here. Its poses are drawn below and recorded in poses.json.
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);

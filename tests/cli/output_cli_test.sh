@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Command-line tests of what `quatcam render` writes and where: chunks merged into one
 # poses.json (or refused when they would mix renders), output name patterns (Blender's ####,
-# ffmpeg's %04d), --start-number, --overwrite / --no-overwrite, --start / --end, and progress
-# on and off a terminal.
+# ffmpeg's %04d, one file for one frame), --start-number, --overwrite / --no-overwrite,
+# --start / --end, and progress on and off a terminal.
 # Usage: output_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, expect_absent, write_moving_scene
@@ -100,6 +100,21 @@ case_output_patterns_as_blender_and_ffmpeg() {
   expect_absent x
 }
 
+case_one_frame_goes_to_the_file_named() {
+  # F3D's habit, `--output=out.png`: a job of one frame writes exactly that file.
+  write_moving_scene
+  run render scene.yaml -o stills/third.png --frames 2
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(tr '\n' ' ' <out.txt)" = "stills/third.png stills/poses.json " ] || fail "stdout: $(cat out.txt)"
+  [ "$(files stills)" = "poses.json third.png " ] || fail "files: $(files stills)"
+  grep -q '"file": "third.png"' stills/poses.json || fail "poses.json lacks the name: $(grep file stills/poses.json)"
+  grep -aq "quatcam:frame.2" stills/third.png || fail "third.png is not frame 2"
+  # More than one frame: refused before anything is written, saying how many.
+  run render scene.yaml -o many/still.png --frames 1:3
+  expect_error 2 "" "-o 'many/still.png' names one file, but the job renders 2 frames: a name needs a place for the frame number ('#' or %d)"
+  expect_absent many
+}
+
 case_no_overwrite_keeps_frames_on_disk_and_resumes() {
   write_moving_scene
   run render scene.yaml -o whole --quiet
@@ -186,7 +201,9 @@ case_progress_on_a_terminal_ends_before_each_printed_path() {
   sed -e 's/\r$//' -e 's/.*\r//' -e $'s/.*\033\\[K//' tty.txt >screen.txt
   [ "$(grep -c '^out/' screen.txt)" -eq 4 ] || fail "paths: $(cat -A tty.txt)"
   ! grep -q 'quatcam: frame.*out/\|png.*quatcam: frame' screen.txt || fail "progress mixed into a path: $(cat -A tty.txt)"
-  grep -q $'\r\033\\[Kout/frame_0002.png' tty.txt || fail "the progress line is not cleared before a path: $(cat -A tty.txt)"
+  # Frames are written at the encoder threads' pace, so which paths follow a progress line varies;
+  # poses.json always does (it is written after the last frame's progress), and it is erased first.
+  grep -q $'\r\033\\[Kout/' tty.txt || fail "the progress line is not cleared before a path: $(cat -A tty.txt)"
   grep -Eq 'quatcam: frame 2 \(2/3\), ' tty.txt || fail "no progress with global numbers: $(cat -A tty.txt)"
   [ "$(tail -n 1 screen.txt | sed -E 's/[0-9.]+ (frames\/s|s$)/N \1/g')" = "quatcam: frame 3 (3/3), N frames/s, done in N s" ] || fail "last line: $(cat -A tty.txt)"
 }

@@ -45,11 +45,24 @@ TEST(OutputNames, StartNumberOffsetsTheNumberInTheName) {
   EXPECT_EQ(output_file_name(parse_output_names("o", 100), 9999, 10000), "frame_10099.png");
 }
 
+TEST(OutputNames, ANameWithoutANumberIsTheFileOfAOneFrameJob) {
+  const OutputNames names = parse_output_names("out/still.png", 5);
+  EXPECT_TRUE(names.single_file);
+  EXPECT_EQ(names.folder, "out");
+  EXPECT_EQ(output_file_name(names, 0, 1), "still.png");
+  EXPECT_EQ(output_file_name(parse_output_names("Shot.PNG"), 3, 10), "Shot.PNG");
+  check_frame_count(names, "out/still.png", 1);  // no throw
+  EXPECT_FALSE(parse_output_names("out/f_####.png").single_file);
+  EXPECT_FALSE(parse_output_names("out").single_file);
+}
+
 TEST(OutputNames, BadPatternsSayWhatIsExpected) {
   const std::string expected =
       "; expected a folder, or a file name pattern such as frame_####.png (Blender) or frame_%04d.png (ffmpeg)";
-  expect_input_error([] { (void)parse_output_names("out/still.png"); }, {},
-                     "-o 'out/still.png' names one file, without a place for the frame number ('#' or %d)" + expected);
+  expect_input_error([] { check_frame_count(parse_output_names("out/still.png"), "out/still.png", 24); }, {},
+                     "-o 'out/still.png' names one file, but the job renders 24 frames: a name needs a place for "
+                     "the frame number ('#' or %d)" +
+                         expected);
   expect_input_error([] { (void)parse_output_names("out/f_####.jpg"); }, {},
                      "-o 'out/f_####.jpg' is a file name pattern (it holds '#' or '%') that does not end in .png" +
                          expected);
