@@ -59,8 +59,8 @@ void FrameWriter::submit(int index, std::optional<FramePng> png) {
   Slot slot{index, {}, std::nullopt};
   if (png) {
     slot.file = png->file;
-    // The encoding time is added when the frame is written (on this thread), so times_ is
-    // touched by one thread only; the task measures itself.
+    // The task measures itself and adds its time to times_.encode_s atomically (encoders run at
+    // once); times() is read after finish(), whose future.get() calls order those additions.
     auto encode = [this, frame = std::move(*png)]() mutable {
       const auto start = Clock::now();
       std::string bytes = image::encode_png(frame.pixels, frame.text, frame.dpi, frame.compression);
