@@ -19,12 +19,16 @@ fs::path folder_of(const fs::path& file) {
 /// `scene` (relative to from_folder, or absolute) as render would write it into to_folder.
 std::string rebased_scene(const std::string& scene, const fs::path& from_folder, const fs::path& to_folder) {
   if (scene.empty()) return scene;
-  const fs::path absolute = (from_folder / fs::path(scene)).lexically_normal();
-  const fs::path relative = absolute.lexically_relative(to_folder);
-  return (relative.empty() ? absolute : relative).generic_string();
+  return path_from_folder((from_folder / fs::path(scene)).lexically_normal(), to_folder);
 }
 
 }  // namespace
+
+std::string path_from_folder(const fs::path& file, const fs::path& folder) {
+  const fs::path relative =
+      fs::absolute(file).lexically_normal().lexically_relative(fs::absolute(folder).lexically_normal());
+  return (relative.empty() ? file : relative).generic_string();
+}
 
 poses::PoseSequence merge_pose_files(const std::vector<fs::path>& inputs, const fs::path& output) {
   if (inputs.empty()) throw PreconditionError("merge_pose_files", "no poses file to merge");

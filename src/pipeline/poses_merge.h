@@ -3,6 +3,7 @@
 // poses.json of the whole run.
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "poses/pose_formats.h"
@@ -18,6 +19,11 @@ namespace quatcam::pipeline {
 /// naming the file: unreadable or not quatcam's json (as poses::read_quatcam_json), or the
 /// poses of another render than the first file's (poses::sequence_mismatch, e.g. "image size
 /// 64x48 there, 40x48 now"); PreconditionError for no input.
+/// `file` as poses.json in `folder` names it: relative to the folder, lexically (the folder may
+/// not exist yet; symbolic links are not resolved), so any working folder gives the same text;
+/// `file` itself where no relative path exists. Generic ('/') form.
+std::string path_from_folder(const std::filesystem::path& file, const std::filesystem::path& folder);
+
 poses::PoseSequence merge_pose_files(const std::vector<std::filesystem::path>& inputs,
                                      const std::filesystem::path& output);
 

@@ -16,6 +16,7 @@
 #include "pipeline/frame_range.h"
 #include "pipeline/frame_writer.h"
 #include "pipeline/output_names.h"
+#include "pipeline/poses_merge.h"
 #include "pipeline/output_size.h"
 #include "pipeline/view_warning.h"
 #include "poses/pose_formats.h"
@@ -139,14 +140,10 @@ class ProgressReport {
 };
 
 /// What poses.json says of where a run's frames come from and go: the scene relative to the
-/// folder of poses.json (so that any working folder gives the same text; lexically, as the
-/// folder may not exist yet: symbolic links are not resolved) and each frame's file name.
+/// folder of poses.json (path_from_folder) and each frame's file name.
 void name_frames(poses::PoseSequence& poses, const std::filesystem::path& scene_file, const OutputNames& names,
                  int frame_count) {
-  const std::filesystem::path scene_from_folder =
-      std::filesystem::absolute(scene_file).lexically_normal().lexically_relative(
-          std::filesystem::absolute(names.folder).lexically_normal());
-  poses.scene = (scene_from_folder.empty() ? scene_file : scene_from_folder).generic_string();
+  poses.scene = path_from_folder(scene_file, names.folder);
   for (poses::FrameRecord& frame : poses.frames) frame.file = output_file_name(names, frame.frame, frame_count);
 }
 
