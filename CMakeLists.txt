@@ -53,7 +53,7 @@ endif()
 
 # ---- shaders: every file in shaders/ becomes a string in a generated source ----------------
 file(GLOB QUATCAM_SHADERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.vert"
-     "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag")
+     "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.geom" "${CMAKE_CURRENT_SOURCE_DIR}/shaders/*.frag")
 set(QUATCAM_EMBEDDED_SHADERS "${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_shaders.cpp")
 add_custom_command(
   OUTPUT "${QUATCAM_EMBEDDED_SHADERS}"

@@ -26,6 +26,10 @@ const int kSlots = 5;
 const int kAlphaOpaque = 0;
 const int kAlphaMask = 1;
 const int kAlphaBlend = 2;
+// u_shading (render::Shading; unlit arrives as u_unlit, wireframe draws no faces).
+const int kShadingSmooth = 0;
+const int kShadingFlat = 1;
+const int kShadingNormals = 2;
 
 in vec3 v_position_world;
 in vec3 v_normal_world;
@@ -53,6 +57,7 @@ uniform float u_occlusion_strength;
 uniform int u_alpha_mode;
 uniform float u_alpha_cutoff;
 uniform bool u_has_tangents;
+uniform int u_shading;
 uniform sampler2D u_texture[kSlots];
 uniform bool u_has_texture[kSlots];
 uniform int u_uv_set[kSlots];
@@ -87,11 +92,22 @@ void direct_light(int i, out vec3 to_light, out vec3 irradiance) {
   }
 }
 
+// The surface normal, facing the side drawn: the interpolated vertex normal flipped on back faces
+// (two-sided: models with open or flipped faces still read well), or under flat shading the
+// triangle's own normal from the screen-space derivatives of the position (towards the camera).
+vec3 surface_normal() {
+  if (u_shading == kShadingFlat) {
+    vec3 f = cross(dFdx(v_position_world), dFdy(v_position_world));
+    if (dot(f, f) > 0.0) return normalize(f);
+  }
+  vec3 n = normalize(v_normal_world);
+  return gl_FrontFacing ? n : -n;
+}
+
 vec4 classic() {
   vec3 base = u_base_color * v_color.rgb;
   if (u_unlit) return vec4(base * u_opacity, u_opacity);
-  vec3 n = normalize(v_normal_world);
-  if (!gl_FrontFacing) n = -n;  // two-sided: models with open or flipped faces still read well
+  vec3 n = surface_normal();
   vec3 to_eye = normalize(u_camera_position_world - v_position_world);
 
   // Roughness r maps to a Blinn-Phong exponent 2 / r^4 - 2 (the Beckmann-equivalent mapping).
@@ -127,8 +143,7 @@ vec4 classic() {
 // screen-space derivatives (Schueler, "Followup: Normal Mapping Without Precomputed Tangents",
 // 2013). B points along +v of Mesh::uvs, the image's up, where a normal map's +Y points.
 vec3 shading_normal() {
-  vec3 n = normalize(v_normal_world);
-  if (!gl_FrontFacing) n = -n;
+  vec3 n = surface_normal();
   if (!u_has_texture[kNormal]) return n;
   vec3 t;
   vec3 b;
@@ -232,4 +247,16 @@ vec4 gltf() {
   return vec4(radiance * alpha, alpha);
 }
 
-void main() { o_color = u_brdf == 1 ? gltf() : classic(); }
+// The inverse of the sRGB encoding, so that an encoded value c reaches the 8-bit image as round(255 c).
+vec3 srgb_to_linear(vec3 c) {
+  return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+
+void main() {
+  if (u_shading == kShadingNormals) {
+    vec3 n = u_brdf == 1 ? shading_normal() : surface_normal();
+    o_color = vec4(srgb_to_linear(n * 0.5 + 0.5) * u_opacity, u_opacity);
+    return;
+  }
+  o_color = u_brdf == 1 ? gltf() : classic();
+}

@@ -22,6 +22,7 @@
 #include <iostream>
 #include <map>
 #include <span>
+#include <vector>
 #include <new>
 
 #include "image/texture_decode.h"
@@ -231,6 +232,32 @@ std::string importer_name(const Assimp::Importer& importer) {
   return {};
 }
 
+/// Gives each mesh that has vertices and no faces (what assimp makes of a PLY of vertices only:
+/// a scan, a lidar map) one point face per vertex with a finite position, so that it is a point
+/// mesh rather than one that assimp's validation refuses ("Mesh contains no faces"). Vertices
+/// with NaN or infinite coordinates (scanners write them for missing returns) are left out:
+/// unreferenced, FindInvalidData ignores them instead of deleting the whole mesh.
+void add_point_faces(aiScene& scene) {
+  for (unsigned i = 0; i < scene.mNumMeshes; ++i) {
+    aiMesh& mesh = *scene.mMeshes[i];
+    if (mesh.mNumFaces != 0 || mesh.mNumVertices == 0 || mesh.mFaces || !mesh.mVertices) continue;
+    std::vector<unsigned> finite;
+    finite.reserve(mesh.mNumVertices);
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D& p = mesh.mVertices[v];
+      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite.push_back(v);
+    }
+    if (finite.empty()) continue;
+    mesh.mFaces = new aiFace[finite.size()];
+    for (std::size_t f = 0; f < finite.size(); ++f) {
+      mesh.mFaces[f].mNumIndices = 1;
+      mesh.mFaces[f].mIndices = new unsigned[1]{finite[f]};
+    }
+    mesh.mNumFaces = static_cast<unsigned>(finite.size());
+    mesh.mPrimitiveTypes = aiPrimitiveType_POINT;
+  }
+}
+
 /// Imports with `flags`; the importer owns the scene. assimp picks the reader by the extension
 /// and, failing that, by the content (an extension-less STL or 3DS file reads). A file without
 /// meshes (cameras or lights only, which assimp flags incomplete) is accepted; load_model then
@@ -246,7 +273,13 @@ Imported import(Assimp::Importer& importer, const std::filesystem::path& file, u
     const AddressSpaceCap cap(limits_in_force().import_bytes);
     available = cap.available();
     try {
-      out.scene = importer.ReadFile(file.string(), flags);
+      // Read, then post-process (validation first, as ReadFile with the flags would), with the
+      // faces of point clouds added between the two.
+      out.scene = importer.ReadFile(file.string(), 0);
+      if (out.scene) {
+        add_point_faces(*const_cast<aiScene*>(out.scene));  // the importer's own scene, before its steps
+        out.scene = importer.ApplyPostProcessing(flags);
+      }
     } catch (const std::bad_alloc&) {  // post-processing steps do not catch it themselves
       out_of_memory_thrown = true;
     }
@@ -267,10 +300,9 @@ Imported import(Assimp::Importer& importer, const std::filesystem::path& file, u
                                         "5.2", file.string(), ext.empty() ? "(none)" : ext));
     }
     if (why == "No meshes remaining") {
-      // SortByPType removed the points and lines, or FindInvalidData the invalid meshes, that
-      // were all the file held: quatcam's choice, not the file's fault (info lists them).
-      throw InputError(loc, fmt::format("model file '{}' holds no triangles to draw (only points, lines or invalid "
-                                        "meshes, which quatcam does not draw; `quatcam info` lists them)",
+      // FindInvalidData removed the invalid meshes that were all the file held (info lists them).
+      throw InputError(loc, fmt::format("model file '{}' holds nothing to draw (only invalid meshes; `quatcam info` "
+                                        "lists them)",
                                         file.string()));
     }
     if (why.empty()) why = "the file holds no complete scene";
@@ -512,15 +544,25 @@ render::Material material_of(const aiMaterial& m, TextureLoader* textures) {
   return out;
 }
 
+/// The topology of a mesh that SortByPType left of one primitive type.
+render::Topology topology_of(const aiMesh& m) {
+  if (m.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) return render::Topology::triangles;
+  if (m.mPrimitiveTypes & aiPrimitiveType_LINE) return render::Topology::lines;
+  return render::Topology::points;
+}
+
 std::shared_ptr<render::Mesh> mesh_of(const aiMesh& m) {
   auto mesh = std::make_shared<render::Mesh>();
   mesh->name = m.mName.C_Str();
+  mesh->topology = topology_of(m);
+  const bool triangles = mesh->topology == render::Topology::triangles;
   mesh->positions.reserve(m.mNumVertices);
   for (unsigned i = 0; i < m.mNumVertices; ++i) {
     mesh->positions.emplace_back(m.mVertices[i].x, m.mVertices[i].y, m.mVertices[i].z);
   }
-  mesh->normals.reserve(m.mNumVertices);
-  for (unsigned i = 0; i < m.mNumVertices; ++i) {
+  // Lines and points are drawn unlit: no normals (nor tangents).
+  if (triangles) mesh->normals.reserve(m.mNumVertices);
+  for (unsigned i = 0; triangles && i < m.mNumVertices; ++i) {
     // An incomplete scene may skip the normals step: any unit vector then.
     const Eigen::Vector3f n = m.HasNormals() ? Eigen::Vector3f(m.mNormals[i].x, m.mNormals[i].y, m.mNormals[i].z)
                                              : Eigen::Vector3f::Zero();
@@ -542,7 +584,7 @@ std::shared_ptr<render::Mesh> mesh_of(const aiMesh& m) {
     uvs.reserve(m.mNumVertices);
     for (unsigned i = 0; i < m.mNumVertices; ++i) uvs.emplace_back(m.mTextureCoords[set][i].x, m.mTextureCoords[set][i].y);
   }
-  if (m.HasTangentsAndBitangents()) {
+  if (triangles && m.HasTangentsAndBitangents()) {
     // aiProcess_CalcTangentSpace: tangent along +u, bitangent along +v (of assimp's v-up
     // coordinates). The handedness w tells a mirrored mapping; a degenerate tangent (no UV
     // gradient: assimp writes NaN or zero) becomes zero, which mesh.frag replaces per pixel.
@@ -562,11 +604,12 @@ std::shared_ptr<render::Mesh> mesh_of(const aiMesh& m) {
       mesh->tangents.emplace_back(unit.x(), unit.y(), unit.z(), w);
     }
   }
-  mesh->indices.reserve(3u * m.mNumFaces);
+  const unsigned per_face = triangles ? 3u : mesh->topology == render::Topology::lines ? 2u : 1u;
+  mesh->indices.reserve(std::size_t{per_face} * m.mNumFaces);
   for (unsigned f = 0; f < m.mNumFaces; ++f) {
     const aiFace& face = m.mFaces[f];
-    if (face.mNumIndices != 3) continue;  // points and lines: SortByPType removed them already
-    for (unsigned k = 0; k < 3; ++k) mesh->indices.push_back(face.mIndices[k]);
+    if (face.mNumIndices != per_face) continue;  // SortByPType left one primitive type per mesh
+    for (unsigned k = 0; k < per_face; ++k) mesh->indices.push_back(face.mIndices[k]);
   }
   return mesh;
 }
@@ -581,6 +624,8 @@ void walk(const aiNode& node, const Eigen::Affine3d& model_from_parent, Visit&& 
 void extend(Eigen::AlignedBox3d& box, const aiMesh& mesh, const Eigen::Affine3d& model_from_mesh) {
   for (unsigned i = 0; i < mesh.mNumVertices; ++i) {
     const aiVector3D& v = mesh.mVertices[i];
+    // Non-finite vertices (a scan's missing returns, which add_point_faces leaves out) bound nothing.
+    if (!(std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z))) continue;
     box.extend(model_from_mesh * Eigen::Vector3d(v.x, v.y, v.z));
   }
 }
@@ -912,7 +957,8 @@ std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const
   TextureLoader textures(*ai, file, model->warnings);
   for (unsigned i = 0; i < ai->mNumMaterials; ++i) materials[i] = material_of(*ai->mMaterials[i], &textures);
   for (unsigned i = 0; i < ai->mNumMeshes; ++i) {
-    if (ai->mMeshes[i]->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) meshes[i] = mesh_of(*ai->mMeshes[i]);
+    constexpr unsigned kDrawn = aiPrimitiveType_TRIANGLE | aiPrimitiveType_LINE | aiPrimitiveType_POINT;
+    if (ai->mMeshes[i]->mPrimitiveTypes & kDrawn) meshes[i] = mesh_of(*ai->mMeshes[i]);
   }
   walk(*ai->mRootNode, Eigen::Affine3d::Identity(),
        [&](const aiNode& node, const Eigen::Affine3d& model_from_node) {
@@ -930,7 +976,7 @@ std::shared_ptr<const Model> load_model(const std::filesystem::path& file, const
          }
        });
   if (model->parts.empty() && model->cameras.empty()) {
-    throw InputError(loc, fmt::format("model file '{}' holds no triangles to draw", file.string()));
+    throw InputError(loc, fmt::format("model file '{}' holds nothing to draw (no triangles, lines or points)", file.string()));
   }
   return model;
 }

@@ -25,12 +25,20 @@ inline constexpr int kMaxLights = 16;
 /// Texture-coordinate sets a mesh may carry (glTF's TEXCOORD_0 and TEXCOORD_1).
 inline constexpr int kMaxUvSets = 2;
 
-/// Triangle mesh in its own (object) frame. Every per-vertex array has positions.size()
-/// entries or is empty; indices hold three entries per triangle.
+/// What a mesh's indices join: triangles (three indices each), line segments (two) or points
+/// (one). assimp's primitive types; glTF's LINE_LOOP and LINE_STRIP arrive as segments.
+enum class Topology { triangles, lines, points };
+
+/// Mesh of triangles, lines or points in its own (object) frame. Every per-vertex array has
+/// positions.size() entries or is empty; indices hold three entries per triangle, two per
+/// segment or one per point (Topology).
 struct Mesh {
   std::string name;
+  Topology topology = Topology::triangles;
   std::vector<Eigen::Vector3f> positions;
-  std::vector<Eigen::Vector3f> normals;  ///< unit length; the renderer requires them
+  /// Unit length; the renderer requires them for triangles. Lines and points are drawn unlit
+  /// and need none (empty, or one per vertex).
+  std::vector<Eigen::Vector3f> normals;
   std::vector<Eigen::Vector4f> colors;   ///< linear RGBA vertex colours, or empty
   /// Texture coordinates (u, v) per set, as assimp gives them: v = 0 at the image's BOTTOM row
   /// (OpenGL's and OBJ's convention; assimp flips glTF's top-left origin on import).
@@ -79,6 +87,19 @@ struct TextureRef {
 ///    Smith visibility and Schlick Fresnel, mixed between dielectric (F0 = 0.04) and metal (F0 =
 ///    base colour) by metallic; with every texture, emission, alpha mode and side of Material.
 enum class Brdf { classic, gltf };
+
+/// How an item is drawn (the scene's `shading:` key), beside its Brdf:
+///  - smooth: lit with the interpolated vertex normals (the default; what every figure shows);
+///  - flat: lit with each triangle's own normal (from the screen-space derivatives of the
+///    position), so facets show;
+///  - unlit: the base colour (times texture and vertex colour), no lighting (as Material::unlit);
+///  - normals: the world-frame shading normal n as a colour, n / 2 + 1/2 written to the 8-bit
+///    image as is (encoded so that the PNG holds round(255 (n / 2 + 1/2)));
+///  - wireframe: the triangles' edges only, as lines of line_width_px in the surface colour,
+///    every edge (no hidden-line removal);
+///  - edges: smooth shading with the visible edges drawn over it in edge_color.
+/// Lines and points are drawn as they are whatever the shading (they have no faces).
+enum class Shading { smooth, flat, unlit, normals, wireframe, edges };
 
 /// glTF's alpha modes. opaque ignores alpha; mask draws where alpha >= alpha_cutoff and
 /// discards the rest (no blending); blend draws the item as translucent (see opacity).
@@ -137,6 +158,22 @@ struct Material {
   /// (counter-clockwise = front) turns away from the camera, as glTF's doubleSided false asks.
   bool double_sided = true;
 
+  Shading shading = Shading::smooth;
+  /// Points (Topology::points) are round splats of this diameter in pixels (times
+  /// DrawList::pixel_scale), > 0 …
+  float point_size_px = 3.0f;
+  /// … unless this is > 0: a diameter in metres, drawn perspective-correct (size_px = fy ·
+  /// size_m / z at camera depth z; orthographic: height / ortho_height · size_m). Either is
+  /// limited by the GL implementation's largest point size (llvmpipe: 255 pixels).
+  float point_size_m = 0.0f;
+  /// Lines (Topology::lines, and the edges of Shading::wireframe and edges) are this wide in
+  /// pixels (times DrawList::pixel_scale), > 0; drawn as screen-aligned quads.
+  float line_width_px = 1.0f;
+  /// The lines of Shading::edges, linear RGB.
+  Eigen::Vector3f edge_color{0.02f, 0.02f, 0.02f};
+  /// Points and lines show base_color times the vertex colour (and opacity), unlit: they have no
+  /// surface to light.
+
   /// Whether the item is drawn in the translucent pass: opacity < 1, or alpha_mode blend under
   /// Brdf::gltf.
   bool translucent() const {
@@ -194,6 +231,16 @@ struct Label {
   float opacity = 1.0f;  ///< in [0, 1]; multiplies the text's and the outline's coverage
 };
 
+/// The tone curve applied to linear light (times 2^exposure) before the sRGB encoding.
+///  - none: values above 1 clip (the default; the output of every earlier release);
+///  - aces: Narkowicz's fit of the ACES filmic curve (RRT + ODT; "ACES Filmic Tone Mapping
+///    Curve", 2015): x (2.51 x + 0.03) / (x (2.43 x + 0.59) + 0.14) per channel, clamped to
+///    [0, 1], on the value as it is (no exposure bias of its own: exposure_ev sets one);
+///  - khronos_pbr_neutral: the Khronos PBR Neutral tone mapper (Khronos, 2024): linear up to
+///    0.76 (after a small black offset), then a hue-preserving roll-off towards white that keeps
+///    base colours of glTF materials under white light of intensity 1 unchanged.
+enum class ToneMapping { none, aces, khronos_pbr_neutral };
+
 /// Everything one frame needs.
 struct DrawList {
   std::vector<DrawItem> items;
@@ -208,6 +255,9 @@ struct DrawList {
   /// (c + 0.5) * scale - 0.5), gives the same picture at a higher resolution. > 0; 1 normally.
   /// Geometry is in metres and needs no scaling; the orthographic mapping follows the height.
   float pixel_scale = 1.0f;
+  /// Exposure in stops: linear light is multiplied by 2^exposure_ev before the tone curve.
+  float exposure_ev = 0.0f;
+  ToneMapping tone_mapping = ToneMapping::none;
 };
 
 /// Size and anti-aliasing of the image to draw.

@@ -39,21 +39,25 @@ GLuint compile(GLenum stage, std::string_view name, std::string_view source) {
 }  // namespace
 
 Program::Program(std::string_view vertex_name, std::string_view vertex_source,
-                 std::string_view fragment_name, std::string_view fragment_source) {
-  const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_name, vertex_source);
-  GLuint fragment = 0;
+                 std::string_view fragment_name, std::string_view fragment_source)
+    : Program({{GL_VERTEX_SHADER, vertex_name, vertex_source}, {GL_FRAGMENT_SHADER, fragment_name, fragment_source}}) {}
+
+Program::Program(std::initializer_list<Stage> stages) {
+  std::vector<GLuint> shaders;
+  std::string names;
   try {
-    fragment = compile(GL_FRAGMENT_SHADER, fragment_name, fragment_source);
+    for (const Stage& stage : stages) {
+      shaders.push_back(compile(stage.type, stage.name, stage.source));
+      names += (names.empty() ? "" : " + ") + std::string(stage.name);
+    }
   } catch (...) {
-    glDeleteShader(vertex);
+    for (GLuint shader : shaders) glDeleteShader(shader);
     throw;
   }
   id_ = glCreateProgram();
-  glAttachShader(id_, vertex);
-  glAttachShader(id_, fragment);
+  for (GLuint shader : shaders) glAttachShader(id_, shader);
   glLinkProgram(id_);
-  glDeleteShader(vertex);
-  glDeleteShader(fragment);
+  for (GLuint shader : shaders) glDeleteShader(shader);
   GLint ok = GL_FALSE;
   glGetProgramiv(id_, GL_LINK_STATUS, &ok);
   if (ok != GL_TRUE) {
@@ -63,14 +67,19 @@ Program::Program(std::string_view vertex_name, std::string_view vertex_source,
     glGetProgramInfoLog(id_, log_length, nullptr, log.data());
     glDeleteProgram(id_);
     id_ = 0;
-    throw Error("cannot link program " + std::string(vertex_name) + " + " +
-                std::string(fragment_name) + ": " + trimmed(log));
+    throw Error("cannot link program " + names + ": " + trimmed(log));
   }
 }
 
 Program::Program(std::string_view vertex_name, std::string_view fragment_name)
     : Program(vertex_name, find_shader(vertex_name).source, fragment_name,
               find_shader(fragment_name).source) {}
+
+Program::Program(std::string_view vertex_name, std::string_view geometry_name,
+                 std::string_view fragment_name)
+    : Program({{GL_VERTEX_SHADER, vertex_name, find_shader(vertex_name).source},
+               {GL_GEOMETRY_SHADER, geometry_name, find_shader(geometry_name).source},
+               {GL_FRAGMENT_SHADER, fragment_name, find_shader(fragment_name).source}}) {}
 
 Program::~Program() {
   if (id_ != 0) glDeleteProgram(id_);

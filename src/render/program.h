@@ -1,6 +1,7 @@
 #pragma once
 // A linked GLSL program. Needs a current Context.
 
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -16,6 +17,16 @@ class Program {
           std::string_view fragment_name, std::string_view fragment_source);
   /// Compiles the embedded shaders/ files `vertex_name` and `fragment_name`.
   Program(std::string_view vertex_name, std::string_view fragment_name);
+  /// Compiles the embedded vertex, geometry and fragment shaders of those names.
+  Program(std::string_view vertex_name, std::string_view geometry_name, std::string_view fragment_name);
+  /// One shader stage: its GL type (GL_VERTEX_SHADER, …), name and source.
+  struct Stage {
+    unsigned int type;
+    std::string_view name;
+    std::string_view source;
+  };
+  /// Compiles and links the stages; the link error names them all, joined by " + ".
+  explicit Program(std::initializer_list<Stage> stages);
   ~Program();
   Program(const Program&) = delete;
   Program& operator=(const Program&) = delete;

@@ -14,6 +14,8 @@
 #include "image/color.h"
 #include "image/srgb_encoder.h"
 #include "render/detail/gl.h"
+#include "render/detail/primitive_pass.h"
+#include "render/detail/tone_map.h"
 #include "render/program.h"
 #include "text/font.h"
 
@@ -38,21 +40,37 @@ struct GpuMesh {
   GLsizei index_count = 0;
   Eigen::Vector3d centre_object = Eigen::Vector3d::Zero();  // of the positions' bounding box
   bool has_tangents = false;
+  Topology topology = Topology::triangles;
+  GLuint edge_ibo = 0;  // triangles: their unique edges, made when a shading first needs them
+  GLsizei edge_count = 0;
 };
 
 void release(GpuMesh& gpu) {
+  if (gpu.edge_ibo) glDeleteBuffers(1, &gpu.edge_ibo);
   if (gpu.ibo) glDeleteBuffers(1, &gpu.ibo);
   if (gpu.vbo) glDeleteBuffers(1, &gpu.vbo);
   if (gpu.vao) glDeleteVertexArrays(1, &gpu.vao);
   gpu = GpuMesh{};
 }
 
+/// Indices per primitive of a topology.
+std::size_t indices_per_primitive(Topology topology) {
+  switch (topology) {
+    case Topology::lines: return 2;
+    case Topology::points: return 1;
+    case Topology::triangles: break;
+  }
+  return 3;
+}
+
 void check_mesh(const Mesh& mesh) {
   const std::size_t n = mesh.positions.size();
   const auto optional_ok = [n](std::size_t size) { return size == 0 || size == n; };
-  if (mesh.normals.size() != n || !optional_ok(mesh.colors.size()) ||
+  // Lines and points are unlit: their normals may be missing.
+  const bool normals_ok = mesh.topology == Topology::triangles ? mesh.normals.size() == n : optional_ok(mesh.normals.size());
+  if (!normals_ok || !optional_ok(mesh.colors.size()) ||
       !optional_ok(mesh.uvs[0].size()) || !optional_ok(mesh.uvs[1].size()) ||
-      !optional_ok(mesh.tangents.size()) || mesh.indices.size() % 3 != 0) {
+      !optional_ok(mesh.tangents.size()) || mesh.indices.size() % indices_per_primitive(mesh.topology) != 0) {
     throw PreconditionError(
         "Renderer::render",
         fmt::format("mesh '{}': {} positions, {} normals, {} colours, {} and {} texture "
@@ -75,7 +93,7 @@ GpuMesh upload(const std::shared_ptr<const Mesh>& mesh) {
     Vertex& v = vertices[i];
     for (int k = 0; k < 3; ++k) {
       v.position[k] = mesh->positions[i][k];
-      v.normal[k] = mesh->normals[i][k];
+      v.normal[k] = mesh->normals.empty() ? 0.0f : mesh->normals[i][k];
     }
     for (int k = 0; k < 4; ++k) v.color[k] = mesh->colors.empty() ? 1.0f : mesh->colors[i][k];
     for (int set = 0; set < kMaxUvSets; ++set) {
@@ -87,6 +105,7 @@ GpuMesh upload(const std::shared_ptr<const Mesh>& mesh) {
   GpuMesh gpu;
   gpu.source = mesh;
   gpu.has_tangents = !mesh->tangents.empty();
+  gpu.topology = mesh->topology;
   if (!mesh->positions.empty()) {
     Eigen::Vector3f lo = mesh->positions.front();
     Eigen::Vector3f hi = lo;
@@ -246,11 +265,18 @@ Framebuffers make_framebuffers(const RenderSize& size) {
 void check_draw_list(const DrawList& list) {
   const auto fail = [](const std::string& detail) { throw PreconditionError("Renderer::render", detail); };
   for (const DrawItem& item : list.items) {
-    const float a = item.material.opacity;
-    if (!(a >= 0.0f && a <= 1.0f)) {
-      fail(fmt::format("mesh '{}': opacity {} is outside [0, 1]", item.mesh ? item.mesh->name : "", a));
+    const Material& m = item.material;
+    const std::string name = item.mesh ? item.mesh->name : "";
+    if (!(m.opacity >= 0.0f && m.opacity <= 1.0f)) {
+      fail(fmt::format("mesh '{}': opacity {} is outside [0, 1]", name, m.opacity));
+    }
+    if (!(m.point_size_px > 0.0f) || !std::isfinite(m.point_size_px) || !(m.point_size_m >= 0.0f) ||
+        !std::isfinite(m.point_size_m) || !(m.line_width_px > 0.0f) || !std::isfinite(m.line_width_px)) {
+      fail(fmt::format("mesh '{}': point_size_px {} and line_width_px {} must be > 0, point_size_m {} >= 0", name,
+                       m.point_size_px, m.line_width_px, m.point_size_m));
     }
   }
+  if (!std::isfinite(list.exposure_ev)) fail(fmt::format("exposure_ev {} must be finite", list.exposure_ev));
   if (!(list.pixel_scale > 0.0f) || !std::isfinite(list.pixel_scale)) {
     fail(fmt::format("pixel_scale {} must be positive", list.pixel_scale));
   }
@@ -306,7 +332,20 @@ void check_gl(const char* what) {
 struct FrameTransforms {
   Eigen::Matrix4d clip_from_camera_m;
   Eigen::Matrix4d camera_from_world;
+  detail::PrimitiveView view;  // for points and lines
 };
+
+/// Whether a triangle item draws its edges (Shading::wireframe, edges).
+bool draws_edges(const Material& m) { return m.shading == Shading::wireframe || m.shading == Shading::edges; }
+
+/// mesh.frag's u_shading: 0 smooth, 1 flat, 2 normals (unlit is u_unlit; wireframe draws no faces).
+int shading_uniform(Shading shading) {
+  switch (shading) {
+    case Shading::flat: return 1;
+    case Shading::normals: return 2;
+    default: return 0;
+  }
+}
 
 /// An item waiting to be drawn: its mesh on the GPU and the camera depth of its centre.
 struct Pending {
@@ -366,6 +405,8 @@ struct Renderer::Impl {
   std::vector<std::uint16_t> readback;  // RGBA halfs of the last frame (encode_frame)
   RenderTimes times;
   std::optional<text::Font> font;  // loaded with the first label, so scenes without need no font
+  detail::PrimitivePass primitives;
+  detail::ToneMapPass tone_map;
 
   ~Impl() {
     for (auto& [key, gpu] : meshes) release(gpu);
@@ -407,7 +448,7 @@ struct Renderer::Impl {
     glActiveTexture(GL_TEXTURE0);
   }
 
-  const GpuMesh& gpu_mesh(const std::shared_ptr<const Mesh>& mesh) {
+  GpuMesh& gpu_mesh(const std::shared_ptr<const Mesh>& mesh) {
     auto it = meshes.find(mesh.get());
     if (it != meshes.end() && it->second.source.lock() == mesh) return it->second;
     if (it != meshes.end()) {
@@ -431,6 +472,7 @@ struct Renderer::Impl {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);  // two-sided shading in mesh.frag
+    glEnable(GL_PROGRAM_POINT_SIZE);  // points: primitive.vert sets gl_PointSize
     if (size.samples > 1) glEnable(GL_MULTISAMPLE);
     const Eigen::Vector3f& bg = draw_list.background;
     // Transparent: clear to (0,0,0,0) so resolved colours are premultiplied by coverage, then
@@ -451,8 +493,13 @@ struct Renderer::Impl {
       glUniform1i(program.uniform(fmt::format("u_texture[{}]", slot)), slot);
     }
     const camera::Camera& camera = draw_list.camera;
-    const FrameTransforms frame{camera::clip_from_camera(camera, size.width, size.height),
-                                camera.world_from_camera.inverse().matrix()};
+    FrameTransforms frame{camera::clip_from_camera(camera, size.width, size.height),
+                          camera.world_from_camera.inverse().matrix(), {}};
+    frame.view.viewport_px = Eigen::Vector2f(static_cast<float>(size.width), static_cast<float>(size.height));
+    frame.view.px_per_m = static_cast<float>(camera.projection == camera::Projection::orthographic
+                                                 ? size.height / camera.ortho_height_m
+                                                 : camera.intrinsics.fy);
+    frame.view.pixel_scale = draw_list.pixel_scale;
     const Eigen::Vector3f eye = camera.world_from_camera.translation().cast<float>();
     glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
 
@@ -483,7 +530,16 @@ struct Renderer::Impl {
     for (const DrawItem& item : draw_list.items) {
       if (!item.mesh || item.mesh->indices.empty()) continue;  // nothing to draw, by definition
       if (item.material.opacity <= 0.0f) continue;              // invisible, by definition
-      const GpuMesh& gpu = gpu_mesh(item.mesh);
+      GpuMesh& gpu = gpu_mesh(item.mesh);
+      if (gpu.topology == Topology::triangles && draws_edges(item.material) && !gpu.edge_ibo) {
+        const std::vector<std::uint32_t> edges = detail::triangle_edges(item.mesh->indices);
+        glGenBuffers(1, &gpu.edge_ibo);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.edge_ibo);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(std::uint32_t)),
+                     edges.data(), GL_STATIC_DRAW);
+        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+        gpu.edge_count = static_cast<GLsizei>(edges.size());
+      }
       // Camera depth along the view: the GL camera looks along -Z.
       const double depth_m = -(camera_from_world * (item.world_from_object * gpu.centre_object).homogeneous()).z();
       (item.material.translucent() ? queues.translucent : queues.opaque).push_back({&item, &gpu, depth_m});
@@ -493,14 +549,46 @@ struct Renderer::Impl {
     return queues;
   }
 
-  /// One item with its transforms and material.
+  /// One item with its transforms and material: points, lines, or triangles (with their edges
+  /// for Shading::wireframe and edges).
   void draw(const Pending& pending, const FrameTransforms& frame) {
+    const DrawItem& item = *pending.item;
+    const GpuMesh& gpu = *pending.gpu;
+    const Material& m = item.material;
+    const Eigen::Matrix4f clip_from_object =
+        (frame.clip_from_camera_m * frame.camera_from_world * item.world_from_object.matrix()).cast<float>();
+    switch (gpu.topology) {
+      case Topology::points:
+        primitives.draw_points(gpu.vao, gpu.index_count, clip_from_object, m, frame.view);
+        return;
+      case Topology::lines:
+        primitives.draw_lines(gpu.vao, gpu.ibo, gpu.ibo, gpu.index_count, clip_from_object, m, m.base_color, frame.view);
+        return;
+      case Topology::triangles: break;
+    }
+    if (m.shading == Shading::wireframe) {
+      primitives.draw_lines(gpu.vao, gpu.edge_ibo, gpu.ibo, gpu.edge_count, clip_from_object, m, m.base_color, frame.view);
+      return;
+    }
+    if (m.shading == Shading::edges) {
+      // The faces pushed back a little so that their edges, drawn at the same depth, win.
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(1.0f, 1.0f);
+      draw_faces(pending, clip_from_object);
+      glDisable(GL_POLYGON_OFFSET_FILL);
+      primitives.draw_lines(gpu.vao, gpu.edge_ibo, gpu.ibo, gpu.edge_count, clip_from_object, m, m.edge_color, frame.view);
+      return;
+    }
+    draw_faces(pending, clip_from_object);
+  }
+
+  /// A triangle item's faces with mesh.frag.
+  void draw_faces(const Pending& pending, const Eigen::Matrix4f& clip_from_object) {
     Program& program = mesh_program;
+    glUseProgram(program.id());
     const DrawItem& item = *pending.item;
     const GpuMesh& gpu = *pending.gpu;
     const Eigen::Matrix4d world_from_object = item.world_from_object.matrix();
-    const Eigen::Matrix4f clip_from_object =
-        (frame.clip_from_camera_m * frame.camera_from_world * world_from_object).cast<float>();
     const Eigen::Matrix3f normal_matrix =
         item.world_from_object.linear().inverse().transpose().cast<float>();
     const Eigen::Matrix4f world_from_object_f = world_from_object.cast<float>();
@@ -514,7 +602,8 @@ struct Renderer::Impl {
     glUniform3fv(program.uniform("u_base_color"), 1, m.base_color.data());
     glUniform1f(program.uniform("u_roughness"), m.roughness);
     glUniform1f(program.uniform("u_metallic"), m.metallic);
-    glUniform1i(program.uniform("u_unlit"), m.unlit ? 1 : 0);
+    glUniform1i(program.uniform("u_unlit"), m.unlit || m.shading == Shading::unlit ? 1 : 0);
+    glUniform1i(program.uniform("u_shading"), shading_uniform(m.shading));
     glUniform1f(program.uniform("u_opacity"), m.opacity);
     glUniform1i(program.uniform("u_brdf"), m.brdf == Brdf::gltf ? 1 : 0);
     glUniform1f(program.uniform("u_base_alpha"), m.base_alpha);
@@ -571,13 +660,16 @@ struct Renderer::Impl {
     check_gl("drawing the frame");
   }
 
-  /// Resolves the multisampled frame (when samples > 1) and reads it into `readback` as RGBA
-  /// halfs, rows bottom first: the RGBA16F samples as stored, half the bytes of floats and
-  /// no conversion on the way. Throws quatcam::Error when GL reports a failure.
-  void read_back(const RenderSize& size) {
+  /// Resolves the multisampled frame (when samples > 1), tone-maps it when the list asks
+  /// (detail::ToneMapPass) and reads it into `readback` as RGBA halfs, rows bottom first: the
+  /// RGBA16F samples as stored, half the bytes of floats and no conversion on the way. Throws
+  /// quatcam::Error when GL reports a failure.
+  void read_back(const RenderSize& size, const DrawList& draw_list) {
     const Framebuffers& fb = framebuffers;
     GLuint read_fbo = fb.draw_fbo;
-    if (size.samples > 1) {
+    if (detail::needs_tone_mapping(draw_list)) {
+      read_fbo = tone_map.apply(fb.draw_fbo, size.width, size.height, draw_list.exposure_ev, draw_list.tone_mapping);
+    } else if (size.samples > 1) {
       glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.draw_fbo);
       glBindFramebuffer(GL_DRAW_FRAMEBUFFER, fb.resolve_fbo);
       glBlitFramebuffer(0, 0, size.width, size.height, 0, 0, size.width, size.height,
@@ -647,7 +739,7 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
   add_lap(times.upload_s);
   impl_->draw_items(queues, frame);
   add_lap(times.draw_s);
-  impl_->read_back(size);
+  impl_->read_back(size, draw_list);
   add_lap(times.readback_s);
   image::Image out = encode_frame(impl_->readback, size, draw_list.transparent_background);
   draw_labels(draw_list, out);

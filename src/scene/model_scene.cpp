@@ -205,7 +205,8 @@ Framing frame_bounds(const Eigen::AlignedBox3d& bounds, const camera::Intrinsics
   const Eigen::Vector3d direction(std::sin(az) * std::cos(el), std::sin(el), std::cos(az) * std::cos(el));
   // The camera's axes (x right, y up, z towards the camera) at the start view; the i-th orbit
   // view turns them by 360 i / N degrees about +Y, which is the same as turning the box back.
-  const Eigen::Quaterniond world_from_view = math::look_at(framing.centre + direction, framing.centre, Eigen::Vector3d::UnitY());
+  // From the direction alone: centre + direction rounds to centre for a box far from the origin.
+  const Eigen::Quaterniond world_from_view = math::look_at(direction, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitY());
   std::vector<Eigen::Vector3d> offsets;  // q = R^T (p - c) for every corner and view
   for (int i = 0; i < orbit_frames; ++i) {
     const Eigen::Quaterniond turn = math::from_axis_angle(Eigen::Vector3d::UnitY(), 2.0 * std::numbers::pi * i / orbit_frames);
@@ -268,7 +269,7 @@ Scene scene_from_model(const fs::path& file, const ModelSceneOptions& options) {
   scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
   const std::shared_ptr<const model::Model> model = model::load_model(file, loc);
   if (model->parts.empty()) {
-    throw InputError(loc, fmt::format("'{}' holds no triangles to draw, only {} camera(s); use it "
+    throw InputError(loc, fmt::format("'{}' holds nothing to draw, only {} camera(s); use it "
                                       "in a scene as camera: {{from_model: OBJECT}}",
                                       file.string(), model->cameras.size()));
   }

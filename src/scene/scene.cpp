@@ -38,9 +38,60 @@ int parse_size(const Value& v, std::string_view what) {
   return n;
 }
 
+/// A positive, finite size in `what`'s unit.
+float positive_size(const Value& v, std::string_view what) {
+  const double x = v.as_double(what);
+  if (!(x > 0.0) || !std::isfinite(x) || x > 1e6) v.fail(fmt::format("{} must be a positive size, got {}", what, v.node().Scalar()));
+  return static_cast<float>(x);
+}
+
+/// The keys of how an object is drawn, on an object or (as defaults) under render:
+/// `shading`, `point_size` (pixels) or `point_size_m` (metres), `line_width` (pixels).
+void parse_draw_keys(const Map& map, MaterialOverride& out) {
+  if (auto v = map.find("shading")) {
+    constexpr std::array<std::string_view, 6> kNames{"smooth", "flat", "unlit", "normals", "wireframe", "edges"};
+    constexpr render::Shading kModes[] = {render::Shading::smooth, render::Shading::flat, render::Shading::unlit,
+                                          render::Shading::normals, render::Shading::wireframe, render::Shading::edges};
+    const std::string name = v->as_string("shading");
+    const auto it = std::find(kNames.begin(), kNames.end(), name);
+    if (it == kNames.end()) {
+      v->fail(fmt::format("unknown shading '{}'; expected flat, smooth, unlit, normals, wireframe or edges{}",
+                          document::quote_excerpt(name),
+                          document::suggestion(name, {"flat", "smooth", "unlit", "normals", "wireframe", "edges"})));
+    }
+    out.shading = kModes[it - kNames.begin()];
+  }
+  if (map.has("point_size") && map.has("point_size_m")) {
+    map.get("point_size_m").fail("point_size (pixels) and point_size_m (metres) are both given; expected one of them");
+  }
+  if (auto v = map.find("point_size")) out.point_size_px = positive_size(*v, "point_size (pixels)");
+  if (auto v = map.find("point_size_m")) out.point_size_m = positive_size(*v, "point_size_m (metres)");
+  if (auto v = map.find("line_width")) out.line_width_px = positive_size(*v, "line_width (pixels)");
+}
+
 void parse_render(const Value& value, RenderSettings& out) {
   const Map map(value, "render", {"width", "height", "samples", "background", "fps", "duration",
-                                  "scale", "dpi", "png"});
+                                  "scale", "dpi", "png", "shading", "point_size", "point_size_m",
+                                  "line_width", "exposure", "tone_mapping"});
+  parse_draw_keys(map, out.draw_defaults);
+  if (auto v = map.find("exposure")) {
+    const double ev = v->as_double("exposure");
+    if (!std::isfinite(ev) || std::abs(ev) > 64.0) v->fail(fmt::format("exposure must be a number of stops within -64…64, got {}", v->node().Scalar()));
+    out.exposure_ev = static_cast<float>(ev);
+  }
+  if (auto v = map.find("tone_mapping")) {
+    const std::string name = v->as_string("tone_mapping");
+    if (name == "none") {
+      out.tone_mapping = render::ToneMapping::none;
+    } else if (name == "aces") {
+      out.tone_mapping = render::ToneMapping::aces;
+    } else if (name == "khronos_pbr_neutral") {
+      out.tone_mapping = render::ToneMapping::khronos_pbr_neutral;
+    } else {
+      v->fail(fmt::format("unknown tone_mapping '{}'; expected none, aces or khronos_pbr_neutral{}",
+                          document::quote_excerpt(name), document::suggestion(name, {"none", "aces", "khronos_pbr_neutral"})));
+    }
+  }
   if (auto v = map.find("width")) {
     out.width = parse_size(*v, "width");
     out.width_loc = v->loc();
@@ -235,7 +286,8 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
   const Map map(value, "object",
                 {"name", "model", "primitive", "position", "orientation", "scale", "material",
                  "parent", "keyframes", "interpolation", "euler_order", "constant_speed", "target",
-                 "up", "orbit", "trajectory", "label", "ghost", "animation",
+                 "up", "orbit", "trajectory", "label", "ghost", "animation", "shading", "point_size",
+                 "point_size_m", "line_width",
                  // diagram shapes (diagram/shapes.h)
                  "arrow", "arc", "torus", "sphere", "cylinder", "cone", "plane", "grid", "tube",
                  "polyline", "points", "frustum", "triad", "trace"});
@@ -289,6 +341,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
     }
   }
   if (auto v = map.find("material")) object.material = parse_material(*v);
+  parse_draw_keys(map, object.material);
   if (auto v = map.find("label")) {
     object.labels = detail::parse_object_labels(*v);
     const auto* diagram = std::get_if<diagram::DiagramSource>(&object.source);
@@ -374,6 +427,13 @@ render::Material apply(const MaterialOverride& o, render::Material m) {
   if (o.alpha_mode) m.alpha_mode = *o.alpha_mode;
   if (o.alpha_cutoff) m.alpha_cutoff = *o.alpha_cutoff;
   if (o.double_sided) m.double_sided = *o.double_sided;
+  if (o.shading) m.shading = *o.shading;
+  if (o.point_size_px) {
+    m.point_size_px = *o.point_size_px;
+    m.point_size_m = 0.0f;
+  }
+  if (o.point_size_m) m.point_size_m = *o.point_size_m;
+  if (o.line_width_px) m.line_width_px = *o.line_width_px;
   return m;
 }
 
@@ -804,6 +864,8 @@ render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, in
   list.pixel_scale = static_cast<float>(scene.render.scale);
   list.background = scene.render.background;
   list.transparent_background = scene.render.transparent;
+  list.exposure_ev = scene.render.exposure_ev;
+  list.tone_mapping = scene.render.tone_mapping;
   list.lights = scene.lights.empty() ? default_light_rig(poses.world_from_camera) : scene.lights;
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& object = scene.objects[i];
@@ -815,6 +877,10 @@ render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, in
       auto faded = [&](render::Material m) {
         m.opacity *= at.opacity;
         return m;
+      };
+      // render:'s draw keys first, then the object's own (material: and its draw keys).
+      const auto apply = [&](const MaterialOverride& o, const render::Material& m) {
+        return scene::apply(o, scene::apply(scene.render.draw_defaults, m));
       };
       if (const auto* primitive = std::get_if<Primitive>(&object.source)) {
         list.items.push_back({primitive_mesh(*primitive), at.world_from_object, faded(apply(object.material, render::Material{}))});

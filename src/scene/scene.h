@@ -36,6 +36,25 @@ inline constexpr int kDefaultSamples = 4;
 inline constexpr double kDefaultFps = 24.0;
 inline constexpr double kDefaultFovYDeg = 45.0;
 
+/// An optional override of a model's materials: only the given fields replace the model's.
+struct MaterialOverride {
+  std::optional<Eigen::Vector3f> base_color;  ///< linear RGB
+  std::optional<float> roughness;
+  std::optional<float> metallic;
+  std::optional<bool> unlit;
+  std::optional<float> opacity;  ///< `opacity` in [0, 1] (render::Material::opacity)
+  std::optional<render::Brdf> brdf;              ///< `brdf: classic | gltf`
+  std::optional<Eigen::Vector3f> emissive;       ///< `emissive`, linear RGB
+  std::optional<render::AlphaMode> alpha_mode;   ///< `alpha_mode: opaque | mask | blend`
+  std::optional<float> alpha_cutoff;             ///< `alpha_cutoff` in [0, 1]
+  std::optional<bool> double_sided;              ///< `double_sided`
+  // Object keys (and scene-wide under render:), not material: ones; docs/materials.md.
+  std::optional<render::Shading> shading;  ///< `shading: flat | smooth | unlit | normals | wireframe | edges`
+  std::optional<float> point_size_px;      ///< `point_size` (pixels), > 0; clears point_size_m
+  std::optional<float> point_size_m;       ///< `point_size_m` (metres, perspective-correct), > 0
+  std::optional<float> line_width_px;      ///< `line_width` (pixels), > 0
+};
+
 /// `render:` — image size, anti-aliasing, background and timing.
 struct RenderSettings {
   int width = kDefaultWidth;
@@ -56,6 +75,11 @@ struct RenderSettings {
   SourceLoc scale_loc;  ///< where scale or dpi is given
   /// `render.png: {compression: fast | default | small}` (image/png_compression.h).
   image::PngCompression png_compression = image::PngCompression::standard;
+  /// `render: {shading, point_size, point_size_m, line_width}`: defaults for every object, which
+  /// the object's own keys override (only these four fields are used).
+  MaterialOverride draw_defaults;
+  float exposure_ev = 0.0f;  ///< `render.exposure` in stops (render::DrawList::exposure_ev)
+  render::ToneMapping tone_mapping = render::ToneMapping::none;  ///< `render.tone_mapping`
 };
 
 /// The resolution that render.width x render.height stand for: 96 dpi (CSS pixels), so a
@@ -116,19 +140,6 @@ struct CameraSpec {
 
 enum class Primitive { cube, sphere, cylinder, cone, plane };
 
-/// An optional override of a model's materials: only the given fields replace the model's.
-struct MaterialOverride {
-  std::optional<Eigen::Vector3f> base_color;  ///< linear RGB
-  std::optional<float> roughness;
-  std::optional<float> metallic;
-  std::optional<bool> unlit;
-  std::optional<float> opacity;  ///< `opacity` in [0, 1] (render::Material::opacity)
-  std::optional<render::Brdf> brdf;              ///< `brdf: classic | gltf`
-  std::optional<Eigen::Vector3f> emissive;       ///< `emissive`, linear RGB
-  std::optional<render::AlphaMode> alpha_mode;   ///< `alpha_mode: opaque | mask | blend`
-  std::optional<float> alpha_cutoff;             ///< `alpha_cutoff` in [0, 1]
-  std::optional<bool> double_sided;              ///< `double_sided`
-};
 
 /// `animation:` of an object — which of its model's animations plays, and how. The model's
 /// animation time at scene time t is a = speed t; with loop, a wraps into [0, duration)

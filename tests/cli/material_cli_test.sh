@@ -48,4 +48,30 @@ YAML
   expect_error 2 "scene.yaml:4:" "alpha_mode must be opaque, mask or blend, got 'cutout'" bad
 }
 
+# Issue 12: points and lines render; the draw keys' errors are one line, exit 2, nothing written.
+case_points_lines_and_draw_keys() {
+  run render "$ASSETS/golden/fidelity/scan.ply" -o cloud --resolution 32x24 --samples 1 --quiet
+  [ "$rc" -eq 0 ] || fail "point cloud: exit $rc: $(cat err.txt)"
+  [ -f cloud/frame_0000.png ] || fail "no frame of the point cloud: $(ls -A cloud)"
+  run render "$ASSIMP_MODELS/glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf" -o strip --resolution 32x24 --samples 1 --quiet
+  [ "$rc" -eq 0 ] || fail "line strip: exit $rc: $(cat err.txt)"
+  cat >scene.yaml <<'YAML'
+render: {width: 32, height: 24, samples: 1, tone_mapping: khronos_pbr_neutral, exposure: 0.5}
+camera: {position: [0, 0, 3], orientation: {look_at: [0, 0, 0]}}
+objects:
+  - {name: s, primitive: sphere, shading: edges, line_width: 2}
+YAML
+  run render scene.yaml -o out --quiet
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  sed -i 's/shading: edges/shading: toon/' scene.yaml
+  run render scene.yaml -o bad
+  expect_error 2 "scene.yaml:4:" "unknown shading 'toon'; expected flat, smooth, unlit, normals, wireframe or edges" bad
+  sed -i 's/shading: toon/point_size: -1/' scene.yaml
+  run render scene.yaml -o bad
+  expect_error 2 "scene.yaml:4:" "point_size (pixels) must be a positive size, got -1" bad
+  sed -i 's/point_size: -1/line_width: 2/; s/tone_mapping: khronos_pbr_neutral/tone_mapping: reinhard/' scene.yaml
+  run render scene.yaml -o bad
+  expect_error 2 "scene.yaml:1:" "unknown tone_mapping 'reinhard'" bad
+}
+
 run_case

@@ -75,13 +75,15 @@ case_assimps_own_messages_appear_with_verbose_only() {
 
 
 # Issue 17 (corpus sweep): files of points or lines only loaded in `info` but `render` said
-# "assimp cannot load 'testpoints.obj': No meshes remaining", as if the file were broken.
-case_files_of_points_or_lines_say_there_is_nothing_to_draw() {
+# "assimp cannot load 'testpoints.obj': No meshes remaining", as if the file were broken; then
+# "holds no triangles to draw". Issue 12: they render (points as splats, lines as lines).
+case_files_of_points_or_lines_render() {
   run info "$ASSIMP_MODELS/OBJ/testpoints.obj"
   [ "$rc" -eq 0 ] || fail "info: exit $rc: $(cat err.txt)"
   for file in OBJ/testpoints.obj OBJ/testline.obj AC/openLine.ac; do
-    run render "$ASSIMP_MODELS/$file" -o out --resolution 32x24 --samples 1
-    expect_error 2 "$ASSIMP_MODELS/$file: " "model file '$ASSIMP_MODELS/$file' holds no triangles to draw (only points, lines or invalid meshes" out
+    run render "$ASSIMP_MODELS/$file" -o "out_${file//\//_}" --resolution 32x24 --samples 1 --quiet
+    [ "$rc" -eq 0 ] || fail "$file: exit $rc: $(cat err.txt)"
+    [ -f "out_${file//\//_}/frame_0000.png" ] || fail "$file: no frame"
   done
 }
 

@@ -7,7 +7,7 @@
 #   - each exited 0 or 2; on 2, stderr is exactly one line starting `quatcam: error:` and stdout
 #     is empty; on 0, every stderr line is quatcam's own (`quatcam: ...`);
 #   - when assimp alone loads the file (assimp_check, quatcam's import flags), `info` exits 0,
-#     and so does `render` unless the file holds no triangles (nothing to draw: said in one line).
+#     and so does `render` unless the file holds nothing to draw (no triangles, lines or points: said in one line).
 #
 # sweep.sh QUATCAM ASSIMP_CHECK RESULTS DIR...
 #   Writes one line per file to RESULTS (verdict, assimp, info and render exit codes, outcome,
@@ -34,7 +34,7 @@ outcome_of() {
   line=$(head -n 1 "$1")
   case $line in
     *"unsupported model format"*) echo "refused: no assimp reader takes it (textures, buffers, text, formats assimp 5.2 lacks)" ;;
-    *"holds no triangles to draw"*) echo "refused: nothing to draw (points, lines or an empty scene only)" ;;
+    *"holds nothing to draw"*) echo "refused: nothing to draw (cameras, invalid meshes or an empty scene only)" ;;
     *"assimp cannot load"*) echo "refused: assimp rejects it (its reason in the line)" ;;
     *"exceeds the model limit"*) echo "refused: more geometry than the model limit" ;;
     *"memory a model import may use"*) echo "refused: declares more data than an import may take (memory cap)" ;;
@@ -83,7 +83,7 @@ sweep_one() {
   fi
   if [ "$assimp" = loads ]; then
     [ "$info_rc" -eq 0 ] || verdict+="assimp loads it, quatcam info does not; "
-    if [ "$render_rc" -ne 0 ] && ! grep -q "holds no triangles to draw" "$work/render.err"; then
+    if [ "$render_rc" -ne 0 ] && ! grep -q "holds nothing to draw" "$work/render.err"; then
       verdict+="assimp loads it, quatcam render does not: $(head -c 300 "$work/render.err"); "
     fi
   fi

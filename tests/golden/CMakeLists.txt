@@ -124,3 +124,17 @@ quatcam_add_golden_test(pbr.missing_texture SCENE "${assets}/golden/pbr/missing_
                         GOLDEN "${goldens}/pbr/missing_texture.png"
                         ARGS --width 320 --height 240
                         THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+
+# Issue 12, points, lines, shading modes and tone curves (docs/materials.md). Points, lines and
+# triangles of one glTF; the six shading modes; one lit scene under each tone curve; a PLY of
+# 4000 coloured points and no faces (assets/golden/fidelity/scan.ply, make_scan.py) auto-framed.
+# Thin lines and splats make many edge pixels: 1 %.
+foreach(case points_and_lines shading_modes tone_aces tone_khronos_pbr_neutral)
+  quatcam_add_golden_test(fidelity.${case} SCENE "${assets}/golden/fidelity/${case}.yaml"
+                          GOLDEN "${goldens}/fidelity/${case}.png"
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.01)
+endforeach()
+quatcam_add_golden_test(fidelity.point_cloud_ply SCENE "${assets}/golden/fidelity/scan.ply"
+                        GOLDEN "${goldens}/fidelity/point_cloud_ply.png"
+                        ARGS --width 160 --height 120
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.01)

@@ -40,7 +40,9 @@ constexpr double kFloatTolerance = 1e-6;
 
 std::size_t triangle_count(const Model& model) {
   std::size_t n = 0;
-  for (const ModelPart& part : model.parts) n += part.mesh->indices.size() / 3;
+  for (const ModelPart& part : model.parts) {
+    if (part.mesh->topology == render::Topology::triangles) n += part.mesh->indices.size() / 3;
+  }
   return n;
 }
 
@@ -49,6 +51,7 @@ void expect_consistent(const Model& model) {
   for (const ModelPart& part : model.parts) {
     ASSERT_NE(part.mesh, nullptr);
     const render::Mesh& mesh = *part.mesh;
+    if (mesh.topology != render::Topology::triangles) continue;  // ModelPoints below
     EXPECT_EQ(mesh.indices.size() % 3, 0u) << mesh.name;
     EXPECT_EQ(mesh.normals.size(), mesh.positions.size()) << mesh.name;
     EXPECT_TRUE(mesh.colors.empty() || mesh.colors.size() == mesh.positions.size()) << mesh.name;
@@ -302,13 +305,54 @@ TEST(ModelError, FileAssimpRejectsPassesItsMessageOn) {
                      "assimp cannot load", (kAssimp / "invalid/empty.3ds").string());
 }
 
-TEST(ModelError, ModelWithoutTrianglesIsAnError) {
-  // Points and lines only: nothing is left to draw once they are dropped.
-  for (const char* name : {"OBJ/testpoints.obj", "OBJ/testline.obj"}) {
-    SCOPED_TRACE(name);
-    const fs::path file = kAssimp / name;
-    expect_model_error(file, fmt::format("'{}'", file.string()));
+// Issue 12: points and lines are drawn, not dropped (render::Topology).
+TEST(ModelPoints, FilesOfPointsOrLinesGiveMeshesOfThatTopology) {
+  struct Case {
+    const char* name;
+    render::Topology topology;
+  };
+  for (const Case& c : {Case{"OBJ/testpoints.obj", render::Topology::points},
+                        Case{"OBJ/testline.obj", render::Topology::lines},
+                        Case{"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf", render::Topology::points},
+                        Case{"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_01.gltf", render::Topology::lines},
+                        Case{"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_02.gltf", render::Topology::lines},
+                        Case{"glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_03.gltf", render::Topology::lines}}) {
+    SCOPED_TRACE(c.name);
+    const std::shared_ptr<const Model> model = load_model(kAssimp / c.name, kLoc);
+    ASSERT_FALSE(model->parts.empty());
+    for (const ModelPart& part : model->parts) {
+      EXPECT_EQ(part.mesh->topology, c.topology);
+      EXPECT_FALSE(part.mesh->indices.empty());
+      EXPECT_EQ(part.mesh->indices.size() % (c.topology == render::Topology::lines ? 2u : 1u), 0u);
+      EXPECT_TRUE(part.mesh->normals.empty());  // unlit: none needed
+    }
   }
+}
+
+TEST(ModelPoints, GltfLineLoopAndStripBecomeTheirSegments) {
+  // Mesh_PrimitiveMode_09 is a LINE_LOOP of indices [0, 3, 2, 1] (4 segments, closed) and _10
+  // a LINE_STRIP of [0, 3, 2, 1, 0] (4 segments): the same square outline.
+  for (const char* name : {"Mesh_PrimitiveMode_09.gltf", "Mesh_PrimitiveMode_10.gltf"}) {
+    SCOPED_TRACE(name);
+    const std::shared_ptr<const Model> model =
+        load_model(kAssimp / "glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode" / name, kLoc);
+    ASSERT_EQ(model->parts.size(), 1u);
+    EXPECT_EQ(model->parts[0].mesh->topology, render::Topology::lines);
+    EXPECT_EQ(model->parts[0].mesh->indices.size(), 8u);
+  }
+}
+
+TEST(ModelPoints, VerticesOnlyPlyIsAPointCloudWithoutItsNonFinitePoints) {
+  // assimp-testmodels' pond.0.ply: 70051 vertices and no faces (a scan), 639 of them with NaN
+  // coordinates (missing returns), which are left out.
+  const std::shared_ptr<const Model> model = load_model(kAssimp / "PLY/pond.0.ply", kLoc);
+  std::size_t points = 0;
+  for (const ModelPart& part : model->parts) {
+    ASSERT_EQ(part.mesh->topology, render::Topology::points);
+    for (std::uint32_t i : part.mesh->indices) ASSERT_TRUE(part.mesh->positions.at(i).allFinite());
+    points += part.mesh->indices.size();
+  }
+  EXPECT_EQ(points, 70051u - 639u);
 }
 
 TEST(ModelError, SceneNamingAMissingModelReportsTheModelValue) {

@@ -14,6 +14,7 @@
 #include "render/context.h"
 #include "render/program.h"
 #include "render/renderer.h"
+#include "render_test_support.h"
 #include "scene/scene.h"
 #include "support/expect_error.h"
 #include "test_paths.h"
@@ -25,21 +26,8 @@ using quatcam::test::expect_input_error;
 using quatcam::test::expect_precondition_error;
 using quatcam::test::kNoSourceLoc;
 
-/// One context for the whole program: OSMesa contexts are cheap but not free.
-Context& context() {
-  static Context instance;
-  return instance;
-}
-
-/// A square of half-size `half` in the plane z = `z` of the frame it is placed in, facing +Z.
-std::shared_ptr<const Mesh> square(float half, float z) {
-  auto mesh = std::make_shared<Mesh>();
-  mesh->name = "square";
-  mesh->positions = {{-half, -half, z}, {half, -half, z}, {half, half, z}, {-half, half, z}};
-  mesh->normals.assign(4, Eigen::Vector3f::UnitZ());
-  mesh->indices = {0, 1, 2, 0, 2, 3};
-  return mesh;
-}
+using test::context;
+using test::square;
 
 Material unlit(const Eigen::Vector3f& color) {
   Material m;
@@ -637,7 +625,7 @@ TEST(Renderer, SceneAtScaleTwoDownscaledMatchesScaleOne) {
   // list built for that size (intrinsics and pixel_scale follow).
   Renderer renderer(context());
   scene::Scene scene =
-      scene::load_scene(std::filesystem::path(test::kTestDataDir) / "render" / "print_figure.yaml");
+      scene::load_scene(std::filesystem::path(quatcam::test::kTestDataDir) / "render" / "print_figure.yaml");
   std::array<image::Image, 2> images;
   for (int scale : {1, 2}) {
     scene.render.scale = scale;

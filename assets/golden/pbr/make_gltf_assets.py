@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the small glTF files of the PBR goldens (alpha_modes.gltf, normal_map_plane.gltf,
-missing_texture.gltf),
+missing_texture.gltf, points_and_lines.gltf, icosphere.gltf),
 everything embedded as data URIs. Run from this folder; the output is committed, so the tests
 need no Python. Deterministic: the same bytes every run."""
 import base64
@@ -165,7 +165,85 @@ def missing_texture():
     g.write("missing_texture.gltf")
 
 
+def points_and_lines():
+    """Points, lines and triangles in one file (issue 12): a helix as a LINE_STRIP and a circle
+    as a LINE_LOOP, both with vertex colours, 240 POINTS on a sphere coloured by direction, and a
+    grey square of triangles under them."""
+    g = Gltf()
+    grey = g.material({"name": "floor", "pbrMetallicRoughness": {"baseColorFactor": [0.5, 0.5, 0.5, 1.0], "metallicFactor": 0.0}})
+    white = g.material({"name": "white", "pbrMetallicRoughness": {"baseColorFactor": [1.0, 1.0, 1.0, 1.0], "metallicFactor": 0.0}})
+
+    def primitive(name, mode, positions, colors, material):
+        attributes = {"POSITION": g.accessor("3f", positions, "VEC3", 5126, 34962, True)}
+        if colors:
+            attributes["COLOR_0"] = g.accessor("3f", colors, "VEC3", 5126, 34962)
+        g.doc["meshes"].append({"name": name, "primitives": [{"attributes": attributes, "mode": mode, "material": material}]})
+        g.doc["nodes"].append({"name": name, "mesh": len(g.doc["meshes"]) - 1})
+        g.doc["scenes"][0]["nodes"].append(len(g.doc["nodes"]) - 1)
+
+    n = 120
+    helix = [(0.6 * math.cos(6 * math.pi * i / n) - 1.2, -0.8 + 1.6 * i / n, 0.6 * math.sin(6 * math.pi * i / n)) for i in range(n + 1)]
+    primitive("helix", 3, helix, [(i / n, 0.2, 1.0 - i / n) for i in range(n + 1)], white)
+    m = 48
+    circle = [(1.2 + 0.7 * math.cos(2 * math.pi * i / m), 0.0, 0.7 * math.sin(2 * math.pi * i / m)) for i in range(m)]
+    primitive("circle", 2, circle, [(1.0, 0.8, 0.1)] * m, white)
+    k = 240
+    golden = math.pi * (3 - math.sqrt(5))
+    sphere = []
+    for i in range(k):
+        y = 1 - 2 * (i + 0.5) / k
+        r = math.sqrt(1 - y * y)
+        sphere.append((0.5 * r * math.cos(golden * i), 0.5 * y + 0.9, 0.5 * r * math.sin(golden * i)))
+    primitive("sphere_points", 0, sphere, [(0.5 + (x) / 1.0, 0.5 + (y - 0.9) / 1.0, 0.5 + z / 1.0) for x, y, z in sphere], white)
+    floor = [(-2.2, -1.0, -1.2), (2.2, -1.0, -1.2), (2.2, -1.0, 1.2), (-2.2, -1.0, 1.2)]
+    attributes = {"POSITION": g.accessor("3f", floor, "VEC3", 5126, 34962, True),
+                  "NORMAL": g.accessor("3f", [(0.0, 1.0, 0.0)] * 4, "VEC3", 5126, 34962)}
+    indices = g.accessor("H", [0, 2, 1, 0, 3, 2], "SCALAR", 5123, 34963)
+    g.doc["meshes"].append({"name": "floor", "primitives": [{"attributes": attributes, "indices": indices, "material": grey}]})
+    g.doc["nodes"].append({"name": "floor", "mesh": len(g.doc["meshes"]) - 1})
+    g.doc["scenes"][0]["nodes"].append(len(g.doc["nodes"]) - 1)
+    g.write("points_and_lines.gltf")
+
+
+def icosphere():
+    """An icosahedron subdivided once (80 triangles, 42 vertices) of radius 0.5 with smooth
+    normals: few enough facets for the shading-mode golden to show flat against smooth and
+    every edge of its wireframe."""
+    t = (1 + math.sqrt(5)) / 2
+    verts = [(-1, t, 0), (1, t, 0), (-1, -t, 0), (1, -t, 0), (0, -1, t), (0, 1, t), (0, -1, -t), (0, 1, -t),
+             (t, 0, -1), (t, 0, 1), (-t, 0, -1), (-t, 0, 1)]
+    faces = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2),
+             (10, 7, 6), (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5),
+             (2, 4, 11), (6, 2, 10), (8, 6, 7), (9, 8, 1)]
+    def unit(v):
+        n = math.sqrt(sum(c * c for c in v))
+        return tuple(c / n for c in v)
+    verts = [unit(v) for v in verts]
+    middle = {}
+    def mid(a, b):
+        key = (min(a, b), max(a, b))
+        if key not in middle:
+            verts.append(unit(tuple((verts[a][i] + verts[b][i]) / 2 for i in range(3))))
+            middle[key] = len(verts) - 1
+        return middle[key]
+    sub = []
+    for a, b, c in faces:
+        ab, bc, ca = mid(a, b), mid(b, c), mid(c, a)
+        sub += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+    g = Gltf()
+    material = g.material({"name": "clay", "pbrMetallicRoughness": {"baseColorFactor": [0.8, 0.8, 0.8, 1.0], "metallicFactor": 0.0}})
+    attributes = {"POSITION": g.accessor("3f", [tuple(0.5 * c for c in v) for v in verts], "VEC3", 5126, 34962, True),
+                  "NORMAL": g.accessor("3f", verts, "VEC3", 5126, 34962)}
+    indices = g.accessor("H", [i for f in sub for i in f], "SCALAR", 5123, 34963)
+    g.doc["meshes"].append({"name": "icosphere", "primitives": [{"attributes": attributes, "indices": indices, "material": material}]})
+    g.doc["nodes"].append({"name": "icosphere", "mesh": 0})
+    g.doc["scenes"][0]["nodes"].append(0)
+    g.write("icosphere.gltf")
+
+
 if __name__ == "__main__":
+    icosphere()
     alpha_modes()
     normal_map_plane()
     missing_texture()
+    points_and_lines()

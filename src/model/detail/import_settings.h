@@ -11,8 +11,8 @@
 namespace quatcam::model::detail {
 
 /// Triangulated, normals computed where the file has none (smooth up to 80 degrees between
-/// faces), tangents for normal maps, identical vertices joined, points and lines dropped, the
-/// data validated.
+/// faces), tangents for normal maps, identical vertices joined, each mesh split into meshes of
+/// one primitive type (triangles, lines, points: all three are drawn), the data validated.
 inline constexpr unsigned kDrawImportFlags = aiProcess_Triangulate | aiProcess_GenSmoothNormals |
                                              aiProcess_CalcTangentSpace |
                                              aiProcess_JoinIdenticalVertices | aiProcess_SortByPType |
@@ -21,7 +21,7 @@ inline constexpr unsigned kDrawImportFlags = aiProcess_Triangulate | aiProcess_G
 /// The importer properties that go with kDrawImportFlags.
 inline void configure_draw_import(Assimp::Importer& importer) {
   importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 80.0f);
-  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, aiPrimitiveType_POINT | aiPrimitiveType_LINE);
+  importer.SetPropertyInteger(AI_CONFIG_PP_SBP_REMOVE, 0);  // keep points and lines
 }
 
 }  // namespace quatcam::model::detail
