@@ -29,6 +29,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(OpenEXR 3 REQUIRED)  # ground-truth .exr files (libopenexr-dev)
 # Texture decoding: stb_image, header-only (Debian libstb-dev), compiled in src/image/texture_decode.cpp.
 find_path(QUATCAM_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
@@ -78,7 +79,7 @@ target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(quatcam_lib
   PUBLIC Eigen3::Eigen quatcam_sanitize
   PRIVATE quatcam_warnings assimp::assimp PNG::PNG Freetype::Freetype PkgConfig::OSMESA yaml-cpp fmt::fmt
-          nlohmann_json::nlohmann_json)
+          nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
 # Third-party headers are SYSTEM includes: their warnings never fail our build.
 set_target_properties(quatcam_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

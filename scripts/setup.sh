@@ -16,6 +16,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # texture decoding of model files (stb_image.h)
   libstb-dev
+  # ground truth: float depth and normals as OpenEXR files (docs/ground-truth.md)
+  libopenexr-dev
   # video out (`render --video`) and its tests (ffprobe)
   ffmpeg
   # real models used by the tests

@@ -26,6 +26,9 @@ foreach(module IN LISTS QUATCAM_MODULES)
                              "${CMAKE_CURRENT_BINARY_DIR}/generated")
   target_link_libraries(${module}_tests PRIVATE quatcam_lib quatcam_warnings GTest::gtest_main
                         GTest::gmock fmt::fmt nlohmann_json::nlohmann_json)
+  if(module STREQUAL "image")
+    target_link_libraries(image_tests PRIVATE OpenEXR::OpenEXR)  # reads the .exr files back
+  endif()
   gtest_discover_tests(${module}_tests TEST_PREFIX "${module}." PROPERTIES LABELS "${label}"
                        DISCOVERY_TIMEOUT 60)
   if(label STREQUAL "unit")

@@ -112,6 +112,11 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
          "encodes about 3x faster, files up to 20 % larger), default (zlib 6) or small (zlib 9, slow); see "
          "docs/performance.md")
       ->check(CLI::IsMember({"fast", "default", "small"}));
+  cmd->add_option_function<std::string>(
+         "--outputs",
+         [options](const std::string& list) { options->outputs = scene::parse_outputs(list, SourceLoc{"--outputs"}); },
+         "What each frame writes, replacing render.outputs: a comma-separated list of color, depth, normal, "
+         "instance, class, flow (default: color); see docs/ground-truth.md");
   cmd->add_option("--threads", options->threads,
                   "PNG encoder threads beside rendering (default: one per core; 0 encodes between "
                   "frames); the files are the same for any number")

@@ -444,16 +444,21 @@ void write_png(const fs::path& path, const Image& image, const std::vector<PngTe
                                                  image.pixels.data(), text, dpi, compression));
 }
 
-void write_png(const fs::path& path, const Image16& image, const std::vector<PngText>& text,
-               std::optional<double> dpi, PngCompression compression) {
-  check_writable("write_png", image.width, image.height, image.channels, image.pixels.size());
+std::string encode_png(const Image16& image, const std::vector<PngText>& text, std::optional<double> dpi,
+                       PngCompression compression) {
+  check_writable("encode_png", image.width, image.height, image.channels, image.pixels.size());
   std::vector<std::uint8_t> bytes(image.pixels.size() * 2);
   for (std::size_t i = 0; i < image.pixels.size(); ++i) {
     bytes[2 * i] = static_cast<std::uint8_t>(image.pixels[i] >> 8);  // PNG is big-endian
     bytes[2 * i + 1] = static_cast<std::uint8_t>(image.pixels[i] & 0xff);
   }
-  base::write_file_atomic(path, encode_png_bytes(image.width, image.height, image.channels, 16, bytes.data(),
-                                                 text, dpi, compression));
+  return encode_png_bytes(image.width, image.height, image.channels, 16, bytes.data(), text, dpi, compression);
+}
+
+void write_png(const fs::path& path, const Image16& image, const std::vector<PngText>& text,
+               std::optional<double> dpi, PngCompression compression) {
+  check_writable("write_png", image.width, image.height, image.channels, image.pixels.size());
+  base::write_file_atomic(path, encode_png(image, text, dpi, compression));
 }
 
 Image16 read_png16(const fs::path& path) {

@@ -58,6 +58,11 @@ std::string encode_png(const Image& image, const std::vector<PngText>& text = {}
                        std::optional<double> dpi = std::nullopt,
                        PngCompression compression = PngCompression::standard);
 
+/// As encode_png(const Image&, …), a 16-bit PNG (write_png's bytes for an Image16).
+std::string encode_png(const Image16& image, const std::vector<PngText>& text = {},
+                       std::optional<double> dpi = std::nullopt,
+                       PngCompression compression = PngCompression::standard);
+
 /// The resolution a PNG's pHYs chunk records, in dots per inch (pixels per metre x 0.0254,
 /// the horizontal value), or nullopt without a pHYs chunk or with one of unknown unit (aspect
 /// ratio only). Throws as read_png does.

@@ -24,8 +24,8 @@ int default_encoder_threads() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-FrameWriter::FrameWriter(int threads, FrameDone done)
-    : done_(std::move(done)), max_pending_(threads > 0 ? 2 * static_cast<std::size_t>(threads) + 1 : 1) {
+FrameWriter::FrameWriter(int threads, FrameDone done, FileDone extra_done)
+    : done_(std::move(done)), extra_done_(std::move(extra_done)), max_pending_(threads > 0 ? 2 * static_cast<std::size_t>(threads) + 1 : 1) {
   if (threads < 0) throw PreconditionError("FrameWriter", fmt::format("threads = {} is negative", threads));
   threads_.reserve(static_cast<std::size_t>(threads));
   for (int i = 0; i < threads; ++i) threads_.emplace_back([this] { worker(); });
@@ -55,8 +55,35 @@ void FrameWriter::worker() {
   }
 }
 
+void FrameWriter::queue(std::packaged_task<std::string()> task) {
+  if (threads_.empty()) {
+    task();
+    return;
+  }
+  {
+    const std::lock_guard lock(mutex_);
+    work_.push_back(std::move(task));
+  }
+  work_ready_.notify_one();
+}
+
 void FrameWriter::submit(int index, std::optional<FramePng> png) {
-  Slot slot{index, {}, std::nullopt};
+  Slot slot{index, {}, std::nullopt, {}};
+  if (png) {
+    for (EncodedFile& extra : png->extra) {
+      auto encode = [this, fn = std::move(extra.encode)]() {
+        const auto start = Clock::now();
+        std::string bytes = fn();
+        std::atomic_ref<double>(times_.encode_s).fetch_add(seconds_since(start));
+        return bytes;
+      };
+      std::packaged_task<std::string()> task(std::move(encode));
+      slot.extra.emplace_back(std::move(extra.file), task.get_future());
+      queue(std::move(task));
+    }
+    png->extra.clear();
+  }
+  if (png && png->pixels.width == 0) png.reset();  // extras only
   if (png) {
     slot.file = png->file;
     // The task measures itself and adds its time to times_.encode_s atomically (encoders run at
@@ -71,22 +98,15 @@ void FrameWriter::submit(int index, std::optional<FramePng> png) {
     };
     std::packaged_task<std::string()> task(std::move(encode));
     slot.png = task.get_future();
-    if (threads_.empty()) {
-      task();
-    } else {
-      {
-        const std::lock_guard lock(mutex_);
-        work_.push_back(std::move(task));
-      }
-      work_ready_.notify_one();
-    }
+    queue(std::move(task));
   }
   slots_.push_back(std::move(slot));
   // Frames whose turn has come and that are encoded go now; the oldest is waited for only
   // while too many are held.
   while (!slots_.empty()) {
     const Slot& front = slots_.front();
-    const bool ready = !front.png || front.png->wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    bool ready = !front.png || front.png->wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+    for (const auto& extra : front.extra) ready = ready && extra.second.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
     if (!ready && slots_.size() <= max_pending_) break;
     write_front();
   }
@@ -99,18 +119,22 @@ void FrameWriter::finish() {
 void FrameWriter::write_front() {
   Slot slot = std::move(slots_.front());
   slots_.pop_front();
-  if (!slot.png) {
-    done_(slot.index, nullptr);
-    return;
+  // The extras first, the PNG last: a frame whose PNG is on disk has its other files there too.
+  const auto write = [this](std::future<std::string>& future, const std::filesystem::path& file) {
+    const auto waited = Clock::now();
+    future.wait();
+    times_.wait_s += seconds_since(waited);
+    const std::string bytes = future.get();  // rethrows the encoder's exception
+    const auto start = Clock::now();
+    base::write_file_atomic(file, bytes);
+    times_.write_s += seconds_since(start);
+  };
+  for (auto& [file, future] : slot.extra) {
+    write(future, file);
+    if (extra_done_) extra_done_(file);
   }
-  const auto waited = Clock::now();
-  slot.png->wait();
-  times_.wait_s += seconds_since(waited);
-  const std::string bytes = slot.png->get();  // rethrows the encoder's exception
-  const auto start = Clock::now();
-  base::write_file_atomic(slot.file, bytes);
-  times_.write_s += seconds_since(start);
-  done_(slot.index, &slot.file);
+  if (slot.png) write(*slot.png, slot.file);
+  done_(slot.index, slot.png ? &slot.file : nullptr);
 }
 
 }  // namespace quatcam::pipeline

@@ -17,13 +17,23 @@
 
 namespace quatcam::pipeline {
 
-/// One frame's PNG: where it goes and what goes in it (image::encode_png's arguments).
+/// A file of a frame besides its PNG (ground truth: depth, normals, ids, flow), encoded on a
+/// worker thread by `encode` and written whole before the frame's PNG (so a PNG on disk means
+/// its frame's other files are there too).
+struct EncodedFile {
+  std::filesystem::path file;
+  std::function<std::string()> encode;
+};
+
+/// One frame's PNG: where it goes and what goes in it (image::encode_png's arguments), and the
+/// other files of the frame. Empty pixels (0 x 0): the frame has no PNG, only `extra` files.
 struct FramePng {
   std::filesystem::path file;
   image::Image pixels;
   std::vector<image::PngText> text;
   std::optional<double> dpi;
   image::PngCompression compression = image::PngCompression::standard;
+  std::vector<EncodedFile> extra = {};
 };
 
 /// Seconds spent in each stage, summed over the frames (encoding over every worker thread).
@@ -50,8 +60,11 @@ class FrameWriter {
   /// submit() and the file written, or nullptr for a frame submitted without a PNG.
   using FrameDone = std::function<void(int index, const std::filesystem::path* written)>;
 
+  /// Told of each extra file (FramePng::extra) as it is written, before its frame's FrameDone.
+  using FileDone = std::function<void(const std::filesystem::path& written)>;
+
   /// Starts the worker threads. Throws PreconditionError for threads < 0.
-  FrameWriter(int threads, FrameDone done);
+  FrameWriter(int threads, FrameDone done, FileDone extra_done = {});
   /// Stops the workers; frames not yet written are dropped (encoded in memory only, they leave
   /// no file behind). Never throws.
   ~FrameWriter();
@@ -73,13 +86,16 @@ class FrameWriter {
  private:
   struct Slot {
     int index;
-    std::filesystem::path file;
+    std::filesystem::path file;                    // empty: no PNG (extras only)
     std::optional<std::future<std::string>> png;  // none: nothing to write
+    std::vector<std::pair<std::filesystem::path, std::future<std::string>>> extra;
   };
+  void queue(std::packaged_task<std::string()> task);
   void write_front();
   void worker();
 
   FrameDone done_;
+  FileDone extra_done_;
   std::size_t max_pending_;
   std::deque<Slot> slots_;  // submission order
   FrameWriterTimes times_;

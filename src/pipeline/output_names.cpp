@@ -112,4 +112,12 @@ std::string output_file_name(const OutputNames& names, int frame, int frame_coun
   return fmt::format("{}{:0{}}{}", names.prefix, number, names.digits, names.suffix);
 }
 
+std::string output_file_name(const OutputNames& names, int frame, int frame_count, std::string_view kind) {
+  std::string name = output_file_name(names, frame, frame_count);
+  if (kind.empty()) return name;
+  // Every colour name ends in ".png" (parse_output_names and scene::frame_file_name see to it).
+  if (name.size() >= 4) name.resize(name.size() - 4);
+  return name + "." + std::string(kind);
+}
+
 }  // namespace quatcam::pipeline

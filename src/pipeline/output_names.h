@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace quatcam::pipeline {
 
@@ -42,5 +43,12 @@ void check_frame_count(const OutputNames& names, const std::string& output, int 
 /// The file name (without folder) of `frame` in a render of a timeline of frame_count frames.
 /// Throws PreconditionError for a negative frame or frame_count < 1.
 std::string output_file_name(const OutputNames& names, int frame, int frame_count);
+
+/// The file name of a frame's ground-truth output `kind` ("depth.png", "depth.exr", "normal.npy",
+/// "instance.png", "flow.flo", …; docs/ground-truth.md): output_file_name with its ".png" (any
+/// case) replaced by "." + kind, so frame_0007.png has frame_0007.depth.png beside it. An empty
+/// kind gives output_file_name itself. A caller that lays files out otherwise (dataset layouts)
+/// names them through RenderJobOptions::ground_truth_path instead.
+std::string output_file_name(const OutputNames& names, int frame, int frame_count, std::string_view kind);
 
 }  // namespace quatcam::pipeline

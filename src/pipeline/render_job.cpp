@@ -15,6 +15,7 @@
 #include "math/quaternion.h"
 #include "pipeline/frame_range.h"
 #include "pipeline/frame_writer.h"
+#include "pipeline/ground_truth_output.h"
 #include "pipeline/output_names.h"
 #include "pipeline/poses_merge.h"
 #include "pipeline/output_size.h"
@@ -235,6 +236,12 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   }
   PreparedScene prepared = prepare_scene(options);
   scene::Scene& scene = prepared.scene;
+  scene::GroundTruthSettings& gt = scene.render.ground_truth;
+  if (options.outputs) {
+    gt.outputs = *options.outputs;
+    gt.objects = gt.has(scene::Output::instance);
+    gt.outputs_loc = SourceLoc{"--outputs"};
+  }
   for (const std::string& warning : scene::model_warnings(scene)) {
     if (options.strict) throw InputError(fmt::format("{} (--strict refuses a material it cannot draw)", warning));
     fmt::print(stderr, "quatcam: warning: {}; the material is drawn as a magenta and black checker\n", warning);
@@ -244,12 +251,24 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const render::RenderSize& size = prepared.out.size;
   const anim::Timeline timeline = scene::timeline(scene);
   const anim::FrameRange range = selected_frames(options.frames, timeline.frame_count);
+  if (gt.has(scene::Output::flow) && timeline.frame_count < 2) {
+    throw InputError(gt.outputs_loc, "flow is the motion to the next frame, and this scene has one frame; expected a "
+                                     "scene with keyframes or render.duration, or outputs without flow");
+  }
   check_frame_count(names, options.output, range.end - range.begin);
   // The one pose pass, before any file exists: a path that runs into its look-at target fails
   // here. Its poses are drawn below and recorded in poses.json.
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
   poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
   name_frames(poses, scene.file, names, timeline.frame_count);
+  if (gt.any()) poses.ground_truth = sequence_ground_truth_json(scene);
+  const bool write_color = !options.no_frames && gt.has(scene::Output::color);
+  const std::vector<std::string> gt_kinds = options.no_frames ? std::vector<std::string>{} : ground_truth_kinds(gt);
+  // Where a frame's ground-truth file of `kind` goes: beside the colour frame, or where the caller says.
+  const auto gt_path = [&](const poses::FrameRecord& frame, std::string_view kind) {
+    if (options.ground_truth_path) return options.ground_truth_path(frame, kind);
+    return names.folder / output_file_name(names, frame.frame, timeline.frame_count, kind);
+  };
   const std::filesystem::path poses_file = names.folder / poses_file_name(options.frames);
   const std::optional<poses::PoseSequence> kept_poses =
       kept_record(poses_file, poses, names, timeline.frame_count, options.overwrite);
@@ -298,25 +317,42 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const image::PngCompression compression = options.png_compression.value_or(scene.render.png_compression);
   // Frames are encoded on worker threads while the next one renders and written here, in
   // order: a frame on disk means every earlier one of this run is done too.
-  FrameWriter frames(options.threads.value_or(default_encoder_threads()), [&](int i, const std::filesystem::path* file) {
-    if (file) wrote(*file);
-    if (!options.no_frames) {  // this frame is on disk, whole: an interrupted run lists it
-      stop.frames_done = i + 1;
-      stop.last_frame = poses.frames[static_cast<std::size_t>(i)].frame;
-    }
-  });
+  FrameWriter frames(
+      options.threads.value_or(default_encoder_threads()),
+      [&](int i, const std::filesystem::path* file) {
+        if (file) wrote(*file);
+        if (!options.no_frames) {  // this frame is on disk, whole: an interrupted run lists it
+          stop.frames_done = i + 1;
+          stop.last_frame = poses.frames[static_cast<std::size_t>(i)].frame;
+        }
+      },
+      wrote);
+  render::GroundTruthRequest gt_request;
+  gt_request.world_normals = gt.world_normals;
+  gt_request.flow = gt.has(scene::Output::flow);
+  gt_request.coverage = gt.objects;
   try {
     // A stop asked (Ctrl-C) ends the loop before the next frame.
     for (int i = 0; i < total && base::interrupt_signal() == 0; ++i) {
       const auto k = static_cast<std::size_t>(i);
-      const poses::FrameRecord& frame = poses.frames[k];
+      poses::FrameRecord& frame = poses.frames[k];
       const std::filesystem::path file = names.folder / frame.file;
       // --no-overwrite: a frame on disk is this frame already (poses.json was checked above);
       // --skip-existing: a whole PNG is, a partial one (image::is_complete_png) is rendered again.
-      std::error_code ec;
-      const bool keep = !options.no_frames &&
-                        ((options.overwrite == Overwrite::nothing && std::filesystem::exists(file, ec)) ||
-                         (options.overwrite == Overwrite::partial && image::is_complete_png(file)));
+      // So with each ground-truth file of the frame (a PNG whole, another file there).
+      const auto on_disk = [&](const std::filesystem::path& f) {
+        std::error_code ec;
+        if (options.overwrite == Overwrite::nothing) return std::filesystem::exists(f, ec);
+        return f.extension() == ".png" ? image::is_complete_png(f) : std::filesystem::is_regular_file(f, ec);
+      };
+      bool keep = !options.no_frames && (options.overwrite == Overwrite::nothing || options.overwrite == Overwrite::partial);
+      if (keep && write_color) keep = on_disk(file);
+      for (const std::string& kind : gt_kinds) keep = keep && on_disk(gt_path(frame, kind));
+      // A kept frame keeps its ground-truth record too.
+      if (keep && gt.any() && kept_poses) {
+        for (const poses::FrameRecord& old : kept_poses->frames)
+          if (old.frame == frame.frame) frame.ground_truth = old.ground_truth;
+      }
       kept += keep ? 1 : 0;
       std::optional<FramePng> png;
       std::optional<image::Image> pixels;
@@ -328,8 +364,23 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
         pixels = renderer.render(list, size);
         if (!options.no_frames && !keep) {
           // The video needs the pixels too: the encoder gets a copy then, else the frame itself.
-          png = FramePng{file, video ? *pixels : std::move(*pixels), frame_text(scene, gl, frame), scene.render.dpi,
-                         compression};
+          png = FramePng{file, !write_color ? image::Image() : video ? *pixels : std::move(*pixels),
+                         frame_text(scene, gl, frame), scene.render.dpi, compression, {}};
+        }
+        if (gt.any() && !keep) {
+          // The next time's draw list moves every item for the flow (frame + 1 at t + 1 / fps).
+          std::optional<render::DrawList> next;
+          if (gt_request.flow) {
+            const double t_next = timeline.start_s + (frame.frame + 1) / timeline.fps;
+            next = scene::build_draw_list(scene, scene::poses_at(scene, t_next), size.width, size.height);
+          }
+          auto image = std::make_shared<const render::GroundTruthImage>(
+              renderer.render_ground_truth(list, size, gt_request, next ? &*next : nullptr));
+          if (gt.objects) {
+            frame.ground_truth = frame_ground_truth_json(scene, frame_poses[k].world_from_camera,
+                                                         scene::instance_poses(scene, frame_poses[k]), *image);
+          }
+          if (png) png->extra = ground_truth_files(gt, image, [&](std::string_view kind) { return gt_path(frame, kind); });
         }
       }
       frames.submit(i, std::move(png));

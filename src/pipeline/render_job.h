@@ -16,6 +16,8 @@
 #include "image/png_compression.h"
 #include "pipeline/frame_range.h"
 #include "pipeline/scene_input.h"
+#include "poses/pose_formats.h"
+#include "scene/scene.h"
 
 namespace quatcam::pipeline {
 
@@ -53,6 +55,11 @@ struct RenderJobOptions : InputOptions {
   /// --strict: a model warning (scene::model_warnings: a texture missing or undecodable) is an
   /// InputError before anything is written, instead of a warning line and a checker.
   bool strict = false;
+  /// --outputs: replaces the scene's render.outputs (docs/ground-truth.md).
+  std::optional<std::vector<scene::Output>> outputs;
+  /// Where a frame's ground-truth file of a kind ("depth.png", … ground_truth_kinds) goes, for
+  /// dataset layouts; unset: beside the colour frame (output_file_name with the kind).
+  std::function<std::filesystem::path(const poses::FrameRecord& frame, std::string_view kind)> ground_truth_path;
   Progress progress = Progress::none;
   double progress_interval_s = 5.0;  ///< Progress::log: seconds between lines (0: every frame)
 };

@@ -262,7 +262,7 @@ std::optional<math::PoseRates> rates_of(const Map& pose, const std::string& what
 // Frame `index` of "frames"; `indices` collects the frame numbers seen, each once.
 FrameRecord frame_of(const Value& value, std::size_t index, std::set<int>& indices) {
   const std::string what = fmt::format("frames[{}]", index);
-  const Map f(value, what, {"frame", "time", "file", "camera", "objects"});
+  const Map f(value, what, {"frame", "time", "file", "camera", "objects", "ground_truth"});
   FrameRecord frame;
   const Value number_value = f.require("frame");
   frame.frame = number_value.as_int(what + ".frame");
@@ -301,7 +301,8 @@ FrameRecord frame_of(const Value& value, std::size_t index, std::set<int>& indic
 PoseSequence parse_quatcam_json(std::string_view text, const std::string& file) {
   const Value root(document::load_document(std::string(text), file, "not quatcam's poses json"), &file);
   const Map doc(root, "quatcam's poses json",
-                {"scene", "width", "height", "fps", "projection", "ortho_height_m", "intrinsics", "conventions", "frames"});
+                {"scene", "width", "height", "fps", "projection", "ortho_height_m", "intrinsics", "conventions", "frames",
+                 "ground_truth"});
   PoseSequence sequence;
   if (const auto scene = doc.find("scene")) sequence.scene = scene->as_string("scene");
   const auto positive_int = [&](const char* key) {
@@ -338,6 +339,16 @@ PoseSequence parse_quatcam_json(std::string_view text, const std::string& file) 
   const std::vector<Value> frames = doc.require("frames").as_sequence("frames");
   for (std::size_t i = 0; i < frames.size(); ++i) {
     sequence.frames.push_back(frame_of(frames[i], i, indices));
+  }
+  // The ground-truth sections pass through as JSON: read with the JSON parser, kept as text.
+  if (doc.has("ground_truth") || std::any_of(frames.begin(), frames.end(), [](const Value& f) { return f.is_map() && f.node()["ground_truth"]; })) {
+    const Json json = Json::parse(text, nullptr, /*allow_exceptions=*/false);
+    if (json.is_discarded()) root.fail("a poses file with ground_truth sections must be JSON");
+    if (json.contains("ground_truth")) sequence.ground_truth = json["ground_truth"].dump();
+    for (std::size_t i = 0; i < sequence.frames.size(); ++i) {
+      const Json& f = json["frames"][i];
+      if (f.contains("ground_truth")) sequence.frames[i].ground_truth = f["ground_truth"].dump();
+    }
   }
   return sequence;
 }
@@ -479,9 +490,11 @@ std::string to_quatcam_json(const PoseSequence& sequence) {
     f["file"] = frame.file;
     f["camera"] = std::move(camera);
     f["objects"] = std::move(objects);
+    if (!frame.ground_truth.empty()) f["ground_truth"] = Json::parse(frame.ground_truth);
     frames.push_back(std::move(f));
   }
   out["frames"] = std::move(frames);
+  if (!sequence.ground_truth.empty()) out["ground_truth"] = Json::parse(sequence.ground_truth);
   return dump(out, kFunction);
 }
 

@@ -62,6 +62,9 @@ struct FrameRecord {
   math::Pose world_from_camera;
   std::vector<ObjectPose> objects;
   std::optional<math::PoseRates> camera_rates = std::nullopt;  ///< `poses --derivatives`: the camera's rates
+  /// render's ground truth of this frame (docs/ground-truth.md): a JSON object as compact text,
+  /// written as the frame's "ground_truth" and read back as it was; empty: none.
+  std::string ground_truth = {};
 };
 
 /// A whole sequence: the scene it came from, image size in pixels, frames per second,
@@ -81,6 +84,9 @@ struct PoseSequence {
   camera::Projection projection = camera::Projection::perspective;
   double ortho_height_m = 0.0;  ///< orthographic only: metres of world shown vertically
   std::vector<FrameRecord> frames;
+  /// render's ground-truth legend (docs/ground-truth.md): a JSON object as compact text, the
+  /// top-level "ground_truth"; empty: none.
+  std::string ground_truth = {};
 };
 
 // Preconditions of every function below (PreconditionError naming the function and the value,

@@ -149,6 +149,12 @@ struct DrawItem {
   std::shared_ptr<const Mesh> mesh;
   Eigen::Affine3d world_from_object = Eigen::Affine3d::Identity();  ///< may include scale
   Material material;
+  /// Ground truth (render/ground_truth.h): the ids written for this item's pixels (0 is the
+  /// background's), and whether it takes part at all (false: diagram helpers such as labels'
+  /// leaders, axes and frustums, drawn in colour only).
+  std::uint32_t instance_id = 0;
+  std::uint32_t class_id = 0;
+  bool ground_truth = true;
 };
 
 struct Light {

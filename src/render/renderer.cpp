@@ -14,6 +14,7 @@
 #include "image/color.h"
 #include "image/srgb_encoder.h"
 #include "render/detail/gl.h"
+#include "render/ground_truth.h"
 #include "render/program.h"
 #include "text/font.h"
 
@@ -242,6 +243,55 @@ Framebuffers make_framebuffers(const RenderSize& size) {
   return fb;
 }
 
+/// The single-sample framebuffer of the ground-truth pass (shaders/ground_truth.frag's four
+/// attachments) and a 32-bit float depth buffer.
+struct GroundTruthBuffers {
+  int width = 0, height = 0;
+  GLuint fbo = 0, depth = 0;
+  GLuint color[4] = {0, 0, 0, 0};
+};
+
+void release(GroundTruthBuffers& fb) {
+  if (fb.fbo) glDeleteFramebuffers(1, &fb.fbo);
+  for (GLuint id : fb.color)
+    if (id) glDeleteRenderbuffers(1, &id);
+  if (fb.depth) glDeleteRenderbuffers(1, &fb.depth);
+  fb = GroundTruthBuffers{};
+}
+
+GroundTruthBuffers make_ground_truth_buffers(int width, int height) {
+  GroundTruthBuffers fb;
+  fb.width = width;
+  fb.height = height;
+  glGenFramebuffers(1, &fb.fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
+  const GLenum formats[4] = {GL_RGBA32F, GL_RGBA32F, GL_RG32UI, GL_RG32F};
+  glGenRenderbuffers(4, fb.color);
+  for (int i = 0; i < 4; ++i) {
+    glBindRenderbuffer(GL_RENDERBUFFER, fb.color[i]);
+    glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i), GL_RENDERBUFFER,
+                              fb.color[i]);
+  }
+  glGenRenderbuffers(1, &fb.depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, fb.depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fb.depth);
+  check_framebuffer("ground-truth");
+  return fb;
+}
+
+/// Rows bottom first (GL) to top first, `n` values per pixel.
+template <typename T>
+void flip_rows(std::vector<T>& values, int width, int height, int n) {
+  const auto row = static_cast<std::size_t>(width) * static_cast<std::size_t>(n);
+  for (int y = 0; y < height / 2; ++y) {
+    std::swap_ranges(values.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y)),
+                     values.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y + 1)),
+                     values.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(height - 1 - y)));
+  }
+}
+
 /// Preconditions of the draw list that GL would not catch: opacities, labels, pixel scale.
 void check_draw_list(const DrawList& list) {
   const auto fail = [](const std::string& detail) { throw PreconditionError("Renderer::render", detail); };
@@ -359,6 +409,8 @@ image::Image encode_frame(const std::vector<std::uint16_t>& readback, const Rend
 struct Renderer::Impl {
   Context* context = nullptr;
   Program mesh_program{"mesh.vert", "mesh.frag"};
+  std::optional<Program> ground_truth_program;  // compiled with the first ground-truth pass
+  GroundTruthBuffers ground_truth_buffers;
   std::unordered_map<const Mesh*, GpuMesh> meshes;
   /// By image and colour space (an image used as colour and as data is uploaded twice).
   std::map<std::pair<const image::Image*, bool>, GpuTexture> textures;
@@ -371,6 +423,7 @@ struct Renderer::Impl {
     for (auto& [key, gpu] : meshes) release(gpu);
     for (auto& [key, gpu] : textures) release(gpu);
     release(framebuffers);
+    release(ground_truth_buffers);
   }
 
   GLuint gpu_texture(const std::shared_ptr<const image::Image>& image, bool srgb) {
@@ -593,6 +646,145 @@ struct Renderer::Impl {
     check_gl("reading the frame back");
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
+
+  /// The ground-truth pass (Renderer::render_ground_truth).
+  GroundTruthImage ground_truth(const DrawList& list, const RenderSize& size, const GroundTruthRequest& request,
+                                const DrawList* next) {
+    if (!ground_truth_program) ground_truth_program.emplace("ground_truth.vert", "ground_truth.frag");
+    Program& program = *ground_truth_program;
+    GroundTruthBuffers& fb = ground_truth_buffers;
+    if (fb.width != size.width || fb.height != size.height) {
+      release(fb);
+      fb = make_ground_truth_buffers(size.width, size.height);
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
+    const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
+    glDrawBuffers(4, buffers);
+    glViewport(0, 0, size.width, size.height);
+    glDisable(GL_BLEND);
+    glDisable(GL_MULTISAMPLE);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glUseProgram(program.id());
+
+    const camera::Camera& camera = list.camera;
+    const Eigen::Matrix4d clip_from_camera = camera::clip_from_camera(camera, size.width, size.height);
+    const Eigen::Matrix4d camera_from_world = camera.world_from_camera.inverse().matrix();
+    Eigen::Matrix4d cv_from_gl = Eigen::Matrix4d::Identity();
+    cv_from_gl(1, 1) = -1.0;
+    cv_from_gl(2, 2) = -1.0;
+    const camera::Camera& next_camera = next ? next->camera : camera;
+    const Eigen::Matrix4d next_clip_from_world =
+        camera::clip_from_camera(next_camera, size.width, size.height) * next_camera.world_from_camera.inverse().matrix();
+    glUniform2f(program.uniform("u_size"), static_cast<float>(size.width), static_cast<float>(size.height));
+    glUniform1i(program.uniform("u_world_normals"), request.world_normals ? 1 : 0);
+
+    struct Item {
+      const DrawItem* item;
+      const GpuMesh* gpu;
+      Eigen::Matrix4d next_world_from_object;
+    };
+    std::vector<Item> items;
+    for (std::size_t i = 0; i < list.items.size(); ++i) {
+      const DrawItem& item = list.items[i];
+      if (!item.ground_truth || !item.mesh || item.mesh->indices.empty() || item.material.opacity <= 0.0f) continue;
+      Eigen::Matrix4d next_world = item.world_from_object.matrix();
+      if (next) next_world = next->items[i].world_from_object.matrix();
+      items.push_back({&item, &gpu_mesh(item.mesh), next_world});
+    }
+    const auto draw = [&](const Item& it) {
+      const Eigen::Matrix4d world_from_object = it.item->world_from_object.matrix();
+      const Eigen::Matrix4d cv_from_object = cv_from_gl * camera_from_world * world_from_object;
+      const Eigen::Matrix4f clip = (clip_from_camera * camera_from_world * world_from_object).cast<float>();
+      const Eigen::Matrix4f cv = cv_from_object.cast<float>();
+      const Eigen::Matrix3f cv_normal = cv_from_object.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
+      const Eigen::Matrix3f world_normal = world_from_object.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
+      const Eigen::Matrix4f next_clip = (next_clip_from_world * it.next_world_from_object).cast<float>();
+      glUniformMatrix4fv(program.uniform("u_clip_from_object"), 1, GL_FALSE, clip.data());
+      glUniformMatrix4fv(program.uniform("u_cv_from_object"), 1, GL_FALSE, cv.data());
+      glUniformMatrix3fv(program.uniform("u_cv_normal_from_object"), 1, GL_FALSE, cv_normal.data());
+      glUniformMatrix3fv(program.uniform("u_world_normal_from_object"), 1, GL_FALSE, world_normal.data());
+      glUniformMatrix4fv(program.uniform("u_next_clip_from_object"), 1, GL_FALSE, next_clip.data());
+      glUniform2ui(program.uniform("u_ids"), it.item->instance_id, it.item->class_id);
+      glBindVertexArray(it.gpu->vao);
+      glDrawElements(GL_TRIANGLES, it.gpu->index_count, GL_UNSIGNED_INT, nullptr);
+    };
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const GLuint zero_ids[4] = {0, 0, 0, 0};
+    const float unknown[4] = {GroundTruthImage::kUnknownFlow, GroundTruthImage::kUnknownFlow, 0.0f, 0.0f};
+    const auto clear = [&] {
+      glClearBufferfv(GL_COLOR, 0, zero);
+      glClearBufferfv(GL_COLOR, 1, zero);
+      glClearBufferuiv(GL_COLOR, 2, zero_ids);
+      glClearBufferfv(GL_COLOR, 3, unknown);
+      glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    };
+    clear();
+    for (const Item& it : items) draw(it);
+    check_gl("drawing the ground truth");
+
+    GroundTruthImage out;
+    out.width = size.width;
+    out.height = size.height;
+    const auto pixels = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.fbo);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    std::vector<float> rgba(pixels * 4);
+    const auto read_rgb = [&](int attachment, std::vector<float>& dst) {
+      glReadBuffer(static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + attachment));
+      glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_FLOAT, rgba.data());
+      dst.resize(pixels * 3);
+      for (std::size_t p = 0; p < pixels; ++p)
+        for (std::size_t c = 0; c < 3; ++c) dst[3 * p + c] = rgba[4 * p + c];
+      flip_rows(dst, size.width, size.height, 3);
+    };
+    read_rgb(0, out.point_cv);
+    read_rgb(1, out.normal);
+    std::vector<std::uint32_t> ids(pixels * 2);
+    glReadBuffer(GL_COLOR_ATTACHMENT2);
+    glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
+    flip_rows(ids, size.width, size.height, 2);
+    out.instance.resize(pixels);
+    out.klass.resize(pixels);
+    for (std::size_t p = 0; p < pixels; ++p) {
+      out.instance[p] = ids[2 * p];
+      out.klass[p] = ids[2 * p + 1];
+    }
+    if (request.flow) {
+      out.flow.resize(pixels * 2);
+      glReadBuffer(GL_COLOR_ATTACHMENT3);
+      glReadPixels(0, 0, size.width, size.height, GL_RG, GL_FLOAT, out.flow.data());
+      flip_rows(out.flow, size.width, size.height, 2);
+      // A point at or behind the next camera has no pixel there: unknown.
+      for (float& f : out.flow) if (!std::isfinite(f)) f = GroundTruthImage::kUnknownFlow;
+    }
+    check_gl("reading the ground truth back");
+    if (request.coverage) {
+      std::map<std::uint32_t, std::vector<const Item*>> by_id;
+      for (const Item& it : items)
+        if (it.item->instance_id != 0) by_id[it.item->instance_id].push_back(&it);
+      for (const auto& [id, members] : by_id) {
+        clear();
+        for (const Item* it : members) draw(*it);
+        glReadBuffer(GL_COLOR_ATTACHMENT2);
+        glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
+        InstanceCoverage c{id, {}};
+        for (int y = 0; y < size.height; ++y)
+          for (int x = 0; x < size.width; ++x)
+            if (ids[2 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(size.width) + static_cast<std::size_t>(x))] == id)
+              c.box.add(x, size.height - 1 - y);
+        out.coverage.push_back(c);
+      }
+      check_gl("drawing instances alone");
+    }
+    glBindVertexArray(0);
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return out;
+  }
 };
 
 void check_render_size(const RenderSize& size, const ContextInfo& info) {
@@ -653,6 +845,22 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
   draw_labels(draw_list, out);
   add_lap(times.encode_s);
   ++times.frames;
+  return out;
+}
+
+GroundTruthImage Renderer::render_ground_truth(const DrawList& draw_list, const RenderSize& size,
+                                              const GroundTruthRequest& request, const DrawList* next) {
+  check_render_size(RenderSize{size.width, size.height, 1}, impl_->context->info());
+  check_draw_list(draw_list);
+  if (request.flow && (!next || next->items.size() != draw_list.items.size())) {
+    throw PreconditionError("Renderer::render_ground_truth",
+                            fmt::format("flow needs the next draw list with the same {} items, got {}",
+                                        draw_list.items.size(), next ? std::to_string(next->items.size()) : "none"));
+  }
+  RenderTimes& times = impl_->times;
+  const auto started = std::chrono::steady_clock::now();
+  GroundTruthImage out = impl_->ground_truth(draw_list, size, request, request.flow ? next : nullptr);
+  times.ground_truth_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return out;
 }
 

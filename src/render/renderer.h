@@ -7,6 +7,7 @@
 #include "image/image.h"
 #include "render/context.h"
 #include "render/draw_list.h"
+#include "render/ground_truth.h"
 
 namespace quatcam::render {
 
@@ -22,6 +23,7 @@ struct RenderTimes {
   double draw_s = 0.0;      ///< issuing the GL draw calls
   double readback_s = 0.0;  ///< resolve and glReadPixels (waits for the rasteriser)
   double encode_s = 0.0;    ///< linear RGBA halfs to 8-bit sRGB, labels
+  double ground_truth_s = 0.0;  ///< render_ground_truth: its passes and read-backs
   int frames = 0;
 };
 
@@ -45,6 +47,18 @@ class Renderer {
   /// [0, 1], a label size <= 0, outline < 0, pixel_scale <= 0 or ortho_height_m <= 0, and quatcam::Error when GL
   /// reports a failure.
   image::Image render(const DrawList& draw_list, const RenderSize& size);
+
+  /// The ground truth of one frame (render/ground_truth.h, docs/ground-truth.md): one
+  /// single-sample pass (size.samples is ignored) of the items with DrawItem::ground_truth, an
+  /// opacity above 0 and a mesh, drawn opaque (translucency, alpha masks, normal maps, labels
+  /// and lighting play no part), with a 32-bit float depth test. The normal is the
+  /// interpolated vertex normal, renormalised, turned towards the camera on back faces. With
+  /// request.flow, `next` is the draw list of the next time: item i moves to next->items[i]'s
+  /// world_from_object and the camera to next->camera (PreconditionError when the item counts
+  /// differ or next is null). With request.coverage, each instance id > 0 is drawn alone once
+  /// more. Throws as render does.
+  GroundTruthImage render_ground_truth(const DrawList& draw_list, const RenderSize& size,
+                                       const GroundTruthRequest& request, const DrawList* next = nullptr);
 
   /// Where the time of the frames rendered so far went.
   const RenderTimes& times() const noexcept;

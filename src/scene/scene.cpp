@@ -18,6 +18,7 @@
 #include "math/rotation.h"
 #include "scene/detail/diagram_elements.h"
 #include "scene/detail/diagram_parse.h"
+#include "scene/detail/ground_truth_keys.h"
 #include "scene/detail/model_keys.h"
 #include "scene/detail/motion.h"
 
@@ -40,7 +41,8 @@ int parse_size(const Value& v, std::string_view what) {
 
 void parse_render(const Value& value, RenderSettings& out) {
   const Map map(value, "render", {"width", "height", "samples", "background", "fps", "duration",
-                                  "scale", "dpi", "png"});
+                                  "scale", "dpi", "png", "outputs", "depth_scale", "ground_truth"});
+  detail::parse_ground_truth_render(map, out.ground_truth);
   if (auto v = map.find("width")) {
     out.width = parse_size(*v, "width");
     out.width_loc = v->loc();
@@ -236,6 +238,8 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
                 {"name", "model", "primitive", "position", "orientation", "scale", "material",
                  "parent", "keyframes", "interpolation", "euler_order", "constant_speed", "target",
                  "up", "orbit", "trajectory", "label", "ghost", "animation",
+                 // ground truth (docs/ground-truth.md)
+                 "id", "class", "ground_truth", "instances",
                  // diagram shapes (diagram/shapes.h)
                  "arrow", "arc", "torus", "sphere", "cylinder", "cone", "plane", "grid", "tube",
                  "polyline", "points", "frustum", "triad", "trace"});
@@ -302,6 +306,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
   pending.parents.emplace_back();
   if (auto v = map.find("parent")) pending.parents.back() = detail::TargetName{v->as_string("parent"), *v};
   pending.animations.push_back(detail::parse_animation_key(map));
+  object.ground_truth = detail::parse_object_ground_truth(map, std::holds_alternative<std::filesystem::path>(object.source));
   return object;
 }
 
@@ -528,6 +533,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
     }
     for (const Value& item : items) scene.lights.push_back(parse_light(item));
   }
+  detail::assign_instances(scene);
   return scene;
 }
 
@@ -793,6 +799,32 @@ std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera
   return lights;
 }
 
+std::vector<math::Pose> instance_poses(const Scene& scene, const ScenePoses& poses) {
+  std::vector<math::Pose> out;
+  out.reserve(scene.instances.size());
+  for (const Instance& inst : scene.instances) {
+    const math::Pose& object = poses.world_from_object[inst.object];
+    if (!inst.node) {
+      out.push_back(object);
+      continue;
+    }
+    const model::Model& model = *scene.models.at(std::get<std::filesystem::path>(scene.objects[inst.object].source));
+    std::size_t part = 0;
+    if (inst.part) {
+      part = *inst.part;
+    } else {
+      while (model.parts[part].node != *inst.node) ++part;
+    }
+    const Eigen::Affine3d world = object.isometry() * Eigen::Scaling(poses.scale[inst.object]) *
+                                  detail::object_part_transforms(scene, inst.object, poses)[part];
+    Eigen::Matrix3d rotation;
+    Eigen::Matrix3d scaling;
+    world.computeRotationScaling(&rotation, &scaling);
+    out.push_back(math::Pose{Eigen::Quaterniond(rotation).normalized(), world.translation()});
+  }
+  return out;
+}
+
 render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, int width, int height) {
   render::DrawList list;
   list.camera.world_from_camera = poses.world_from_camera.isometry();
@@ -811,22 +843,34 @@ render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, in
     // An object with a ghost is drawn at its ghost poses only (diagram/shapes.h, Ghost).
     const std::vector<diagram::GhostPose> placements =
         object.ghost ? object.ghost_poses : std::vector<diagram::GhostPose>{diagram::GhostPose{world_from_object, 1.0f}};
+    // The ground truth's ids of part p (render::DrawItem): the instance's, or none (excluded).
+    const auto item = [&](std::shared_ptr<const render::Mesh> mesh, const Eigen::Affine3d& at, render::Material m,
+                          std::size_t part) {
+      render::DrawItem out{std::move(mesh), at, std::move(m)};
+      const std::optional<std::size_t> k = detail::instance_of(scene, i, part);
+      out.ground_truth = k.has_value();
+      if (k) {
+        out.instance_id = static_cast<std::uint32_t>(scene.instances[*k].id);
+        out.class_id = static_cast<std::uint32_t>(scene.instances[*k].class_id);
+      }
+      return out;
+    };
     for (const diagram::GhostPose& at : placements) {
       auto faded = [&](render::Material m) {
         m.opacity *= at.opacity;
         return m;
       };
       if (const auto* primitive = std::get_if<Primitive>(&object.source)) {
-        list.items.push_back({primitive_mesh(*primitive), at.world_from_object, faded(apply(object.material, render::Material{}))});
+        list.items.push_back(item(primitive_mesh(*primitive), at.world_from_object, faded(apply(object.material, render::Material{})), 0));
       } else if (const auto* diagram = std::get_if<diagram::DiagramSource>(&object.source)) {
-        list.items.push_back({diagram->mesh, at.world_from_object, faded(apply(object.material, diagram_material(*diagram)))});
+        list.items.push_back(item(diagram->mesh, at.world_from_object, faded(apply(object.material, diagram_material(*diagram))), 0));
       } else {
         const model::Model& model = *scene.models.at(std::get<std::filesystem::path>(object.source));
         // The parts placed by the model's nodes at the object's animation time (rest without one).
         const std::vector<Eigen::Affine3d> model_from_mesh = detail::object_part_transforms(scene, i, poses);
         for (std::size_t p = 0; p < model.parts.size(); ++p) {
           const model::ModelPart& part = model.parts[p];
-          list.items.push_back({part.mesh, at.world_from_object * model_from_mesh[p], faded(apply(object.material, part.material))});
+          list.items.push_back(item(part.mesh, at.world_from_object * model_from_mesh[p], faded(apply(object.material, part.material)), p));
         }
       }
     }

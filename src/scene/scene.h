@@ -36,6 +36,31 @@ inline constexpr int kDefaultSamples = 4;
 inline constexpr double kDefaultFps = 24.0;
 inline constexpr double kDefaultFovYDeg = 45.0;
 
+/// What `render.outputs` asks for beside (or instead of) the colour frame, and how the ground
+/// truth is written (docs/ground-truth.md).
+enum class Output { color, depth, normal, instance, klass, flow };
+/// The key's names, in the order of Output: "color", "depth", "normal", "instance", "class", "flow".
+std::string_view output_name(Output output);
+/// A comma-separated list of output names (`--outputs depth,normal`), in the order of Output.
+/// Throws InputError at `loc` for an unknown, repeated or missing name.
+std::vector<Output> parse_outputs(std::string_view list, const SourceLoc& loc);
+
+struct GroundTruthSettings {
+  std::vector<Output> outputs{Output::color};  ///< in the order of Output, each once
+  double depth_scale = 1000.0;                 ///< `render.depth_scale`: 16-bit PNG units per metre, > 0
+  bool depth_ray = false;      ///< `ground_truth.depth: ray`: distance along the ray, not z
+  bool world_normals = false;  ///< `ground_truth.normals: world`
+  bool exr = true;             ///< `ground_truth.float_files` holds exr
+  bool npy = false;            ///< … holds npy
+  /// `ground_truth.objects`: the per-object section of poses.json (an extra pass per instance);
+  /// by default on when instance is an output.
+  bool objects = false;
+  SourceLoc outputs_loc;  ///< where `outputs` is given (errors found later name it)
+  bool has(Output output) const;
+  /// Whether any ground-truth pass is needed (an output besides colour, or objects).
+  bool any() const;
+};
+
 /// `render:` — image size, anti-aliasing, background and timing.
 struct RenderSettings {
   int width = kDefaultWidth;
@@ -56,6 +81,7 @@ struct RenderSettings {
   SourceLoc scale_loc;  ///< where scale or dpi is given
   /// `render.png: {compression: fast | default | small}` (image/png_compression.h).
   image::PngCompression png_compression = image::PngCompression::standard;
+  GroundTruthSettings ground_truth;  ///< `outputs`, `depth_scale`, `ground_truth`
 };
 
 /// The resolution that render.width x render.height stand for: 96 dpi (CSS pixels), so a
@@ -141,6 +167,31 @@ struct ObjectAnimation {
   SourceLoc loc;          ///< where `animation` is given
 };
 
+/// How a model object is split into instances (`instances:`): one for the object, one per
+/// model node that holds meshes, or one per mesh part.
+enum class InstanceSplit { per_object, per_node, per_mesh };
+
+/// An object's ground-truth keys: `id:`, `class:`, `ground_truth:`, `instances:`.
+struct ObjectGroundTruth {
+  std::optional<int> id;                 ///< first instance id, 1…65535
+  std::optional<std::string> class_name; ///< absent: the object's name
+  std::optional<bool> included;          ///< `ground_truth:`; absent: true but for diagram shapes
+  InstanceSplit split = InstanceSplit::per_object;
+  SourceLoc id_loc;
+};
+
+/// One instance of the ground truth: an object, or a node or mesh of a model object split by
+/// `instances:`. Scene::instances lists them by id.
+struct Instance {
+  int id = 0;            ///< 1…65535, unique
+  std::size_t object = 0;  ///< index into Scene::objects
+  std::optional<std::size_t> node;  ///< per_node / per_mesh: index into the model's nodes
+  std::optional<std::size_t> part;  ///< per_mesh: index into the model's parts
+  std::string node_name;  ///< per_node / per_mesh: the node's name
+  std::string mesh_name;  ///< per_mesh: the mesh's name
+  int class_id = 0;       ///< 1…, index into Scene::classes plus 1
+};
+
 /// One entry of `objects:`.
 struct ObjectSpec {
   std::string name;
@@ -157,6 +208,7 @@ struct ObjectSpec {
   std::vector<diagram::LabelSpec> labels;  ///< `label:` (one or a list), attached to the object
   std::optional<diagram::Ghost> ghost;     ///< `ghost:`
   std::vector<diagram::GhostPose> ghost_poses;  ///< the ghost's poses, computed when the scene is loaded
+  ObjectGroundTruth ground_truth;
 };
 
 /// A loaded scene: the document plus every model it names, imported once.
@@ -171,6 +223,10 @@ struct Scene {
   /// The orientations of the scene file and its trajectory files that reading normalised
   /// (CONVENTIONS' input rule), for `--verbose`.
   math::NormalisationReport normalisations;
+  /// The ground truth's instances in id order, and the class names in order of first
+  /// appearance (class id = index + 1), from the objects' keys (assign_instances).
+  std::vector<Instance> instances;
+  std::vector<std::string> classes;
 };
 
 /// Reads, checks and loads a scene file and its models. Throws InputError with
@@ -263,8 +319,14 @@ std::vector<std::string> model_warnings(const Scene& scene);
 /// camera (so any model is lit from where it is seen) plus a little ambient light.
 std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera);
 
+/// Each instance's pose in the world at `poses` (one per Scene::instances): the object's pose
+/// (per_object), or the object's pose times the node's model transform with its scale removed
+/// (the rotation of the polar decomposition). Scale is not part of it.
+std::vector<math::Pose> instance_poses(const Scene& scene, const ScenePoses& poses);
+
 /// Everything to draw for an image of width x height, from the poses of one time as poses_at
 /// computed them (a frame's poses are computed once, then drawn and recorded).
+/// Items carry their instance and class ids and ground_truth flag (render::DrawItem).
 render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, int width, int height);
 
 

@@ -142,6 +142,7 @@ case_readme() { run_doc README.md; }
 case_cli() { run_doc docs/cli.md; }
 case_figures() { run_doc docs/figures.md; }
 case_formats() { run_doc docs/formats.md; }
+case_ground_truth() { run_doc docs/ground-truth.md; }
 case_quat() { run_doc docs/quat.md; }
 case_regression_testing() { run_doc docs/regression-testing.md; }
 

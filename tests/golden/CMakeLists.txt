@@ -18,6 +18,14 @@ foreach(frame 0 48 95)
                           THRESHOLD 8 MAX_DIFFERING_FRACTION 0.015)
 endforeach()
 
+# The demo's ground truth at its middle frame (docs/ground-truth.md), each output on its own so
+# the frame's one PNG is that picture: 16-bit depth (mm), the normal picture, 16-bit instance ids.
+foreach(output depth normal instance)
+  quatcam_add_golden_test(demo.${output}_48 SCENE "${assets}/demo/demo.yaml" FRAME 48
+                          GOLDEN "${goldens}/demo/frame_48.${output}.png" ARGS --outputs ${output}
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.015)
+endforeach()
+
 foreach(primitive cube sphere cylinder cone plane)
   quatcam_add_golden_test(primitives.${primitive} SCENE "${assets}/golden/primitives/${primitive}.yaml"
                           GOLDEN "${goldens}/primitives/${primitive}.png"

@@ -1,0 +1,180 @@
+#include "image/ground_truth_files.h"
+
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIO.h>
+#include <ImfOutputFile.h>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+
+#include "base/error.h"
+
+namespace quatcam::image {
+namespace {
+
+void check_array(const char* function, std::size_t size, int width, int height, int channels) {
+  if (width < 1 || height < 1 || channels < 1 ||
+      size != static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * static_cast<std::size_t>(channels)) {
+    throw PreconditionError(function, fmt::format("{} values for {}x{} pixels of {} channels", size, width, height, channels));
+  }
+}
+
+void append_le(std::string& out, const void* data, std::size_t bytes) {
+  // The machines quatcam builds for are little-endian (x86-64, aarch64), as .npy '<f4' and .flo need.
+  static_assert(std::endian::native == std::endian::little);
+  out.append(static_cast<const char*>(data), bytes);
+}
+
+/// libopenexr's output stream into memory.
+class MemoryStream : public Imf::OStream {
+ public:
+  MemoryStream() : Imf::OStream("memory") {}
+  void write(const char c[], int n) override {
+    const auto end = pos_ + static_cast<std::uint64_t>(n);
+    if (end > data_.size()) data_.resize(end);
+    std::memcpy(data_.data() + pos_, c, static_cast<std::size_t>(n));
+    pos_ = end;
+  }
+  std::uint64_t tellp() override { return pos_; }
+  void seekp(std::uint64_t pos) override { pos_ = pos; }
+  std::string take() { return std::move(data_); }
+
+ private:
+  std::string data_;
+  std::uint64_t pos_ = 0;
+};
+
+}  // namespace
+
+std::string encode_npy(const std::vector<float>& values, int width, int height, int channels) {
+  check_array("encode_npy", values.size(), width, height, channels);
+  const std::string shape = channels == 1 ? fmt::format("({}, {})", height, width)
+                                          : fmt::format("({}, {}, {})", height, width, channels);
+  std::string header = fmt::format("{{'descr': '<f4', 'fortran_order': False, 'shape': {}, }}", shape);
+  // Magic (6) + version (2) + header length (2) + header + '\n', padded with spaces to 64 bytes.
+  const std::size_t unpadded = 10 + header.size() + 1;
+  header.append((64 - unpadded % 64) % 64, ' ');
+  header += '\n';
+  std::string out("\x93NUMPY\x01\x00", 8);
+  const auto length = static_cast<std::uint16_t>(header.size());
+  append_le(out, &length, 2);
+  out += header;
+  append_le(out, values.data(), values.size() * sizeof(float));
+  return out;
+}
+
+std::string encode_exr(const std::vector<float>& values, int width, int height,
+                       const std::vector<std::string>& channel_names) {
+  const int channels = static_cast<int>(channel_names.size());
+  if (channels < 1 || channels > 4) {
+    throw PreconditionError("encode_exr", fmt::format("{} channels; 1 to 4 are written", channels));
+  }
+  check_array("encode_exr", values.size(), width, height, channels);
+  try {
+    Imf::Header header(width, height);
+    header.compression() = Imf::ZIP_COMPRESSION;
+    Imf::FrameBuffer frame;
+    const std::size_t pixel_stride = sizeof(float) * static_cast<std::size_t>(channels);
+    for (int c = 0; c < channels; ++c) {
+      const std::string& name = channel_names[static_cast<std::size_t>(c)];
+      header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+      // libopenexr takes a writable pointer but only reads through it when writing.
+      char* base = reinterpret_cast<char*>(const_cast<float*>(values.data() + c));
+      frame.insert(name, Imf::Slice(Imf::FLOAT, base, pixel_stride, pixel_stride * static_cast<std::size_t>(width)));
+    }
+    MemoryStream stream;
+    {
+      Imf::OutputFile file(stream, header, /*numThreads=*/0);
+      file.setFrameBuffer(frame);
+      file.writePixels(height);
+    }
+    return stream.take();
+  } catch (const std::exception& e) {
+    throw Error(fmt::format("cannot encode OpenEXR: {}", e.what()));
+  }
+}
+
+std::string encode_flo(const std::vector<float>& flow, int width, int height) {
+  check_array("encode_flo", flow.size(), width, height, 2);
+  std::string out;
+  out.reserve(12 + flow.size() * 4);
+  const float tag = 202021.25f;  // "PIEH" read as a little-endian float
+  const std::int32_t w = width;
+  const std::int32_t h = height;
+  append_le(out, &tag, 4);
+  append_le(out, &w, 4);
+  append_le(out, &h, 4);
+  append_le(out, flow.data(), flow.size() * sizeof(float));
+  return out;
+}
+
+namespace {
+
+bool known(float du, float dv) {
+  return std::isfinite(du) && std::isfinite(dv) && std::abs(du) <= 1e9f && std::abs(dv) <= 1e9f;
+}
+
+/// Middlebury's colour wheel: 55 hues in six ramps (RY 15, YG 6, GC 4, CB 11, BM 13, MR 6).
+std::vector<std::array<double, 3>> colour_wheel() {
+  std::vector<std::array<double, 3>> wheel;
+  const auto ramp = [&](int n, auto colour) {
+    for (int i = 0; i < n; ++i) wheel.push_back(colour(255.0 * i / n));
+  };
+  ramp(15, [](double t) { return std::array<double, 3>{255, t, 0}; });
+  ramp(6, [](double t) { return std::array<double, 3>{255 - t, 255, 0}; });
+  ramp(4, [](double t) { return std::array<double, 3>{0, 255, t}; });
+  ramp(11, [](double t) { return std::array<double, 3>{0, 255 - t, 255}; });
+  ramp(13, [](double t) { return std::array<double, 3>{t, 0, 255}; });
+  ramp(6, [](double t) { return std::array<double, 3>{255, 0, 255 - t}; });
+  return wheel;
+}
+
+}  // namespace
+
+Image flow_picture(const std::vector<float>& flow, int width, int height, double* max_length) {
+  check_array("flow_picture", flow.size(), width, height, 2);
+  static const std::vector<std::array<double, 3>> wheel = colour_wheel();
+  const auto ncols = static_cast<int>(wheel.size());
+  double largest = 0.0;
+  for (std::size_t p = 0; p < flow.size(); p += 2) {
+    if (known(flow[p], flow[p + 1])) largest = std::max(largest, std::hypot(double(flow[p]), double(flow[p + 1])));
+  }
+  if (max_length) *max_length = largest;
+  Image out(width, height, 3);
+  const double scale = largest > 0.0 ? 1.0 / largest : 0.0;
+  for (int v = 0; v < height; ++v) {
+    std::uint8_t* row = out.row(v);
+    for (int u = 0; u < width; ++u, row += 3) {
+      const std::size_t p = 2 * (static_cast<std::size_t>(v) * static_cast<std::size_t>(width) + static_cast<std::size_t>(u));
+      if (!known(flow[p], flow[p + 1])) {
+        row[0] = row[1] = row[2] = 0;
+        continue;
+      }
+      const double fu = flow[p] * scale;
+      const double fv = flow[p + 1] * scale;
+      const double rad = std::min(1.0, std::hypot(fu, fv));
+      const double a = std::atan2(-fv, -fu) / M_PI;
+      const double fk = (a + 1.0) / 2.0 * (ncols - 1);
+      const int k0 = static_cast<int>(fk);
+      const int k1 = (k0 + 1) % ncols;
+      const double f = fk - k0;
+      for (int c = 0; c < 3; ++c) {
+        const double col0 = wheel[static_cast<std::size_t>(k0)][static_cast<std::size_t>(c)] / 255.0;
+        const double col1 = wheel[static_cast<std::size_t>(k1)][static_cast<std::size_t>(c)] / 255.0;
+        const double col = 1.0 - rad * (1.0 - ((1.0 - f) * col0 + f * col1));  // saturation by length
+        row[c] = static_cast<std::uint8_t>(std::lround(255.0 * col));
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace quatcam::image

@@ -1,0 +1,201 @@
+#include "pipeline/ground_truth_output.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "image/ground_truth_files.h"
+#include "image/png_io.h"
+
+namespace quatcam::pipeline {
+namespace {
+
+using Json = nlohmann::ordered_json;
+using scene::Output;
+
+/// The largest value a 16-bit PNG holds.
+constexpr double kMax16 = 65535.0;
+
+std::string png16(const std::vector<std::uint32_t>& ids, int width, int height) {
+  image::Image16 out(width, height, 1);
+  for (std::size_t p = 0; p < ids.size(); ++p) out.pixels[p] = static_cast<std::uint16_t>(std::min<std::uint32_t>(ids[p], 65535u));
+  return image::encode_png(out);
+}
+
+double tidy(double v) { return v + 0.0; }
+
+Json box_json(const render::PixelBox& box) {
+  if (box.pixels == 0) return Json::array({-1, -1, -1, -1});
+  return Json::array({box.u_min, box.v_min, box.u_max - box.u_min + 1, box.v_max - box.v_min + 1});
+}
+
+}  // namespace
+
+std::vector<std::string> ground_truth_kinds(const scene::GroundTruthSettings& s) {
+  std::vector<std::string> kinds;
+  const auto floats = [&](const char* what) {
+    kinds.push_back(fmt::format("{}.png", what));
+    if (s.exr) kinds.push_back(fmt::format("{}.exr", what));
+    if (s.npy) kinds.push_back(fmt::format("{}.npy", what));
+  };
+  if (s.has(Output::depth)) floats("depth");
+  if (s.has(Output::normal)) floats("normal");
+  if (s.has(Output::instance)) kinds.emplace_back("instance.png");
+  if (s.has(Output::klass)) kinds.emplace_back("class.png");
+  if (s.has(Output::flow)) {
+    kinds.emplace_back("flow.flo");
+    kinds.emplace_back("flow.png");
+  }
+  return kinds;
+}
+
+std::vector<float> depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image) {
+  std::vector<float> depth(image.point_cv.size() / 3);
+  for (std::size_t p = 0; p < depth.size(); ++p) {
+    const float* x = &image.point_cv[3 * p];
+    depth[p] = settings.depth_ray ? std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) : x[2];
+  }
+  return depth;
+}
+
+std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& settings,
+                                            std::shared_ptr<const render::GroundTruthImage> image,
+                                            const std::function<std::filesystem::path(std::string_view kind)>& path_of) {
+  std::vector<EncodedFile> files;
+  const int w = image->width;
+  const int h = image->height;
+  const scene::GroundTruthSettings s = settings;
+  for (const std::string& kind : ground_truth_kinds(settings)) {
+    std::function<std::string()> encode;
+    if (kind == "depth.png") {
+      encode = [image, s, w, h] {
+        const std::vector<float> depth = depth_of(s, *image);
+        image::Image16 out(w, h, 1);
+        for (std::size_t p = 0; p < depth.size(); ++p) {
+          const double v = std::round(double(depth[p]) * s.depth_scale);
+          out.pixels[p] = v >= 0.0 && v <= kMax16 ? static_cast<std::uint16_t>(v) : 0;  // beyond the range: none
+        }
+        return image::encode_png(out);
+      };
+    } else if (kind == "depth.exr") {
+      encode = [image, s, w, h] { return image::encode_exr(depth_of(s, *image), w, h, {"Z"}); };
+    } else if (kind == "depth.npy") {
+      encode = [image, s, w, h] { return image::encode_npy(depth_of(s, *image), w, h, 1); };
+    } else if (kind == "normal.png") {
+      encode = [image, w, h] {
+        image::Image out(w, h, 3);
+        for (std::size_t i = 0; i < image->normal.size(); ++i) {
+          const bool surface = image->instance[i / 3] != 0 || image->point_cv[i - i % 3 + 2] != 0.0f;
+          out.pixels[i] = surface ? static_cast<std::uint8_t>(std::lround(std::clamp(image->normal[i] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f)) : 0;
+        }
+        return image::encode_png(out);
+      };
+    } else if (kind == "normal.exr") {
+      encode = [image, w, h] { return image::encode_exr(image->normal, w, h, {"R", "G", "B"}); };
+    } else if (kind == "normal.npy") {
+      encode = [image, w, h] { return image::encode_npy(image->normal, w, h, 3); };
+    } else if (kind == "instance.png") {
+      encode = [image, w, h] { return png16(image->instance, w, h); };
+    } else if (kind == "class.png") {
+      encode = [image, w, h] { return png16(image->klass, w, h); };
+    } else if (kind == "flow.flo") {
+      encode = [image, w, h] { return image::encode_flo(image->flow, w, h); };
+    } else {
+      encode = [image, w, h] { return image::encode_png(image::flow_picture(image->flow, w, h)); };
+    }
+    files.push_back({path_of(kind), std::move(encode)});
+  }
+  return files;
+}
+
+std::string sequence_ground_truth_json(const scene::Scene& scene) {
+  const scene::GroundTruthSettings& s = scene.render.ground_truth;
+  Json out = Json::object();
+  Json outputs = Json::array();
+  for (Output o : s.outputs) outputs.push_back(std::string(scene::output_name(o)));
+  out["outputs"] = outputs;
+  out["files"] = ground_truth_kinds(s);
+  out["depth"] = s.depth_ray ? "ray" : "z";
+  out["depth_scale"] = tidy(s.depth_scale);
+  out["normals"] = s.world_normals ? "world" : "camera";
+  Json instances = Json::array();
+  for (const scene::Instance& inst : scene.instances) {
+    Json i = Json::object();
+    i["id"] = inst.id;
+    i["object"] = scene.objects[inst.object].name;
+    i["node"] = inst.node ? Json(inst.node_name) : Json(nullptr);
+    i["mesh"] = inst.part ? Json(inst.mesh_name) : Json(nullptr);
+    i["class"] = scene.classes[static_cast<std::size_t>(inst.class_id - 1)];
+    i["class_id"] = inst.class_id;
+    instances.push_back(std::move(i));
+  }
+  out["instances"] = std::move(instances);
+  Json classes = Json::array();
+  for (std::size_t c = 0; c < scene.classes.size(); ++c) classes.push_back(Json::object({{"id", c + 1}, {"name", scene.classes[c]}}));
+  out["classes"] = std::move(classes);
+  out["conventions"] = Json::object({
+      {"depth", "metres; z along the optical axis of the OpenCV camera frame (or the distance along the ray: \"ray\"); "
+                "0 where no surface is; .depth.png holds round(depth * depth_scale), 0 also beyond 65535"},
+      {"normals", "unit vectors in the OpenCV camera frame (x right, y down, z forward) or the world frame, turned "
+                  "towards the camera; 0 where no surface is; .normal.png holds round((n * 0.5 + 0.5) * 255)"},
+      {"ids", "16-bit PNGs; 0 = background; instance and class ids as listed here"},
+      {"flow", "pixels (du, dv) from this frame to the next, OpenCV pixel convention; Middlebury .flo; 1e10 = unknown "
+               "(background, or behind the next camera)"},
+      {"objects", "per frame and instance: pose of the object in the OpenCV camera frame (camera_from_object; "
+                  "cam_R_m2c row-major, cam_t_m2c in mm as BOP); boxes [u, v, width, height] in pixels, [-1, -1, -1, -1] "
+                  "when empty; bbox_obj and px_count_all from the instance drawn alone; visib_fract = px_count_visib / "
+                  "px_count_all (0 when it covers no pixel)"},
+  });
+  return out.dump();
+}
+
+std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose& world_from_camera,
+                                    const std::vector<math::Pose>& world_from_instance,
+                                    const render::GroundTruthImage& image) {
+  // The OpenCV camera frame is quatcam's (OpenGL) camera frame turned 180 degrees about X.
+  const Eigen::Isometry3d cv_from_gl(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
+  const Eigen::Isometry3d cv_from_world = cv_from_gl * world_from_camera.isometry().inverse();
+  std::map<std::uint32_t, render::PixelBox> visible;
+  for (int v = 0; v < image.height; ++v)
+    for (int u = 0; u < image.width; ++u) {
+      const std::uint32_t id = image.instance[static_cast<std::size_t>(v) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(u)];
+      if (id != 0) visible[id].add(u, v);
+    }
+  std::map<std::uint32_t, render::PixelBox> all;
+  for (const render::InstanceCoverage& c : image.coverage) all[c.id] = c.box;
+  Json objects = Json::array();
+  for (std::size_t k = 0; k < scene.instances.size(); ++k) {
+    const scene::Instance& inst = scene.instances[k];
+    const auto id = static_cast<std::uint32_t>(inst.id);
+    const Eigen::Isometry3d m2c = cv_from_world * world_from_instance[k].isometry();
+    Eigen::Quaterniond q(m2c.rotation());
+    q.normalize();
+    if (q.w() < 0.0) q.coeffs() *= -1.0;  // w >= 0: one of the two equal quaternions, always the same
+    const Eigen::Matrix3d r = m2c.rotation();
+    const Eigen::Vector3d t = m2c.translation();
+    const render::PixelBox vis = visible.count(id) ? visible[id] : render::PixelBox{};
+    const render::PixelBox whole = all.count(id) ? all[id] : render::PixelBox{};
+    Json o = Json::object();
+    o["id"] = inst.id;
+    o["object"] = scene.objects[inst.object].name;
+    o["camera_from_object"] = Json::object(
+        {{"position", Json::array({tidy(t.x()), tidy(t.y()), tidy(t.z())})},
+         {"orientation", Json::object({{"w", tidy(q.w())}, {"x", tidy(q.x())}, {"y", tidy(q.y())}, {"z", tidy(q.z())}})}});
+    Json rows = Json::array();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) rows.push_back(tidy(r(i, j)));
+    o["cam_R_m2c"] = std::move(rows);
+    o["cam_t_m2c"] = Json::array({tidy(1000.0 * t.x()), tidy(1000.0 * t.y()), tidy(1000.0 * t.z())});
+    o["bbox_obj"] = box_json(whole);
+    o["bbox_visib"] = box_json(vis);
+    o["px_count_all"] = whole.pixels;
+    o["px_count_visib"] = vis.pixels;
+    o["visib_fract"] = whole.pixels > 0 ? tidy(static_cast<double>(vis.pixels) / static_cast<double>(whole.pixels)) : 0.0;
+    objects.push_back(std::move(o));
+  }
+  return Json::object({{"objects", std::move(objects)}}).dump();
+}
+
+}  // namespace quatcam::pipeline

@@ -1,0 +1,210 @@
+#!/usr/bin/env bash
+# Command-line tests of the ground truth beside frames (docs/ground-truth.md): render.outputs and
+# --outputs, the files' contents read back with readers written here (Python's standard library:
+# .npy, 16-bit PNG, .flo), poses.json's legend and per-object records, byte-identical reruns and
+# --frames, and bad input.
+# Usage: ground_truth_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
+set -uo pipefail
+. "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"
+begin_case "$1" "$2"
+ASSIMP_MODELS=$4
+
+# A wall (a cube face) 2.5 m in front of the camera, filling the view, and a box before it.
+write_gt_scene() {
+  cat >scene.yaml <<YAML
+render: {width: 64, height: 48, samples: 4, fps: 2, duration: 1, outputs: [color, depth, normal, instance, class, flow],
+         ground_truth: {float_files: [npy, exr]}}
+camera: {fov_y_deg: 45, keyframes: [{t: 0, position: [0, 0, 0]}, {t: 1, position: [0.1, 0, 0]}]}
+objects:
+  - {name: wall, primitive: cube, position: [0, 0, -3], scale: [20, 20, 1], class: wall}
+  - {name: box, primitive: cube, position: [0.6, 0, -1.5], scale: 0.4, class: thing, id: 10}
+  - {name: marker, arrow: {from: [0, 0, -1], to: [0, 0.3, -1]}}
+YAML
+}
+
+# python3 reading the files back with its standard library only (numpy is not required).
+read_back() {
+  python3 - "$@" <<'PY'
+import json, struct, sys, zlib
+
+def npy(path):
+    data = open(path, 'rb').read()
+    assert data[:8] == b'\x93NUMPY\x01\x00', data[:8]
+    n = struct.unpack('<H', data[8:10])[0]
+    header = eval(data[10:10 + n].decode('latin1'))
+    assert header['descr'] == '<f4' and not header['fortran_order'], header
+    assert (10 + n) % 64 == 0
+    count = 1
+    for s in header['shape']: count *= s
+    return header['shape'], struct.unpack('<%df' % count, data[10 + n:])
+
+def png(path):
+    data = open(path, 'rb').read()
+    assert data[:8] == b'\x89PNG\r\n\x1a\n'
+    pos, idat, ihdr = 8, b'', None
+    while pos < len(data):
+        length, kind = struct.unpack('>I4s', data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b'IHDR': ihdr = struct.unpack('>IIBBBBB', body)
+        if kind == b'IDAT': idat += body
+        pos += 12 + length
+    w, h, depth, colour = ihdr[:4]
+    channels = {0: 1, 2: 3, 6: 4}[colour]
+    bpp = channels * depth // 8
+    raw = zlib.decompress(idat)
+    stride = w * bpp
+    rows, prev = [], bytearray(stride)
+    for y in range(h):
+        f = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b = prev[i]
+            c = prev[i - bpp] if i >= bpp else 0
+            if f == 1: line[i] = (line[i] + a) & 255
+            elif f == 2: line[i] = (line[i] + b) & 255
+            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line)); prev = line
+    if depth == 16:
+        return w, h, [struct.unpack('>%dH' % (w * channels), r) for r in rows]
+    return w, h, [list(r) for r in rows]
+
+def flo(path):
+    data = open(path, 'rb').read()
+    tag, w, h = struct.unpack('<fii', data[:12])
+    assert tag == 202021.25
+    return w, h, struct.unpack('<%df' % (2 * w * h), data[12:])
+
+exec(sys.argv[1])
+PY
+}
+
+case_files_beside_each_frame_hold_the_ground_truth() {
+  write_gt_scene
+  run render scene.yaml -o out --quiet
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  for f in frame_0000.png frame_0000.depth.png frame_0000.depth.npy frame_0000.depth.exr frame_0000.normal.png \
+           frame_0000.normal.npy frame_0000.normal.exr frame_0000.instance.png frame_0000.class.png frame_0000.flow.flo \
+           frame_0000.flow.png frame_0001.depth.png poses.json; do
+    [ -s "out/$f" ] || fail "out/$f missing: $(ls out)"
+  done
+  grep -qF 'out/frame_0000.depth.npy' out.txt || fail "the files written are not listed: $(cat out.txt)"
+  [ "$(head -c 4 out/frame_0000.depth.exr | od -An -tx1 | tr -d ' ')" = "762f3101" ] || fail "not an OpenEXR file"
+  read_back '
+shape, z = npy("out/frame_0000.depth.npy")
+assert shape == (48, 64), shape
+# the wall'"'"'s front face at z = -2.5: depth 2.5 m wherever the box does not stand before it
+assert abs(z[0] - 2.5) < 1e-4, z[0]
+w, h, d16 = png("out/frame_0000.depth.png")
+assert (w, h) == (64, 48)
+assert d16[0][0] == 2500, d16[0][0]
+shape, n = npy("out/frame_0000.normal.npy")
+assert shape == (48, 64, 3), shape
+assert abs(n[0]) < 1e-6 and abs(n[1]) < 1e-6 and abs(n[2] + 1) < 1e-6, n[:3]   # facing the camera: -z
+w, h, ids = png("out/frame_0000.instance.png")
+w, h, cls = png("out/frame_0000.class.png")
+seen = set(v for r in ids for v in r)
+assert seen == {1, 10}, seen          # the arrow is a diagram helper: not in the ground truth
+assert set(v for r in cls for v in r) == {1, 2}
+poses = json.load(open("out/poses.json"))
+gt = poses["ground_truth"]
+assert [i["id"] for i in gt["instances"]] == [1, 10], gt["instances"]
+assert [c["name"] for c in gt["classes"]] == ["wall", "thing"]
+assert gt["depth_scale"] == 1000
+box = [o for o in poses["frames"][0]["ground_truth"]["objects"] if o["id"] == 10][0]
+assert box["visib_fract"] == 1.0 and box["px_count_visib"] == sum(r.count(10) for r in ids), box
+assert abs(box["cam_t_m2c"][2] - 1500) < 1e-6 and abs(box["cam_t_m2c"][0] - 600) < 1e-6, box
+wall = [o for o in poses["frames"][0]["ground_truth"]["objects"] if o["id"] == 1][0]
+assert 0 < wall["visib_fract"] < 1 and wall["px_count_all"] == 64 * 48, wall
+# the camera moves +x by 0.05 m per frame: the wall (2.5 m away) flows left by fx 0.05 / 2.5
+w, h, f = flo("out/frame_0000.flow.flo")
+fx = poses["intrinsics"]["fx"]
+assert abs(f[0] + fx * 0.05 / 2.5) < 0.01, (f[0], fx)
+'
+  [ $? -eq 0 ] || fail "the files do not read back as documented"
+}
+
+case_reruns_and_frame_ranges_write_the_same_bytes() {
+  write_gt_scene
+  run render scene.yaml -o a --quiet
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  run render scene.yaml -o b --quiet --frames 1:2 --threads 0
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  for f in b/frame_0001*; do cmp -s "$f" "a/$(basename "$f")" || fail "$f differs from the whole run's"; done
+  [ ! -e b/frame_0000.depth.png ] || fail "--frames 1:2 wrote frame 0"
+  run render scene.yaml -o b --quiet --frames 0:1
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  for f in a/*; do cmp -s "$f" "b/$(basename "$f")" || fail "b/$(basename "$f") differs from $f"; done
+  # --skip-existing renders a frame whose ground truth is missing, and only that one.
+  rm b/frame_0001.normal.png
+  run render scene.yaml -o b --skip-existing
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  grep -qF b/frame_0001.normal.png out.txt || fail "the missing file was not written: $(cat out.txt)"
+  ! grep -qF b/frame_0000 out.txt || fail "a whole frame was rendered again: $(cat out.txt)"
+  cmp -s a/poses.json b/poses.json || fail "poses.json after the resume differs"
+}
+
+case_outputs_option_replaces_the_scene_list_and_color_may_be_left_out() {
+  write_moving_scene
+  run render scene.yaml -o out --quiet --outputs depth
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ -s out/frame_0000.depth.png ] && [ -s out/frame_0000.depth.exr ] || fail "no depth: $(ls out)"
+  [ ! -e out/frame_0000.png ] || fail "colour written without color in --outputs"
+  [ ! -e out/frame_0000.normal.png ] || fail "normal written"
+  # The default is today's: colour only.
+  run render scene.yaml -o plain --quiet
+  [ "$(ls plain)" = "$(printf 'frame_0000.png\nframe_0001.png\nframe_0002.png\nframe_0003.png\nposes.json')" ] || fail "$(ls plain)"
+  ! grep -q ground_truth plain/poses.json || fail "poses.json of a colour render has a ground_truth section"
+}
+
+case_a_model_split_per_mesh_gives_one_instance_per_mesh_in_the_legend_and_the_mask() {
+  cat >scene.yaml <<YAML
+render: {width: 96, height: 72, outputs: [instance, class]}
+camera: {position: [0, 0, 1000], far: 5000}
+objects:
+  - {name: engine, model: $ASSIMP_MODELS/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb, instances: per_mesh, id: 100}
+  - {name: whole, model: $ASSIMP_MODELS/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb, position: [0, 0, 3000]}  # behind the camera: listed, not seen
+YAML
+  run render scene.yaml -o out --quiet
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  read_back '
+gt = json.load(open("out/poses.json"))["ground_truth"]
+inst = gt["instances"]
+engine = [i for i in inst if i["object"] == "engine"]
+assert len(engine) > 5 and [i["id"] for i in engine] == list(range(100, 100 + len(engine))), engine
+assert all(i["mesh"] is not None and i["node"] is not None for i in engine)
+whole = [i for i in inst if i["object"] == "whole"]
+assert len(whole) == 1 and whole[0]["id"] == 100 + len(engine) and whole[0]["node"] is None, whole
+assert [c["name"] for c in gt["classes"]] == ["engine", "whole"]
+w, h, ids = png("out/frame_0000.instance.png")
+seen = set(v for r in ids for v in r) - {0}
+assert len(seen) > 3 and seen <= set(i["id"] for i in inst), seen
+w, h, cls = png("out/frame_0000.class.png")
+assert set(v for r in cls for v in r) - {0} <= {1, 2}
+'
+  [ $? -eq 0 ] || fail "the split does not read back as documented"
+}
+
+# refused SCENE_TEXT LOCATION MESSAGE: rendering a scene of SCENE_TEXT fails at LOCATION with MESSAGE.
+refused() {
+  printf '%s\n' "$1" >bad.yaml
+  run render bad.yaml -o out
+  expect_error 2 "$2" "$3" out
+}
+
+case_bad_ground_truth_input_is_one_line_and_writes_nothing() {
+  write_moving_scene
+  run render scene.yaml -o out --outputs depth,bogus
+  expect_error 2 "--outputs" "unknown output 'bogus'" out
+  refused 'render: {width: 32, height: 24, outputs: [color, depht]}' "bad.yaml:1:50" "unknown output 'depht'"
+  refused 'render: {width: 32, height: 24, depth_scale: 0}' "bad.yaml:1:46" "depth_scale must be positive"
+  refused 'render: {width: 32, height: 24, outputs: [flow]}' "bad.yaml:1:42" "this scene has one frame"
+  refused 'objects: [{primitive: cube, id: 3}, {primitive: sphere, id: 3}]' "bad.yaml:1:" "instance id 3"
+  refused 'objects: [{primitive: cube, instances: per_node}]' "bad.yaml:1:" "instances: per_node and per_mesh split a model"
+  expect_absent out
+}
+
+run_case
