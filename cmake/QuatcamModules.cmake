@@ -8,7 +8,7 @@
 #   <module> may include besides itself.
 # QUATCAM_THIRD_PARTY_<module>: include prefixes of third-party and system headers it may use
 #   (standard C++ headers are always allowed).
-set(QUATCAM_MODULES base math camera anim image text document render diagram model poses scene
+set(QUATCAM_MODULES base math sensor camera anim image text document render diagram model poses scene
     compare figure pipeline cli)
 
 set(_posix "unistd.h;fcntl.h;poll.h;signal.h;spawn.h;sys/")
@@ -18,6 +18,9 @@ set(QUATCAM_THIRD_PARTY_base "fmt/;${_posix}")
 
 set(QUATCAM_USES_math "base")
 set(QUATCAM_THIRD_PARTY_math "Eigen/;fmt/")
+
+set(QUATCAM_USES_sensor "base;math")
+set(QUATCAM_THIRD_PARTY_sensor "Eigen/;fmt/")
 
 set(QUATCAM_USES_camera "base;math")
 set(QUATCAM_THIRD_PARTY_camera "Eigen/;fmt/")
@@ -46,7 +49,7 @@ set(QUATCAM_THIRD_PARTY_model "Eigen/;assimp/;nlohmann/;fmt/;${_posix}")  # POSI
 set(QUATCAM_USES_poses "base;math;camera;document")
 set(QUATCAM_THIRD_PARTY_poses "Eigen/;nlohmann/;fmt/")
 
-set(QUATCAM_USES_scene "base;math;camera;anim;image/color.h;image/png_compression.h;text;document;diagram;model;poses;render/draw_list.h")
+set(QUATCAM_USES_scene "base;math;sensor;camera;anim;image/color.h;image/png_compression.h;text;document;diagram;model;poses;render/draw_list.h")
 set(QUATCAM_THIRD_PARTY_scene "Eigen/;yaml-cpp/;fmt/")
 
 set(QUATCAM_USES_compare "base;math;image;text;poses")
@@ -55,10 +58,10 @@ set(QUATCAM_THIRD_PARTY_compare "Eigen/;nlohmann/;fmt/;quatcam_version.h;${_posi
 set(QUATCAM_USES_figure "base;math;camera;anim;image;text;document;diagram;poses;scene;render/draw_list.h")
 set(QUATCAM_THIRD_PARTY_figure "Eigen/;fmt/")
 
-set(QUATCAM_USES_pipeline "base;math;camera;anim;image;text;document;render;diagram;model;poses;scene;compare;figure")
+set(QUATCAM_USES_pipeline "base;math;sensor;camera;anim;image;text;document;render;diagram;model;poses;scene;compare;figure")
 set(QUATCAM_THIRD_PARTY_pipeline "Eigen/;fmt/;nlohmann/;quatcam_version.h;${_posix}")
 
-set(QUATCAM_USES_cli "base;math;camera;anim;image;text;document;render;diagram;model;poses;scene;compare;figure;pipeline")
+set(QUATCAM_USES_cli "base;math;sensor;camera;anim;image;text;document;render;diagram;model;poses;scene;compare;figure;pipeline")
 set(QUATCAM_THIRD_PARTY_cli "Eigen/;CLI/;fmt/;nlohmann/;quatcam_version.h;${_posix}")
 
 # Modules that make up quatcam_lib (everything but the executable's cli).

@@ -23,6 +23,8 @@ void add_compare_command(CLI::App& app, const GlobalFlags& flags, int& exit_code
 /// its arguments (`quatcam quat show Q -v`), where the other subcommands fall through to main's.
 void add_quat_command(CLI::App& app, GlobalFlags& flags, int& exit_code);
 void add_figure_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
+/// `quatcam imu SCENE -o FILE`: the synthetic IMU (pipeline/imu_record.h) as CSV.
+void add_imu_command(CLI::App& app, const GlobalFlags& flags, int& exit_code);
 
 /// `quatcam help [TOPIC]`: the overview (usage, subcommands, topics) with no TOPIC; the --help
 /// of a subcommand, the text of a help topic (cli/help_topics.h), or both for a name that is

@@ -54,6 +54,7 @@ const std::vector<Examples>& examples() {
       {"figure",
        {"quatcam figure assets/figures/noncommutativity.figure.yaml -o noncommutativity.png"},
        "figure"},
+      {"imu", {"quatcam imu assets/datasets/vio.yaml -o imu.csv"}, nullptr},
       {"help", {"quatcam help", "quatcam help orientation"}, nullptr},
   };
   return kExamples;

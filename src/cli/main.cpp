@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
   quatcam::cli::add_compare_command(app, flags, exit_code);
   quatcam::cli::add_quat_command(app, flags, exit_code);
   quatcam::cli::add_figure_command(app, flags, exit_code);
+  quatcam::cli::add_imu_command(app, flags, exit_code);
   quatcam::cli::add_help_command(app, exit_code);
   quatcam::cli::add_examples(app);
 

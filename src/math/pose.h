@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "math/jet.h"
 #include "math/quaternion.h"
 
 namespace quatcam::math {
@@ -40,6 +41,20 @@ struct Pose {
 /// translation q_ab t_bc q̄_ab + t_ab, so (a_from_b * b_from_c) * p = a_from_b * (b_from_c * p).
 /// Throws PreconditionError when a rotation is off unit length by more than kUnitTolerance.
 Pose operator*(const Pose& a_from_b, const Pose& b_from_c);
+
+/// `r` with the derivatives beyond its orders set to 0 (PoseRates' rule). Never throws.
+PoseRates truncated_rates(PoseRates r);
+
+/// The rates of world_from_local = world_from_parent * parent_from_local, the local pose's rates
+/// given in the parent's frame (a rigid attachment: local rates zero of order 2). With R the
+/// parent's rotation, r = R p_l and ω_l, v_l turned by R:
+///   ω = ω_p + R ω_l,                 α = α_p + ω_p × R ω_l + R α_l,
+///   v = v_p + ω_p × r + R v_l,       a = a_p + α_p × r + ω_p × (ω_p × r) + 2 ω_p × R v_l + R a_l.
+/// Orders: the angular one is the smaller of both; the linear one also needs the parent's
+/// angular derivatives (r turns with the parent). Derivatives beyond the orders are 0.
+/// Throws PreconditionError for a non-unit parent rotation.
+PoseRates composed_rates(const Pose& world_from_parent, const PoseRates& parent, const Pose& parent_from_local,
+                         const PoseRates& local);
 
 /// gl_from_cv: the OpenCV camera frame (x right, y down, z forward) is the OpenGL camera frame
 /// (looks along −Z, +Y up) turned 180° about X, q = (cos 90°, sin 90° (1, 0, 0)) =

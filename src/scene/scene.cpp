@@ -18,6 +18,7 @@
 #include "math/rotation.h"
 #include "scene/detail/diagram_elements.h"
 #include "scene/detail/diagram_parse.h"
+#include "scene/detail/imu_parse.h"
 #include "scene/detail/model_keys.h"
 #include "scene/detail/motion.h"
 
@@ -132,7 +133,7 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
   const Map map(value, "camera",
                 {"fov_y_deg", "intrinsics", "near", "far", "position", "orientation", "keyframes",
                  "interpolation", "euler_order", "constant_speed", "target", "up", "orbit",
-                 "trajectory", "from_model", "name", "projection", "ortho_height"});
+                 "trajectory", "from_model", "name", "projection", "ortho_height", "imu"});
   pending.model_camera = detail::parse_model_camera_key(map);
   if (map.has("fov_y_deg") && map.has("intrinsics")) {
     map.get("intrinsics").fail("camera has both fov_y_deg and intrinsics; expected one of them");
@@ -178,6 +179,7 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
   out.world_from_camera = parse_placement(map);
   out.motion = detail::parse_motion(map, out.world_from_camera, render.duration_s, pending.camera_target,
                                     poses::TrajectoryRole::camera);
+  out.imu = detail::parse_imu_key(map, detail::ImuCarrier::camera);
 }
 
 std::optional<Primitive> primitive_named(std::string_view name) {
@@ -235,7 +237,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
   const Map map(value, "object",
                 {"name", "model", "primitive", "position", "orientation", "scale", "material",
                  "parent", "keyframes", "interpolation", "euler_order", "constant_speed", "target",
-                 "up", "orbit", "trajectory", "label", "ghost", "animation",
+                 "up", "orbit", "trajectory", "label", "ghost", "animation", "imu",
                  // diagram shapes (diagram/shapes.h)
                  "arrow", "arc", "torus", "sphere", "cylinder", "cone", "plane", "grid", "tube",
                  "polyline", "points", "frustum", "triad", "trace"});
@@ -296,6 +298,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
     if (!(diagram && diagram->trace)) detail::check_label_anchors(object.labels, diagram ? &diagram->shape : nullptr);
   }
   if (auto v = map.find("ghost")) object.ghost = detail::parse_ghost(*v);
+  object.imu = detail::parse_imu_key(map, detail::ImuCarrier::object);
   pending.object_targets.emplace_back();
   object.motion = detail::parse_motion(map, object.parent_from_object, render.duration_s,
                                        pending.object_targets.back(), poses::TrajectoryRole::object);
@@ -584,36 +587,9 @@ BodyState local_state(const Motion& motion, const math::Pose& rest, double t_s, 
   return state;
 }
 
-/// Zeroes the derivatives beyond the orders (PoseRates' rule).
-math::PoseRates truncated(math::PoseRates r) {
-  if (r.linear_order < 2) r.acceleration.setZero();
-  if (r.linear_order < 1) r.velocity.setZero();
-  if (r.angular_order < 2) r.angular_acceleration_world.setZero();
-  if (r.angular_order < 1) r.angular_velocity_world.setZero();
-  return r;
-}
-
-/// The rates of world_from_local = world_from_parent * parent_from_local, the local rates given
-/// in the parent's frame: with R the parent's rotation, r = R p_l and ω_l, v_l turned by R,
-///   ω = ω_p + R ω_l,                 α = α_p + ω_p × R ω_l + R α_l,
-///   v = v_p + ω_p × r + R v_l,       a = a_p + α_p × r + ω_p × (ω_p × r) + 2 ω_p × R v_l + R a_l.
+/// The rates of world_from_local = world_from_parent * parent_from_local (math::composed_rates).
 math::PoseRates composed_rates(const BodyState& parent, const BodyState& local) {
-  const math::PoseRates& p = parent.rates;
-  const math::PoseRates& l = local.rates;
-  const Eigen::Matrix3d rotation = math::to_rotation_matrix(parent.pose.rotation);
-  const Eigen::Vector3d r = rotation * local.pose.translation;
-  const Eigen::Vector3d v_l = rotation * l.velocity, w_l = rotation * l.angular_velocity_world;
-  math::PoseRates out;
-  out.angular_velocity_world = p.angular_velocity_world + w_l;
-  out.angular_acceleration_world = p.angular_acceleration_world + p.angular_velocity_world.cross(w_l) +
-                                   rotation * l.angular_acceleration_world;
-  out.velocity = p.velocity + p.angular_velocity_world.cross(r) + v_l;
-  out.acceleration = p.acceleration + p.angular_acceleration_world.cross(r) +
-                     p.angular_velocity_world.cross(p.angular_velocity_world.cross(r)) +
-                     2.0 * p.angular_velocity_world.cross(v_l) + rotation * l.acceleration;
-  out.angular_order = std::min(p.angular_order, l.angular_order);
-  out.linear_order = std::min({p.linear_order, p.angular_order, l.linear_order});
-  return truncated(out);
+  return math::composed_rates(parent.pose, parent.rates, local.pose, local.rates);
 }
 
 math::Vector3Jet position_jet(const BodyState& state) {
@@ -653,7 +629,7 @@ void aim(BodyState& state, const Motion::Target& target, const BodyState* target
   state.rates.angular_velocity_world = turn.velocity_world;
   state.rates.angular_acceleration_world = turn.acceleration_world;
   state.rates.angular_order = std::min(state.rates.linear_order, aimed_at.rates.linear_order);
-  state.rates = truncated(state.rates);
+  state.rates = math::truncated_rates(state.rates);
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "math/quaternion.h"
 #include "model/model.h"
 #include "render/draw_list.h"
+#include "sensor/imu.h"
 
 namespace quatcam::document {
 class Value;
@@ -112,6 +113,8 @@ struct CameraSpec {
   camera::Projection projection = camera::Projection::perspective;
   double ortho_height_m = 2.0;
   std::optional<CameraFromModel> from_model;  ///< set: the pose comes from the model, not motion
+  /// `imu:` — a synthetic IMU riding on the camera (sensor/imu.h, docs/datasets.md).
+  std::optional<sensor::ImuSpec> imu;
 };
 
 enum class Primitive { cube, sphere, cylinder, cone, plane };
@@ -157,6 +160,8 @@ struct ObjectSpec {
   std::vector<diagram::LabelSpec> labels;  ///< `label:` (one or a list), attached to the object
   std::optional<diagram::Ghost> ghost;     ///< `ghost:`
   std::vector<diagram::GhostPose> ghost_poses;  ///< the ghost's poses, computed when the scene is loaded
+  /// `imu:` — a synthetic IMU with the object's axes and origin (sensor/imu.h).
+  std::optional<sensor::ImuSpec> imu;
 };
 
 /// A loaded scene: the document plus every model it names, imported once.

@@ -143,6 +143,7 @@ case_cli() { run_doc docs/cli.md; }
 case_figures() { run_doc docs/figures.md; }
 case_formats() { run_doc docs/formats.md; }
 case_quat() { run_doc docs/quat.md; }
+case_datasets() { run_doc docs/datasets.md; }
 case_regression_testing() { run_doc docs/regression-testing.md; }
 
 # Every Markdown file with a console block has its case above, so no example goes untested.
@@ -161,7 +162,7 @@ case_help_examples_are_doc_tested() {
   local sub example count=0
   # The $ commands of every page, without a trailing comment ("  # exit 1").
   sed -n 's/^\$ //p' "$REPO"/README.md "$REPO"/docs/*.md | sed 's/[[:space:]]\{1,\}# .*$//' >doc_commands.txt
-  for sub in render poses info compare quat figure help; do
+  for sub in render poses info compare quat figure imu help; do
     run "$sub" --help
     [ "$rc" -eq 0 ] || fail "$sub --help: exit $rc"
     while IFS= read -r example; do

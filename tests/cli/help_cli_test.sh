@@ -6,7 +6,7 @@
 REPO=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 begin_case "$1" "$2"
 
-SUBCOMMANDS="render, poses, info, compare, quat, figure, help"
+SUBCOMMANDS="render, poses, info, compare, quat, figure, imu, help"
 
 # Bare `quatcam` (or only global flags) prints the usage on stderr, with every subcommand, and
 # exits 2; stdout stays empty.
@@ -19,7 +19,7 @@ case_no_subcommand_prints_usage() {
     [ ! -s out.txt ] || fail "quatcam $flags: stdout should be empty: $(cat out.txt)"
     grep -q '^Usage: ' err.txt || fail "quatcam $flags: no usage on stderr: $(cat err.txt)"
     ! grep -q 'A subcommand is required' err.txt || fail "quatcam $flags: CLI11's error instead of the usage"
-    for sub in render poses info compare quat figure help; do
+    for sub in render poses info compare quat figure imu help; do
       grep -q "^  $sub " err.txt || fail "quatcam $flags: usage lacks subcommand $sub: $(cat err.txt)"
     done
     grep -qF "Run 'quatcam help'" err.txt || fail "quatcam $flags: usage lacks the pointer to quatcam help"
