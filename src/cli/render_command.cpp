@@ -116,6 +116,12 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
                   "PNG encoder threads beside rendering (default: one per core; 0 encodes between "
                   "frames); the files are the same for any number")
       ->check(CLI::Range(0, 256));
+  cmd->add_option_function<std::string>(
+         "--layout", [options](const std::string& name) { options->layout = pipeline::layout_named(name); },
+         "Write the frames and index files of a dataset into -o DIR: euroc (mav0/cam0/data/<ns>.png, data.csv, "
+         "sensor.yaml, the ground truth, and imu0/ for a camera imu), tum-rgbd (rgb/<t>.png, rgb.txt, "
+         "groundtruth.txt) or nerfstudio (images/, transforms.json); see docs/datasets.md")
+      ->check(CLI::IsMember(pipeline::layout_names()));
   add_model_options(*cmd, *options);
   cmd->add_flag("--strict", options->strict,
                 "Refuse (exit 2, nothing written) a model whose texture is missing or cannot be "

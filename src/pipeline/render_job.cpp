@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <set>
 
 #include "anim/timeline.h"
 #include "base/atomic_file.h"
@@ -15,6 +17,7 @@
 #include "math/quaternion.h"
 #include "pipeline/frame_range.h"
 #include "pipeline/frame_writer.h"
+#include "pipeline/imu_record.h"
 #include "pipeline/output_names.h"
 #include "pipeline/poses_merge.h"
 #include "pipeline/output_size.h"
@@ -139,18 +142,56 @@ class ProgressReport {
   std::string last_line_;
 };
 
+/// A frame's file name relative to the output folder, by its global number.
+using FrameName = std::function<std::string(int frame)>;
+
 /// What poses.json says of where a run's frames come from and go: the scene relative to the
 /// folder of poses.json (path_from_folder) and each frame's file name.
 void name_frames(poses::PoseSequence& poses, const std::filesystem::path& scene_file, const OutputNames& names,
-                 int frame_count) {
+                 const FrameName& frame_name) {
   poses.scene = path_from_folder(scene_file, names.folder);
-  for (poses::FrameRecord& frame : poses.frames) frame.file = output_file_name(names, frame.frame, frame_count);
+  for (poses::FrameRecord& frame : poses.frames) frame.file = frame_name(frame.frame);
+}
+
+/// --layout's checks, before anything is rendered: -o is a folder, the frames are written and
+/// named by the layout, the camera is a pinhole.
+void check_layout(const RenderJobOptions& options, const OutputNames& names, const scene::Scene& scene) {
+  if (!options.layout) return;
+  const std::string_view layout = to_string(*options.layout);
+  if (names.pattern) {
+    throw InputError(fmt::format("--layout {} writes a dataset folder: give -o DIR, not the file name '{}'", layout,
+                                 options.output));
+  }
+  if (options.no_frames) throw InputError(fmt::format("--layout {} lists the frames; it does not go with --no-frames", layout));
+  if (options.start_number != 0) {
+    throw InputError(fmt::format("--layout {} names the frames itself; it does not go with --start-number", layout));
+  }
+  if (scene.camera.projection != camera::Projection::perspective) {
+    throw InputError(fmt::format("--layout {} describes pinhole cameras; the scene's camera is orthographic", layout));
+  }
+}
+
+/// The index files of the layout for the folder's record, written whole, each reported.
+void write_layout(const RenderJobOptions& options, const scene::Scene& scene, const poses::PoseSequence& record,
+                  const std::optional<ImuRecord>& imu, const OutputNames& names,
+                  const std::function<void(const std::filesystem::path&)>& wrote) {
+  LayoutInput input;
+  input.scene = &scene;
+  input.poses = &record;
+  input.imu = imu ? &*imu : nullptr;
+  for (const poses::FrameRecord& frame : record.frames) input.files.push_back({{"color", frame.file}});
+  for (const LayoutFile& file : layout_index_files(*options.layout, input)) {
+    const std::filesystem::path path = names.folder / file.path;
+    base::prepare_output_folder(path.parent_path().string());
+    base::write_file_atomic(path, file.text);
+    wrote(path);
+  }
 }
 
 /// The poses.json already beside the frames whose frames the run's record keeps (see
 /// run_render_job's checks); none when there is none, or when --overwrite replaces it.
 std::optional<poses::PoseSequence> kept_record(const std::filesystem::path& poses_file, const poses::PoseSequence& run,
-                                               const OutputNames& names, int frame_count, Overwrite overwrite) {
+                                               const FrameName& frame_name, Overwrite overwrite) {
   std::error_code ec;
   if (!std::filesystem::exists(poses_file, ec)) return std::nullopt;
   // Not even --overwrite could replace a folder: refused before anything is rendered.
@@ -171,7 +212,7 @@ std::optional<poses::PoseSequence> kept_record(const std::filesystem::path& pose
   std::string mismatch = poses::sequence_mismatch(existing, run);
   for (const poses::FrameRecord& frame : existing.frames) {
     if (!mismatch.empty()) break;
-    const std::string name = output_file_name(names, frame.frame, frame_count);
+    const std::string name = frame_name(frame.frame);
     if (frame.file != name) {
       mismatch = fmt::format("frame {} is '{}' there, '{}' now: another -o pattern or --start-number", frame.frame,
                              frame.file, name);
@@ -249,10 +290,19 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   // here. Its poses are drawn below and recorded in poses.json.
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
   poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
-  name_frames(poses, scene.file, names, timeline.frame_count);
+  check_layout(options, names, scene);
+  const FrameName frame_name = [&](int frame) {
+    if (options.layout) {
+      return layout_file(*options.layout, "color", frame, anim::frame_time(timeline, frame), timeline.frame_count);
+    }
+    return output_file_name(names, frame, timeline.frame_count);
+  };
+  name_frames(poses, scene.file, names, frame_name);
   const std::filesystem::path poses_file = names.folder / poses_file_name(options.frames);
-  const std::optional<poses::PoseSequence> kept_poses =
-      kept_record(poses_file, poses, names, timeline.frame_count, options.overwrite);
+  const std::optional<poses::PoseSequence> kept_poses = kept_record(poses_file, poses, frame_name, options.overwrite);
+  // The camera's IMU of a EuRoC dataset, over the whole timeline: a path it cannot follow fails here.
+  std::optional<ImuRecord> imu;
+  if (options.layout == Layout::euroc && scene.camera.imu) imu = imu_record(scene, timeline);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
   const int total = static_cast<int>(poses.frames.size());
   // Ctrl-C or SIGTERM from here on stops after the current frame (base/interrupt.h); what the run
@@ -281,6 +331,12 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
                                 "--video's folder");
   }
   base::prepare_output_folder(names.folder.string());
+  if (options.layout) {
+    // The layout's frame folders (mav0/cam0/data, rgb, images).
+    std::set<std::filesystem::path> folders;
+    for (const poses::FrameRecord& frame : poses.frames) folders.insert((names.folder / frame.file).parent_path());
+    for (const std::filesystem::path& folder : folders) base::prepare_output_folder(folder.string());
+  }
   std::optional<image::VideoWriter> video;
   if (video_plan) open_video(*options.video, *video_plan, options.verbose, video);
   render::Renderer renderer(context);
@@ -357,6 +413,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   if (stop.signal_number == 0 || stop.frames_done > 0) {
     base::write_file_atomic(poses_file, poses::to_quatcam_json(record));
     wrote(poses_file);
+    if (options.layout) write_layout(options, scene, record, imu, names, wrote);
   }
   if (stop.signal_number != 0) {
     progress.clear();

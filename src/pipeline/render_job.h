@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "image/png_compression.h"
+#include "pipeline/dataset_layout.h"
 #include "pipeline/frame_range.h"
 #include "pipeline/scene_input.h"
 
@@ -49,6 +50,9 @@ struct RenderJobOptions : InputOptions {
   /// --threads: PNG encoder threads (0: encode between frames on the rendering thread);
   /// absent: default_encoder_threads() (frame_writer.h). The files do not depend on it.
   std::optional<int> threads;
+  /// --layout: the frames and index files of a dataset format in the -o folder
+  /// (pipeline/dataset_layout.h), poses.json beside them; needs -o DIR, not a pattern.
+  std::optional<Layout> layout;
   bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
   /// --strict: a model warning (scene::model_warnings: a texture missing or undecodable) is an
   /// InputError before anything is written, instead of a warning line and a checker.

@@ -521,9 +521,15 @@ KittiPoses to_kitti(const PoseSequence& sequence) {
   return out;
 }
 
-std::string to_nerf_transforms(const PoseSequence& sequence) {
+std::string to_nerf_transforms(const PoseSequence& sequence) { return to_nerf_transforms(sequence, NerfExtras{}); }
+
+std::string to_nerf_transforms(const PoseSequence& sequence, const NerfExtras& extras) {
   constexpr std::string_view kFunction = "to_nerf_transforms";
   check_sequence(sequence, kFunction, Names::file_required);
+  if (!extras.frame_keys.empty() && extras.frame_keys.size() != sequence.frames.size()) {
+    fail(kFunction, fmt::format("extras.frame_keys has {} entries for {} frames", extras.frame_keys.size(),
+                                sequence.frames.size()));
+  }
   refuse_orthographic(sequence, "nerf");
   const camera::Intrinsics& k = sequence.intrinsics;
   const double w = sequence.width;
@@ -542,11 +548,19 @@ std::string to_nerf_transforms(const PoseSequence& sequence) {
   out["cy"] = tidy(k.cy + 0.5);
   out["w"] = sequence.width;
   out["h"] = sequence.height;
+  if (extras.camera_model) {
+    out["camera_model"] = *extras.camera_model;
+    for (const char* coefficient : {"k1", "k2", "p1", "p2"}) out[coefficient] = 0.0;
+  }
 
   Json frames = Json::array();
-  for (const FrameRecord& frame : sequence.frames) {
+  for (std::size_t i = 0; i < sequence.frames.size(); ++i) {
+    const FrameRecord& frame = sequence.frames[i];
     Json f = Json::object();
     f["file_path"] = frame.file;
+    if (!extras.frame_keys.empty()) {
+      for (const auto& [key, value] : extras.frame_keys[i]) f[key] = value;
+    }
     // Camera-to-world in the OpenGL camera frame, which is nerfstudio's (and the original
     // NeRF's) camera convention: no axis flip.
     f["transform_matrix"] = rows_json(frame.world_from_camera.matrix());

@@ -34,6 +34,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "camera/camera.h"
@@ -167,6 +168,19 @@ KittiPoses to_kitti(const PoseSequence& sequence);
 /// NeRF's); file_path = FrameRecord::file as given (relative to the transforms.json folder).
 /// "frame" and "time" (quatcam's index and seconds) are extra keys both readers ignore.
 std::string to_nerf_transforms(const PoseSequence& sequence);
+
+/// What a nerfstudio dataset's transforms.json adds to the above (render --layout nerfstudio):
+/// with camera_model, "camera_model" and the distortion "k1", "k2", "p1", "p2" (all 0: quatcam's
+/// pinhole has none) follow "h" (nerfstudio reads camera_model OPENCV as a pinhole with those
+/// coefficients); frame_keys[k] (when not empty) holds string keys written after frame k's
+/// "file_path", e.g. {"depth_file_path", "depth/frame_0000.png"}, in the order given.
+struct NerfExtras {
+  std::optional<std::string> camera_model;
+  std::vector<std::vector<std::pair<std::string, std::string>>> frame_keys;
+};
+/// to_nerf_transforms with `extras`. Throws PreconditionError as above, and when frame_keys is
+/// neither empty nor one entry per frame.
+std::string to_nerf_transforms(const PoseSequence& sequence, const NerfExtras& extras);
 
 /// COLMAP text model (https://colmap.github.io/format.html), the three files of a sparse model
 /// folder, each with COLMAP's own header comments:

@@ -1,8 +1,13 @@
 #!/usr/bin/env bash
-# Command-line tests of `quatcam imu` (docs/datasets.md).
+# Command-line tests of `quatcam imu` and `quatcam render --layout` (docs/datasets.md).
 # Usage: datasets_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
+# Each layout is read back by tests/cli/dataset_reader.py, a reader written apart from quatcam
+# (Python's standard library): it parses the index files as the datasets' tools do, decodes the
+# frames and checks that a marker's known world position, projected with the layout's own
+# poses and intrinsics, lands on the marker's pixels in every frame.
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error
+READER="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)/dataset_reader.py"
 begin_case "$1" "$2"
 
 # 5 frames at 10 fps of a red unlit ball (the marker, centre at MARKER) seen from a camera on a
@@ -24,6 +29,7 @@ objects:
   - {name: marker, primitive: sphere, position: [$MARKER], scale: 0.5, material: {color: '#ff0000', unlit: true}}
 YAML
 }
+READ_ARGS=(--point "$MARKER" --fov-y-deg 50 --width 64 --height 48 --fps 10 --frames 5)
 
 case_imu_writes_csv() {
   write_scene "  imu: {rate_hz: 100, gyro: {noise_density: 1e-4}, seed: 3}"
@@ -59,6 +65,92 @@ case_imu_bad_input_exits_2() {
   write_scene "  imu: {rate_hz: 100}"
   run imu scene.yaml -o imu.csv --object nothing
   expect_error 2 "" "the scene has no object named 'nothing'" imu.csv
+}
+
+case_layout_euroc() {
+  write_scene "  imu: {rate_hz: 100, gyro: {noise_density: 1e-4, random_walk: 1e-5}, accel: {noise_density: 1e-3}, seed: 1}"
+  run render scene.yaml -o ds --layout euroc
+  [ "$rc" -eq 0 ] || fail "render --layout euroc: exit $rc: $(cat err.txt)"
+  for f in ds/mav0/cam0/data.csv ds/mav0/cam0/sensor.yaml ds/mav0/imu0/data.csv ds/mav0/imu0/sensor.yaml \
+           ds/mav0/state_groundtruth_estimate0/data.csv ds/poses.json ds/mav0/cam0/data/100000000.png; do
+    grep -qxF "$f" out.txt || fail "$f not listed on stdout: $(cat out.txt)"
+  done
+  python3 "$READER" euroc ds "${READ_ARGS[@]}" --imu-rate 100 || fail "the EuRoC reader refused the dataset"
+}
+
+case_layout_euroc_body_imu() {
+  # The IMU is the rig body; the camera sits 5 cm to its right, turned 10° about its y.
+  write_scene "  imu: {rate_hz: 50, T_body_camera: {position: [0.05, 0, 0], orientation: {axis: [0, 1, 0], angle_deg: 10}}}"
+  run render scene.yaml -o ds --layout euroc
+  [ "$rc" -eq 0 ] || fail "render --layout euroc: exit $rc: $(cat err.txt)"
+  python3 "$READER" euroc ds "${READ_ARGS[@]}" --imu-rate 50 || fail "the EuRoC reader refused the dataset"
+}
+
+case_layout_euroc_without_imu() {
+  write_scene ""
+  run render scene.yaml -o ds --layout euroc
+  [ "$rc" -eq 0 ] || fail "render --layout euroc: exit $rc: $(cat err.txt)"
+  [ ! -e ds/mav0/imu0 ] || fail "imu0 written for a camera without imu"
+  python3 "$READER" euroc ds "${READ_ARGS[@]}" || fail "the EuRoC reader refused the dataset"
+}
+
+case_layout_tum_rgbd() {
+  write_scene ""
+  run render scene.yaml -o ds --layout tum-rgbd
+  [ "$rc" -eq 0 ] || fail "render --layout tum-rgbd: exit $rc: $(cat err.txt)"
+  [ -f ds/rgb/0.100000.png ] || fail "no ds/rgb/0.100000.png: $(cat out.txt)"
+  python3 "$READER" tum-rgbd ds "${READ_ARGS[@]}" || fail "the TUM reader refused the dataset"
+  # quatcam's own TUM trajectory reader (poses/trajectory.h, written apart from the writer) follows
+  # groundtruth.txt: its poses are the scene's at every frame.
+  cat >follower.yaml <<YAML
+render: {width: 64, height: 48, samples: 1, fps: 10, duration: 0.5}
+camera: {fov_y_deg: 50, trajectory: {file: ds/groundtruth.txt, format: tum}}
+objects:
+  - {name: marker, primitive: sphere, position: [$MARKER], scale: 0.5}
+YAML
+  run poses follower.yaml -o follower.json
+  [ "$rc" -eq 0 ] || fail "poses follower.yaml: exit $rc: $(cat err.txt)"
+  run compare ds/poses.json follower.json --max-position-error 1e-9 --max-angle-deg 1e-7
+  [ "$rc" -eq 0 ] || fail "groundtruth.txt read back differs from the scene's poses: $(cat out.txt) $(cat err.txt)"
+  echo "ok: groundtruth.txt read back by quatcam's TUM reader matches poses.json"
+}
+
+case_layout_nerfstudio() {
+  write_scene ""
+  run render scene.yaml -o ds --layout nerfstudio
+  [ "$rc" -eq 0 ] || fail "render --layout nerfstudio: exit $rc: $(cat err.txt)"
+  [ -f ds/images/frame_0004.png ] || fail "no ds/images/frame_0004.png: $(cat out.txt)"
+  python3 "$READER" nerfstudio ds "${READ_ARGS[@]}" || fail "the nerfstudio reader refused the dataset"
+}
+
+case_layout_frames_chunks_give_the_whole_dataset() {
+  # Two --frames runs into one folder list every frame, as one run does.
+  write_scene ""
+  run render scene.yaml -o whole --layout tum-rgbd
+  run render scene.yaml -o parts --layout tum-rgbd --frames 0:2
+  run render scene.yaml -o parts --layout tum-rgbd --frames 2:5
+  [ "$rc" -eq 0 ] || fail "render --frames 2:5: exit $rc: $(cat err.txt)"
+  for f in rgb.txt groundtruth.txt; do cmp -s "whole/$f" "parts/$f" || fail "$f of the chunks differs"; done
+  echo "ok: rgb.txt and groundtruth.txt of two chunks equal the whole run's"
+}
+
+case_layout_bad_input_exits_2() {
+  write_scene ""
+  run render scene.yaml -o 'ds/shot_####.png' --layout euroc
+  expect_error 2 "" "--layout euroc writes a dataset folder: give -o DIR" ds
+  run render scene.yaml -o ds --layout kitti
+  [ "$rc" -eq 2 ] || fail "--layout kitti: exit $rc"
+  grep -q "kitti" err.txt || fail "--layout kitti: $(cat err.txt)"
+  [ ! -e ds ] || fail "ds written for a bad layout"
+  # A path an IMU cannot follow (linear keys: a corner at t = 0.2) is refused before any frame.
+  cat >corner.yaml <<YAML
+render: {width: 64, height: 48, fps: 10, duration: 0.5}
+camera:
+  keyframes: [{t: -1, position: [0, 0, 4]}, {t: 0.2, position: [1, 0, 4]}, {t: 2, position: [2, 0, 4]}]
+  imu: {rate_hz: 100}
+YAML
+  run render corner.yaml -o ds --layout euroc
+  expect_error 2 "corner.yaml:4:8: " "the camera has no acceleration at t = 0.2 s" ds
 }
 
 run_case

@@ -1,0 +1,277 @@
+#!/usr/bin/env python3
+"""An independent reader of the dataset layouts that `quatcam render --layout` writes
+(docs/datasets.md), for tests/cli/datasets_cli_test.sh. Standard library only: it parses the
+index files as the datasets' own tools do (EuRoC's CSV and sensor.yaml, TUM RGB-D's text files,
+nerfstudio's transforms.json), decodes the PNG frames itself (zlib and the five PNG filters),
+and checks that a known world point, projected with the layout's own poses and intrinsics in
+the layout's own conventions, lands on the pixels of the unlit marker drawn there.
+
+usage: dataset_reader.py LAYOUT DIR --point X,Y,Z --fov-y-deg F --width W --height H
+                         --fps FPS --frames N [--imu-rate HZ]
+Prints one "ok: ..." line per check; exits 1 with "FAIL: ..." at the first failure.
+"""
+
+import argparse
+import csv
+import json
+import math
+import os
+import struct
+import sys
+import zlib
+
+
+def fail(message):
+    print("FAIL: " + message, file=sys.stderr)
+    sys.exit(1)
+
+
+def check(condition, message):
+    if not condition:
+        fail(message)
+
+
+# --- PNG ----------------------------------------------------------------------------------
+
+def read_png(path):
+    """(width, height, rows of (r, g, b) tuples) of an 8-bit RGB or RGBA, non-interlaced PNG."""
+    with open(path, "rb") as f:
+        data = f.read()
+    check(data[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG")
+    pos, idat, header = 8, b"", None
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            header = struct.unpack(">IIBBBBB", body)
+        elif kind == b"IDAT":
+            idat += body
+        elif kind == b"IEND":
+            break
+        pos += 12 + length
+    width, height, depth, color_type, _, _, interlace = header
+    check(depth == 8 and color_type in (2, 6) and interlace == 0, f"{path}: not 8-bit RGB(A), non-interlaced")
+    channels = 3 if color_type == 2 else 4
+    raw = zlib.decompress(idat)
+    stride = width * channels
+    rows, previous = [], bytearray(stride)
+    for y in range(height):
+        filter_type = raw[y * (stride + 1)]
+        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            left = line[i - channels] if i >= channels else 0
+            up = previous[i]
+            up_left = previous[i - channels] if i >= channels else 0
+            if filter_type == 1:
+                line[i] = (line[i] + left) & 255
+            elif filter_type == 2:
+                line[i] = (line[i] + up) & 255
+            elif filter_type == 3:
+                line[i] = (line[i] + (left + up) // 2) & 255
+            elif filter_type == 4:
+                p = left + up - up_left
+                pa, pb, pc = abs(p - left), abs(p - up), abs(p - up_left)
+                predictor = left if pa <= pb and pa <= pc else (up if pb <= pc else up_left)
+                line[i] = (line[i] + predictor) & 255
+        rows.append([tuple(line[x * channels:x * channels + 3]) for x in range(width)])
+        previous = line
+    return width, height, rows
+
+
+def is_marker(pixel):
+    r, g, b = pixel
+    return r > 200 and g < 60 and b < 60
+
+
+# --- small linear algebra -----------------------------------------------------------------
+
+def quat_to_matrix(w, x, y, z):
+    """Rotation matrix (rows) of the unit Hamilton quaternion w + xi + yj + zk."""
+    n = math.sqrt(w * w + x * x + y * y + z * z)
+    check(abs(n - 1.0) < 1e-9, f"quaternion norm {n}")
+    w, x, y, z = w / n, x / n, y / n, z / n
+    return [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
+
+
+def transpose_apply(r, v):
+    return [sum(r[k][i] * v[k] for k in range(3)) for i in range(3)]
+
+
+def to_camera(r_world_from_cam, t, point):
+    """The point in the camera's axes: Rᵀ (p − t)."""
+    return transpose_apply(r_world_from_cam, [point[i] - t[i] for i in range(3)])
+
+
+def check_marker_opencv(png, fx, fy, cx, cy, r, t, point, what):
+    """OpenCV: x right, y down, z forward; pixel centres at integers (u = fx X/Z + cx)."""
+    width, height, rows = read_png(png)
+    xc = to_camera(r, t, point)
+    check(xc[2] > 0, f"{what}: the marker is behind the camera (z = {xc[2]})")
+    u, v = fx * xc[0] / xc[2] + cx, fy * xc[1] / xc[2] + cy
+    col, row = int(round(u)), int(round(v))
+    check(0 <= col < width and 0 <= row < height, f"{what}: the marker projects outside the image at ({u}, {v})")
+    check(is_marker(rows[row][col]), f"{what}: pixel ({col}, {row}) at the projected marker is {rows[row][col]}")
+    return u, v
+
+
+# --- layouts ------------------------------------------------------------------------------
+
+def expected_intrinsics(args):
+    fy = (args.height / 2.0) / math.tan(math.radians(args.fov_y_deg) / 2.0)
+    return fy, fy, (args.width - 1) / 2.0, (args.height - 1) / 2.0
+
+
+def read_sensor_yaml(path):
+    """The keys of a EuRoC sensor.yaml that matter here: scalars, [lists] and T_BS's data."""
+    with open(path) as f:
+        text = f.read()
+    values = {}
+    for line in text.splitlines():
+        line = line.split("#", 1)[0].rstrip()
+        if ":" in line and not line.startswith(" "):
+            key, value = line.split(":", 1)
+            values[key.strip()] = value.strip()
+    start = text.index("data:", text.index("T_BS:"))
+    data = text[text.index("[", start) + 1:text.index("]", start)]
+    values["T_BS"] = [float(x) for x in data.replace("\n", " ").split(",")]
+    return values
+
+
+def euroc(args):
+    root = os.path.join(args.dir, "mav0")
+    fx, fy, cx, cy = expected_intrinsics(args)
+    sensor = read_sensor_yaml(os.path.join(root, "cam0", "sensor.yaml"))
+    check(sensor["sensor_type"] == "camera" and sensor["camera_model"] == "pinhole", "cam0 sensor.yaml type and model")
+    intrinsics = [float(x) for x in sensor["intrinsics"].strip("[]").split(",")]
+    check(all(abs(a - b) < 1e-9 for a, b in zip(intrinsics, [fx, fy, cx, cy])), f"intrinsics {intrinsics}")
+    check(sensor["resolution"] == f"[{args.width}, {args.height}]", f"resolution {sensor['resolution']}")
+    check(float(sensor["rate_hz"]) == args.fps, f"rate_hz {sensor['rate_hz']}")
+    t_bs = sensor["T_BS"]
+    check(len(t_bs) == 16 and t_bs[12:] == [0, 0, 0, 1], f"T_BS {t_bs}")
+    r_bs = [t_bs[0:3], t_bs[4:7], t_bs[8:11]]
+    p_bs = [t_bs[3], t_bs[7], t_bs[11]]
+    print(f"ok: cam0/sensor.yaml: pinhole {intrinsics}, {args.width}x{args.height}, T_BS read")
+
+    with open(os.path.join(root, "cam0", "data.csv")) as f:
+        rows = list(csv.reader(f))
+    check(rows[0][0].startswith("#timestamp"), f"cam0/data.csv header {rows[0]}")
+    frames = rows[1:]
+    check(len(frames) == args.frames, f"{len(frames)} frames in cam0/data.csv")
+    for i, (stamp, name) in enumerate(frames):
+        check(int(stamp) == round(i / args.fps * 1e9), f"frame {i} timestamp {stamp}")
+        check(name == f"{stamp}.png", f"frame {i} file {name}")
+        check(os.path.isfile(os.path.join(root, "cam0", "data", name)), f"missing {name}")
+    print(f"ok: cam0/data.csv: {len(frames)} frames, timestamps round(i / fps * 1e9) ns")
+
+    with open(os.path.join(root, "state_groundtruth_estimate0", "data.csv")) as f:
+        truth = list(csv.reader(f))
+    check(truth[0][0] == "#timestamp" and truth[0][4].strip() == "q_RS_w []", f"ground truth header {truth[0][:5]}")
+    gt = {int(r[0]): [float(x) for x in r[1:]] for r in truth[1:]}
+    check(all(len(v) == 16 for v in gt.values()), "ground truth rows of 17 columns")
+    for i, (stamp, name) in enumerate(frames):
+        check(int(stamp) in gt, f"no ground truth at frame {i}'s timestamp {stamp}")
+        p, q = gt[int(stamp)][0:3], gt[int(stamp)][3:7]  # EuRoC: p xyz, then q w x y z
+        r_rb = quat_to_matrix(*q)
+        # world_from_cam = world_from_body * T_BS (body_from_sensor).
+        r = [[sum(r_rb[i][k] * r_bs[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+        t = [p[i] + sum(r_rb[i][k] * p_bs[k] for k in range(3)) for i in range(3)]
+        check_marker_opencv(os.path.join(root, "cam0", "data", name), fx, fy, cx, cy, r, t, args.point,
+                            f"euroc frame {i}")
+    print(f"ok: state_groundtruth_estimate0 (p, q_wxyz) composed with T_BS puts the marker on its pixels "
+          f"in all {len(frames)} frames")
+
+    if args.imu_rate:
+        with open(os.path.join(root, "imu0", "data.csv")) as f:
+            imu = list(csv.reader(f))
+        check(imu[0][0] == "#timestamp [ns]" and len(imu[0]) == 7, f"imu0 header {imu[0]}")
+        samples = imu[1:]
+        span = (args.frames - 1) / args.fps
+        check(len(samples) == math.floor(span * args.imu_rate + 1e-6) + 1, f"{len(samples)} IMU samples")
+        for k, s in enumerate(samples):
+            check(int(s[0]) == round(k / args.imu_rate * 1e9), f"IMU sample {k} timestamp {s[0]}")
+        stamps = {int(s[0]) for s in samples}
+        check(all(int(stamp) in stamps for stamp, _ in frames), "a frame timestamp is not an IMU timestamp")
+        check(set(gt) == stamps, "the ground truth is not at the IMU's timestamps")
+        # The accelerometer feels gravity: its mean specific force is about 9.81 m/s² long.
+        mean = [sum(float(s[4 + a]) for s in samples) / len(samples) for a in range(3)]
+        g = math.sqrt(sum(m * m for m in mean))
+        check(5.0 < g < 15.0, f"mean specific force {g} m/s²")
+        imu_yaml = read_sensor_yaml(os.path.join(root, "imu0", "sensor.yaml"))
+        check(float(imu_yaml["rate_hz"]) == args.imu_rate, f"imu0 rate_hz {imu_yaml['rate_hz']}")
+        print(f"ok: imu0: {len(samples)} samples at {args.imu_rate} Hz sharing every frame's timestamp, "
+              f"|mean specific force| {g:.2f} m/s²")
+
+
+def tum(args):
+    fx, fy, cx, cy = expected_intrinsics(args)
+
+    def read_list(name):
+        with open(os.path.join(args.dir, name)) as f:
+            return [line.split() for line in f if line.strip() and not line.startswith("#")]
+
+    rgb = read_list("rgb.txt")
+    check(len(rgb) == args.frames, f"{len(rgb)} lines in rgb.txt")
+    truth = read_list("groundtruth.txt")
+    check(len(truth) == args.frames and all(len(r) == 8 for r in truth), "groundtruth.txt: 8 fields a frame")
+    for i, ((stamp, name), gt) in enumerate(zip(rgb, truth)):
+        check(abs(float(stamp) - i / args.fps) < 1e-6, f"rgb.txt timestamp {stamp}")
+        check(name == f"rgb/{stamp}.png", f"rgb.txt file {name}")
+        # TUM's associate.py pairs the nearest times within 0.02 s.
+        check(abs(float(gt[0]) - float(stamp)) < 0.02, f"groundtruth time {gt[0]} far from {stamp}")
+        t = [float(x) for x in gt[1:4]]
+        qx, qy, qz, qw = (float(x) for x in gt[4:8])  # TUM's order
+        check_marker_opencv(os.path.join(args.dir, name), fx, fy, cx, cy, quat_to_matrix(qw, qx, qy, qz), t,
+                            args.point, f"tum frame {i}")
+    print(f"ok: rgb.txt and groundtruth.txt (tx ty tz qx qy qz qw, OpenCV optical frame) put the marker on "
+          f"its pixels in all {len(rgb)} frames")
+
+
+def nerfstudio(args):
+    with open(os.path.join(args.dir, "transforms.json")) as f:
+        meta = json.load(f)
+    check(meta["camera_model"] == "OPENCV", f"camera_model {meta.get('camera_model')}")
+    check(meta["w"] == args.width and meta["h"] == args.height, "w, h")
+    check(all(meta[k] == 0 for k in ("k1", "k2", "p1", "p2")), "distortion")
+    frames = meta["frames"]
+    check(len(frames) == args.frames, f"{len(frames)} frames")
+    for i, frame in enumerate(frames):
+        path = os.path.join(args.dir, frame["file_path"])
+        check(frame["file_path"].startswith("images/") and os.path.isfile(path), f"file {frame['file_path']}")
+        m = frame["transform_matrix"]
+        check(m[3] == [0, 0, 0, 1], "last row")
+        r = [row[:3] for row in m[:3]]
+        t = [row[3] for row in m[:3]]
+        # nerfstudio's camera: +X right, +Y up, looking along −Z; its pixel centres at +0.5 (rays
+        # through (j + 0.5, i + 0.5)), so pixel column floor(u), row floor(v).
+        x, y, z = to_camera(r, t, args.point)
+        check(z < 0, f"nerfstudio frame {i}: the marker is behind the camera")
+        u = meta["fl_x"] * x / -z + meta["cx"]
+        v = -meta["fl_y"] * y / -z + meta["cy"]
+        width, height, rows = read_png(path)
+        col, row = math.floor(u), math.floor(v)
+        check(0 <= col < width and 0 <= row < height, f"nerfstudio frame {i}: outside at ({u}, {v})")
+        check(is_marker(rows[row][col]), f"nerfstudio frame {i}: pixel ({col}, {row}) is {rows[row][col]}")
+    print(f"ok: transforms.json (OpenGL camera axes, pixel centres at +0.5) puts the marker on its pixels "
+          f"in all {len(frames)} frames")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("layout", choices=["euroc", "tum-rgbd", "nerfstudio"])
+    parser.add_argument("dir")
+    parser.add_argument("--point", required=True)
+    parser.add_argument("--fov-y-deg", type=float, required=True)
+    parser.add_argument("--width", type=int, required=True)
+    parser.add_argument("--height", type=int, required=True)
+    parser.add_argument("--fps", type=float, required=True)
+    parser.add_argument("--frames", type=int, required=True)
+    parser.add_argument("--imu-rate", type=float, default=0.0)
+    args = parser.parse_args()
+    args.point = [float(x) for x in args.point.split(",")]
+    {"euroc": euroc, "tum-rgbd": tum, "nerfstudio": nerfstudio}[args.layout](args)
+
+
+if __name__ == "__main__":
+    main()
