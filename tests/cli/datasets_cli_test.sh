@@ -92,6 +92,21 @@ case_layout_euroc_without_imu() {
   [ "$rc" -eq 0 ] || fail "render --layout euroc: exit $rc: $(cat err.txt)"
   [ ! -e ds/mav0/imu0 ] || fail "imu0 written for a camera without imu"
   python3 "$READER" euroc ds "${READ_ARGS[@]}" || fail "the EuRoC reader refused the dataset"
+  # quatcam's own CSV trajectory reader (poses/trajectory.h, which knows EuRoC's columns by their
+  # header) follows the ground truth: without an IMU the body is the camera's OpenGL frame.
+  cat >follower.yaml <<YAML
+render: {width: 64, height: 48, samples: 1, fps: 10, duration: 0.5}
+camera:
+  fov_y_deg: 50
+  trajectory: {file: ds/mav0/state_groundtruth_estimate0/data.csv, format: csv, time_unit: ns, direction: camera_to_world, camera_axes: opengl}
+objects:
+  - {name: marker, primitive: sphere, position: [$MARKER], scale: 0.5}
+YAML
+  run poses follower.yaml -o follower.json
+  [ "$rc" -eq 0 ] || fail "poses follower.yaml: exit $rc: $(cat err.txt)"
+  run compare ds/poses.json follower.json --max-position-error 1e-9 --max-angle-deg 1e-7
+  [ "$rc" -eq 0 ] || fail "the ground truth read back differs from the scene's poses: $(cat out.txt) $(cat err.txt)"
+  echo "ok: state_groundtruth_estimate0 read back by quatcam's CSV reader matches poses.json"
 }
 
 case_layout_tum_rgbd() {
