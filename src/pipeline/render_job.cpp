@@ -166,6 +166,11 @@ void check_layout(const RenderJobOptions& options, const OutputNames& names, con
   if (options.start_number != 0) {
     throw InputError(fmt::format("--layout {} names the frames itself; it does not go with --start-number", layout));
   }
+  // Each shard keeps its own poses file, so its index files would list its frames only.
+  if (options.frames.shard) {
+    throw InputError(fmt::format("--layout {} writes index files of every frame in the folder; it does not go with "
+                                 "--shard (render the dataset in --frames ranges into one folder instead)", layout));
+  }
   if (scene.camera.projection != camera::Projection::perspective) {
     throw InputError(fmt::format("--layout {} describes pinhole cameras; the scene's camera is orthographic", layout));
   }

@@ -153,6 +153,8 @@ case_layout_bad_input_exits_2() {
   write_scene ""
   run render scene.yaml -o 'ds/shot_####.png' --layout euroc
   expect_error 2 "" "--layout euroc writes a dataset folder: give -o DIR" ds
+  run render scene.yaml -o ds --layout tum-rgbd --shard 0/2
+  expect_error 2 "" "it does not go with --shard" ds
   run render scene.yaml -o ds --layout kitti
   [ "$rc" -eq 2 ] || fail "--layout kitti: exit $rc"
   grep -q "kitti" err.txt || fail "--layout kitti: $(cat err.txt)"
