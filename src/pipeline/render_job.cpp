@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <set>
 
 #include "anim/timeline.h"
 #include "base/atomic_file.h"
@@ -16,6 +18,7 @@
 #include "pipeline/frame_range.h"
 #include "pipeline/frame_writer.h"
 #include "pipeline/ground_truth_output.h"
+#include "pipeline/imu_record.h"
 #include "pipeline/output_names.h"
 #include "pipeline/poses_merge.h"
 #include "pipeline/output_size.h"
@@ -140,18 +143,75 @@ class ProgressReport {
   std::string last_line_;
 };
 
+/// A frame's file name relative to the output folder, by its global number.
+using FrameName = std::function<std::string(int frame)>;
+
 /// What poses.json says of where a run's frames come from and go: the scene relative to the
 /// folder of poses.json (path_from_folder) and each frame's file name.
 void name_frames(poses::PoseSequence& poses, const std::filesystem::path& scene_file, const OutputNames& names,
-                 int frame_count) {
+                 const FrameName& frame_name) {
   poses.scene = path_from_folder(scene_file, names.folder);
-  for (poses::FrameRecord& frame : poses.frames) frame.file = output_file_name(names, frame.frame, frame_count);
+  for (poses::FrameRecord& frame : poses.frames) frame.file = frame_name(frame.frame);
+}
+
+/// --layout's checks, before anything is rendered: -o is a folder, the frames are written and
+/// named by the layout, the camera is a pinhole.
+void check_layout(const RenderJobOptions& options, const OutputNames& names, const scene::Scene& scene) {
+  if (!options.layout) return;
+  const std::string_view layout = to_string(*options.layout);
+  if (names.pattern) {
+    throw InputError(fmt::format("--layout {} writes a dataset folder: give -o DIR, not the file name '{}'", layout,
+                                 options.output));
+  }
+  if (options.no_frames) throw InputError(fmt::format("--layout {} lists the frames; it does not go with --no-frames", layout));
+  if (options.start_number != 0) {
+    throw InputError(fmt::format("--layout {} names the frames itself; it does not go with --start-number", layout));
+  }
+  // Each shard keeps its own poses file, so its index files would list its frames only.
+  if (options.frames.shard) {
+    throw InputError(fmt::format("--layout {} writes index files of every frame in the folder; it does not go with "
+                                 "--shard (render the dataset in --frames ranges into one folder instead)", layout));
+  }
+  if (scene.camera.projection != camera::Projection::perspective) {
+    throw InputError(fmt::format("--layout {} describes pinhole cameras; the scene's camera is orthographic", layout));
+  }
+  const scene::GroundTruthSettings& gt = scene.render.ground_truth;
+  if (options.layout == Layout::tum_rgbd && gt.has(scene::Output::depth) && gt.depth_scale != kTumDepthScale) {
+    throw InputError(gt.outputs_loc, fmt::format("--layout tum-rgbd writes depth at {} per metre, TUM RGB-D's scale; "
+                                                 "render.depth_scale is {}: leave it out or give {}",
+                                                 kTumDepthScale, gt.depth_scale, kTumDepthScale));
+  }
+}
+
+/// The index files of the layout for the folder's record, written whole, each reported.
+void write_layout(const RenderJobOptions& options, const scene::Scene& scene, const poses::PoseSequence& record,
+                  const std::optional<ImuRecord>& imu, const OutputNames& names, int frame_count,
+                  const std::function<void(const std::filesystem::path&)>& wrote) {
+  LayoutInput input;
+  input.scene = &scene;
+  input.poses = &record;
+  input.imu = imu ? &*imu : nullptr;
+  const bool depth = scene.render.ground_truth.has(scene::Output::depth);
+  for (const poses::FrameRecord& frame : record.frames) {
+    FrameFiles files{{"color", frame.file}};
+    if (depth) {
+      files["depth"] = layout_ground_truth_file(*options.layout, "depth.png", frame.frame, frame.t_s, frame_count)
+                           .generic_string();
+    }
+    input.files.push_back(std::move(files));
+  }
+  for (const LayoutFile& file : layout_index_files(*options.layout, input)) {
+    const std::filesystem::path path = names.folder / file.path;
+    base::prepare_output_folder(path.parent_path().string());
+    base::write_file_atomic(path, file.text);
+    wrote(path);
+  }
 }
 
 /// The poses.json already beside the frames whose frames the run's record keeps (see
 /// run_render_job's checks); none when there is none, or when --overwrite replaces it.
 std::optional<poses::PoseSequence> kept_record(const std::filesystem::path& poses_file, const poses::PoseSequence& run,
-                                               const OutputNames& names, int frame_count, Overwrite overwrite) {
+                                               const FrameName& frame_name, Overwrite overwrite) {
   std::error_code ec;
   if (!std::filesystem::exists(poses_file, ec)) return std::nullopt;
   // Not even --overwrite could replace a folder: refused before anything is rendered.
@@ -172,7 +232,7 @@ std::optional<poses::PoseSequence> kept_record(const std::filesystem::path& pose
   std::string mismatch = poses::sequence_mismatch(existing, run);
   for (const poses::FrameRecord& frame : existing.frames) {
     if (!mismatch.empty()) break;
-    const std::string name = output_file_name(names, frame.frame, frame_count);
+    const std::string name = frame_name(frame.frame);
     if (frame.file != name) {
       mismatch = fmt::format("frame {} is '{}' there, '{}' now: another -o pattern or --start-number", frame.frame,
                              frame.file, name);
@@ -237,6 +297,8 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   PreparedScene prepared = prepare_scene(options);
   scene::Scene& scene = prepared.scene;
   scene::GroundTruthSettings& gt = scene.render.ground_truth;
+  // TUM RGB-D's depth pictures are 5000 per metre: the layout's default scale.
+  if (options.layout == Layout::tum_rgbd && !gt.depth_scale_given) gt.depth_scale = kTumDepthScale;
   if (options.outputs) {
     gt.outputs = *options.outputs;
     gt.objects = gt.has(scene::Output::instance);
@@ -260,18 +322,31 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   // here. Its poses are drawn below and recorded in poses.json.
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
   poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
-  name_frames(poses, scene.file, names, timeline.frame_count);
+  check_layout(options, names, scene);
+  const FrameName frame_name = [&](int frame) {
+    if (options.layout) {
+      return layout_file(*options.layout, "color", frame, anim::frame_time(timeline, frame), timeline.frame_count);
+    }
+    return output_file_name(names, frame, timeline.frame_count);
+  };
+  name_frames(poses, scene.file, names, frame_name);
   if (gt.any()) poses.ground_truth = sequence_ground_truth_json(scene);
   const bool write_color = !options.no_frames && gt.has(scene::Output::color);
   const std::vector<std::string> gt_kinds = options.no_frames ? std::vector<std::string>{} : ground_truth_kinds(gt);
-  // Where a frame's ground-truth file of `kind` goes: beside the colour frame, or where the caller says.
+  // Where a frame's ground-truth file of `kind` goes: where the caller says, where the layout
+  // puts it (layout_ground_truth_file), or beside the colour frame.
   const auto gt_path = [&](const poses::FrameRecord& frame, std::string_view kind) {
     if (options.ground_truth_path) return options.ground_truth_path(frame, kind);
+    if (options.layout) {
+      return names.folder / layout_ground_truth_file(*options.layout, kind, frame.frame, frame.t_s, timeline.frame_count);
+    }
     return names.folder / output_file_name(names, frame.frame, timeline.frame_count, kind);
   };
   const std::filesystem::path poses_file = names.folder / poses_file_name(options.frames);
-  const std::optional<poses::PoseSequence> kept_poses =
-      kept_record(poses_file, poses, names, timeline.frame_count, options.overwrite);
+  const std::optional<poses::PoseSequence> kept_poses = kept_record(poses_file, poses, frame_name, options.overwrite);
+  // The camera's IMU of a EuRoC dataset, over the whole timeline: a path it cannot follow fails here.
+  std::optional<ImuRecord> imu;
+  if (options.layout == Layout::euroc && scene.camera.imu) imu = imu_record(scene, timeline);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
   const int total = static_cast<int>(poses.frames.size());
   // Ctrl-C or SIGTERM from here on stops after the current frame (base/interrupt.h); what the run
@@ -300,6 +375,12 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
                                 "--video's folder");
   }
   base::prepare_output_folder(names.folder.string());
+  if (options.layout) {
+    // The layout's frame folders (mav0/cam0/data, rgb, images).
+    std::set<std::filesystem::path> folders;
+    for (const poses::FrameRecord& frame : poses.frames) folders.insert((names.folder / frame.file).parent_path());
+    for (const std::filesystem::path& folder : folders) base::prepare_output_folder(folder.string());
+  }
   std::optional<image::VideoWriter> video;
   if (video_plan) open_video(*options.video, *video_plan, options.verbose, video);
   render::Renderer renderer(context);
@@ -408,6 +489,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   if (stop.signal_number == 0 || stop.frames_done > 0) {
     base::write_file_atomic(poses_file, poses::to_quatcam_json(record));
     wrote(poses_file);
+    if (options.layout) write_layout(options, scene, record, imu, names, timeline.frame_count, wrote);
   }
   if (stop.signal_number != 0) {
     progress.clear();

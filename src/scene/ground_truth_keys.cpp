@@ -83,7 +83,10 @@ void parse_ground_truth_render(const document::Map& map, GroundTruthSettings& ou
     instance_given = seen.contains(static_cast<std::size_t>(Output::instance));
   }
   out.objects = instance_given;
-  if (auto v = map.find("depth_scale")) out.depth_scale = document::positive(*v, "depth_scale");
+  if (auto v = map.find("depth_scale")) {
+    out.depth_scale = document::positive(*v, "depth_scale");
+    out.depth_scale_given = true;
+  }
   if (auto v = map.find("ground_truth")) {
     const document::Map gt(*v, "ground_truth", {"depth", "normals", "float_files", "objects"});
     if (auto d = gt.find("depth")) out.depth_ray = one_of(*d, "depth kind", std::array<std::string_view, 2>{"z", "ray"}) == 1;

@@ -22,6 +22,7 @@
 #include "math/quaternion.h"
 #include "model/model.h"
 #include "render/draw_list.h"
+#include "sensor/imu.h"
 
 namespace quatcam::document {
 class Value;
@@ -67,6 +68,7 @@ std::vector<Output> parse_outputs(std::string_view list, const SourceLoc& loc);
 struct GroundTruthSettings {
   std::vector<Output> outputs{Output::color};  ///< in the order of Output, each once
   double depth_scale = 1000.0;                 ///< `render.depth_scale`: 16-bit PNG units per metre, > 0
+  bool depth_scale_given = false;              ///< whether the scene gives depth_scale (a layout may set its own)
   bool depth_ray = false;      ///< `ground_truth.depth: ray`: distance along the ray, not z
   bool world_normals = false;  ///< `ground_truth.normals: world`
   bool exr = true;             ///< `ground_truth.float_files` holds exr
@@ -162,6 +164,8 @@ struct CameraSpec {
   camera::Projection projection = camera::Projection::perspective;
   double ortho_height_m = 2.0;
   std::optional<CameraFromModel> from_model;  ///< set: the pose comes from the model, not motion
+  /// `imu:` — a synthetic IMU riding on the camera (sensor/imu.h, docs/datasets.md).
+  std::optional<sensor::ImuSpec> imu;
 };
 
 enum class Primitive { cube, sphere, cylinder, cone, plane };
@@ -220,6 +224,8 @@ struct ObjectSpec {
   std::optional<diagram::Ghost> ghost;     ///< `ghost:`
   std::vector<diagram::GhostPose> ghost_poses;  ///< the ghost's poses, computed when the scene is loaded
   ObjectGroundTruth ground_truth;
+  /// `imu:` — a synthetic IMU with the object's axes and origin (sensor/imu.h).
+  std::optional<sensor::ImuSpec> imu;
 };
 
 /// A loaded scene: the document plus every model it names, imported once.
