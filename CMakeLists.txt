@@ -24,7 +24,22 @@ find_package(assimp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Freetype REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+# The GL context's two backends (docs/backends.md), found independently; each is built where found
+# unless switched off, and at least one is needed. Mesa >= 25.1 ships no OSMesa: EGL alone.
+pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL IMPORTED_TARGET egl)
+option(QUATCAM_WITH_OSMESA "Build the OSMesa backend (libosmesa6-dev)" ${OSMESA_FOUND})
+option(QUATCAM_WITH_EGL "Build the EGL backend (libegl-dev; Mesa's libegl1-mesa at run time)" ${EGL_FOUND})
+if(QUATCAM_WITH_OSMESA AND NOT OSMESA_FOUND)
+  message(FATAL_ERROR "QUATCAM_WITH_OSMESA is ON but pkg-config finds no osmesa: install libosmesa6-dev")
+endif()
+if(QUATCAM_WITH_EGL AND NOT EGL_FOUND)
+  message(FATAL_ERROR "QUATCAM_WITH_EGL is ON but pkg-config finds no egl: install libegl-dev")
+endif()
+if(NOT QUATCAM_WITH_OSMESA AND NOT QUATCAM_WITH_EGL)
+  message(FATAL_ERROR "quatcam needs a GL backend: install libosmesa6-dev or libegl-dev (or switch "
+                      "QUATCAM_WITH_OSMESA / QUATCAM_WITH_EGL back on)")
+endif()
 find_package(yaml-cpp REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -63,6 +78,18 @@ add_custom_command(
   COMMENT "Embedding shaders"
   VERBATIM)
 
+# ---- GL functions: the table of every gl* call of the renderer (src/render/detail/gl.h) -------
+file(GLOB QUATCAM_GL_CALLERS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp")
+list(APPEND QUATCAM_GL_CALLERS "${CMAKE_CURRENT_SOURCE_DIR}/bench/render_floor.cpp")
+set(QUATCAM_GL_FUNCTIONS "${CMAKE_CURRENT_BINARY_DIR}/generated/quatcam_gl_functions.h")
+add_custom_command(
+  OUTPUT "${QUATCAM_GL_FUNCTIONS}"
+  COMMAND "${CMAKE_COMMAND}" "-DOUTPUT=${QUATCAM_GL_FUNCTIONS}" "-DSOURCES=${QUATCAM_GL_CALLERS}"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/gl_functions.cmake"
+  DEPENDS ${QUATCAM_GL_CALLERS} "${CMAKE_CURRENT_SOURCE_DIR}/cmake/gl_functions.cmake"
+  COMMENT "Listing the OpenGL functions quatcam calls"
+  VERBATIM)
+
 configure_file(cmake/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/quatcam_version.h" @ONLY)
 
 # ---- the library: every module but cli (cmake/QuatcamModules.cmake lists them) ---------------
@@ -72,13 +99,17 @@ foreach(module IN LISTS QUATCAM_LIBRARY_MODULES)
   file(GLOB module_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${module}/*.cpp")
   list(APPEND QUATCAM_LIB_SOURCES ${module_sources})
 endforeach()
-add_library(quatcam_lib STATIC ${QUATCAM_LIB_SOURCES} "${QUATCAM_EMBEDDED_SHADERS}")
+add_library(quatcam_lib STATIC ${QUATCAM_LIB_SOURCES} "${QUATCAM_EMBEDDED_SHADERS}" "${QUATCAM_GL_FUNCTIONS}")
 target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src>"
                            PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/generated")
 target_link_libraries(quatcam_lib
   PUBLIC Eigen3::Eigen quatcam_sanitize
-  PRIVATE quatcam_warnings assimp::assimp PNG::PNG Freetype::Freetype PkgConfig::OSMESA yaml-cpp fmt::fmt
-          nlohmann_json::nlohmann_json)
+  PRIVATE quatcam_warnings assimp::assimp PNG::PNG Freetype::Freetype yaml-cpp fmt::fmt
+          nlohmann_json::nlohmann_json
+          $<$<BOOL:${QUATCAM_WITH_OSMESA}>:PkgConfig::OSMESA> $<$<BOOL:${QUATCAM_WITH_EGL}>:PkgConfig::EGL>)
+# Only the two backend files see the switches: the other objects are the same in every build.
+set_source_files_properties(src/render/context_osmesa.cpp src/render/context_egl.cpp PROPERTIES
+  COMPILE_DEFINITIONS "QUATCAM_WITH_OSMESA=$<BOOL:${QUATCAM_WITH_OSMESA}>;QUATCAM_WITH_EGL=$<BOOL:${QUATCAM_WITH_EGL}>")
 # Third-party headers are SYSTEM includes: their warnings never fail our build.
 set_target_properties(quatcam_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

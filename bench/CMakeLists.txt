@@ -7,10 +7,10 @@ foreach(source IN LISTS bench_sources)
   target_link_libraries(${name} PRIVATE quatcam_lib quatcam_warnings benchmark::benchmark)
 endforeach()
 
-# The floor of `quatcam render` (a plain OSMesa loop, no Google Benchmark): bench/run.sh runs it
+# The floor of `quatcam render` (a plain GL loop, no Google Benchmark): bench/run.sh runs it
 # beside quatcam. It draws with the renderer's GL context and shaders, so it reaches into
 # render's detail header; a benchmark is not a module and the include check covers src/ only.
 find_package(PNG REQUIRED)
 add_executable(render_floor render_floor.cpp)
-target_link_libraries(render_floor PRIVATE quatcam_lib quatcam_warnings PNG::PNG PkgConfig::OSMESA fmt::fmt)
-target_include_directories(render_floor PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(render_floor PRIVATE quatcam_lib quatcam_warnings PNG::PNG fmt::fmt)
+target_include_directories(render_floor PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_BINARY_DIR}/generated")

@@ -15,6 +15,13 @@
 #
 # Which quatcam runs: the imported quatcam::quatcam (after find_package(quatcam)), else the
 # in-tree quatcam target, else the path in QUATCAM_EXECUTABLE.
+#
+# Backends (docs/backends.md): quatcam's own default (auto) unless QUATCAM_BACKEND is set in the
+# test's environment (QUATCAM_BACKEND=egl ctest -L golden). With QUATCAM_GOLDEN_BACKENDS set to
+# two backends ("osmesa,egl", as quatcam's own tests do where both are built), each test renders
+# with both and fails unless the two PNGs are byte-identical (one rasteriser, llvmpipe, behind
+# both), then compares the first with the golden; such tests carry the label golden-egl too, as
+# do all golden tests of a build whose only backend is EGL (QUATCAM_GOLDEN_EGL).
 function(quatcam_add_golden_test name)
   cmake_parse_arguments(PARSE_ARGV 1 arg "" "SCENE;FIGURE;GOLDEN;FRAME;THRESHOLD;MAX_DIFFERING_FRACTION"
                         "ARGS;LABELS")
@@ -46,11 +53,15 @@ function(quatcam_add_golden_test name)
   # golden_check.cmake lies beside this file, in the source tree and once installed alike.
   set(_quatcam_golden_check_script "${CMAKE_CURRENT_FUNCTION_LIST_DIR}/golden_check.cmake")
   string(REPLACE ";" "\\;" render_args "${arg_ARGS}")
+  set(_quatcam_golden_labels golden ${arg_LABELS})
+  if(QUATCAM_GOLDEN_BACKENDS MATCHES "egl" OR QUATCAM_GOLDEN_EGL)
+    list(APPEND _quatcam_golden_labels golden-egl)
+  endif()
   add_test(NAME golden.${name}
            COMMAND "${CMAKE_COMMAND}" "-DQUATCAM=${exe}" "-DNAME=${name}" "-DSCENE=${arg_SCENE}"
                    "-DGOLDEN=${arg_GOLDEN}" "-DFRAME=${arg_FRAME}" "-DTHRESHOLD=${arg_THRESHOLD}"
                    "-DMAX_DIFFERING_FRACTION=${arg_MAX_DIFFERING_FRACTION}"
-                   "-DRENDER_ARGS=${render_args}" "-DMODE=${_quatcam_golden_mode}" "-DWORK_DIR=${CMAKE_BINARY_DIR}/golden/${name}"
+                   "-DRENDER_ARGS=${render_args}" "-DMODE=${_quatcam_golden_mode}" "-DBACKENDS=${QUATCAM_GOLDEN_BACKENDS}" "-DWORK_DIR=${CMAKE_BINARY_DIR}/golden/${name}"
                    -P "${_quatcam_golden_check_script}")
-  set_tests_properties(golden.${name} PROPERTIES LABELS "golden;${arg_LABELS}")
+  set_tests_properties(golden.${name} PROPERTIES LABELS "${_quatcam_golden_labels}")
 endfunction()

@@ -12,4 +12,5 @@ set(QUATCAM_HELP_TOPICS
     "figure|docs/figures.md||figure files: views in a grid with captions"
     "quat|docs/quat.md||the quaternion calculator"
     "compare|docs/regression-testing.md||golden images and regression tests built on quatcam compare"
-    "cli|docs/cli.md||every subcommand and option, PNG metadata, limits, video out")
+    "cli|docs/cli.md||every subcommand and option, PNG metadata, limits, video out"
+    "backends|docs/backends.md||the GL backends OSMesa and EGL: --backend, QUATCAM_BACKEND, --device, info --gl")

@@ -7,7 +7,10 @@ packages=(
   # build tools
   build-essential g++ cmake pkg-config
   # required libraries
-  libeigen3-dev libassimp-dev libosmesa6-dev libpng-dev
+  libeigen3-dev libassimp-dev libpng-dev
+  # the GL context's backends (docs/backends.md): OSMesa, and EGL with Mesa's surfaceless
+  # platform and device platform (libegl1-mesa), Mesa's drivers (llvmpipe) for both
+  libosmesa6-dev libegl-dev libegl1-mesa libgl1-mesa-dri
   # libraries preferred to hand-written code
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   # text labels: FreeType and the DejaVu fonts (DejaVuSans.ttf)

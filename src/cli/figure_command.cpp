@@ -8,14 +8,16 @@
 #include <memory>
 
 #include "base/error.h"
+#include "cli/backend_options.h"
 #include "cli/commands.h"
 #include "pipeline/figure_job.h"
 
 namespace quatcam::cli {
 namespace {
 
-int run_figure(pipeline::FigureJobOptions options, const GlobalFlags& flags) {
+int run_figure(pipeline::FigureJobOptions options, const BackendFlags& backend, const GlobalFlags& flags) {
   options.verbose = flags.verbose;
+  options.context = context_options(backend);
   fmt::print("{}\n", pipeline::run_figure_job(options).string());
   return 0;
 }
@@ -38,7 +40,9 @@ void add_figure_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_option("--scale", options->scale,
                   "Render every view and the text at N times the pixels (1…8), for print");
   cmd->add_option("--samples", options->samples, "Multisamples per pixel (overrides each view's render.samples)");
-  cmd->callback([options, &flags, &exit_code] { exit_code = run_figure(*options, flags); });
+  auto backend = std::make_shared<BackendFlags>();
+  add_backend_options(*cmd, *backend);
+  cmd->callback([options, backend, &flags, &exit_code] { exit_code = run_figure(*options, *backend, flags); });
 }
 
 }  // namespace quatcam::cli

@@ -41,7 +41,7 @@ const std::vector<Examples>& examples() {
        {"quatcam poses assets/demo/demo.yaml --format tum --frames 0:3",
         "quatcam poses assets/demo/demo.yaml --format colmap -o colmap --frames 0:2"},
        "formats"},
-      {"info", {"quatcam info tests/data/gltf/animated_rotations.gltf"}, "cli"},
+      {"info", {"quatcam info tests/data/gltf/animated_rotations.gltf", "quatcam info --gl --backend egl"}, "cli"},
       {"compare",
        {"quatcam compare golden_images/demo/frame_0.png golden_images/demo/frame_0.png",
         "quatcam compare golden_images/demo/frame_48.png golden_images/demo/frame_0.png "

@@ -1,11 +1,17 @@
-// `quatcam info MODEL [--json]`: what assimp found in a model file.
+// `quatcam info MODEL [--json]`: what assimp found in a model file. `quatcam info --gl
+// [--backend B] [--device N] [--json]`: the GL context quatcam gets here (backend, vendor,
+// renderer, version, limits) and the EGL devices, for bug reports.
 
 #include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
+#include "base/error.h"
+#include "cli/backend_options.h"
 #include "cli/commands.h"
 #include "model/model.h"
+#include "quatcam_version.h"
+#include "render/context.h"
 
 namespace quatcam::cli {
 namespace {
@@ -13,7 +19,66 @@ namespace {
 struct InfoOptions {
   std::string model_file;
   bool json = false;
+  bool gl = false;
+  BackendFlags backend;
 };
+
+/// The backends built into this quatcam, "osmesa, egl".
+std::string built_backends_text() {
+  std::string out;
+  for (const render::Backend b : render::built_backends()) {
+    out += (out.empty() ? "" : ", ") + std::string(render::backend_name(b));
+  }
+  return out;
+}
+
+/// `info --gl`: makes the context the options ask for and reports it, with the EGL devices
+/// (or why there are none to list).
+void print_gl(const InfoOptions& options) {
+  const render::Context context(context_options(options.backend));
+  const render::ContextInfo& gl = context.info();
+  nlohmann::ordered_json devices = nlohmann::ordered_json::array();
+  std::string devices_error;
+  try {
+    for (const render::EglDevice& d : render::egl_devices()) {
+      devices.push_back({{"index", d.index}, {"drm_node", d.drm_node}, {"extensions", d.extensions}});
+    }
+  } catch (const Error& e) {
+    devices_error = e.what();
+  }
+  if (options.json) {
+    nlohmann::ordered_json out;
+    out["quatcam"] = QUATCAM_VERSION;
+    out["backend"] = gl.backend;
+    out["built_backends"] = built_backends_text();
+    out["gl_vendor"] = gl.gl_vendor;
+    out["gl_renderer"] = gl.gl_renderer;
+    out["gl_version"] = gl.gl_version;
+    out["core_profile"] = std::to_string(gl.major) + "." + std::to_string(gl.minor);
+    out["max_samples"] = gl.max_samples;
+    out["max_renderbuffer_size"] = gl.max_renderbuffer_size;
+    out["egl_devices"] = devices;
+    if (!devices_error.empty()) out["egl_devices_error"] = devices_error;
+    fmt::print("{}\n", out.dump(2));
+    return;
+  }
+  fmt::print("quatcam {}\n", QUATCAM_VERSION);
+  fmt::print("  backend: {} (built: {})\n", gl.backend, built_backends_text());
+  fmt::print("  GL_VENDOR: {}\n  GL_RENDERER: {}\n  GL_VERSION: {}\n", gl.gl_vendor, gl.gl_renderer,
+             gl.gl_version);
+  fmt::print("  core profile: {}.{}, GL_MAX_SAMPLES {}, GL_MAX_RENDERBUFFER_SIZE {}\n", gl.major, gl.minor,
+             gl.max_samples, gl.max_renderbuffer_size);
+  if (!devices_error.empty()) {
+    fmt::print("  EGL devices: none listed ({})\n", devices_error);
+    return;
+  }
+  fmt::print("  EGL devices: {}\n", devices.size());
+  for (const auto& d : devices) {
+    const std::string node = d["drm_node"].get<std::string>();
+    fmt::print("    {}: {}{}\n", d["index"].get<int>(), node.empty() ? "" : node + " ",
+               d["extensions"].get<std::string>());
+  }
+}
 
 nlohmann::ordered_json vec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
@@ -133,10 +198,24 @@ void add_info_command(CLI::App& app, const GlobalFlags& /*flags*/, int& exit_cod
   CLI::App* cmd = app.add_subcommand(
       "info",
       "Print what assimp finds in a model file: meshes, vertex and triangle counts, materials, "
-      "textures, cameras, lights, animations and the bounding box.");
-  cmd->add_option("model", options->model_file, "Model file (any format assimp reads)")->required();
+      "textures, cameras, lights, animations and the bounding box. With --gl instead: the GL "
+      "context quatcam gets here (docs/backends.md).");
+  CLI::Option* model = cmd->add_option("model", options->model_file, "Model file (any format assimp reads)");
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
+  cmd->add_flag("--gl", options->gl,
+                "Instead of a model: the GL context quatcam gets here (backend, GL_VENDOR, "
+                "GL_RENDERER, GL_VERSION, limits) and the EGL devices; paste it into bug reports")
+      ->excludes(model);
+  add_backend_options(*cmd, options->backend);
   cmd->callback([options, &exit_code] {
+    if (options->gl) {
+      print_gl(*options);
+      exit_code = 0;
+      return;
+    }
+    if (options->model_file.empty()) {
+      throw InputError("info: a model file is required (or --gl for the GL context)");
+    }
     const model::ModelInfo info = model::inspect_model(options->model_file);
     if (options->json) {
       fmt::print("{}\n", json_text(info));

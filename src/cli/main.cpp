@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   CLI::App app{"quatcam " QUATCAM_VERSION
-               ": render 3D scenes headlessly (OSMesa) and pose cameras and objects with "
+               ": render 3D scenes headlessly (OSMesa or EGL) and pose cameras and objects with "
                "quaternions.\nExit codes: 0 success, 1 compare found differences beyond "
                "tolerance, 2 bad input or any failure, 130 / 143 stopped by SIGINT (Ctrl-C) / SIGTERM.",
                "quatcam"};

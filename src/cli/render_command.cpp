@@ -15,6 +15,7 @@
 #include <string_view>
 
 #include "base/error.h"
+#include "cli/backend_options.h"
 #include "cli/commands.h"
 #include "cli/input_options.h"
 #include "pipeline/render_job.h"
@@ -36,8 +37,9 @@ double progress_interval_s() {
   return seconds;
 }
 
-int run_render(pipeline::RenderJobOptions options, const GlobalFlags& flags) {
+int run_render(pipeline::RenderJobOptions options, const BackendFlags& backend, const GlobalFlags& flags) {
   options.verbose = flags.verbose;
+  options.context = context_options(backend);
   options.progress_interval_s = progress_interval_s();
   options.progress = flags.quiet                  ? pipeline::Progress::none
                      : isatty(STDERR_FILENO) != 0 ? pipeline::Progress::terminal
@@ -120,7 +122,9 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_flag("--strict", options->strict,
                 "Refuse (exit 2, nothing written) a model whose texture is missing or cannot be "
                 "decoded, instead of a warning and a magenta and black checker");
-  cmd->callback([options, &flags, &exit_code] { exit_code = run_render(*options, flags); });
+  auto backend = std::make_shared<BackendFlags>();
+  add_backend_options(*cmd, *backend);
+  cmd->callback([options, backend, &flags, &exit_code] { exit_code = run_render(*options, *backend, flags); });
 }
 
 }  // namespace quatcam::cli

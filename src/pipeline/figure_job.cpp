@@ -62,9 +62,9 @@ std::filesystem::path run_figure_job(const FigureJobOptions& options) {
     figure = figure::convention_card_figure(card);
   }
   if (options.verbose && !normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(normalisations));
-  render::Context context;
+  render::Context context(options.context);
   const render::ContextInfo& gl = context.info();
-  if (options.verbose) fmt::print(stderr, "quatcam: GL_RENDERER {}\n", gl.gl_renderer);
+  if (options.verbose) fmt::print(stderr, "quatcam: GL backend {}\nquatcam: GL_RENDERER {}\n", gl.backend, gl.gl_renderer);
   render::Renderer renderer(context);
   std::vector<image::Image> views;
   std::vector<std::string> captions;

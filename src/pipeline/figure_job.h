@@ -6,6 +6,8 @@
 #include <optional>
 #include <string>
 
+#include "render/context.h"
+
 namespace quatcam::pipeline {
 
 /// What the command line asks of a figure run.
@@ -16,7 +18,8 @@ struct FigureJobOptions {
   int frame = 0;                           ///< the frame of card_file's camera
   std::optional<int> scale;                ///< --scale: every view and the text N times the pixels
   std::optional<int> samples;              ///< --samples: replaces each view's render.samples
-  bool verbose = false;                    ///< GL_RENDERER and the input's normalisations on stderr
+  bool verbose = false;                    ///< GL backend, GL_RENDERER and the input's normalisations on stderr
+  render::ContextOptions context;          ///< --backend, --device (render/context.h)
 };
 
 /// Renders every view at time 0 (each view's size as effective_size gives it, GL_MAX_SAMPLES

@@ -265,11 +265,11 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   if ((stop.signal_number = base::interrupt_signal()) != 0) throw base::Interrupted(stop.signal_number, interruption_line(stop));
 
   const auto context_started = Clock::now();
-  render::Context context;
+  render::Context context(options.context);
   const render::ContextInfo& gl = context.info();
   if (options.verbose) {
-    fmt::print(stderr, "quatcam: GL_VERSION {}\nquatcam: GL_RENDERER {}\nquatcam: GL_MAX_SAMPLES {}\n",
-               gl.gl_version, gl.gl_renderer, gl.max_samples);
+    fmt::print(stderr, "quatcam: GL backend {}\nquatcam: GL_VERSION {}\nquatcam: GL_RENDERER {}\nquatcam: GL_MAX_SAMPLES {}\n",
+               gl.backend, gl.gl_version, gl.gl_renderer, gl.max_samples);
   }
   check_samples(size.samples, options.samples.has_value(), scene.render, gl.max_samples, gl.gl_renderer);
   render::check_render_size(size, gl);

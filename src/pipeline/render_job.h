@@ -16,6 +16,7 @@
 #include "image/png_compression.h"
 #include "pipeline/frame_range.h"
 #include "pipeline/scene_input.h"
+#include "render/context.h"
 
 namespace quatcam::pipeline {
 
@@ -49,7 +50,8 @@ struct RenderJobOptions : InputOptions {
   /// --threads: PNG encoder threads (0: encode between frames on the rendering thread);
   /// absent: default_encoder_threads() (frame_writer.h). The files do not depend on it.
   std::optional<int> threads;
-  bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
+  bool verbose = false;   ///< GL backend, version, renderer, ffmpeg command and timing on stderr
+  render::ContextOptions context;  ///< --backend, --device (render/context.h)
   /// --strict: a model warning (scene::model_warnings: a texture missing or undecodable) is an
   /// InputError before anything is written, instead of a warning line and a checker.
   bool strict = false;

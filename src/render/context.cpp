@@ -1,18 +1,14 @@
 #include "render/context.h"
 
-#include <array>
-#include <cstdio>
+#include <fmt/format.h>
+
 #include <utility>
 
 #include "base/error.h"
+#include "render/detail/backend.h"
 #include "render/detail/gl.h"
 
 namespace quatcam::render {
-
-struct Context::Impl {
-  OSMesaContext osmesa = nullptr;
-  std::array<unsigned char, 4> surface{};  // the token 1x1 RGBA surface OSMesa requires
-};
 
 namespace {
 
@@ -21,39 +17,78 @@ std::string gl_string(GLenum name) {
   return text ? text : "";
 }
 
-}  // namespace
-
-Context::Context() : impl_(std::make_unique<Impl>()) {
-  // Highest first: the context reports the version it really gives in GL_VERSION.
-  constexpr std::array<std::pair<int, int>, 7> kVersions{
-      {{4, 5}, {4, 4}, {4, 3}, {4, 2}, {4, 1}, {4, 0}, {3, 3}}};
-  for (const auto& [major, minor] : kVersions) {
-    const int attribs[] = {OSMESA_FORMAT,
-                           OSMESA_RGBA,
-                           OSMESA_DEPTH_BITS,
-                           0,
-                           OSMESA_PROFILE,
-                           OSMESA_CORE_PROFILE,
-                           OSMESA_CONTEXT_MAJOR_VERSION,
-                           major,
-                           OSMESA_CONTEXT_MINOR_VERSION,
-                           minor,
-                           0};
-    impl_->osmesa = OSMesaCreateContextAttribs(attribs, nullptr);
-    if (impl_->osmesa) {
-      info_.major = major;
-      info_.minor = minor;
+detail::MadeContext make_context(const ContextOptions& options) {
+  switch (options.backend) {
+    case Backend::osmesa:
+      if (!options.device.empty()) {
+        throw InputError(fmt::format("--device {}: devices are EGL's; --backend osmesa renders on the CPU only "
+                                     "(use --backend egl)",
+                                     options.device));
+      }
+      return detail::make_osmesa_context();
+    case Backend::egl:
+      return detail::make_egl_context(options.device);
+    case Backend::automatic:
       break;
+  }
+  // automatic: a device is EGL's; else OSMesa where built and granted, else EGL.
+  if (!options.device.empty() || !detail::osmesa_built()) return detail::make_egl_context(options.device);
+  if (!detail::egl_built()) return detail::make_osmesa_context();
+  try {
+    return detail::make_osmesa_context();
+  } catch (const Error& osmesa_error) {
+    try {
+      return detail::make_egl_context("");
+    } catch (const Error& egl_error) {
+      throw Error(fmt::format("--backend auto: no OpenGL context from either backend: {}; {}", osmesa_error.what(),
+                              egl_error.what()));
     }
   }
-  if (!impl_->osmesa) {
-    throw Error("cannot create an OSMesa OpenGL context: no core profile of version 4.5 down to "
-                "3.3 was granted (is Mesa's libOSMesa installed? package libosmesa6)");
+}
+
+}  // namespace
+
+std::string_view backend_name(Backend backend) noexcept {
+  switch (backend) {
+    case Backend::osmesa:
+      return "osmesa";
+    case Backend::egl:
+      return "egl";
+    case Backend::automatic:
+      break;
   }
-  if (!OSMesaMakeCurrent(impl_->osmesa, impl_->surface.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-    OSMesaDestroyContext(impl_->osmesa);
-    throw Error("cannot make the OSMesa context current (OSMesaMakeCurrent failed)");
+  return "auto";
+}
+
+Backend parse_backend(std::string_view text, std::string_view what) {
+  for (const Backend b : {Backend::osmesa, Backend::egl, Backend::automatic}) {
+    if (text == backend_name(b)) return b;
   }
+  throw InputError(fmt::format("{} '{}': expected osmesa, egl or auto", what, text));
+}
+
+Backend choose_backend(const std::optional<std::string>& option, const char* env_value) {
+  if (option) return parse_backend(*option, "--backend");
+  if (env_value && *env_value) return parse_backend(env_value, "QUATCAM_BACKEND");
+  return Backend::automatic;
+}
+
+std::vector<Backend> built_backends() {
+  std::vector<Backend> out;
+  if (detail::osmesa_built()) out.push_back(Backend::osmesa);
+  if (detail::egl_built()) out.push_back(Backend::egl);
+  return out;
+}
+
+std::vector<EglDevice> egl_devices() { return detail::list_egl_devices(); }
+
+Context::Context(const ContextOptions& options) {
+  detail::MadeContext made = make_context(options);
+  impl_ = std::move(made.impl);
+  detail::load_gl_functions(impl_->get_proc, impl_->loader_name);
+  info_.backend = std::move(made.backend);
+  info_.major = made.major;
+  info_.minor = made.minor;
   info_.gl_version = gl_string(GL_VERSION);
   info_.gl_renderer = gl_string(GL_RENDERER);
   info_.gl_vendor = gl_string(GL_VENDOR);
@@ -61,11 +96,11 @@ Context::Context() : impl_(std::make_unique<Impl>()) {
   glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info_.max_renderbuffer_size);
 }
 
-Context::~Context() {
-  if (impl_ && impl_->osmesa) {
-    // Destructors never throw; OSMesaDestroyContext reports nothing to check.
-    OSMesaDestroyContext(impl_->osmesa);
-  }
+Context::~Context() = default;
+
+void Context::make_current() {
+  if (!impl_->make_current()) throw Error(fmt::format("cannot make the {} context current again", info_.backend));
+  detail::load_gl_functions(impl_->get_proc, impl_->loader_name);
 }
 
 }  // namespace quatcam::render

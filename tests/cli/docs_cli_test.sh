@@ -140,6 +140,7 @@ run_doc() {
 
 case_readme() { run_doc README.md; }
 case_cli() { run_doc docs/cli.md; }
+case_backends() { run_doc docs/backends.md; }
 case_figures() { run_doc docs/figures.md; }
 case_formats() { run_doc docs/formats.md; }
 case_quat() { run_doc docs/quat.md; }

@@ -49,7 +49,7 @@ case_help_overview() {
   [ "$rc" -eq 0 ] || fail "help: exit $rc: $(cat err.txt)"
   [ ! -s err.txt ] || fail "help: stderr: $(cat err.txt)"
   grep -q '^Usage: ' out.txt || fail "help: no usage: $(cat out.txt)"
-  for topic in scene orientation formats conventions figure quat compare cli; do
+  for topic in scene orientation formats conventions figure quat compare cli backends; do
     grep -q "^  $topic " out.txt || fail "help: topic $topic not listed: $(cat out.txt)"
   done
   echo "ok: help lists the topics"
@@ -77,7 +77,7 @@ case_help_topics_are_the_docs() {
   grep -qF '| tum | one line per frame: time tx ty tz qx qy qz qw' out.txt || fail "help formats: $(head -n 30 out.txt)"
   run help conventions
   grep -q '^- Quaternions are Hamilton' out.txt || fail "help conventions: $(cat out.txt)"
-  for topic in figure quat compare cli; do
+  for topic in figure quat compare cli backends; do
     run help $topic
     [ "$rc" -eq 0 ] && [ -s out.txt ] || fail "help $topic: exit $rc: $(cat err.txt)"
   done
@@ -99,7 +99,7 @@ case_help_subcommand_is_its_help() {
 
 case_help_unknown_topic() {
   run help orientaton
-  expect_error 2 "" "unknown help topic 'orientaton' (did you mean 'orientation'?); the topics are scene, orientation, formats, conventions, figure, quat, compare, cli"
+  expect_error 2 "" "unknown help topic 'orientaton' (did you mean 'orientation'?); the topics are scene, orientation, formats, conventions, figure, quat, compare, cli, backends"
   run help nothing-like-it
   expect_error 2 "" "unknown help topic 'nothing-like-it'; the topics are"
 }

@@ -8,6 +8,18 @@
 #                             (1.5 % for the dense bunny and engine, whose edges are everywhere).
 # A wrong pose, colour, light or projection changes far more than that: a rotation off by one
 # degree moves whole silhouettes (thousands of pixels).
+#
+# Backends (docs/backends.md). Where both are built, every test renders its frame with OSMesa and
+# with EGL and fails unless the two PNGs are the same bytes (llvmpipe behind both), then compares
+# the OSMesa one with the golden: so the EGL backend meets every golden without a second suite
+# (label golden-egl). A build with EGL only renders through EGL (label golden-egl too).
+# QUATCAM_BACKEND=egl ctest -L golden renders once, with that backend: the run for a GPU, whose
+# pixels differ within the tolerances below.
+if(QUATCAM_WITH_OSMESA AND QUATCAM_WITH_EGL)
+  set(QUATCAM_GOLDEN_BACKENDS "osmesa,egl")
+elseif(QUATCAM_WITH_EGL)
+  set(QUATCAM_GOLDEN_EGL ON)
+endif()
 set(assets "${PROJECT_SOURCE_DIR}/assets")
 set(goldens "${PROJECT_SOURCE_DIR}/golden_images")
 

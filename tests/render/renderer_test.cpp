@@ -1,11 +1,13 @@
-// Renderer tests on the real OSMesa context: nothing is mocked. A context that cannot be made
-// fails these tests with the reason (OSMesa is a required dependency), it never skips them.
+// Renderer tests on a real GL context (the backend QUATCAM_BACKEND names, else auto: OSMesa
+// where built, else EGL): nothing is mocked. A context that cannot be made fails these tests
+// with the reason, it never skips them.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 
@@ -25,9 +27,11 @@ using quatcam::test::expect_input_error;
 using quatcam::test::expect_precondition_error;
 using quatcam::test::kNoSourceLoc;
 
-/// One context for the whole program: OSMesa contexts are cheap but not free.
+/// One context for the whole program: contexts are cheap but not free. Made current again on
+/// each use, as a test may have made a context of its own since.
 Context& context() {
-  static Context instance;
+  static Context instance(ContextOptions{choose_backend(std::nullopt, std::getenv("QUATCAM_BACKEND")), ""});
+  instance.make_current();
   return instance;
 }
 
@@ -743,6 +747,64 @@ TEST(RendererTextures, MaskDiscardsBelowTheCutoffAndSingleSidedBackFacesAreCulle
   EXPECT_EQ(pixel_at(renderer.render(list, {32, 32, 1}), 16, 16)[2], 255);
   list.items.back().material.double_sided = true;
   EXPECT_EQ(pixel_at(renderer.render(list, {32, 32, 1}), 16, 16)[0], 255);
+}
+
+}  // namespace
+}  // namespace quatcam::render
+
+namespace quatcam::render {
+namespace {
+
+// llvmpipe behind OSMesa and behind EGL's surfaceless platform is one rasteriser: the same draw
+// list gives the same bytes (tests/golden checks it for every golden scene through the CLI).
+TEST(Renderer, OsmesaAndEglGiveIdenticalPixels) {
+  const std::vector<Backend> built = built_backends();
+  if (built.size() < 2) GTEST_SKIP() << "this build has one backend only";
+  DrawList list = empty_scene(64, 48);
+  Material lit;
+  lit.base_color = {0.8f, 0.4f, 0.1f};
+  Eigen::Affine3d tilted = Eigen::Affine3d::Identity();
+  tilted.rotate(Eigen::AngleAxisd(0.6, Eigen::Vector3d(1.0, 1.0, 0.0).normalized()));
+  tilted.pretranslate(Eigen::Vector3d(0.0, 0.0, -3.0));
+  list.items.push_back({square(1.0f, 0.0f), tilted, lit});
+  Light sun;
+  sun.type = Light::Type::directional;
+  sun.direction_world = Eigen::Vector3d(-1.0, -2.0, -1.0).normalized();
+  sun.intensity = 3.0f;
+  list.lights = {sun};
+  std::vector<image::Image> images;
+  std::vector<std::string> renderers;
+  for (const Backend backend : built) {
+    Context own(ContextOptions{backend, ""});
+    Renderer renderer(own);
+    images.push_back(renderer.render(list, {64, 48, 4}));
+    renderers.push_back(own.info().backend + ": " + own.info().gl_renderer);
+  }
+  ASSERT_EQ(images[0].pixels.size(), images[1].pixels.size());
+  std::size_t differing = 0;
+  std::size_t covered = 0;
+  for (std::size_t i = 0; i < images[0].pixels.size(); ++i) {
+    differing += images[0].pixels[i] != images[1].pixels[i] ? 1 : 0;
+    covered += images[0].pixels[i] != images[0].pixels[i % 3] ? 1 : 0;  // unlike the corner's background
+  }
+  EXPECT_GT(covered, images[0].pixels.size() / 10) << "the square covers part of the frame";
+  EXPECT_EQ(differing, 0u) << renderers[0] << " vs " << renderers[1];
+}
+
+// A renderer's GL objects live in its context: after another context came and went, the first
+// one draws again once it is made current (Context::make_current reloads the GL functions).
+TEST(Renderer, DrawsAgainAfterMakeCurrentWhenAnotherContextCameAndWent) {
+  Context first;
+  Renderer renderer(first);
+  { const Context second; }
+  first.make_current();
+  DrawList list = empty_scene(8, 8);
+  list.background = {0.5028865f, 0.2158605f, 0.0f};  // sRGB 188, 128, 0
+  const image::Image out = renderer.render(list, {8, 8, 1});
+  const std::uint8_t* p = out.row(4) + 3 * 4;
+  EXPECT_EQ(p[0], 188);
+  EXPECT_EQ(p[1], 128);
+  EXPECT_EQ(p[2], 0);
 }
 
 }  // namespace
