@@ -6,7 +6,8 @@
 
 #include <fmt/format.h>
 
-#include <cstring>
+#include <map>
+#include <mutex>
 #include <string_view>
 
 #include "base/error.h"
@@ -116,16 +117,28 @@ std::pair<EGLDeviceEXT, std::string> pick_device(const std::string& name) {
           fmt::format("egl device {} ({})", d.index, d.drm_node.empty() ? d.extensions : d.drm_node)};
 }
 
+/// eglGetPlatformDisplayEXT gives every context of one platform (or device) the same
+/// EGLDisplay, and eglTerminate ends all its contexts: each Context holds a count of the display's
+/// users, and the last one terminates it.
+std::mutex display_users_mutex;
+std::map<EGLDisplay, int> display_users;
+
 struct EglImpl : Context::Impl {
-  EGLDisplay display = EGL_NO_DISPLAY;
+  EGLDisplay display = EGL_NO_DISPLAY;  ///< initialised and counted in display_users
   EGLContext context = EGL_NO_CONTEXT;
 
   ~EglImpl() override {
     // Destructors never throw; what these return is not checked.
     if (display == EGL_NO_DISPLAY) return;
-    eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-    if (context != EGL_NO_CONTEXT) eglDestroyContext(display, context);
-    eglTerminate(display);
+    if (context != EGL_NO_CONTEXT) {
+      if (eglGetCurrentContext() == context) eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+      eglDestroyContext(display, context);
+    }
+    const std::lock_guard<std::mutex> lock(display_users_mutex);
+    if (--display_users[display] == 0) {
+      display_users.erase(display);
+      eglTerminate(display);
+    }
   }
 
   bool make_current() override {
@@ -160,11 +173,15 @@ MadeContext make_egl_context(const std::string& device) {
   }
   EGLint egl_major = 0;
   EGLint egl_minor = 0;
-  if (impl->display == EGL_NO_DISPLAY || !eglInitialize(impl->display, &egl_major, &egl_minor)) {
-    const EGLint code = eglGetError();
-    impl->display = EGL_NO_DISPLAY;  // nothing to terminate
-    throw Error(fmt::format("{}: cannot initialise the EGL display of {} (EGL error 0x{:x}; install {})",
-                            where, made.backend, code, kEglPackage));
+  {
+    const std::lock_guard<std::mutex> lock(display_users_mutex);
+    if (impl->display == EGL_NO_DISPLAY || !eglInitialize(impl->display, &egl_major, &egl_minor)) {
+      const EGLint code = eglGetError();
+      impl->display = EGL_NO_DISPLAY;  // nothing to terminate
+      throw Error(fmt::format("{}: cannot initialise the EGL display of {} (EGL error 0x{:x}; install {})",
+                              where, made.backend, code, kEglPackage));
+    }
+    ++display_users[impl->display];
   }
   const char* display_extensions = eglQueryString(impl->display, EGL_EXTENSIONS);
   for (const char* needed : {"EGL_KHR_surfaceless_context", "EGL_KHR_create_context"}) {
