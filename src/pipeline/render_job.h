@@ -19,6 +19,7 @@
 #include "pipeline/scene_input.h"
 #include "poses/pose_formats.h"
 #include "scene/scene.h"
+#include "render/context.h"
 
 namespace quatcam::pipeline {
 
@@ -55,7 +56,8 @@ struct RenderJobOptions : InputOptions {
   /// --layout: the frames and index files of a dataset format in the -o folder
   /// (pipeline/dataset_layout.h), poses.json beside them; needs -o DIR, not a pattern.
   std::optional<Layout> layout;
-  bool verbose = false;   ///< GL version, renderer, ffmpeg command and timing on stderr
+  bool verbose = false;   ///< GL backend, version, renderer, ffmpeg command and timing on stderr
+  render::ContextOptions context;  ///< --backend, --device (render/context.h)
   /// --strict: a model warning (scene::model_warnings: a texture missing or undecodable) is an
   /// InputError before anything is written, instead of a warning line and a checker.
   bool strict = false;

@@ -12,28 +12,19 @@
 #include "diagram/primitives.h"
 #include "render/context.h"
 #include "render/renderer.h"
+#include "render_test_support.h"
 #include "support/expect_error.h"
 
 namespace quatcam::render {
 namespace {
 
-Context& context() {
-  static Context instance;
-  return instance;
-}
+using test::context;
 
 constexpr int kW = 80;
 constexpr int kH = 60;
 
 /// A square of half-size `half` in the plane z = 0 of its frame, facing +Z.
-std::shared_ptr<const Mesh> square(float half) {
-  auto mesh = std::make_shared<Mesh>();
-  mesh->name = "square";
-  mesh->positions = {{-half, -half, 0}, {half, -half, 0}, {half, half, 0}, {-half, half, 0}};
-  mesh->normals.assign(4, Eigen::Vector3f::UnitZ());
-  mesh->indices = {0, 1, 2, 0, 2, 3};
-  return mesh;
-}
+std::shared_ptr<const Mesh> square(float half) { return test::square(half, 0.0f); }
 
 /// A camera at the origin looking along -Z (OpenGL frame), 60 degrees vertical field of view.
 DrawList perspective_list() {

@@ -2,6 +2,7 @@
 // Shared by the render module's tests: the one OSMesa context of the test program and a square.
 
 #include <Eigen/Core>
+#include <cstdlib>
 #include <memory>
 
 #include "render/context.h"
@@ -9,9 +10,12 @@
 
 namespace quatcam::render::test {
 
-/// One context for the whole program: OSMesa contexts are cheap but not free.
+/// One context for the whole program: contexts are cheap but not free. The backend is
+/// QUATCAM_BACKEND's (or auto's); made current again on each use, as a test may have made a
+/// context of its own since.
 inline Context& context() {
-  static Context instance;
+  static Context instance(ContextOptions{choose_backend(std::nullopt, std::getenv("QUATCAM_BACKEND")), ""});
+  instance.make_current();
   return instance;
 }
 
