@@ -11,7 +11,17 @@ configure_file(support/test_paths.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/te
 # tests/<module>/*_test.cpp -> <module>_tests. The render module's tests make GL contexts and
 # carry the label `render`; every other module's are `unit`, and the target `unit_tests` builds
 # all of those (the sanitizer run of scripts/test.sh).
+#
+# QUATCAM_UNIT_TESTS=OFF leaves the `unit` tests out of this build (scripts/test.sh's Release
+# stage: they have just run under the sanitizers, and building them twice is CI time).
+# QUATCAM_TEST_PCH=ON compiles GoogleTest, Eigen and fmt once, as a precompiled header that every
+# test program reuses (scripts/test.sh's sanitizer build: a third of a test file's compile time is
+# parsing those headers). Off by default: a precompiled header hides a missing #include, and
+# ccache does not cache its users.
+option(QUATCAM_UNIT_TESTS "Build the unit tests (label unit)" ON)
+option(QUATCAM_TEST_PCH "Compile the test programs with one shared precompiled header" OFF)
 add_custom_target(unit_tests)
+set(pch_owner "")
 foreach(module IN LISTS QUATCAM_MODULES)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/*_test.cpp")
   if(NOT sources)
@@ -21,6 +31,9 @@ foreach(module IN LISTS QUATCAM_MODULES)
   if(module STREQUAL "render")
     set(label render)
   endif()
+  if(label STREQUAL "unit" AND NOT QUATCAM_UNIT_TESTS)
+    continue()
+  endif()
   add_executable(${module}_tests ${sources})
   target_include_directories(${module}_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                              "${CMAKE_CURRENT_BINARY_DIR}/generated")
@@ -29,12 +42,30 @@ foreach(module IN LISTS QUATCAM_MODULES)
   if(module STREQUAL "image")
     target_link_libraries(image_tests PRIVATE OpenEXR::OpenEXR)  # reads the .exr files back
   endif()
+  if(QUATCAM_TEST_PCH)
+    if(pch_owner)
+      target_precompile_headers(${module}_tests REUSE_FROM ${pch_owner})
+    else()
+      set(pch_owner ${module}_tests)
+      target_precompile_headers(${module}_tests PRIVATE <gtest/gtest.h> <gmock/gmock.h>
+                                <Eigen/Core> <Eigen/Geometry> <fmt/format.h> <string> <vector>)
+    endif()
+  endif()
   gtest_discover_tests(${module}_tests TEST_PREFIX "${module}." PROPERTIES LABELS "${label}"
                        DISCOVERY_TIMEOUT 60)
   if(label STREQUAL "unit")
     add_dependencies(unit_tests ${module}_tests)
   endif()
 endforeach()
+
+add_subdirectory(cli)
+add_subdirectory(corpus)
+add_subdirectory(golden)
+add_subdirectory(package)
+if(NOT QUATCAM_UNIT_TESTS)
+  return()
+endif()
+add_subdirectory(fuzz)
 
 # Architecture: no file includes outside its module's row of cmake/QuatcamModules.cmake.
 set(check_includes "${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_includes.cmake")
@@ -57,8 +88,3 @@ foreach(plant IN ITEMS "math/quaternion.cpp=scene/scene.h"
 endforeach()
 set_tests_properties(architecture.module_includes PROPERTIES LABELS unit)
 
-add_subdirectory(cli)
-add_subdirectory(corpus)
-add_subdirectory(fuzz)
-add_subdirectory(golden)
-add_subdirectory(package)
