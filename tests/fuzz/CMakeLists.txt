@@ -11,7 +11,7 @@ set(corpus_dir "${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 
 if(QUATCAM_FUZZ)
   # The modules scene parsing reaches (render only for render/draw_list.h, a header).
-  set(fuzz_modules base math camera anim image text document diagram model poses scene)
+  set(fuzz_modules base math camera anim image text document diagram model poses sensor scene)
   set(fuzz_sources "")
   foreach(module IN LISTS fuzz_modules)
     file(GLOB module_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/${module}/*.cpp")
@@ -24,7 +24,7 @@ if(QUATCAM_FUZZ)
   target_compile_options(quatcam_fuzz_lib PRIVATE ${fuzz_flags} -fsanitize=fuzzer-no-link)
   target_link_libraries(quatcam_fuzz_lib
     PUBLIC Eigen3::Eigen assimp::assimp PNG::PNG Freetype::Freetype yaml-cpp fmt::fmt
-           nlohmann_json::nlohmann_json)
+           nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
   foreach(target IN LISTS QUATCAM_FUZZ_TARGETS)
     add_executable(${target}_fuzz ${target}_fuzz.cpp)
     target_compile_options(${target}_fuzz PRIVATE ${fuzz_flags} -fsanitize=fuzzer)
