@@ -2,12 +2,12 @@
 """An independent reader of the dataset layouts that `quatcam render --layout` writes
 (docs/datasets.md), for tests/cli/datasets_cli_test.sh. Standard library only: it parses the
 index files as the datasets' own tools do (EuRoC's CSV and sensor.yaml, TUM RGB-D's text files,
-nerfstudio's transforms.json), decodes the PNG frames itself (zlib and the five PNG filters),
-and checks that a known world point, projected with the layout's own poses and intrinsics in
+nerfstudio's transforms.json), decodes the PNG frames itself (tests/support/png_read.py: zlib
+and the five PNG filters), and checks that a known world point, projected with the layout's own poses and intrinsics in
 the layout's own conventions, lands on the pixels of the unlit marker drawn there.
 
 usage: dataset_reader.py LAYOUT DIR --point X,Y,Z --fov-y-deg F --width W --height H
-                         --fps FPS --frames N [--imu-rate HZ]
+                         --fps FPS --frames N [--imu-rate HZ] [--marker-radius R]
 Prints one "ok: ..." line per check; exits 1 with "FAIL: ..." at the first failure.
 """
 
@@ -18,7 +18,9 @@ import math
 import os
 import struct
 import sys
-import zlib
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "support"))
+import png_read  # noqa: E402  (tests/support/png_read.py)
 
 
 def fail(message):
@@ -34,48 +36,13 @@ def check(condition, message):
 # --- PNG ----------------------------------------------------------------------------------
 
 def read_png(path):
-    """(width, height, rows of (r, g, b) tuples) of an 8-bit RGB or RGBA, non-interlaced PNG."""
-    with open(path, "rb") as f:
-        data = f.read()
-    check(data[:8] == b"\x89PNG\r\n\x1a\n", f"{path} is not a PNG")
-    pos, idat, header = 8, b"", None
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            header = struct.unpack(">IIBBBBB", body)
-        elif kind == b"IDAT":
-            idat += body
-        elif kind == b"IEND":
-            break
-        pos += 12 + length
-    width, height, depth, color_type, _, _, interlace = header
-    check(depth == 8 and color_type in (2, 6) and interlace == 0, f"{path}: not 8-bit RGB(A), non-interlaced")
-    channels = 3 if color_type == 2 else 4
-    raw = zlib.decompress(idat)
-    stride = width * channels
-    rows, previous = [], bytearray(stride)
-    for y in range(height):
-        filter_type = raw[y * (stride + 1)]
-        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            left = line[i - channels] if i >= channels else 0
-            up = previous[i]
-            up_left = previous[i - channels] if i >= channels else 0
-            if filter_type == 1:
-                line[i] = (line[i] + left) & 255
-            elif filter_type == 2:
-                line[i] = (line[i] + up) & 255
-            elif filter_type == 3:
-                line[i] = (line[i] + (left + up) // 2) & 255
-            elif filter_type == 4:
-                p = left + up - up_left
-                pa, pb, pc = abs(p - left), abs(p - up), abs(p - up_left)
-                predictor = left if pa <= pb and pa <= pc else (up if pb <= pc else up_left)
-                line[i] = (line[i] + predictor) & 255
-        rows.append([tuple(line[x * channels:x * channels + 3]) for x in range(width)])
-        previous = line
-    return width, height, rows
+    """(width, height, rows of (r, g, b) tuples) of an 8-bit RGB or RGBA PNG."""
+    try:
+        width, height, channels, rows = png_read.read_png(path)
+    except ValueError as e:
+        fail(str(e))
+    check(channels in (3, 4) and max(max(r) for r in rows) < 256, f"{path}: not 8-bit RGB(A)")
+    return width, height, [[tuple(r[x * channels:x * channels + 3]) for x in range(width)] for r in rows]
 
 
 def is_marker(pixel):
@@ -215,6 +182,8 @@ def tum(args):
     check(len(rgb) == args.frames, f"{len(rgb)} lines in rgb.txt")
     truth = read_list("groundtruth.txt")
     check(len(truth) == args.frames and all(len(r) == 8 for r in truth), "groundtruth.txt: 8 fields a frame")
+    depth = read_list("depth.txt") if os.path.exists(os.path.join(args.dir, "depth.txt")) else None
+    check(depth is None or len(depth) == args.frames, "depth.txt: a line a frame")
     for i, ((stamp, name), gt) in enumerate(zip(rgb, truth)):
         check(abs(float(stamp) - i / args.fps) < 1e-6, f"rgb.txt timestamp {stamp}")
         check(name == f"rgb/{stamp}.png", f"rgb.txt file {name}")
@@ -222,10 +191,23 @@ def tum(args):
         check(abs(float(gt[0]) - float(stamp)) < 0.02, f"groundtruth time {gt[0]} far from {stamp}")
         t = [float(x) for x in gt[1:4]]
         qx, qy, qz, qw = (float(x) for x in gt[4:8])  # TUM's order
-        check_marker_opencv(os.path.join(args.dir, name), fx, fy, cx, cy, quat_to_matrix(qw, qx, qy, qz), t,
-                            args.point, f"tum frame {i}")
+        r = quat_to_matrix(qw, qx, qy, qz)
+        u, v = check_marker_opencv(os.path.join(args.dir, name), fx, fy, cx, cy, r, t, args.point, f"tum frame {i}")
+        if depth is not None:
+            d_stamp, d_name = depth[i]
+            check(d_stamp == stamp and d_name == f"depth/{stamp}.png", f"depth.txt line {i + 1}: {depth[i]}")
+            width, height, channels, rows = png_read.read_png(os.path.join(args.dir, d_name))
+            check(channels == 1, f"{d_name}: {channels} channels, not one (16-bit grey)")
+            # TUM RGB-D: 5000 units per metre, 0 where nothing is; the marker's front surface lies
+            # between its centre's depth and one radius nearer.
+            z_centre = to_camera(r, t, args.point)[2]
+            z = rows[int(round(v))][int(round(u))] / 5000.0
+            check(z_centre - args.marker_radius <= z <= z_centre,
+                  f"{d_name}: depth {z} m at the marker, whose centre is {z_centre} m away")
+            check(rows[0][0] == 0, f"{d_name}: {rows[0][0]} in the corner, where nothing is drawn")
     print(f"ok: rgb.txt and groundtruth.txt (tx ty tz qx qy qz qw, OpenCV optical frame) put the marker on "
-          f"its pixels in all {len(rgb)} frames")
+          f"its pixels in all {len(rgb)} frames" + ("" if depth is None else
+          ", and depth.txt's pictures hold its depth at 5000 per metre"))
 
 
 def nerfstudio(args):
@@ -268,6 +250,7 @@ def main():
     parser.add_argument("--fps", type=float, required=True)
     parser.add_argument("--frames", type=int, required=True)
     parser.add_argument("--imu-rate", type=float, default=0.0)
+    parser.add_argument("--marker-radius", type=float, default=0.5)
     args = parser.parse_args()
     args.point = [float(x) for x in args.point.split(",")]
     {"euroc": euroc, "tum-rgbd": tum, "nerfstudio": nerfstudio}[args.layout](args)

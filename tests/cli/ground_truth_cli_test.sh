@@ -8,6 +8,7 @@ set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"
 begin_case "$1" "$2"
 ASSIMP_MODELS=$4
+SUPPORT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../support" && pwd)
 
 # A wall (a cube face) 2.5 m in front of the camera, filling the view, and a box before it.
 write_gt_scene() {
@@ -24,8 +25,9 @@ YAML
 
 # python3 reading the files back with its standard library only (numpy is not required).
 read_back() {
-  python3 - "$@" <<'PY'
+  PYTHONPATH="$SUPPORT" python3 - "$@" <<'PY'
 import json, struct, sys, zlib
+import png_read  # tests/support/png_read.py
 
 def npy(path):
     data = open(path, 'rb').read()
@@ -39,38 +41,8 @@ def npy(path):
     return header['shape'], struct.unpack('<%df' % count, data[10 + n:])
 
 def png(path):
-    data = open(path, 'rb').read()
-    assert data[:8] == b'\x89PNG\r\n\x1a\n'
-    pos, idat, ihdr = 8, b'', None
-    while pos < len(data):
-        length, kind = struct.unpack('>I4s', data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b'IHDR': ihdr = struct.unpack('>IIBBBBB', body)
-        if kind == b'IDAT': idat += body
-        pos += 12 + length
-    w, h, depth, colour = ihdr[:4]
-    channels = {0: 1, 2: 3, 6: 4}[colour]
-    bpp = channels * depth // 8
-    raw = zlib.decompress(idat)
-    stride = w * bpp
-    rows, prev = [], bytearray(stride)
-    for y in range(h):
-        f = raw[y * (stride + 1)]
-        line = bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - bpp] if i >= bpp else 0
-            b = prev[i]
-            c = prev[i - bpp] if i >= bpp else 0
-            if f == 1: line[i] = (line[i] + a) & 255
-            elif f == 2: line[i] = (line[i] + b) & 255
-            elif f == 3: line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                p = a + b - c; pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line)); prev = line
-    if depth == 16:
-        return w, h, [struct.unpack('>%dH' % (w * channels), r) for r in rows]
-    return w, h, [list(r) for r in rows]
+    w, h, _, rows = png_read.read_png(path)
+    return w, h, rows
 
 def flo(path):
     data = open(path, 'rb').read()
