@@ -130,6 +130,21 @@ YAML
   echo "ok: groundtruth.txt read back by quatcam's TUM reader matches poses.json"
 }
 
+# render.outputs' depth goes into the layout: depth/<t>.png at TUM's 5000 per metre, listed in
+# depth.txt, read back by the independent reader at the marker; another scale is refused.
+case_layout_tum_rgbd_carries_depth() {
+  write_scene ""
+  sed -i 's/^render: {/render: {outputs: [color, depth], /' scene.yaml
+  run render scene.yaml -o ds --layout tum-rgbd
+  [ "$rc" -eq 0 ] || fail "render --layout tum-rgbd with depth: exit $rc: $(cat err.txt)"
+  [ -f ds/depth/0.100000.png ] || fail "no ds/depth/0.100000.png: $(ls -R ds)"
+  [ -f ds/depth.txt ] || fail "no ds/depth.txt"
+  python3 "$READER" tum-rgbd ds "${READ_ARGS[@]}" || fail "the TUM reader refused the dataset's depth"
+  sed -i 's/^render: {/render: {depth_scale: 1000, /' scene.yaml
+  run render scene.yaml -o ds2 --layout tum-rgbd
+  expect_error 2 "scene.yaml:1:" "--layout tum-rgbd writes depth at 5000 per metre" ds2
+}
+
 case_layout_nerfstudio() {
   write_scene ""
   run render scene.yaml -o ds --layout nerfstudio
