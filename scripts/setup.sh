@@ -15,8 +15,9 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   # text labels: FreeType and the DejaVu fonts (DejaVuSans.ttf)
   libfreetype-dev fonts-dejavu-core
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks; python3 (standard library only) is the tests' independent reader of
+  # quatcam's files (.npy, .flo, 16-bit PNGs, the dataset layouts) — not in a bare Debian 12
+  libgtest-dev libgmock-dev libbenchmark-dev python3
   # texture decoding of model files (stb_image.h)
   libstb-dev
   # ground truth: float depth and normals as OpenEXR files (docs/ground-truth.md)
