@@ -376,9 +376,12 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   }
   base::prepare_output_folder(names.folder.string());
   if (options.layout) {
-    // The layout's frame folders (mav0/cam0/data, rgb, images).
+    // The layout's frame folders (mav0/cam0/data, rgb, images) and ground-truth folders (depth).
     std::set<std::filesystem::path> folders;
-    for (const poses::FrameRecord& frame : poses.frames) folders.insert((names.folder / frame.file).parent_path());
+    for (const poses::FrameRecord& frame : poses.frames) {
+      folders.insert((names.folder / frame.file).parent_path());
+      for (const std::string& kind : gt_kinds) folders.insert(gt_path(frame, kind).parent_path());
+    }
     for (const std::filesystem::path& folder : folders) base::prepare_output_folder(folder.string());
   }
   std::optional<image::VideoWriter> video;
