@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <map>
+#include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "image/ground_truth_files.h"
@@ -67,11 +69,21 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
   const int w = image->width;
   const int h = image->height;
   const scene::GroundTruthSettings s = settings;
+  // The depth of the frame, computed once by whichever of its encoders (png, exr, npy) runs first.
+  struct Depth {
+    std::once_flag once;
+    std::vector<float> values;
+  };
+  const auto computed = std::make_shared<Depth>();
+  const auto depth_of_frame = [computed, image, s]() -> const std::vector<float>& {
+    std::call_once(computed->once, [&] { computed->values = depth_of(s, *image); });
+    return computed->values;
+  };
   for (const std::string& kind : ground_truth_kinds(settings)) {
     std::function<std::string()> encode;
     if (kind == "depth.png") {
-      encode = [image, s, w, h] {
-        const std::vector<float> depth = depth_of(s, *image);
+      encode = [depth_of_frame, s, w, h] {
+        const std::vector<float>& depth = depth_of_frame();
         image::Image16 out(w, h, 1);
         for (std::size_t p = 0; p < depth.size(); ++p) {
           const double v = std::round(double(depth[p]) * s.depth_scale);
@@ -80,9 +92,9 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
         return image::encode_png(out);
       };
     } else if (kind == "depth.exr") {
-      encode = [image, s, w, h] { return image::encode_exr(depth_of(s, *image), w, h, {"Z"}); };
+      encode = [depth_of_frame, w, h] { return image::encode_exr(depth_of_frame(), w, h, {"Z"}); };
     } else if (kind == "depth.npy") {
-      encode = [image, s, w, h] { return image::encode_npy(depth_of(s, *image), w, h, 1); };
+      encode = [depth_of_frame, w, h] { return image::encode_npy(depth_of_frame(), w, h, 1); };
     } else if (kind == "normal.png") {
       encode = [image, w, h] {
         image::Image out(w, h, 3);
