@@ -31,6 +31,21 @@ YAML
 }
 READ_ARGS=(--point "$MARKER" --fov-y-deg 50 --width 64 --height 48 --fps 10 --frames 5)
 
+# A scene whose camera ($1: the camera's YAML) follows a trajectory file of the dataset in ds/
+# must have the poses of ds/poses.json at every frame ($2 names the file in the message).
+follows_the_scene() {
+  cat >follower.yaml <<YAML
+render: {width: 64, height: 48, samples: 1, fps: 10, duration: 0.5}
+camera: $1
+objects:
+  - {name: marker, primitive: sphere, position: [$MARKER], scale: 0.5}
+YAML
+  run poses follower.yaml -o follower.json
+  [ "$rc" -eq 0 ] || fail "poses follower.yaml: exit $rc: $(cat err.txt)"
+  run compare ds/poses.json follower.json --max-position-error 1e-9 --max-angle-deg 1e-7
+  [ "$rc" -eq 0 ] || fail "$2 read back differs from the scene's poses: $(cat out.txt) $(cat err.txt)"
+}
+
 case_imu_writes_csv() {
   write_scene "  imu: {rate_hz: 100, gyro: {noise_density: 1e-4}, seed: 3}"
   run imu scene.yaml -o imu.csv
@@ -94,18 +109,8 @@ case_layout_euroc_without_imu() {
   python3 "$READER" euroc ds "${READ_ARGS[@]}" || fail "the EuRoC reader refused the dataset"
   # quatcam's own CSV trajectory reader (poses/trajectory.h, which knows EuRoC's columns by their
   # header) follows the ground truth: without an IMU the body is the camera's OpenGL frame.
-  cat >follower.yaml <<YAML
-render: {width: 64, height: 48, samples: 1, fps: 10, duration: 0.5}
-camera:
-  fov_y_deg: 50
-  trajectory: {file: ds/mav0/state_groundtruth_estimate0/data.csv, format: csv, time_unit: ns, direction: camera_to_world, camera_axes: opengl}
-objects:
-  - {name: marker, primitive: sphere, position: [$MARKER], scale: 0.5}
-YAML
-  run poses follower.yaml -o follower.json
-  [ "$rc" -eq 0 ] || fail "poses follower.yaml: exit $rc: $(cat err.txt)"
-  run compare ds/poses.json follower.json --max-position-error 1e-9 --max-angle-deg 1e-7
-  [ "$rc" -eq 0 ] || fail "the ground truth read back differs from the scene's poses: $(cat out.txt) $(cat err.txt)"
+  follows_the_scene "{fov_y_deg: 50, trajectory: {file: ds/mav0/state_groundtruth_estimate0/data.csv, format: csv,
+          time_unit: ns, direction: camera_to_world, camera_axes: opengl}}" "the ground truth"
   echo "ok: state_groundtruth_estimate0 read back by quatcam's CSV reader matches poses.json"
 }
 
@@ -117,16 +122,7 @@ case_layout_tum_rgbd() {
   python3 "$READER" tum-rgbd ds "${READ_ARGS[@]}" || fail "the TUM reader refused the dataset"
   # quatcam's own TUM trajectory reader (poses/trajectory.h, written apart from the writer) follows
   # groundtruth.txt: its poses are the scene's at every frame.
-  cat >follower.yaml <<YAML
-render: {width: 64, height: 48, samples: 1, fps: 10, duration: 0.5}
-camera: {fov_y_deg: 50, trajectory: {file: ds/groundtruth.txt, format: tum}}
-objects:
-  - {name: marker, primitive: sphere, position: [$MARKER], scale: 0.5}
-YAML
-  run poses follower.yaml -o follower.json
-  [ "$rc" -eq 0 ] || fail "poses follower.yaml: exit $rc: $(cat err.txt)"
-  run compare ds/poses.json follower.json --max-position-error 1e-9 --max-angle-deg 1e-7
-  [ "$rc" -eq 0 ] || fail "groundtruth.txt read back differs from the scene's poses: $(cat out.txt) $(cat err.txt)"
+  follows_the_scene "{fov_y_deg: 50, trajectory: {file: ds/groundtruth.txt, format: tum}}" "groundtruth.txt"
   echo "ok: groundtruth.txt read back by quatcam's TUM reader matches poses.json"
 }
 
