@@ -107,7 +107,12 @@ target_link_libraries(quatcam_lib
   PUBLIC Eigen3::Eigen quatcam_sanitize
   PRIVATE quatcam_warnings assimp::assimp PNG::PNG Freetype::Freetype yaml-cpp fmt::fmt
           nlohmann_json::nlohmann_json OpenEXR::OpenEXR
-          $<$<BOOL:${QUATCAM_WITH_OSMESA}>:PkgConfig::OSMESA> $<$<BOOL:${QUATCAM_WITH_EGL}>:PkgConfig::EGL>)
+          $<$<BOOL:${QUATCAM_WITH_EGL}>:PkgConfig::EGL> ${CMAKE_DL_LIBS})
+# OSMesa's headers only: context_osmesa.cpp opens libOSMesa with dlopen when a context is made,
+# so the processes that never render do not load LLVM (0.1-0.2 s of start-up each).
+if(QUATCAM_WITH_OSMESA)
+  target_include_directories(quatcam_lib SYSTEM PRIVATE ${OSMESA_INCLUDE_DIRS})
+endif()
 # Only the two backend files see the switches: the other objects are the same in every build.
 set_source_files_properties(src/render/context_osmesa.cpp src/render/context_egl.cpp PROPERTIES
   COMPILE_DEFINITIONS "QUATCAM_WITH_OSMESA=$<BOOL:${QUATCAM_WITH_OSMESA}>;QUATCAM_WITH_EGL=$<BOOL:${QUATCAM_WITH_EGL}>")

@@ -38,7 +38,7 @@ set(QUATCAM_USES_document "base;math;image/color.h")
 set(QUATCAM_THIRD_PARTY_document "Eigen/;yaml-cpp/;fmt/")
 
 set(QUATCAM_USES_render "base;math;camera;image;text")
-set(QUATCAM_THIRD_PARTY_render "Eigen/;GL/;EGL/;quatcam_gl_functions.h;fmt/;${_posix}")  # quatcam_gl_functions.h: generated (cmake/gl_functions.cmake)
+set(QUATCAM_THIRD_PARTY_render "Eigen/;GL/;EGL/;quatcam_gl_functions.h;fmt/;dlfcn.h;${_posix}")  # quatcam_gl_functions.h: generated (cmake/gl_functions.cmake); dlfcn.h: libOSMesa is opened at run time
 
 set(QUATCAM_USES_diagram "base;math;camera;image/color.h;render/draw_list.h")
 set(QUATCAM_THIRD_PARTY_diagram "Eigen/;fmt/")

@@ -64,6 +64,20 @@ case_egl_without_its_driver_names_the_package() {
   fi
 }
 
+case_only_a_render_loads_osmesa() {
+  built osmesa || exit 77
+  # libOSMesa (and LLVM with it) is opened when a context is made, not at start-up: the
+  # dynamic loader's own log (LD_DEBUG=files) names every library a process opens.
+  LD_DEBUG=files run quat mul 0.7071+0.7071k 0.7071+0.7071i
+  [ "$rc" -eq 0 ] || fail "quat mul: exit $rc: $(tail -3 err.txt)"
+  grep -q 'file=libOSMesa' err.txt && fail "quat mul loaded libOSMesa: $(grep 'file=libOSMesa' err.txt)"
+  LD_DEBUG=files run render "$CUBE" -o out --width 64 --height 48 --backend osmesa
+  [ "$rc" -eq 0 ] || fail "render: exit $rc: $(tail -3 err.txt)"
+  grep -q 'file=libOSMesa.so.8 .*dynamically loaded by' err.txt ||
+    fail "render did not open libOSMesa.so.8 with dlopen: $(grep -m3 'file=lib[OL]' err.txt)"
+  echo "ok: $(grep -c 'file=' err.txt) libraries opened by the render"
+}
+
 case_device_that_is_not_there_is_refused() {
   built egl || exit 77
   run render "$CUBE" -o out --width 64 --height 48 --device 99
