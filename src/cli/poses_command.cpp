@@ -12,6 +12,7 @@
 #include "cli/input_options.h"
 #include "math/quaternion.h"
 #include "pipeline/poses_merge.h"
+#include "pipeline/rig_render.h"
 #include "pipeline/scene_input.h"
 #include "poses/pose_formats.h"
 
@@ -25,6 +26,7 @@ struct PosesOptions : pipeline::InputOptions {
   pipeline::FrameSelection frames;
   std::vector<std::string> merge;  // --merge: poses files to join instead of a scene
   bool derivatives = false;  // json: each pose's velocity, acceleration and angular rates
+  std::optional<std::string> rig_camera;  // --rig-camera: one camera of a rig
 };
 
 void emit(const std::optional<std::string>& output, const std::string& text) {
@@ -54,7 +56,22 @@ int run_poses(const PosesOptions& options, bool verbose) {
   if (options.times && options.format != "kitti") {
     throw InputError(fmt::format("--times writes KITTI's times file; it goes with --format kitti, not {}", options.format));
   }
-  const pipeline::PreparedScene prepared = pipeline::prepare_scene(options);
+  pipeline::PreparedScene prepared = pipeline::prepare_scene(options);
+  if (options.rig_camera) {
+    const std::size_t index = pipeline::rig_camera_named(prepared.scene, *options.rig_camera, "--rig-camera");
+    prepared = pipeline::rig_camera_prepared(prepared, index, options);
+  } else if (!prepared.scene.rig.empty()) {
+    // The rig's record: the body and every camera (docs/rigs.md).
+    if (options.format != "json" || options.derivatives) {
+      throw InputError(fmt::format("{} describes one camera, and the scene has a rig of {}; give --rig-camera NAME for "
+                                   "one of them, or --format json (without --derivatives) for the rig",
+                                   options.derivatives ? "--derivatives" : "--format " + options.format,
+                                   prepared.scene.rig.size()));
+    }
+    emit(options.output, pipeline::rig_poses_json(prepared.scene, "",
+                                                  pipeline::rig_pose_records(prepared, options, options.frames)));
+    return 0;
+  }
   if (verbose && !prepared.scene.normalisations.empty()) fmt::print(stderr, "quatcam: {}\n", math::to_string(prepared.scene.normalisations));
   if (options.derivatives && options.format != "json") {
     throw InputError(fmt::format("--derivatives adds velocities to quatcam's json; it goes with --format json, not {}",
@@ -120,6 +137,9 @@ void add_poses_command(CLI::App& app, const GlobalFlags& flags, int& exit_code) 
                 "json: add each camera's and object's velocity and acceleration (world, m/s, m/s^2) and angular "
                 "velocity and acceleration (world and body axes, rad/s, rad/s^2), null where the path has no "
                 "derivative at that time (docs/formats.md)");
+  cmd->add_option("--rig-camera", options->rig_camera,
+                  "A scene with a camera rig (cameras: or camera.stereo): the poses of this camera of it, by name, in "
+                  "any --format; without it --format json gives the rig's record (the body and every camera, docs/rigs.md)");
   cmd->add_option("--times", options->times, "kitti: also write KITTI's times file (one time in seconds per frame) here");
   add_frame_options(*cmd, options->frames, "pose");
   // The size and model options of `render`, so that `poses` describes exactly its frames.

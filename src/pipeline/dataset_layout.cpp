@@ -47,6 +47,7 @@ std::string yaml_matrix(const Eigen::Matrix4d& m) {
 /// The body frame of the EuRoC layout: the camera IMU's (frame: body), else the camera's own
 /// OpenGL frame (where an IMU without T_body_camera sits). Returns body_from_camera (GL).
 math::Pose body_from_camera(const LayoutInput& input) {
+  if (input.rig_camera) return input.rig_camera->body_from_camera;
   if (input.imu && input.imu->spec.frame == sensor::ImuFrame::body) return input.imu->spec.body_from_camera;
   return math::Pose{};
 }
@@ -69,7 +70,8 @@ std::string euroc_cam_yaml(const LayoutInput& input) {
   std::string out;
   out += "# General sensor definitions.\n";
   out += "sensor_type: camera\n";
-  out += "comment: quatcam cam0, OpenCV optical frame (x right, y down, z forward); docs/datasets.md\n\n";
+  out += fmt::format("comment: quatcam {}, OpenCV optical frame (x right, y down, z forward); docs/datasets.md\n\n",
+                     input.rig_camera ? input.rig_camera->name : "cam0");
   out += "# Sensor extrinsics wrt. the body-frame.\n";
   out += "T_BS:\n" + yaml_matrix(body_from_cv.matrix()) + "\n";
   out += "# Camera specific definitions.\n";
@@ -120,8 +122,9 @@ std::string euroc_state_csv(const LayoutInput& input) {
 }
 
 std::vector<LayoutFile> euroc_files(const LayoutInput& input) {
-  std::vector<LayoutFile> files{{"mav0/cam0/data.csv", euroc_cam_csv(input)},
-                                {"mav0/cam0/sensor.yaml", euroc_cam_yaml(input)}};
+  const int cam = input.rig_camera ? input.rig_camera->index : 0;
+  std::vector<LayoutFile> files{{fmt::format("mav0/cam{}/data.csv", cam), euroc_cam_csv(input)},
+                                {fmt::format("mav0/cam{}/sensor.yaml", cam), euroc_cam_yaml(input)}};
   bool depth = false;
   for (const FrameFiles& f : input.files) depth = depth || f.count("depth") > 0;
   if (depth) {
@@ -132,13 +135,10 @@ std::vector<LayoutFile> euroc_files(const LayoutInput& input) {
       const std::size_t slash = it->second.find_last_of('/');
       csv += fmt::format("{},{}\n", timestamp_ns(input.poses->frames[k].t_s), it->second.substr(slash + 1));
     }
-    files.push_back({"mav0/depth0/data.csv", csv});
+    files.push_back({fmt::format("mav0/depth{}/data.csv", cam), csv});
   }
-  if (input.imu) {
-    files.push_back({"mav0/imu0/data.csv", sensor::to_imu_csv(input.imu->samples)});
-    files.push_back({"mav0/imu0/sensor.yaml", sensor::to_imu_sensor_yaml(input.imu->spec)});
-  }
-  files.push_back({"mav0/state_groundtruth_estimate0/data.csv", euroc_state_csv(input)});
+  if (input.rig_camera) return files;  // the rig's run writes the body's files
+  for (LayoutFile& file : euroc_body_files(input)) files.push_back(std::move(file));
   return files;
 }
 
@@ -174,6 +174,16 @@ std::vector<LayoutFile> nerfstudio_files(const LayoutInput& input) {
 
 }  // namespace
 
+std::vector<LayoutFile> euroc_body_files(const LayoutInput& input) {
+  std::vector<LayoutFile> files;
+  if (input.imu) {
+    files.push_back({"mav0/imu0/data.csv", sensor::to_imu_csv(input.imu->samples)});
+    files.push_back({"mav0/imu0/sensor.yaml", sensor::to_imu_sensor_yaml(input.imu->spec)});
+  }
+  files.push_back({"mav0/state_groundtruth_estimate0/data.csv", euroc_state_csv(input)});
+  return files;
+}
+
 std::string_view to_string(Layout layout) {
   switch (layout) {
     case Layout::euroc:
@@ -199,22 +209,25 @@ std::optional<Layout> layout_named(std::string_view name) {
 }
 
 std::filesystem::path layout_ground_truth_file(Layout layout, std::string_view kind, int frame, double t_s,
-                                               int frame_count) {
-  if (kind == "depth.png") return layout_file(layout, "depth", frame, t_s, frame_count);
-  std::string color = layout_file(layout, "color", frame, t_s, frame_count, "");
+                                               int frame_count, int camera) {
+  if (kind == "depth.png") return layout_file(layout, "depth", frame, t_s, frame_count, ".png", camera);
+  std::string color = layout_file(layout, "color", frame, t_s, frame_count, "", camera);
   return color + "." + std::string(kind);
 }
 
 std::string layout_file(Layout layout, std::string_view kind, int frame, double t_s, int frame_count,
-                        std::string_view extension) {
+                        std::string_view extension, int camera) {
+  if (camera != 0 && layout != Layout::euroc) {
+    throw PreconditionError("layout_file", fmt::format("camera {} of a rig in layout {}", camera, to_string(layout)));
+  }
   const auto refuse = [&] {
     throw InputError(fmt::format("--layout {} holds {} files, not {}", to_string(layout), kinds_of(layout), kind));
   };
   switch (layout) {
     case Layout::euroc: {
       const std::string name = fmt::format("{}{}", timestamp_ns(t_s), extension);
-      if (kind == "color") return "mav0/cam0/data/" + name;
-      if (kind == "depth") return "mav0/depth0/data/" + name;
+      if (kind == "color") return fmt::format("mav0/cam{}/data/{}", camera, name);
+      if (kind == "depth") return fmt::format("mav0/depth{}/data/{}", camera, name);
       break;
     }
     case Layout::tum_rgbd: {

@@ -45,15 +45,16 @@ using FrameFiles = std::map<std::string, std::string>;
 ///   nerfstudio  color  images/frame_NNNN.png       depth  depth/frame_NNNN.png
 ///               instance  masks/frame_NNNN.png   (NNNN = scene::frame_file_name's number)
 /// Throws InputError naming the layout and the kinds it holds for another kind.
+/// `camera` k > 0 (the k-th camera of a rig, euroc only): mav0/cam<k>/, mav0/depth<k>/.
 std::string layout_file(Layout layout, std::string_view kind, int frame, double t_s, int frame_count,
-                        std::string_view extension = ".png");
+                        std::string_view extension = ".png", int camera = 0);
 
 /// Where ground-truth file `kind` of a frame goes (pipeline::ground_truth_kinds: "depth.png",
 /// "normal.exr", …): the layout's depth picture for "depth.png" (layout_file's "depth"), and
 /// beside the frame's colour file for the others, named as it is with `.png` → `.<kind>`
 /// (mav0/cam0/data/<ns>.normal.png).
 std::filesystem::path layout_ground_truth_file(Layout layout, std::string_view kind, int frame, double t_s,
-                                               int frame_count);
+                                               int frame_count, int camera = 0);
 
 /// The depth scale of the tum-rgbd layout's depth pictures: TUM RGB-D's 5000 per metre.
 inline constexpr double kTumDepthScale = 5000.0;
@@ -73,7 +74,21 @@ struct LayoutInput {
   const poses::PoseSequence* poses = nullptr;
   std::vector<FrameFiles> files;
   const ImuRecord* imu = nullptr;
+  /// One camera of a rig (euroc only; pipeline/rig_render.h): the files of mav0/cam<index>/
+  /// (and mav0/depth<index>/) alone, T_BS from body_from_camera; the rig's run writes the body's
+  /// files (euroc_body_files).
+  struct RigCamera {
+    int index = 0;
+    std::string name;
+    math::Pose body_from_camera;  ///< quatcam's (OpenGL) camera axes
+  };
+  std::optional<RigCamera> rig_camera;
 };
+
+/// The body's files of the euroc layout: mav0/imu0/ (with `imu`) and
+/// mav0/state_groundtruth_estimate0/data.csv, the body's pose at the IMU's samples, or at the
+/// frames of `poses` (the body's own poses, `scene` the body's scene) without an IMU.
+std::vector<LayoutFile> euroc_body_files(const LayoutInput& input);
 
 /// The index files of `layout` (not the frames themselves), in a fixed order.
 /// Throws PreconditionError when files.size() differs from poses->frames.size() or a frame has

@@ -21,6 +21,7 @@
 #include "pipeline/imu_record.h"
 #include "pipeline/output_names.h"
 #include "pipeline/poses_merge.h"
+#include "pipeline/rig_render.h"
 #include "pipeline/output_size.h"
 #include "pipeline/view_warning.h"
 #include "poses/pose_formats.h"
@@ -191,11 +192,13 @@ void write_layout(const RenderJobOptions& options, const scene::Scene& scene, co
   input.scene = &scene;
   input.poses = &record;
   input.imu = imu ? &*imu : nullptr;
+  if (options.rig_camera) input.rig_camera = options.rig_camera->camera;
   const bool depth = scene.render.ground_truth.has(scene::Output::depth);
   for (const poses::FrameRecord& frame : record.frames) {
     FrameFiles files{{"color", frame.file}};
     if (depth) {
-      files["depth"] = layout_ground_truth_file(*options.layout, "depth.png", frame.frame, frame.t_s, frame_count)
+      files["depth"] = layout_ground_truth_file(*options.layout, "depth.png", frame.frame, frame.t_s, frame_count,
+                                                options.rig_camera ? options.rig_camera->camera.index : 0)
                            .generic_string();
     }
     input.files.push_back(std::move(files));
@@ -289,12 +292,19 @@ std::string progress_line(int frame, int done, int total, double elapsed_s) {
 
 std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& options,
                                                   const FileWritten& on_file_written) {
-  const auto started = Clock::now();
   if (!(std::isfinite(options.progress_interval_s) && options.progress_interval_s >= 0.0)) {
     throw PreconditionError("run_render_job",
                             fmt::format("progress_interval_s = {} is not finite and >= 0", options.progress_interval_s));
   }
   PreparedScene prepared = prepare_scene(options);
+  if (!prepared.scene.rig.empty()) return run_rig_render_job(options, std::move(prepared), on_file_written);
+  return run_prepared_render_job(options, std::move(prepared), on_file_written);
+}
+
+std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOptions& options, PreparedScene prepared,
+                                                           const FileWritten& on_file_written) {
+  const auto started = Clock::now();
+  const int camera_index = options.rig_camera ? options.rig_camera->camera.index : 0;
   scene::Scene& scene = prepared.scene;
   scene::GroundTruthSettings& gt = scene.render.ground_truth;
   // TUM RGB-D's depth pictures are 5000 per metre: the layout's default scale.
@@ -325,7 +335,8 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   check_layout(options, names, scene);
   const FrameName frame_name = [&](int frame) {
     if (options.layout) {
-      return layout_file(*options.layout, "color", frame, anim::frame_time(timeline, frame), timeline.frame_count);
+      return layout_file(*options.layout, "color", frame, anim::frame_time(timeline, frame), timeline.frame_count,
+                         ".png", camera_index);
     }
     return output_file_name(names, frame, timeline.frame_count);
   };
@@ -338,15 +349,17 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const auto gt_path = [&](const poses::FrameRecord& frame, std::string_view kind) {
     if (options.ground_truth_path) return options.ground_truth_path(frame, kind);
     if (options.layout) {
-      return names.folder / layout_ground_truth_file(*options.layout, kind, frame.frame, frame.t_s, timeline.frame_count);
+      return names.folder / layout_ground_truth_file(*options.layout, kind, frame.frame, frame.t_s, timeline.frame_count,
+                                                     camera_index);
     }
     return names.folder / output_file_name(names, frame.frame, timeline.frame_count, kind);
   };
-  const std::filesystem::path poses_file = names.folder / poses_file_name(options.frames);
+  const std::filesystem::path poses_file =
+      names.folder / (options.rig_camera ? options.rig_camera->poses_file : poses_file_name(options.frames));
   const std::optional<poses::PoseSequence> kept_poses = kept_record(poses_file, poses, frame_name, options.overwrite);
   // The camera's IMU of a EuRoC dataset, over the whole timeline: a path it cannot follow fails here.
   std::optional<ImuRecord> imu;
-  if (options.layout == Layout::euroc && scene.camera.imu) imu = imu_record(scene, timeline);
+  if (options.layout == Layout::euroc && scene.camera.imu && !options.rig_camera) imu = imu_record(scene, timeline);
   const std::optional<VideoPlan> video_plan = plan_video(options, scene, size, timeline.fps);
   const int total = static_cast<int>(poses.frames.size());
   // Ctrl-C or SIGTERM from here on stops after the current frame (base/interrupt.h); what the run

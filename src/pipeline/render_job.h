@@ -68,6 +68,14 @@ struct RenderJobOptions : InputOptions {
   std::function<std::filesystem::path(const poses::FrameRecord& frame, std::string_view kind)> ground_truth_path;
   Progress progress = Progress::none;
   double progress_interval_s = 5.0;  ///< Progress::log: seconds between lines (0: every frame)
+  /// Set by a rig's run (pipeline/rig_render.h) for one of its cameras: which camera (euroc:
+  /// mav0/cam<index>/, and the layout writes that camera's files alone) and the name of its
+  /// poses file in the -o folder (instead of poses.json).
+  struct RigCameraRun {
+    LayoutInput::RigCamera camera;
+    std::string poses_file;
+  };
+  std::optional<RigCameraRun> rig_camera;
 };
 
 /// The progress line after `done` of `total` frames, the last one done being `frame` (its global
@@ -112,7 +120,13 @@ using FileWritten = std::function<void(const std::filesystem::path&)>;
 /// the frames done stay whole, poses.json is written for them (merged as above) and
 /// base::Interrupted is thrown with interruption_line. A second signal stops at once, removing
 /// the temporary files; the frames on disk are whole, poses.json is not updated.
+/// A scene file with a camera rig (scene::Scene::rig) is rendered by run_rig_render_job
+/// (pipeline/rig_render.h), one camera after the other.
 std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& options,
                                                   const FileWritten& on_file_written = {});
+
+/// run_render_job of a scene already prepared (prepare_scene), of one camera.
+std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOptions& options, PreparedScene prepared,
+                                                           const FileWritten& on_file_written = {});
 
 }  // namespace quatcam::pipeline

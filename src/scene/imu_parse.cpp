@@ -1,4 +1,5 @@
 #include "scene/detail/imu_parse.h"
+#include "scene/detail/rig_parse.h"
 
 #include <fmt/format.h>
 
@@ -40,11 +41,7 @@ std::optional<sensor::ImuSpec> parse_imu_key(const Map& carrier_map, ImuCarrier 
     if (carrier == ImuCarrier::object) {
       v->fail("T_body_camera places a camera in its IMU's body; an object's imu has the object's own axes");
     }
-    const Map t(*v, "T_body_camera", {"position", "orientation"});
-    if (auto p = t.find("position")) spec.body_from_camera.translation = p->as_vec3("position");
-    if (auto q = t.find("orientation")) {
-      spec.body_from_camera.rotation = document::parse_orientation(*q, spec.body_from_camera.translation);
-    }
+    spec.body_from_camera = parse_rigid_pose(*v, "T_body_camera");
     spec.frame = sensor::ImuFrame::body;
   }
   if (auto v = map.find("frame")) {

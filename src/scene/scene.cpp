@@ -22,6 +22,7 @@
 #include "scene/detail/imu_parse.h"
 #include "scene/detail/model_keys.h"
 #include "scene/detail/motion.h"
+#include "scene/detail/rig_parse.h"
 
 namespace quatcam::scene {
 namespace {
@@ -33,12 +34,7 @@ using document::positive;
 /// The most frames a scene may have (anim::make_timeline refuses more).
 constexpr double kMaxFrames = 1e7;
 
-int parse_size(const Value& v, std::string_view what) {
-  const int n = v.as_int(what);
-  if (n < 1) v.fail(fmt::format("{} must be a positive number of pixels, got {}", what, n));
-  if (n > render::kMaxImageSide) v.fail(fmt::format("{} {} exceeds the limit of {} pixels per side", what, n, render::kMaxImageSide));
-  return n;
-}
+int parse_size(const Value& v, std::string_view what) { return detail::parse_image_side(v, what); }
 
 /// A positive, finite size in `what`'s unit.
 float positive_size(const Value& v, std::string_view what) {
@@ -182,30 +178,19 @@ struct PendingNames {
   std::optional<detail::PendingModelCamera> model_camera;
 };
 
+/// `camera:`, or with `body` the `rig:` of a camera rig: the keys that place and move the body
+/// (and its imu), no lens.
 void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& out,
-                  PendingNames& pending) {
-  const Map map(value, "camera",
-                {"fov_y_deg", "intrinsics", "near", "far", "position", "orientation", "keyframes",
-                 "interpolation", "euler_order", "constant_speed", "target", "up", "orbit",
-                 "trajectory", "from_model", "name", "projection", "ortho_height", "imu"});
+                  PendingNames& pending, std::vector<RigCamera>& rig, bool body = false) {
+  const Map map = body ? Map(value, "rig",
+                             {"position", "orientation", "keyframes", "interpolation", "euler_order",
+                              "constant_speed", "target", "up", "orbit", "trajectory", "imu"})
+                       : Map(value, "camera",
+                             {"fov_y_deg", "intrinsics", "near", "far", "position", "orientation", "keyframes",
+                              "interpolation", "euler_order", "constant_speed", "target", "up", "orbit",
+                              "trajectory", "from_model", "name", "projection", "ortho_height", "imu", "stereo"});
   pending.model_camera = detail::parse_model_camera_key(map);
-  if (map.has("fov_y_deg") && map.has("intrinsics")) {
-    map.get("intrinsics").fail("camera has both fov_y_deg and intrinsics; expected one of them");
-  }
-  if (auto v = map.find("fov_y_deg")) {
-    const double fov = v->as_double("fov_y_deg");
-    if (!(fov > 0.0 && fov < 180.0)) v->fail(fmt::format("fov_y_deg must be between 0 and 180 (exclusive), got {}", fov));
-    out.fov_y_deg = fov;
-  }
-  if (auto v = map.find("intrinsics")) {
-    const Map k(*v, "intrinsics", {"fx", "fy", "cx", "cy"});
-    camera::Intrinsics intrinsics;
-    intrinsics.fx = positive(k.require("fx"), "fx");
-    intrinsics.fy = positive(k.require("fy"), "fy");
-    intrinsics.cx = k.require("cx").as_double("cx");
-    intrinsics.cy = k.require("cy").as_double("cy");
-    out.intrinsics = intrinsics;
-  }
+  detail::parse_lens(map, out.fov_y_deg, out.intrinsics);
   if (auto v = map.find("projection")) {
     const std::string name = v->as_string("projection");
     if (name == "orthographic") {
@@ -223,17 +208,22 @@ void parse_camera(const Value& value, const RenderSettings& render, CameraSpec& 
     v->fail("ortho_height needs projection: orthographic");
   }
   if (!out.fov_y_deg && !out.intrinsics) out.fov_y_deg = kDefaultFovYDeg;
-  if (auto v = map.find("near")) out.near_m = positive(*v, "near");
-  if (auto v = map.find("far")) out.far_m = positive(*v, "far");
-  if (out.far_m <= out.near_m) {
-    // Point at far when given, else at near (which then passed the default far of 100 m).
-    const Value where = map.has("far") ? map.get("far") : map.get("near");
-    where.fail(fmt::format("far ({}) must be greater than near ({})", out.far_m, out.near_m));
-  }
+  detail::parse_clip(map, out.near_m, out.far_m);
   out.world_from_camera = parse_placement(map);
   out.motion = detail::parse_motion(map, out.world_from_camera, render.duration_s, pending.camera_target,
                                     poses::TrajectoryRole::camera);
   out.imu = detail::parse_imu_key(map, detail::ImuCarrier::camera);
+  if (body && out.imu && out.imu->frame == sensor::ImuFrame::body) {
+    map.get("imu").fail("a rig's imu rides on the rig body (its axes and origin); T_body_camera belongs to each camera of "
+                        "cameras:, not to the imu");
+  }
+  if (auto v = map.find("stereo")) {
+    if (pending.model_camera) v->fail("stereo builds its cameras from the camera's lens; not with from_model");
+    if (out.imu && out.imu->frame == sensor::ImuFrame::body) {
+      map.get("imu").fail("with stereo the imu rides on the rig body, cam0's frame; expected an imu without T_body_camera");
+    }
+    rig = detail::parse_stereo(*v, out, render);
+  }
 }
 
 std::optional<Primitive> primitive_named(std::string_view name) {
@@ -559,14 +549,25 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
                                  root["views"] ? "views" : "figure", file_name));
   }
   // `diagrams` was expanded (and removed) above; it stays in the list that a typo is shown.
-  const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "labels", "diagrams"});
+  const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "labels", "diagrams", "rig", "cameras"});
 
   scene.file = file;
   scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
   if (auto v = map.find("render")) parse_render(*v, scene.render);
   PendingNames pending;
-  if (auto v = map.find("camera")) {
-    parse_camera(*v, scene.render, scene.camera, pending);
+  if (map.has("camera") && map.has("cameras")) {
+    map.get("cameras").fail("the scene has both camera: and cameras:; expected camera: for one camera, or rig: and "
+                            "cameras: for a rig (docs/rigs.md)");
+  }
+  if (map.has("rig") && !map.has("cameras")) {
+    map.get("rig").fail("rig: is the body of a camera rig and needs cameras: beside it (docs/rigs.md)");
+  }
+  if (auto list = map.find("cameras")) {
+    // The rig body moves as a camera would; at the origin, unturned, without rig:.
+    if (auto r = map.find("rig")) parse_camera(*r, scene.render, scene.camera, pending, scene.rig, true);
+    scene.rig = detail::parse_rig_cameras(*list, scene.render);
+  } else if (auto one = map.find("camera")) {
+    parse_camera(*one, scene.render, scene.camera, pending, scene.rig);
   } else {
     scene.camera.fov_y_deg = kDefaultFovYDeg;
     scene.camera.world_from_camera.translation = Eigen::Vector3d(0.0, 0.0, 5.0);
@@ -750,6 +751,12 @@ ScenePoses poses_at(const Scene& scene, double t_s, Derivatives derivatives) {
   }
   if (cam.target) {
     aim(camera, *cam.target, cam.target->point ? nullptr : &*world[*cam.target->object], t_s, rates);
+  }
+  if (!scene.camera.body_from_camera.isometry().isApprox(Eigen::Isometry3d::Identity(), 0.0)) {
+    // One camera of a rig: rigidly placed in the body that the motion moves.
+    const math::PoseRates fixed;  // zero rates of order 2: a rigid attachment
+    if (rates) camera.rates = math::composed_rates(camera.pose, camera.rates, scene.camera.body_from_camera, fixed);
+    camera.pose = camera.pose * scene.camera.body_from_camera;
   }
   poses.world_from_camera = camera.pose;
   if (rates) poses.camera_rates = camera.rates;

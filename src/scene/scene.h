@@ -166,6 +166,25 @@ struct CameraSpec {
   std::optional<CameraFromModel> from_model;  ///< set: the pose comes from the model, not motion
   /// `imu:` — a synthetic IMU riding on the camera (sensor/imu.h, docs/datasets.md).
   std::optional<sensor::ImuSpec> imu;
+  /// The camera's pose in the frame that `motion` moves (identity but for one camera of a rig,
+  /// rig_camera_scene): world_from_camera(t) = world_from_body(t) * body_from_camera, both in
+  /// quatcam's (OpenGL) camera axes; poses_at composes the rates likewise.
+  math::Pose body_from_camera;
+};
+
+/// One camera of a rig (`cameras:`, or the two of `camera.stereo`; docs/rigs.md): its name,
+/// its pose in the rig body (`T_body_camera`, quatcam's camera axes: x right, y up, z back) and
+/// its own lens and image size.
+struct RigCamera {
+  std::string name;               ///< `name`, default cam0, cam1, …; unique
+  math::Pose body_from_camera;    ///< `T_body_camera: {position, orientation}`
+  std::optional<double> fov_y_deg;               ///< exactly one of fov_y_deg and intrinsics
+  std::optional<camera::Intrinsics> intrinsics;  ///< in pixels of width x height
+  int width = kDefaultWidth;      ///< `width`, default render.width
+  int height = kDefaultHeight;    ///< `height`, default render.height
+  double near_m = 0.1;
+  double far_m = 100.0;
+  SourceLoc loc;                  ///< where the camera's entry starts
 };
 
 enum class Primitive { cube, sphere, cylinder, cone, plane };
@@ -233,6 +252,9 @@ struct Scene {
   std::filesystem::path file;  ///< as given
   RenderSettings render;
   CameraSpec camera;
+  /// A camera rig (`rig:` + `cameras:`, or `camera.stereo`): the cameras, whose body is
+  /// `camera` (its pose, motion and imu); empty: the one camera `camera`.
+  std::vector<RigCamera> rig;
   std::vector<ObjectSpec> objects;
   std::vector<render::Light> lights;  ///< empty: the default rig (see default_light_rig)
   std::map<std::filesystem::path, std::shared_ptr<const model::Model>> models;
@@ -314,6 +336,11 @@ struct ScenePoses {
   std::vector<math::PoseRates> object_rates;
 };
 ScenePoses poses_at(const Scene& scene, double t_s, Derivatives derivatives = Derivatives::no);
+
+/// The scene as camera `index` of its rig sees it: `camera` placed at the rig camera's
+/// body_from_camera, with its lens, near and far, render.width x height its size, no imu (the
+/// IMU rides on the body) and no rig. Throws PreconditionError for an index outside the rig.
+Scene rig_camera_scene(const Scene& scene, std::size_t index);
 
 /// Whether anything in the scene moves (a keyframe track or a moving look-at target).
 bool is_animated(const Scene& scene);

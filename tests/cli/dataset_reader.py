@@ -8,6 +8,7 @@ the layout's own conventions, lands on the pixels of the unlit marker drawn ther
 
 usage: dataset_reader.py LAYOUT DIR --point X,Y,Z --fov-y-deg F --width W --height H
                          --fps FPS --frames N [--imu-rate HZ] [--marker-radius R]
+                         [--cameras N]  (euroc: a rig's mav0/cam0 … cam<N-1>)
 Prints one "ok: ..." line per check; exits 1 with "FAIL: ..." at the first failure.
 """
 
@@ -109,45 +110,48 @@ def read_sensor_yaml(path):
 def euroc(args):
     root = os.path.join(args.dir, "mav0")
     fx, fy, cx, cy = expected_intrinsics(args)
-    sensor = read_sensor_yaml(os.path.join(root, "cam0", "sensor.yaml"))
-    check(sensor["sensor_type"] == "camera" and sensor["camera_model"] == "pinhole", "cam0 sensor.yaml type and model")
-    intrinsics = [float(x) for x in sensor["intrinsics"].strip("[]").split(",")]
-    check(all(abs(a - b) < 1e-9 for a, b in zip(intrinsics, [fx, fy, cx, cy])), f"intrinsics {intrinsics}")
-    check(sensor["resolution"] == f"[{args.width}, {args.height}]", f"resolution {sensor['resolution']}")
-    check(float(sensor["rate_hz"]) == args.fps, f"rate_hz {sensor['rate_hz']}")
-    t_bs = sensor["T_BS"]
-    check(len(t_bs) == 16 and t_bs[12:] == [0, 0, 0, 1], f"T_BS {t_bs}")
-    r_bs = [t_bs[0:3], t_bs[4:7], t_bs[8:11]]
-    p_bs = [t_bs[3], t_bs[7], t_bs[11]]
-    print(f"ok: cam0/sensor.yaml: pinhole {intrinsics}, {args.width}x{args.height}, T_BS read")
-
-    with open(os.path.join(root, "cam0", "data.csv")) as f:
-        rows = list(csv.reader(f))
-    check(rows[0][0].startswith("#timestamp"), f"cam0/data.csv header {rows[0]}")
-    frames = rows[1:]
-    check(len(frames) == args.frames, f"{len(frames)} frames in cam0/data.csv")
-    for i, (stamp, name) in enumerate(frames):
-        check(int(stamp) == round(i / args.fps * 1e9), f"frame {i} timestamp {stamp}")
-        check(name == f"{stamp}.png", f"frame {i} file {name}")
-        check(os.path.isfile(os.path.join(root, "cam0", "data", name)), f"missing {name}")
-    print(f"ok: cam0/data.csv: {len(frames)} frames, timestamps round(i / fps * 1e9) ns")
-
     with open(os.path.join(root, "state_groundtruth_estimate0", "data.csv")) as f:
         truth = list(csv.reader(f))
     check(truth[0][0] == "#timestamp" and truth[0][4].strip() == "q_RS_w []", f"ground truth header {truth[0][:5]}")
     gt = {int(r[0]): [float(x) for x in r[1:]] for r in truth[1:]}
     check(all(len(v) == 16 for v in gt.values()), "ground truth rows of 17 columns")
-    for i, (stamp, name) in enumerate(frames):
-        check(int(stamp) in gt, f"no ground truth at frame {i}'s timestamp {stamp}")
-        p, q = gt[int(stamp)][0:3], gt[int(stamp)][3:7]  # EuRoC: p xyz, then q w x y z
-        r_rb = quat_to_matrix(*q)
-        # world_from_cam = world_from_body * T_BS (body_from_sensor).
-        r = [[sum(r_rb[i][k] * r_bs[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
-        t = [p[i] + sum(r_rb[i][k] * p_bs[k] for k in range(3)) for i in range(3)]
-        check_marker_opencv(os.path.join(root, "cam0", "data", name), fx, fy, cx, cy, r, t, args.point,
-                            f"euroc frame {i}")
-    print(f"ok: state_groundtruth_estimate0 (p, q_wxyz) composed with T_BS puts the marker on its pixels "
-          f"in all {len(frames)} frames")
+    # A rig (--cameras N): mav0/cam0 … cam<N-1>, each its own T_BS in the one body.
+    for k in range(args.cameras):
+        cam = f"cam{k}"
+        sensor = read_sensor_yaml(os.path.join(root, cam, "sensor.yaml"))
+        check(sensor["sensor_type"] == "camera" and sensor["camera_model"] == "pinhole", f"{cam} sensor.yaml type and model")
+        intrinsics = [float(x) for x in sensor["intrinsics"].strip("[]").split(",")]
+        check(all(abs(a - b) < 1e-9 for a, b in zip(intrinsics, [fx, fy, cx, cy])), f"intrinsics {intrinsics}")
+        check(sensor["resolution"] == f"[{args.width}, {args.height}]", f"resolution {sensor['resolution']}")
+        check(float(sensor["rate_hz"]) == args.fps, f"rate_hz {sensor['rate_hz']}")
+        t_bs = sensor["T_BS"]
+        check(len(t_bs) == 16 and t_bs[12:] == [0, 0, 0, 1], f"T_BS {t_bs}")
+        r_bs = [t_bs[0:3], t_bs[4:7], t_bs[8:11]]
+        p_bs = [t_bs[3], t_bs[7], t_bs[11]]
+        print(f"ok: {cam}/sensor.yaml: pinhole {intrinsics}, {args.width}x{args.height}, T_BS p {p_bs}")
+
+        with open(os.path.join(root, cam, "data.csv")) as f:
+            rows = list(csv.reader(f))
+        check(rows[0][0].startswith("#timestamp"), f"{cam}/data.csv header {rows[0]}")
+        frames = rows[1:]
+        check(len(frames) == args.frames, f"{len(frames)} frames in {cam}/data.csv")
+        for i, (stamp, name) in enumerate(frames):
+            check(int(stamp) == round(i / args.fps * 1e9), f"frame {i} timestamp {stamp}")
+            check(name == f"{stamp}.png", f"frame {i} file {name}")
+            check(os.path.isfile(os.path.join(root, cam, "data", name)), f"missing {name}")
+        print(f"ok: {cam}/data.csv: {len(frames)} frames, timestamps round(i / fps * 1e9) ns")
+
+        for i, (stamp, name) in enumerate(frames):
+            check(int(stamp) in gt, f"no ground truth at frame {i}'s timestamp {stamp}")
+            p, q = gt[int(stamp)][0:3], gt[int(stamp)][3:7]  # EuRoC: p xyz, then q w x y z
+            r_rb = quat_to_matrix(*q)
+            # world_from_cam = world_from_body * T_BS (body_from_sensor).
+            r = [[sum(r_rb[i][k] * r_bs[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+            t = [p[i] + sum(r_rb[i][k] * p_bs[k] for k in range(3)) for i in range(3)]
+            check_marker_opencv(os.path.join(root, cam, "data", name), fx, fy, cx, cy, r, t, args.point,
+                                f"euroc {cam} frame {i}")
+        print(f"ok: state_groundtruth_estimate0 (p, q_wxyz) composed with {cam}'s T_BS puts the marker on its "
+              f"pixels in all {len(frames)} frames")
 
     if args.imu_rate:
         with open(os.path.join(root, "imu0", "data.csv")) as f:
@@ -250,6 +254,7 @@ def main():
     parser.add_argument("--fps", type=float, required=True)
     parser.add_argument("--frames", type=int, required=True)
     parser.add_argument("--imu-rate", type=float, default=0.0)
+    parser.add_argument("--cameras", type=int, default=1)
     parser.add_argument("--marker-radius", type=float, default=0.5)
     args = parser.parse_args()
     args.point = [float(x) for x in args.point.split(",")]

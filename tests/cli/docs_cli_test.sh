@@ -146,6 +146,7 @@ case_formats() { run_doc docs/formats.md; }
 case_ground_truth() { run_doc docs/ground-truth.md; }
 case_quat() { run_doc docs/quat.md; }
 case_datasets() { run_doc docs/datasets.md; }
+case_rigs() { run_doc docs/rigs.md; }
 case_regression_testing() { run_doc docs/regression-testing.md; }
 
 # Every Markdown file with a console block has its case above, so no example goes untested.

@@ -75,6 +75,8 @@ struct Case {
   double step = kStep;
   // Times where differences may be taken: all but kKeyMargin around kKeyTimes by default.
   std::function<double(Random&)> time;
+  // The scene as tested (e.g. one camera of its rig); the parsed scene when unset.
+  std::function<Scene(Scene)> view = {};
 };
 
 Case make_case(std::string name, std::function<std::string(Random&)> scene) {
@@ -150,6 +152,14 @@ std::vector<Case> cases() {
                  },
                  kOrbitKeyStep / 16.0,
                  [=](Random& r) { return (std::floor(r.uniform(1.0, 700.0)) + 0.5) * kOrbitKeyStep; }});
+  // One camera of a moving rig: the body's rates carried to the camera T_body_camera away.
+  Case rig = make_case("rig_camera", [](Random& r) {
+    return "render: {fps: 10, duration: 3}\nrig:\n" + keyframes(r, true, true) +
+           "    interpolation: {position: cubic, orientation: squad}\ncameras:\n  - {name: a}\n"
+           "  - {name: b, T_body_camera: {position: [0.3, -0.2, 0.5], orientation: {axis: [1, 2, 3], angle_deg: 40}}}\n";
+  });
+  rig.view = [](Scene s) { return rig_camera_scene(s, 1); };
+  out.push_back(rig);
   return out;
 }
 
@@ -185,7 +195,8 @@ TEST(MotionDerivatives, MatchFiniteDifferencesOfPosesAtForEveryPathType) {
   for (const Case& c : cases()) {
     for (std::uint64_t seed = math::test::kSeed; seed < math::test::kSeed + 5; ++seed) {
       Random random(seed);
-      const Scene scene = parse_scene(c.scene(random), "scene.yaml");
+      const Scene parsed = parse_scene(c.scene(random), "scene.yaml");
+      const Scene scene = c.view ? c.view(parsed) : parsed;
       for (int sample = 0; sample < 20; ++sample) {
         const double t = c.time ? c.time(random) : time_between_keys(random);
         SCOPED_TRACE(fmt::format("case {}, seed {}, t = {:.17g}", c.name, seed, t));
@@ -223,7 +234,8 @@ TEST(MotionDerivatives, MatchFiniteDifferencesOfPosesAtForEveryPathType) {
 TEST(MotionDerivatives, GiveTheSamePosesAsWithout) {
   for (const Case& c : cases()) {
     Random random(math::test::kSeed);
-    const Scene scene = parse_scene(c.scene(random), "scene.yaml");
+    const Scene parsed = parse_scene(c.scene(random), "scene.yaml");
+    const Scene scene = c.view ? c.view(parsed) : parsed;
     for (double t : {0.0, 0.35, 0.7, 1.0, 1.9, 2.5, 3.0, 4.0}) {
       const ScenePoses with = poses_at(scene, t, Derivatives::yes), without = poses_at(scene, t);
       EXPECT_FALSE(without.camera_rates.has_value());
