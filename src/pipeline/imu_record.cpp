@@ -58,10 +58,10 @@ ImuRecord imu_record(const scene::Scene& scene, const anim::Timeline& timeline,
     }
     if (rates.angular_order < 1 || rates.linear_order < 2) {
       throw InputError(spec.loc, fmt::format("the {} has no {} at t = {} s (a key of a path that is not C², its first "
-                                             "or last key, an orbit's Catmull-Rom keys, or a camera from a model); an "
+                                             "or last key, an orbit's start or end, or a camera from a model); an "
                                              "imu needs a path that is C² over the frames' span: interpolation: "
-                                             "bspline with keys before the first frame and after the last, or a fixed "
-                                             "pose",
+                                             "bspline with keys before the first frame and after the last, an orbit "
+                                             "from before the first frame to after the last, or a fixed pose",
                                              index ? fmt::format("object '{}'", *object) : std::string("camera"),
                                              rates.angular_order < 1 ? "angular velocity" : "acceleration", t_s));
     }

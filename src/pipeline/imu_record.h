@@ -29,7 +29,7 @@ struct ImuRecord {
 /// Throws InputError: no such object, the carrier has no `imu`, or (at the imu's location) the
 /// carrier's path lacks an acceleration or angular velocity at a sample time (a key of a C¹
 /// path such as linear or Catmull-Rom, a path's first or last key, where it starts from or
-/// stops to a hold, an orbit's Catmull-Rom keys, a camera from a model): an IMU needs a path
+/// stops to a hold, an orbit's start or end, a camera from a model): an IMU needs a path
 /// that is C² over the frames' span (interpolation: bspline with keys before the first frame
 /// and after the last, or a static pose).
 ImuRecord imu_record(const scene::Scene& scene, const anim::Timeline& timeline,

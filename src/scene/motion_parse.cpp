@@ -164,7 +164,7 @@ Interpolation parse_interpolation(const document::Value& v) {
 /// Position keys on a circle about +Y: p(θ) = centre + (r sin θ, height, r cos θ), θ from
 /// start_deg turning counter-clockwise seen from above by 360° × turns between start and end.
 std::vector<anim::VectorKey> orbit_keys(const document::Value& v, std::optional<double> duration_s,
-                                        Eigen::Vector3d& centre) {
+                                        Eigen::Vector3d& centre, anim::Orbit& orbit) {
   const document::Map map(v, "orbit", {"center", "radius", "height", "turns", "start_deg", "start", "end"});
   centre = map.has("center") ? map.get("center").as_vec3("center") : Eigen::Vector3d::Zero();
   const document::Value radius_value = map.require("radius");
@@ -186,6 +186,7 @@ std::vector<anim::VectorKey> orbit_keys(const document::Value& v, std::optional<
   if (!(end_s > start_s)) {
     (map.has("end") ? map.get("end") : v).fail(fmt::format("orbit end ({} s) must come after its start ({} s)", end_s, start_s));
   }
+  orbit = anim::Orbit{centre, radius, height, turns, start_deg, start_s, end_s};
   const int steps = std::max(4, static_cast<int>(std::ceil(std::abs(turns) * 360.0 / kOrbitKeyStepDeg)));
   std::vector<anim::VectorKey> keys;
   keys.reserve(static_cast<std::size_t>(steps) + 1);
@@ -337,10 +338,11 @@ std::optional<math::EulerSequence> euler_order_of(const document::Map& map, cons
 }
 
 /// The position keys, from keyframes or from an orbit (never both, nor beside `position:`).
-/// An orbit sets `orbit_centre` and makes the position interpolation cubic unless it is given.
+/// An orbit sets `orbit_centre` and, unless a position interpolation is given (which then
+/// interpolates the orbit's keys), `orbit`: the circle in closed form.
 std::vector<anim::VectorKey> position_keys_of(const document::Map& map, const std::vector<ParsedKey>& keys,
                                               std::optional<double> duration_s, Interpolation& interp,
-                                              Eigen::Vector3d& orbit_centre) {
+                                              Eigen::Vector3d& orbit_centre, std::optional<anim::Orbit>& orbit) {
   std::vector<anim::VectorKey> position_keys;
   for (const ParsedKey& k : keys) {
     if (k.position) position_keys.push_back({k.t_s, *k.position, k.ease});
@@ -351,7 +353,9 @@ std::vector<anim::VectorKey> position_keys_of(const document::Map& map, const st
   if (auto v = map.find("orbit")) {
     if (!position_keys.empty()) v->fail("orbit and keyframes with positions both move the position; give one");
     if (map.has("position")) map.get("position").fail("position is also given by the orbit; give one");
-    position_keys = orbit_keys(*v, duration_s, orbit_centre);
+    anim::Orbit circle;
+    position_keys = orbit_keys(*v, duration_s, orbit_centre, circle);
+    if (!interp.position_given && !interp.screw) orbit = circle;
     if (!interp.position_given) interp.position = anim::VectorInterpolation::cubic;
   }
   return position_keys;
@@ -518,7 +522,7 @@ Motion parse_motion(const document::Map& map, const math::Pose& rest, std::optio
   if (auto v = map.find("keyframes")) keys = parse_keys(*v);
   Eigen::Vector3d orbit_centre = Eigen::Vector3d::Zero();
   const std::vector<anim::VectorKey> position_keys =
-      position_keys_of(map, keys, duration_s, interp, orbit_centre);
+      position_keys_of(map, keys, duration_s, interp, orbit_centre, motion.orbit);
   set_position_track(map, position_keys, interp, motion);
 
   std::vector<const ParsedKey*> rotation_sources;  // the parsed key of each rotation key

@@ -619,7 +619,11 @@ namespace {
 math::Pose local_pose(const Motion& motion, const math::Pose& rest, double t_s) {
   if (motion.screw) return motion.screw->at(t_s);
   math::Pose pose = rest;
-  if (motion.position) pose.translation = motion.position->at(t_s);
+  if (motion.orbit) {
+    pose.translation = motion.orbit->at(t_s);
+  } else if (motion.position) {
+    pose.translation = motion.position->at(t_s);
+  }
   if (motion.orientation) pose.rotation = motion.orientation->at(t_s);
   return pose;
 }
@@ -638,8 +642,8 @@ BodyState local_state(const Motion& motion, const math::Pose& rest, double t_s, 
     return {m.value, m.rates};
   }
   BodyState state{rest, {}};
-  if (motion.position) {
-    const anim::VectorMotion m = motion.position->motion_at(t_s);
+  if (motion.position || motion.orbit) {
+    const anim::VectorMotion m = motion.orbit ? motion.orbit->motion_at(t_s) : motion.position->motion_at(t_s);
     state.pose.translation = m.value;
     state.rates.velocity = m.velocity;
     state.rates.acceleration = m.acceleration;

@@ -11,6 +11,7 @@
 #include <variant>
 #include <vector>
 
+#include "anim/orbit.h"
 #include "anim/timeline.h"
 #include "anim/track.h"
 #include "base/error.h"
@@ -126,6 +127,9 @@ struct Motion {
   std::optional<anim::RotationTrack> orientation;
   std::optional<anim::VectorTrack> scale;
   std::optional<anim::ScrewTrack> screw;  ///< `interpolation: screw`: position and orientation
+  /// `orbit:` without a position interpolation given: the position in closed form (anim/orbit.h),
+  /// which poses_at uses instead of `position` (then the orbit's keys, for what lists keys).
+  std::optional<anim::Orbit> orbit;
   /// `target:` — the orientation looks at a point or at an object's origin at every time.
   struct Target {
     std::optional<Eigen::Vector3d> point;

@@ -210,4 +210,31 @@ YAML
   echo "ok: mav0/cam0, mav0/cam1 (T_BS translated 0.25 m along x, OpenCV axes), imu0 on the body"
 }
 
+# An orbit in closed form carries an IMU (before, its Catmull-Rom keys had no acceleration): a
+# noise-free IMU on a camera circling at radius r with rate ω, looking at the centre at its own
+# height, reads |ω| = ω and |specific force| = |a − g| = √((r ω²)² + g²) at every sample.
+case_orbit_carries_an_imu() {
+  cat >orbit.yaml <<'YAML'
+render: {width: 32, height: 24, fps: 10, duration: 1}
+camera:
+  orbit: {radius: 4, turns: 1, start: -0.1, end: 1.1}
+  imu: {rate_hz: 100}
+YAML
+  run imu orbit.yaml -o imu.csv
+  [ "$rc" -eq 0 ] || fail "imu on an orbit: exit $rc: $(cat err.txt)"
+  python3 - imu.csv <<'PY' || fail "orbit IMU readings"
+import csv, math, sys
+rows = list(csv.reader(open(sys.argv[1])))[1:]
+assert len(rows) == 91, len(rows)
+w = 2 * math.pi / 1.2
+want_a = math.hypot(4 * w * w, 9.81)
+for r in rows:
+    gyro = math.sqrt(sum(float(x) ** 2 for x in r[1:4]))
+    acc = math.sqrt(sum(float(x) ** 2 for x in r[4:7]))
+    assert abs(gyro - w) < 1e-9 * w, (r[0], gyro, w)
+    assert abs(acc - want_a) < 1e-9 * want_a, (r[0], acc, want_a)
+print(f"ok: 91 samples, |gyro| = {w:.6f} rad/s and |specific force| = {want_a:.6f} m/s² at each, to 1e-9")
+PY
+}
+
 run_case

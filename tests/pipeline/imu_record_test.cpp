@@ -146,8 +146,9 @@ TEST(ImuRecord, PathWithoutAccelerationAtASampleIsRefusedAtTheImu) {
   testing_support::expect_input_error(
       [&] { (void)imu_record(scene, scene::timeline(scene)); }, SourceLoc{"corner.yaml", 4, 8},
       "the camera has no acceleration at t = 0 s (a key of a path that is not C², its first or last key, an orbit's "
-      "Catmull-Rom keys, or a camera from a model); an imu needs a path that is C² over the frames' span: "
-      "interpolation: bspline with keys before the first frame and after the last, or a fixed pose");
+      "start or end, or a camera from a model); an imu needs a path that is C² over the frames' span: "
+      "interpolation: bspline with keys before the first frame and after the last, an orbit from before the first "
+      "frame to after the last, or a fixed pose");
 }
 
 TEST(ImuRecord, AnObjectsImuAndMissingOnesAreNamed) {

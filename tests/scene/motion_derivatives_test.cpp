@@ -142,16 +142,17 @@ std::vector<Case> cases() {
                    return "render: {fps: 10, duration: 3}\ncamera:\n" + keyframes(r, true, false) +
                           "    interpolation: {position: cubic}\n    target: watcher\nobjects:\n" + objects;
                  }));
-  // An orbit is expanded into keys 0.5° apart with a cubic through them (scene-files.md): the
-  // differences are taken in the middle of one of those short segments, with a step to fit.
-  constexpr double kOrbitKeyStep = 3.0 / 720.0;  // one turn in 3 s, 720 keys
+  // An orbit is evaluated in closed form (anim/orbit.h): differences anywhere inside it, the
+  // times of its former 0.5° keys included; an object orbits too, looking along its path.
   out.push_back({"orbit",
                  [](Random&) {
                    return std::string("render: {fps: 10, duration: 3}\ncamera:\n  orbit: {center: [0, 0.5, 0], radius: 4, "
-                                      "height: 1, turns: 1}\n");
+                                      "height: 1, turns: 1}\nobjects:\n") +
+                          object("a", "    orbit: {center: [1, 0, 0], radius: 2, turns: -1.5, start_deg: 30, start: 0.2, "
+                                      "end: 2.9}\n    target: [0, 3, 0]\n");
                  },
-                 kOrbitKeyStep / 16.0,
-                 [=](Random& r) { return (std::floor(r.uniform(1.0, 700.0)) + 0.5) * kOrbitKeyStep; }});
+                 kStep,
+                 [](Random& r) { return r.uniform(0.2 + kKeyMargin, 2.9 - kKeyMargin); }});
   // One camera of a moving rig: the body's rates carried to the camera T_body_camera away.
   Case rig = make_case("rig_camera", [](Random& r) {
     return "render: {fps: 10, duration: 3}\nrig:\n" + keyframes(r, true, true) +

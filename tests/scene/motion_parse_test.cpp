@@ -30,13 +30,10 @@ constexpr double kExact = 1e-12;
 // Screw motion goes through dual-quaternion log/exp (sin, cos, atan2 of the half angle): a few
 // dozen roundings in double.
 constexpr double kScrew = 1e-10;
-// An orbit is Catmull-Rom through keys every 5°. Computed independently (Hermite of the circle,
-// step h = 5° = 0.0873 rad, uniform tangents (p_{i+1} − p_{i−1}) / 2): away from the ends the
-// distance to the centre is off by at most 1.4e-6 r, and the point lags or leads the exact
-// θ(t) by at most 1.07e-5 r (the chord tangent is sin(h)/h of the true speed). The parser's
-// comment on kOrbitKeyStepDeg promises 1e-5 of the radius.
-constexpr double kOrbitRadial = 1e-5;       // relative to the radius
-constexpr double kOrbitAlongPath = 2e-5;    // relative to the radius
+// An orbit is evaluated in closed form (anim/orbit.h; before, Catmull-Rom through keys, off the
+// circle by up to 1.4e-6 r): on the circle and at θ(t) to a few roundings of sin and cos.
+constexpr double kOrbitRadial = 1e-12;      // relative to the radius
+constexpr double kOrbitAlongPath = 1e-12;   // relative to the radius
 
 Eigen::Quaterniond about(const Eigen::Vector3d& axis, double deg) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(deg * kDeg, axis.normalized()));
