@@ -5,6 +5,7 @@
 #include <numbers>
 #include <utility>
 
+#include "anim/bspline_through.h"
 #include "document/values.h"
 #include "math/rotation.h"
 #include "scene/detail/motion.h"
@@ -83,6 +84,9 @@ struct Interpolation {
   anim::OrientationInterpolation orientation = anim::OrientationInterpolation::slerp;
   anim::VectorInterpolation scale = anim::VectorInterpolation::linear;
   bool screw = false;
+  /// `bspline_through`: the B-spline passes through the keys (anim/bspline_through.h).
+  bool position_through = false;
+  bool orientation_through = false;
   /// Where an orientation-only interpolation was given (`interpolation: squad`, or the
   /// `orientation:` of its mapping): a target, which sets the orientation, refuses it there.
   std::optional<SourceLoc> orientation_given_at;
@@ -120,18 +124,19 @@ Interpolation parse_interpolation(const document::Value& v) {
       out.position = out.scale = anim::VectorInterpolation::step;
       out.position_given = true;
       out.orientation = anim::OrientationInterpolation::step;
-    } else if (name == "bspline") {
+    } else if (name == "bspline" || name == "bspline_through") {
       // Position and orientation both (scale stays linear): the C² path of docs/motion.md.
       out.position = anim::VectorInterpolation::bspline;
       out.position_given = true;
       out.orientation = anim::OrientationInterpolation::bspline;
+      out.position_through = out.orientation_through = name == "bspline_through";
     } else if (auto o = orientation_named(name)) {
       out.orientation = *o;
       out.orientation_given_at = v.loc();
       out.orientation_name = name;
     } else {
       v.fail(fmt::format("unknown interpolation '{}'{}", document::quote_excerpt(name),
-                         document::suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler", "bspline"})));
+                         document::suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler", "bspline", "bspline_through"})));
     }
     return out;
   }
@@ -139,20 +144,26 @@ Interpolation parse_interpolation(const document::Value& v) {
   for (const char* channel : {"position", "scale"}) {
     if (auto c = map.find(channel)) {
       const std::string name = c->as_string(channel);
-      const auto interp = vector_named(name);
+      const bool through = name == "bspline_through" && std::string_view(channel) == "position";
+      const auto interp = through ? std::optional(anim::VectorInterpolation::bspline) : vector_named(name);
       if (!interp) {
-        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, document::quote_excerpt(name), document::suggestion(name, {"linear", "cubic", "step", "bspline"})));
+        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, document::quote_excerpt(name),
+                            std::string_view(channel) == "position"
+                                ? document::suggestion(name, {"linear", "cubic", "step", "bspline", "bspline_through"})
+                                : document::suggestion(name, {"linear", "cubic", "step", "bspline"})));
       }
+      if (through) out.position_through = true;
       (std::string_view(channel) == "position" ? out.position : out.scale) = *interp;
       if (std::string_view(channel) == "position") out.position_given = true;
     }
   }
   if (auto c = map.find("orientation")) {
     const std::string name = c->as_string("orientation");
-    const auto interp = orientation_named(name);
+    out.orientation_through = name == "bspline_through";
+    const auto interp = out.orientation_through ? std::optional(anim::OrientationInterpolation::bspline) : orientation_named(name);
     if (!interp) {
       c->fail(fmt::format("unknown orientation interpolation '{}'{}", document::quote_excerpt(name),
-                          document::suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler", "bspline"})));
+                          document::suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler", "bspline", "bspline_through"})));
     }
     out.orientation = *interp;
     out.orientation_given_at = c->loc();
@@ -395,7 +406,8 @@ void set_position_track(const document::Map& map, const std::vector<anim::Vector
   }
   if (interp.position == anim::VectorInterpolation::bspline) require_even_key_times(map, position_keys);
   if (!position_keys.empty()) {
-    motion.position.emplace(position_keys, interp.position, constant_speed);
+    motion.position.emplace(interp.position_through ? anim::bspline_controls_through(position_keys) : position_keys,
+                            interp.position, constant_speed);
   }
 }
 
@@ -492,7 +504,19 @@ void set_orientation_track(const std::vector<ParsedKey>& keys,
       b_item.fail(fmt::format("componentwise interpolation from the key before to the key at t = {} passes through the zero quaternion (the keys are q and -q); flip the sign of one", b.t_s));
     }
   }
-  motion.orientation.emplace(rotation_keys, interp.orientation, euler_order);
+  if (!interp.orientation_through) {
+    motion.orientation.emplace(rotation_keys, interp.orientation, euler_order);
+    return;
+  }
+  std::vector<anim::RotationKey> controls;
+  try {
+    controls = anim::bspline_controls_through(rotation_keys);
+  } catch (const PreconditionError&) {
+    throw InputError(rotation_sources.front()->item.loc(),
+                     "bspline_through found no control rotations that pass through these orientation keys (a step "
+                     "between keys close to 180°?); expected keys that turn less between neighbours, or bspline");
+  }
+  motion.orientation.emplace(controls, interp.orientation, euler_order);
 }
 
 /// The scale track of the keyframes' scales (never beside `scale:`).

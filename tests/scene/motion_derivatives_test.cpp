@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "math/math_test_support.h"
+#include "math/rotation.h"
 #include "scene/scene.h"
 
 namespace quatcam::scene::test {
@@ -116,6 +117,13 @@ std::vector<Case> cases() {
                                                        "    interpolation: bspline\n") +
                                        object("b", keyframes(r, true, true, true, kEvenKeyTimes) +
                                                        "    interpolation: {position: bspline, orientation: bspline}\n"));
+                 }));
+  // Through the keys (anim/bspline_through.h): control points solved, rotations iterated.
+  out.push_back(make_case("bspline_through", [](Random& r) {
+                   return with_objects(object("a", keyframes(r, true, true, false, kEvenKeyTimes) +
+                                                       "    interpolation: bspline_through\n") +
+                                       object("b", keyframes(r, true, true, false, kEvenKeyTimes) +
+                                                       "    interpolation: {position: bspline_through, orientation: bspline}\n"));
                  }));
   out.push_back(make_case("euler_intrinsic_and_extrinsic", [](Random& r) {
                    return with_objects(
@@ -315,6 +323,10 @@ TEST(MotionDerivatives, BsplinesAreC2AcrossKeysWhileCatmullRomAndSquadJump) {
   const Jumps bspline = acceleration_jumps("bspline");
   EXPECT_LE(bspline.linear, kContinuous);
   EXPECT_LE(bspline.angular, kContinuous);
+  // The interpolating variant too: its control points are solved, the curve is the same kind.
+  const Jumps through = acceleration_jumps("bspline_through");
+  EXPECT_LE(through.linear, kContinuous);
+  EXPECT_LE(through.angular, kContinuous);
   // The same keys through Catmull-Rom and squad: C¹, the accelerations jump at the keys.
   const Jumps c1 = acceleration_jumps("{position: cubic, orientation: squad}");
   EXPECT_GT(c1.linear, 1e-2);
@@ -344,6 +356,26 @@ TEST(MotionDerivatives, BsplinesStartAtTheFirstKeyAndEndAtTheLast) {
   EXPECT_LE(std::min((end - last).norm(), (end + last).norm()), kEnds);
   // Inner keys are control points: the curve passes near, not through, them.
   EXPECT_GT((track.at(1.2) - track.keys()[2].value).norm(), 1e-3);
+}
+
+TEST(MotionDerivatives, BsplineThroughPassesThroughEveryKey) {
+  Random random(math::test::kSeed);
+  const std::string keys = keyframes(random, true, true, false, kEvenKeyTimes);
+  const Scene through = parse_scene(with_objects(object("a", keys + "    interpolation: bspline_through\n")), "s.yaml");
+  const Scene control = parse_scene(with_objects(object("a", keys + "    interpolation: bspline\n")), "s.yaml");
+  // The keys as written: those of the control-point spline (which keeps them as they are).
+  const std::vector<anim::VectorKey>& p = control.objects[0].motion.position->keys();
+  const std::vector<anim::RotationKey>& q = control.objects[0].motion.orientation->keys();
+  double position_error = 0.0, angle_error = 0.0, miss = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const math::Pose at = poses_at(through, p[k].t_s).world_from_object[0];
+    position_error = std::max(position_error, (at.translation - p[k].value).norm());
+    angle_error = std::max(angle_error, math::angular_distance(at.rotation, q[k].value));
+    miss = std::max(miss, (poses_at(control, p[k].t_s).world_from_object[0].translation - p[k].value).norm());
+  }
+  EXPECT_LE(position_error, 1e-12);  // a direct solve: rounding only
+  EXPECT_LE(angle_error, 1e-10);     // iterated to 1e-12 rad a key
+  EXPECT_GT(miss, 1e-2);             // the plain bspline passes by its inner keys
 }
 
 TEST(MotionDerivatives, AStaticSceneHasZeroRates) {
