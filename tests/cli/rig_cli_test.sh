@@ -182,8 +182,8 @@ print(f"ok: worst disparity error {worst:.4f} px")
 PY
 }
 
-# EuRoC: a stereo rig with an IMU on its body: mav0/cam0 and mav0/cam1, each T_BS the camera's
-# OpenCV frame in the body; the independent reader projects the marker through each.
+# EuRoC: a stereo rig on an orbit with an IMU on its body: mav0/cam0 and mav0/cam1, each T_BS
+# the camera's OpenCV frame in the body; the independent reader projects the marker through each.
 case_euroc_stereo_with_imu() {
   cat >scene.yaml <<'YAML'
 render: {width: 64, height: 48, samples: 1, background: '#000000', fps: 10, duration: 0.5}
@@ -191,12 +191,7 @@ camera:
   fov_y_deg: 50
   stereo: {baseline_m: 0.25}
   imu: {rate_hz: 50}
-  interpolation: bspline
-  keyframes:
-    - {t: -0.5, position: [-0.6, 0.2, 4.2], orientation: {look_at: [0, 0, 0]}}
-    - {t: 0.0, position: [0.0, 0.4, 4.0], orientation: {look_at: [0, 0, 0]}}
-    - {t: 0.5, position: [0.8, 0.8, 3.8], orientation: {look_at: [0.1, 0, 0]}}
-    - {t: 1.0, position: [1.4, 1.0, 3.4], orientation: {look_at: [0, 0, 0]}}
+  orbit: {radius: 4, height: 0.4, turns: 0.1, start_deg: -10, start: -0.1, end: 0.6}
 objects:
   - {name: marker, primitive: sphere, position: [0.8, 0.5, 0], scale: 0.5, material: {color: '#ff0000', unlit: true}}
 YAML
