@@ -5,6 +5,7 @@
 #include <numbers>
 #include <utility>
 
+#include "anim/bspline_through.h"
 #include "document/values.h"
 #include "math/rotation.h"
 #include "scene/detail/motion.h"
@@ -83,6 +84,9 @@ struct Interpolation {
   anim::OrientationInterpolation orientation = anim::OrientationInterpolation::slerp;
   anim::VectorInterpolation scale = anim::VectorInterpolation::linear;
   bool screw = false;
+  /// `bspline_through`: the B-spline passes through the keys (anim/bspline_through.h).
+  bool position_through = false;
+  bool orientation_through = false;
   /// Where an orientation-only interpolation was given (`interpolation: squad`, or the
   /// `orientation:` of its mapping): a target, which sets the orientation, refuses it there.
   std::optional<SourceLoc> orientation_given_at;
@@ -120,18 +124,19 @@ Interpolation parse_interpolation(const document::Value& v) {
       out.position = out.scale = anim::VectorInterpolation::step;
       out.position_given = true;
       out.orientation = anim::OrientationInterpolation::step;
-    } else if (name == "bspline") {
+    } else if (name == "bspline" || name == "bspline_through") {
       // Position and orientation both (scale stays linear): the C² path of docs/motion.md.
       out.position = anim::VectorInterpolation::bspline;
       out.position_given = true;
       out.orientation = anim::OrientationInterpolation::bspline;
+      out.position_through = out.orientation_through = name == "bspline_through";
     } else if (auto o = orientation_named(name)) {
       out.orientation = *o;
       out.orientation_given_at = v.loc();
       out.orientation_name = name;
     } else {
       v.fail(fmt::format("unknown interpolation '{}'{}", document::quote_excerpt(name),
-                         document::suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler", "bspline"})));
+                         document::suggestion(name, {"slerp", "squad", "nlerp", "step", "screw", "componentwise", "euler", "bspline", "bspline_through"})));
     }
     return out;
   }
@@ -139,20 +144,26 @@ Interpolation parse_interpolation(const document::Value& v) {
   for (const char* channel : {"position", "scale"}) {
     if (auto c = map.find(channel)) {
       const std::string name = c->as_string(channel);
-      const auto interp = vector_named(name);
+      const bool through = name == "bspline_through" && std::string_view(channel) == "position";
+      const auto interp = through ? std::optional(anim::VectorInterpolation::bspline) : vector_named(name);
       if (!interp) {
-        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, document::quote_excerpt(name), document::suggestion(name, {"linear", "cubic", "step", "bspline"})));
+        c->fail(fmt::format("unknown {} interpolation '{}'{}", channel, document::quote_excerpt(name),
+                            std::string_view(channel) == "position"
+                                ? document::suggestion(name, {"linear", "cubic", "step", "bspline", "bspline_through"})
+                                : document::suggestion(name, {"linear", "cubic", "step", "bspline"})));
       }
+      if (through) out.position_through = true;
       (std::string_view(channel) == "position" ? out.position : out.scale) = *interp;
       if (std::string_view(channel) == "position") out.position_given = true;
     }
   }
   if (auto c = map.find("orientation")) {
     const std::string name = c->as_string("orientation");
-    const auto interp = orientation_named(name);
+    out.orientation_through = name == "bspline_through";
+    const auto interp = out.orientation_through ? std::optional(anim::OrientationInterpolation::bspline) : orientation_named(name);
     if (!interp) {
       c->fail(fmt::format("unknown orientation interpolation '{}'{}", document::quote_excerpt(name),
-                          document::suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler", "bspline"})));
+                          document::suggestion(name, {"slerp", "squad", "nlerp", "step", "componentwise", "euler", "bspline", "bspline_through"})));
     }
     out.orientation = *interp;
     out.orientation_given_at = c->loc();
@@ -164,7 +175,7 @@ Interpolation parse_interpolation(const document::Value& v) {
 /// Position keys on a circle about +Y: p(θ) = centre + (r sin θ, height, r cos θ), θ from
 /// start_deg turning counter-clockwise seen from above by 360° × turns between start and end.
 std::vector<anim::VectorKey> orbit_keys(const document::Value& v, std::optional<double> duration_s,
-                                        Eigen::Vector3d& centre) {
+                                        Eigen::Vector3d& centre, anim::Orbit& orbit) {
   const document::Map map(v, "orbit", {"center", "radius", "height", "turns", "start_deg", "start", "end"});
   centre = map.has("center") ? map.get("center").as_vec3("center") : Eigen::Vector3d::Zero();
   const document::Value radius_value = map.require("radius");
@@ -186,6 +197,7 @@ std::vector<anim::VectorKey> orbit_keys(const document::Value& v, std::optional<
   if (!(end_s > start_s)) {
     (map.has("end") ? map.get("end") : v).fail(fmt::format("orbit end ({} s) must come after its start ({} s)", end_s, start_s));
   }
+  orbit = anim::Orbit{centre, radius, height, turns, start_deg, start_s, end_s};
   const int steps = std::max(4, static_cast<int>(std::ceil(std::abs(turns) * 360.0 / kOrbitKeyStepDeg)));
   std::vector<anim::VectorKey> keys;
   keys.reserve(static_cast<std::size_t>(steps) + 1);
@@ -337,10 +349,11 @@ std::optional<math::EulerSequence> euler_order_of(const document::Map& map, cons
 }
 
 /// The position keys, from keyframes or from an orbit (never both, nor beside `position:`).
-/// An orbit sets `orbit_centre` and makes the position interpolation cubic unless it is given.
+/// An orbit sets `orbit_centre` and, unless a position interpolation is given (which then
+/// interpolates the orbit's keys), `orbit`: the circle in closed form.
 std::vector<anim::VectorKey> position_keys_of(const document::Map& map, const std::vector<ParsedKey>& keys,
                                               std::optional<double> duration_s, Interpolation& interp,
-                                              Eigen::Vector3d& orbit_centre) {
+                                              Eigen::Vector3d& orbit_centre, std::optional<anim::Orbit>& orbit) {
   std::vector<anim::VectorKey> position_keys;
   for (const ParsedKey& k : keys) {
     if (k.position) position_keys.push_back({k.t_s, *k.position, k.ease});
@@ -351,7 +364,9 @@ std::vector<anim::VectorKey> position_keys_of(const document::Map& map, const st
   if (auto v = map.find("orbit")) {
     if (!position_keys.empty()) v->fail("orbit and keyframes with positions both move the position; give one");
     if (map.has("position")) map.get("position").fail("position is also given by the orbit; give one");
-    position_keys = orbit_keys(*v, duration_s, orbit_centre);
+    anim::Orbit circle;
+    position_keys = orbit_keys(*v, duration_s, orbit_centre, circle);
+    if (!interp.position_given && !interp.screw) orbit = circle;
     if (!interp.position_given) interp.position = anim::VectorInterpolation::cubic;
   }
   return position_keys;
@@ -391,7 +406,8 @@ void set_position_track(const document::Map& map, const std::vector<anim::Vector
   }
   if (interp.position == anim::VectorInterpolation::bspline) require_even_key_times(map, position_keys);
   if (!position_keys.empty()) {
-    motion.position.emplace(position_keys, interp.position, constant_speed);
+    motion.position.emplace(interp.position_through ? anim::bspline_controls_through(position_keys) : position_keys,
+                            interp.position, constant_speed);
   }
 }
 
@@ -488,7 +504,19 @@ void set_orientation_track(const std::vector<ParsedKey>& keys,
       b_item.fail(fmt::format("componentwise interpolation from the key before to the key at t = {} passes through the zero quaternion (the keys are q and -q); flip the sign of one", b.t_s));
     }
   }
-  motion.orientation.emplace(rotation_keys, interp.orientation, euler_order);
+  if (!interp.orientation_through) {
+    motion.orientation.emplace(rotation_keys, interp.orientation, euler_order);
+    return;
+  }
+  std::vector<anim::RotationKey> controls;
+  try {
+    controls = anim::bspline_controls_through(rotation_keys);
+  } catch (const PreconditionError&) {
+    throw InputError(rotation_sources.front()->item.loc(),
+                     "bspline_through found no control rotations that pass through these orientation keys (a step "
+                     "between keys close to 180°?); expected keys that turn less between neighbours, or bspline");
+  }
+  motion.orientation.emplace(controls, interp.orientation, euler_order);
 }
 
 /// The scale track of the keyframes' scales (never beside `scale:`).
@@ -518,7 +546,7 @@ Motion parse_motion(const document::Map& map, const math::Pose& rest, std::optio
   if (auto v = map.find("keyframes")) keys = parse_keys(*v);
   Eigen::Vector3d orbit_centre = Eigen::Vector3d::Zero();
   const std::vector<anim::VectorKey> position_keys =
-      position_keys_of(map, keys, duration_s, interp, orbit_centre);
+      position_keys_of(map, keys, duration_s, interp, orbit_centre, motion.orbit);
   set_position_track(map, position_keys, interp, motion);
 
   std::vector<const ParsedKey*> rotation_sources;  // the parsed key of each rotation key

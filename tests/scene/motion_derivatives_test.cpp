@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "math/math_test_support.h"
+#include "math/rotation.h"
 #include "scene/scene.h"
 
 namespace quatcam::scene::test {
@@ -75,6 +76,8 @@ struct Case {
   double step = kStep;
   // Times where differences may be taken: all but kKeyMargin around kKeyTimes by default.
   std::function<double(Random&)> time;
+  // The scene as tested (e.g. one camera of its rig); the parsed scene when unset.
+  std::function<Scene(Scene)> view = {};
 };
 
 Case make_case(std::string name, std::function<std::string(Random&)> scene) {
@@ -115,6 +118,13 @@ std::vector<Case> cases() {
                                        object("b", keyframes(r, true, true, true, kEvenKeyTimes) +
                                                        "    interpolation: {position: bspline, orientation: bspline}\n"));
                  }));
+  // Through the keys (anim/bspline_through.h): control points solved, rotations iterated.
+  out.push_back(make_case("bspline_through", [](Random& r) {
+                   return with_objects(object("a", keyframes(r, true, true, false, kEvenKeyTimes) +
+                                                       "    interpolation: bspline_through\n") +
+                                       object("b", keyframes(r, true, true, false, kEvenKeyTimes) +
+                                                       "    interpolation: {position: bspline_through, orientation: bspline}\n"));
+                 }));
   out.push_back(make_case("euler_intrinsic_and_extrinsic", [](Random& r) {
                    return with_objects(
                        object("a", keyframes(r, false, true) + "    interpolation: euler\n    euler_order: ZYX\n") +
@@ -140,16 +150,25 @@ std::vector<Case> cases() {
                    return "render: {fps: 10, duration: 3}\ncamera:\n" + keyframes(r, true, false) +
                           "    interpolation: {position: cubic}\n    target: watcher\nobjects:\n" + objects;
                  }));
-  // An orbit is expanded into keys 0.5° apart with a cubic through them (scene-files.md): the
-  // differences are taken in the middle of one of those short segments, with a step to fit.
-  constexpr double kOrbitKeyStep = 3.0 / 720.0;  // one turn in 3 s, 720 keys
+  // An orbit is evaluated in closed form (anim/orbit.h): differences anywhere inside it, the
+  // times of its former 0.5° keys included; an object orbits too, looking along its path.
   out.push_back({"orbit",
                  [](Random&) {
                    return std::string("render: {fps: 10, duration: 3}\ncamera:\n  orbit: {center: [0, 0.5, 0], radius: 4, "
-                                      "height: 1, turns: 1}\n");
+                                      "height: 1, turns: 1}\nobjects:\n") +
+                          object("a", "    orbit: {center: [1, 0, 0], radius: 2, turns: -1.5, start_deg: 30, start: 0.2, "
+                                      "end: 2.9}\n    target: [0, 3, 0]\n");
                  },
-                 kOrbitKeyStep / 16.0,
-                 [=](Random& r) { return (std::floor(r.uniform(1.0, 700.0)) + 0.5) * kOrbitKeyStep; }});
+                 kStep,
+                 [](Random& r) { return r.uniform(0.2 + kKeyMargin, 2.9 - kKeyMargin); }});
+  // One camera of a moving rig: the body's rates carried to the camera T_body_camera away.
+  Case rig = make_case("rig_camera", [](Random& r) {
+    return "render: {fps: 10, duration: 3}\nrig:\n" + keyframes(r, true, true) +
+           "    interpolation: {position: cubic, orientation: squad}\ncameras:\n  - {name: a}\n"
+           "  - {name: b, T_body_camera: {position: [0.3, -0.2, 0.5], orientation: {axis: [1, 2, 3], angle_deg: 40}}}\n";
+  });
+  rig.view = [](Scene s) { return rig_camera_scene(s, 1); };
+  out.push_back(rig);
   return out;
 }
 
@@ -185,7 +204,8 @@ TEST(MotionDerivatives, MatchFiniteDifferencesOfPosesAtForEveryPathType) {
   for (const Case& c : cases()) {
     for (std::uint64_t seed = math::test::kSeed; seed < math::test::kSeed + 5; ++seed) {
       Random random(seed);
-      const Scene scene = parse_scene(c.scene(random), "scene.yaml");
+      const Scene parsed = parse_scene(c.scene(random), "scene.yaml");
+      const Scene scene = c.view ? c.view(parsed) : parsed;
       for (int sample = 0; sample < 20; ++sample) {
         const double t = c.time ? c.time(random) : time_between_keys(random);
         SCOPED_TRACE(fmt::format("case {}, seed {}, t = {:.17g}", c.name, seed, t));
@@ -223,7 +243,8 @@ TEST(MotionDerivatives, MatchFiniteDifferencesOfPosesAtForEveryPathType) {
 TEST(MotionDerivatives, GiveTheSamePosesAsWithout) {
   for (const Case& c : cases()) {
     Random random(math::test::kSeed);
-    const Scene scene = parse_scene(c.scene(random), "scene.yaml");
+    const Scene parsed = parse_scene(c.scene(random), "scene.yaml");
+    const Scene scene = c.view ? c.view(parsed) : parsed;
     for (double t : {0.0, 0.35, 0.7, 1.0, 1.9, 2.5, 3.0, 4.0}) {
       const ScenePoses with = poses_at(scene, t, Derivatives::yes), without = poses_at(scene, t);
       EXPECT_FALSE(without.camera_rates.has_value());
@@ -302,6 +323,10 @@ TEST(MotionDerivatives, BsplinesAreC2AcrossKeysWhileCatmullRomAndSquadJump) {
   const Jumps bspline = acceleration_jumps("bspline");
   EXPECT_LE(bspline.linear, kContinuous);
   EXPECT_LE(bspline.angular, kContinuous);
+  // The interpolating variant too: its control points are solved, the curve is the same kind.
+  const Jumps through = acceleration_jumps("bspline_through");
+  EXPECT_LE(through.linear, kContinuous);
+  EXPECT_LE(through.angular, kContinuous);
   // The same keys through Catmull-Rom and squad: C¹, the accelerations jump at the keys.
   const Jumps c1 = acceleration_jumps("{position: cubic, orientation: squad}");
   EXPECT_GT(c1.linear, 1e-2);
@@ -331,6 +356,26 @@ TEST(MotionDerivatives, BsplinesStartAtTheFirstKeyAndEndAtTheLast) {
   EXPECT_LE(std::min((end - last).norm(), (end + last).norm()), kEnds);
   // Inner keys are control points: the curve passes near, not through, them.
   EXPECT_GT((track.at(1.2) - track.keys()[2].value).norm(), 1e-3);
+}
+
+TEST(MotionDerivatives, BsplineThroughPassesThroughEveryKey) {
+  Random random(math::test::kSeed);
+  const std::string keys = keyframes(random, true, true, false, kEvenKeyTimes);
+  const Scene through = parse_scene(with_objects(object("a", keys + "    interpolation: bspline_through\n")), "s.yaml");
+  const Scene control = parse_scene(with_objects(object("a", keys + "    interpolation: bspline\n")), "s.yaml");
+  // The keys as written: those of the control-point spline (which keeps them as they are).
+  const std::vector<anim::VectorKey>& p = control.objects[0].motion.position->keys();
+  const std::vector<anim::RotationKey>& q = control.objects[0].motion.orientation->keys();
+  double position_error = 0.0, angle_error = 0.0, miss = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const math::Pose at = poses_at(through, p[k].t_s).world_from_object[0];
+    position_error = std::max(position_error, (at.translation - p[k].value).norm());
+    angle_error = std::max(angle_error, math::angular_distance(at.rotation, q[k].value));
+    miss = std::max(miss, (poses_at(control, p[k].t_s).world_from_object[0].translation - p[k].value).norm());
+  }
+  EXPECT_LE(position_error, 1e-12);  // a direct solve: rounding only
+  EXPECT_LE(angle_error, 1e-10);     // iterated to 1e-12 rad a key
+  EXPECT_GT(miss, 1e-2);             // the plain bspline passes by its inner keys
 }
 
 TEST(MotionDerivatives, AStaticSceneHasZeroRates) {
