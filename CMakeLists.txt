@@ -45,6 +45,7 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenEXR 3 REQUIRED)  # ground-truth .exr files (libopenexr-dev)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PNG image data (libdeflate-dev)
 # Texture decoding: stb_image, header-only (Debian libstb-dev), compiled in src/image/texture_decode.cpp.
 find_path(QUATCAM_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
@@ -106,7 +107,7 @@ target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(quatcam_lib
   PUBLIC Eigen3::Eigen quatcam_sanitize
   PRIVATE quatcam_warnings assimp::assimp PNG::PNG Freetype::Freetype yaml-cpp fmt::fmt
-          nlohmann_json::nlohmann_json OpenEXR::OpenEXR
+          nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::LIBDEFLATE
           $<$<BOOL:${QUATCAM_WITH_OSMESA}>:PkgConfig::OSMESA> $<$<BOOL:${QUATCAM_WITH_EGL}>:PkgConfig::EGL>)
 # Only the two backend files see the switches: the other objects are the same in every build.
 set_source_files_properties(src/render/context_osmesa.cpp src/render/context_egl.cpp PROPERTIES

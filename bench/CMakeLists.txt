@@ -4,13 +4,14 @@ file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.c
 foreach(source IN LISTS bench_sources)
   get_filename_component(name "${source}" NAME_WE)
   add_executable(${name} "${source}")
-  target_link_libraries(${name} PRIVATE quatcam_lib quatcam_warnings benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE quatcam_lib quatcam_warnings benchmark::benchmark fmt::fmt)
 endforeach()
 
 # The floor of `quatcam render` (a plain GL loop, no Google Benchmark): bench/run.sh runs it
 # beside quatcam. It draws with the renderer's GL context and shaders, so it reaches into
 # render's detail header; a benchmark is not a module and the include check covers src/ only.
 find_package(PNG REQUIRED)
+target_link_libraries(png_bench PRIVATE PNG::PNG)  # its baseline: plain libpng (libpng_plain.h)
 add_executable(render_floor render_floor.cpp)
 target_link_libraries(render_floor PRIVATE quatcam_lib quatcam_warnings PNG::PNG fmt::fmt)
 target_include_directories(render_floor PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_BINARY_DIR}/generated")

@@ -5,14 +5,20 @@
 // pay for these frames. bench/run.sh runs it beside quatcam on the same job.
 //
 //   render_floor SCENE|MODEL [--turntable N] [--width W] [--height H] [--samples S] [--png DIR]
+//                [--color rgba8|srgb8|rgba16f]
 //
-// The scene is read with quatcam's own loader (outside the timed loop); prints one line:
-//   floor: 120 frames of 640x480 (1 samples), 69666 triangles, 4.71 s, 25.5 fps, png 28712345 bytes
+// --color picks the framebuffer's colour format, to measure what a format costs llvmpipe:
+// rgba8 (the default, read back as 8-bit RGB), srgb8 (GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB,
+// read back as 8-bit RGB) or rgba16f (read back as RGBA halfs, as quatcam's exact path does;
+// --png then writes the halfs' high bytes, only for timing).
+// The scene is read with quatcam's own loader (outside the timed loop); prints one line, the
+// seconds of the loop by the clock and in CPU time of the whole process (every llvmpipe thread):
+//   floor: 120 frames of 640x480 (1 samples), 69666 triangles, 4.71 s, 25.5 fps, cpu 6.02 s, png 28712345 bytes
 
 #include <fmt/format.h>
-#include <png.h>
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -20,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "libpng_plain.h"
 #include "pipeline/scene_input.h"
 #include "render/context.h"
 #include "render/detail/gl.h"
@@ -72,27 +79,17 @@ Gpu upload(const render::Mesh& mesh) {
 }
 
 std::size_t write_png_plain(const std::string& path, const std::vector<unsigned char>& rgb, int w, int h) {
+  // GL rows run bottom to top.
+  const std::string png = bench::libpng_zlib6(w, h, [&](int y) {
+    return rgb.data() + static_cast<std::size_t>(h - 1 - y) * static_cast<std::size_t>(w) * 3;
+  });
   std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) {
+  if (!f || std::fwrite(png.data(), 1, png.size(), f) != png.size()) {
     std::perror(path.c_str());
     std::exit(2);
   }
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  png_infop info = png_create_info_struct(png);
-  png_init_io(png, f);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(w), static_cast<png_uint_32>(h), 8, PNG_COLOR_TYPE_RGB,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 6);
-  png_write_info(png, info);
-  // GL rows run bottom to top.
-  for (int y = h - 1; y >= 0; --y) {
-    png_write_row(png, rgb.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(w) * 3);
-  }
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  const long size = std::ftell(f);
   std::fclose(f);
-  return static_cast<std::size_t>(size);
+  return png.size();
 }
 
 }  // namespace
@@ -100,6 +97,7 @@ std::size_t write_png_plain(const std::string& path, const std::vector<unsigned 
 int main(int argc, char** argv) {
   pipeline::InputOptions options;
   std::string png_dir;
+  std::string color_format = "rgba8";
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto next = [&] { return i + 1 < argc ? std::string(argv[++i]) : std::string(); };
@@ -108,6 +106,7 @@ int main(int argc, char** argv) {
     else if (arg == "--height") options.height = std::stoi(next());
     else if (arg == "--samples") options.samples = std::stoi(next());
     else if (arg == "--png") png_dir = next();
+    else if (arg == "--color") color_format = next();
     else options.input = arg;
   }
   try {
@@ -120,7 +119,20 @@ int main(int argc, char** argv) {
     std::vector<render::DrawList> lists;
     for (const scene::ScenePoses& p : poses) lists.push_back(scene::build_draw_list(sc, p, size.width, size.height));
 
+    const GLenum internal_format = color_format == "srgb8" ? GL_SRGB8_ALPHA8 : color_format == "rgba16f" ? GL_RGBA16F
+                                   : GL_RGBA8;
+    if (color_format != "rgba8" && color_format != "srgb8" && color_format != "rgba16f") {
+      fmt::print(stderr, "render_floor: error: --color {} is not rgba8, srgb8 or rgba16f\n", color_format);
+      return 2;
+    }
+    const bool halfs = internal_format == GL_RGBA16F;
+    const auto cpu_seconds = [] {
+      timespec t{};
+      clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+      return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+    };
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = cpu_seconds();
     render::Context context;
     render::Program program("mesh.vert", "mesh.frag");
     const int samples = size.samples > 1 ? size.samples : 0;
@@ -129,7 +141,7 @@ int main(int argc, char** argv) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glGenRenderbuffers(1, &color);
     glBindRenderbuffer(GL_RENDERBUFFER, color);
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, GL_RGBA8, size.width, size.height);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, samples, internal_format, size.width, size.height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color);
     glGenRenderbuffers(1, &depth);
     glBindRenderbuffer(GL_RENDERBUFFER, depth);
@@ -140,13 +152,15 @@ int main(int argc, char** argv) {
       glBindFramebuffer(GL_FRAMEBUFFER, resolve_fbo);
       glGenRenderbuffers(1, &resolve_color);
       glBindRenderbuffer(GL_RENDERBUFFER, resolve_color);
-      glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, size.width, size.height);
+      glRenderbufferStorage(GL_RENDERBUFFER, internal_format, size.width, size.height);
       glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolve_color);
     }
     std::map<const render::Mesh*, Gpu> gpus;
     std::size_t triangles = 0;
     std::size_t png_bytes = 0;
     std::vector<unsigned char> rgb(static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height) * 3);
+    std::vector<std::uint16_t> rgba_halfs(halfs ? rgb.size() / 3 * 4 : 0);
+    if (internal_format == GL_SRGB8_ALPHA8) glEnable(GL_FRAMEBUFFER_SRGB);
     for (std::size_t f = 0; f < lists.size(); ++f) {
       const render::DrawList& list = lists[f];
       glBindFramebuffer(GL_FRAMEBUFFER, fbo);
@@ -200,15 +214,22 @@ int main(int argc, char** argv) {
         glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
       }
       glPixelStorei(GL_PACK_ALIGNMENT, 1);
-      glReadPixels(0, 0, size.width, size.height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+      if (halfs) {
+        glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_HALF_FLOAT, rgba_halfs.data());
+        for (std::size_t p = 0; p < rgb.size() / 3; ++p)
+          for (std::size_t c = 0; c < 3; ++c) rgb[3 * p + c] = static_cast<unsigned char>(rgba_halfs[4 * p + c] >> 8);
+      } else {
+        glReadPixels(0, 0, size.width, size.height, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+      }
       if (!png_dir.empty()) {
         png_bytes += write_png_plain(fmt::format("{}/frame_{:04}.png", png_dir, f), rgb, size.width, size.height);
       }
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    fmt::print("floor: {} frames of {}x{} ({} samples), {} triangles, {:.3f} s, {:.2f} fps, png {} bytes\n",
+    const double cpu = cpu_seconds() - cpu_start;
+    fmt::print("floor: {} frames of {}x{} ({} samples), {} triangles, {:.3f} s, {:.2f} fps, cpu {:.3f} s, png {} bytes\n",
                lists.size(), size.width, size.height, size.samples, triangles, seconds,
-               static_cast<double>(lists.size()) / seconds, png_bytes);
+               static_cast<double>(lists.size()) / seconds, cpu, png_bytes);
     return 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "render_floor: error: {}\n", e.what());

@@ -22,6 +22,8 @@ packages=(
   libstb-dev
   # ground truth: float depth and normals as OpenEXR files (docs/ground-truth.md)
   libopenexr-dev
+  # PNG image data deflated 2-4x faster than zlib, as small (docs/performance.md)
+  libdeflate-dev
   # video out (`render --video`) and its tests (ffprobe)
   ffmpeg
   # real models used by the tests

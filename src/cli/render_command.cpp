@@ -110,9 +110,9 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
   cmd->add_option_function<std::string>(
          "--png-compression",
          [options](const std::string& name) { options->png_compression = image::parse_png_compression(name); },
-         "PNG compression of the frames, overriding render.png.compression: fast (zlib 4, Sub filter: "
-         "encodes about 3x faster, files up to 20 % larger), default (zlib 6) or small (zlib 9, slow); see "
-         "docs/performance.md")
+         "PNG compression of the frames (libdeflate), overriding render.png.compression: fast (level 2, "
+         "Up filter: encodes about 1.4x faster, files about 5 % larger), default (level 6, Up filter) or "
+         "small (level 12, adaptive filters: about 40x slower, files 8-12 % smaller); see docs/performance.md")
       ->check(CLI::IsMember({"fast", "default", "small"}));
   cmd->add_option_function<std::string>(
          "--outputs",

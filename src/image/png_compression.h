@@ -8,11 +8,13 @@
 namespace quatcam::image {
 
 /// How hard write_png and encode_png (png_io.h) compress. Each setting is deterministic (the
-/// same image gives the same bytes on every run and thread), and `standard` gives the files of
-/// every quatcam before the setting existed.
-///  - fast: zlib level 4 and the Sub row filter alone, for renders at the speed of the GPU;
-///  - standard ("default"): zlib level 6 and libpng's adaptive choice among all five filters;
-///  - small: zlib level 9 and the adaptive filters, for archives (several times slower).
+/// same image gives the same bytes on every run and thread). The image data is deflated by
+/// libdeflate (image/detail/png_encode.h):
+///  - fast: level 2 and the Up row filter, for renders at the speed of the GPU;
+///  - standard ("default"): level 6 and the Up filter, files as small as libpng's at zlib 6
+///    with its adaptive filters (the files of quatcam before libdeflate) or smaller;
+///  - small: level 12 and libpng's adaptive choice among all five filters, for archives (tens
+///    of times slower).
 /// Measured speeds and sizes: docs/performance.md.
 enum class PngCompression { fast, standard, small };
 

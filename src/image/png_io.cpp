@@ -17,6 +17,7 @@
 
 #include "base/atomic_file.h"
 #include "base/error.h"
+#include "image/detail/png_encode.h"
 
 // libpng reports errors by longjmp. C++ and longjmp meet safely only where the jump skips no
 // object with a non-trivial destructor, so every libpng call that may fail runs inside one of
@@ -36,12 +37,6 @@ namespace fs = std::filesystem;
 constexpr png_uint_32 kMaxReadSide = 65535;
 constexpr std::size_t kMaxReadPixels = std::size_t{1} << 28;
 
-// PngCompression::fast: zlib level 4 with the Sub filter alone. On rendered frames (smooth
-// shading, flat background) this measured about 3x faster than level 6 with all five filters,
-// for files 7 to 20 % larger (docs/performance.md); zlib 1 is barely faster and 50 % larger.
-constexpr int kFastZlibLevel = 4;
-constexpr int kFastFilters = PNG_FILTER_SUB;
-
 // Filled by the libpng callbacks; trivially destructible, so it may live across setjmp.
 struct PngFailure {
   char message[512] = {};
@@ -58,81 +53,7 @@ void on_png_error(png_structp png, png_const_charp message) {
 // no logging.
 void on_png_warning(png_structp, png_const_charp) {}
 
-// ---- writing ---------------------------------------------------------------------------------
-
-struct WriteSink {
-  std::string* bytes = nullptr;
-};
-
-void write_to_memory(png_structp png, png_bytep data, std::size_t length) {
-  auto* sink = static_cast<WriteSink*>(png_get_io_ptr(png));
-  sink->bytes->append(reinterpret_cast<const char*>(data), length);
-}
-
-void flush_memory(png_structp) {}
-
-/// zlib level and libpng row filters of each PngCompression (see png_io.h).
-struct DeflateSettings {
-  int level;
-  int filters;
-};
-
-DeflateSettings deflate_settings(PngCompression compression) {
-  switch (compression) {
-    case PngCompression::fast: return {kFastZlibLevel, kFastFilters};
-    case PngCompression::small: return {9, PNG_ALL_FILTERS};
-    case PngCompression::standard: break;
-  }
-  return {6, PNG_ALL_FILTERS};
-}
-
-struct WriteJob {
-  png_uint_32 width;
-  png_uint_32 height;
-  int bit_depth;
-  int color_type;
-  png_bytepp rows;
-  png_textp text;
-  int text_count;
-  WriteSink* sink;
-  png_uint_32 pixels_per_metre;  // pHYs; 0: none
-  DeflateSettings deflate;
-};
-
-// No object with a destructor in this frame (see the note at the top).
-bool write_png_c(png_structp png, png_infop info, const WriteJob* job) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_set_write_fn(png, job->sink, write_to_memory, flush_memory);
-  png_set_IHDR(png, info, job->width, job->height, job->bit_depth, job->color_type,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  // Fixed settings, so the bytes never depend on a library default (PngCompression::standard:
-  // zlib level 6, zlib's default, and libpng's adaptive choice among all five filters, which
-  // is deterministic).
-  png_set_compression_level(png, job->deflate.level);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, job->deflate.filters);
-  if (job->text_count > 0) png_set_text(png, info, job->text, job->text_count);
-  if (job->pixels_per_metre > 0) {
-    png_set_pHYs(png, info, job->pixels_per_metre, job->pixels_per_metre, PNG_RESOLUTION_METER);
-  }
-  png_write_info(png, info);
-  png_write_image(png, job->rows);
-  png_write_end(png, nullptr);
-  return true;
-}
-
-struct WriteStructGuard {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  ~WriteStructGuard() {
-    if (png) png_destroy_write_struct(&png, info ? &info : nullptr);
-  }
-};
-
-bool is_ascii(const std::string& s) {
-  for (const char c : s)
-    if (static_cast<unsigned char>(c) >= 0x80) return false;
-  return true;
-}
+// ---- writing (image/detail/png_encode.h: the container by hand, libdeflate) ---------------
 
 void check_text(const std::vector<PngText>& text) {
   for (const auto& [key, value] : text) {
@@ -159,53 +80,11 @@ std::string encode_png_bytes(int width, int height, int channels, int bit_depth,
     throw PreconditionError("write_png", fmt::format("dpi {} must be within (0, 1e6]", *dpi));
   }
   // 0.0254 m per inch; at least 1 so that a tiny dpi still writes a chunk.
-  const png_uint_32 pixels_per_metre =
-      dpi ? std::max<png_uint_32>(1, static_cast<png_uint_32>(std::lround(*dpi / 0.0254))) : 0;
+  const std::uint32_t pixels_per_metre =
+      dpi ? std::max<std::uint32_t>(1, static_cast<std::uint32_t>(std::lround(*dpi / 0.0254))) : 0;
 
-  // png_text wants mutable char pointers; libpng only reads them.
-  std::vector<png_text> chunks(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    png_text& chunk = chunks[i];
-    std::memset(&chunk, 0, sizeof chunk);
-    chunk.compression = is_ascii(text[i].value) ? PNG_TEXT_COMPRESSION_NONE
-                                                : PNG_ITXT_COMPRESSION_NONE;
-    chunk.key = const_cast<char*>(text[i].key.c_str());
-    chunk.text = const_cast<char*>(text[i].value.c_str());
-    chunk.text_length = text[i].value.size();
-  }
-
-  const std::size_t row_bytes = static_cast<std::size_t>(width) *
-                                static_cast<std::size_t>(channels) *
-                                static_cast<std::size_t>(bit_depth / 8);
-  std::vector<png_bytep> rows(static_cast<std::size_t>(height));
-  for (std::size_t y = 0; y < rows.size(); ++y)
-    rows[y] = const_cast<png_bytep>(bytes + y * row_bytes);
-
-  static constexpr int kColorTypes[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA,
-                                        PNG_COLOR_TYPE_RGB, PNG_COLOR_TYPE_RGB_ALPHA};
-
-  std::string encoded;
-  PngFailure failure;
-  WriteSink sink{&encoded};
-  WriteStructGuard png;
-  png.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &failure, on_png_error, on_png_warning);
-  if (png.png) png.info = png_create_info_struct(png.png);
-  if (!png.png || !png.info) throw Error("cannot encode a PNG: libpng could not start (out of memory)");
-
-  const WriteJob job{static_cast<png_uint_32>(width),
-                     static_cast<png_uint_32>(height),
-                     bit_depth,
-                     kColorTypes[channels - 1],
-                     rows.data(),
-                     chunks.data(),
-                     static_cast<int>(chunks.size()),
-                     &sink,
-                     pixels_per_metre,
-                     deflate_settings(compression)};
-  if (!write_png_c(png.png, png.info, &job)) {
-    throw Error(fmt::format("cannot encode a PNG of {}x{} pixels: {}", width, height, failure.message));
-  }
-  return encoded;
+  return detail::encode_png_file(width, height, channels, bit_depth, bytes, text, pixels_per_metre,
+                                 detail::png_encoding(compression));
 }
 
 void check_writable(const char* function, int width, int height, int channels,

@@ -1,6 +1,7 @@
 #pragma once
-// PNG files through libpng: an atomic, deterministic writer and readers for every PNG format.
-// libpng itself stays inside png_io.cpp.
+// PNG files: an atomic, deterministic writer (the container written by quatcam, the image data
+// deflated by libdeflate: image/detail/png_encode.h) and readers for every PNG format (libpng,
+// which stays inside png_io.cpp).
 
 #include <filesystem>
 #include <iosfwd>
@@ -32,15 +33,14 @@ std::ostream& operator<<(std::ostream& out, const PngText& text);
 /// Whole or not at all: writes a temporary file in the same folder, then renames it over `path`;
 /// on any failure the temporary file is removed and nothing is left at `path` that was not
 /// there before. (Atomic against failures of this process, not against a power cut: no fsync.)
-/// Deterministic: no tIME chunk, fixed zlib level and filters (`compression`), so the same
+/// Deterministic: no tIME chunk, fixed deflate level and filters (`compression`), so the same
 /// image, text and compression give a byte-identical file.
 /// With `dpi`, a pHYs chunk records the resolution so that print and layout software sizes the
 /// image (width / dpi inches): pixels per metre round(dpi / 0.0254), both axes, unit metre
 /// (PNG has no per-inch unit; read_png_dpi gives back dpi within 0.0254/2 dpi). Without, no
 /// pHYs chunk.
 /// Throws PreconditionError for an empty image, a bad key or a dpi outside (0, 1e6], and
-/// quatcam::Error naming the path and the reason (errno text, or libpng's message) when the
-/// file cannot be written.
+/// quatcam::Error naming the path and the reason (errno text) when the file cannot be written.
 void write_png(const std::filesystem::path& path, const Image& image,
                const std::vector<PngText>& text = {}, std::optional<double> dpi = std::nullopt,
                PngCompression compression = PngCompression::standard);
@@ -53,7 +53,7 @@ void write_png(const std::filesystem::path& path, const Image16& image,
 /// The bytes write_png(path, image, text, dpi, compression) writes, in memory: for encoding on
 /// worker threads and writing the files in order elsewhere (base::write_file_atomic). Safe to
 /// call from several threads at once. Throws PreconditionError as write_png does, and
-/// quatcam::Error when libpng fails (out of memory).
+/// quatcam::Error when libdeflate cannot start (out of memory).
 std::string encode_png(const Image& image, const std::vector<PngText>& text = {},
                        std::optional<double> dpi = std::nullopt,
                        PngCompression compression = PngCompression::standard);

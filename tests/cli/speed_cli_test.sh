@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Command-line tests of the frame loop's speed settings: PNG encoding on worker threads
 # (--threads) gives the same bytes for any thread count, --png-compression and the scene's
-# render.png.compression choose the deflate effort without changing a pixel.
+# render.png.compression choose the deflate effort without changing a pixel, and every setting's
+# files decode with Python's zlib (tests/support/png_read.py) as well as with libpng.
 # Usage: speed_cli_test.sh QUATCAM CASE ASSETS ASSIMP_MODELS GLMARK2_MODELS TEST_DATA
 set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, write_moving_scene
 begin_case "$1" "$2"
+SUPPORT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../support" && pwd)
 
 # same_frames A B: every file of folder A is in B with the same bytes, and B has no other.
 same_frames() {
@@ -56,6 +58,28 @@ case_png_compression_changes_bytes_not_pixels() {
     cmp -s "keyed/frame_000$f.png" "keyed_fast/frame_000$f.png" || fail "render.png: fast differs from --png-compression fast"
     cmp -s "keyed/frame_000$f.png" "overridden/frame_000$f.png" && fail "--png-compression default did not override the scene"
   done
+}
+
+case_every_compression_decodes_with_pythons_zlib_to_the_same_pixels() {
+  write_moving_scene
+  for level in fast default small; do
+    run render scene.yaml -o "$level" --quiet --png-compression "$level"
+    [ "$rc" -eq 0 ] || fail "$level: exit $rc: $(cat err.txt)"
+  done
+  # The frames of each setting, decoded without quatcam or libpng: the same size and samples for
+  # every setting, and not one flat colour (a scene in view).
+  PYTHONPATH="$SUPPORT" python3 - <<'PY' || fail "python's decoding differs between the settings"
+import sys
+import png_read  # tests/support/png_read.py
+for f in range(4):
+    frames = {level: png_read.read_png(f"{level}/frame_{f:04d}.png") for level in ("fast", "default", "small")}
+    w, h, channels, rows = frames["default"]
+    if (w, h, channels) != (64, 48, 3) or len({tuple(r) for r in rows}) < 2:
+        sys.exit(f"frame {f}: {w}x{h}x{channels}, {len({tuple(r) for r in rows})} distinct rows")
+    for level, decoded in frames.items():
+        if decoded != frames["default"]:
+            sys.exit(f"frame {f}: {level} decodes to other pixels than default")
+PY
 }
 
 case_png_compression_errors_name_the_place() {

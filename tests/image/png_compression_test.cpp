@@ -57,7 +57,7 @@ TEST(PngCompression, EverySettingKeepsThePixelsAndEncodePngIsWritePng) {
     EXPECT_EQ(encode_png(frame, text, 300.0, c), bytes) << png_compression_name(c);
     EXPECT_EQ(encode_png(frame, text, 300.0, c), encode_png(frame, text, 300.0, c));  // deterministic
   }
-  // The default is the standard setting: the files of quatcam before the setting existed.
+  // The default is the standard setting.
   EXPECT_EQ(encode_png(frame, text), encode_png(frame, text, std::nullopt, PngCompression::standard));
   EXPECT_NE(encode_png(frame, text, std::nullopt, PngCompression::fast), encode_png(frame, text));
   fs::remove_all(dir);
