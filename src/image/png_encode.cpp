@@ -155,10 +155,18 @@ std::string encode_png_file(int width, int height, int channels, int bit_depth, 
   const std::vector<std::uint8_t> filtered =
       filter_rows(rows, row_bytes, static_cast<std::size_t>(height), pixel_bytes, encoding);
 
+  // First into a buffer of an eighth of the input (rendered frames deflate to 2-5 %), so that
+  // each encoder thread does not hold a second frame's worth of memory; an image that does not
+  // fit (noise) is deflated again into libdeflate's bound.
   libdeflate_compressor* deflater = compressor(encoding.libdeflate_level);
-  std::vector<std::uint8_t> deflated(libdeflate_zlib_compress_bound(deflater, filtered.size()));
-  const std::size_t deflated_size =
+  std::vector<std::uint8_t> deflated(filtered.size() / 8 + 4096);
+  std::size_t deflated_size =
       libdeflate_zlib_compress(deflater, filtered.data(), filtered.size(), deflated.data(), deflated.size());
+  if (deflated_size == 0) {
+    deflated.resize(libdeflate_zlib_compress_bound(deflater, filtered.size()));
+    deflated_size =
+        libdeflate_zlib_compress(deflater, filtered.data(), filtered.size(), deflated.data(), deflated.size());
+  }
   if (deflated_size == 0) throw Error("cannot encode a PNG: libdeflate's output exceeded its own bound");
 
   std::string out;

@@ -167,6 +167,21 @@ TEST(PngEncode, EveryFilterChannelCountAndBitDepthDecodesWithLibpngToTheInput) {
   }
 }
 
+TEST(PngEncode, AnIncompressibleImageIsEncodedWhole) {
+  // Noise deflates to more than the first buffer's eighth of the input: the second try.
+  Image picture(256, 64, 3);
+  std::uint32_t noise = 99;
+  for (std::uint8_t& v : picture.pixels) {
+    noise = noise * 1664525u + 1013904223u;
+    v = static_cast<std::uint8_t>(noise >> 24);
+  }
+  const fs::path file = scratch_dir() / "noise.png";
+  const std::string png = encode_png(picture);
+  EXPECT_GT(png.size(), picture.pixels.size());  // stored, not compressed
+  put_file(file, png);
+  EXPECT_EQ(read_png(file), picture);
+}
+
 /// The filter-type byte of each row: the IDAT data inflated (libdeflate's decompressor).
 std::vector<int> row_filters(const std::string& png, std::size_t row_bytes, std::size_t height) {
   std::string idat;
