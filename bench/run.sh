@@ -24,17 +24,19 @@ trap 'rm -rf "$work"' EXIT
 median() { sort -g | awk '{v[NR] = $1} END {print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'; }
 
 # timed NAME COMMAND...: runs COMMAND in a fresh folder $work/out, appends "seconds peak_kib
-# png_bytes" to $work/NAME.
+# png_bytes cpu_seconds" to $work/NAME (cpu: user + system of the whole process, every thread).
 timed() {
   local name=$1; shift
   rm -rf "$work/out" && mkdir -p "$work/out"
   local start end
   start=$(date +%s.%N)
-  /usr/bin/time -f '%M' -o "$work/rss" "$@" >"$work/stdout" 2>"$work/stderr"
+  /usr/bin/time -f '%M %U %S' -o "$work/rss" "$@" >"$work/stdout" 2>"$work/stderr"
   end=$(date +%s.%N)
   local bytes
   bytes=$(find "$work/out" -name '*.png' -printf '%s\n' | awk '{s += $1} END {print s + 0}')
-  echo "$(echo "$end - $start" | bc) $(tail -1 "$work/rss") $bytes" >>"$work/$name"
+  local rss user sys
+  read -r rss user sys < <(tail -1 "$work/rss")
+  echo "$(echo "$end - $start" | bc) $rss $bytes $(echo "$user + $sys" | bc)" >>"$work/$name"
   grep '^quatcam: timings' "$work/stderr" >"$work/$name.timings" || true
 }
 
@@ -61,6 +63,7 @@ row() {
     "$(echo "scale=1; $(col r_png 3) / 1000000" | bc)" "$(echo "scale=1; $(col r_q 3) / 1000000" | bc)" \
     "$(echo "scale=1; $(col r_qfast 3) / 1000000" | bc)" \
     "$(( $(col r_png 2) / 1024 ))" "$(( $(col r_q 2) / 1024 ))"
+  echo "    $label CPU seconds (user + system, whole process): floor $(col r_gl 4), floor + PNG $(col r_png 4), quatcam default $(col r_q 4), fast $(col r_qfast 4)"
   sed "s/^quatcam: /    $label default: /" "$work/r_q.timings"
   sed "s/^quatcam: /    $label fast: /" "$work/r_qfast.timings"
 }
