@@ -24,7 +24,7 @@ if(QUATCAM_FUZZ)
   target_compile_options(quatcam_fuzz_lib PRIVATE ${fuzz_flags} -fsanitize=fuzzer-no-link)
   target_link_libraries(quatcam_fuzz_lib
     PUBLIC Eigen3::Eigen assimp::assimp PNG::PNG Freetype::Freetype yaml-cpp fmt::fmt
-           nlohmann_json::nlohmann_json OpenEXR::OpenEXR)
+           nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::LIBDEFLATE)
   foreach(target IN LISTS QUATCAM_FUZZ_TARGETS)
     add_executable(${target}_fuzz ${target}_fuzz.cpp)
     target_compile_options(${target}_fuzz PRIVATE ${fuzz_flags} -fsanitize=fuzzer)
