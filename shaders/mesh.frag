@@ -15,6 +15,7 @@ const int kMaxLights = 16;  // keep equal to Renderer::kMaxLights
 const int kDirectional = 0;
 const int kPoint = 1;
 const int kAmbient = 2;
+const int kSpot = 3;
 const float kPi = 3.14159265358979;
 // Texture slots, also the texture units they are bound to (renderer.cpp kTextureSlots).
 const int kBaseColor = 0;
@@ -46,8 +47,11 @@ uniform bool u_unlit;
 uniform float u_opacity;  // Material::opacity; the output is premultiplied by it
 uniform int u_light_count;
 uniform int u_light_type[kMaxLights];
-uniform vec3 u_light_vector[kMaxLights];  // directional: direction of travel; point: position
+uniform vec3 u_light_vector[kMaxLights];  // directional: direction of travel; point, spot: position
+uniform vec3 u_light_axis[kMaxLights];  // spot: unit direction of travel along the cone's axis
 uniform vec3 u_light_radiance[kMaxLights];  // colour times intensity
+uniform float u_light_range[kMaxLights];  // point, spot: > 0 windows the falloff; 0 unlimited
+uniform vec2 u_light_cone[kMaxLights];  // spot: t = clamp(cos * x + y, 0, 1); others (0, 1)
 
 uniform int u_brdf;  // 0 classic, 1 gltf
 uniform float u_base_alpha;
@@ -78,8 +82,10 @@ vec4 sample_slot(int slot) {
   return texture(u_texture[kEmissive], st);
 }
 
-// Direct light i (directional or point) at this fragment: the unit direction towards the light
-// and the irradiance it brings (point lights fall off as 1/d^2).
+// Direct light i (directional, point or spot) at this fragment: the unit direction towards the
+// light and the irradiance it brings. Point and spot lights fall off as 1/d^2, windowed by their
+// range as KHR_lights_punctual recommends (clamp(1 - (d / range)^4, 0, 1)); a spot light's cone
+// multiplies that by t^2, t = clamp((cos - cos outer) / (cos inner - cos outer), 0, 1).
 void direct_light(int i, out vec3 to_light, out vec3 irradiance) {
   irradiance = u_light_radiance[i];
   if (u_light_type[i] == kDirectional) {
@@ -88,7 +94,14 @@ void direct_light(int i, out vec3 to_light, out vec3 irradiance) {
     vec3 d = u_light_vector[i] - v_position_world;
     float d2 = max(dot(d, d), 1e-8);
     to_light = d * inversesqrt(d2);
-    irradiance /= d2;
+    float attenuation = 1.0 / d2;
+    float range = u_light_range[i];
+    if (range > 0.0) {
+      float r2 = d2 / (range * range);
+      attenuation *= clamp(1.0 - r2 * r2, 0.0, 1.0);
+    }
+    float t = clamp(dot(u_light_axis[i], -to_light) * u_light_cone[i].x + u_light_cone[i].y, 0.0, 1.0);
+    irradiance *= attenuation * t * t;
   }
 }
 
@@ -129,7 +142,7 @@ vec4 classic() {
     if (n_dot_l <= 0.0) continue;
     vec3 h = normalize(to_light + to_eye);
     float n_dot_h = max(dot(n, h), 0.0);
-    float h_dot_v = max(dot(h, to_eye), 0.0);
+    float h_dot_v = clamp(dot(h, to_eye), 0.0, 1.0);  // pow of a negative base is undefined
     vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - h_dot_v, 5.0);
     float normalisation = (shininess + 8.0) / (8.0 * kPi);
     vec3 specular = fresnel * normalisation * pow(n_dot_h, shininess);
@@ -233,7 +246,7 @@ vec4 gltf() {
     if (n_dot_l <= 0.0) continue;
     vec3 h = normalize(l + v);
     float n_dot_h = max(dot(n, h), 0.0);
-    float v_dot_h = max(dot(v, h), 0.0);
+    float v_dot_h = clamp(dot(v, h), 0.0, 1.0);  // pow of a negative base is undefined
     vec3 f = f0 + (1.0 - f0) * pow(1.0 - v_dot_h, 5.0);
     float dd = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
     float d_ggx = a2 / (kPi * dd * dd);

@@ -444,6 +444,75 @@ std::vector<ModelCamera> read_cameras(const Fixup& fx, Model& model) {
   return cameras;
 }
 
+/// The KHR_lights_punctual lights of the file, one per node that names one, in node order, at
+/// their node (position 0, shining along the node's -Z); assimp 5.2.5 names each light after its
+/// node and drops its range, so the names and ranges that differ are recorded in
+/// model.corrections. Throws InputError for a light the extension's schema forbids.
+std::vector<ModelLight> read_lights(const Fixup& fx, Model& model) {
+  std::vector<ModelLight> lights;
+  const json& root = fx.doc.root;
+  const json none = json::object();
+  const json& ext = root.contains("extensions") ? root.at("extensions") : none;
+  if (!ext.contains("KHR_lights_punctual")) return lights;
+  const json gltf_lights = ext.at("KHR_lights_punctual").value("lights", json::array());
+  const json gltf_nodes = root.value("nodes", json::array());
+  for (std::size_t g = 0; g < gltf_nodes.size(); ++g) {
+    const json& node = gltf_nodes.at(g);
+    if (!node.contains("extensions") || !node.at("extensions").contains("KHR_lights_punctual")) continue;
+    const std::size_t k = node.at("extensions").at("KHR_lights_punctual").at("light").get<std::size_t>();
+    const auto bad = [&](const std::string& what) {
+      return InputError(fx.loc, fmt::format("'{}': KHR_lights_punctual light {} {}", fx.file, k, what));
+    };
+    if (k >= gltf_lights.size()) throw bad(fmt::format("(named by node {}) does not exist", g));
+    const json& gl = gltf_lights.at(k);
+    ModelLight out;
+    out.node = fx.model_node(g, fmt::format("KHR_lights_punctual light {}", k));
+    out.name = gl.value("name", std::string());
+    if (out.name.empty()) out.name = fx.model.nodes[out.node].name;
+    render::Light& light = out.light;
+    const std::string type = gl.at("type").get<std::string>();
+    if (type == "directional") {
+      light.type = render::Light::Type::directional;
+    } else if (type == "point") {
+      light.type = render::Light::Type::point;
+    } else if (type == "spot") {
+      light.type = render::Light::Type::spot;
+      const json spot = gl.value("spot", json::object());
+      const double inner = spot.value("innerConeAngle", 0.0);
+      const double outer = spot.value("outerConeAngle", M_PI / 4.0);
+      if (!(inner >= 0.0 && inner < outer && outer <= M_PI / 2.0)) {
+        throw bad(fmt::format("has cones inner {} and outer {} rad; expected 0 <= inner < outer <= pi/2", inner, outer));
+      }
+      light.inner_cone_rad = static_cast<float>(inner);
+      light.outer_cone_rad = static_cast<float>(outer);
+    } else {
+      throw bad(fmt::format("has type '{}'; expected directional, point or spot", type));
+    }
+    light.position_world = Eigen::Vector3d::Zero();
+    light.direction_world = Eigen::Vector3d(0.0, 0.0, -1.0);
+    const std::vector<float> color = gl.value("color", std::vector<float>{1.0f, 1.0f, 1.0f});
+    if (color.size() != 3) throw bad("has a colour without 3 components");
+    light.color = Eigen::Vector3f(color[0], color[1], color[2]);
+    light.intensity = gl.value("intensity", 1.0f);
+    if (!(light.intensity >= 0.0f) || !(light.color.minCoeff() >= 0.0f)) throw bad("has a negative colour or intensity");
+    if (gl.contains("range") && light.type != render::Light::Type::directional) {
+      light.range_m = gl.at("range").get<float>();
+      if (!(light.range_m > 0.0f)) throw bad(fmt::format("has range {}; expected more than 0", light.range_m));
+    }
+    for (const ModelLight& assimp : model.lights) {
+      if (assimp.node != out.node) continue;
+      const std::string label = fmt::format("light '{}'", out.name);
+      if (assimp.name != out.name) model.corrections.push_back({label + " name", assimp.name, out.name});
+      if (assimp.light.range_m != light.range_m) {
+        model.corrections.push_back({label + " range", assimp.light.range_m > 0.0f ? fmt::format("{:.6g}", assimp.light.range_m) : "none",
+                                     light.range_m > 0.0f ? fmt::format("{:.6g}", light.range_m) : "none"});
+      }
+    }
+    lights.push_back(std::move(out));
+  }
+  return lights;
+}
+
 }  // namespace
 
 bool is_gltf_file(const std::filesystem::path& file) {
@@ -458,6 +527,7 @@ void apply_gltf_fixups(Model& model, const SourceLoc& loc) {
     const Fixup fx{doc, model, loc, file, match_nodes(doc.root, model)};
     model.animations = read_animations(fx, model);
     model.cameras = read_cameras(fx, model);
+    model.lights = read_lights(fx, model);
   } catch (const json::exception& e) {
     throw InputError(loc, fmt::format("'{}': glTF structure not as the specification requires: {}", file, e.what()));
   }

@@ -3,6 +3,7 @@
 // gets it wrong:
 //  - animation samplers: assimp drops the interpolation mode (STEP and CUBICSPLINE play as
 //    LINEAR) and the CUBICSPLINE in/out tangents (assimp issue 4890);
+//  - lights (KHR_lights_punctual): assimp names each light after its node and drops its range;
 //  - cameras: assimp stores yfov * aspectRatio as the horizontal field of view (fixed upstream
 //    by PR 4886), names the camera after its node, and copies the node's translation into
 //    aiCamera::mPosition, so the camera sits at twice its translation (PR 5055).
@@ -20,7 +21,7 @@ namespace quatcam::model {
 /// Whether `file` is a glTF 2 file by its extension (.gltf or .glb, any case).
 bool is_gltf_file(const std::filesystem::path& file);
 
-/// Replaces model.animations and model.cameras by those of the glTF file model.file, read from
+/// Replaces model.animations, model.cameras and model.lights by those of the glTF file model.file, read from
 /// its JSON (a .gltf, or the JSON chunk of a .glb) and buffers (data: URIs, files beside it, or
 /// the .glb's BIN chunk), and records in model.corrections each field where assimp's import
 /// (the model as passed in) differed. Matching glTF nodes to model.nodes: assimp keeps a glTF

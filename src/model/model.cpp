@@ -745,6 +745,48 @@ void collect_cameras(const aiScene& ai, const std::map<std::string, std::size_t>
   }
 }
 
+/// The lights assimp imported, at their nodes (ModelLight). Colour and intensity: assimp folds
+/// the intensity into the colour; it is split again as intensity = the largest component, so the
+/// colour keeps 1 there. Point and spot lights fall off as 1/d^2 (glTF's model): the constant,
+/// linear and quadratic attenuation of Collada and FBX are not used. A spot's cones are clamped
+/// to 0 <= inner < outer <= 90 degrees (assimp's Collada reader makes the outer cone up to 135
+/// degrees). Area lights and lights of undefined type are skipped.
+void collect_lights(const aiScene& ai, const std::map<std::string, std::size_t>& node_by_name, Model& model) {
+  for (unsigned i = 0; i < ai.mNumLights; ++i) {
+    const aiLight& l = *ai.mLights[i];
+    ModelLight out;
+    out.name = l.mName.C_Str();
+    const auto it = node_by_name.find(out.name);
+    out.node = it == node_by_name.end() ? 0 : it->second;
+    render::Light& light = out.light;
+    switch (l.mType) {
+      case aiLightSource_DIRECTIONAL: light.type = render::Light::Type::directional; break;
+      case aiLightSource_POINT: light.type = render::Light::Type::point; break;
+      case aiLightSource_SPOT: light.type = render::Light::Type::spot; break;
+      case aiLightSource_AMBIENT: light.type = render::Light::Type::ambient; break;
+      default: continue;
+    }
+    light.position_world = Eigen::Vector3d(l.mPosition.x, l.mPosition.y, l.mPosition.z);
+    const Eigen::Vector3d direction(l.mDirection.x, l.mDirection.y, l.mDirection.z);
+    light.direction_world = direction.norm() > 0.0 ? direction.normalized() : Eigen::Vector3d(0.0, 0.0, -1.0);
+    const aiColor3D& c = light.type == render::Light::Type::ambient ? l.mColorAmbient : l.mColorDiffuse;
+    const float peak = std::max({c.r, c.g, c.b});
+    if (peak > 0.0f && std::isfinite(peak)) {
+      light.intensity = peak;
+      light.color = Eigen::Vector3f(c.r, c.g, c.b) / peak;
+    } else {
+      light.intensity = 0.0f;
+    }
+    if (light.type == render::Light::Type::spot) {
+      constexpr float kRightAngle = static_cast<float>(M_PI / 2.0);
+      light.outer_cone_rad = std::clamp(std::isfinite(l.mAngleOuterCone) ? l.mAngleOuterCone : kRightAngle, 1e-3f, kRightAngle);
+      light.inner_cone_rad = std::clamp(std::isfinite(l.mAngleInnerCone) ? l.mAngleInnerCone : 0.0f, 0.0f,
+                                        light.outer_cone_rad * 0.999f);
+    }
+    model.lights.push_back(std::move(out));
+  }
+}
+
 /// Nodes, animations, cameras (and, for glTF 2, the corrections) of an imported scene.
 std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, bool gltf2, Model& model, const SourceLoc& loc) {
   std::map<const aiNode*, std::size_t> node_index;
@@ -755,6 +797,7 @@ std::map<const aiNode*, std::size_t> build_structure(const aiScene& ai, bool glt
   for (std::size_t i = 0; i < model.nodes.size(); ++i) node_by_name.emplace(model.nodes[i].name, i);
   collect_animations(ai, node_by_name, model.file, model);
   collect_cameras(ai, node_by_name, model);
+  collect_lights(ai, node_by_name, model);
   if (gltf2) apply_gltf_fixups(model, loc);
   return node_index;
 }
@@ -896,6 +939,16 @@ void add_structure_infos(const aiScene& ai, bool gltf2, const SourceLoc& loc, Mo
       camera.horizontal_fov_deg = fixed.aspect > 0.0 ? 2.0 * std::atan(std::tan(0.5 * fixed.fov_y_rad) * fixed.aspect) * 180.0 / M_PI : 0.0;
       camera.near_m = fixed.near_m;
       camera.far_m = fixed.far_m;
+    }
+  }
+  if (gltf2) {
+    // The lights as the file names them (assimp names them after their nodes).
+    info.lights.clear();
+    for (const ModelLight& l : structure.lights) {
+      const render::Light::Type t = l.light.type;
+      info.lights.push_back({l.name, t == render::Light::Type::directional ? "directional"
+                                     : t == render::Light::Type::point     ? "point"
+                                                                           : "spot"});
     }
   }
   for (std::size_t i = 0; i < info.animations.size() && i < structure.animations.size(); ++i) {

@@ -76,6 +76,18 @@ struct ModelCamera {
   bool orthographic = false;    ///< orthographic cameras are listed but cannot be used
 };
 
+/// A light stored in a model (glTF's KHR_lights_punctual, Collada's <light>, FBX's lights, as
+/// assimp imports them; docs/lighting.md). It sits at its node: `light` holds its position and
+/// direction in the NODE's frame (position_world and direction_world name the node frame here),
+/// which the scene maps to the world with the node's transform at each time. Colour and
+/// intensity are the file's (glTF: candela for point and spot lights, lux for directional ones,
+/// taken as quatcam's intensity as they are).
+struct ModelLight {
+  std::string name;      ///< glTF: the light's own name, else assimp's (its node's) name
+  std::size_t node = 0;  ///< index into Model::nodes
+  render::Light light;
+};
+
 /// A field that quatcam reads itself because assimp 5.2.5 gets it wrong, with both values.
 struct ModelCorrection {
   std::string what;       ///< e.g. "camera 'main_cam' fov_y"
@@ -90,6 +102,8 @@ struct Model {
   std::vector<ModelNode> nodes;
   std::vector<ModelAnimation> animations;
   std::vector<ModelCamera> cameras;
+  /// Directional, point, spot and ambient lights (area lights are not drawn and not listed).
+  std::vector<ModelLight> lights;
   std::vector<ModelCorrection> corrections;  ///< empty for files assimp reads right
   /// The textures that load_model could not use, one line each without a prefix, e.g. "model
   /// 'a.obj', material 'skin': texture 'skin.png' cannot be read: no such file". Each such

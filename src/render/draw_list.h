@@ -194,13 +194,27 @@ struct DrawItem {
   bool ground_truth = true;
 };
 
+/// A light of the frame (docs/lighting.md). Point and spot lights fall off with the inverse
+/// square of the distance d, windowed by their range as glTF's KHR_lights_punctual recommends:
+/// irradiance = colour * intensity * clamp(1 - (d / range)^4, 0, 1) / d^2 (no window for range 0).
+/// A spot light is a point light limited to a cone about its axis (direction_world), with glTF's
+/// smooth falloff between the cones: for the cosine c of the angle between the axis and the
+/// direction to the lit point, t = clamp((c - cos outer) / max(cos inner - cos outer, 1e-3),
+/// 0, 1), and the irradiance is multiplied by t^2.
 struct Light {
-  enum class Type { directional, point, ambient };
+  enum class Type { directional, point, ambient, spot };
   Type type = Type::directional;
-  Eigen::Vector3d direction_world{0.0, -1.0, 0.0};  ///< directional: where the light travels
-  Eigen::Vector3d position_world{0.0, 0.0, 0.0};    ///< point
+  Eigen::Vector3d direction_world{0.0, -1.0, 0.0};  ///< directional, spot: where the light travels (unit)
+  Eigen::Vector3d position_world{0.0, 0.0, 0.0};    ///< point, spot
   Eigen::Vector3f color{1.0f, 1.0f, 1.0f};          ///< linear RGB
-  float intensity = 1.0f;  ///< directional, ambient: multiplier; point: W/sr-like, falls off 1/d²
+  /// directional: irradiance (glTF: lux); ambient: multiplier; point, spot: radiant intensity
+  /// (glTF: candela), falling off as 1/d^2.
+  float intensity = 1.0f;
+  float range_m = 0.0f;  ///< point, spot: distance where the light ends, > 0; 0: unlimited
+  /// spot: half-angles from the axis (glTF's innerConeAngle, outerConeAngle):
+  /// 0 <= inner < outer <= pi / 2.
+  float inner_cone_rad = 0.0f;
+  float outer_cone_rad = 0.7853982f;
 };
 
 /// A text label drawn at a 3D point, facing the screen at a fixed size in pixels. Labels are

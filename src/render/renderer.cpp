@@ -14,6 +14,7 @@
 #include "image/color.h"
 #include "image/srgb_encoder.h"
 #include "render/detail/gl.h"
+#include "render/detail/lights.h"
 #include "render/detail/primitive_pass.h"
 #include "render/detail/tone_map.h"
 #include "render/ground_truth.h"
@@ -556,22 +557,7 @@ struct Renderer::Impl {
     const Eigen::Vector3f eye = camera.world_from_camera.translation().cast<float>();
     glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
 
-    const int light_count = static_cast<int>(draw_list.lights.size());
-    glUniform1i(program.uniform("u_light_count"), light_count);
-    for (int i = 0; i < light_count; ++i) {
-      const Light& light = draw_list.lights[static_cast<std::size_t>(i)];
-      const int type = light.type == Light::Type::directional ? 0
-                       : light.type == Light::Type::point     ? 1
-                                                              : 2;
-      const Eigen::Vector3f vec = (light.type == Light::Type::point ? light.position_world
-                                                                    : light.direction_world)
-                                      .cast<float>();
-      const Eigen::Vector3f radiance = light.color * light.intensity;
-      const std::string index = fmt::format("[{}]", i);
-      glUniform1i(program.uniform("u_light_type" + index), type);
-      glUniform3fv(program.uniform("u_light_vector" + index), 1, vec.data());
-      glUniform3fv(program.uniform("u_light_radiance" + index), 1, radiance.data());
-    }
+    detail::set_light_uniforms(program, draw_list.lights);
     return frame;
   }
 

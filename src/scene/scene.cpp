@@ -20,6 +20,7 @@
 #include "scene/detail/diagram_parse.h"
 #include "scene/detail/ground_truth_keys.h"
 #include "scene/detail/imu_parse.h"
+#include "scene/detail/lights.h"
 #include "scene/detail/model_keys.h"
 #include "scene/detail/motion.h"
 
@@ -291,7 +292,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
   const Map map(value, "object",
                 {"name", "model", "primitive", "position", "orientation", "scale", "material",
                  "parent", "keyframes", "interpolation", "euler_order", "constant_speed", "target",
-                 "up", "orbit", "trajectory", "label", "ghost", "animation", "imu", "shading",
+                 "up", "orbit", "trajectory", "label", "ghost", "animation", "imu", "shading", "lights",
                  "point_size", "point_size_m", "line_width",
                  // ground truth (docs/ground-truth.md)
                  "id", "class", "ground_truth", "instances",
@@ -325,6 +326,7 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
     if (path.empty()) v->fail("model path is empty");
     object.source = dir / path;
     object.model_loc = v->loc();
+    object.lights_loc = v->loc();
   } else {
     const Value primitive_value = map.get("primitive");
     const std::string name = primitive_value.as_string("primitive");
@@ -334,6 +336,11 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
                          document::suggestion(name, {"cube", "sphere", "cylinder", "cone", "plane"})));
     }
     object.source = *primitive;
+  }
+  if (auto v = map.find("lights")) {
+    if (!std::holds_alternative<std::filesystem::path>(object.source)) v->fail("lights: says whether a model's own lights are used; this object has no model");
+    object.model_lights = v->as_bool("lights");
+    object.lights_loc = v->loc();
   }
   object.name = map.has("name") ? map.get("name").as_string("name") : fmt::format("object_{}", index);
   object.parent_from_object = parse_placement(map);
@@ -365,39 +372,6 @@ ObjectSpec parse_object(const Value& value, std::size_t index, const std::filesy
   pending.animations.push_back(detail::parse_animation_key(map));
   object.ground_truth = detail::parse_object_ground_truth(map, std::holds_alternative<std::filesystem::path>(object.source));
   return object;
-}
-
-render::Light parse_light(const Value& value) {
-  const Map map(value, "light", {"type", "direction", "position", "color", "intensity"});
-  render::Light light;
-  const Value type_value = map.require("type");
-  const std::string type = type_value.as_string("type");
-  if (type == "directional") {
-    light.type = render::Light::Type::directional;
-    const Value d = map.require("direction");
-    light.direction_world = d.as_vec3("direction");
-    if (light.direction_world.norm() < 1e-12) d.fail("direction must not be zero");
-    light.direction_world.normalize();
-    if (map.has("position")) map.get("position").fail("a directional light has a direction, not a position");
-  } else if (type == "point") {
-    light.type = render::Light::Type::point;
-    light.position_world = map.require("position").as_vec3("position");
-    if (map.has("direction")) map.get("direction").fail("a point light has a position, not a direction");
-  } else if (type == "ambient") {
-    light.type = render::Light::Type::ambient;
-    if (map.has("direction")) map.get("direction").fail("an ambient light has no direction");
-    if (map.has("position")) map.get("position").fail("an ambient light has no position");
-  } else {
-    type_value.fail(fmt::format("unknown light type '{}'{}", document::quote_excerpt(type),
-                                document::suggestion(type, {"directional", "point", "ambient"})));
-  }
-  if (auto v = map.find("color")) light.color = document::parse_color(*v, "color");
-  if (auto v = map.find("intensity")) {
-    const double intensity = v->as_double("intensity");
-    if (intensity < 0.0) v->fail(fmt::format("intensity must not be negative, got {}", intensity));
-    light.intensity = static_cast<float>(intensity);
-  }
-  return light;
 }
 
 std::shared_ptr<const render::Mesh> primitive_mesh(Primitive p) {
@@ -595,8 +569,9 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
     if (items.size() > static_cast<std::size_t>(render::kMaxLights)) {
       v->fail(fmt::format("{} lights given; at most {} are supported", items.size(), render::kMaxLights));
     }
-    for (const Value& item : items) scene.lights.push_back(parse_light(item));
+    for (const Value& item : items) scene.lights.push_back(detail::parse_light(item));
   }
+  detail::check_light_count(scene);
   detail::assign_instances(scene);
   return scene;
 }
@@ -875,7 +850,8 @@ render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, in
   list.transparent_background = scene.render.transparent;
   list.exposure_ev = scene.render.exposure_ev;
   list.tone_mapping = scene.render.tone_mapping;
-  list.lights = scene.lights.empty() ? default_light_rig(poses.world_from_camera) : scene.lights;
+  list.lights = detail::scene_lights(scene, poses);
+  if (list.lights.empty()) list.lights = default_light_rig(poses.world_from_camera);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& object = scene.objects[i];
     const Eigen::Affine3d world_from_object = poses.world_from_object[i].isometry() * Eigen::Scaling(poses.scale[i]);

@@ -218,6 +218,10 @@ struct ObjectSpec {
   std::optional<std::size_t> parent;  ///< `parent: NAME`, index into Scene::objects
   MaterialOverride material;
   std::optional<ObjectAnimation> animation;  ///< models only
+  /// `lights:` (models only): whether the model's own lights (model::Model::lights) light the
+  /// scene (docs/lighting.md); lights_loc is where the key is, else the model path's location.
+  bool model_lights = true;
+  SourceLoc lights_loc;
   SourceLoc loc;        ///< where the object's entry starts
   SourceLoc model_loc;  ///< where its model path is given (models only)
   std::vector<diagram::LabelSpec> labels;  ///< `label:` (one or a list), attached to the object
@@ -234,7 +238,9 @@ struct Scene {
   RenderSettings render;
   CameraSpec camera;
   std::vector<ObjectSpec> objects;
-  std::vector<render::Light> lights;  ///< empty: the default rig (see default_light_rig)
+  /// The scene file's lights; with the models' lights (ObjectSpec::model_lights) they light the
+  /// scene; neither: the default rig (see default_light_rig).
+  std::vector<render::Light> lights;
   std::map<std::filesystem::path, std::shared_ptr<const model::Model>> models;
   std::vector<diagram::LabelSpec> labels;  ///< top-level `labels:`, anchors in world coordinates
   /// The orientations of the scene file and its trajectory files that reading normalised

@@ -147,6 +147,7 @@ case_ground_truth() { run_doc docs/ground-truth.md; }
 case_quat() { run_doc docs/quat.md; }
 case_datasets() { run_doc docs/datasets.md; }
 case_regression_testing() { run_doc docs/regression-testing.md; }
+case_lighting() { run_doc docs/lighting.md; }
 
 # Every Markdown file with a console block has its case above, so no example goes untested.
 case_every_file_with_examples_has_a_case() {

@@ -158,3 +158,15 @@ quatcam_add_golden_test(fidelity.point_cloud_ply SCENE "${assets}/golden/fidelit
                         GOLDEN "${goldens}/fidelity/point_cloud_ply.png"
                         ARGS --width 160 --height 120
                         THRESHOLD 8 MAX_DIFFERING_FRACTION 0.01)
+
+# Lights (docs/lighting.md): a spot light's inner and outer cones and a point light's range on a
+# floor; the KHR_lights_punctual lights of a glTF file (a spot and a point light that the model's
+# animation moves) at 0 s and 0.75 s.
+quatcam_add_golden_test(lights.spot_cone SCENE "${assets}/golden/lights/spot_cone.yaml"
+                        GOLDEN "${goldens}/lights/spot_cone.png"
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+foreach(frame 0 3)
+  quatcam_add_golden_test(lights.model_lights_${frame} SCENE "${assets}/golden/lights/model_lights.yaml" FRAME ${frame}
+                          GOLDEN "${goldens}/lights/model_lights_${frame}.png"
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+endforeach()

@@ -529,8 +529,8 @@ TEST(SceneError, MaterialValueOutOfRangeIsAnError) {
 }
 
 TEST(SceneError, UnknownLightTypeIsAnError) {
-  expect_scene_error_at("lights:\n  - {type: spot}\n", "spot",
-                        "unknown light type 'spot' (expected one of: directional, point, ambient)");
+  expect_scene_error_at("lights:\n  - {type: area}\n", "area",
+                        "unknown light type 'area' (expected one of: directional, point, spot, ambient)");
   expect_scene_error_at("lights:\n  - {type: pont, position: [0, 0, 0]}\n", "pont",
                         "unknown light type 'pont' (did you mean 'point'?)");
   expect_scene_error("lights:\n  - {intensity: 2}\n", 2, 5, "light needs 'type'");

@@ -1,0 +1,30 @@
+#pragma once
+// One entry of the scene's `lights:` (docs/lighting.md).
+
+#include <vector>
+
+#include "document/yaml_reader.h"
+#include "render/draw_list.h"
+#include "scene/scene.h"
+
+namespace quatcam::scene::detail {
+
+/// Reads `{type: directional | point | spot | ambient, direction, position, target, color,
+/// intensity, range, inner_cone_deg, outer_cone_deg}`. Throws InputError at the value: an
+/// unknown key or type (with a suggestion), a key the type does not take, a zero direction, a
+/// spot light without (or with both) direction and target, cones outside 0 <= inner < outer
+/// <= 90 degrees, a range that is not positive, a negative intensity.
+render::Light parse_light(const document::Value& value);
+
+/// The lights of the scene at the time of `poses`: the scene file's, then those of each model
+/// object with `lights` (model_lights) true, in object order, each placed by its node's
+/// transform at the object's animation time and by the object's pose and scale (positions
+/// scaled, directions turned and renormalised, ranges and cones as in the file). Empty when
+/// there are neither (the caller then uses the default rig).
+std::vector<render::Light> scene_lights(const Scene& scene, const ScenePoses& poses);
+
+/// Throws InputError at the object's lights_loc when the scene's and the models' lights together
+/// are more than render::kMaxLights, naming the counts and the remedy (`lights: false`).
+void check_light_count(const Scene& scene);
+
+}  // namespace quatcam::scene::detail

@@ -1,0 +1,148 @@
+// Spot lights, ranges and the lights of model files (docs/lighting.md).
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+#include "model/model.h"
+#include "scene/detail/lights.h"
+#include "scene/scene.h"
+#include "scene/scene_test_support.h"
+#include "test_paths.h"
+
+namespace {
+
+using quatcam::render::Light;
+using namespace quatcam::scene;
+using quatcam::scene::test::expect_scene_error;
+using quatcam::scene::test::expect_near_vector;
+using quatcam::scene::test::parse;
+namespace fs = std::filesystem;
+
+const fs::path kLightsDir = fs::path(quatcam::test::kAssetsDir) / "golden/lights";
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+constexpr double kTolerance = 1e-6;
+
+TEST(SceneLights, SpotLightWithATargetAndARangeIsRead) {
+  const Scene scene = parse(
+      "lights:\n"
+      "  - {type: spot, position: [0, 2, 0], target: [0, 0, 2], inner_cone_deg: 10, outer_cone_deg: 25, range: 5,\n"
+      "     intensity: 7}\n"
+      "  - {type: spot, position: [1, 1, 1], direction: [0, -3, 0]}\n"
+      "  - {type: point, position: [0, 1, 0], range: 0.5}\n");
+  ASSERT_EQ(scene.lights.size(), 3u);
+  const Light& a = scene.lights[0];
+  EXPECT_EQ(a.type, Light::Type::spot);
+  expect_near_vector(a.position_world, Eigen::Vector3d(0, 2, 0), kTolerance);
+  expect_near_vector(a.direction_world, Eigen::Vector3d(0, -2, 2).normalized(), kTolerance);
+  EXPECT_FLOAT_EQ(a.inner_cone_rad, static_cast<float>(10 * kDeg));
+  EXPECT_FLOAT_EQ(a.outer_cone_rad, static_cast<float>(25 * kDeg));
+  EXPECT_EQ(a.range_m, 5.0f);
+  EXPECT_EQ(a.intensity, 7.0f);
+  const Light& b = scene.lights[1];
+  expect_near_vector(b.direction_world, Eigen::Vector3d(0, -1, 0), kTolerance);
+  EXPECT_EQ(b.inner_cone_rad, 0.0f);  // glTF's defaults: 0 and 45 degrees
+  EXPECT_FLOAT_EQ(b.outer_cone_rad, static_cast<float>(45 * kDeg));
+  EXPECT_EQ(b.range_m, 0.0f);  // unlimited
+  EXPECT_EQ(scene.lights[2].range_m, 0.5f);
+}
+
+TEST(SceneLights, BadSpotAndRangeValuesAreErrorsAtTheValue) {
+  expect_scene_error("lights: [{type: spot, position: [0, 1, 0], direction: [0, -1, 0], inner_cone_deg: 30, outer_cone_deg: 20}]\n",
+                     1, 83, "inner_cone_deg must be at least 0 and less than outer_cone_deg (20), got 30");
+  expect_scene_error("lights: [{type: spot, position: [0, 1, 0], direction: [0, -1, 0], outer_cone_deg: 95}]\n",
+                     1, 83, "outer_cone_deg must be more than 0 and at most 90");
+  expect_scene_error("lights: [{type: point, position: [0, 1, 0], range: -2}]\n", 1, 52,
+                     "range must be a positive distance in metres, got -2");
+  expect_scene_error("lights: [{type: directional, direction: [0, -1, 0], range: 2}]\n", 1, 60,
+                     "range is a point or spot light's key; this light is directional");
+  expect_scene_error("lights: [{type: point, position: [0, 1, 0], outer_cone_deg: 20}]\n", 1, 61,
+                     "outer_cone_deg is a spot light's key; this light is point");
+  expect_scene_error("lights: [{type: spot, position: [0, 1, 0]}]\n", 1, 10,
+                     "a spot light needs a direction (of travel) or a target");
+  expect_scene_error("lights: [{type: spot, position: [0, 1, 0], direction: [0, -1, 0], target: [0, 0, 0]}]\n", 1, 75,
+                     "a spot light has a direction or a target, not both");
+  expect_scene_error("lights: [{type: spot, position: [0, 1, 0], target: [0, 1, 0]}]\n", 1, 52,
+                     "target must differ from the light's position");
+  expect_scene_error("lights: [{type: sopt, position: [0, 1, 0]}]\n", 1, 17, "did you mean 'spot'?");
+}
+
+TEST(SceneLights, GltfLightsFollowTheirNodesAndTheModelsAnimation) {
+  const Scene scene = load_scene(kLightsDir / "model_lights.yaml");
+  const quatcam::model::Model& model = *scene.models.begin()->second;
+  ASSERT_EQ(model.lights.size(), 2u);
+  EXPECT_EQ(model.lights[0].name, "spot");  // the light's own name, not its node's (assimp's)
+  EXPECT_EQ(model.lights[1].name, "bulb");
+  for (const double t : {0.0, 0.5}) {
+    const std::vector<Light> lights = detail::scene_lights(scene, poses_at(scene, t));
+    ASSERT_EQ(lights.size(), 2u);
+    const Light& spot = lights[0];
+    EXPECT_EQ(spot.type, Light::Type::spot);
+    expect_near_vector(spot.position_world, Eigen::Vector3d(-0.6, 2.0, 0.2), kTolerance);
+    expect_near_vector(spot.direction_world, Eigen::Vector3d(0, -1, 0), kTolerance);  // the node turns its -Z straight down
+    EXPECT_NEAR(spot.inner_cone_rad, 20 * kDeg, 1e-6);
+    EXPECT_NEAR(spot.outer_cone_rad, 30 * kDeg, 1e-6);
+    EXPECT_FLOAT_EQ(spot.intensity, 12.0f);
+    EXPECT_LT((spot.color - Eigen::Vector3f(1.0f, 0.85f, 0.6f)).norm(), 1e-6f);
+    const Light& bulb = lights[1];
+    EXPECT_EQ(bulb.type, Light::Type::point);
+    expect_near_vector(bulb.position_world, Eigen::Vector3d(-1.0 + 2.0 * (t / 1.0), 0.6, -1.2), kTolerance);  // 'slide': x from -1 to +1 in 1 s
+    EXPECT_EQ(bulb.range_m, 2.0f);  // from the file: assimp 5.2.5 drops it
+  }
+  // No scene lights: the model's lights replace the default rig.
+  EXPECT_EQ(build_draw_list(scene, poses_at(scene, 0.0), 160, 120).lights.size(), 2u);
+}
+
+TEST(SceneLights, ModelLightsMoveWithTheObjectAndAddToTheScenesLights) {
+  const std::string model = (kLightsDir / "model_lights.gltf").string();
+  const Scene scene = parse_scene(
+      "lights: [{type: ambient, intensity: 0.1}]\n"
+      "objects:\n"
+      "  - {model: '" + model + "', position: [1, 0, 0], orientation: {axis: [0, 0, 1], angle_deg: 90}, scale: 2}\n",
+      "scene.yaml");
+  const std::vector<Light> lights = detail::scene_lights(scene, poses_at(scene, 0.0));
+  ASSERT_EQ(lights.size(), 3u);
+  EXPECT_EQ(lights[0].type, Light::Type::ambient);
+  // Rotated 90 degrees about Z and scaled 2: (x, y, z) -> (1 - 2y, 2x, 2z); down turns to +X.
+  expect_near_vector(lights[1].position_world, Eigen::Vector3d(1.0 - 4.0, -1.2, 0.4), kTolerance);
+  expect_near_vector(lights[1].direction_world, Eigen::Vector3d(1, 0, 0), kTolerance);
+}
+
+TEST(SceneLights, LightsFalseLeavesAModelsLightsOut) {
+  const std::string model = (kLightsDir / "model_lights.gltf").string();
+  const Scene scene = parse_scene("objects:\n  - {model: '" + model + "', lights: false}\n", "scene.yaml");
+  EXPECT_TRUE(detail::scene_lights(scene, poses_at(scene, 0.0)).empty());
+  EXPECT_EQ(build_draw_list(scene, poses_at(scene, 0.0), 160, 120).lights.size(), 4u);  // the default rig
+  expect_scene_error("objects:\n  - {primitive: cube, lights: false}\n", 2, 31,
+                     "lights: says whether a model's own lights are used; this object has no model");
+}
+
+TEST(SceneLights, TooManyLightsWithTheModelsIsAnErrorAtTheModel) {
+  std::string text = "lights:\n";
+  for (int i = 0; i < 15; ++i) text += "  - {type: ambient, intensity: 0.01}\n";
+  text += "objects:\n  - {model: '" + (kLightsDir / "model_lights.gltf").string() + "'}\n";
+  expect_scene_error(text, 18, 13, "make 17; at most 16 are supported (`lights: false`");
+}
+
+TEST(ModelLights, ColladaLightsArePlacedAtTheirNodes) {
+  // lights.dae (Blender, Z up): a point 'Lamp' at (0, 1, 1), a 'Sun', a 'Spot' (falloff_angle 45),
+  // a 'Hemi' (ambient) and an 'Area' lamp exported as a point light.
+  const auto model = quatcam::model::load_model(fs::path(quatcam::test::kAssimpModelsDir) / "Collada/lights.dae",
+                                                quatcam::SourceLoc{"scene.yaml", 1, 1});
+  ASSERT_EQ(model->lights.size(), 5u);
+  EXPECT_EQ(model->lights[0].name, "Lamp");
+  EXPECT_EQ(model->lights[0].light.type, Light::Type::point);
+  EXPECT_EQ(model->lights[1].light.type, Light::Type::directional);
+  EXPECT_EQ(model->lights[3].light.type, Light::Type::ambient);
+  const quatcam::model::ModelLight& spot = model->lights[2];
+  EXPECT_EQ(spot.light.type, Light::Type::spot);
+  EXPECT_NEAR(spot.light.inner_cone_rad, 45 * kDeg, 1e-5);
+  EXPECT_NEAR(spot.light.outer_cone_rad, 90 * kDeg, 1e-5);  // assimp's 135 degrees, clamped
+  EXPECT_EQ(model->nodes[model->lights[0].node].name, "Lamp");
+}
+
+}  // namespace
