@@ -127,8 +127,12 @@ void add_render_command(CLI::App& app, const GlobalFlags& flags, int& exit_code)
          "--layout", [options](const std::string& name) { options->layout = pipeline::layout_named(name); },
          "Write the frames and index files of a dataset into -o DIR: euroc (mav0/cam0/data/<ns>.png, data.csv, "
          "sensor.yaml, the ground truth, and imu0/ for a camera imu), tum-rgbd (rgb/<t>.png, rgb.txt, "
-         "groundtruth.txt) or nerfstudio (images/, transforms.json); see docs/datasets.md")
+         "groundtruth.txt), nerfstudio (images/, transforms.json) or bop (<scene>/rgb/, depth/, mask/, mask_visib/, "
+         "scene_camera.json, scene_gt.json, scene_gt_info.json); see docs/datasets.md")
       ->check(CLI::IsMember(pipeline::layout_names()));
+  cmd->add_option("--bop-scene-id", options->bop_scene_id,
+                  "--layout bop: the scene's id, its folder's name with 6 digits (default 0: 000000)")
+      ->check(CLI::Range(0, 999999));
   add_model_options(*cmd, *options);
   cmd->add_flag("--strict", options->strict,
                 "Refuse (exit 2, nothing written) a model whose texture is missing or cannot be "

@@ -7,6 +7,7 @@
 
 #include "base/error.h"
 #include "math/rotation.h"
+#include "pipeline/bop_layout.h"
 #include "scene/pose_sequence.h"
 
 namespace quatcam::pipeline {
@@ -28,6 +29,8 @@ std::string kinds_of(Layout layout) {
       return "color and depth";
     case Layout::nerfstudio:
       return "color, depth and mask";
+    case Layout::bop:
+      return "color and depth";
   }
   return "";
 }
@@ -182,31 +185,33 @@ std::string_view to_string(Layout layout) {
       return "tum-rgbd";
     case Layout::nerfstudio:
       return "nerfstudio";
+    case Layout::bop:
+      return "bop";
   }
   return "";
 }
 
 const std::vector<std::string>& layout_names() {
-  static const std::vector<std::string> kNames{"euroc", "tum-rgbd", "nerfstudio"};
+  static const std::vector<std::string> kNames{"euroc", "tum-rgbd", "nerfstudio", "bop"};
   return kNames;
 }
 
 std::optional<Layout> layout_named(std::string_view name) {
-  for (const Layout layout : {Layout::euroc, Layout::tum_rgbd, Layout::nerfstudio}) {
+  for (const Layout layout : {Layout::euroc, Layout::tum_rgbd, Layout::nerfstudio, Layout::bop}) {
     if (name == to_string(layout)) return layout;
   }
   return std::nullopt;
 }
 
 std::filesystem::path layout_ground_truth_file(Layout layout, std::string_view kind, int frame, double t_s,
-                                               int frame_count) {
-  if (kind == "depth.png") return layout_file(layout, "depth", frame, t_s, frame_count);
-  std::string color = layout_file(layout, "color", frame, t_s, frame_count, "");
+                                               int frame_count, int bop_scene) {
+  if (kind == "depth.png") return layout_file(layout, "depth", frame, t_s, frame_count, ".png", bop_scene);
+  std::string color = layout_file(layout, "color", frame, t_s, frame_count, "", bop_scene);
   return color + "." + std::string(kind);
 }
 
 std::string layout_file(Layout layout, std::string_view kind, int frame, double t_s, int frame_count,
-                        std::string_view extension) {
+                        std::string_view extension, int bop_scene) {
   const auto refuse = [&] {
     throw InputError(fmt::format("--layout {} holds {} files, not {}", to_string(layout), kinds_of(layout), kind));
   };
@@ -232,6 +237,10 @@ std::string layout_file(Layout layout, std::string_view kind, int frame, double 
       if (kind == "mask") return "masks/" + name;
       break;
     }
+    case Layout::bop:
+      if (kind == "color") return bop_image_file(bop_scene, "rgb", frame, extension);
+      if (kind == "depth") return bop_image_file(bop_scene, "depth", frame, extension);
+      break;
   }
   refuse();
   return "";
@@ -259,6 +268,8 @@ std::vector<LayoutFile> layout_index_files(Layout layout, const LayoutInput& inp
       return tum_files(input);
     case Layout::nerfstudio:
       return nerfstudio_files(input);
+    case Layout::bop:
+      return bop_index_files(input);
   }
   return {};
 }

@@ -8,7 +8,9 @@
 //   tum-rgbd    rgb/<t>.png, rgb.txt, groundtruth.txt (poses::to_tum), and depth/<t>.png,
 //               depth.txt where depth files are written (TUM RGB-D's file formats);
 //   nerfstudio  images/frame_NNNN.png, transforms.json (poses::to_nerf_transforms with
-//               camera_model OPENCV, and depth_file_path / mask_path where written).
+//               camera_model OPENCV, and depth_file_path / mask_path where written);
+//   bop         <scene>/rgb/<im>.png, depth/, mask/, mask_visib/, scene_camera.json,
+//               scene_gt.json, scene_gt_info.json (pipeline/bop_layout.h: the BOP toolkit's format).
 // Pure functions from data to (path, text) pairs; the render job writes them atomically.
 
 #include <filesystem>
@@ -24,9 +26,9 @@
 
 namespace quatcam::pipeline {
 
-enum class Layout { euroc, tum_rgbd, nerfstudio };
+enum class Layout { euroc, tum_rgbd, nerfstudio, bop };
 
-/// "euroc", "tum-rgbd", "nerfstudio" and back (nullopt for another name).
+/// "euroc", "tum-rgbd", "nerfstudio", "bop" and back (nullopt for another name).
 std::string_view to_string(Layout layout);
 std::optional<Layout> layout_named(std::string_view name);
 /// The names, for --layout's check and messages.
@@ -43,17 +45,19 @@ using FrameFiles = std::map<std::string, std::string>;
 ///   tum-rgbd    color  rgb/<t>.png                 depth  depth/<t>.png
 ///               (<t> = t_s in seconds with 6 decimals, TUM's names)
 ///   nerfstudio  color  images/frame_NNNN.png       depth  depth/frame_NNNN.png
-///               instance  masks/frame_NNNN.png   (NNNN = scene::frame_file_name's number)
+///               mask   masks/frame_NNNN.png     (NNNN = scene::frame_file_name's number)
+///   bop         color  <scene>/rgb/<im>.png        depth  <scene>/depth/<im>.png
+///               (<scene> = bop_scene with 6 digits, <im> = frame with 6 digits: BOP's names)
 /// Throws InputError naming the layout and the kinds it holds for another kind.
 std::string layout_file(Layout layout, std::string_view kind, int frame, double t_s, int frame_count,
-                        std::string_view extension = ".png");
+                        std::string_view extension = ".png", int bop_scene = 0);
 
 /// Where ground-truth file `kind` of a frame goes (pipeline::ground_truth_kinds: "depth.png",
 /// "normal.exr", …): the layout's depth picture for "depth.png" (layout_file's "depth"), and
 /// beside the frame's colour file for the others, named as it is with `.png` → `.<kind>`
 /// (mav0/cam0/data/<ns>.normal.png).
 std::filesystem::path layout_ground_truth_file(Layout layout, std::string_view kind, int frame, double t_s,
-                                               int frame_count);
+                                               int frame_count, int bop_scene = 0);
 
 /// The depth scale of the tum-rgbd layout's depth pictures: TUM RGB-D's 5000 per metre.
 inline constexpr double kTumDepthScale = 5000.0;
@@ -73,6 +77,7 @@ struct LayoutInput {
   const poses::PoseSequence* poses = nullptr;
   std::vector<FrameFiles> files;
   const ImuRecord* imu = nullptr;
+  int bop_scene_id = 0;  ///< bop: the scene's folder (--bop-scene-id)
 };
 
 /// The index files of `layout` (not the frames themselves), in a fixed order.

@@ -28,6 +28,12 @@ std::string png16(const std::vector<std::uint32_t>& ids, int width, int height) 
 
 double tidy(double v) { return v + 0.0; }
 
+/// A depth's value in the 16-bit depth picture: round(depth × scale), 0 (none) beyond 65535.
+std::uint16_t depth_png_value(float depth, double scale) {
+  const double v = std::round(double(depth) * scale);
+  return v >= 0.0 && v <= kMax16 ? static_cast<std::uint16_t>(v) : 0;
+}
+
 Json box_json(const render::PixelBox& box) {
   if (box.pixels == 0) return Json::array({-1, -1, -1, -1});
   return Json::array({box.u_min, box.v_min, box.u_max - box.u_min + 1, box.v_max - box.v_min + 1});
@@ -85,10 +91,7 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
       encode = [depth_of_frame, s, w, h] {
         const std::vector<float>& depth = depth_of_frame();
         image::Image16 out(w, h, 1);
-        for (std::size_t p = 0; p < depth.size(); ++p) {
-          const double v = std::round(double(depth[p]) * s.depth_scale);
-          out.pixels[p] = v >= 0.0 && v <= kMax16 ? static_cast<std::uint16_t>(v) : 0;  // beyond the range: none
-        }
+        for (std::size_t p = 0; p < depth.size(); ++p) out.pixels[p] = depth_png_value(depth[p], s.depth_scale);
         return image::encode_png(out);
       };
     } else if (kind == "depth.exr") {
@@ -120,6 +123,12 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
     files.push_back({path_of(kind), std::move(encode)});
   }
   return files;
+}
+
+std::string binary_mask_png(int width, int height, const std::function<bool(std::size_t pixel)>& on) {
+  image::Image out(width, height, 1);
+  for (std::size_t p = 0; p < out.pixels.size(); ++p) out.pixels[p] = on(p) ? 255 : 0;
+  return image::encode_png(out);
 }
 
 std::string sequence_ground_truth_json(const scene::Scene& scene) {
@@ -157,7 +166,7 @@ std::string sequence_ground_truth_json(const scene::Scene& scene) {
                "(background, or behind the next camera)"},
       {"objects", "per frame and instance: pose of the object in the OpenCV camera frame (camera_from_object; "
                   "cam_R_m2c row-major, cam_t_m2c in mm as BOP); boxes [u, v, width, height] in pixels, [-1, -1, -1, -1] "
-                  "when empty; bbox_obj and px_count_all from the instance drawn alone; visib_fract = px_count_visib / "
+                  "when empty; bbox_obj and px_count_all from the instance drawn alone, px_count_valid those of its pixels whose .depth.png value is not 0; visib_fract = px_count_visib / "
                   "px_count_all (0 when it covers no pixel)"},
   });
   return out.dump();
@@ -176,7 +185,14 @@ std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose&
       if (id != 0) visible[id].add(u, v);
     }
   std::map<std::uint32_t, render::PixelBox> all;
-  for (const render::InstanceCoverage& c : image.coverage) all[c.id] = c.box;
+  // BOP's px_count_valid: pixels of the whole silhouette where the depth picture is not 0.
+  std::map<std::uint32_t, long long> valid;
+  const std::vector<float> depth = depth_of(scene.render.ground_truth, image);
+  for (const render::InstanceCoverage& c : image.coverage) {
+    all[c.id] = c.box;
+    long long& n = valid[c.id];
+    for (std::size_t p = 0; p < c.mask.size(); ++p) n += c.mask[p] && depth_png_value(depth[p], scene.render.ground_truth.depth_scale) != 0;
+  }
   Json objects = Json::array();
   for (std::size_t k = 0; k < scene.instances.size(); ++k) {
     const scene::Instance& inst = scene.instances[k];
@@ -203,6 +219,7 @@ std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose&
     o["bbox_obj"] = box_json(whole);
     o["bbox_visib"] = box_json(vis);
     o["px_count_all"] = whole.pixels;
+    o["px_count_valid"] = valid.count(id) ? valid[id] : 0;
     o["px_count_visib"] = vis.pixels;
     o["visib_fract"] = whole.pixels > 0 ? tidy(static_cast<double>(vis.pixels) / static_cast<double>(whole.pixels)) : 0.0;
     objects.push_back(std::move(o));

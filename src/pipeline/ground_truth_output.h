@@ -32,6 +32,10 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
 /// no surface is.
 std::vector<float> depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image);
 
+/// An 8-bit grey PNG, 255 at the pixels p (rows top first, p = v * width + u) where on(p), else
+/// 0: BOP's masks and nerfstudio's mask_path pictures.
+std::string binary_mask_png(int width, int height, const std::function<bool(std::size_t pixel)>& on);
+
 /// poses.json's top-level "ground_truth" section (compact JSON text): outputs, depth_scale and
 /// kind, normals frame, file name pattern, the instances' legend and the classes.
 std::string sequence_ground_truth_json(const scene::Scene& scene);

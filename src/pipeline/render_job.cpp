@@ -16,6 +16,7 @@
 #include "image/video_writer.h"
 #include "math/quaternion.h"
 #include "pipeline/frame_range.h"
+#include "pipeline/bop_layout.h"
 #include "pipeline/frame_writer.h"
 #include "pipeline/ground_truth_output.h"
 #include "pipeline/imu_record.h"
@@ -154,9 +155,22 @@ void name_frames(poses::PoseSequence& poses, const std::filesystem::path& scene_
   for (poses::FrameRecord& frame : poses.frames) frame.file = frame_name(frame.frame);
 }
 
+/// --layout bop: a depth picture that can hold a depth at all (the near plane within 65535 units).
+void check_bop_layout(const scene::Scene& scene) {
+  const scene::GroundTruthSettings& gt = scene.render.ground_truth;
+  if (scene.camera.near_m * gt.depth_scale > 65535.0) {
+    throw InputError(gt.outputs_loc, fmt::format("--layout bop: render.depth_scale {} per metre puts the near plane ({} m) "
+                                                 "beyond 65535, the largest 16-bit depth; expected at most {} per metre",
+                                                 gt.depth_scale, scene.camera.near_m, 65535.0 / scene.camera.near_m));
+  }
+}
+
 /// --layout's checks, before anything is rendered: -o is a folder, the frames are written and
 /// named by the layout, the camera is a pinhole.
 void check_layout(const RenderJobOptions& options, const OutputNames& names, const scene::Scene& scene) {
+  if (options.bop_scene_id != 0 && options.layout != Layout::bop) {
+    throw InputError("--bop-scene-id names the scene folder of --layout bop; expected --layout bop with it");
+  }
   if (!options.layout) return;
   const std::string_view layout = to_string(*options.layout);
   if (names.pattern) {
@@ -176,6 +190,7 @@ void check_layout(const RenderJobOptions& options, const OutputNames& names, con
     throw InputError(fmt::format("--layout {} describes pinhole cameras; the scene's camera is orthographic", layout));
   }
   const scene::GroundTruthSettings& gt = scene.render.ground_truth;
+  if (options.layout == Layout::bop) check_bop_layout(scene);
   if (options.layout == Layout::tum_rgbd && gt.has(scene::Output::depth) && gt.depth_scale != kTumDepthScale) {
     throw InputError(gt.outputs_loc, fmt::format("--layout tum-rgbd writes depth at {} per metre, TUM RGB-D's scale; "
                                                  "render.depth_scale is {}: leave it out or give {}",
@@ -191,11 +206,15 @@ void write_layout(const RenderJobOptions& options, const scene::Scene& scene, co
   input.scene = &scene;
   input.poses = &record;
   input.imu = imu ? &*imu : nullptr;
+  input.bop_scene_id = options.bop_scene_id;
   const bool depth = scene.render.ground_truth.has(scene::Output::depth);
+  const bool mask = options.layout == Layout::nerfstudio && scene.render.ground_truth.has(scene::Output::instance);
   for (const poses::FrameRecord& frame : record.frames) {
     FrameFiles files{{"color", frame.file}};
+    if (mask) files["mask"] = layout_file(Layout::nerfstudio, "mask", frame.frame, frame.t_s, frame_count);
     if (depth) {
-      files["depth"] = layout_ground_truth_file(*options.layout, "depth.png", frame.frame, frame.t_s, frame_count)
+      files["depth"] = layout_ground_truth_file(*options.layout, "depth.png", frame.frame, frame.t_s, frame_count,
+                                                options.bop_scene_id)
                            .generic_string();
     }
     input.files.push_back(std::move(files));
@@ -304,6 +323,14 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
     gt.objects = gt.has(scene::Output::instance);
     gt.outputs_loc = SourceLoc{"--outputs"};
   }
+  // A BOP scene always has depth pictures, masks and the per-object records.
+  if (options.layout == Layout::bop) {
+    if (!gt.has(scene::Output::depth)) {
+      gt.outputs.push_back(scene::Output::depth);
+      std::sort(gt.outputs.begin(), gt.outputs.end());
+    }
+    gt.objects = true;
+  }
   for (const std::string& warning : scene::model_warnings(scene)) {
     if (options.strict) throw InputError(fmt::format("{} (--strict refuses a material it cannot draw)", warning));
     fmt::print(stderr, "quatcam: warning: {}; the material is drawn as a magenta and black checker\n", warning);
@@ -325,7 +352,8 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   check_layout(options, names, scene);
   const FrameName frame_name = [&](int frame) {
     if (options.layout) {
-      return layout_file(*options.layout, "color", frame, anim::frame_time(timeline, frame), timeline.frame_count);
+      return layout_file(*options.layout, "color", frame, anim::frame_time(timeline, frame), timeline.frame_count,
+                         ".png", options.bop_scene_id);
     }
     return output_file_name(names, frame, timeline.frame_count);
   };
@@ -338,9 +366,16 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   const auto gt_path = [&](const poses::FrameRecord& frame, std::string_view kind) {
     if (options.ground_truth_path) return options.ground_truth_path(frame, kind);
     if (options.layout) {
-      return names.folder / layout_ground_truth_file(*options.layout, kind, frame.frame, frame.t_s, timeline.frame_count);
+      return names.folder / layout_ground_truth_file(*options.layout, kind, frame.frame, frame.t_s, timeline.frame_count,
+                                                     options.bop_scene_id);
     }
     return names.folder / output_file_name(names, frame.frame, timeline.frame_count, kind);
+  };
+  // nerfstudio's mask_path, with instance among the outputs: 255 on the ground-truth objects, 0
+  // (which nerfstudio leaves out of training) on the background.
+  const bool nerf_mask = options.layout == Layout::nerfstudio && gt.has(scene::Output::instance) && !options.no_frames;
+  const auto nerf_mask_path = [&](const poses::FrameRecord& frame) {
+    return names.folder / layout_file(Layout::nerfstudio, "mask", frame.frame, frame.t_s, timeline.frame_count);
   };
   const std::filesystem::path poses_file = names.folder / poses_file_name(options.frames);
   const std::optional<poses::PoseSequence> kept_poses = kept_record(poses_file, poses, frame_name, options.overwrite);
@@ -381,6 +416,10 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
     for (const poses::FrameRecord& frame : poses.frames) {
       folders.insert((names.folder / frame.file).parent_path());
       for (const std::string& kind : gt_kinds) folders.insert(gt_path(frame, kind).parent_path());
+      if (nerf_mask) folders.insert(nerf_mask_path(frame).parent_path());
+    }
+    if (options.layout == Layout::bop) {
+      for (const std::string& folder : bop_mask_folders(options.bop_scene_id)) folders.insert(names.folder / folder);
     }
     for (const std::filesystem::path& folder : folders) base::prepare_output_folder(folder.string());
   }
@@ -432,6 +471,13 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
       bool keep = !options.no_frames && (options.overwrite == Overwrite::nothing || options.overwrite == Overwrite::partial);
       if (keep && write_color) keep = on_disk(file);
       for (const std::string& kind : gt_kinds) keep = keep && on_disk(gt_path(frame, kind));
+      if (nerf_mask) keep = keep && on_disk(nerf_mask_path(frame));
+      if (options.layout == Layout::bop) {
+        for (int g = 0; keep && g < static_cast<int>(scene.instances.size()); ++g) {
+          keep = on_disk(names.folder / bop_mask_file(options.bop_scene_id, false, frame.frame, g)) &&
+                 on_disk(names.folder / bop_mask_file(options.bop_scene_id, true, frame.frame, g));
+        }
+      }
       // A kept frame keeps its ground-truth record too.
       if (keep && gt.any() && kept_poses) {
         for (const poses::FrameRecord& old : kept_poses->frames)
@@ -465,6 +511,16 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
                                                          scene::instance_poses(scene, frame_poses[k]), *image);
           }
           if (png) png->extra = ground_truth_files(gt, image, [&](std::string_view kind) { return gt_path(frame, kind); });
+          if (png && nerf_mask) {
+            png->extra.push_back({nerf_mask_path(frame), [image] {
+                                    return binary_mask_png(image->width, image->height,
+                                                           [&](std::size_t p) { return image->instance[p] != 0; });
+                                  }});
+          }
+          if (png && options.layout == Layout::bop) {
+            for (EncodedFile& f : bop_mask_files(scene, image, options.bop_scene_id, frame.frame, names.folder))
+              png->extra.push_back(std::move(f));
+          }
         }
       }
       frames.submit(i, std::move(png));

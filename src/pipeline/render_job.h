@@ -56,6 +56,7 @@ struct RenderJobOptions : InputOptions {
   /// --layout: the frames and index files of a dataset format in the -o folder
   /// (pipeline/dataset_layout.h), poses.json beside them; needs -o DIR, not a pattern.
   std::optional<Layout> layout;
+  int bop_scene_id = 0;   ///< --bop-scene-id: --layout bop's scene folder (0 … 999999)
   bool verbose = false;   ///< GL backend, version, renderer, ffmpeg command and timing on stderr
   render::ContextOptions context;  ///< --backend, --device (render/context.h)
   /// --strict: a model warning (scene::model_warnings: a texture missing or undecodable) is an

@@ -39,6 +39,8 @@ struct PixelBox {
 struct InstanceCoverage {
   std::uint32_t id = 0;
   PixelBox box;
+  /// Its silhouette: 1 per pixel (rows top first), 1 where it covers.
+  std::vector<std::uint8_t> mask;
 };
 
 /// Rows top first, pixel (u, v) at index v * width + u. Where no surface is (background), the

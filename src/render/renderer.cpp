@@ -863,12 +863,16 @@ struct Renderer::Impl {
         for (const Item* it : members) draw(*it);
         glReadBuffer(GL_COLOR_ATTACHMENT2);
         glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
-        InstanceCoverage c{id, {}};
+        InstanceCoverage c{id, {}, {}};
+        c.mask.assign(pixels, 0);
         for (int y = 0; y < size.height; ++y)
           for (int x = 0; x < size.width; ++x)
-            if (ids[2 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(size.width) + static_cast<std::size_t>(x))] == id)
+            if (ids[2 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(size.width) + static_cast<std::size_t>(x))] == id) {
               c.box.add(x, size.height - 1 - y);
-        out.coverage.push_back(c);
+              c.mask[static_cast<std::size_t>(size.height - 1 - y) * static_cast<std::size_t>(size.width) +
+                     static_cast<std::size_t>(x)] = 1;
+            }
+        out.coverage.push_back(std::move(c));
       }
       check_gl("drawing instances alone");
     }

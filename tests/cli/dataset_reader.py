@@ -2,12 +2,14 @@
 """An independent reader of the dataset layouts that `quatcam render --layout` writes
 (docs/datasets.md), for tests/cli/datasets_cli_test.sh. Standard library only: it parses the
 index files as the datasets' own tools do (EuRoC's CSV and sensor.yaml, TUM RGB-D's text files,
-nerfstudio's transforms.json), decodes the PNG frames itself (tests/support/png_read.py: zlib
+nerfstudio's transforms.json, BOP's scene_camera.json, scene_gt.json and scene_gt_info.json), decodes
+the PNG frames itself (tests/support/png_read.py: zlib
 and the five PNG filters), and checks that a known world point, projected with the layout's own poses and intrinsics in
 the layout's own conventions, lands on the pixels of the unlit marker drawn there.
 
 usage: dataset_reader.py LAYOUT DIR --point X,Y,Z --fov-y-deg F --width W --height H
                          --fps FPS --frames N [--imu-rate HZ] [--marker-radius R]
+                         [--obj-id ID] [--bop-scene S] [--masks]
 Prints one "ok: ..." line per check; exits 1 with "FAIL: ..." at the first failure.
 """
 
@@ -235,13 +237,108 @@ def nerfstudio(args):
         col, row = math.floor(u), math.floor(v)
         check(0 <= col < width and 0 <= row < height, f"nerfstudio frame {i}: outside at ({u}, {v})")
         check(is_marker(rows[row][col]), f"nerfstudio frame {i}: pixel ({col}, {row}) is {rows[row][col]}")
+        check(("mask_path" in frame) == args.masks, f"nerfstudio frame {i}: mask_path {frame.get('mask_path')}")
+        if args.masks:
+            # nerfstudio leaves the pixels where the mask is 0 out; the mask is the objects (here the
+            # marker, drawn with one sample on black: exactly its non-black pixels).
+            mw, mh, mch, mask = png_read.read_png(os.path.join(args.dir, frame["mask_path"]))
+            check(mch == 1 and (mw, mh) == (width, height), f"{frame['mask_path']}: not 8-bit grey W x H")
+            for y in range(height):
+                for x in range(width):
+                    check(mask[y][x] == (255 if rows[y][x] != (0, 0, 0) else 0),
+                          f"{frame['mask_path']}: {mask[y][x]} at ({x}, {y}), where the frame is {rows[y][x]}")
     print(f"ok: transforms.json (OpenGL camera axes, pixel centres at +0.5) puts the marker on its pixels "
           f"in all {len(frames)} frames")
 
 
+def bop(args):
+    """BOP (the BOP toolkit's docs/bop_datasets_format.md): per image id, cam_K row-major, depth in
+    mm = value × depth_scale, cam_R_w2c / cam_t_w2c (mm), per object cam_R_m2c / cam_t_m2c (mm) and
+    obj_id; masks mask/<im>_<gt>.png (whole silhouette) and mask_visib/ (visible), 0/255."""
+    fx, fy, cx, cy = expected_intrinsics(args)
+    root = os.path.join(args.dir, f"{args.bop_scene:06d}")
+
+    def load(name):
+        with open(os.path.join(root, name)) as f:
+            return {int(k): v for k, v in json.load(f).items()}
+
+    cameras, gts, infos = load("scene_camera.json"), load("scene_gt.json"), load("scene_gt_info.json")
+    check(sorted(cameras) == list(range(args.frames)) and sorted(gts) == sorted(cameras) == sorted(infos),
+          f"image ids {sorted(cameras)}, {sorted(gts)}, {sorted(infos)}")
+    occluded = 0
+    for im in sorted(cameras):
+        cam = cameras[im]
+        k = cam["cam_K"]
+        check(all(abs(a - b) < 1e-9 for a, b in zip(k, [fx, 0, cx, 0, fy, cy, 0, 0, 1])), f"image {im}: cam_K {k}")
+        rgb_w, rgb_h, rgb = read_png(os.path.join(root, "rgb", f"{im:06d}.png"))
+        check((rgb_w, rgb_h) == (args.width, args.height), f"image {im}: rgb size")
+        dw, dh, dch, depth = png_read.read_png(os.path.join(root, "depth", f"{im:06d}.png"))
+        check(dch == 1 and (dw, dh) == (args.width, args.height), f"image {im}: depth is not 16-bit grey W x H")
+        r_w2c = [cam["cam_R_w2c"][0:3], cam["cam_R_w2c"][3:6], cam["cam_R_w2c"][6:9]]
+        t_w2c = cam["cam_t_w2c"]
+        check(len(gts[im]) == len(infos[im]), f"image {im}: scene_gt and scene_gt_info differ in length")
+        for gt_id, (gt, info) in enumerate(zip(gts[im], infos[im])):
+            check(isinstance(gt["obj_id"], int) and gt["obj_id"] > 0, f"obj_id {gt['obj_id']}")
+            r = [gt["cam_R_m2c"][0:3], gt["cam_R_m2c"][3:6], gt["cam_R_m2c"][6:9]]
+            t = gt["cam_t_m2c"]
+            for i in range(3):
+                for j in range(3):
+                    dot = sum(r[i][n] * r[j][n] for n in range(3))
+                    check(abs(dot - (i == j)) < 1e-9, f"image {im} gt {gt_id}: cam_R_m2c is not a rotation")
+
+            def mask(folder):
+                w, h, ch, rows = png_read.read_png(os.path.join(root, folder, f"{im:06d}_{gt_id:06d}.png"))
+                check(ch == 1 and (w, h) == (args.width, args.height), f"{folder} {im}_{gt_id}: not W x H grey")
+                check(all(v in (0, 255) for row in rows for v in row), f"{folder} {im}_{gt_id}: not 0/255")
+                return rows
+
+            whole, visible = mask("mask"), mask("mask_visib")
+            pixels = [(u, v) for v in range(args.height) for u in range(args.width)]
+            on_all = [(u, v) for u, v in pixels if whole[v][u]]
+            on_vis = [(u, v) for u, v in pixels if visible[v][u]]
+            check(all(whole[v][u] for u, v in on_vis), f"image {im} gt {gt_id}: mask_visib outside mask")
+
+            def box(on):
+                if not on:
+                    return [-1, -1, -1, -1]
+                us, vs = [u for u, _ in on], [v for _, v in on]
+                return [min(us), min(vs), max(us) - min(us) + 1, max(vs) - min(vs) + 1]
+
+            check(info["px_count_all"] == len(on_all) and info["px_count_visib"] == len(on_vis),
+                  f"image {im} gt {gt_id}: pixel counts {info} vs masks {len(on_all)}, {len(on_vis)}")
+            check(info["bbox_obj"] == box(on_all) and info["bbox_visib"] == box(on_vis),
+                  f"image {im} gt {gt_id}: boxes {info['bbox_obj']} {info['bbox_visib']} vs masks")
+            check(info["px_count_valid"] == sum(1 for u, v in on_all if depth[v][u] > 0), "px_count_valid")
+            fract = len(on_vis) / len(on_all) if on_all else 0.0
+            check(abs(info["visib_fract"] - fract) < 1e-12, f"visib_fract {info['visib_fract']} vs {fract}")
+            if gt["obj_id"] != args.obj_id:
+                continue
+            # The marker: its model origin is the ball's centre, at --point in the world. The
+            # world point through cam_R_w2c, cam_t_w2c is the model origin through cam_t_m2c.
+            p_cam = [sum(r_w2c[i][n] * args.point[n] * 1000.0 for n in range(3)) + t_w2c[i] for i in range(3)]
+            check(all(abs(p_cam[i] - t[i]) < 1e-6 for i in range(3)),
+                  f"image {im}: the marker in the camera frame: {p_cam} by cam_*_w2c, {t} by cam_t_m2c")
+            u, v = fx * t[0] / t[2] + cx, fy * t[1] / t[2] + cy
+            col, row = int(round(u)), int(round(v))
+            check(0 <= col < args.width and 0 <= row < args.height, f"image {im}: the marker projects outside")
+            check(is_marker(rgb[row][col]), f"image {im}: rgb pixel ({col}, {row}) at the marker is {rgb[row][col]}")
+            check(visible[row][col] == 255 and whole[row][col] == 255, f"image {im}: the marker's centre not in its masks")
+            # Depth in mm = value × depth_scale: the ball's front surface on the ray through the
+            # centre is (|c| - radius) / |c| of the centre's z (to the pixel's offset, and 1 unit).
+            z_mm = depth[row][col] * cam["depth_scale"]
+            norm = math.sqrt(sum(x * x for x in t))
+            expected = t[2] * (norm - args.marker_radius * 1000.0) / norm
+            check(abs(z_mm - expected) < 3.0 + cam["depth_scale"], f"image {im}: depth {z_mm} mm, expected {expected}")
+            occluded += 1 if 0.0 < info["visib_fract"] < 1.0 else 0
+    check(occluded > 0, "no image where the marker is partly hidden (visib_fract strictly between 0 and 1)")
+    print(f"ok: bop: {len(cameras)} images; cam_K, cam_*_w2c and cam_*_m2c put the marker on its rgb pixels and "
+          f"masks, its depth x depth_scale is its distance in mm, boxes, counts and visib_fract agree with the "
+          f"masks (partly hidden in {occluded})")
+
+
 def main():
     parser = argparse.ArgumentParser()
-    parser.add_argument("layout", choices=["euroc", "tum-rgbd", "nerfstudio"])
+    parser.add_argument("layout", choices=["euroc", "tum-rgbd", "nerfstudio", "bop"])
     parser.add_argument("dir")
     parser.add_argument("--point", required=True)
     parser.add_argument("--fov-y-deg", type=float, required=True)
@@ -251,9 +348,12 @@ def main():
     parser.add_argument("--frames", type=int, required=True)
     parser.add_argument("--imu-rate", type=float, default=0.0)
     parser.add_argument("--marker-radius", type=float, default=0.5)
+    parser.add_argument("--masks", action="store_true", help="nerfstudio: frames have mask_path")
+    parser.add_argument("--obj-id", type=int, default=1, help="bop: the marker's obj_id")
+    parser.add_argument("--bop-scene", type=int, default=0, help="bop: the scene id")
     args = parser.parse_args()
     args.point = [float(x) for x in args.point.split(",")]
-    {"euroc": euroc, "tum-rgbd": tum, "nerfstudio": nerfstudio}[args.layout](args)
+    {"euroc": euroc, "tum-rgbd": tum, "nerfstudio": nerfstudio, "bop": bop}[args.layout](args)
 
 
 if __name__ == "__main__":

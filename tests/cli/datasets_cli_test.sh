@@ -149,6 +149,49 @@ case_layout_nerfstudio() {
   python3 "$READER" nerfstudio ds "${READ_ARGS[@]}" || fail "the nerfstudio reader refused the dataset"
 }
 
+# With instance among the outputs, each frame gets nerfstudio's mask_path: 255 on the objects, 0
+# (left out of training) on the background.
+case_layout_nerfstudio_masks() {
+  write_scene ""
+  run render scene.yaml -o ds --layout nerfstudio --outputs color,instance
+  [ "$rc" -eq 0 ] || fail "render --layout nerfstudio --outputs color,instance: exit $rc: $(cat err.txt)"
+  grep -qxF ds/masks/frame_0004.png out.txt || fail "no ds/masks/frame_0004.png: $(cat out.txt)"
+  python3 "$READER" nerfstudio ds "${READ_ARGS[@]}" --masks || fail "the nerfstudio reader refused the masks"
+}
+
+# BOP: a red unlit ball (obj_id 5 by its `id:`, its model origin at its centre) partly hidden by a
+# green box, from a moving camera, read back by the independent reader: cam_K, cam_*_w2c and
+# cam_*_m2c put the ball's centre on its rgb pixels and in its masks, depth × depth_scale is its
+# distance in mm, boxes, counts and visib_fract agree with the masks; --bop-scene-id names the folder.
+case_layout_bop() {
+  cat >bop.yaml <<YAML
+render: {width: 64, height: 48, samples: 4, background: '#000000', fps: 10, duration: 0.3}
+camera:
+  fov_y_deg: 50
+  keyframes:
+    - {t: 0.0, position: [0.0, 0.0, 4.0], orientation: {look_at: [0, 0, 0]}}
+    - {t: 0.2, position: [0.4, 0.2, 3.8], orientation: {look_at: [0, 0, 0]}}
+objects:
+  - {name: ball, id: 5, primitive: sphere, material: {color: '#ff0000', unlit: true}}
+  - {name: box, primitive: cube, scale: 0.4, position: [0.45, 0.1, 1.5], material: {color: '#00ff00', unlit: true}}
+YAML
+  run render bop.yaml -o ds --layout bop --bop-scene-id 3
+  [ "$rc" -eq 0 ] || fail "render --layout bop: exit $rc: $(cat err.txt)"
+  for f in ds/000003/scene_camera.json ds/000003/scene_gt.json ds/000003/scene_gt_info.json ds/000003/rgb/000002.png \
+           ds/000003/depth/000002.png ds/000003/mask/000002_000001.png ds/000003/mask_visib/000002_000001.png; do
+    grep -qxF "$f" out.txt || fail "$f not listed on stdout: $(cat out.txt)"
+  done
+  python3 "$READER" bop ds --point 0,0,0 --fov-y-deg 50 --width 64 --height 48 --fps 10 --frames 3 \
+    --obj-id 5 --bop-scene 3 || fail "the BOP reader refused the dataset"
+  grep -q '"obj_id":6' ds/000003/scene_gt.json || fail "the box (the next id) is not obj_id 6"
+  # A depth scale that cannot hold the near plane (0.1 m) is refused.
+  sed -i 's/^render: {/render: {depth_scale: 1000000, /' bop.yaml
+  run render bop.yaml -o ds2 --layout bop
+  expect_error 2 "" "--layout bop: render.depth_scale 1000000 per metre puts the near plane" ds2
+  run render bop.yaml -o ds3 --bop-scene-id 2
+  expect_error 2 "" "--bop-scene-id names the scene folder of --layout bop" ds3
+}
+
 case_layout_frames_chunks_give_the_whole_dataset() {
   # Two --frames runs into one folder list every frame, as one run does.
   write_scene ""

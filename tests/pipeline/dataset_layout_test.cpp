@@ -24,7 +24,11 @@ TEST(DatasetLayout, NamesEachKindOfFrameFileAsTheFormatDoes) {
   EXPECT_EQ(layout_file(Layout::nerfstudio, "depth", 7, 0.35, 20, ".exr"), "depth/frame_0007.exr");
   testing_support::expect_input_error([] { (void)layout_file(Layout::tum_rgbd, "normal", 0, 0.0, 1); }, SourceLoc{},
                                       "--layout tum-rgbd holds color and depth files, not normal");
+  EXPECT_EQ(layout_file(Layout::bop, "color", 7, 0.35, 20), "000000/rgb/000007.png");
+  EXPECT_EQ(layout_file(Layout::bop, "depth", 7, 0.35, 20, ".png", 12), "000012/depth/000007.png");
+  EXPECT_EQ(layout_ground_truth_file(Layout::bop, "normal.png", 7, 0.35, 20, 12), "000012/rgb/000007.normal.png");
   EXPECT_EQ(layout_named("tum-rgbd"), Layout::tum_rgbd);
+  EXPECT_EQ(layout_named("bop"), Layout::bop);
   EXPECT_FALSE(layout_named("kitti"));
 }
 

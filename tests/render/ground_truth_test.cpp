@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -165,6 +166,11 @@ TEST(GroundTruth, IdsAreNeverBlendedAndVisibleFractionsMatchTheOverlap) {
   ASSERT_EQ(gt.coverage.size(), 2u);
   EXPECT_EQ(gt.coverage[0].id, 1u);
   EXPECT_EQ(gt.coverage[1].box.pixels, 400);  // drawn alone: all of it
+  // Its silhouette (BOP's mask/): the same 400 pixels, 1 per pixel, rows top first.
+  ASSERT_EQ(gt.coverage[1].mask.size(), static_cast<std::size_t>(kW * kH));
+  EXPECT_EQ(std::count(gt.coverage[1].mask.begin(), gt.coverage[1].mask.end(), 1), 400);
+  EXPECT_EQ(gt.coverage[1].mask[static_cast<std::size_t>(20 * kW + 30)], 1);
+  EXPECT_EQ(gt.coverage[1].mask[static_cast<std::size_t>(19 * kW + 30)], 0);
   EXPECT_EQ(gt.coverage[1].box.u_min, 30);
   EXPECT_EQ(gt.coverage[1].box.u_max, 49);
   EXPECT_EQ(gt.coverage[1].box.v_min, 20);
