@@ -391,6 +391,20 @@ std::string sequence_mismatch(const PoseSequence& existing, const PoseSequence& 
     };
     return differs("intrinsics", text(a), text(b));
   }
+  // The ground-truth settings (render.outputs, depth_scale, the instances' legend, …): frames of
+  // other outputs would sit in one folder under one poses.json that describes only some of them.
+  if (existing.ground_truth != run.ground_truth) {
+    const auto parsed = [](const std::string& text) { return text.empty() ? Json(nullptr) : Json::parse(text); };
+    const Json there = parsed(existing.ground_truth);
+    const Json now = parsed(run.ground_truth);
+    if (there != now) {
+      const auto outputs = [](const Json& gt) {
+        return gt.is_object() && gt.contains("outputs") ? gt["outputs"].dump() : std::string("[\"color\"]");
+      };
+      if (outputs(there) != outputs(now)) return differs("ground-truth outputs", outputs(there), outputs(now));
+      return "the ground-truth settings (depth_scale, render.ground_truth, the instances) differ";
+    }
+  }
   if (run.frames.empty()) return "";
   const auto names = [](const FrameRecord& frame) {
     std::string out;

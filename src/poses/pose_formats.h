@@ -127,7 +127,8 @@ PoseSequence parse_quatcam_json(std::string_view text, const std::string& file);
 
 /// Why `existing` (a poses file read back) and `run` (a render's new frames) cannot be one
 /// sequence, or "" when they can: the first of scene, width, height, fps, projection,
-/// ortho_height_m (orthographic only), intrinsics (fx, fy: perspective only; cx, cy) that differs, or object names (in order) that
+/// ortho_height_m (orthographic only), intrinsics (fx, fy: perspective only; cx, cy), the top-level ground_truth section
+/// (render.outputs, …; "ground-truth outputs [\"color\"] there, … now") that differs, or object names (in order) that
 /// differ between a frame of `existing` and run's first frame; e.g. "scene 'a.yaml' there,
 /// 'b.yaml' now". Values compare exactly (they round-trip exactly).
 std::string sequence_mismatch(const PoseSequence& existing, const PoseSequence& run);

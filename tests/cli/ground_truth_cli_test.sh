@@ -126,10 +126,64 @@ case_outputs_option_replaces_the_scene_list_and_color_may_be_left_out() {
   [ -s out/frame_0000.depth.png ] && [ -s out/frame_0000.depth.exr ] || fail "no depth: $(ls out)"
   [ ! -e out/frame_0000.png ] || fail "colour written without color in --outputs"
   [ ! -e out/frame_0000.normal.png ] || fail "normal written"
+  # Other outputs into the same folder would mix two renders under one poses.json: refused.
+  cp out/poses.json before.json
+  run render scene.yaml -o out --quiet --outputs depth,normal
+  expect_error 2 "out/poses.json: " 'ground-truth outputs ["depth"] there, ["depth","normal"] now'
+  [ ! -e out/frame_0000.normal.png ] && cmp -s before.json out/poses.json || fail "the refused run wrote files"
   # The default is today's: colour only.
   run render scene.yaml -o plain --quiet
   [ "$(ls plain)" = "$(printf 'frame_0000.png\nframe_0001.png\nframe_0002.png\nframe_0003.png\nposes.json')" ] || fail "$(ls plain)"
   ! grep -q ground_truth plain/poses.json || fail "poses.json of a colour render has a ground_truth section"
+}
+
+# The issue's warp test: a surface point of pixel p in frame i, back-projected with its depth and
+# the intrinsics, carried into frame i + 1 by the object's poses in the two camera frames
+# (poses.json's cam_R_m2c, cam_t_m2c: camera AND object move), projected again, is p + flow(p).
+case_a_point_warped_by_the_flow_lands_where_the_next_frame_puts_it() {
+  cat >scene.yaml <<YAML
+render: {width: 64, height: 48, samples: 1, fps: 4, duration: 0.75, outputs: [depth, instance, flow],
+         ground_truth: {float_files: [npy]}}
+camera:
+  fov_y_deg: 45
+  keyframes: [{t: 0, position: [0, 0, 3]}, {t: 1, position: [0.4, 0.2, 2.8], orientation: {axis: [0, 1, 0], angle_deg: 6}}]
+objects:
+  - name: box
+    primitive: cube
+    keyframes: [{t: 0, position: [0, 0, 0]}, {t: 1, position: [0.3, -0.1, 0.2], orientation: {axis: [1, 1, 0], angle_deg: 40}}]
+YAML
+  run render scene.yaml -o w --quiet
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  read_back '
+P = json.load(open("w/poses.json"))
+K = P["intrinsics"]
+fx, fy, cx, cy = K["fx"], K["fy"], K["cx"], K["cy"]
+frames = P["frames"]
+worst, count, moved = 0.0, 0, 0.0
+for i in range(len(frames) - 1):
+    a, b = (f["ground_truth"]["objects"][0] for f in (frames[i], frames[i + 1]))
+    ra, rb = a["cam_R_m2c"], b["cam_R_m2c"]
+    ta, tb = ([x / 1000.0 for x in o["cam_t_m2c"]] for o in (a, b))
+    (h, w), depth = npy("w/frame_%04d.depth.npy" % i)
+    _, _, flow = flo("w/frame_%04d.flow.flo" % i)
+    _, _, ids = png("w/frame_%04d.instance.png" % i)
+    for v in range(h):
+        for u in range(w):
+            if ids[v][u] != 1:
+                continue
+            z = depth[v * w + u]
+            x = [(u - cx) / fx * z, (v - cy) / fy * z, z]
+            m = [sum(ra[3 * k + j] * (x[k] - ta[k]) for k in range(3)) for j in range(3)]  # R_a^T (x - t_a)
+            y = [sum(rb[3 * j + k] * m[k] for k in range(3)) + tb[j] for j in range(3)]
+            du, dv = fx * y[0] / y[2] + cx - u, fy * y[1] / y[2] + cy - v
+            f = flow[2 * (v * w + u)], flow[2 * (v * w + u) + 1]
+            worst = max(worst, abs(du - f[0]), abs(dv - f[1]))
+            moved = max(moved, abs(du), abs(dv))
+            count += 1
+assert count > 200 and moved > 1.0, (count, moved)
+assert worst < 0.05, "warped point off the flow by %g px" % worst
+print("ok: %d pixels warped by the flow land where depth and poses put them (worst %.2e px, motion up to %.1f px)" % (count, worst, moved))
+' || fail "the flow does not carry points where the next frame puts them"
 }
 
 case_a_model_split_per_mesh_gives_one_instance_per_mesh_in_the_legend_and_the_mask() {
