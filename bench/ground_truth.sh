@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The cost of the ground truth (docs/ground-truth.md) beside the colour frame, measured in the
 # same run: the glmark2-data bunny on a turntable-like camera path at WIDTHxHEIGHT, FRAMES
-# frames, colour only against color,depth,normal,instance (with the per-object pass), RUNS
-# times in turn; prints the median seconds of each and their ratio (the issue's target: <= 1.5).
+# frames, colour only against color,depth,normal,instance (with the per-object pass), and the
+# same with ground_truth.exr_compression: none, RUNS times in turn; prints the median CPU seconds
+# (user + system, all threads: a loaded machine's wall clock says little) of each and their
+# ratios (the issue's target: <= 1.5).
 #
 #   bench/ground_truth.sh BUILD_DIR
 #   RUNS=3 FRAMES=24 WIDTH=1920 HEIGHT=1080 bench/ground_truth.sh build
@@ -26,19 +28,20 @@ objects:
   - {name: bunny, model: $bunny}
   - {name: floor, primitive: plane, scale: 4, position: [0, -0.1, 0]}
 YAML
-timed() {
-  local name=$1; shift
+sed 's/samples: 1,/samples: 1, ground_truth: {exr_compression: none},/' "$work/scene.yaml" >"$work/raw.yaml"
+timed() {  # NAME SCENE ARGS...: appends the run's CPU seconds to $work/NAME
+  local name=$1 scene=$2; shift 2
   rm -rf "$work/out"
-  local start end
-  start=$(date +%s.%N)
-  "$quatcam" render "$work/scene.yaml" -o "$work/out" --quiet "$@" >/dev/null
-  end=$(date +%s.%N)
-  echo "$end - $start" | bc >>"$work/$name"
+  /usr/bin/time -f '%U %S' -o "$work/cpu" "$quatcam" render "$scene" -o "$work/out" --quiet "$@" >/dev/null
+  awk '{print $1 + $2}' "$work/cpu" >>"$work/$name"
 }
 for _ in $(seq "$runs"); do
-  timed color
-  timed gt --outputs color,depth,normal,instance
+  timed color "$work/scene.yaml"
+  timed gt "$work/scene.yaml" --outputs color,depth,normal,instance
+  timed raw "$work/raw.yaml" --outputs color,depth,normal,instance
 done
 c=$(median <"$work/color")
 g=$(median <"$work/gt")
-echo "${width}x${height}, $frames frames, median of $runs: colour only $c s, colour+depth+normal+instance $g s, ratio $(echo "scale=2; $g / $c" | bc)"
+r=$(median <"$work/raw")
+echo "${width}x${height}, $frames frames, median CPU s of $runs: colour only $c, colour+depth+normal+instance $g" \
+     "(ratio $(echo "scale=2; $g / $c" | bc)), the same with exr_compression none $r (ratio $(echo "scale=2; $r / $c" | bc))"

@@ -72,7 +72,7 @@ std::string encode_npy(const std::vector<float>& values, int width, int height, 
 }
 
 std::string encode_exr(const std::vector<float>& values, int width, int height,
-                       const std::vector<std::string>& channel_names) {
+                       const std::vector<std::string>& channel_names, ExrCompression compression) {
   const int channels = static_cast<int>(channel_names.size());
   if (channels < 1 || channels > 4) {
     throw PreconditionError("encode_exr", fmt::format("{} channels; 1 to 4 are written", channels));
@@ -80,7 +80,12 @@ std::string encode_exr(const std::vector<float>& values, int width, int height,
   check_array("encode_exr", values.size(), width, height, channels);
   try {
     Imf::Header header(width, height);
-    header.compression() = Imf::ZIP_COMPRESSION;
+    if (compression == ExrCompression::zip) {
+      header.compression() = Imf::ZIP_COMPRESSION;
+      header.zipCompressionLevel() = 4;
+    } else {
+      header.compression() = Imf::NO_COMPRESSION;
+    }
     Imf::FrameBuffer frame;
     const std::size_t pixel_stride = sizeof(float) * static_cast<std::size_t>(channels);
     for (int c = 0; c < channels; ++c) {

@@ -2,7 +2,8 @@
 // File formats of per-pixel ground truth (docs/ground-truth.md), encoded in memory so that they
 // are written whole (base::write_file_atomic) on the frame writer's threads:
 //  - NumPy .npy (format version 1.0: the magic, a little-endian header dict, raw data), float32;
-//  - OpenEXR through libopenexr: 32-bit float channels, ZIP compression, no time stamps;
+//  - OpenEXR through libopenexr: 32-bit float channels, ZIP (zlib level 4) or no compression,
+//    no time stamps;
 //  - Middlebury .flo optical flow ("PIEH", width, height, then (du, dv) float32 per pixel);
 //  - the Middlebury colour-wheel picture of a flow field (Baker et al., "A Database and
 //    Evaluation Methodology for Optical Flow", colorcode.cpp).
@@ -20,11 +21,18 @@ namespace quatcam::image {
 /// width * height * channels or a dimension is < 1.
 std::string encode_npy(const std::vector<float>& values, int width, int height, int channels);
 
+/// How encode_exr compresses: ZIP (16 scanlines a block, zlib level 4: about twice as fast as
+/// zlib's default level 6 for 0.1 % more bytes), or not at all (several times faster again, about
+/// 2.4 times the bytes of ZIP for depth).
+enum class ExrCompression { zip, none };
+
 /// An OpenEXR scanline file of 32-bit float channels named `channel_names` (1 to 4; e.g. {"Z"}
-/// for depth, {"R", "G", "B"} for normals), ZIP compressed. The same values give the same bytes.
-/// Throws PreconditionError as encode_npy does, and quatcam::Error when libopenexr fails.
+/// for depth, {"R", "G", "B"} for normals), compressed as `compression` says. The same values
+/// give the same bytes. Throws PreconditionError as encode_npy does, and quatcam::Error when
+/// libopenexr fails.
 std::string encode_exr(const std::vector<float>& values, int width, int height,
-                       const std::vector<std::string>& channel_names);
+                       const std::vector<std::string>& channel_names,
+                       ExrCompression compression = ExrCompression::zip);
 
 /// A Middlebury .flo file: "PIEH" as float 202021.25, int32 width, int32 height, then (du, dv)
 /// float32 per pixel, little-endian. Throws PreconditionError when flow.size() != 2 w h.

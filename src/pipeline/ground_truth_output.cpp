@@ -20,10 +20,14 @@ using scene::Output;
 /// The largest value a 16-bit PNG holds.
 constexpr double kMax16 = 65535.0;
 
+/// The ground-truth PNGs are data, written at the speed of the passes: zlib level 4 and the Sub
+/// filter (render.png.compression's `fast`), whatever the frames' setting.
+constexpr image::PngCompression kPngCompression = image::PngCompression::fast;
+
 std::string png16(const std::vector<std::uint32_t>& ids, int width, int height) {
   image::Image16 out(width, height, 1);
   for (std::size_t p = 0; p < ids.size(); ++p) out.pixels[p] = static_cast<std::uint16_t>(std::min<std::uint32_t>(ids[p], 65535u));
-  return image::encode_png(out);
+  return image::encode_png(out, {}, std::nullopt, kPngCompression);
 }
 
 double tidy(double v) { return v + 0.0; }
@@ -75,6 +79,7 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
   const int w = image->width;
   const int h = image->height;
   const scene::GroundTruthSettings s = settings;
+  const image::ExrCompression exr = s.exr_uncompressed ? image::ExrCompression::none : image::ExrCompression::zip;
   // The depth of the frame, computed once by whichever of its encoders (png, exr, npy) runs first.
   struct Depth {
     std::once_flag once;
@@ -92,10 +97,10 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
         const std::vector<float>& depth = depth_of_frame();
         image::Image16 out(w, h, 1);
         for (std::size_t p = 0; p < depth.size(); ++p) out.pixels[p] = depth_png_value(depth[p], s.depth_scale);
-        return image::encode_png(out);
+        return image::encode_png(out, {}, std::nullopt, kPngCompression);
       };
     } else if (kind == "depth.exr") {
-      encode = [depth_of_frame, w, h] { return image::encode_exr(depth_of_frame(), w, h, {"Z"}); };
+      encode = [depth_of_frame, w, h, exr] { return image::encode_exr(depth_of_frame(), w, h, {"Z"}, exr); };
     } else if (kind == "depth.npy") {
       encode = [depth_of_frame, w, h] { return image::encode_npy(depth_of_frame(), w, h, 1); };
     } else if (kind == "normal.png") {
@@ -105,10 +110,10 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
           const bool surface = image->instance[i / 3] != 0 || image->point_cv[i - i % 3 + 2] != 0.0f;
           out.pixels[i] = surface ? static_cast<std::uint8_t>(std::lround(std::clamp(image->normal[i] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f)) : 0;
         }
-        return image::encode_png(out);
+        return image::encode_png(out, {}, std::nullopt, kPngCompression);
       };
     } else if (kind == "normal.exr") {
-      encode = [image, w, h] { return image::encode_exr(image->normal, w, h, {"R", "G", "B"}); };
+      encode = [image, w, h, exr] { return image::encode_exr(image->normal, w, h, {"R", "G", "B"}, exr); };
     } else if (kind == "normal.npy") {
       encode = [image, w, h] { return image::encode_npy(image->normal, w, h, 3); };
     } else if (kind == "instance.png") {
@@ -118,7 +123,7 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
     } else if (kind == "flow.flo") {
       encode = [image, w, h] { return image::encode_flo(image->flow, w, h); };
     } else {
-      encode = [image, w, h] { return image::encode_png(image::flow_picture(image->flow, w, h)); };
+      encode = [image, w, h] { return image::encode_png(image::flow_picture(image->flow, w, h), {}, std::nullopt, kPngCompression); };
     }
     files.push_back({path_of(kind), std::move(encode)});
   }
@@ -128,7 +133,7 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
 std::string binary_mask_png(int width, int height, const std::function<bool(std::size_t pixel)>& on) {
   image::Image out(width, height, 1);
   for (std::size_t p = 0; p < out.pixels.size(); ++p) out.pixels[p] = on(p) ? 255 : 0;
-  return image::encode_png(out);
+  return image::encode_png(out, {}, std::nullopt, kPngCompression);
 }
 
 std::string sequence_ground_truth_json(const scene::Scene& scene) {

@@ -452,6 +452,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
       wrote);
   render::GroundTruthRequest gt_request;
   gt_request.world_normals = gt.world_normals;
+  gt_request.normals = gt.has(scene::Output::normal);
   gt_request.flow = gt.has(scene::Output::flow);
   gt_request.coverage = gt.objects;
   try {

@@ -11,6 +11,8 @@ namespace quatcam::render {
 /// What a ground-truth pass computes besides points, normals and ids.
 struct GroundTruthRequest {
   bool world_normals = false;  ///< normals in the world frame instead of the OpenCV camera frame
+  /// Read the normals back (false: GroundTruthImage::normal stays empty, a read-back saved).
+  bool normals = true;
   /// Forward flow: needs the draw list of the next time (same items, in the same order).
   bool flow = false;
   /// Per instance id, the pixels its items cover when drawn alone (one extra pass per id).
@@ -52,7 +54,7 @@ struct GroundTruthImage {
   int width = 0;
   int height = 0;
   std::vector<float> point_cv;  ///< 3 per pixel: (X, Y, Z) in the OpenCV camera frame, metres
-  std::vector<float> normal;    ///< 3 per pixel: unit, in the frame GroundTruthRequest says
+  std::vector<float> normal;    ///< 3 per pixel: unit, in the frame GroundTruthRequest says (with normals)
   std::vector<std::uint32_t> instance;  ///< 1 per pixel, DrawItem::instance_id
   std::vector<std::uint32_t> klass;     ///< 1 per pixel, DrawItem::class_id
   std::vector<float> flow;      ///< 2 per pixel with GroundTruthRequest::flow, else empty

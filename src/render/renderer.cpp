@@ -824,17 +824,15 @@ struct Renderer::Impl {
     const auto pixels = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    std::vector<float> rgba(pixels * 4);
+    // x, y, z of an RGBA32F attachment, read as RGB (GL converts): no RGBA copy to go through.
     const auto read_rgb = [&](int attachment, std::vector<float>& dst) {
       glReadBuffer(static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + attachment));
-      glReadPixels(0, 0, size.width, size.height, GL_RGBA, GL_FLOAT, rgba.data());
       dst.resize(pixels * 3);
-      for (std::size_t p = 0; p < pixels; ++p)
-        for (std::size_t c = 0; c < 3; ++c) dst[3 * p + c] = rgba[4 * p + c];
+      glReadPixels(0, 0, size.width, size.height, GL_RGB, GL_FLOAT, dst.data());
       flip_rows(dst, size.width, size.height, 3);
     };
     read_rgb(0, out.point_cv);
-    read_rgb(1, out.normal);
+    if (request.normals) read_rgb(1, out.normal);
     std::vector<std::uint32_t> ids(pixels * 2);
     glReadBuffer(GL_COLOR_ATTACHMENT2);
     glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
@@ -858,8 +856,13 @@ struct Renderer::Impl {
       std::map<std::uint32_t, std::vector<const Item*>> by_id;
       for (const Item& it : items)
         if (it.item->instance_id != 0) by_id[it.item->instance_id].push_back(&it);
+      // Only the ids (and the depth test) matter here: the other attachments are neither
+      // cleared nor written, which saves llvmpipe three quarters of the pass.
+      const GLenum ids_only[4] = {GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT2, GL_NONE};
+      glDrawBuffers(4, ids_only);
       for (const auto& [id, members] : by_id) {
-        clear();
+        glClearBufferuiv(GL_COLOR, 2, zero_ids);
+        glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
         for (const Item* it : members) draw(*it);
         glReadBuffer(GL_COLOR_ATTACHMENT2);
         glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
@@ -874,6 +877,7 @@ struct Renderer::Impl {
             }
         out.coverage.push_back(std::move(c));
       }
+      glDrawBuffers(4, buffers);
       check_gl("drawing instances alone");
     }
     glBindVertexArray(0);

@@ -73,6 +73,7 @@ struct GroundTruthSettings {
   bool world_normals = false;  ///< `ground_truth.normals: world`
   bool exr = true;             ///< `ground_truth.float_files` holds exr
   bool npy = false;            ///< … holds npy
+  bool exr_uncompressed = false;  ///< `ground_truth.exr_compression: none` (default zip)
   /// `ground_truth.objects`: the per-object section of poses.json (an extra pass per instance);
   /// by default on when instance is an output.
   bool objects = false;
