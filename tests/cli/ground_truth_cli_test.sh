@@ -227,6 +227,8 @@ case_bad_ground_truth_input_is_one_line_and_writes_nothing() {
   expect_error 2 "--outputs" "unknown output 'bogus'" out
   refused 'render: {width: 32, height: 24, outputs: [color, depht]}' "bad.yaml:1:50" "unknown output 'depht'"
   refused 'render: {width: 32, height: 24, depth_scale: 0}' "bad.yaml:1:46" "depth_scale must be positive"
+  refused 'render: {width: 32, height: 24, outputs: [depth], ground_truth: {exr_compression: piz}}' "bad.yaml:1:" \
+    "unknown exr compression 'piz'; expected zip or none"
   refused 'render: {width: 32, height: 24, outputs: [flow]}' "bad.yaml:1:42" "this scene has one frame"
   refused 'objects: [{primitive: cube, id: 3}, {primitive: sphere, id: 3}]' "bad.yaml:1:" "instance id 3"
   refused 'objects: [{primitive: cube, instances: per_node}]' "bad.yaml:1:" "instances: per_node and per_mesh split a model"

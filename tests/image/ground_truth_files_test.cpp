@@ -50,15 +50,18 @@ TEST(GroundTruthFiles, FloIsMiddleburysLayout) {
   EXPECT_EQ(v[3], 4.5f);
 }
 
-TEST(GroundTruthFiles, ExrReadsBackWithLibopenexrsReaderBitForBit) {
+class ExrCompressions : public testing::TestWithParam<ExrCompression> {};
+
+TEST_P(ExrCompressions, ExrReadsBackWithLibopenexrsReaderBitForBit) {
   const int w = 5, h = 3;
   std::vector<float> values(static_cast<std::size_t>(w * h * 3));
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = 0.001f * static_cast<float>(i * i) - 0.37f;
-  const std::string exr = encode_exr(values, w, h, {"R", "G", "B"});
-  EXPECT_EQ(exr, encode_exr(values, w, h, {"R", "G", "B"}));  // the same bytes every time
+  const std::string exr = encode_exr(values, w, h, {"R", "G", "B"}, GetParam());
+  EXPECT_EQ(exr, encode_exr(values, w, h, {"R", "G", "B"}, GetParam()));  // the same bytes every time
   const std::filesystem::path file = scratch_dir() / "n.exr";
   std::ofstream(file, std::ios::binary) << exr;
   Imf::InputFile in(file.c_str());
+  EXPECT_EQ(in.header().compression(), GetParam() == ExrCompression::zip ? Imf::ZIP_COMPRESSION : Imf::NO_COMPRESSION);
   const Imath::Box2i window = in.header().dataWindow();
   ASSERT_EQ(window.max.x - window.min.x + 1, w);
   ASSERT_EQ(window.max.y - window.min.y + 1, h);
@@ -74,6 +77,11 @@ TEST(GroundTruthFiles, ExrReadsBackWithLibopenexrsReaderBitForBit) {
   in.readPixels(window.min.y, window.max.y);
   EXPECT_EQ(back, values);
 }
+
+INSTANTIATE_TEST_SUITE_P(GroundTruthFiles, ExrCompressions, testing::Values(ExrCompression::zip, ExrCompression::none),
+                         [](const testing::TestParamInfo<ExrCompression>& param_info) {
+                           return std::string(param_info.param == ExrCompression::zip ? "zip" : "none");
+                         });
 
 TEST(GroundTruthFiles, FlowPictureIsWhiteAtRestBlackWhereUnknownAndSaturatedAtTheLargest) {
   const std::vector<float> flow = {0.0f, 0.0f, 1e10f, 1e10f, 3.0f, 0.0f, -3.0f, 0.0f};
