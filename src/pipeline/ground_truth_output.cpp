@@ -56,9 +56,13 @@ std::vector<std::string> ground_truth_kinds(const scene::GroundTruthSettings& s)
   if (s.has(Output::normal)) floats("normal");
   if (s.has(Output::instance)) kinds.emplace_back("instance.png");
   if (s.has(Output::klass)) kinds.emplace_back("class.png");
-  if (s.has(Output::flow)) {
+  if (s.has(Output::flow) && s.flow_forward) {
     kinds.emplace_back("flow.flo");
     kinds.emplace_back("flow.png");
+  }
+  if (s.has(Output::flow) && s.flow_backward) {
+    kinds.emplace_back("flow_backward.flo");
+    kinds.emplace_back("flow_backward.png");
   }
   return kinds;
 }
@@ -122,6 +126,12 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
       encode = [image, w, h] { return png16(image->klass, w, h); };
     } else if (kind == "flow.flo") {
       encode = [image, w, h] { return image::encode_flo(image->flow, w, h); };
+    } else if (kind == "flow_backward.flo") {
+      encode = [image, w, h] { return image::encode_flo(image->flow_backward, w, h); };
+    } else if (kind == "flow_backward.png") {
+      encode = [image, w, h] {
+        return image::encode_png(image::flow_picture(image->flow_backward, w, h), {}, std::nullopt, kPngCompression);
+      };
     } else {
       encode = [image, w, h] { return image::encode_png(image::flow_picture(image->flow, w, h), {}, std::nullopt, kPngCompression); };
     }

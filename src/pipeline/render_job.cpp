@@ -453,7 +453,7 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
   render::GroundTruthRequest gt_request;
   gt_request.world_normals = gt.world_normals;
   gt_request.normals = gt.has(scene::Output::normal);
-  gt_request.flow = gt.has(scene::Output::flow);
+  gt_request.flow = gt.has(scene::Output::flow) && gt.flow_forward;
   gt_request.coverage = gt.objects;
   try {
     // A stop asked (Ctrl-C) ends the loop before the next frame.
@@ -505,8 +505,18 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
             const double t_next = timeline.start_s + (frame.frame + 1) / timeline.fps;
             next = scene::build_draw_list(scene, scene::poses_at(scene, t_next), size.width, size.height);
           }
-          auto image = std::make_shared<const render::GroundTruthImage>(
-              renderer.render_ground_truth(list, size, gt_request, next ? &*next : nullptr));
+          render::GroundTruthImage pass = renderer.render_ground_truth(list, size, gt_request, next ? &*next : nullptr);
+          if (gt.has(scene::Output::flow) && gt.flow_backward) {
+            // The backward flow: a second pass whose "next" is frame - 1 at t - 1 / fps.
+            const double t_previous = timeline.start_s + (frame.frame - 1) / timeline.fps;
+            const render::DrawList previous =
+                scene::build_draw_list(scene, scene::poses_at(scene, t_previous), size.width, size.height);
+            render::GroundTruthRequest flow_only;
+            flow_only.flow = true;
+            flow_only.normals = false;
+            pass.flow_backward = std::move(renderer.render_ground_truth(list, size, flow_only, &previous).flow);
+          }
+          auto image = std::make_shared<const render::GroundTruthImage>(std::move(pass));
           if (gt.objects) {
             frame.ground_truth = frame_ground_truth_json(scene, frame_poses[k].world_from_camera,
                                                          scene::instance_poses(scene, frame_poses[k]), *image);

@@ -58,6 +58,9 @@ struct GroundTruthImage {
   std::vector<std::uint32_t> instance;  ///< 1 per pixel, DrawItem::instance_id
   std::vector<std::uint32_t> klass;     ///< 1 per pixel, DrawItem::class_id
   std::vector<float> flow;      ///< 2 per pixel with GroundTruthRequest::flow, else empty
+  /// 2 per pixel: the flow to the previous frame, where the caller asks for it (the flow of a
+  /// second pass whose "next" draw list is the previous time's), else empty.
+  std::vector<float> flow_backward;
   std::vector<InstanceCoverage> coverage;  ///< with GroundTruthRequest::coverage, by id ascending
 };
 

@@ -88,7 +88,7 @@ void parse_ground_truth_render(const document::Map& map, GroundTruthSettings& ou
     out.depth_scale_given = true;
   }
   if (auto v = map.find("ground_truth")) {
-    const document::Map gt(*v, "ground_truth", {"depth", "normals", "float_files", "exr_compression", "objects"});
+    const document::Map gt(*v, "ground_truth", {"depth", "normals", "float_files", "exr_compression", "flow", "objects"});
     if (auto d = gt.find("depth")) out.depth_ray = one_of(*d, "depth kind", std::array<std::string_view, 2>{"z", "ray"}) == 1;
     if (auto n = gt.find("normals")) {
       out.world_normals = one_of(*n, "normals frame", std::array<std::string_view, 2>{"camera", "world"}) == 1;
@@ -102,6 +102,11 @@ void parse_ground_truth_render(const document::Map& map, GroundTruthSettings& ou
     }
     if (auto c = gt.find("exr_compression")) {
       out.exr_uncompressed = one_of(*c, "exr compression", std::array<std::string_view, 2>{"zip", "none"}) == 1;
+    }
+    if (auto f = gt.find("flow")) {
+      const std::size_t k = one_of(*f, "flow direction", std::array<std::string_view, 3>{"forward", "backward", "both"});
+      out.flow_forward = k != 1;
+      out.flow_backward = k != 0;
     }
     if (auto o = gt.find("objects")) out.objects = o->as_bool("objects");
   }

@@ -74,6 +74,9 @@ struct GroundTruthSettings {
   bool exr = true;             ///< `ground_truth.float_files` holds exr
   bool npy = false;            ///< … holds npy
   bool exr_uncompressed = false;  ///< `ground_truth.exr_compression: none` (default zip)
+  /// `ground_truth.flow: forward | backward | both` (default forward): which flow `flow` writes.
+  bool flow_forward = true;
+  bool flow_backward = false;
   /// `ground_truth.objects`: the per-object section of poses.json (an extra pass per instance);
   /// by default on when instance is an output.
   bool objects = false;

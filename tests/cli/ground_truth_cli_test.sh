@@ -138,12 +138,14 @@ case_outputs_option_replaces_the_scene_list_and_color_may_be_left_out() {
 }
 
 # The issue's warp test: a surface point of pixel p in frame i, back-projected with its depth and
-# the intrinsics, carried into frame i + 1 by the object's poses in the two camera frames
-# (poses.json's cam_R_m2c, cam_t_m2c: camera AND object move), projected again, is p + flow(p).
+# the intrinsics, carried into frame j = i + 1 (forward flow) or i - 1 (ground_truth.flow: both's
+# backward flow) by the object's poses in the two camera frames (poses.json's cam_R_m2c,
+# cam_t_m2c: camera AND object move), projected again, is p + flow(p); and p + forward flow,
+# then the next frame's backward flow there (bilinear, inside the object), comes back to p.
 case_a_point_warped_by_the_flow_lands_where_the_next_frame_puts_it() {
   cat >scene.yaml <<YAML
 render: {width: 64, height: 48, samples: 1, fps: 4, duration: 0.75, outputs: [depth, instance, flow],
-         ground_truth: {float_files: [npy]}}
+         ground_truth: {float_files: [npy], flow: both}}
 camera:
   fov_y_deg: 45
   keyframes: [{t: 0, position: [0, 0, 3]}, {t: 1, position: [0.4, 0.2, 2.8], orientation: {axis: [0, 1, 0], angle_deg: 6}}]
@@ -155,35 +157,66 @@ YAML
   run render scene.yaml -o w --quiet
   [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
   read_back '
+import math
 P = json.load(open("w/poses.json"))
 K = P["intrinsics"]
 fx, fy, cx, cy = K["fx"], K["fy"], K["cx"], K["cy"]
 frames = P["frames"]
-worst, count, moved = 0.0, 0, 0.0
-for i in range(len(frames) - 1):
-    a, b = (f["ground_truth"]["objects"][0] for f in (frames[i], frames[i + 1]))
-    ra, rb = a["cam_R_m2c"], b["cam_R_m2c"]
-    ta, tb = ([x / 1000.0 for x in o["cam_t_m2c"]] for o in (a, b))
+def pose(i):
+    o = frames[i]["ground_truth"]["objects"][0]
+    return o["cam_R_m2c"], [x / 1000.0 for x in o["cam_t_m2c"]]
+def check_warp(i, j, kind):
+    (ra, ta), (rb, tb) = pose(i), pose(j)
     (h, w), depth = npy("w/frame_%04d.depth.npy" % i)
-    _, _, flow = flo("w/frame_%04d.flow.flo" % i)
+    _, _, flow = flo("w/frame_%04d.%s.flo" % (i, kind))
     _, _, ids = png("w/frame_%04d.instance.png" % i)
+    worst, count, moved = 0.0, 0, 0.0
     for v in range(h):
         for u in range(w):
             if ids[v][u] != 1:
                 continue
             z = depth[v * w + u]
             x = [(u - cx) / fx * z, (v - cy) / fy * z, z]
-            m = [sum(ra[3 * k + j] * (x[k] - ta[k]) for k in range(3)) for j in range(3)]  # R_a^T (x - t_a)
-            y = [sum(rb[3 * j + k] * m[k] for k in range(3)) + tb[j] for j in range(3)]
+            m = [sum(ra[3 * k + j2] * (x[k] - ta[k]) for k in range(3)) for j2 in range(3)]  # R_a^T (x - t_a)
+            y = [sum(rb[3 * j2 + k] * m[k] for k in range(3)) + tb[j2] for j2 in range(3)]
             du, dv = fx * y[0] / y[2] + cx - u, fy * y[1] / y[2] + cy - v
             f = flow[2 * (v * w + u)], flow[2 * (v * w + u) + 1]
             worst = max(worst, abs(du - f[0]), abs(dv - f[1]))
             moved = max(moved, abs(du), abs(dv))
             count += 1
-assert count > 200 and moved > 1.0, (count, moved)
-assert worst < 0.05, "warped point off the flow by %g px" % worst
-print("ok: %d pixels warped by the flow land where depth and poses put them (worst %.2e px, motion up to %.1f px)" % (count, worst, moved))
-' || fail "the flow does not carry points where the next frame puts them"
+    assert count > 200 and moved > 1.0, (kind, i, count, moved)
+    assert worst < 0.05, "%s flow of frame %d: a warped point off by %g px" % (kind, i, worst)
+    return count, worst
+n, worst = 0, 0.0
+for i in range(len(frames) - 1):
+    c, e = check_warp(i, i + 1, "flow"); n += c; worst = max(worst, e)
+for i in range(1, len(frames)):
+    c, e = check_warp(i, i - 1, "flow_backward"); n += c; worst = max(worst, e)
+print("ok: %d pixels warped by the forward and backward flows land where depth and poses put them (worst %.2e px)" % (n, worst))
+# Forward, then backward at the landing point (bilinear among four pixels of the object), is p.
+(h, w), _ = npy("w/frame_0000.depth.npy")
+_, _, fwd = flo("w/frame_0000.flow.flo")
+_, _, bwd = flo("w/frame_0001.flow_backward.flo")
+_, _, ids1 = png("w/frame_0001.instance.png")
+_, _, ids0 = png("w/frame_0000.instance.png")
+back, count = 0.0, 0
+for v in range(h):
+    for u in range(w):
+        if ids0[v][u] != 1:
+            continue
+        q = u + fwd[2 * (v * w + u)], v + fwd[2 * (v * w + u) + 1]
+        u0, v0 = math.floor(q[0]), math.floor(q[1])
+        if not (0 <= u0 < w - 1 and 0 <= v0 < h - 1) or any(ids1[v0 + b][u0 + a] != 1 for a in (0, 1) for b in (0, 1)):
+            continue
+        a, b = q[0] - u0, q[1] - v0
+        def at(c):
+            g = lambda uu, vv: bwd[2 * (vv * w + uu) + c]
+            return (1 - a) * (1 - b) * g(u0, v0) + a * (1 - b) * g(u0 + 1, v0) + (1 - a) * b * g(u0, v0 + 1) + a * b * g(u0 + 1, v0 + 1)
+        back = max(back, abs(q[0] + at(0) - u), abs(q[1] + at(1) - v))
+        count += 1
+assert count > 200 and back < 0.05, (count, back)
+print("ok: forward then backward flow returns %d pixels to themselves (worst %.2e px)" % (count, back))
+' || fail "the flows do not carry points where the frames put them"
 }
 
 case_a_model_split_per_mesh_gives_one_instance_per_mesh_in_the_legend_and_the_mask() {
