@@ -20,13 +20,23 @@ using scene::Output;
 /// The largest value a 16-bit PNG holds.
 constexpr double kMax16 = 65535.0;
 
+/// The ground-truth PNGs are data, written at the speed of the passes: zlib level 4 and the Sub
+/// filter (render.png.compression's `fast`), whatever the frames' setting.
+constexpr image::PngCompression kPngCompression = image::PngCompression::fast;
+
 std::string png16(const std::vector<std::uint32_t>& ids, int width, int height) {
   image::Image16 out(width, height, 1);
   for (std::size_t p = 0; p < ids.size(); ++p) out.pixels[p] = static_cast<std::uint16_t>(std::min<std::uint32_t>(ids[p], 65535u));
-  return image::encode_png(out);
+  return image::encode_png(out, {}, std::nullopt, kPngCompression);
 }
 
 double tidy(double v) { return v + 0.0; }
+
+/// A depth's value in the 16-bit depth picture: round(depth × scale), 0 (none) beyond 65535.
+std::uint16_t depth_png_value(float depth, double scale) {
+  const double v = std::round(double(depth) * scale);
+  return v >= 0.0 && v <= kMax16 ? static_cast<std::uint16_t>(v) : 0;
+}
 
 Json box_json(const render::PixelBox& box) {
   if (box.pixels == 0) return Json::array({-1, -1, -1, -1});
@@ -46,9 +56,13 @@ std::vector<std::string> ground_truth_kinds(const scene::GroundTruthSettings& s)
   if (s.has(Output::normal)) floats("normal");
   if (s.has(Output::instance)) kinds.emplace_back("instance.png");
   if (s.has(Output::klass)) kinds.emplace_back("class.png");
-  if (s.has(Output::flow)) {
+  if (s.has(Output::flow) && s.flow_forward) {
     kinds.emplace_back("flow.flo");
     kinds.emplace_back("flow.png");
+  }
+  if (s.has(Output::flow) && s.flow_backward) {
+    kinds.emplace_back("flow_backward.flo");
+    kinds.emplace_back("flow_backward.png");
   }
   return kinds;
 }
@@ -69,6 +83,7 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
   const int w = image->width;
   const int h = image->height;
   const scene::GroundTruthSettings s = settings;
+  const image::ExrCompression exr = s.exr_uncompressed ? image::ExrCompression::none : image::ExrCompression::zip;
   // The depth of the frame, computed once by whichever of its encoders (png, exr, npy) runs first.
   struct Depth {
     std::once_flag once;
@@ -85,14 +100,11 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
       encode = [depth_of_frame, s, w, h] {
         const std::vector<float>& depth = depth_of_frame();
         image::Image16 out(w, h, 1);
-        for (std::size_t p = 0; p < depth.size(); ++p) {
-          const double v = std::round(double(depth[p]) * s.depth_scale);
-          out.pixels[p] = v >= 0.0 && v <= kMax16 ? static_cast<std::uint16_t>(v) : 0;  // beyond the range: none
-        }
-        return image::encode_png(out);
+        for (std::size_t p = 0; p < depth.size(); ++p) out.pixels[p] = depth_png_value(depth[p], s.depth_scale);
+        return image::encode_png(out, {}, std::nullopt, kPngCompression);
       };
     } else if (kind == "depth.exr") {
-      encode = [depth_of_frame, w, h] { return image::encode_exr(depth_of_frame(), w, h, {"Z"}); };
+      encode = [depth_of_frame, w, h, exr] { return image::encode_exr(depth_of_frame(), w, h, {"Z"}, exr); };
     } else if (kind == "depth.npy") {
       encode = [depth_of_frame, w, h] { return image::encode_npy(depth_of_frame(), w, h, 1); };
     } else if (kind == "normal.png") {
@@ -102,10 +114,10 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
           const bool surface = image->instance[i / 3] != 0 || image->point_cv[i - i % 3 + 2] != 0.0f;
           out.pixels[i] = surface ? static_cast<std::uint8_t>(std::lround(std::clamp(image->normal[i] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f)) : 0;
         }
-        return image::encode_png(out);
+        return image::encode_png(out, {}, std::nullopt, kPngCompression);
       };
     } else if (kind == "normal.exr") {
-      encode = [image, w, h] { return image::encode_exr(image->normal, w, h, {"R", "G", "B"}); };
+      encode = [image, w, h, exr] { return image::encode_exr(image->normal, w, h, {"R", "G", "B"}, exr); };
     } else if (kind == "normal.npy") {
       encode = [image, w, h] { return image::encode_npy(image->normal, w, h, 3); };
     } else if (kind == "instance.png") {
@@ -114,12 +126,24 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
       encode = [image, w, h] { return png16(image->klass, w, h); };
     } else if (kind == "flow.flo") {
       encode = [image, w, h] { return image::encode_flo(image->flow, w, h); };
+    } else if (kind == "flow_backward.flo") {
+      encode = [image, w, h] { return image::encode_flo(image->flow_backward, w, h); };
+    } else if (kind == "flow_backward.png") {
+      encode = [image, w, h] {
+        return image::encode_png(image::flow_picture(image->flow_backward, w, h), {}, std::nullopt, kPngCompression);
+      };
     } else {
-      encode = [image, w, h] { return image::encode_png(image::flow_picture(image->flow, w, h)); };
+      encode = [image, w, h] { return image::encode_png(image::flow_picture(image->flow, w, h), {}, std::nullopt, kPngCompression); };
     }
     files.push_back({path_of(kind), std::move(encode)});
   }
   return files;
+}
+
+std::string binary_mask_png(int width, int height, const std::function<bool(std::size_t pixel)>& on) {
+  image::Image out(width, height, 1);
+  for (std::size_t p = 0; p < out.pixels.size(); ++p) out.pixels[p] = on(p) ? 255 : 0;
+  return image::encode_png(out, {}, std::nullopt, kPngCompression);
 }
 
 std::string sequence_ground_truth_json(const scene::Scene& scene) {
@@ -157,7 +181,7 @@ std::string sequence_ground_truth_json(const scene::Scene& scene) {
                "(background, or behind the next camera)"},
       {"objects", "per frame and instance: pose of the object in the OpenCV camera frame (camera_from_object; "
                   "cam_R_m2c row-major, cam_t_m2c in mm as BOP); boxes [u, v, width, height] in pixels, [-1, -1, -1, -1] "
-                  "when empty; bbox_obj and px_count_all from the instance drawn alone; visib_fract = px_count_visib / "
+                  "when empty; bbox_obj and px_count_all from the instance drawn alone, px_count_valid those of its pixels whose .depth.png value is not 0; visib_fract = px_count_visib / "
                   "px_count_all (0 when it covers no pixel)"},
   });
   return out.dump();
@@ -176,7 +200,14 @@ std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose&
       if (id != 0) visible[id].add(u, v);
     }
   std::map<std::uint32_t, render::PixelBox> all;
-  for (const render::InstanceCoverage& c : image.coverage) all[c.id] = c.box;
+  // BOP's px_count_valid: pixels of the whole silhouette where the depth picture is not 0.
+  std::map<std::uint32_t, long long> valid;
+  const std::vector<float> depth = depth_of(scene.render.ground_truth, image);
+  for (const render::InstanceCoverage& c : image.coverage) {
+    all[c.id] = c.box;
+    long long& n = valid[c.id];
+    for (std::size_t p = 0; p < c.mask.size(); ++p) n += c.mask[p] && depth_png_value(depth[p], scene.render.ground_truth.depth_scale) != 0;
+  }
   Json objects = Json::array();
   for (std::size_t k = 0; k < scene.instances.size(); ++k) {
     const scene::Instance& inst = scene.instances[k];
@@ -203,6 +234,7 @@ std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose&
     o["bbox_obj"] = box_json(whole);
     o["bbox_visib"] = box_json(vis);
     o["px_count_all"] = whole.pixels;
+    o["px_count_valid"] = valid.count(id) ? valid[id] : 0;
     o["px_count_visib"] = vis.pixels;
     o["visib_fract"] = whole.pixels > 0 ? tidy(static_cast<double>(vis.pixels) / static_cast<double>(whole.pixels)) : 0.0;
     objects.push_back(std::move(o));
