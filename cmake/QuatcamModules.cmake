@@ -49,7 +49,7 @@ set(QUATCAM_THIRD_PARTY_model "Eigen/;assimp/;nlohmann/;fmt/;${_posix}")  # POSI
 set(QUATCAM_USES_poses "base;math;camera;document")
 set(QUATCAM_THIRD_PARTY_poses "Eigen/;nlohmann/;fmt/")
 
-set(QUATCAM_USES_scene "base;math;sensor;camera;anim;image/color.h;image/png_compression.h;text;document;diagram;model;poses;render/draw_list.h")
+set(QUATCAM_USES_scene "base;math;sensor;camera;anim;image/color.h;image/png_compression.h;image/environment_map.h;text;document;diagram;model;poses;render/draw_list.h")
 set(QUATCAM_THIRD_PARTY_scene "Eigen/;yaml-cpp/;fmt/")
 
 set(QUATCAM_USES_compare "base;math;image;text;poses")

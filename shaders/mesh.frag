@@ -53,6 +53,12 @@ uniform vec3 u_light_radiance[kMaxLights];  // colour times intensity
 uniform float u_light_range[kMaxLights];  // point, spot: > 0 windows the falloff; 0 unlimited
 uniform vec2 u_light_cone[kMaxLights];  // spot: t = clamp(cos * x + y, 0, 1); others (0, 1)
 
+// Environment light (docs/lighting.md): irradiance as 9 spherical-harmonic coefficients in the
+// environment's frame (times its intensity); u_env_from_world turns world directions into it.
+uniform bool u_env_enabled;
+uniform vec3 u_env_sh[9];
+uniform mat3 u_env_from_world;
+
 uniform int u_brdf;  // 0 classic, 1 gltf
 uniform float u_base_alpha;
 uniform vec3 u_emissive;
@@ -117,6 +123,19 @@ vec3 surface_normal() {
   return gl_FrontFacing ? n : -n;
 }
 
+// The environment's irradiance at a surface of unit normal n (Ramamoorthi & Hanrahan 2001), zero
+// without an environment.
+vec3 env_irradiance(vec3 n) {
+  if (!u_env_enabled) return vec3(0.0);
+  vec3 d = u_env_from_world * n;
+  vec3 e = u_env_sh[0] * 0.282095
+         + u_env_sh[1] * (0.488603 * d.y) + u_env_sh[2] * (0.488603 * d.z) + u_env_sh[3] * (0.488603 * d.x)
+         + u_env_sh[4] * (1.092548 * d.x * d.y) + u_env_sh[5] * (1.092548 * d.y * d.z)
+         + u_env_sh[6] * (0.315392 * (3.0 * d.z * d.z - 1.0)) + u_env_sh[7] * (1.092548 * d.x * d.z)
+         + u_env_sh[8] * (0.546274 * (d.x * d.x - d.y * d.y));
+  return max(e, vec3(0.0));
+}
+
 vec4 classic() {
   vec3 base = u_base_color * v_color.rgb;
   if (u_unlit) return vec4(base * u_opacity, u_opacity);
@@ -148,6 +167,8 @@ vec4 classic() {
     vec3 specular = fresnel * normalisation * pow(n_dot_h, shininess);
     radiance += (diffuse_color / kPi + specular) * irradiance * n_dot_l;
   }
+  // The environment lights the classic BRDF's diffuse term only.
+  radiance += diffuse_color / kPi * env_irradiance(n);
   return vec4(radiance * u_opacity, u_opacity);
 }
 
@@ -255,6 +276,14 @@ vec4 gltf() {
     vec3 f_diffuse = (1.0 - f) * c_diff / kPi;
     vec3 f_specular = f * d_ggx * vis;
     radiance += (f_diffuse + f_specular) * irradiance * n_dot_l;
+  }
+  if (u_env_enabled) {
+    // Diffuse: the irradiance at n. Specular: split sum, the environment BRDF of Karis' fit times
+    // the radiance around the mirror direction, approximated by the irradiance there over pi (the
+    // cosine-blurred environment: exact for a uniform one, blurry reflections otherwise).
+    vec3 r = reflect(-v, n);
+    radiance += (c_diff / kPi * env_irradiance(n) +
+                 ambient_specular(f0, roughness, n_dot_v) * env_irradiance(r) / kPi) * occlusion;
   }
   radiance += emitted;
   return vec4(radiance * alpha, alpha);

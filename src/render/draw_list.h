@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -262,9 +263,19 @@ struct Label {
 enum class ToneMapping { none, aces, khronos_pbr_neutral };
 
 /// Everything one frame needs.
+/// Image-based light around the scene (docs/lighting.md "Environment light"): its irradiance as
+/// 9 spherical-harmonic coefficients (image/environment_map.h irradiance_sh9, already times the
+/// intensity), in the environment's frame, which is the world's turned by rotation_rad about +Y.
+struct Environment {
+  bool enabled = false;
+  std::array<Eigen::Vector3f, 9> irradiance_sh{};
+  float rotation_rad = 0.0f;
+};
+
 struct DrawList {
   std::vector<DrawItem> items;
   std::vector<Light> lights;
+  Environment environment;  ///< lights the scene besides `lights` when enabled
   camera::Camera camera;
   Eigen::Vector3f background{0.0f, 0.0f, 0.0f};  ///< linear RGB
   bool transparent_background = false;            ///< RGBA output with alpha 0 where empty

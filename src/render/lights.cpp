@@ -48,4 +48,15 @@ void set_light_uniforms(Program& program, const std::vector<Light>& lights) {
   }
 }
 
+void set_environment_uniforms(Program& program, const Environment& environment) {
+  glUniform1i(program.uniform("u_env_enabled"), environment.enabled ? 1 : 0);
+  for (std::size_t k = 0; k < environment.irradiance_sh.size(); ++k) {
+    glUniform3fv(program.uniform(fmt::format("u_env_sh[{}]", k)), 1, environment.irradiance_sh[k].data());
+  }
+  // The environment turned by rotation_rad about +Y: world directions turn back by it.
+  const Eigen::Matrix3f env_from_world =
+      Eigen::AngleAxisf(-environment.rotation_rad, Eigen::Vector3f::UnitY()).toRotationMatrix();
+  glUniformMatrix3fv(program.uniform("u_env_from_world"), 1, GL_FALSE, env_from_world.data());
+}
+
 }  // namespace quatcam::render::detail

@@ -558,6 +558,7 @@ struct Renderer::Impl {
     glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
 
     detail::set_light_uniforms(program, draw_list.lights);
+    detail::set_environment_uniforms(program, draw_list.environment);
     return frame;
   }
 

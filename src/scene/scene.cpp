@@ -523,7 +523,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
                                  root["views"] ? "views" : "figure", file_name));
   }
   // `diagrams` was expanded (and removed) above; it stays in the list that a typo is shown.
-  const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "labels", "diagrams", "rig", "cameras"});
+  const Map map(doc, "the scene", {"render", "camera", "objects", "lights", "environment", "labels", "diagrams", "rig", "cameras"});
 
   scene.file = file;
   scene.render.background = image::srgb_to_linear(Eigen::Vector3f(0x1a, 0x1a, 0x20) / 255.0f);
@@ -573,6 +573,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
     for (const Value& item : items) scene.lights.push_back(detail::parse_light(item));
   }
   detail::check_light_count(scene);
+  if (auto v = map.find("environment")) scene.environment = detail::parse_environment(*v, dir);
   detail::assign_instances(scene);
   return scene;
 }
@@ -862,7 +863,8 @@ render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, in
   list.exposure_ev = scene.render.exposure_ev;
   list.tone_mapping = scene.render.tone_mapping;
   list.lights = detail::scene_lights(scene, poses);
-  if (list.lights.empty()) list.lights = default_light_rig(poses.world_from_camera);
+  list.environment = scene.environment;
+  if (list.lights.empty() && !scene.environment.enabled) list.lights = default_light_rig(poses.world_from_camera);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& object = scene.objects[i];
     const Eigen::Affine3d world_from_object = poses.world_from_object[i].isometry() * Eigen::Scaling(poses.scale[i]);

@@ -267,6 +267,9 @@ struct Scene {
   /// The scene file's lights; with the models' lights (ObjectSpec::model_lights) they light the
   /// scene; neither: the default rig (see default_light_rig).
   std::vector<render::Light> lights;
+  /// `environment:` (docs/lighting.md): image-based light; not enabled without the key. With it,
+  /// a scene without lights gets no default rig.
+  render::Environment environment;
   std::map<std::filesystem::path, std::shared_ptr<const model::Model>> models;
   std::vector<diagram::LabelSpec> labels;  ///< top-level `labels:`, anchors in world coordinates
   /// The orientations of the scene file and its trajectory files that reading normalised

@@ -170,3 +170,9 @@ foreach(frame 0 3)
                           GOLDEN "${goldens}/lights/model_lights_${frame}.png"
                           THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
 endforeach()
+
+# Environment light (docs/lighting.md "Environment light"): a metallic x roughness grid of spheres
+# under the bundled sky (assets/environments/sky.hdr) and no other light.
+quatcam_add_golden_test(environment.sphere_grid SCENE "${assets}/golden/environment/sphere_grid.yaml"
+                        GOLDEN "${goldens}/environment/sphere_grid.png"
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)

@@ -7,6 +7,7 @@
 #include <numbers>
 #include <string>
 
+#include "image/environment_map.h"
 #include "model/model.h"
 #include "scene/detail/lights.h"
 #include "scene/scene.h"
@@ -143,6 +144,38 @@ TEST(ModelLights, ColladaLightsArePlacedAtTheirNodes) {
   EXPECT_NEAR(spot.light.inner_cone_rad, 45 * kDeg, 1e-5);
   EXPECT_NEAR(spot.light.outer_cone_rad, 90 * kDeg, 1e-5);  // assimp's 135 degrees, clamped
   EXPECT_EQ(model->nodes[model->lights[0].node].name, "Lamp");
+}
+
+// Environment light (docs/lighting.md "Environment light").
+TEST(SceneEnvironment, FileIsReadRelativeToTheSceneAndLeavesOutTheDefaultRig) {
+  const fs::path file = fs::path(quatcam::test::kAssetsDir) / "golden/environment/scene.yaml";
+  const Scene scene = parse_scene(
+      "environment: {file: ../../environments/sky.hdr, intensity: 2, rotation_deg: 90, background: false}\n"
+      "objects:\n  - {primitive: sphere}\n", file);
+  EXPECT_TRUE(scene.environment.enabled);
+  EXPECT_NEAR(scene.environment.rotation_rad, std::numbers::pi / 2, 1e-6);
+  EXPECT_GT(scene.environment.irradiance_sh[0].x(), 0.0f);
+  EXPECT_TRUE(build_draw_list(scene, poses_at(scene, 0.0), 160, 120).lights.empty());
+  EXPECT_TRUE(build_draw_list(scene, poses_at(scene, 0.0), 160, 120).environment.enabled);
+  const Scene doubled = parse_scene("environment: {file: ../../environments/sky.hdr, intensity: 4}\n", file);
+  expect_near_vector(doubled.environment.irradiance_sh[2], 2.0f * scene.environment.irradiance_sh[2], 1e-5);
+}
+
+TEST(SceneEnvironment, ColorIsAUniformEnvironmentInLinearRgb) {
+  const Scene scene = parse("environment: {color: [0.5, 0.25, 1]}\n");
+  const Eigen::Vector3f expected = quatcam::image::uniform_irradiance_sh9(Eigen::Vector3f(0.5f, 0.25f, 1.0f))[0];
+  expect_near_vector(scene.environment.irradiance_sh[0], expected, 1e-5);
+  EXPECT_FALSE(parse("objects: []\n").environment.enabled);
+}
+
+TEST(SceneEnvironment, BadEnvironmentsAreErrorsAtTheirValue) {
+  expect_scene_error("environment: {intensity: 1}\n", 1, 14, "needs a file");
+  expect_scene_error("environment: {file: a.hdr, color: [1, 1, 1]}\n", 1, 14, "one of them");
+  expect_scene_error("environment: {file: no_such_sky.hdr}\n", 1, 21, "cannot read environment 'no_such_sky.hdr'");
+  expect_scene_error("environment: {color: [1, -1, 1]}\n", 1, 22, "must not be negative");
+  expect_scene_error("environment: {color: [1, 1, 1], intensity: -2}\n", 1, 44, "intensity must not be negative");
+  expect_scene_error("environment: {color: [1, 1, 1], background: true}\n", 1, 45, "not supported yet");
+  expect_scene_error("environment: {colour: [1, 1, 1]}\n", 1, 15, "colour");
 }
 
 }  // namespace

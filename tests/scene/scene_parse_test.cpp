@@ -392,7 +392,7 @@ TEST(SceneError, KeysFromOtherToolsGetADirectHint) {
 }
 
 TEST(SceneError, TopLevelKeyListNamesDiagrams) {
-  expect_scene_error("banana: 1\n", 1, 1, "(expected one of: render, camera, objects, lights, labels, diagrams, rig, cameras)");
+  expect_scene_error("banana: 1\n", 1, 1, "(expected one of: render, camera, objects, lights, environment, labels, diagrams, rig, cameras)");
 }
 
 TEST(SceneError, LabelMarkupIsCheckedWhenTheSceneIsReadAtTheLabel) {

@@ -1,6 +1,7 @@
 #pragma once
 // One entry of the scene's `lights:` (docs/lighting.md).
 
+#include <filesystem>
 #include <vector>
 
 #include "document/yaml_reader.h"
@@ -15,6 +16,12 @@ namespace quatcam::scene::detail {
 /// spot light without (or with both) direction and target, cones outside 0 <= inner < outer
 /// <= 90 degrees, a range that is not positive, a negative intensity.
 render::Light parse_light(const document::Value& value);
+
+/// Reads the scene's `environment: {file | color, intensity, rotation_deg, background}`
+/// (docs/lighting.md "Environment light"); `file` is relative to `dir`. Throws InputError at the
+/// value: neither or both of file and color, a file that cannot be read or decoded or is not
+/// 2:1, a negative colour or intensity, background: true (not supported yet).
+render::Environment parse_environment(const document::Value& value, const std::filesystem::path& dir);
 
 /// The lights of the scene at the time of `poses`: the scene file's, then those of each model
 /// object with `lights` (model_lights) true, in object order, each placed by its node's
