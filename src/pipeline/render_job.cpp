@@ -315,7 +315,9 @@ std::vector<std::filesystem::path> run_render_job(const RenderJobOptions& option
     throw PreconditionError("run_render_job",
                             fmt::format("progress_interval_s = {} is not finite and >= 0", options.progress_interval_s));
   }
+  const auto loading = Clock::now();
   PreparedScene prepared = prepare_scene(options);
+  prepared.load_s = std::chrono::duration<double>(Clock::now() - loading).count();
   if (!prepared.scene.rig.empty()) return run_rig_render_job(options, std::move(prepared), on_file_written);
   return run_prepared_render_job(options, std::move(prepared), on_file_written);
 }
@@ -397,7 +399,7 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
   const int total = static_cast<int>(poses.frames.size());
   // Ctrl-C or SIGTERM from here on stops after the current frame (base/interrupt.h); what the run
   // then leaves is said by interruption_line.
-  const double load_s = std::chrono::duration<double>(Clock::now() - started).count();
+  const double load_s = prepared.load_s + std::chrono::duration<double>(Clock::now() - started).count();
   const base::DeferredInterrupts deferred(
       "the frames on disk are whole, " + poses_file.string() +
       " is not updated (the same command with --no-overwrite renders the rest and lists them all)");

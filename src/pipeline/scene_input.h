@@ -41,6 +41,7 @@ struct InputOptions {
 struct PreparedScene {
   scene::Scene scene;
   OutputSize out;  ///< the effective size (effective_size)
+  double load_s = 0.0;  ///< seconds prepare_scene took (scene file, model import): --verbose's `load`
 };
 
 /// Loads options.input: a scene file (scene::is_scene_file), or a model file made into a scene

@@ -8,6 +8,7 @@ set -uo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/cli_lib.sh"  # begin_case, fail, run, expect_error, write_moving_scene
 begin_case "$1" "$2"
 SUPPORT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../support" && pwd)
+GLMARK2=$5
 
 # same_frames A B: every file of folder A is in B with the same bytes, and B has no other.
 same_frames() {
@@ -80,6 +81,18 @@ for f in range(4):
         if decoded != frames["default"]:
             sys.exit(f"frame {f}: {level} decodes to other pixels than default")
 PY
+}
+
+case_verbose_timings_count_the_model_import() {
+  # --verbose's `load` is the scene and model import: the bunny's 69,666 triangles take a
+  # visible time (it read 0.000 s when the timer started after the import).
+  run render "$GLMARK2/bunny.obj" -o bunny --turntable 1 --width 32 --height 24 --samples 1 --quiet --verbose
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  local load
+  load=$(sed -n 's/^quatcam: timings: load \([0-9.]*\) s, .*/\1/p' err.txt)
+  [ -n "$load" ] || fail "no timings line: $(cat err.txt)"
+  awk -v s="$load" 'BEGIN {exit !(s > 0.0005)}' || fail "load $load s for a 69,666-triangle model"
+  echo "ok: load $load s"
 }
 
 case_png_compression_errors_name_the_place() {
