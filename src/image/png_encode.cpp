@@ -103,18 +103,25 @@ std::uint64_t signed_byte_sum(const std::uint8_t* bytes, std::size_t n) {
   return sum;
 }
 
-/// Rows filtered as the IDAT data holds them before deflating: per row one filter-type byte,
-/// then the filtered bytes. `rows` are `height` packed rows of `row_bytes` bytes (16-bit
-/// samples big-endian), `pixel_bytes` bytes per pixel (the left neighbour's distance).
-std::vector<std::uint8_t> filter_rows(const std::uint8_t* rows, std::size_t row_bytes, std::size_t height,
-                                      std::size_t pixel_bytes, const PngEncoding& encoding) {
-  std::vector<std::uint8_t> out((row_bytes + 1) * height);
+/// A buffer of this thread's, reused by its later encodings: `bytes` of it, not zero-filled
+/// when it has held as many (no page faults nor memset per frame). Never shrinks.
+std::uint8_t* scratch(std::vector<std::uint8_t>& buffer, std::size_t bytes) {
+  if (buffer.size() < bytes) buffer.resize(bytes);
+  return buffer.data();
+}
+
+/// Rows filtered as the IDAT data holds them before deflating, into `out` ((row_bytes + 1) x
+/// height bytes): per row one filter-type byte, then the filtered bytes. `rows` are `height`
+/// packed rows of `row_bytes` bytes (16-bit samples big-endian), `pixel_bytes` bytes per pixel
+/// (the left neighbour's distance).
+void filter_rows(const std::uint8_t* rows, std::size_t row_bytes, std::size_t height, std::size_t pixel_bytes,
+                 const PngEncoding& encoding, std::uint8_t* out) {
   const std::vector<std::uint8_t> zeros(row_bytes, 0);  // the row above the first
   std::vector<std::uint8_t> trial(encoding.adaptive ? row_bytes : 0);
   for (std::size_t y = 0; y < height; ++y) {
     const std::uint8_t* row = rows + y * row_bytes;
     const std::uint8_t* prev = y > 0 ? row - row_bytes : zeros.data();
-    std::uint8_t* dst = out.data() + y * (row_bytes + 1);
+    std::uint8_t* dst = out + y * (row_bytes + 1);
     PngFilter filter = encoding.filter;
     if (encoding.adaptive) {
       std::uint64_t best = 0;
@@ -132,7 +139,6 @@ std::vector<std::uint8_t> filter_rows(const std::uint8_t* rows, std::size_t row_
     }
     dst[0] = static_cast<std::uint8_t>(filter);
   }
-  return out;
 }
 
 }  // namespace
@@ -152,20 +158,24 @@ std::string encode_png_file(int width, int height, int channels, int bit_depth, 
   static constexpr std::uint8_t kColorTypes[] = {0, 4, 2, 6};  // grey, grey+alpha, RGB, RGBA
   const std::size_t pixel_bytes = static_cast<std::size_t>(channels) * static_cast<std::size_t>(bit_depth / 8);
   const std::size_t row_bytes = static_cast<std::size_t>(width) * pixel_bytes;
-  const std::vector<std::uint8_t> filtered =
-      filter_rows(rows, row_bytes, static_cast<std::size_t>(height), pixel_bytes, encoding);
+  // Both buffers are this thread's, kept for its next frame.
+  thread_local std::vector<std::uint8_t> filtered_buffer;
+  thread_local std::vector<std::uint8_t> deflated_buffer;
+  const std::size_t filtered_size = (row_bytes + 1) * static_cast<std::size_t>(height);
+  std::uint8_t* filtered = scratch(filtered_buffer, filtered_size);
+  filter_rows(rows, row_bytes, static_cast<std::size_t>(height), pixel_bytes, encoding, filtered);
 
   // First into a buffer of an eighth of the input (rendered frames deflate to 2-5 %), so that
   // each encoder thread does not hold a second frame's worth of memory; an image that does not
   // fit (noise) is deflated again into libdeflate's bound.
   libdeflate_compressor* deflater = compressor(encoding.libdeflate_level);
-  std::vector<std::uint8_t> deflated(filtered.size() / 8 + 4096);
-  std::size_t deflated_size =
-      libdeflate_zlib_compress(deflater, filtered.data(), filtered.size(), deflated.data(), deflated.size());
+  std::size_t capacity = filtered_size / 8 + 4096;
+  std::uint8_t* deflated = scratch(deflated_buffer, capacity);
+  std::size_t deflated_size = libdeflate_zlib_compress(deflater, filtered, filtered_size, deflated, capacity);
   if (deflated_size == 0) {
-    deflated.resize(libdeflate_zlib_compress_bound(deflater, filtered.size()));
-    deflated_size =
-        libdeflate_zlib_compress(deflater, filtered.data(), filtered.size(), deflated.data(), deflated.size());
+    capacity = libdeflate_zlib_compress_bound(deflater, filtered_size);
+    deflated = scratch(deflated_buffer, capacity);
+    deflated_size = libdeflate_zlib_compress(deflater, filtered, filtered_size, deflated, capacity);
   }
   if (deflated_size == 0) throw Error("cannot encode a PNG: libdeflate's output exceeded its own bound");
 
@@ -201,7 +211,7 @@ std::string encode_png_file(int width, int height, int channels, int bit_depth, 
     }
   }
   for (std::size_t at = 0; at < deflated_size; at += kMaxIdatChunk) {
-    put_chunk(out, "IDAT", deflated.data() + at, std::min(kMaxIdatChunk, deflated_size - at));
+    put_chunk(out, "IDAT", deflated + at, std::min(kMaxIdatChunk, deflated_size - at));
   }
   put_chunk(out, "IEND", "", 0);
   return out;

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <nlohmann/json.hpp>
 
+#include "base/error.h"
 #include "image/ground_truth_files.h"
 #include "image/png_io.h"
 
@@ -67,46 +67,44 @@ std::vector<std::string> ground_truth_kinds(const scene::GroundTruthSettings& s)
   return kinds;
 }
 
-std::vector<float> depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image) {
-  std::vector<float> depth(image.point_cv.size() / 3);
-  for (std::size_t p = 0; p < depth.size(); ++p) {
+void depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image, std::vector<float>& out) {
+  out.resize(image.point_cv.size() / 3);
+  for (std::size_t p = 0; p < out.size(); ++p) {
     const float* x = &image.point_cv[3 * p];
-    depth[p] = settings.depth_ray ? std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) : x[2];
+    out[p] = settings.depth_ray ? std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) : x[2];
   }
+}
+
+std::vector<float> depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image) {
+  std::vector<float> depth;
+  depth_of(settings, image, depth);
   return depth;
 }
 
 std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& settings,
                                             std::shared_ptr<const render::GroundTruthImage> image,
+                                            std::shared_ptr<const std::vector<float>> depth,
                                             const std::function<std::filesystem::path(std::string_view kind)>& path_of) {
   std::vector<EncodedFile> files;
   const int w = image->width;
   const int h = image->height;
   const scene::GroundTruthSettings s = settings;
   const image::ExrCompression exr = s.exr_uncompressed ? image::ExrCompression::none : image::ExrCompression::zip;
-  // The depth of the frame, computed once by whichever of its encoders (png, exr, npy) runs first.
-  struct Depth {
-    std::once_flag once;
-    std::vector<float> values;
-  };
-  const auto computed = std::make_shared<Depth>();
-  const auto depth_of_frame = [computed, image, s]() -> const std::vector<float>& {
-    std::call_once(computed->once, [&] { computed->values = depth_of(s, *image); });
-    return computed->values;
-  };
+  if (s.has(Output::depth) && (!depth || depth->size() != image->point_cv.size() / 3)) {
+    throw PreconditionError("ground_truth_files", "the depth output needs the image's depth_of values");
+  }
   for (const std::string& kind : ground_truth_kinds(settings)) {
     std::function<std::string()> encode;
     if (kind == "depth.png") {
-      encode = [depth_of_frame, s, w, h] {
-        const std::vector<float>& depth = depth_of_frame();
+      encode = [depth, s, w, h] {
         image::Image16 out(w, h, 1);
-        for (std::size_t p = 0; p < depth.size(); ++p) out.pixels[p] = depth_png_value(depth[p], s.depth_scale);
+        for (std::size_t p = 0; p < depth->size(); ++p) out.pixels[p] = depth_png_value((*depth)[p], s.depth_scale);
         return image::encode_png(out, {}, std::nullopt, kPngCompression);
       };
     } else if (kind == "depth.exr") {
-      encode = [depth_of_frame, w, h, exr] { return image::encode_exr(depth_of_frame(), w, h, {"Z"}, exr); };
+      encode = [depth, w, h, exr] { return image::encode_exr(*depth, w, h, {"Z"}, exr); };
     } else if (kind == "depth.npy") {
-      encode = [depth_of_frame, w, h] { return image::encode_npy(depth_of_frame(), w, h, 1); };
+      encode = [depth, w, h] { return image::encode_npy(*depth, w, h, 1); };
     } else if (kind == "normal.png") {
       encode = [image, w, h] {
         image::Image out(w, h, 3);
@@ -189,7 +187,7 @@ std::string sequence_ground_truth_json(const scene::Scene& scene) {
 
 std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose& world_from_camera,
                                     const std::vector<math::Pose>& world_from_instance,
-                                    const render::GroundTruthImage& image) {
+                                    const render::GroundTruthImage& image, const std::vector<float>& depth) {
   // The OpenCV camera frame is quatcam's (OpenGL) camera frame turned 180 degrees about X.
   const Eigen::Isometry3d cv_from_gl(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
   const Eigen::Isometry3d cv_from_world = cv_from_gl * world_from_camera.isometry().inverse();
@@ -202,7 +200,6 @@ std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose&
   std::map<std::uint32_t, render::PixelBox> all;
   // BOP's px_count_valid: pixels of the whole silhouette where the depth picture is not 0.
   std::map<std::uint32_t, long long> valid;
-  const std::vector<float> depth = depth_of(scene.render.ground_truth, image);
   for (const render::InstanceCoverage& c : image.coverage) {
     all[c.id] = c.box;
     long long& n = valid[c.id];

@@ -23,14 +23,18 @@ namespace quatcam::pipeline {
 std::vector<std::string> ground_truth_kinds(const scene::GroundTruthSettings& settings);
 
 /// The files of one frame: for each of ground_truth_kinds, the path `path_of(kind)` and an encoder
-/// of `image` (which the encoders share).
+/// of `image` and `depth` (depth_of's values of the image; needed with `depth` among the outputs,
+/// may be null without), which the encoders share and only read.
 std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& settings,
                                             std::shared_ptr<const render::GroundTruthImage> image,
+                                            std::shared_ptr<const std::vector<float>> depth,
                                             const std::function<std::filesystem::path(std::string_view kind)>& path_of);
 
 /// The depth of every pixel in metres (z, or the ray distance with settings.depth_ray); 0 where
 /// no surface is.
 std::vector<float> depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image);
+/// The same into `out`, reusing its memory (a frame of the same size: no allocation).
+void depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image, std::vector<float>& out);
 
 /// An 8-bit grey PNG, 255 at the pixels p (rows top first, p = v * width + u) where on(p), else
 /// 0: BOP's masks and nerfstudio's mask_path pictures.
@@ -45,9 +49,9 @@ std::string sequence_ground_truth_json(const scene::Scene& scene);
 /// cam_t_m2c in millimetres), the boxes [u, v, width, height] of its visible pixels and of all
 /// pixels it covers drawn alone ([-1, -1, -1, -1] when none), those pixel counts and the
 /// visible fraction. `world_from_instance` from scene::instance_poses; `world_from_camera` in
-/// quatcam's OpenGL camera frame; image with coverage.
+/// quatcam's OpenGL camera frame; image with coverage; `depth` its depth_of.
 std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose& world_from_camera,
                                     const std::vector<math::Pose>& world_from_instance,
-                                    const render::GroundTruthImage& image);
+                                    const render::GroundTruthImage& image, const std::vector<float>& depth);
 
 }  // namespace quatcam::pipeline

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -143,6 +144,32 @@ class ProgressReport {
   Clock::time_point last_;
   bool showing_ = false;
   std::string last_line_;
+};
+
+/// A frame's ground-truth pass and its depth, reused by later frames of the run.
+struct GroundTruthBuffers {
+  render::GroundTruthImage image;
+  std::vector<float> depth;
+};
+
+/// The ground-truth buffers of a run: a frame takes one that no encoder holds any more (or a
+/// new one), so at 1080p the 70 MB of each frame's pass are neither allocated (page faults) nor
+/// zero-filled again; at most FrameWriter::max_pending() + 1 are ever made.
+class GroundTruthPool {
+ public:
+  std::shared_ptr<GroundTruthBuffers> take() {
+    for (const std::shared_ptr<GroundTruthBuffers>& buffers : pool_) {
+      if (buffers.use_count() == 1) {
+        // The encoders' last reads happen before their release of the count seen as 1.
+        std::atomic_thread_fence(std::memory_order_acquire);
+        return buffers;
+      }
+    }
+    return pool_.emplace_back(std::make_shared<GroundTruthBuffers>());
+  }
+
+ private:
+  std::vector<std::shared_ptr<GroundTruthBuffers>> pool_;
 };
 
 /// A frame's file name relative to the output folder, by its global number.
@@ -463,6 +490,7 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
         }
       },
       wrote);
+  GroundTruthPool ground_truth_pool;
   render::GroundTruthRequest gt_request;
   gt_request.world_normals = gt.world_normals;
   gt_request.normals = gt.has(scene::Output::normal);
@@ -518,7 +546,9 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
             const double t_next = timeline.start_s + (frame.frame + 1) / timeline.fps;
             next = scene::build_draw_list(scene, scene::poses_at(scene, t_next), size.width, size.height);
           }
-          render::GroundTruthImage pass = renderer.render_ground_truth(list, size, gt_request, next ? &*next : nullptr);
+          const std::shared_ptr<GroundTruthBuffers> buffers = ground_truth_pool.take();
+          render::GroundTruthImage& pass = buffers->image;
+          renderer.render_ground_truth(list, size, gt_request, next ? &*next : nullptr, pass);
           if (gt.has(scene::Output::flow) && gt.flow_backward) {
             // The backward flow: a second pass whose "next" is frame - 1 at t - 1 / fps.
             const double t_previous = timeline.start_s + (frame.frame - 1) / timeline.fps;
@@ -529,12 +559,19 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
             flow_only.normals = false;
             pass.flow_backward = std::move(renderer.render_ground_truth(list, size, flow_only, &previous).flow);
           }
-          auto image = std::make_shared<const render::GroundTruthImage>(std::move(pass));
+          // The depth once, for poses.json's records and the depth files both.
+          if (gt.objects || gt.has(scene::Output::depth)) depth_of(gt, pass, buffers->depth);
+          // Pointers into the pooled buffers that share their ownership: the encoders' hold
+          // keeps them from the next frame until the files are encoded.
+          const std::shared_ptr<const render::GroundTruthImage> image(buffers, &buffers->image);
+          const std::shared_ptr<const std::vector<float>> depth(buffers, &buffers->depth);
           if (gt.objects) {
             frame.ground_truth = frame_ground_truth_json(scene, frame_poses[k].world_from_camera,
-                                                         scene::instance_poses(scene, frame_poses[k]), *image);
+                                                         scene::instance_poses(scene, frame_poses[k]), *image, *depth);
           }
-          if (png) png->extra = ground_truth_files(gt, image, [&](std::string_view kind) { return gt_path(frame, kind); });
+          if (png) {
+            png->extra = ground_truth_files(gt, image, depth, [&](std::string_view kind) { return gt_path(frame, kind); });
+          }
           if (png && nerf_mask) {
             png->extra.push_back({nerf_mask_path(frame), [image] {
                                     return binary_mask_png(image->width, image->height,

@@ -451,6 +451,7 @@ struct Renderer::Impl {
   Program mesh_program{"mesh.vert", "mesh.frag"};
   std::optional<Program> ground_truth_program;  // compiled with the first ground-truth pass
   GroundTruthBuffers ground_truth_buffers;
+  std::vector<std::uint32_t> ground_truth_ids;  // the id attachment as read back, reused frame to frame
   std::unordered_map<const Mesh*, GpuMesh> meshes;
   /// By image and colour space (an image used as colour and as data is uploaded twice).
   std::map<std::pair<const image::Image*, bool>, GpuTexture> textures;
@@ -727,8 +728,8 @@ struct Renderer::Impl {
   }
 
   /// The ground-truth pass (Renderer::render_ground_truth).
-  GroundTruthImage ground_truth(const DrawList& list, const RenderSize& size, const GroundTruthRequest& request,
-                                const DrawList* next) {
+  void ground_truth(const DrawList& list, const RenderSize& size, const GroundTruthRequest& request,
+                    const DrawList* next, GroundTruthImage& out) {
     if (!ground_truth_program) ground_truth_program.emplace("ground_truth.vert", "ground_truth.frag");
     Program& program = *ground_truth_program;
     GroundTruthBuffers& fb = ground_truth_buffers;
@@ -805,7 +806,6 @@ struct Renderer::Impl {
     for (const Item& it : items) draw(it);
     check_gl("drawing the ground truth");
 
-    GroundTruthImage out;
     out.width = size.width;
     out.height = size.height;
     const auto pixels = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
@@ -820,7 +820,9 @@ struct Renderer::Impl {
     };
     read_rgb(0, out.point_cv);
     if (request.normals) read_rgb(1, out.normal);
-    std::vector<std::uint32_t> ids(pixels * 2);
+    else out.normal.clear();
+    std::vector<std::uint32_t>& ids = ground_truth_ids;
+    ids.resize(pixels * 2);
     glReadBuffer(GL_COLOR_ATTACHMENT2);
     glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
     flip_rows(ids, size.width, size.height, 2);
@@ -837,6 +839,8 @@ struct Renderer::Impl {
       flip_rows(out.flow, size.width, size.height, 2);
       // A point at or behind the next camera has no pixel there: unknown.
       for (float& f : out.flow) if (!std::isfinite(f)) f = GroundTruthImage::kUnknownFlow;
+    } else {
+      out.flow.clear();
     }
     check_gl("reading the ground truth back");
     if (request.coverage) {
@@ -847,22 +851,29 @@ struct Renderer::Impl {
       // cleared nor written, which saves llvmpipe three quarters of the pass.
       const GLenum ids_only[4] = {GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT2, GL_NONE};
       glDrawBuffers(4, ids_only);
+      // The records of the last frame are reused (their masks' memory), one per id.
+      out.coverage.resize(by_id.size());
+      std::size_t k = 0;
       for (const auto& [id, members] : by_id) {
         glClearBufferuiv(GL_COLOR, 2, zero_ids);
         glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
         for (const Item* it : members) draw(*it);
         glReadBuffer(GL_COLOR_ATTACHMENT2);
         glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
-        InstanceCoverage c{id, {}, {}};
-        c.mask.assign(pixels, 0);
-        for (int y = 0; y < size.height; ++y)
-          for (int x = 0; x < size.width; ++x)
-            if (ids[2 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(size.width) + static_cast<std::size_t>(x))] == id) {
-              c.box.add(x, size.height - 1 - y);
-              c.mask[static_cast<std::size_t>(size.height - 1 - y) * static_cast<std::size_t>(size.width) +
-                     static_cast<std::size_t>(x)] = 1;
-            }
-        out.coverage.push_back(std::move(c));
+        InstanceCoverage& c = out.coverage[k++];
+        c.id = id;
+        c.box = PixelBox{};
+        c.mask.resize(pixels);  // every pixel is written below
+        for (int y = 0; y < size.height; ++y) {
+          const int v = size.height - 1 - y;
+          std::uint8_t* mask_row = c.mask.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(size.width);
+          const std::uint32_t* id_row = ids.data() + 2 * static_cast<std::size_t>(y) * static_cast<std::size_t>(size.width);
+          for (int x = 0; x < size.width; ++x) {
+            const bool covered = id_row[2 * x] == id;
+            mask_row[x] = covered ? 1 : 0;
+            if (covered) c.box.add(x, v);
+          }
+        }
       }
       glDrawBuffers(4, buffers);
       check_gl("drawing instances alone");
@@ -870,7 +881,6 @@ struct Renderer::Impl {
     glBindVertexArray(0);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    return out;
   }
 };
 
@@ -937,6 +947,13 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
 
 GroundTruthImage Renderer::render_ground_truth(const DrawList& draw_list, const RenderSize& size,
                                               const GroundTruthRequest& request, const DrawList* next) {
+  GroundTruthImage out;
+  render_ground_truth(draw_list, size, request, next, out);
+  return out;
+}
+
+void Renderer::render_ground_truth(const DrawList& draw_list, const RenderSize& size, const GroundTruthRequest& request,
+                                   const DrawList* next, GroundTruthImage& out) {
   check_render_size(RenderSize{size.width, size.height, 1}, impl_->context->info());
   check_draw_list(draw_list);
   if (request.flow && (!next || next->items.size() != draw_list.items.size())) {
@@ -946,9 +963,9 @@ GroundTruthImage Renderer::render_ground_truth(const DrawList& draw_list, const 
   }
   RenderTimes& times = impl_->times;
   const auto started = std::chrono::steady_clock::now();
-  GroundTruthImage out = impl_->ground_truth(draw_list, size, request, request.flow ? next : nullptr);
+  if (!request.coverage) out.coverage.clear();
+  impl_->ground_truth(draw_list, size, request, request.flow ? next : nullptr, out);
   times.ground_truth_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return out;
 }
 
 const RenderTimes& Renderer::times() const noexcept { return impl_->times; }

@@ -59,6 +59,13 @@ class Renderer {
   /// more. Throws as render does.
   GroundTruthImage render_ground_truth(const DrawList& draw_list, const RenderSize& size,
                                        const GroundTruthRequest& request, const DrawList* next = nullptr);
+  /// The same into `out`, whose vectors are reused: a frame of the size of the last one fills
+  /// them in place (no allocation, no zero-fill), so a caller that keeps a few images and hands
+  /// each back to the next frame once its files are encoded saves the page faults and memsets
+  /// of every frame's 70 MB (1080p). Vectors the request does not ask for are emptied (their
+  /// capacity kept); flow_backward is left as it is.
+  void render_ground_truth(const DrawList& draw_list, const RenderSize& size, const GroundTruthRequest& request,
+                           const DrawList* next, GroundTruthImage& out);
 
   /// Where the time of the frames rendered so far went.
   const RenderTimes& times() const noexcept;
