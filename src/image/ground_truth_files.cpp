@@ -36,11 +36,17 @@ void append_le(std::string& out, const void* data, std::size_t bytes) {
 /// libopenexr's output stream into memory.
 class MemoryStream : public Imf::OStream {
  public:
-  MemoryStream() : Imf::OStream("memory") {}
+  /// `expected`: the bytes reserved at once (the uncompressed size), so that the file does not
+  /// grow by copies.
+  explicit MemoryStream(std::size_t expected) : Imf::OStream("memory") { data_.reserve(expected); }
   void write(const char c[], int n) override {
     const auto end = pos_ + static_cast<std::uint64_t>(n);
-    if (end > data_.size()) data_.resize(end);
-    std::memcpy(data_.data() + pos_, c, static_cast<std::size_t>(n));
+    if (pos_ == data_.size()) {
+      data_.append(c, static_cast<std::size_t>(n));  // the usual case: at the end, no zero-fill first
+    } else {
+      if (end > data_.size()) data_.resize(end);
+      std::memcpy(data_.data() + pos_, c, static_cast<std::size_t>(n));
+    }
     pos_ = end;
   }
   std::uint64_t tellp() override { return pos_; }
@@ -82,7 +88,7 @@ std::string encode_exr(const std::vector<float>& values, int width, int height,
     Imf::Header header(width, height);
     if (compression == ExrCompression::zip) {
       header.compression() = Imf::ZIP_COMPRESSION;
-      header.zipCompressionLevel() = 4;
+      header.zipCompressionLevel() = 2;
     } else {
       header.compression() = Imf::NO_COMPRESSION;
     }
@@ -95,7 +101,8 @@ std::string encode_exr(const std::vector<float>& values, int width, int height,
       char* base = reinterpret_cast<char*>(const_cast<float*>(values.data() + c));
       frame.insert(name, Imf::Slice(Imf::FLOAT, base, pixel_stride, pixel_stride * static_cast<std::size_t>(width)));
     }
-    MemoryStream stream;
+    // The pixels, the header and the line offset table: what an uncompressed file takes.
+    MemoryStream stream(values.size() * sizeof(float) + static_cast<std::size_t>(height) * 16 + 4096);
     {
       Imf::OutputFile file(stream, header, /*numThreads=*/0);
       file.setFrameBuffer(frame);

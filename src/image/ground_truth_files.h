@@ -2,7 +2,7 @@
 // File formats of per-pixel ground truth (docs/ground-truth.md), encoded in memory so that they
 // are written whole (base::write_file_atomic) on the frame writer's threads:
 //  - NumPy .npy (format version 1.0: the magic, a little-endian header dict, raw data), float32;
-//  - OpenEXR through libopenexr: 32-bit float channels, ZIP (zlib level 4) or no compression,
+//  - OpenEXR through libopenexr: 32-bit float channels, ZIP (zlib level 2) or no compression,
 //    no time stamps;
 //  - Middlebury .flo optical flow ("PIEH", width, height, then (du, dv) float32 per pixel);
 //  - the Middlebury colour-wheel picture of a flow field (Baker et al., "A Database and
@@ -21,9 +21,9 @@ namespace quatcam::image {
 /// width * height * channels or a dimension is < 1.
 std::string encode_npy(const std::vector<float>& values, int width, int height, int channels);
 
-/// How encode_exr compresses: ZIP (16 scanlines a block, zlib level 4: about twice as fast as
-/// zlib's default level 6 for 0.1 % more bytes), or not at all (several times faster again, about
-/// 2.4 times the bytes of ZIP for depth).
+/// How encode_exr compresses: ZIP (16 scanlines a block, zlib level 2: about 1.5 times as fast as
+/// zlib's default level 6 for 1.5 % more bytes; level 4 was 10 % slower for 1.5 % fewer), or not
+/// at all (4 to 7 times faster again, about 2 times the bytes of ZIP).
 enum class ExrCompression { zip, none };
 
 /// An OpenEXR scanline file of 32-bit float channels named `channel_names` (1 to 4; e.g. {"Z"}
