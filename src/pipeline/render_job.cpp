@@ -206,6 +206,10 @@ void check_layout(const RenderJobOptions& options, const OutputNames& names, con
                                  options.output));
   }
   if (options.no_frames) throw InputError(fmt::format("--layout {} lists the frames; it does not go with --no-frames", layout));
+  if (!scene.render.ground_truth.has(scene::Output::color)) {
+    throw InputError(scene.render.ground_truth.outputs_loc,
+                     fmt::format("--layout {} lists the colour frames; expected color among the outputs", layout));
+  }
   if (options.start_number != 0) {
     throw InputError(fmt::format("--layout {} names the frames itself; it does not go with --start-number", layout));
   }
@@ -389,7 +393,10 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
   poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
   check_layout(options, names, scene);
+  // Without colour among the outputs a frame names no colour file (poses.json lists only the
+  // files written; the ground-truth files follow from the frame number).
   const FrameName frame_name = [&](int frame) {
+    if (!gt.has(scene::Output::color)) return std::string();
     if (options.layout) {
       return layout_file(*options.layout, "color", frame, anim::frame_time(timeline, frame), timeline.frame_count,
                          ".png", camera_index, options.bop_scene_id);

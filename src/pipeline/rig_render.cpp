@@ -192,7 +192,8 @@ std::vector<std::filesystem::path> run_rig_render_job(const RenderJobOptions& op
     }
     run_prepared_render_job(camera_options, std::move(cameras[i]), wrote);
     RigCameraRecord record{path_from_folder(poses_file, folder), poses::read_quatcam_json(poses_file)};
-    for (poses::FrameRecord& frame : record.poses.frames) frame.file = prefix + frame.file;
+    for (poses::FrameRecord& frame : record.poses.frames)
+      if (!frame.file.empty()) frame.file = prefix + frame.file;  // empty: no colour frames
     records.push_back(std::move(record));
   }
   base::write_file_atomic(rig_file, rig_poses_json(scene, scene_path, records));

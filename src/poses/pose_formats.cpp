@@ -271,7 +271,7 @@ FrameRecord frame_of(const Value& value, std::size_t index, std::set<int>& indic
     number_value.fail(fmt::format("{}.frame = {} appears twice in frames", what, frame.frame));
   }
   frame.t_s = f.require("time").as_double(what + ".time");
-  frame.file = f.require("file").as_string(what + ".file");
+  if (f.has("file")) frame.file = f.get("file").as_string(what + ".file");
   const Map camera(f.require("camera"), what + ".camera", {"position", "orientation", "camera_to_world", "velocity", "acceleration", "angular_velocity_world", "angular_velocity_body",
                     "angular_acceleration_world", "angular_acceleration_body"});
   (void)camera.require("camera_to_world");
@@ -501,7 +501,7 @@ std::string to_quatcam_json(const PoseSequence& sequence) {
     Json f = Json::object();
     f["frame"] = frame.frame;
     f["time"] = tidy(frame.t_s);
-    f["file"] = frame.file;
+    if (!frame.file.empty()) f["file"] = frame.file;  // none: a render that writes no colour frames
     f["camera"] = std::move(camera);
     f["objects"] = std::move(objects);
     if (!frame.ground_truth.empty()) f["ground_truth"] = Json::parse(frame.ground_truth);

@@ -99,7 +99,8 @@ struct PoseSequence {
 
 /// quatcam's json:
 ///   {["scene",] "width", "height", "fps", "intrinsics": {"fx", "fy", "cx", "cy"}, "conventions": {...},
-///    "frames": [{"frame", "time", "file",
+///    "frames": [{"frame", "time", "file" (left out where FrameRecord::file is empty: a render
+///                without colour frames),
 ///                "camera": {"position": [x, y, z], "orientation": {"w", "x", "y", "z"},
 ///                           "camera_to_world": [[4], [4], [4], [4]] (rows)},
 ///                "objects": {NAME: {"position", "orientation": {"w", "x", "y", "z"},

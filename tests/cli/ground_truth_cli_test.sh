@@ -137,6 +137,53 @@ case_outputs_option_replaces_the_scene_list_and_color_may_be_left_out() {
   ! grep -q ground_truth plain/poses.json || fail "poses.json of a colour render has a ground_truth section"
 }
 
+# The encoders run on the frame writer's threads and reuse their buffers (and the pass's) from
+# frame to frame: no thread count changes a byte of any file, poses.json included.
+case_any_thread_count_writes_the_same_ground_truth_bytes() {
+  write_gt_scene
+  sed -i 's/float_files: \[npy, exr\]}/float_files: [npy, exr], flow: both}/; s/duration: 1,/duration: 2,/' scene.yaml
+  run render scene.yaml -o serial --quiet --threads 0
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  run render scene.yaml -o threads --quiet --threads 3
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(ls serial | wc -l)" -eq 53 ] || fail "expected 4 frames of 13 files and poses.json: $(ls serial)"
+  [ "$(ls serial)" = "$(ls threads)" ] || fail "other files: $(ls serial) against $(ls threads)"
+  for f in serial/*; do cmp -s "$f" "threads/$(basename "$f")" || fail "threads/$(basename "$f") differs from $f"; done
+}
+
+# poses.json names the files a render writes: without color among the outputs its frames name no
+# colour file (the ground-truth files follow from the frame number), and a layout, which lists
+# colour frames, needs color.
+case_poses_json_names_no_colour_file_without_color() {
+  write_moving_scene
+  run render scene.yaml -o out --quiet --outputs depth,instance
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  read_back '
+d = json.load(open("out/poses.json"))
+assert len(d["frames"]) == 4, d["frames"]
+for f in d["frames"]:
+    assert "file" not in f, f
+assert d["ground_truth"]["files"] == ["depth.png", "depth.exr", "instance.png"], d["ground_truth"]
+' || fail "poses.json of a render without colour names a colour file: $(head -c 600 out/poses.json)"
+  # The folder is resumed and extended as one with colour frames is.
+  cp out/poses.json before.json
+  rm out/frame_0002.depth.exr
+  run render scene.yaml -o out --skip-existing --outputs depth,instance
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  [ "$(cat out.txt)" = "$(printf 'out/frame_0002.depth.png\nout/frame_0002.depth.exr\nout/frame_0002.instance.png\nout/poses.json')" ] ||
+    fail "the resumed run wrote other files: $(cat out.txt)"
+  cmp -s before.json out/poses.json || fail "poses.json changed on resuming"
+  # With colour, each frame names its PNG, as before.
+  run render scene.yaml -o colour --quiet --outputs color,depth
+  [ "$rc" -eq 0 ] || fail "exit $rc: $(cat err.txt)"
+  read_back '
+d = json.load(open("colour/poses.json"))
+assert [f["file"] for f in d["frames"]] == ["frame_%04d.png" % i for i in range(4)], d["frames"]
+' || fail "poses.json with colour does not name the frames"
+  run render scene.yaml -o ds --layout tum-rgbd --outputs depth
+  expect_error 2 "--outputs" "--layout tum-rgbd lists the colour frames; expected color among the outputs" ds
+}
+
 # The issue's warp test: a surface point of pixel p in frame i, back-projected with its depth and
 # the intrinsics, carried into frame j = i + 1 (forward flow) or i - 1 (ground_truth.flow: both's
 # backward flow) by the object's poses in the two camera frames (poses.json's cam_R_m2c,
