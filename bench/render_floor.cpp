@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "libpng_plain.h"
+#include "render/mesh_variant.h"
 #include "pipeline/scene_input.h"
 #include "render/context.h"
 #include "render/detail/gl.h"
@@ -134,7 +135,13 @@ int main(int argc, char** argv) {
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = cpu_seconds();
     render::Context context;
-    render::Program program("mesh.vert", "mesh.frag");
+    // mesh.frag as quatcam compiles it for these items (render/mesh_variant.h): the variant of
+    // the first item's material, which is every item's in the bench's scenes.
+    render::MeshVariant variant;
+    if (!lists.empty() && !lists.front().items.empty()) {
+      variant = render::mesh_variant(lists.front().items.front().material, lists.front());
+    }
+    render::Program program = render::mesh_program(variant);
     const int samples = size.samples > 1 ? size.samples : 0;
     GLuint fbo = 0, color = 0, depth = 0, resolve_fbo = 0, resolve_color = 0;
     glGenFramebuffers(1, &fbo);

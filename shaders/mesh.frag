@@ -1,15 +1,28 @@
 #version 330 core
 // Lights a surface in linear RGB with one of two BRDFs (render::Brdf, render/draw_list.h):
-//  - classic (u_brdf 0): Lambert diffuse plus normalised Blinn-Phong specular with a Schlick
+//  - classic (QC_GLTF 0): Lambert diffuse plus normalised Blinn-Phong specular with a Schlick
 //    Fresnel term, metallic workflow (F0 = 0.04 for dielectrics, the base colour for metals);
 //    quatcam's own look, for figures and primitives;
-//  - gltf (u_brdf 1): the glTF 2.0 metallic-roughness BRDF of the specification's Appendix B
+//  - gltf (QC_GLTF 1): the glTF 2.0 metallic-roughness BRDF of the specification's Appendix B
 //    (Lambert + GGX with the height-correlated Smith visibility + Schlick Fresnel, dielectric and
 //    metal mixed by metallic), with base colour, metallic-roughness, normal, occlusion and
 //    emissive textures, alpha modes and vertex colours.
 // Output stays linear; the renderer encodes sRGB when it reads the pixels back. The output is
 // premultiplied by its alpha (u_opacity, times the base alpha under glTF blending), blended as
 // ONE, ONE_MINUS_SRC_ALPHA.
+//
+// The renderer compiles this file once per feature set (render/mesh_variant.h): it defines
+// QC_GLTF, QC_TEXTURES, QC_ENVIRONMENT, QC_UNLIT, QC_NORMALS and QC_POSITIONAL_LIGHTS as 0 or 1 after the #version
+// line, and the constants below fold them away, so a pixel never runs code its variant lacks.
+#ifndef QC_GLTF
+#error "mesh.frag is compiled through render::mesh_fragment_source (render/mesh_variant.h)"
+#endif
+const bool kGltf = QC_GLTF != 0;
+const bool kTextures = QC_TEXTURES != 0;
+const bool kEnvironment = QC_ENVIRONMENT != 0;
+const bool kUnlit = QC_UNLIT != 0;
+const bool kNormalsView = QC_NORMALS != 0;
+const bool kPositionalLights = QC_POSITIONAL_LIGHTS != 0;  // a point or spot light is among them
 
 const int kMaxLights = 16;  // keep equal to Renderer::kMaxLights
 const int kDirectional = 0;
@@ -27,10 +40,9 @@ const int kSlots = 5;
 const int kAlphaOpaque = 0;
 const int kAlphaMask = 1;
 const int kAlphaBlend = 2;
-// u_shading (render::Shading; unlit arrives as u_unlit, wireframe draws no faces).
+// u_shading (render::Shading; unlit and normals are variants, wireframe draws no faces).
 const int kShadingSmooth = 0;
 const int kShadingFlat = 1;
-const int kShadingNormals = 2;
 
 in vec3 v_position_world;
 in vec3 v_normal_world;
@@ -43,7 +55,6 @@ uniform vec3 u_camera_position_world;
 uniform vec3 u_base_color;
 uniform float u_roughness;
 uniform float u_metallic;
-uniform bool u_unlit;
 uniform float u_opacity;  // Material::opacity; the output is premultiplied by it
 uniform int u_light_count;
 uniform int u_light_type[kMaxLights];
@@ -53,13 +64,12 @@ uniform vec3 u_light_radiance[kMaxLights];  // colour times intensity
 uniform float u_light_range[kMaxLights];  // point, spot: > 0 windows the falloff; 0 unlimited
 uniform vec2 u_light_cone[kMaxLights];  // spot: t = clamp(cos * x + y, 0, 1); others (0, 1)
 
-// Environment light (docs/lighting.md): irradiance as 9 spherical-harmonic coefficients in the
-// environment's frame (times its intensity); u_env_from_world turns world directions into it.
-uniform bool u_env_enabled;
+// Environment light (docs/lighting.md; kEnvironment): irradiance as 9 spherical-harmonic
+// coefficients in the environment's frame (times its intensity); u_env_from_world turns world
+// directions into it.
 uniform vec3 u_env_sh[9];
 uniform mat3 u_env_from_world;
 
-uniform int u_brdf;  // 0 classic, 1 gltf
 uniform float u_base_alpha;
 uniform vec3 u_emissive;
 uniform float u_normal_scale;
@@ -67,9 +77,9 @@ uniform float u_occlusion_strength;
 uniform int u_alpha_mode;
 uniform float u_alpha_cutoff;
 uniform bool u_has_tangents;
-uniform int u_shading;
+uniform int u_shading;  // kShadingSmooth or kShadingFlat (normals and unlit are variants)
 uniform sampler2D u_texture[kSlots];
-uniform bool u_has_texture[kSlots];
+uniform bool u_has_texture[kSlots];  // read only when kTextures
 uniform int u_uv_set[kSlots];
 uniform mat3 u_uv_transform[kSlots];  // mesh (u, v) to image (s, t), t = 0 at the top row
 
@@ -88,13 +98,20 @@ vec4 sample_slot(int slot) {
   return texture(u_texture[kEmissive], st);
 }
 
+// x^5 by multiplication: llvmpipe's pow is an exp2(log2) polynomial per lane, three times the
+// work of these three multiplies (Schlick's Fresnel, once per light per pixel).
+float pow5(float x) {
+  float x2 = x * x;
+  return x2 * x2 * x;
+}
+
 // Direct light i (directional, point or spot) at this fragment: the unit direction towards the
 // light and the irradiance it brings. Point and spot lights fall off as 1/d^2, windowed by their
 // range as KHR_lights_punctual recommends (clamp(1 - (d / range)^4, 0, 1)); a spot light's cone
 // multiplies that by t^2, t = clamp((cos - cos outer) / (cos inner - cos outer), 0, 1).
 void direct_light(int i, out vec3 to_light, out vec3 irradiance) {
   irradiance = u_light_radiance[i];
-  if (u_light_type[i] == kDirectional) {
+  if (!kPositionalLights || u_light_type[i] == kDirectional) {
     to_light = normalize(-u_light_vector[i]);
   } else {
     vec3 d = u_light_vector[i] - v_position_world;
@@ -126,7 +143,7 @@ vec3 surface_normal() {
 // The environment's irradiance at a surface of unit normal n (Ramamoorthi & Hanrahan 2001), zero
 // without an environment.
 vec3 env_irradiance(vec3 n) {
-  if (!u_env_enabled) return vec3(0.0);
+  if (!kEnvironment) return vec3(0.0);
   vec3 d = u_env_from_world * n;
   vec3 e = u_env_sh[0] * 0.282095
          + u_env_sh[1] * (0.488603 * d.y) + u_env_sh[2] * (0.488603 * d.z) + u_env_sh[3] * (0.488603 * d.x)
@@ -138,7 +155,7 @@ vec3 env_irradiance(vec3 n) {
 
 vec4 classic() {
   vec3 base = u_base_color * v_color.rgb;
-  if (u_unlit) return vec4(base * u_opacity, u_opacity);
+  if (kUnlit) return vec4(base * u_opacity, u_opacity);
   vec3 n = surface_normal();
   vec3 to_eye = normalize(u_camera_position_world - v_position_world);
 
@@ -162,7 +179,7 @@ vec4 classic() {
     vec3 h = normalize(to_light + to_eye);
     float n_dot_h = max(dot(n, h), 0.0);
     float h_dot_v = clamp(dot(h, to_eye), 0.0, 1.0);  // pow of a negative base is undefined
-    vec3 fresnel = f0 + (1.0 - f0) * pow(1.0 - h_dot_v, 5.0);
+    vec3 fresnel = f0 + (1.0 - f0) * pow5(1.0 - h_dot_v);
     float normalisation = (shininess + 8.0) / (8.0 * kPi);
     vec3 specular = fresnel * normalisation * pow(n_dot_h, shininess);
     radiance += (diffuse_color / kPi + specular) * irradiance * n_dot_l;
@@ -178,7 +195,7 @@ vec4 classic() {
 // 2013). B points along +v of Mesh::uvs, the image's up, where a normal map's +Y points.
 vec3 shading_normal() {
   vec3 n = surface_normal();
-  if (!u_has_texture[kNormal]) return n;
+  if (!kTextures || !u_has_texture[kNormal]) return n;
   vec3 t;
   vec3 b;
   if (u_has_tangents && dot(v_tangent_world.xyz, v_tangent_world.xyz) > 0.0) {
@@ -220,7 +237,7 @@ vec3 ambient_specular(vec3 f0, float roughness, float n_dot_v) {
 
 vec4 gltf() {
   vec4 base = vec4(u_base_color, u_base_alpha) * v_color;
-  if (u_has_texture[kBaseColor]) base *= sample_slot(kBaseColor);
+  if (kTextures && u_has_texture[kBaseColor]) base *= sample_slot(kBaseColor);
   float alpha = 1.0;
   if (u_alpha_mode == kAlphaMask) {
     if (base.a < u_alpha_cutoff) discard;
@@ -230,12 +247,12 @@ vec4 gltf() {
   alpha *= u_opacity;
   if (alpha <= 0.5 / 255.0) discard;  // nothing visible; keeps the depth pass out of holes
   vec3 emitted = u_emissive;
-  if (u_has_texture[kEmissive]) emitted *= sample_slot(kEmissive).rgb;
-  if (u_unlit) return vec4(base.rgb * alpha, alpha);
+  if (kTextures && u_has_texture[kEmissive]) emitted *= sample_slot(kEmissive).rgb;
+  if (kUnlit) return vec4(base.rgb * alpha, alpha);
 
   float roughness = u_roughness;
   float metallic = u_metallic;
-  if (u_has_texture[kMetallicRoughness]) {
+  if (kTextures && u_has_texture[kMetallicRoughness]) {
     vec4 mr = sample_slot(kMetallicRoughness);
     roughness *= mr.g;
     metallic *= mr.b;
@@ -243,7 +260,7 @@ vec4 gltf() {
   roughness = clamp(roughness, 0.0, 1.0);
   metallic = clamp(metallic, 0.0, 1.0);
   float occlusion = 1.0;
-  if (u_has_texture[kOcclusion]) occlusion = 1.0 + u_occlusion_strength * (sample_slot(kOcclusion).r - 1.0);
+  if (kTextures && u_has_texture[kOcclusion]) occlusion = 1.0 + u_occlusion_strength * (sample_slot(kOcclusion).r - 1.0);
 
   vec3 n = shading_normal();
   vec3 v = normalize(u_camera_position_world - v_position_world);
@@ -268,7 +285,7 @@ vec4 gltf() {
     vec3 h = normalize(l + v);
     float n_dot_h = max(dot(n, h), 0.0);
     float v_dot_h = clamp(dot(v, h), 0.0, 1.0);  // pow of a negative base is undefined
-    vec3 f = f0 + (1.0 - f0) * pow(1.0 - v_dot_h, 5.0);
+    vec3 f = f0 + (1.0 - f0) * pow5(1.0 - v_dot_h);
     float dd = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
     float d_ggx = a2 / (kPi * dd * dd);
     float vis = 0.5 / (n_dot_l * sqrt(n_dot_v * n_dot_v * (1.0 - a2) + a2) +
@@ -277,7 +294,7 @@ vec4 gltf() {
     vec3 f_specular = f * d_ggx * vis;
     radiance += (f_diffuse + f_specular) * irradiance * n_dot_l;
   }
-  if (u_env_enabled) {
+  if (kEnvironment) {
     // Diffuse: the irradiance at n. Specular: split sum, the environment BRDF of Karis' fit times
     // the radiance around the mirror direction, approximated by the irradiance there over pi (the
     // cosine-blurred environment: exact for a uniform one, blurry reflections otherwise).
@@ -295,10 +312,12 @@ vec3 srgb_to_linear(vec3 c) {
 }
 
 void main() {
-  if (u_shading == kShadingNormals) {
-    vec3 n = u_brdf == 1 ? shading_normal() : surface_normal();
+  if (kNormalsView) {
+    vec3 n = kGltf ? shading_normal() : surface_normal();
     o_color = vec4(srgb_to_linear(n * 0.5 + 0.5) * u_opacity, u_opacity);
-    return;
+  } else if (kGltf) {
+    o_color = gltf();
+  } else {
+    o_color = classic();
   }
-  o_color = u_brdf == 1 ? gltf() : classic();
 }

@@ -49,7 +49,6 @@ void set_light_uniforms(Program& program, const std::vector<Light>& lights) {
 }
 
 void set_environment_uniforms(Program& program, const Environment& environment) {
-  glUniform1i(program.uniform("u_env_enabled"), environment.enabled ? 1 : 0);
   for (std::size_t k = 0; k < environment.irradiance_sh.size(); ++k) {
     glUniform3fv(program.uniform(fmt::format("u_env_sh[{}]", k)), 1, environment.irradiance_sh[k].data());
   }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <iterator>
 #include <map>
@@ -18,6 +19,7 @@
 #include "render/detail/primitive_pass.h"
 #include "render/detail/tone_map.h"
 #include "render/ground_truth.h"
+#include "render/mesh_variant.h"
 #include "render/program.h"
 #include "text/font.h"
 
@@ -389,14 +391,9 @@ struct FrameTransforms {
 /// Whether a triangle item draws its edges (Shading::wireframe, edges).
 bool draws_edges(const Material& m) { return m.shading == Shading::wireframe || m.shading == Shading::edges; }
 
-/// mesh.frag's u_shading: 0 smooth, 1 flat, 2 normals (unlit is u_unlit; wireframe draws no faces).
-int shading_uniform(Shading shading) {
-  switch (shading) {
-    case Shading::flat: return 1;
-    case Shading::normals: return 2;
-    default: return 0;
-  }
-}
+/// mesh.frag's u_shading: 0 smooth, 1 flat (unlit and normals are MeshVariant flags;
+/// wireframe draws no faces).
+int shading_uniform(Shading shading) { return shading == Shading::flat ? 1 : 0; }
 
 /// An item waiting to be drawn: its mesh on the GPU and the camera depth of its centre.
 struct Pending {
@@ -448,7 +445,16 @@ image::Image encode_frame(const std::vector<std::uint16_t>& readback, const Rend
 
 struct Renderer::Impl {
   Context* context = nullptr;
-  Program mesh_program{"mesh.vert", "mesh.frag"};
+  /// mesh.frag per feature set (render/mesh_variant.h), compiled when a frame first draws one,
+  /// with the frame serial whose per-frame uniforms (eye, lights, environment) it holds.
+  struct MeshProgram {
+    explicit MeshProgram(const MeshVariant& variant) : program(mesh_program(variant)) {}
+    Program program;
+    std::uint64_t frame = 0;
+  };
+  std::map<unsigned, std::unique_ptr<MeshProgram>> mesh_programs;  // by MeshVariant::key()
+  std::uint64_t frame_serial = 0;
+  const DrawList* frame_list = nullptr;  // the list being drawn, for the per-frame uniforms
   std::optional<Program> ground_truth_program;  // compiled with the first ground-truth pass
   GroundTruthBuffers ground_truth_buffers;
   std::unordered_map<const Mesh*, GpuMesh> meshes;
@@ -481,8 +487,7 @@ struct Renderer::Impl {
 
   /// Binds the material's textures to their units with their wrap modes and sets the slot
   /// uniforms (has, uv set, transform) of mesh.frag.
-  void bind_textures(const Material& m) {
-    Program& program = mesh_program;
+  void bind_textures(Program& program, const Material& m) {
     for (int slot = 0; slot < kTextureSlotCount; ++slot) {
       const TextureRef& ref = m.*kTextureSlots[slot].texture;
       const std::string index = fmt::format("[{}]", slot);
@@ -539,13 +544,31 @@ struct Renderer::Impl {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
 
-  /// Makes the mesh program current and sets its per-frame uniforms: the eye and the lights.
-  FrameTransforms set_camera_and_lights(const DrawList& draw_list, const RenderSize& size) {
-    Program& program = mesh_program;
+  /// Makes the mesh program of `variant` current, compiling it the first time, and sets its
+  /// per-frame uniforms (the eye, the lights, the environment) once per frame.
+  Program& use_mesh_program(const MeshVariant& variant) {
+    std::unique_ptr<MeshProgram>& slot = mesh_programs[variant.key()];
+    if (!slot) slot = std::make_unique<MeshProgram>(variant);
+    Program& program = slot->program;
     glUseProgram(program.id());
-    for (int slot = 0; slot < kTextureSlotCount; ++slot) {
-      glUniform1i(program.uniform(fmt::format("u_texture[{}]", slot)), slot);
+    if (slot->frame != frame_serial) {
+      slot->frame = frame_serial;
+      for (int unit = 0; unit < kTextureSlotCount; ++unit) {
+        glUniform1i(program.uniform(fmt::format("u_texture[{}]", unit)), unit);
+      }
+      const Eigen::Vector3f eye = frame_list->camera.world_from_camera.translation().cast<float>();
+      glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
+      detail::set_light_uniforms(program, frame_list->lights);
+      if (variant.environment) detail::set_environment_uniforms(program, frame_list->environment);
     }
+    return program;
+  }
+
+  /// Starts a frame of `draw_list`: the mesh programs' per-frame uniforms are set as each is
+  /// first used (use_mesh_program). Returns the frame's transforms.
+  FrameTransforms begin_frame(const DrawList& draw_list, const RenderSize& size) {
+    ++frame_serial;
+    frame_list = &draw_list;
     const camera::Camera& camera = draw_list.camera;
     FrameTransforms frame{camera::clip_from_camera(camera, size.width, size.height),
                           camera.world_from_camera.inverse().matrix(), {}};
@@ -554,11 +577,6 @@ struct Renderer::Impl {
                                                  ? size.height / camera.ortho_height_m
                                                  : camera.intrinsics.fy);
     frame.view.pixel_scale = draw_list.pixel_scale;
-    const Eigen::Vector3f eye = camera.world_from_camera.translation().cast<float>();
-    glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
-
-    detail::set_light_uniforms(program, draw_list.lights);
-    detail::set_environment_uniforms(program, draw_list.environment);
     return frame;
   }
 
@@ -624,9 +642,8 @@ struct Renderer::Impl {
 
   /// A triangle item's faces with mesh.frag.
   void draw_faces(const Pending& pending, const Eigen::Matrix4f& clip_from_object) {
-    Program& program = mesh_program;
-    glUseProgram(program.id());
     const DrawItem& item = *pending.item;
+    Program& program = use_mesh_program(mesh_variant(item.material, *frame_list));
     const GpuMesh& gpu = *pending.gpu;
     const Eigen::Matrix4d world_from_object = item.world_from_object.matrix();
     const Eigen::Matrix3f normal_matrix =
@@ -642,10 +659,8 @@ struct Renderer::Impl {
     glUniform3fv(program.uniform("u_base_color"), 1, m.base_color.data());
     glUniform1f(program.uniform("u_roughness"), m.roughness);
     glUniform1f(program.uniform("u_metallic"), m.metallic);
-    glUniform1i(program.uniform("u_unlit"), m.unlit || m.shading == Shading::unlit ? 1 : 0);
     glUniform1i(program.uniform("u_shading"), shading_uniform(m.shading));
     glUniform1f(program.uniform("u_opacity"), m.opacity);
-    glUniform1i(program.uniform("u_brdf"), m.brdf == Brdf::gltf ? 1 : 0);
     glUniform1f(program.uniform("u_base_alpha"), m.base_alpha);
     glUniform3fv(program.uniform("u_emissive"), 1, m.emissive.data());
     glUniform1f(program.uniform("u_normal_scale"), m.normal_scale);
@@ -655,7 +670,7 @@ struct Renderer::Impl {
                                                                                     : 0);
     glUniform1f(program.uniform("u_alpha_cutoff"), m.alpha_cutoff);
     glUniform1i(program.uniform("u_has_tangents"), gpu.has_tangents ? 1 : 0);
-    bind_textures(m);
+    bind_textures(program, m);
     // Single-sided: cull the faces turned away. A mirroring transform (negative determinant)
     // turns the winding round, so the front face is then the clockwise one.
     if (m.double_sided || m.brdf != Brdf::gltf) {
@@ -921,7 +936,7 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
     lap = now;
   };
   impl_->prepare_framebuffer(draw_list, size);
-  const FrameTransforms frame = impl_->set_camera_and_lights(draw_list, size);
+  const FrameTransforms frame = impl_->begin_frame(draw_list, size);
   const DrawQueues queues = impl_->queue_items(draw_list, frame.camera_from_world);
   add_lap(times.upload_s);
   impl_->draw_items(queues, frame);

@@ -10,10 +10,14 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <set>
+
+#include <fmt/format.h>
 
 #include "base/error.h"
 #include "image/downscale.h"
 #include "render/context.h"
+#include "render/mesh_variant.h"
 #include "render/program.h"
 #include "render/renderer.h"
 #include "render_test_support.h"
@@ -240,9 +244,55 @@ TEST(Program, CompileErrorNamesTheShaderFileAndTheDriversLog) {
   }
 }
 
-TEST(Program, EmbeddedShadersCompileAndLink) {
+TEST(Program, EveryMeshVariantCompilesAndLinks) {
   (void)context();
-  EXPECT_NO_THROW(Program("mesh.vert", "mesh.frag"));
+  std::set<unsigned> keys;
+  for (unsigned bits = 0; bits < 64; ++bits) {
+    const MeshVariant v{(bits & 1) != 0, (bits & 2) != 0,  (bits & 4) != 0,
+                        (bits & 8) != 0, (bits & 16) != 0, (bits & 32) != 0};
+    keys.insert(v.key());
+    const std::string fragment = mesh_fragment_source(v);
+    EXPECT_NE(fragment.find(fmt::format("#define QC_ENVIRONMENT {}\n", int{v.environment})), std::string::npos);
+    EXPECT_NO_THROW(mesh_program(v)) << v.defines();
+  }
+  EXPECT_EQ(keys.size(), 64u);  // a key per feature set: no two variants share a cached program
+}
+
+TEST(Program, MeshFragWithoutVariantDefinesIsRefused) {
+  (void)context();
+  try {
+    Program("mesh.vert", "mesh.frag");
+    FAIL() << "mesh.frag compiled without its variant's defines";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("mesh_fragment_source"), std::string::npos) << e.what();
+  }
+}
+
+TEST(MeshVariant, FollowsTheMaterialAndTheEnvironment) {
+  Material m;
+  DrawList off;
+  DrawList on;
+  on.environment.enabled = true;
+  Light spot;
+  spot.type = Light::Type::spot;
+  on.lights = {Light{}, spot};
+  EXPECT_EQ(mesh_variant(m, off).key(), 0u);  // classic, untextured, lit: the plain variant
+  EXPECT_TRUE(mesh_variant(m, on).environment);
+  EXPECT_TRUE(mesh_variant(m, on).positional_lights);
+  EXPECT_FALSE(mesh_variant(m, off).positional_lights);
+  m.shading = Shading::unlit;
+  EXPECT_TRUE(mesh_variant(m, on).unlit);
+  EXPECT_FALSE(mesh_variant(m, on).environment);  // unlit surfaces take no light
+  EXPECT_FALSE(mesh_variant(m, on).positional_lights);
+  m.shading = Shading::normals;
+  EXPECT_TRUE(mesh_variant(m, off).normals);
+  EXPECT_FALSE(mesh_variant(m, off).unlit);
+  Material textured;
+  textured.base_color_texture.image = std::make_shared<image::Image>(1, 1, 3);
+  EXPECT_FALSE(mesh_variant(textured, off).textures);  // the classic BRDF samples no texture
+  textured.brdf = Brdf::gltf;
+  EXPECT_TRUE(mesh_variant(textured, off).gltf);
+  EXPECT_TRUE(mesh_variant(textured, off).textures);
 }
 
 TEST(Projection, FovIntrinsicsFollowTheConventions) {

@@ -13,7 +13,7 @@ namespace quatcam::render::detail {
 /// (at most kMaxLights; the caller checks).
 void set_light_uniforms(Program& program, const std::vector<Light>& lights);
 
-/// Sets u_env_enabled, u_env_sh and u_env_from_world of `program` (current) from `environment`.
+/// Sets u_env_sh and u_env_from_world of `program` (current) from `environment`.
 void set_environment_uniforms(Program& program, const Environment& environment);
 
 }  // namespace quatcam::render::detail

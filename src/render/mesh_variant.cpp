@@ -1,0 +1,61 @@
+#include "render/mesh_variant.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <string_view>
+
+#include "base/error.h"
+#include "render/detail/gl.h"
+#include "render/shader_sources.h"
+
+namespace quatcam::render {
+
+unsigned MeshVariant::key() const noexcept {
+  return (gltf ? 1u : 0u) | (textures ? 2u : 0u) | (environment ? 4u : 0u) | (unlit ? 8u : 0u) |
+         (normals ? 16u : 0u) | (positional_lights ? 32u : 0u);
+}
+
+std::string MeshVariant::defines() const {
+  return fmt::format("#define QC_GLTF {}\n#define QC_TEXTURES {}\n#define QC_ENVIRONMENT {}\n"
+                     "#define QC_UNLIT {}\n#define QC_NORMALS {}\n#define QC_POSITIONAL_LIGHTS {}\n",
+                     int{gltf}, int{textures}, int{environment}, int{unlit}, int{normals},
+                     int{positional_lights});
+}
+
+MeshVariant mesh_variant(const Material& material, const DrawList& list) {
+  MeshVariant v;
+  v.gltf = material.brdf == Brdf::gltf;
+  v.textures = v.gltf && (material.base_color_texture || material.metallic_roughness_texture ||
+                          material.normal_texture || material.occlusion_texture ||
+                          material.emissive_texture);
+  v.normals = material.shading == Shading::normals;
+  v.unlit = !v.normals && (material.unlit || material.shading == Shading::unlit);
+  const bool lit = !v.unlit && !v.normals;
+  v.environment = list.environment.enabled && lit;
+  v.positional_lights = lit && std::any_of(list.lights.begin(), list.lights.end(), [](const Light& l) {
+                          return l.type == Light::Type::point || l.type == Light::Type::spot;
+                        });
+  return v;
+}
+
+std::string mesh_fragment_source(const MeshVariant& variant) {
+  const std::string_view source = find_shader("mesh.frag").source;
+  const std::size_t end_of_version = source.find('\n');
+  if (!source.starts_with("#version") || end_of_version == std::string_view::npos) {
+    throw PreconditionError("mesh_fragment_source", "shaders/mesh.frag must begin with a #version line");
+  }
+  std::string out(source.substr(0, end_of_version + 1));
+  out += variant.defines();
+  out += "#line 2\n";  // driver messages keep mesh.frag's own line numbers
+  out += source.substr(end_of_version + 1);
+  return out;
+}
+
+Program mesh_program(const MeshVariant& variant) {
+  const std::string fragment = mesh_fragment_source(variant);
+  return Program({{GL_VERTEX_SHADER, "mesh.vert", find_shader("mesh.vert").source},
+                  {GL_FRAGMENT_SHADER, "mesh.frag", fragment}});
+}
+
+}  // namespace quatcam::render
