@@ -12,7 +12,8 @@
 // ONE, ONE_MINUS_SRC_ALPHA.
 //
 // The renderer compiles this file once per feature set (render/mesh_variant.h): it defines
-// QC_GLTF, QC_TEXTURES, QC_ENVIRONMENT, QC_UNLIT, QC_NORMALS and QC_POSITIONAL_LIGHTS as 0 or 1 after the #version
+// QC_GLTF, QC_TEXTURES, QC_ENVIRONMENT, QC_UNLIT, QC_NORMALS, QC_POSITIONAL_LIGHTS and
+// QC_ALPHA_TEST as 0 or 1 after the #version
 // line, and the constants below fold them away, so a pixel never runs code its variant lacks.
 #ifndef QC_GLTF
 #error "mesh.frag is compiled through render::mesh_fragment_source (render/mesh_variant.h)"
@@ -23,6 +24,7 @@ const bool kEnvironment = QC_ENVIRONMENT != 0;
 const bool kUnlit = QC_UNLIT != 0;
 const bool kNormalsView = QC_NORMALS != 0;
 const bool kPositionalLights = QC_POSITIONAL_LIGHTS != 0;  // a point or spot light is among them
+const bool kAlphaTest = QC_ALPHA_TEST != 0;  // glTF MASK or BLEND, or opacity < 1: may discard
 
 const int kMaxLights = 16;  // keep equal to Renderer::kMaxLights
 const int kDirectional = 0;
@@ -239,13 +241,17 @@ vec4 gltf() {
   vec4 base = vec4(u_base_color, u_base_alpha) * v_color;
   if (kTextures && u_has_texture[kBaseColor]) base *= sample_slot(kBaseColor);
   float alpha = 1.0;
-  if (u_alpha_mode == kAlphaMask) {
-    if (base.a < u_alpha_cutoff) discard;
-  } else if (u_alpha_mode == kAlphaBlend) {
-    alpha = base.a;
+  // Only the kAlphaTest variant can discard: a shader without discard keeps llvmpipe's early
+  // depth test, so hidden fragments of opaque surfaces are never shaded.
+  if (kAlphaTest) {
+    if (u_alpha_mode == kAlphaMask) {
+      if (base.a < u_alpha_cutoff) discard;
+    } else if (u_alpha_mode == kAlphaBlend) {
+      alpha = base.a;
+    }
+    alpha *= u_opacity;
+    if (alpha <= 0.5 / 255.0) discard;  // nothing visible; keeps the depth pass out of holes
   }
-  alpha *= u_opacity;
-  if (alpha <= 0.5 / 255.0) discard;  // nothing visible; keeps the depth pass out of holes
   vec3 emitted = u_emissive;
   if (kTextures && u_has_texture[kEmissive]) emitted *= sample_slot(kEmissive).rgb;
   if (kUnlit) return vec4(base.rgb * alpha, alpha);

@@ -13,14 +13,16 @@ namespace quatcam::render {
 
 unsigned MeshVariant::key() const noexcept {
   return (gltf ? 1u : 0u) | (textures ? 2u : 0u) | (environment ? 4u : 0u) | (unlit ? 8u : 0u) |
-         (normals ? 16u : 0u) | (positional_lights ? 32u : 0u);
+         (normals ? 16u : 0u) | (positional_lights ? 32u : 0u) |
+         (alpha_test ? 64u : 0u);
 }
 
 std::string MeshVariant::defines() const {
   return fmt::format("#define QC_GLTF {}\n#define QC_TEXTURES {}\n#define QC_ENVIRONMENT {}\n"
-                     "#define QC_UNLIT {}\n#define QC_NORMALS {}\n#define QC_POSITIONAL_LIGHTS {}\n",
+                     "#define QC_UNLIT {}\n#define QC_NORMALS {}\n#define QC_POSITIONAL_LIGHTS {}\n"
+                     "#define QC_ALPHA_TEST {}\n",
                      int{gltf}, int{textures}, int{environment}, int{unlit}, int{normals},
-                     int{positional_lights});
+                     int{positional_lights}, int{alpha_test});
 }
 
 MeshVariant mesh_variant(const Material& material, const DrawList& list) {
@@ -30,6 +32,7 @@ MeshVariant mesh_variant(const Material& material, const DrawList& list) {
                           material.normal_texture || material.occlusion_texture ||
                           material.emissive_texture);
   v.normals = material.shading == Shading::normals;
+  v.alpha_test = v.gltf && (material.alpha_mode != AlphaMode::opaque || material.opacity < 1.0f);
   v.unlit = !v.normals && (material.unlit || material.shading == Shading::unlit);
   const bool lit = !v.unlit && !v.normals;
   v.environment = list.environment.enabled && lit;

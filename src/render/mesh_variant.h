@@ -25,6 +25,9 @@ struct MeshVariant {
   bool unlit = false;        ///< QC_UNLIT: Material::unlit or Shading::unlit
   bool normals = false;      ///< QC_NORMALS: Shading::normals (the normal as a colour)
   bool positional_lights = false;  ///< QC_POSITIONAL_LIGHTS: a point or spot light is on
+  /// QC_ALPHA_TEST: a glTF material that may discard fragments (alpha mode MASK or BLEND, or
+  /// opacity < 1); without it the shader has no discard and keeps the early depth test.
+  bool alpha_test = false;
 
   /// A small integer unique to the flags, for caching programs.
   unsigned key() const noexcept;

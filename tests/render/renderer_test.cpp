@@ -247,15 +247,15 @@ TEST(Program, CompileErrorNamesTheShaderFileAndTheDriversLog) {
 TEST(Program, EveryMeshVariantCompilesAndLinks) {
   (void)context();
   std::set<unsigned> keys;
-  for (unsigned bits = 0; bits < 64; ++bits) {
-    const MeshVariant v{(bits & 1) != 0, (bits & 2) != 0,  (bits & 4) != 0,
-                        (bits & 8) != 0, (bits & 16) != 0, (bits & 32) != 0};
+  for (unsigned bits = 0; bits < 128; ++bits) {
+    const MeshVariant v{(bits & 1) != 0,  (bits & 2) != 0,  (bits & 4) != 0, (bits & 8) != 0,
+                        (bits & 16) != 0, (bits & 32) != 0, (bits & 64) != 0};
     keys.insert(v.key());
     const std::string fragment = mesh_fragment_source(v);
     EXPECT_NE(fragment.find(fmt::format("#define QC_ENVIRONMENT {}\n", int{v.environment})), std::string::npos);
     EXPECT_NO_THROW(mesh_program(v)) << v.defines();
   }
-  EXPECT_EQ(keys.size(), 64u);  // a key per feature set: no two variants share a cached program
+  EXPECT_EQ(keys.size(), 128u);  // a key per feature set: no two variants share a cached program
 }
 
 TEST(Program, MeshFragWithoutVariantDefinesIsRefused) {
@@ -293,6 +293,12 @@ TEST(MeshVariant, FollowsTheMaterialAndTheEnvironment) {
   textured.brdf = Brdf::gltf;
   EXPECT_TRUE(mesh_variant(textured, off).gltf);
   EXPECT_TRUE(mesh_variant(textured, off).textures);
+  EXPECT_FALSE(mesh_variant(textured, off).alpha_test);  // opaque: no discard, early depth test
+  textured.alpha_mode = AlphaMode::mask;
+  EXPECT_TRUE(mesh_variant(textured, off).alpha_test);
+  textured.alpha_mode = AlphaMode::opaque;
+  textured.opacity = 0.5f;
+  EXPECT_TRUE(mesh_variant(textured, off).alpha_test);
 }
 
 TEST(Projection, FovIntrinsicsFollowTheConventions) {
