@@ -118,8 +118,9 @@ case_a_second_sigint_stops_at_once_and_leaves_no_temporary_file() {
 case_a_file_size_limit_fails_with_one_line_naming_the_file() {
   write_long_scene
   # ulimit -f 1: files up to 1024 bytes; every frame's PNG (640 x 480) is larger. quatcam ignores
-  # SIGXFSZ, so the write fails with EFBIG instead of the signal killing it.
-  (ulimit -f 1 && "$QUATCAM" render scene.yaml -o out --frames 0:3 --width 640 --height 480 >out.txt 2>err.txt)
+  # SIGXFSZ, so the write fails with EFBIG instead of the signal killing it. --quiet: with frames
+  # that render faster than the first is encoded, the last frame's progress line would come first.
+  (ulimit -f 1 && "$QUATCAM" render scene.yaml -o out --frames 0:3 --width 640 --height 480 --quiet >out.txt 2>err.txt)
   rc=$?
   expect_error 2 "" "cannot write 'out/frame_0000.png': File too large" out
   expect_absent out/poses.json
