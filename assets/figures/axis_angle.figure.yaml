@@ -9,7 +9,7 @@ definitions:
 views:
   - caption: 'The turn by θ about the unit axis u (right-hand rule)'
     scene:
-      render: {width: 600, height: 560, samples: 4, background: '#ffffff'}
+      render: {width: 600, height: 560, samples: 4, background: '#ffffff', shadows: false}
       camera:
         fov_y_deg: 38
         position: [3.2, 1.7, 4.0]
@@ -21,7 +21,7 @@ views:
       diagrams: [{axis_angle: *turn}]
   - caption: 'q on the unit circle at the half angle: w = cos θ/2, |v| = sin θ/2'
     scene:
-      render: {width: 600, height: 560, samples: 4, background: '#ffffff'}
+      render: {width: 600, height: 560, samples: 4, background: '#ffffff', shadows: false}
       camera:
         fov_y_deg: 20
         position: [0, 0, 9]

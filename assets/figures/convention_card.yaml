@@ -1,7 +1,7 @@
 # Figure 7: the convention test card of a camera (also `quatcam figure --card FILE`): its
 # frustum with OpenGL (solid) and OpenCV (thin) axes, the image corners' pixel coordinates
 # (u, v) and the world axes. Change the camera's pose or intrinsics.
-render: {width: 1024, height: 768, samples: 4, background: '#ffffff'}
+render: {width: 1024, height: 768, samples: 4, background: '#ffffff', shadows: false}
 camera:
   fov_y_deg: 40
   # Where `quatcam figure --card` puts its viewer for this camera (scene::card_view): behind,

@@ -2,7 +2,7 @@
 # that flies is an object with a frustum, keyframed like any camera (looking at the bunny),
 # drawn at its keyframes as fading ghosts, with its path as a tube (a trace of its origin).
 # One frame (fps 1, duration 1): the figure is a still; the ghosts and the trace show the motion.
-render: {width: 640, height: 420, samples: 4, background: '#ffffff', fps: 1, duration: 1}
+render: {width: 640, height: 420, samples: 4, background: '#ffffff', fps: 1, duration: 1, shadows: false}
 camera:
   fov_y_deg: 31
   position: [0.9, 4.0, 5.6]

@@ -7,7 +7,7 @@ figure:
   columns: 2
 definitions:
   view: &view
-    render: {width: 640, height: 470, samples: 4, background: '#ffffff'}
+    render: {width: 640, height: 470, samples: 4, background: '#ffffff', shadows: false}
     camera:
       fov_y_deg: 36
       position: [4.4, -3.2, 2.0]

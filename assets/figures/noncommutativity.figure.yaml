@@ -8,7 +8,7 @@ definitions:
   q1: &q1 {axis: [1, 0, 0], angle_deg: 90}
   q2: &q2 {axis: [0, 0, 1], angle_deg: 90}
   view: &view
-    render: {width: 1040, height: 400, samples: 4, background: '#ffffff'}
+    render: {width: 1040, height: 400, samples: 4, background: '#ffffff', shadows: false}
     camera:
       fov_y_deg: 30
       position: [1.2, 2.4, 9.6]

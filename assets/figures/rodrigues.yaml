@@ -1,7 +1,7 @@
 # Figure 1: the rotation of v about the unit axis u by θ, and Rodrigues' decomposition
 #   v_rot = v∥ + v⊥ cos θ + (u × v) sin θ.
 # Change axis, v or angle_deg: every arrow, the circle and the arc follow (computed by quatcam).
-render: {width: 800, height: 600, samples: 4, background: '#ffffff'}
+render: {width: 800, height: 600, samples: 4, background: '#ffffff', shadows: false}
 camera:
   fov_y_deg: 24
   position: [3.52, 2.67, 2.43]

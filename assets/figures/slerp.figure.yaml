@@ -9,7 +9,7 @@ figure:
 definitions:
   keys: &keys {from_deg: [0, 0, 0], to_deg: [150, 60, 120], order: ZYX, ghosts: 6, body_axis: [1, 0, 0]}
   view: &view
-    render: {width: 560, height: 480, samples: 4, background: '#ffffff'}
+    render: {width: 560, height: 480, samples: 4, background: '#ffffff', shadows: false}
     camera:
       fov_y_deg: 36
       position: [3.4, 2.0, 2.4]

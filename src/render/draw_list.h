@@ -22,6 +22,9 @@ namespace quatcam::render {
 inline constexpr int kMaxImageSide = 16384;
 /// Lights one frame takes (the uniform arrays of shaders/mesh.frag).
 inline constexpr int kMaxLights = 16;
+/// Most lights whose shadows are drawn in one frame (DrawList::shadows): the first ones in list
+/// order with Light::casts_shadow; later ones light without a shadow (docs/lighting.md "Shadows").
+inline constexpr int kMaxShadowedLights = 4;
 
 /// Texture-coordinate sets a mesh may carry (glTF's TEXCOORD_0 and TEXCOORD_1).
 inline constexpr int kMaxUvSets = 2;
@@ -216,6 +219,9 @@ struct Light {
   /// 0 <= inner < outer <= pi / 2.
   float inner_cone_rad = 0.0f;
   float outer_cone_rad = 0.7853982f;
+  /// directional, spot: whether the light casts shadows when DrawList::shadows.enabled (scene
+  /// key `shadows`); point and ambient lights never do.
+  bool casts_shadow = true;
 };
 
 /// A text label drawn at a 3D point, facing the screen at a fixed size in pixels. Labels are
@@ -272,8 +278,16 @@ struct Environment {
   float rotation_rad = 0.0f;
 };
 
+/// Shadow maps (docs/lighting.md "Shadows"): the directional and spot lights with
+/// Light::casts_shadow (at most kMaxShadowedLights) are shadowed by the opaque triangle items.
+struct Shadows {
+  bool enabled = false;  ///< off unless asked: scenes turn it on (`render.shadows`, default true)
+  int map_size = 2048;   ///< texels per side of each light's map; a power of two, 64…8192
+};
+
 struct DrawList {
   std::vector<DrawItem> items;
+  Shadows shadows;
   std::vector<Light> lights;
   Environment environment;  ///< lights the scene besides `lights` when enabled
   camera::Camera camera;

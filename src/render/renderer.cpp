@@ -1,5 +1,6 @@
 #include "render/renderer.h"
 
+#include <Eigen/SVD>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include "render/detail/gl.h"
 #include "render/detail/lights.h"
 #include "render/detail/primitive_pass.h"
+#include "render/detail/shadow_pass.h"
 #include "render/detail/tone_map.h"
 #include "render/ground_truth.h"
 #include "render/program.h"
@@ -41,6 +43,7 @@ struct GpuMesh {
   GLuint ibo = 0;
   GLsizei index_count = 0;
   Eigen::Vector3d centre_object = Eigen::Vector3d::Zero();  // of the positions' bounding box
+  double radius_object = 0.0;  // the largest distance of a position from centre_object
   bool has_tangents = false;
   Topology topology = Topology::triangles;
   GLuint edge_ibo = 0;  // triangles: their unique edges, made when a shading first needs them
@@ -116,6 +119,9 @@ GpuMesh upload(const std::shared_ptr<const Mesh>& mesh) {
       hi = hi.cwiseMax(p);
     }
     gpu.centre_object = (0.5f * (lo + hi)).cast<double>();
+    for (const Eigen::Vector3f& p : mesh->positions) {
+      gpu.radius_object = std::max(gpu.radius_object, (p.cast<double>() - gpu.centre_object).norm());
+    }
   }
   gpu.index_count = static_cast<GLsizei>(mesh->indices.size());
   glGenVertexArrays(1, &gpu.vao);
@@ -460,6 +466,7 @@ struct Renderer::Impl {
   std::optional<text::Font> font;  // loaded with the first label, so scenes without need no font
   detail::PrimitivePass primitives;
   detail::ToneMapPass tone_map;
+  detail::ShadowPass shadow_pass;
 
   ~Impl() {
     for (auto& [key, gpu] : meshes) release(gpu);
@@ -500,6 +507,54 @@ struct Renderer::Impl {
       glUniformMatrix3fv(program.uniform("u_uv_transform" + index), 1, GL_FALSE, ref.uv_transform.data());
     }
     glActiveTexture(GL_TEXTURE0);
+  }
+
+  /// The shadow maps of the frame's shadowed lights (detail::ShadowPass), then the drawing
+  /// framebuffer and the mesh program back with the shadow uniforms set.
+  void draw_shadow_maps(const DrawList& draw_list, const DrawQueues& queues, const RenderSize& size) {
+    const bool any = draw_list.shadows.enabled &&
+                     std::any_of(draw_list.lights.begin(), draw_list.lights.end(), [](const Light& l) { return l.casts_shadow; });
+    // Without casters the pass only forgets the last frame's maps.
+    if (shadow_pass.render(draw_list, any ? shadow_casters(queues) : std::vector<detail::ShadowCaster>{})) {
+      glBindFramebuffer(GL_FRAMEBUFFER, framebuffers.draw_fbo);
+      glViewport(0, 0, size.width, size.height);
+    }
+    glUseProgram(mesh_program.id());
+    shadow_pass.set_uniforms(mesh_program, draw_list.lights.size());
+  }
+
+  /// The opaque triangle items as the shadow pass draws them (docs/lighting.md "Shadows"):
+  /// points, lines and wireframes cast no shadow, nor do translucent items.
+  std::vector<detail::ShadowCaster> shadow_casters(const DrawQueues& queues) {
+    std::vector<detail::ShadowCaster> out;
+    for (const Pending& pending : queues.opaque) {
+      const DrawItem& item = *pending.item;
+      const GpuMesh& gpu = *pending.gpu;
+      const Material& m = item.material;
+      if (gpu.topology != Topology::triangles || m.shading == Shading::wireframe) continue;
+      detail::ShadowCaster c;
+      c.vao = gpu.vao;
+      c.index_count = gpu.index_count;
+      c.world_from_object = item.world_from_object.matrix();
+      // The largest singular value bounds how far the transform stretches the radius.
+      const double stretch = item.world_from_object.linear().jacobiSvd().singularValues()(0);
+      c.bounds = detail::Sphere{item.world_from_object * gpu.centre_object, gpu.radius_object * stretch};
+      if (m.brdf == Brdf::gltf && m.alpha_mode == AlphaMode::mask) {
+        c.mask = true;
+        c.base_alpha = m.base_alpha;
+        c.alpha_cutoff = m.alpha_cutoff;
+        const TextureRef& ref = m.base_color_texture;
+        if (ref && ref.uv_set >= 0 && ref.uv_set < kMaxUvSets) {
+          c.mask_texture = gpu_texture(ref.image, true);
+          c.wrap_s = gl_wrap(ref.wrap_u);
+          c.wrap_t = gl_wrap(ref.wrap_v);
+          c.uv_set = ref.uv_set;
+          c.uv_transform = ref.uv_transform;
+        }
+      }
+      out.push_back(c);
+    }
+    return out;
   }
 
   GpuMesh& gpu_mesh(const std::shared_ptr<const Mesh>& mesh) {
@@ -923,6 +978,7 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
   impl_->prepare_framebuffer(draw_list, size);
   const FrameTransforms frame = impl_->set_camera_and_lights(draw_list, size);
   const DrawQueues queues = impl_->queue_items(draw_list, frame.camera_from_world);
+  impl_->draw_shadow_maps(draw_list, queues, size);
   add_lap(times.upload_s);
   impl_->draw_items(queues, frame);
   add_lap(times.draw_s);

@@ -57,7 +57,7 @@ void parse_spot_cones(const Map& map, render::Light& light) {
 
 render::Light parse_light(const Value& value) {
   const Map map(value, "light", {"type", "direction", "position", "target", "color", "intensity", "range",
-                                 "inner_cone_deg", "outer_cone_deg"});
+                                 "inner_cone_deg", "outer_cone_deg", "shadows"});
   render::Light light;
   const Value type_value = map.require("type");
   const std::string type = type_value.as_string("type");
@@ -98,6 +98,18 @@ render::Light parse_light(const Value& value) {
     if (!(range > 0.0) || !std::isfinite(range)) v->fail(fmt::format("range must be a positive distance in metres, got {}", range));
     light.range_m = static_cast<float>(range);
   }
+  // Shadow maps are drawn for directional and spot lights (docs/lighting.md "Shadows").
+  const bool can_shadow = light.type == render::Light::Type::directional || light.type == render::Light::Type::spot;
+  light.casts_shadow = can_shadow;
+  if (auto v = map.find("shadows")) {
+    const bool shadows = v->as_bool("shadows");
+    if (shadows && !can_shadow) {
+      v->fail(fmt::format("a {} light casts no shadow (shadow maps are drawn for directional and spot lights); "
+                          "expected shadows: false or no shadows key",
+                          type));
+    }
+    light.casts_shadow = shadows;
+  }
   if (auto v = map.find("color")) light.color = document::parse_color(*v, "color");
   if (auto v = map.find("intensity")) {
     const double intensity = v->as_double("intensity");
@@ -105,6 +117,18 @@ render::Light parse_light(const Value& value) {
     light.intensity = static_cast<float>(intensity);
   }
   return light;
+}
+
+void parse_shadow_render(const Map& map, render::Shadows& out) {
+  if (auto v = map.find("shadows")) out.enabled = v->as_bool("shadows");
+  if (auto v = map.find("shadow_map_size")) {
+    const int size = v->as_int("shadow_map_size");
+    if (size < kMinShadowMapSize || size > kMaxShadowMapSize || (size & (size - 1)) != 0) {
+      v->fail(fmt::format("shadow_map_size must be a power of two from {} to {} (texels per side), got {}",
+                          kMinShadowMapSize, kMaxShadowMapSize, size));
+    }
+    out.map_size = size;
+  }
 }
 
 namespace {

@@ -72,8 +72,9 @@ void parse_render(const Value& value, RenderSettings& out) {
   const Map map(value, "render", {"width", "height", "samples", "background", "fps", "duration",
                                   "scale", "dpi", "png", "shading", "point_size", "point_size_m",
                                   "line_width", "exposure", "tone_mapping", "outputs", "depth_scale",
-                                  "ground_truth"});
+                                  "ground_truth", "shadows", "shadow_map_size"});
   parse_draw_keys(map, out.draw_defaults);
+  detail::parse_shadow_render(map, out.shadows);
   detail::parse_ground_truth_render(map, out.ground_truth);
   if (auto v = map.find("exposure")) {
     const double ev = v->as_double("exposure");
@@ -496,6 +497,7 @@ Scene card_scene(const CardSceneSpec& spec) {
   scene.render.width = spec.width;
   scene.render.height = spec.height;
   scene.render.background = image::srgb_to_linear(Eigen::Vector3f(1.0f, 1.0f, 1.0f));
+  scene.render.shadows.enabled = false;  // a teaching figure keeps its look
   scene.camera.fov_y_deg = spec.fov_y_deg;
   scene.camera.near_m = spec.near_m;
   scene.camera.world_from_camera = spec.viewer;
@@ -814,6 +816,7 @@ std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera
     light.type = render::Light::Type::directional;
     light.direction_world = world_from_camera.rotation * r.direction_camera.normalized();
     light.intensity = r.intensity;
+    light.casts_shadow = false;  // fixed to the camera: its shadows would swim with every move
     lights.push_back(light);
   }
   render::Light ambient;
@@ -864,6 +867,7 @@ render::DrawList build_draw_list(const Scene& scene, const ScenePoses& poses, in
   list.tone_mapping = scene.render.tone_mapping;
   list.lights = detail::scene_lights(scene, poses);
   list.environment = scene.environment;
+  list.shadows = scene.render.shadows;
   if (list.lights.empty() && !scene.environment.enabled) list.lights = default_light_rig(poses.world_from_camera);
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     const ObjectSpec& object = scene.objects[i];

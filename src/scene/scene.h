@@ -113,6 +113,8 @@ struct RenderSettings {
   float exposure_ev = 0.0f;  ///< `render.exposure` in stops (render::DrawList::exposure_ev)
   render::ToneMapping tone_mapping = render::ToneMapping::none;  ///< `render.tone_mapping`
   GroundTruthSettings ground_truth;  ///< `outputs`, `depth_scale`, `ground_truth`
+  /// `render.shadows` (default true) and `render.shadow_map_size` (render::DrawList::shadows).
+  render::Shadows shadows{true, 2048};
 };
 
 /// The resolution that render.width x render.height stand for: 96 dpi (CSS pixels), so a

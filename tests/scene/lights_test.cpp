@@ -72,6 +72,44 @@ TEST(SceneLights, BadSpotAndRangeValuesAreErrorsAtTheValue) {
   expect_scene_error("lights: [{type: sopt, position: [0, 1, 0]}]\n", 1, 17, "did you mean 'spot'?");
 }
 
+TEST(SceneLights, ShadowKeysOfLightsAndOfTheRenderAreRead) {
+  const Scene scene = parse(
+      "render: {shadows: false, shadow_map_size: 512}\n"
+      "lights:\n"
+      "  - {type: directional, direction: [0, -1, 0]}\n"
+      "  - {type: spot, position: [0, 2, 0], target: [0, 0, 0], shadows: false}\n"
+      "  - {type: point, position: [0, 2, 0]}\n"
+      "  - {type: point, position: [0, 2, 0], shadows: false}\n");
+  EXPECT_FALSE(scene.render.shadows.enabled);
+  EXPECT_EQ(scene.render.shadows.map_size, 512);
+  ASSERT_EQ(scene.lights.size(), 4u);
+  EXPECT_TRUE(scene.lights[0].casts_shadow);   // directional and spot lights cast by default
+  EXPECT_FALSE(scene.lights[1].casts_shadow);
+  EXPECT_FALSE(scene.lights[2].casts_shadow);  // point lights never do
+  EXPECT_FALSE(scene.lights[3].casts_shadow);
+  const Scene defaults = parse("lights: [{type: spot, position: [0, 2, 0], target: [0, 0, 0]}]\n");
+  EXPECT_TRUE(defaults.render.shadows.enabled);
+  EXPECT_EQ(defaults.render.shadows.map_size, 2048);
+  EXPECT_TRUE(defaults.lights[0].casts_shadow);
+  // The draw list carries the scene's setting; the default rig (no lights) casts none.
+  const Scene rig = parse("objects: [{primitive: cube}]\n");
+  const quatcam::render::DrawList list = build_draw_list(rig, poses_at(rig, 0.0), 64, 48);
+  EXPECT_TRUE(list.shadows.enabled);
+  ASSERT_FALSE(list.lights.empty());
+  for (const Light& light : list.lights) EXPECT_FALSE(light.casts_shadow);
+}
+
+TEST(SceneLights, BadShadowKeysAreErrorsAtTheValue) {
+  expect_scene_error("lights: [{type: point, position: [0, 1, 0], shadows: true}]\n", 1, 54,
+                     "a point light casts no shadow (shadow maps are drawn for directional and spot lights)");
+  expect_scene_error("lights: [{type: ambient, shadows: true}]\n", 1, 35, "an ambient light casts no shadow");
+  expect_scene_error("lights: [{type: directional, direction: [0, -1, 0], shadows: 2}]\n", 1, 63, "shadows");
+  expect_scene_error("render: {shadow_map_size: 1000}\n", 1, 27,
+                     "shadow_map_size must be a power of two from 64 to 8192 (texels per side), got 1000");
+  expect_scene_error("render: {shadow_map_size: 16384}\n", 1, 27, "got 16384");
+  expect_scene_error("render: {shadows: maybe}\n", 1, 19, "shadows");
+}
+
 TEST(SceneLights, GltfLightsFollowTheirNodesAndTheModelsAnimation) {
   const Scene scene = load_scene(kLightsDir / "model_lights.yaml");
   const quatcam::model::Model& model = *scene.models.begin()->second;

@@ -11,11 +11,19 @@
 namespace quatcam::scene::detail {
 
 /// Reads `{type: directional | point | spot | ambient, direction, position, target, color,
-/// intensity, range, inner_cone_deg, outer_cone_deg}`. Throws InputError at the value: an
+/// intensity, range, inner_cone_deg, outer_cone_deg, shadows}`. Throws InputError at the value: an
 /// unknown key or type (with a suggestion), a key the type does not take, a zero direction, a
 /// spot light without (or with both) direction and target, cones outside 0 <= inner < outer
-/// <= 90 degrees, a range that is not positive, a negative intensity.
+/// <= 90 degrees, a range that is not positive, a negative intensity, `shadows: true` on a point
+/// or ambient light (only directional and spot lights cast shadows; they do by default).
 render::Light parse_light(const document::Value& value);
+
+/// Reads `render.shadows: true | false` and `render.shadow_map_size` (a power of two,
+/// kMinShadowMapSize…kMaxShadowMapSize) of the render map into `out`. Throws InputError at the
+/// value.
+void parse_shadow_render(const document::Map& render_map, render::Shadows& out);
+inline constexpr int kMinShadowMapSize = 64;
+inline constexpr int kMaxShadowMapSize = 8192;
 
 /// Reads the scene's `environment: {file | color, intensity, rotation_deg, background}`
 /// (docs/lighting.md "Environment light"); `file` is relative to `dir`. Throws InputError at the

@@ -1,0 +1,102 @@
+#pragma once
+// Renderer internals (no other module includes this): shadow maps (docs/lighting.md "Shadows").
+// One depth-only pass per shadowed light (shaders/shadow.vert, shadow.frag) into a layer of one
+// GL_TEXTURE_2D_ARRAY of 32-bit float depth with compare mode, which mesh.frag samples through
+// a sampler2DArrayShadow on texture unit kShadowTextureUnit with a 3x3 PCF kernel. Needs a
+// current Context.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <optional>
+#include <vector>
+
+#include "render/detail/gl.h"
+#include "render/draw_list.h"
+#include "render/program.h"
+
+namespace quatcam::render::detail {
+
+/// The texture unit of the shadow maps (mesh.frag's u_shadow_map; units 0-4 are the
+/// material's, 5 the environment's).
+inline constexpr int kShadowTextureUnit = 6;
+
+/// A sphere in the world frame, metres.
+struct Sphere {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double radius_m = -1.0;  ///< < 0: empty
+};
+
+/// The smallest sphere around both (exact for two spheres); an empty one leaves the other.
+Sphere merge(const Sphere& a, const Sphere& b);
+
+/// How one light sees the shadow casters: world to its map's clip space (x, y, z in -1…1 over
+/// the map and its depth range; w = 1 for a directional light, the depth along the axis for a
+/// spot), and the size of a texel: metres for a directional light, metres per metre of depth
+/// along the axis for a spot.
+struct ShadowView {
+  Eigen::Matrix4d clip_from_world = Eigen::Matrix4d::Identity();
+  double texel = 0.0;
+  bool perspective = false;
+};
+
+/// The view of a directional or spot light over `casters` with maps of `map_size` texels.
+/// Directional: orthographic along the light, fitted to the sphere (so it depends on the casters
+/// only, not on the camera), its window's origin snapped to whole texels of a light frame that
+/// turns with the light only. Spot: perspective from the light along its axis, a square frustum
+/// of half-angle min(outer cone, kMaxSpotShadowHalfAngleDeg), depth range the sphere's (within
+/// the light's range). Nothing (no shadow) for other types, an empty sphere, or a spot whose
+/// casters all lie behind it.
+std::optional<ShadowView> shadow_view(const Light& light, const Sphere& casters, int map_size);
+
+/// A spot light's shadow covers its cone up to this half-angle from the axis (beyond it, the
+/// light is unshadowed).
+inline constexpr double kMaxSpotShadowHalfAngleDeg = 80.0;
+
+/// An opaque triangle item as the shadow pass draws it.
+struct ShadowCaster {
+  GLuint vao = 0;  ///< the mesh's vertex array with its element buffer
+  GLsizei index_count = 0;
+  Eigen::Matrix4d world_from_object = Eigen::Matrix4d::Identity();
+  Sphere bounds;  ///< world frame
+  /// Alpha mask (glTF MASK): fragments with base alpha (factor x vertex colour x texture) below
+  /// the cutoff cast no shadow. mask_texture is the base colour texture (0 when none).
+  bool mask = false;
+  float base_alpha = 1.0f;
+  float alpha_cutoff = 0.5f;
+  GLuint mask_texture = 0;
+  GLint wrap_s = 0, wrap_t = 0;  ///< GL wrap modes of mask_texture
+  int uv_set = 0;
+  Eigen::Matrix3f uv_transform = Eigen::Matrix3f::Identity();
+};
+
+class ShadowPass {
+ public:
+  ShadowPass() = default;
+  ShadowPass(const ShadowPass&) = delete;
+  ShadowPass& operator=(const ShadowPass&) = delete;
+  ~ShadowPass();
+
+  /// Draws the maps of the list's shadowed lights (DrawList::shadows, Light::casts_shadow, the
+  /// first kMaxShadowedLights directional and spot lights) and binds them to
+  /// kShadowTextureUnit. Leaves the framebuffer and viewport to the caller to restore. Returns
+  /// whether any light is shadowed. Throws quatcam::Error when the framebuffer cannot be made.
+  bool render(const DrawList& list, const std::vector<ShadowCaster>& casters);
+
+  /// Sets mesh.frag's shadow uniforms for the lights of the last render: u_light_shadow[i]
+  /// (the layer, or -1), u_shadow_clip_from_world, u_shadow_texel, u_shadow_map.
+  void set_uniforms(Program& program, std::size_t light_count) const;
+
+ private:
+  void allocate(int size, int layers);
+  void release();
+
+  std::optional<Program> program_;
+  GLuint texture_ = 0;
+  GLuint fbo_ = 0;
+  int size_ = 0;
+  int layers_ = 0;
+  std::vector<int> layer_of_light_;       ///< per light of the last list: its layer or -1
+  std::vector<ShadowView> views_;         ///< per layer
+};
+
+}  // namespace quatcam::render::detail
