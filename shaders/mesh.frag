@@ -13,7 +13,7 @@
 //
 // The renderer compiles this file once per feature set (render/mesh_variant.h): it defines
 // QC_GLTF, QC_TEXTURES, QC_ENVIRONMENT, QC_UNLIT, QC_NORMALS, QC_POSITIONAL_LIGHTS and
-// QC_ALPHA_TEST as 0 or 1 after the #version
+// QC_ALPHA_TEST and QC_SHADOWS as 0 or 1 after the #version
 // line, and the constants below fold them away, so a pixel never runs code its variant lacks.
 #ifndef QC_GLTF
 #error "mesh.frag is compiled through render::mesh_fragment_source (render/mesh_variant.h)"
@@ -25,6 +25,7 @@ const bool kUnlit = QC_UNLIT != 0;
 const bool kNormalsView = QC_NORMALS != 0;
 const bool kPositionalLights = QC_POSITIONAL_LIGHTS != 0;  // a point or spot light is among them
 const bool kAlphaTest = QC_ALPHA_TEST != 0;  // glTF MASK or BLEND, or opacity < 1: may discard
+const bool kShadows = QC_SHADOWS != 0;  // a light of the frame has a shadow map
 
 const int kMaxLights = 16;  // keep equal to Renderer::kMaxLights
 const int kDirectional = 0;
@@ -155,6 +156,43 @@ vec3 env_irradiance(vec3 n) {
   return max(e, vec3(0.0));
 }
 
+// Shadow maps (docs/lighting.md "Shadows", render/detail/shadow_pass.h; kShadows): one layer of
+// u_shadow_map per shadowed light, depth compared in hardware (2x2 bilinear), 3x3 such lookups a
+// texel apart (PCF over about 4x4 texels).
+#if QC_SHADOWS
+const int kMaxShadowedLights = 4;  // keep equal to render::kMaxShadowedLights
+const float kShadowNormalOffset = 1.5;  // texels along the normal, against acne
+uniform sampler2DArrayShadow u_shadow_map;  // texture unit 6
+uniform int u_light_shadow[kMaxLights];  // the light's layer, or -1: unshadowed
+uniform mat4 u_shadow_from_world[kMaxShadowedLights];  // to (s, t, depth) in 0…1, times w
+uniform vec2 u_shadow_texel[kMaxShadowedLights];  // x: texel (m; spot: m per m of depth); y: 1 spot
+#endif
+
+// The share of light i's direct light that reaches this fragment past the casters (1 lit, 0 in
+// shadow), n the surface normal on the side drawn (not normal-mapped).
+float shadow(int i, vec3 n) {
+#if QC_SHADOWS
+  int layer = u_light_shadow[i];
+  if (layer < 0) return 1.0;
+  float texel = u_shadow_texel[layer].x;
+  if (u_shadow_texel[layer].y > 0.5) texel *= max(dot(v_position_world - u_light_vector[i], u_light_axis[i]), 0.0);
+  vec4 p = u_shadow_from_world[layer] * vec4(v_position_world + n * (kShadowNormalOffset * texel), 1.0);
+  if (p.w <= 0.0) return 1.0;
+  vec3 s = p.xyz / p.w;
+  float depth = min(s.z, 1.0);
+  vec2 step = 1.0 / vec2(textureSize(u_shadow_map, 0).xy);
+  float lit = 0.0;
+  for (int y = -1; y <= 1; ++y) {
+    for (int x = -1; x <= 1; ++x) {
+      lit += texture(u_shadow_map, vec4(s.xy + vec2(x, y) * step, float(layer), depth));
+    }
+  }
+  return lit / 9.0;
+#else
+  return 1.0;
+#endif
+}
+
 vec4 classic() {
   vec3 base = u_base_color * v_color.rgb;
   if (kUnlit) return vec4(base * u_opacity, u_opacity);
@@ -178,6 +216,7 @@ vec4 classic() {
     direct_light(i, to_light, irradiance);
     float n_dot_l = max(dot(n, to_light), 0.0);
     if (n_dot_l <= 0.0) continue;
+    if (kShadows) irradiance *= shadow(i, n);
     vec3 h = normalize(to_light + to_eye);
     float n_dot_h = max(dot(n, h), 0.0);
     float h_dot_v = clamp(dot(h, to_eye), 0.0, 1.0);  // pow of a negative base is undefined
@@ -269,6 +308,7 @@ vec4 gltf() {
   if (kTextures && u_has_texture[kOcclusion]) occlusion = 1.0 + u_occlusion_strength * (sample_slot(kOcclusion).r - 1.0);
 
   vec3 n = shading_normal();
+  vec3 n_surface = kShadows ? surface_normal() : n;  // the shadow's normal offset: not normal-mapped
   vec3 v = normalize(u_camera_position_world - v_position_world);
   float n_dot_v = max(dot(n, v), 1e-4);
   vec3 c_diff = mix(base.rgb, vec3(0.0), metallic);
@@ -288,6 +328,7 @@ vec4 gltf() {
     direct_light(i, l, irradiance);
     float n_dot_l = dot(n, l);
     if (n_dot_l <= 0.0) continue;
+    if (kShadows) irradiance *= shadow(i, n_surface);
     vec3 h = normalize(l + v);
     float n_dot_h = max(dot(n, h), 0.0);
     float v_dot_h = clamp(dot(v, h), 0.0, 1.0);  // pow of a negative base is undefined

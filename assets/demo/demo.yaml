@@ -1,6 +1,8 @@
 # quatcam's bundled demo: a four-second camera fly-through (Catmull-Rom positions, squad
 # orientations) around the Stanford bunny (from Debian's glmark2-data package, installed by
-# scripts/setup.sh) among the built-in primitives, each posed in another orientation notation.
+# scripts/setup.sh) among the built-in primitives, each posed in another orientation notation,
+# and the textured glTF box of assimp-testmodels (installed by scripts/setup.sh), under a sun
+# whose shadows (docs/lighting.md "Shadows") fall on the floor.
 # Every frame's exact camera pose is written beside the frames in poses.json.
 render: {width: 640, height: 480, samples: 4, background: '#1a1a20', fps: 24, duration: 4}
 camera:
@@ -24,6 +26,11 @@ objects:
     orientation: {axis: [0, 1, 0], angle_deg: 20}
     scale: 0.8
     material: {color: '#d9b38c', roughness: 0.45}
+  - name: crate
+    model: /usr/share/assimp/models/glTF2/BoxTextured-glTF/BoxTextured.gltf
+    position: [0.35, 0.3, 1.45]
+    orientation: {axis: [0, 1, 0], angle_deg: -25}
+    scale: 0.6
   - name: cube
     primitive: cube
     position: [-1.7, 0.35, -0.6]
@@ -51,3 +58,7 @@ objects:
     orientation: {xyzw: [0.6532814824381882, 0.2705980500730985, -0.27059805007309845, 0.6532814824381883]}  # on its side
     scale: [0.6, 0.6, 0.6]
     material: {color: '#22c55e', roughness: 0.6}
+lights:
+  - {type: directional, direction: [0.75, -0.8, 0.35], intensity: 2.6}   # the sun, low from behind: casts the shadows
+  - {type: directional, direction: [-0.5, -0.4, -0.6], intensity: 0.6, shadows: false}  # fill from the front
+  - {type: ambient, intensity: 0.12}

@@ -28,6 +28,8 @@ struct MeshVariant {
   /// QC_ALPHA_TEST: a glTF material that may discard fragments (alpha mode MASK or BLEND, or
   /// opacity < 1); without it the shader has no discard and keeps the early depth test.
   bool alpha_test = false;
+  /// QC_SHADOWS: the list asks for shadows and one of its lights casts them (casts_shadows).
+  bool shadows = false;
 
   /// A small integer unique to the flags, for caching programs.
   unsigned key() const noexcept;
@@ -35,6 +37,10 @@ struct MeshVariant {
   std::string defines() const;
   friend bool operator==(const MeshVariant&, const MeshVariant&) = default;
 };
+
+/// Whether `list` draws shadow maps: DrawList::shadows.enabled and a directional or spot light
+/// with Light::casts_shadow (docs/lighting.md "Shadows").
+bool casts_shadows(const DrawList& list);
 
 /// The variant that draws `material`'s faces in the frame of `list` (its lights and environment).
 MeshVariant mesh_variant(const Material& material, const DrawList& list);

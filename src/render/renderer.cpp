@@ -514,18 +514,16 @@ struct Renderer::Impl {
     glActiveTexture(GL_TEXTURE0);
   }
 
-  /// The shadow maps of the frame's shadowed lights (detail::ShadowPass), then the drawing
-  /// framebuffer and the mesh program back with the shadow uniforms set.
+  /// The shadow maps of the frame's shadowed lights (detail::ShadowPass, bound to its texture
+  /// unit), then the drawing framebuffer back. The mesh programs of the shadow variant take
+  /// their uniforms in use_mesh_program.
   void draw_shadow_maps(const DrawList& draw_list, const DrawQueues& queues, const RenderSize& size) {
-    const bool any = draw_list.shadows.enabled &&
-                     std::any_of(draw_list.lights.begin(), draw_list.lights.end(), [](const Light& l) { return l.casts_shadow; });
     // Without casters the pass only forgets the last frame's maps.
-    if (shadow_pass.render(draw_list, any ? shadow_casters(queues) : std::vector<detail::ShadowCaster>{})) {
+    const bool wanted = casts_shadows(draw_list);
+    if (shadow_pass.render(draw_list, wanted ? shadow_casters(queues) : std::vector<detail::ShadowCaster>{})) {
       glBindFramebuffer(GL_FRAMEBUFFER, framebuffers.draw_fbo);
       glViewport(0, 0, size.width, size.height);
     }
-    glUseProgram(mesh_program.id());
-    shadow_pass.set_uniforms(mesh_program, draw_list.lights.size());
   }
 
   /// The opaque triangle items as the shadow pass draws them (docs/lighting.md "Shadows"):
@@ -543,7 +541,7 @@ struct Renderer::Impl {
       c.world_from_object = item.world_from_object.matrix();
       // The largest singular value bounds how far the transform stretches the radius.
       const double stretch = item.world_from_object.linear().jacobiSvd().singularValues()(0);
-      c.bounds = detail::Sphere{item.world_from_object * gpu.centre_object, gpu.radius_object * stretch};
+      c.bounds = Sphere{item.world_from_object * gpu.centre_object, gpu.radius_object * stretch};
       if (m.brdf == Brdf::gltf && m.alpha_mode == AlphaMode::mask) {
         c.mask = true;
         c.base_alpha = m.base_alpha;
@@ -615,6 +613,7 @@ struct Renderer::Impl {
       glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
       detail::set_light_uniforms(program, frame_list->lights);
       if (variant.environment) detail::set_environment_uniforms(program, frame_list->environment);
+      if (variant.shadows) shadow_pass.set_uniforms(program, frame_list->lights.size());
     }
     return program;
   }

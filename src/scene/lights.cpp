@@ -104,9 +104,9 @@ render::Light parse_light(const Value& value) {
   if (auto v = map.find("shadows")) {
     const bool shadows = v->as_bool("shadows");
     if (shadows && !can_shadow) {
-      v->fail(fmt::format("a {} light casts no shadow (shadow maps are drawn for directional and spot lights); "
+      v->fail(fmt::format("{} {} light casts no shadow (shadow maps are drawn for directional and spot lights); "
                           "expected shadows: false or no shadows key",
-                          type));
+                          type == "ambient" ? "an" : "a", type));
     }
     light.casts_shadow = shadows;
   }

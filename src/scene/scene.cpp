@@ -822,6 +822,7 @@ std::vector<render::Light> default_light_rig(const math::Pose& world_from_camera
   render::Light ambient;
   ambient.type = render::Light::Type::ambient;
   ambient.intensity = 0.06f;
+  ambient.casts_shadow = false;
   lights.push_back(ambient);
   return lights;
 }

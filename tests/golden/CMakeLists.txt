@@ -30,6 +30,14 @@ foreach(frame 0 48 95)
                           THRESHOLD 8 MAX_DIFFERING_FRACTION 0.015)
 endforeach()
 
+# Shadows (docs/lighting.md "Shadows"): a cube and a sphere on a floor under a casting sun and
+# spot, and the same scene with render.shadows false. Soft shadow edges: 0.5 %.
+foreach(case on off)
+  quatcam_add_golden_test(shadows.shadows_${case} SCENE "${assets}/golden/shadows/shadows_${case}.yaml"
+                          GOLDEN "${goldens}/shadows/shadows_${case}.png"
+                          THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+endforeach()
+
 # The demo's ground truth at its middle frame (docs/ground-truth.md), each output on its own so
 # the frame's one PNG is that picture: 16-bit depth (mm), the normal picture, 16-bit instance ids.
 foreach(output depth normal instance)

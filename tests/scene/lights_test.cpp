@@ -103,7 +103,7 @@ TEST(SceneLights, BadShadowKeysAreErrorsAtTheValue) {
   expect_scene_error("lights: [{type: point, position: [0, 1, 0], shadows: true}]\n", 1, 54,
                      "a point light casts no shadow (shadow maps are drawn for directional and spot lights)");
   expect_scene_error("lights: [{type: ambient, shadows: true}]\n", 1, 35, "an ambient light casts no shadow");
-  expect_scene_error("lights: [{type: directional, direction: [0, -1, 0], shadows: 2}]\n", 1, 63, "shadows");
+  expect_scene_error("lights: [{type: directional, direction: [0, -1, 0], shadows: 2}]\n", 1, 62, "shadows");
   expect_scene_error("render: {shadow_map_size: 1000}\n", 1, 27,
                      "shadow_map_size must be a power of two from 64 to 8192 (texels per side), got 1000");
   expect_scene_error("render: {shadow_map_size: 16384}\n", 1, 27, "got 16384");

@@ -13,44 +13,13 @@
 #include "render/detail/gl.h"
 #include "render/draw_list.h"
 #include "render/program.h"
+#include "render/shadow_view.h"
 
 namespace quatcam::render::detail {
 
 /// The texture unit of the shadow maps (mesh.frag's u_shadow_map; units 0-4 are the
 /// material's, 5 the environment's).
 inline constexpr int kShadowTextureUnit = 6;
-
-/// A sphere in the world frame, metres.
-struct Sphere {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double radius_m = -1.0;  ///< < 0: empty
-};
-
-/// The smallest sphere around both (exact for two spheres); an empty one leaves the other.
-Sphere merge(const Sphere& a, const Sphere& b);
-
-/// How one light sees the shadow casters: world to its map's clip space (x, y, z in -1…1 over
-/// the map and its depth range; w = 1 for a directional light, the depth along the axis for a
-/// spot), and the size of a texel: metres for a directional light, metres per metre of depth
-/// along the axis for a spot.
-struct ShadowView {
-  Eigen::Matrix4d clip_from_world = Eigen::Matrix4d::Identity();
-  double texel = 0.0;
-  bool perspective = false;
-};
-
-/// The view of a directional or spot light over `casters` with maps of `map_size` texels.
-/// Directional: orthographic along the light, fitted to the sphere (so it depends on the casters
-/// only, not on the camera), its window's origin snapped to whole texels of a light frame that
-/// turns with the light only. Spot: perspective from the light along its axis, a square frustum
-/// of half-angle min(outer cone, kMaxSpotShadowHalfAngleDeg), depth range the sphere's (within
-/// the light's range). Nothing (no shadow) for other types, an empty sphere, or a spot whose
-/// casters all lie behind it.
-std::optional<ShadowView> shadow_view(const Light& light, const Sphere& casters, int map_size);
-
-/// A spot light's shadow covers its cone up to this half-angle from the axis (beyond it, the
-/// light is unshadowed).
-inline constexpr double kMaxSpotShadowHalfAngleDeg = 80.0;
 
 /// An opaque triangle item as the shadow pass draws it.
 struct ShadowCaster {
