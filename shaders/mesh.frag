@@ -157,8 +157,8 @@ vec3 env_irradiance(vec3 n) {
 }
 
 // Shadow maps (docs/lighting.md "Shadows", render/detail/shadow_pass.h; kShadows): one layer of
-// u_shadow_map per shadowed light, depth compared in hardware (2x2 bilinear), 3x3 such lookups a
-// texel apart (PCF over about 4x4 texels).
+// u_shadow_map per shadowed light, depth compared in hardware (2x2 bilinear), four such lookups
+// half a texel off the point (PCF over 3x3 texels: weights 1 2 1 / 2 4 2 / 1 2 1, over 16).
 #if QC_SHADOWS
 const int kMaxShadowedLights = 4;  // keep equal to render::kMaxShadowedLights
 const float kShadowNormalOffset = 1.5;  // texels along the normal, against acne
@@ -181,13 +181,12 @@ float shadow(int i, vec3 n) {
   vec3 s = p.xyz / p.w;
   float depth = min(s.z, 1.0);
   vec2 step = 1.0 / vec2(textureSize(u_shadow_map, 0).xy);
-  float lit = 0.0;
-  for (int y = -1; y <= 1; ++y) {
-    for (int x = -1; x <= 1; ++x) {
-      lit += texture(u_shadow_map, vec4(s.xy + vec2(x, y) * step, float(layer), depth));
-    }
-  }
-  return lit / 9.0;
+  // Four bilinear lookups half a texel off the centre: weights over 3x3 texels.
+  float lit = texture(u_shadow_map, vec4(s.xy + vec2(-0.5, -0.5) * step, float(layer), depth)) +
+              texture(u_shadow_map, vec4(s.xy + vec2(0.5, -0.5) * step, float(layer), depth)) +
+              texture(u_shadow_map, vec4(s.xy + vec2(-0.5, 0.5) * step, float(layer), depth)) +
+              texture(u_shadow_map, vec4(s.xy + vec2(0.5, 0.5) * step, float(layer), depth));
+  return 0.25 * lit;
 #else
   return 1.0;
 #endif

@@ -2,7 +2,7 @@
 // Renderer internals (no other module includes this): shadow maps (docs/lighting.md "Shadows").
 // One depth-only pass per shadowed light (shaders/shadow.vert, shadow.frag) into a layer of one
 // GL_TEXTURE_2D_ARRAY of 32-bit float depth with compare mode, which mesh.frag samples through
-// a sampler2DArrayShadow on texture unit kShadowTextureUnit with a 3x3 PCF kernel. Needs a
+// a sampler2DArrayShadow on texture unit kShadowTextureUnit with a 4-lookup PCF kernel (3x3 texels). Needs a
 // current Context.
 
 #include <Eigen/Core>
