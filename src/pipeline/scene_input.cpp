@@ -99,6 +99,10 @@ PreparedScene prepare_scene(const InputOptions& options) {
   if (options.background) {
     scene.render.transparent = !background.has_value();
     if (background) scene.render.background = *background;
+    if (scene.render.transparent && scene.environment.background) {
+      throw InputError("--background transparent: the scene draws its environment behind it (environment: "
+                       "{background: true}); give a colour, or set the environment's background to false");
+    }
   }
   prepared.out = effective_size(scene.render, {options.width, options.height, options.samples, options.scale});
   scene.render.scale = prepared.out.scale;

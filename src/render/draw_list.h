@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "camera/camera.h"
+#include "image/environment_map.h"
 #include "image/image.h"
 
 namespace quatcam::render {
@@ -270,6 +271,14 @@ struct Environment {
   bool enabled = false;
   std::array<Eigen::Vector3f, 9> irradiance_sh{};
   float rotation_rad = 0.0f;
+  /// The prefiltered specular radiance (image::prefilter_specular, already times the
+  /// intensity): level k for roughness k / (levels - 1), level 0 the map. Null: the glTF BRDF's
+  /// specular reads the irradiance in the mirror direction over pi instead.
+  std::shared_ptr<const std::vector<image::RadianceMap>> specular;
+  /// Draw the environment behind the scene (needs `specular`; not with a transparent
+  /// background), at roughness background_blur in [0, 1] of the chain (0: the map itself).
+  bool background = false;
+  float background_blur = 0.0f;
 };
 
 struct DrawList {

@@ -13,6 +13,7 @@
 #include "base/error.h"
 #include "image/color.h"
 #include "image/srgb_encoder.h"
+#include "render/detail/environment_pass.h"
 #include "render/detail/gl.h"
 #include "render/detail/lights.h"
 #include "render/detail/primitive_pass.h"
@@ -340,6 +341,13 @@ void check_draw_list(const DrawList& list) {
                        label.text, label.size_px, label.outline_px, label.opacity));
     }
   }
+  if (list.environment.enabled && list.environment.background &&
+      (list.transparent_background || !list.environment.specular || !(list.environment.background_blur >= 0.0f) ||
+       !(list.environment.background_blur <= 1.0f))) {
+    fail(fmt::format("environment background: needs the specular chain, background_blur {} within [0, 1] and an "
+                     "opaque background",
+                     list.environment.background_blur));
+  }
   if (list.camera.projection == camera::Projection::orthographic && !(list.camera.ortho_height_m > 0.0)) {
     fail(fmt::format("orthographic camera: ortho_height_m {} must be positive", list.camera.ortho_height_m));
   }
@@ -460,6 +468,7 @@ struct Renderer::Impl {
   std::optional<text::Font> font;  // loaded with the first label, so scenes without need no font
   detail::PrimitivePass primitives;
   detail::ToneMapPass tone_map;
+  detail::EnvironmentPass environment;  // the specular chain (unit 5) and the background
 
   ~Impl() {
     for (auto& [key, gpu] : meshes) release(gpu);
@@ -669,11 +678,13 @@ struct Renderer::Impl {
     glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
   }
 
-  /// The opaque queue without blending, then the translucent pass: each item blended over what
-  /// is drawn, one layer per item. Throws quatcam::Error when GL reports a failure.
-  void draw_items(const DrawQueues& queues, const FrameTransforms& frame) {
+  /// The opaque queue without blending, the environment behind them (Environment::background),
+  /// then the translucent pass: each item blended over what is drawn, one layer per item.
+  /// Throws quatcam::Error when GL reports a failure.
+  void draw_items(const DrawQueues& queues, const FrameTransforms& frame, const Environment& env) {
     glDisable(GL_BLEND);
     for (const Pending& pending : queues.opaque) draw(pending, frame);
+    if (env.enabled && env.background) environment.draw_background(env, frame.clip_from_camera_m, frame.camera_from_world);
     if (!queues.translucent.empty()) {
       // Premultiplied "over": mesh.frag writes (opacity c, opacity).
       glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -924,7 +935,7 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
   const FrameTransforms frame = impl_->set_camera_and_lights(draw_list, size);
   const DrawQueues queues = impl_->queue_items(draw_list, frame.camera_from_world);
   add_lap(times.upload_s);
-  impl_->draw_items(queues, frame);
+  impl_->draw_items(queues, frame, draw_list.environment);
   add_lap(times.draw_s);
   impl_->read_back(size, draw_list);
   add_lap(times.readback_s);

@@ -573,7 +573,7 @@ Scene detail::parse_scene_node(YAML::Node root, const std::filesystem::path& fil
     for (const Value& item : items) scene.lights.push_back(detail::parse_light(item));
   }
   detail::check_light_count(scene);
-  if (auto v = map.find("environment")) scene.environment = detail::parse_environment(*v, dir);
+  if (auto v = map.find("environment")) scene.environment = detail::parse_environment(*v, dir, scene.render.transparent);
   detail::assign_instances(scene);
   return scene;
 }

@@ -168,13 +168,32 @@ TEST(SceneEnvironment, ColorIsAUniformEnvironmentInLinearRgb) {
   EXPECT_FALSE(parse("objects: []\n").environment.enabled);
 }
 
+TEST(SceneEnvironment, BackgroundAndBlurAreReadAndTheMapIsPrefilteredTimesTheIntensity) {
+  const Scene scene = parse("environment: {color: [0.5, 0.25, 1], intensity: 2, background: true, background_blur: 0.25}\n");
+  EXPECT_TRUE(scene.environment.background);
+  EXPECT_FLOAT_EQ(scene.environment.background_blur, 0.25f);
+  ASSERT_TRUE(scene.environment.specular);
+  ASSERT_GT(scene.environment.specular->size(), 1u);
+  const quatcam::image::RadianceMap& roughest = scene.environment.specular->back();
+  EXPECT_NEAR(roughest.rgb[0], 1.0f, 1e-5f);
+  EXPECT_NEAR(roughest.rgb[1], 0.5f, 1e-5f);
+  EXPECT_NEAR(roughest.rgb[2], 2.0f, 1e-5f);
+  const Scene plain = parse("environment: {color: [1, 1, 1]}\n");
+  EXPECT_FALSE(plain.environment.background);
+  EXPECT_FLOAT_EQ(plain.environment.background_blur, 0.0f);
+}
+
 TEST(SceneEnvironment, BadEnvironmentsAreErrorsAtTheirValue) {
   expect_scene_error("environment: {intensity: 1}\n", 1, 14, "needs a file");
   expect_scene_error("environment: {file: a.hdr, color: [1, 1, 1]}\n", 1, 14, "one of them");
   expect_scene_error("environment: {file: no_such_sky.hdr}\n", 1, 21, "cannot read environment 'no_such_sky.hdr'");
   expect_scene_error("environment: {color: [1, -1, 1]}\n", 1, 22, "must not be negative");
   expect_scene_error("environment: {color: [1, 1, 1], intensity: -2}\n", 1, 44, "intensity must not be negative");
-  expect_scene_error("environment: {color: [1, 1, 1], background: true}\n", 1, 45, "not supported yet");
+  expect_scene_error("environment: {color: [1, 1, 1], background: yes please}\n", 1, 45, "expected true or false for background");
+  expect_scene_error("environment: {color: [1, 1, 1], background_blur: 1.5}\n", 1, 50, "background_blur must be within 0…1");
+  expect_scene_error("environment: {color: [1, 1, 1], background_blur: -0.1}\n", 1, 50, "background_blur must be within 0…1");
+  expect_scene_error("render: {background: transparent}\nenvironment: {color: [1, 1, 1], background: true}\n", 2, 45,
+                     "transparent render background");
   expect_scene_error("environment: {colour: [1, 1, 1]}\n", 1, 15, "colour");
 }
 

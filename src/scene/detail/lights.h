@@ -17,11 +17,14 @@ namespace quatcam::scene::detail {
 /// <= 90 degrees, a range that is not positive, a negative intensity.
 render::Light parse_light(const document::Value& value);
 
-/// Reads the scene's `environment: {file | color, intensity, rotation_deg, background}`
-/// (docs/lighting.md "Environment light"); `file` is relative to `dir`. Throws InputError at the
-/// value: neither or both of file and color, a file that cannot be read or decoded or is not
-/// 2:1, a negative colour or intensity, background: true (not supported yet).
-render::Environment parse_environment(const document::Value& value, const std::filesystem::path& dir);
+/// Reads the scene's `environment: {file | color, intensity, rotation_deg, background,
+/// background_blur}` (docs/lighting.md "Environment light"); `file` is relative to `dir`.
+/// Prefilters the map for the specular term (image::prefilter_specular). Throws InputError at
+/// the value: neither or both of file and color, a file that cannot be read or decoded or is
+/// not 2:1, a negative colour or intensity, background not a bool, background_blur outside
+/// [0, 1], background: true with a transparent render background (`transparent_background`).
+render::Environment parse_environment(const document::Value& value, const std::filesystem::path& dir,
+                                      bool transparent_background);
 
 /// The lights of the scene at the time of `poses`: the scene file's, then those of each model
 /// object with `lights` (model_lights) true, in object order, each placed by its node's
