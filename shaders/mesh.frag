@@ -12,8 +12,8 @@
 // ONE, ONE_MINUS_SRC_ALPHA.
 //
 // The renderer compiles this file once per feature set (render/mesh_variant.h): it defines
-// QC_GLTF, QC_TEXTURES, QC_ENVIRONMENT, QC_UNLIT, QC_NORMALS, QC_POSITIONAL_LIGHTS and
-// QC_ALPHA_TEST as 0 or 1 after the #version
+// QC_GLTF, QC_TEXTURES, QC_ENVIRONMENT, QC_UNLIT, QC_NORMALS, QC_POSITIONAL_LIGHTS,
+// QC_ALPHA_TEST and QC_ENV_SPECULAR as 0 or 1 after the #version
 // line, and the constants below fold them away, so a pixel never runs code its variant lacks.
 #ifndef QC_GLTF
 #error "mesh.frag is compiled through render::mesh_fragment_source (render/mesh_variant.h)"
@@ -71,6 +71,12 @@ uniform vec2 u_light_cone[kMaxLights];  // spot: t = clamp(cos * x + y, 0, 1); o
 // directions into it.
 uniform vec3 u_env_sh[9];
 uniform mat3 u_env_from_world;
+#if QC_ENV_SPECULAR
+// The prefiltered specular radiance (image::prefilter_specular), equirectangular, t = 0 the
+// zenith: mipmap level k is roughness k / u_env_max_lod. Texture unit 5.
+uniform sampler2D u_env_specular;
+uniform float u_env_max_lod;  // levels - 1
+#endif
 
 uniform float u_base_alpha;
 uniform vec3 u_emissive;
@@ -153,6 +159,19 @@ vec3 env_irradiance(vec3 n) {
          + u_env_sh[6] * (0.315392 * (3.0 * d.z * d.z - 1.0)) + u_env_sh[7] * (1.092548 * d.x * d.z)
          + u_env_sh[8] * (0.546274 * (d.x * d.x - d.y * d.y));
   return max(e, vec3(0.0));
+}
+
+// The split sum's prefiltered radiance around the mirror direction r at `roughness`: the chain's
+// level roughness x (levels - 1), trilinear; without a chain (QC_ENV_SPECULAR 0) the irradiance
+// there over pi, the cosine-blurred environment (exact for a uniform one).
+vec3 env_specular(vec3 r, float roughness) {
+#if QC_ENV_SPECULAR
+  vec3 d = normalize(u_env_from_world * r);
+  vec2 uv = vec2(atan(d.z, d.x) / (2.0 * kPi), acos(clamp(d.y, -1.0, 1.0)) / kPi);
+  return textureLod(u_env_specular, uv, roughness * u_env_max_lod).rgb;
+#else
+  return env_irradiance(r) / kPi;
+#endif
 }
 
 vec4 classic() {
@@ -302,11 +321,10 @@ vec4 gltf() {
   }
   if (kEnvironment) {
     // Diffuse: the irradiance at n. Specular: split sum, the environment BRDF of Karis' fit times
-    // the radiance around the mirror direction, approximated by the irradiance there over pi (the
-    // cosine-blurred environment: exact for a uniform one, blurry reflections otherwise).
+    // the prefiltered radiance around the mirror direction (env_specular).
     vec3 r = reflect(-v, n);
     radiance += (c_diff / kPi * env_irradiance(n) +
-                 ambient_specular(f0, roughness, n_dot_v) * env_irradiance(r) / kPi) * occlusion;
+                 ambient_specular(f0, roughness, n_dot_v) * env_specular(r, roughness)) * occlusion;
   }
   radiance += emitted;
   return vec4(radiance * alpha, alpha);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <string>
 
+#include "render/detail/environment_pass.h"
 #include "render/detail/gl.h"
 
 namespace quatcam::render::detail {
@@ -53,9 +54,8 @@ void set_environment_uniforms(Program& program, const Environment& environment) 
     glUniform3fv(program.uniform(fmt::format("u_env_sh[{}]", k)), 1, environment.irradiance_sh[k].data());
   }
   // The environment turned by rotation_rad about +Y: world directions turn back by it.
-  const Eigen::Matrix3f env_from_world =
-      Eigen::AngleAxisf(-environment.rotation_rad, Eigen::Vector3f::UnitY()).toRotationMatrix();
-  glUniformMatrix3fv(program.uniform("u_env_from_world"), 1, GL_FALSE, env_from_world.data());
+  const Eigen::Matrix3f rotation = env_from_world(environment);
+  glUniformMatrix3fv(program.uniform("u_env_from_world"), 1, GL_FALSE, rotation.data());
 }
 
 }  // namespace quatcam::render::detail

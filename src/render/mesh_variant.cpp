@@ -14,15 +14,15 @@ namespace quatcam::render {
 unsigned MeshVariant::key() const noexcept {
   return (gltf ? 1u : 0u) | (textures ? 2u : 0u) | (environment ? 4u : 0u) | (unlit ? 8u : 0u) |
          (normals ? 16u : 0u) | (positional_lights ? 32u : 0u) |
-         (alpha_test ? 64u : 0u);
+         (alpha_test ? 64u : 0u) | (environment_specular ? 128u : 0u);
 }
 
 std::string MeshVariant::defines() const {
   return fmt::format("#define QC_GLTF {}\n#define QC_TEXTURES {}\n#define QC_ENVIRONMENT {}\n"
                      "#define QC_UNLIT {}\n#define QC_NORMALS {}\n#define QC_POSITIONAL_LIGHTS {}\n"
-                     "#define QC_ALPHA_TEST {}\n",
+                     "#define QC_ALPHA_TEST {}\n#define QC_ENV_SPECULAR {}\n",
                      int{gltf}, int{textures}, int{environment}, int{unlit}, int{normals},
-                     int{positional_lights}, int{alpha_test});
+                     int{positional_lights}, int{alpha_test}, int{environment_specular});
 }
 
 MeshVariant mesh_variant(const Material& material, const DrawList& list) {
@@ -36,6 +36,7 @@ MeshVariant mesh_variant(const Material& material, const DrawList& list) {
   v.unlit = !v.normals && (material.unlit || material.shading == Shading::unlit);
   const bool lit = !v.unlit && !v.normals;
   v.environment = list.environment.enabled && lit;
+  v.environment_specular = v.environment && v.gltf && list.environment.specular && !list.environment.specular->empty();
   v.positional_lights = lit && std::any_of(list.lights.begin(), list.lights.end(), [](const Light& l) {
                           return l.type == Light::Type::point || l.type == Light::Type::spot;
                         });

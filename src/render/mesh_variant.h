@@ -28,6 +28,9 @@ struct MeshVariant {
   /// QC_ALPHA_TEST: a glTF material that may discard fragments (alpha mode MASK or BLEND, or
   /// opacity < 1); without it the shader has no discard and keeps the early depth test.
   bool alpha_test = false;
+  /// QC_ENV_SPECULAR: a glTF material under an environment with its prefiltered chain
+  /// (Environment::specular, texture unit 5); without it the specular reads the irradiance.
+  bool environment_specular = false;
 
   /// A small integer unique to the flags, for caching programs.
   unsigned key() const noexcept;

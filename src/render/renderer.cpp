@@ -569,6 +569,11 @@ struct Renderer::Impl {
       glUniform3fv(program.uniform("u_camera_position_world"), 1, eye.data());
       detail::set_light_uniforms(program, frame_list->lights);
       if (variant.environment) detail::set_environment_uniforms(program, frame_list->environment);
+      if (variant.environment_specular) {
+        const int levels = environment.bind_specular(frame_list->environment);
+        glUniform1i(program.uniform("u_env_specular"), detail::kEnvironmentUnit);
+        glUniform1f(program.uniform("u_env_max_lod"), static_cast<float>(levels - 1));
+      }
     }
     return program;
   }

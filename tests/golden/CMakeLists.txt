@@ -176,3 +176,8 @@ endforeach()
 quatcam_add_golden_test(environment.sphere_grid SCENE "${assets}/golden/environment/sphere_grid.yaml"
                         GOLDEN "${goldens}/environment/sphere_grid.png"
                         THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)
+# The environment behind the scene (environment.background) and its prefiltered reflection on a
+# mirror sphere and a rough one.
+quatcam_add_golden_test(environment.background_mirror SCENE "${assets}/golden/environment/background_mirror.yaml"
+                        GOLDEN "${goldens}/environment/background_mirror.png"
+                        THRESHOLD 8 MAX_DIFFERING_FRACTION 0.005)

@@ -247,15 +247,15 @@ TEST(Program, CompileErrorNamesTheShaderFileAndTheDriversLog) {
 TEST(Program, EveryMeshVariantCompilesAndLinks) {
   (void)context();
   std::set<unsigned> keys;
-  for (unsigned bits = 0; bits < 128; ++bits) {
+  for (unsigned bits = 0; bits < 256; ++bits) {
     const MeshVariant v{(bits & 1) != 0,  (bits & 2) != 0,  (bits & 4) != 0, (bits & 8) != 0,
-                        (bits & 16) != 0, (bits & 32) != 0, (bits & 64) != 0};
+                        (bits & 16) != 0, (bits & 32) != 0, (bits & 64) != 0, (bits & 128) != 0};
     keys.insert(v.key());
     const std::string fragment = mesh_fragment_source(v);
     EXPECT_NE(fragment.find(fmt::format("#define QC_ENVIRONMENT {}\n", int{v.environment})), std::string::npos);
     EXPECT_NO_THROW(mesh_program(v)) << v.defines();
   }
-  EXPECT_EQ(keys.size(), 128u);  // a key per feature set: no two variants share a cached program
+  EXPECT_EQ(keys.size(), 256u);  // a key per feature set: no two variants share a cached program
 }
 
 TEST(Program, MeshFragWithoutVariantDefinesIsRefused) {
@@ -299,6 +299,11 @@ TEST(MeshVariant, FollowsTheMaterialAndTheEnvironment) {
   textured.alpha_mode = AlphaMode::opaque;
   textured.opacity = 0.5f;
   EXPECT_TRUE(mesh_variant(textured, off).alpha_test);
+  // The prefiltered specular: glTF under an environment that has its chain.
+  EXPECT_FALSE(mesh_variant(textured, on).environment_specular);  // no chain: the irradiance
+  on.environment.specular = std::make_shared<const std::vector<image::RadianceMap>>(1);
+  EXPECT_TRUE(mesh_variant(textured, on).environment_specular);
+  EXPECT_FALSE(mesh_variant(Material{}, on).environment_specular);  // the classic BRDF: diffuse only
 }
 
 TEST(Projection, FovIntrinsicsFollowTheConventions) {
