@@ -30,6 +30,9 @@ struct MeshVariant {
   bool alpha_test = false;
   /// QC_SHADOWS: the list asks for shadows and one of its lights casts them (casts_shadows).
   bool shadows = false;
+  /// QC_ENV_SPECULAR: a glTF material under an environment with its prefiltered chain
+  /// (Environment::specular, texture unit 5); without it the specular reads the irradiance.
+  bool environment_specular = false;
 
   /// A small integer unique to the flags, for caching programs.
   unsigned key() const noexcept;

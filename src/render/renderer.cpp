@@ -15,6 +15,7 @@
 #include "base/error.h"
 #include "image/color.h"
 #include "image/srgb_encoder.h"
+#include "render/detail/environment_pass.h"
 #include "render/detail/gl.h"
 #include "render/detail/lights.h"
 #include "render/detail/primitive_pass.h"
@@ -348,6 +349,13 @@ void check_draw_list(const DrawList& list) {
                        label.text, label.size_px, label.outline_px, label.opacity));
     }
   }
+  if (list.environment.enabled && list.environment.background &&
+      (list.transparent_background || !list.environment.specular || !(list.environment.background_blur >= 0.0f) ||
+       !(list.environment.background_blur <= 1.0f))) {
+    fail(fmt::format("environment background: needs the specular chain, background_blur {} within [0, 1] and an "
+                     "opaque background",
+                     list.environment.background_blur));
+  }
   if (list.camera.projection == camera::Projection::orthographic && !(list.camera.ortho_height_m > 0.0)) {
     fail(fmt::format("orthographic camera: ortho_height_m {} must be positive", list.camera.ortho_height_m));
   }
@@ -474,6 +482,7 @@ struct Renderer::Impl {
   detail::PrimitivePass primitives;
   detail::ToneMapPass tone_map;
   detail::ShadowPass shadow_pass;
+  detail::EnvironmentPass environment;  // the specular chain (unit 5) and the background
 
   ~Impl() {
     for (auto& [key, gpu] : meshes) release(gpu);
@@ -615,6 +624,11 @@ struct Renderer::Impl {
       detail::set_light_uniforms(program, frame_list->lights);
       if (variant.environment) detail::set_environment_uniforms(program, frame_list->environment);
       if (variant.shadows) shadow_pass.set_uniforms(program, frame_list->lights.size());
+      if (variant.environment_specular) {
+        const int levels = environment.bind_specular(frame_list->environment);
+        glUniform1i(program.uniform("u_env_specular"), detail::kEnvironmentUnit);
+        glUniform1f(program.uniform("u_env_max_lod"), static_cast<float>(levels - 1));
+      }
     }
     return program;
   }
@@ -739,11 +753,13 @@ struct Renderer::Impl {
     glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
   }
 
-  /// The opaque queue without blending, then the translucent pass: each item blended over what
-  /// is drawn, one layer per item. Throws quatcam::Error when GL reports a failure.
-  void draw_items(const DrawQueues& queues, const FrameTransforms& frame) {
+  /// The opaque queue without blending, the environment behind them (Environment::background),
+  /// then the translucent pass: each item blended over what is drawn, one layer per item.
+  /// Throws quatcam::Error when GL reports a failure.
+  void draw_items(const DrawQueues& queues, const FrameTransforms& frame, const Environment& env) {
     glDisable(GL_BLEND);
     for (const Pending& pending : queues.opaque) draw(pending, frame);
+    if (env.enabled && env.background) environment.draw_background(env, frame.clip_from_camera_m, frame.camera_from_world);
     if (!queues.translucent.empty()) {
       // Premultiplied "over": mesh.frag writes (opacity c, opacity).
       glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
@@ -1004,7 +1020,7 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
   const DrawQueues queues = impl_->queue_items(draw_list, frame.camera_from_world);
   impl_->draw_shadow_maps(draw_list, queues, size);
   add_lap(times.upload_s);
-  impl_->draw_items(queues, frame);
+  impl_->draw_items(queues, frame, draw_list.environment);
   add_lap(times.draw_s);
   impl_->read_back(size, draw_list);
   add_lap(times.readback_s);
