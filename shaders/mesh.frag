@@ -169,7 +169,10 @@ vec3 env_irradiance(vec3 n) {
 const int kMaxShadowedLights = 4;  // keep equal to render::kMaxShadowedLights
 const float kShadowNormalOffset = 1.5;  // texels along the normal, against acne
 uniform sampler2DArrayShadow u_shadow_map;  // texture unit 6
-uniform int u_light_shadow[kMaxLights];  // the light's layer, or -1: unshadowed
+uniform int u_light_shadow[kMaxLights];  // the light's (first) layer, or -1: unshadowed
+uniform int u_light_cascades[kMaxLights];  // its layers: 1, or cascades of the view's depth
+uniform float u_shadow_far[kMaxShadowedLights];  // a cascade's far end, camera depth (m)
+uniform vec3 u_camera_forward;  // the camera's view axis, world frame
 uniform mat4 u_shadow_from_world[kMaxShadowedLights];  // to (s, t, depth) in 0…1, times w
 uniform vec2 u_shadow_texel[kMaxShadowedLights];  // x: texel (m; spot: m per m of depth); y: 1 spot
 #endif
@@ -180,6 +183,15 @@ float shadow(int i, vec3 n) {
 #if QC_SHADOWS
   int layer = u_light_shadow[i];
   if (layer < 0) return 1.0;
+  // A cascaded light: the first cascade whose slice reaches this fragment's camera depth.
+  int cascades = u_light_cascades[i];
+  if (cascades > 1) {
+    float z = dot(v_position_world - u_camera_position_world, u_camera_forward);
+    int first = layer;
+    for (int k = 1; k < kMaxShadowedLights; ++k) {
+      if (k < cascades && z > u_shadow_far[first + k - 1]) layer = first + k;
+    }
+  }
   float texel = u_shadow_texel[layer].x;
   if (u_shadow_texel[layer].y > 0.5) texel *= max(dot(v_position_world - u_light_vector[i], u_light_axis[i]), 0.0);
   vec4 p = u_shadow_from_world[layer] * vec4(v_position_world + n * (kShadowNormalOffset * texel), 1.0);

@@ -292,6 +292,11 @@ struct Environment {
 struct Shadows {
   bool enabled = false;  ///< off unless asked: scenes turn it on (`render.shadows`, default true)
   int map_size = 2048;   ///< texels per side of each light's map; a power of two, 64…8192
+  /// Directional lights: 0 (auto) cascades when the casters reach far beyond the view
+  /// (render::auto_cascades), 1 one map of every caster, 2…kMaxShadowedLights cascaded maps of
+  /// the view's depth slices (render::cascade_views). Each cascade takes a layer of the
+  /// kMaxShadowedLights.
+  int cascades = 0;
 };
 
 struct DrawList {

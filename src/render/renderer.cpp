@@ -530,7 +530,9 @@ struct Renderer::Impl {
   void draw_shadow_maps(const DrawList& draw_list, const DrawQueues& queues, const RenderSize& size) {
     // Without casters the pass only forgets the last frame's maps.
     const bool wanted = casts_shadows(draw_list);
-    if (shadow_pass.render(draw_list, wanted ? shadow_casters(queues) : std::vector<detail::ShadowCaster>{})) {
+    const Eigen::Matrix4d clip_from_camera = camera::clip_from_camera(draw_list.camera, size.width, size.height);
+    if (shadow_pass.render(draw_list, wanted ? shadow_casters(queues) : std::vector<detail::ShadowCaster>{},
+                           clip_from_camera)) {
       glBindFramebuffer(GL_FRAMEBUFFER, framebuffers.draw_fbo);
       glViewport(0, 0, size.width, size.height);
     }

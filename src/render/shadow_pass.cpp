@@ -54,8 +54,11 @@ void ShadowPass::allocate(int size, int layers) {
   layers_ = layers;
 }
 
-bool ShadowPass::render(const DrawList& list, const std::vector<ShadowCaster>& casters) {
+bool ShadowPass::render(const DrawList& list, const std::vector<ShadowCaster>& casters,
+                        const Eigen::Matrix4d& clip_from_camera) {
   layer_of_light_.assign(list.lights.size(), -1);
+  cascades_of_light_.assign(list.lights.size(), 1);
+  camera_forward_ = -list.camera.world_from_camera.linear().col(2);
   views_.clear();
   if (!list.shadows.enabled || casters.empty()) return false;
   Sphere bounds;
@@ -63,6 +66,20 @@ bool ShadowPass::render(const DrawList& list, const std::vector<ShadowCaster>& c
   for (std::size_t i = 0; i < list.lights.size() && static_cast<int>(views_.size()) < kMaxShadowedLights; ++i) {
     const Light& light = list.lights[i];
     if (!light.casts_shadow) continue;
+    if (light.type == Light::Type::directional) {
+      const Eigen::Isometry3d& eye = list.camera.world_from_camera;
+      const int wanted = list.shadows.cascades > 0 ? list.shadows.cascades : auto_cascades(bounds, eye, clip_from_camera);
+      const int count = std::min(wanted, kMaxShadowedLights - static_cast<int>(views_.size()));
+      if (count > 1) {
+        const std::vector<ShadowView> cascades = cascade_views(light, bounds, eye, clip_from_camera, list.shadows.map_size, count);
+        if (!cascades.empty()) {
+          layer_of_light_[i] = static_cast<int>(views_.size());
+          cascades_of_light_[i] = static_cast<int>(cascades.size());
+          views_.insert(views_.end(), cascades.begin(), cascades.end());
+          continue;
+        }
+      }
+    }
     const std::optional<ShadowView> view = shadow_view(light, bounds, list.shadows.map_size);
     if (!view) continue;
     layer_of_light_[i] = static_cast<int>(views_.size());
@@ -131,7 +148,11 @@ void ShadowPass::set_uniforms(Program& program, std::size_t light_count) const {
   for (std::size_t i = 0; i < light_count; ++i) {
     const int layer = i < layer_of_light_.size() ? layer_of_light_[i] : -1;
     glUniform1i(program.uniform(fmt::format("u_light_shadow[{}]", i)), layer);
+    const int cascades = i < cascades_of_light_.size() ? cascades_of_light_[i] : 1;
+    glUniform1i(program.uniform(fmt::format("u_light_cascades[{}]", i)), cascades);
   }
+  const Eigen::Vector3f forward = camera_forward_.cast<float>();
+  glUniform3fv(program.uniform("u_camera_forward"), 1, forward.data());
   // Clip to texture coordinates: (clip + w) / 2 for x, y and depth.
   Eigen::Matrix4d tex_from_clip = Eigen::Matrix4d::Identity() * 0.5;
   tex_from_clip.block<3, 1>(0, 3) = Eigen::Vector3d::Constant(0.5);
@@ -141,6 +162,7 @@ void ShadowPass::set_uniforms(Program& program, std::size_t light_count) const {
     glUniformMatrix4fv(program.uniform(fmt::format("u_shadow_from_world[{}]", k)), 1, GL_FALSE, m.data());
     const float texel[2] = {static_cast<float>(views_[k].texel), views_[k].perspective ? 1.0f : 0.0f};
     glUniform2fv(program.uniform(fmt::format("u_shadow_texel[{}]", k)), 1, texel);
+    glUniform1f(program.uniform(fmt::format("u_shadow_far[{}]", k)), static_cast<float>(views_[k].far_m));
   }
 }
 

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <optional>
+#include <vector>
 
 #include "render/draw_list.h"
 
@@ -27,6 +28,9 @@ struct ShadowView {
   Eigen::Matrix4d clip_from_world = Eigen::Matrix4d::Identity();
   double texel = 0.0;
   bool perspective = false;
+  /// A cascade: the camera depth (metres along its view axis) where its slice of the view ends;
+  /// 0 for a map of all the casters.
+  double far_m = 0.0;
 };
 
 /// The view of a directional or spot light over `casters` with maps of `map_size` texels.
@@ -37,6 +41,27 @@ struct ShadowView {
 /// the light's range). Nothing (no shadow) for other types, an empty sphere, or a spot whose
 /// casters all lie behind it.
 std::optional<ShadowView> shadow_view(const Light& light, const Sphere& casters, int map_size);
+
+/// Cascaded maps of a directional light (docs/lighting.md "Shadows"): the part of the camera's
+/// view that holds casters — depths from max(near, the casters' nearest) to min(far, their
+/// farthest) along the camera's axis — split into `count` slices at the practical split scheme
+/// (λ = 0.75 between logarithmic and uniform), each an orthographic view of the sphere around
+/// its slice's eight corners (its radius depends on the frustum's shape and the depths only, so
+/// the window keeps its size when the camera turns), the origin snapped to whole texels, the
+/// depth range over all the casters (so casters outside a slice still shade it). Slices in order
+/// of depth, far_m set. Empty when the light is not directional, the sphere is empty, or no
+/// caster lies in front of the camera. `clip_from_camera` is the frame's projection (both
+/// projections; camera::clip_from_camera).
+std::vector<ShadowView> cascade_views(const Light& light, const Sphere& casters, const Eigen::Isometry3d& world_from_camera,
+                                      const Eigen::Matrix4d& clip_from_camera, int map_size, int count);
+
+/// The number of cascades `shadow_cascades: auto` (0) gives a directional light: kAutoCascades
+/// when the casters' sphere is more than kAutoCascadeRatio times the radius of the sphere
+/// around the camera's view of them (one map would spend most texels where the camera does not
+/// look), else 1.
+int auto_cascades(const Sphere& casters, const Eigen::Isometry3d& world_from_camera, const Eigen::Matrix4d& clip_from_camera);
+inline constexpr int kAutoCascades = 4;
+inline constexpr double kAutoCascadeRatio = 4.0;
 
 /// A spot light's shadow covers its cone up to this half-angle from the axis (beyond it, the
 /// light is unshadowed).

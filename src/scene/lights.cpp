@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
 #include <numbers>
 
@@ -128,6 +129,24 @@ void parse_shadow_render(const Map& map, render::Shadows& out) {
                           kMinShadowMapSize, kMaxShadowMapSize, size));
     }
     out.map_size = size;
+  }
+  if (auto v = map.find("shadow_cascades")) {
+    const std::string text = v->is_scalar() ? v->as_string("shadow_cascades") : std::string();
+    int cascades = -1;
+    if (text == "auto") {
+      cascades = 0;
+    } else {
+      const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), cascades);
+      if (ec != std::errc() || end != text.data() + text.size() || cascades < 1 ||
+          cascades > render::kMaxShadowedLights) {
+        cascades = -1;
+      }
+    }
+    if (cascades < 0) {
+      v->fail(fmt::format("shadow_cascades must be auto or an integer from 1 to {} (maps per directional light), got {}",
+                          render::kMaxShadowedLights, v->is_scalar() ? "'" + text + "'" : v->describe()));
+    }
+    out.cascades = cascades;
   }
 }
 

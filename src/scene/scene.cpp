@@ -72,7 +72,7 @@ void parse_render(const Value& value, RenderSettings& out) {
   const Map map(value, "render", {"width", "height", "samples", "background", "fps", "duration",
                                   "scale", "dpi", "png", "shading", "point_size", "point_size_m",
                                   "line_width", "exposure", "tone_mapping", "outputs", "depth_scale",
-                                  "ground_truth", "shadows", "shadow_map_size"});
+                                  "ground_truth", "shadows", "shadow_map_size", "shadow_cascades"});
   parse_draw_keys(map, out.draw_defaults);
   detail::parse_shadow_render(map, out.shadows);
   detail::parse_ground_truth_render(map, out.ground_truth);

@@ -56,7 +56,7 @@ bool hits_box(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t0, dou
 }
 
 /// The floor point seen at pixel (x, y), if the floor (not the box) is seen there.
-std::optional<Eigen::Vector3d> floor_point(const camera::Camera& cam, int x, int y) {
+std::optional<Eigen::Vector3d> floor_point(const camera::Camera& cam, int x, int y, double floor_half = kFloorHalf) {
   const camera::Intrinsics& k = cam.intrinsics;
   // OpenCV ray to the GL camera frame (y and z flipped), then to the world.
   const Eigen::Vector3d ray_gl((x - k.cx) / k.fx, -(y - k.cy) / k.fy, -1.0);
@@ -65,7 +65,7 @@ std::optional<Eigen::Vector3d> floor_point(const camera::Camera& cam, int x, int
   if (!(d.y() < 0.0)) return std::nullopt;
   const double t = -o.y() / d.y();
   const Eigen::Vector3d p = o + t * d;
-  if (std::abs(p.x()) > kFloorHalf || std::abs(p.z()) > kFloorHalf || hits_box(o, d, 0.0, t)) return std::nullopt;
+  if (std::abs(p.x()) > floor_half || std::abs(p.z()) > floor_half || hits_box(o, d, 0.0, t)) return std::nullopt;
   return p;
 }
 
@@ -75,6 +75,8 @@ struct Scene {
   bool shadows = true;
   int map_size = 2048;
   bool ambient_only = false;
+  double floor_half = kFloorHalf;
+  int cascades = 0;  // Shadows::cascades: 0 auto
 };
 
 image::Image render(const Scene& s) {
@@ -84,7 +86,7 @@ image::Image render(const Scene& s) {
   white.base_color = {0.8f, 0.8f, 0.8f};
   white.roughness = 1.0f;
   Eigen::Affine3d floor = Eigen::Affine3d::Identity();
-  floor.scale(Eigen::Vector3d(2 * kFloorHalf, 1.0, 2 * kFloorHalf));
+  floor.scale(Eigen::Vector3d(2 * s.floor_half, 1.0, 2 * s.floor_half));
   list.items.push_back({diagram::make_plane(), floor, white});
   Eigen::Affine3d box = Eigen::Affine3d::Identity();
   box.translate(0.5 * (kBoxLo + kBoxHi));
@@ -97,6 +99,7 @@ image::Image render(const Scene& s) {
   if (!s.ambient_only) list.lights.push_back(s.light);
   list.shadows.enabled = s.shadows;
   list.shadows.map_size = s.map_size;
+  list.shadows.cascades = s.cascades;
   Renderer renderer(context());
   return renderer.render(list, {kWidth, kHeight, 1});
 }
@@ -127,7 +130,7 @@ std::vector<int> analytic(const Scene& s) {
   std::vector<int> out(kWidth * kHeight, -1);
   for (int y = 0; y < kHeight; ++y) {
     for (int x = 0; x < kWidth; ++x) {
-      const std::optional<Eigen::Vector3d> p = floor_point(s.camera, x, y);
+      const std::optional<Eigen::Vector3d> p = floor_point(s.camera, x, y, s.floor_half);
       if (!p) continue;
       const bool shadowed = s.light.type == Light::Type::directional
                                 ? hits_box(*p, -s.light.direction_world, 1e-9, 1e9)
@@ -187,6 +190,60 @@ TEST(Shadows, DirectionalShadowOfABoxFallsWhereTheAnalyticOneDoes) {
   const auto [shadowed, lit] = expect_analytic_shadow(s);
   EXPECT_GT(shadowed, 30);
   EXPECT_GT(lit, 5000);
+}
+
+// A box on a floor 1 km across, seen from close by: one map of every caster would give texels
+// of 1000 m / 512 ≈ 2 m, wider than the box; the cascades sized to the view give centimetres.
+TEST(Shadows, CascadesKeepTheShadowOfABoxOnAVastFloor) {
+  Scene s;
+  s.light = sun();
+  s.floor_half = 500.0;
+  s.map_size = 512;
+  const auto [shadowed, lit] = expect_analytic_shadow(s);  // auto: cascades (1 fails)
+  EXPECT_GT(shadowed, 30);
+  EXPECT_GT(lit, 3000);
+}
+
+TEST(Shadows, CascadesSliceTheViewAndHoldTheirSlices) {
+  const Scene s;
+  const Eigen::Matrix4d clip = camera::clip_from_camera(s.camera, kWidth, kHeight);
+  const Sphere vast{Eigen::Vector3d::Zero(), 700.0};
+  EXPECT_EQ(auto_cascades(vast, s.camera.world_from_camera, clip), kAutoCascades);
+  EXPECT_EQ(auto_cascades(Sphere{Eigen::Vector3d(0.0, 0.5, 0.0), 1.5}, s.camera.world_from_camera, clip), 1);
+  const std::vector<ShadowView> views = cascade_views(sun(), vast, s.camera.world_from_camera, clip, 512, 4);
+  ASSERT_EQ(views.size(), 4u);
+  for (std::size_t k = 1; k < views.size(); ++k) {
+    EXPECT_GT(views[k].far_m, views[k - 1].far_m);
+    EXPECT_GT(views[k].texel, views[k - 1].texel);  // nearer slices get finer texels
+  }
+  EXPECT_NEAR(views.back().far_m, s.camera.far_m, 1e-9);  // the view ends before the floor does
+  EXPECT_LT(views.front().texel, 0.05);                   // centimetres, not the 2.7 m of one map
+  // Every point of the view in a slice lies inside that slice's map.
+  const Eigen::Matrix4d camera_from_clip = clip.inverse();
+  double near = s.camera.near_m;
+  for (const ShadowView& v : views) {
+    for (double x : {-1.0, 1.0}) {
+      for (double y : {-1.0, 1.0}) {
+        for (double depth : {near, v.far_m}) {
+          Eigen::Vector4d a = camera_from_clip * Eigen::Vector4d(x, y, -1.0, 1.0);
+          Eigen::Vector4d b = camera_from_clip * Eigen::Vector4d(x, y, 1.0, 1.0);
+          const Eigen::Vector3d pa = a.head<3>() / a.w(), pb = b.head<3>() / b.w();
+          const Eigen::Vector3d p = pa + (pb - pa) * ((depth + pa.z()) / (pa.z() - pb.z()));
+          const Eigen::Vector4d c = v.clip_from_world * (s.camera.world_from_camera * p).homogeneous();
+          EXPECT_LE(std::abs(c.x()), 1.0) << depth;
+          EXPECT_LE(std::abs(c.y()), 1.0) << depth;
+        }
+      }
+    }
+    near = v.far_m;
+  }
+  // Turning the camera on the spot keeps every cascade's texel (its window's size).
+  camera::Camera turned = s.camera;
+  turned.world_from_camera.linear() = Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+                                      s.camera.world_from_camera.linear();
+  const std::vector<ShadowView> after = cascade_views(sun(), vast, turned.world_from_camera, clip, 512, 4);
+  ASSERT_EQ(after.size(), views.size());
+  for (std::size_t k = 0; k < views.size(); ++k) EXPECT_NEAR(after[k].texel, views[k].texel, 1e-12);
 }
 
 TEST(Shadows, SpotShadowOfABoxFallsWhereTheAnalyticOneDoes) {

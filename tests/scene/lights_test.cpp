@@ -74,7 +74,7 @@ TEST(SceneLights, BadSpotAndRangeValuesAreErrorsAtTheValue) {
 
 TEST(SceneLights, ShadowKeysOfLightsAndOfTheRenderAreRead) {
   const Scene scene = parse(
-      "render: {shadows: false, shadow_map_size: 512}\n"
+      "render: {shadows: false, shadow_map_size: 512, shadow_cascades: 3}\n"
       "lights:\n"
       "  - {type: directional, direction: [0, -1, 0]}\n"
       "  - {type: spot, position: [0, 2, 0], target: [0, 0, 0], shadows: false}\n"
@@ -82,6 +82,8 @@ TEST(SceneLights, ShadowKeysOfLightsAndOfTheRenderAreRead) {
       "  - {type: point, position: [0, 2, 0], shadows: false}\n");
   EXPECT_FALSE(scene.render.shadows.enabled);
   EXPECT_EQ(scene.render.shadows.map_size, 512);
+  EXPECT_EQ(scene.render.shadows.cascades, 3);
+  EXPECT_EQ(parse("render: {shadow_cascades: auto}\n").render.shadows.cascades, 0);
   ASSERT_EQ(scene.lights.size(), 4u);
   EXPECT_TRUE(scene.lights[0].casts_shadow);   // directional and spot lights cast by default
   EXPECT_FALSE(scene.lights[1].casts_shadow);
@@ -90,6 +92,7 @@ TEST(SceneLights, ShadowKeysOfLightsAndOfTheRenderAreRead) {
   const Scene defaults = parse("lights: [{type: spot, position: [0, 2, 0], target: [0, 0, 0]}]\n");
   EXPECT_TRUE(defaults.render.shadows.enabled);
   EXPECT_EQ(defaults.render.shadows.map_size, 2048);
+  EXPECT_EQ(defaults.render.shadows.cascades, 0);  // auto
   EXPECT_TRUE(defaults.lights[0].casts_shadow);
   // The draw list carries the scene's setting; the default rig (no lights) casts none.
   const Scene rig = parse("objects: [{primitive: cube}]\n");
@@ -108,6 +111,10 @@ TEST(SceneLights, BadShadowKeysAreErrorsAtTheValue) {
                      "shadow_map_size must be a power of two from 64 to 8192 (texels per side), got 1000");
   expect_scene_error("render: {shadow_map_size: 16384}\n", 1, 27, "got 16384");
   expect_scene_error("render: {shadows: maybe}\n", 1, 19, "shadows");
+  expect_scene_error("render: {shadow_cascades: 5}\n", 1, 27,
+                     "shadow_cascades must be auto or an integer from 1 to 4 (maps per directional light), got '5'");
+  expect_scene_error("render: {shadow_cascades: many}\n", 1, 27, "got 'many'");
+  expect_scene_error("render: {shadow_cascades: 0}\n", 1, 27, "got '0'");
 }
 
 TEST(SceneLights, GltfLightsFollowTheirNodesAndTheModelsAnimation) {

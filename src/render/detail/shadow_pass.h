@@ -49,10 +49,12 @@ class ShadowPass {
   /// first kMaxShadowedLights directional and spot lights) and binds them to
   /// kShadowTextureUnit. Leaves the framebuffer and viewport to the caller to restore. Returns
   /// whether any light is shadowed. Throws quatcam::Error when the framebuffer cannot be made.
-  bool render(const DrawList& list, const std::vector<ShadowCaster>& casters);
+  /// `clip_from_camera`: the frame's projection, for cascades (Shadows::cascades).
+  bool render(const DrawList& list, const std::vector<ShadowCaster>& casters, const Eigen::Matrix4d& clip_from_camera);
 
   /// Sets mesh.frag's shadow uniforms for the lights of the last render: u_light_shadow[i]
-  /// (the layer, or -1), u_shadow_clip_from_world, u_shadow_texel, u_shadow_map.
+  /// (the first layer, or -1), u_light_cascades[i], u_shadow_from_world, u_shadow_texel,
+  /// u_shadow_far, u_camera_forward, u_shadow_map.
   void set_uniforms(Program& program, std::size_t light_count) const;
 
  private:
@@ -64,7 +66,9 @@ class ShadowPass {
   GLuint fbo_ = 0;
   int size_ = 0;
   int layers_ = 0;
-  std::vector<int> layer_of_light_;       ///< per light of the last list: its layer or -1
+  std::vector<int> layer_of_light_;       ///< per light of the last list: its first layer or -1
+  std::vector<int> cascades_of_light_;    ///< per light of the last list: its layers (1 unless cascaded)
+  Eigen::Vector3d camera_forward_ = -Eigen::Vector3d::UnitZ();  ///< of the last list's camera, world
   std::vector<ShadowView> views_;         ///< per layer
 };
 
