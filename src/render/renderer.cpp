@@ -527,12 +527,12 @@ struct Renderer::Impl {
   /// The shadow maps of the frame's shadowed lights (detail::ShadowPass, bound to its texture
   /// unit), then the drawing framebuffer back. The mesh programs of the shadow variant take
   /// their uniforms in use_mesh_program.
-  void draw_shadow_maps(const DrawList& draw_list, const DrawQueues& queues, const RenderSize& size) {
+  void draw_shadow_maps(const DrawList& draw_list, const DrawQueues& queues, const FrameTransforms& frame,
+                        const RenderSize& size) {
     // Without casters the pass only forgets the last frame's maps.
     const bool wanted = casts_shadows(draw_list);
-    const Eigen::Matrix4d clip_from_camera = camera::clip_from_camera(draw_list.camera, size.width, size.height);
     if (shadow_pass.render(draw_list, wanted ? shadow_casters(queues) : std::vector<detail::ShadowCaster>{},
-                           clip_from_camera)) {
+                           frame.clip_from_camera_m)) {
       glBindFramebuffer(GL_FRAMEBUFFER, framebuffers.draw_fbo);
       glViewport(0, 0, size.width, size.height);
     }
@@ -1020,7 +1020,7 @@ image::Image Renderer::render(const DrawList& draw_list, const RenderSize& size)
   impl_->prepare_framebuffer(draw_list, size);
   const FrameTransforms frame = impl_->begin_frame(draw_list, size);
   const DrawQueues queues = impl_->queue_items(draw_list, frame.camera_from_world);
-  impl_->draw_shadow_maps(draw_list, queues, size);
+  impl_->draw_shadow_maps(draw_list, queues, frame, size);
   add_lap(times.upload_s);
   impl_->draw_items(queues, frame, draw_list.environment);
   add_lap(times.draw_s);
