@@ -4,12 +4,11 @@
 #include <libdeflate.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdlib>
 #include <cstring>
-#include <memory>
 
 #include "base/error.h"
+#include "image/detail/deflate.h"
 
 // libpng cannot take image data deflated elsewhere, so the container is written here: a PNG is
 // the 8-byte signature and a list of chunks (length, 4-letter type, data, CRC-32 of type and
@@ -43,19 +42,6 @@ void put_chunk(std::string& out, const char (&type)[5], const std::string& data)
 
 bool is_ascii(const std::string& s) {
   return std::all_of(s.begin(), s.end(), [](char c) { return static_cast<unsigned char>(c) < 0x80; });
-}
-
-/// One compressor per level and thread, made with the thread's first frame at that level
-/// (level 12 allocates several megabytes; a compressor may not be shared between threads).
-libdeflate_compressor* compressor(int level) {
-  struct Free {
-    void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
-  };
-  thread_local std::array<std::unique_ptr<libdeflate_compressor, Free>, 13> by_level;
-  auto& c = by_level.at(static_cast<std::size_t>(level));
-  if (!c) c.reset(libdeflate_alloc_compressor(level));
-  if (!c) throw Error(fmt::format("cannot encode a PNG: libdeflate could not start at level {} (out of memory)", level));
-  return c.get();
 }
 
 inline std::uint8_t paeth_predictor(int a, int b, int c) {
@@ -101,13 +87,6 @@ std::uint64_t signed_byte_sum(const std::uint8_t* bytes, std::size_t n) {
     sum += static_cast<std::uint64_t>(v < 0 ? -v : v);
   }
   return sum;
-}
-
-/// A buffer of this thread's, reused by its later encodings: `bytes` of it, not zero-filled
-/// when it has held as many (no page faults nor memset per frame). Never shrinks.
-std::uint8_t* scratch(std::vector<std::uint8_t>& buffer, std::size_t bytes) {
-  if (buffer.size() < bytes) buffer.resize(bytes);
-  return buffer.data();
 }
 
 /// Rows filtered as the IDAT data holds them before deflating, into `out` ((row_bytes + 1) x
@@ -168,7 +147,7 @@ std::string encode_png_file(int width, int height, int channels, int bit_depth, 
   // First into a buffer of an eighth of the input (rendered frames deflate to 2-5 %), so that
   // each encoder thread does not hold a second frame's worth of memory; an image that does not
   // fit (noise) is deflated again into libdeflate's bound.
-  libdeflate_compressor* deflater = compressor(encoding.libdeflate_level);
+  libdeflate_compressor* deflater = thread_compressor(encoding.libdeflate_level, "a PNG");
   std::size_t capacity = filtered_size / 8 + 4096;
   std::uint8_t* deflated = scratch(deflated_buffer, capacity);
   std::size_t deflated_size = libdeflate_zlib_compress(deflater, filtered, filtered_size, deflated, capacity);
