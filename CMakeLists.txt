@@ -107,7 +107,7 @@ target_include_directories(quatcam_lib PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT
 target_link_libraries(quatcam_lib
   PUBLIC Eigen3::Eigen quatcam_sanitize
   PRIVATE quatcam_warnings assimp::assimp PNG::PNG Freetype::Freetype yaml-cpp fmt::fmt
-          nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::LIBDEFLATE
+          nlohmann_json::nlohmann_json OpenEXR::OpenEXRCore PkgConfig::LIBDEFLATE
           $<$<BOOL:${QUATCAM_WITH_EGL}>:PkgConfig::EGL> ${CMAKE_DL_LIBS})
 # OSMesa's headers only: context_osmesa.cpp opens libOSMesa with dlopen when a context is made,
 # so the processes that never render do not load LLVM (0.1-0.2 s of start-up each).

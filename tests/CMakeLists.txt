@@ -40,7 +40,7 @@ foreach(module IN LISTS QUATCAM_MODULES)
   target_link_libraries(${module}_tests PRIVATE quatcam_lib quatcam_warnings GTest::gtest_main
                         GTest::gmock fmt::fmt nlohmann_json::nlohmann_json)
   if(module STREQUAL "image")
-    target_link_libraries(image_tests PRIVATE OpenEXR::OpenEXR  # reads the .exr files back
+    target_link_libraries(image_tests PRIVATE OpenEXR::OpenEXR OpenEXR::OpenEXRCore  # read the .exr files back
                           PkgConfig::LIBDEFLATE)  # inflates the PNG writer's image data
   endif()
   if(QUATCAM_TEST_PCH)

@@ -1,10 +1,5 @@
 #include "image/ground_truth_files.h"
 
-#include <ImfChannelList.h>
-#include <ImfFrameBuffer.h>
-#include <ImfHeader.h>
-#include <ImfIO.h>
-#include <ImfOutputFile.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -12,10 +7,9 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
-#include <exception>
 
 #include "base/error.h"
+#include "image/detail/exr_encode.h"
 
 namespace quatcam::image {
 namespace {
@@ -32,31 +26,6 @@ void append_le(std::string& out, const void* data, std::size_t bytes) {
   static_assert(std::endian::native == std::endian::little);
   out.append(static_cast<const char*>(data), bytes);
 }
-
-/// libopenexr's output stream into memory.
-class MemoryStream : public Imf::OStream {
- public:
-  /// `expected`: the bytes reserved at once (the uncompressed size), so that the file does not
-  /// grow by copies.
-  explicit MemoryStream(std::size_t expected) : Imf::OStream("memory") { data_.reserve(expected); }
-  void write(const char c[], int n) override {
-    const auto end = pos_ + static_cast<std::uint64_t>(n);
-    if (pos_ == data_.size()) {
-      data_.append(c, static_cast<std::size_t>(n));  // the usual case: at the end, no zero-fill first
-    } else {
-      if (end > data_.size()) data_.resize(end);
-      std::memcpy(data_.data() + pos_, c, static_cast<std::size_t>(n));
-    }
-    pos_ = end;
-  }
-  std::uint64_t tellp() override { return pos_; }
-  void seekp(std::uint64_t pos) override { pos_ = pos; }
-  std::string take() { return std::move(data_); }
-
- private:
-  std::string data_;
-  std::uint64_t pos_ = 0;
-};
 
 }  // namespace
 
@@ -77,41 +46,22 @@ std::string encode_npy(const std::vector<float>& values, int width, int height, 
   return out;
 }
 
-std::string encode_exr(const std::vector<float>& values, int width, int height,
+std::string encode_exr(std::span<const float> values, int width, int height, int pixel_stride_floats,
                        const std::vector<std::string>& channel_names, ExrCompression compression) {
   const int channels = static_cast<int>(channel_names.size());
-  if (channels < 1 || channels > 4) {
-    throw PreconditionError("encode_exr", fmt::format("{} channels; 1 to 4 are written", channels));
+  if (channels < 1 || channels > 4 || channels > pixel_stride_floats) {
+    throw PreconditionError("encode_exr", fmt::format("{} channels in pixels of {} floats; 1 to 4 are written, at most the stride",
+                                                      channels, pixel_stride_floats));
   }
-  check_array("encode_exr", values.size(), width, height, channels);
-  try {
-    Imf::Header header(width, height);
-    if (compression == ExrCompression::zip) {
-      header.compression() = Imf::ZIP_COMPRESSION;
-      header.zipCompressionLevel() = 2;
-    } else {
-      header.compression() = Imf::NO_COMPRESSION;
-    }
-    Imf::FrameBuffer frame;
-    const std::size_t pixel_stride = sizeof(float) * static_cast<std::size_t>(channels);
-    for (int c = 0; c < channels; ++c) {
-      const std::string& name = channel_names[static_cast<std::size_t>(c)];
-      header.channels().insert(name, Imf::Channel(Imf::FLOAT));
-      // libopenexr takes a writable pointer but only reads through it when writing.
-      char* base = reinterpret_cast<char*>(const_cast<float*>(values.data() + c));
-      frame.insert(name, Imf::Slice(Imf::FLOAT, base, pixel_stride, pixel_stride * static_cast<std::size_t>(width)));
-    }
-    // The pixels, the header and the line offset table: what an uncompressed file takes.
-    MemoryStream stream(values.size() * sizeof(float) + static_cast<std::size_t>(height) * 16 + 4096);
-    {
-      Imf::OutputFile file(stream, header, /*numThreads=*/0);
-      file.setFrameBuffer(frame);
-      file.writePixels(height);
-    }
-    return stream.take();
-  } catch (const std::exception& e) {
-    throw Error(fmt::format("cannot encode OpenEXR: {}", e.what()));
-  }
+  check_array("encode_exr", values.size(), width, height, pixel_stride_floats);
+  return detail::encode_exr_file(values.data(), width, height, pixel_stride_floats, channel_names,
+                                 compression == ExrCompression::zip ? detail::kExrZipLevel : 0);
+}
+
+std::string encode_exr(const std::vector<float>& values, int width, int height,
+                       const std::vector<std::string>& channel_names, ExrCompression compression) {
+  return encode_exr(std::span<const float>(values), width, height, static_cast<int>(channel_names.size()), channel_names,
+                    compression);
 }
 
 std::string encode_flo(const std::vector<float>& flow, int width, int height) {
