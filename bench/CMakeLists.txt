@@ -15,3 +15,4 @@ target_link_libraries(png_bench PRIVATE PNG::PNG)  # its baseline: plain libpng 
 add_executable(render_floor render_floor.cpp)
 target_link_libraries(render_floor PRIVATE quatcam_lib quatcam_warnings PNG::PNG fmt::fmt)
 target_include_directories(render_floor PRIVATE "${PROJECT_SOURCE_DIR}/src" "${PROJECT_BINARY_DIR}/generated")
+target_link_libraries(exr_bench PRIVATE OpenEXR::OpenEXR)  # its baseline: libopenexr's C++ writer (Imf), and the frames read back
