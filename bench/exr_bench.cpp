@@ -27,11 +27,11 @@
 #include <iterator>
 #include <stdexcept>
 #include <cstring>
-#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "encode_measure.h"
 #include "image/detail/exr_encode.h"
 #include "image/ground_truth_files.h"
 
@@ -149,51 +149,26 @@ std::string imf_encode(const Frame& f, bool zip) {
   return stream.take();
 }
 
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
-
-struct Result {
-  double cpu_ms = 0.0;
-  std::size_t bytes = 0;
-};
-std::map<std::string, Result>& results() {
-  static std::map<std::string, Result> r;
-  return r;
-}
-
-template <class Encode>
-void measure(benchmark::State& state, const std::string& name, Encode encode) {
-  std::size_t bytes = 0;
-  const double start = thread_cpu_s();
-  for (auto _ : state) {
-    const std::string exr = encode();
-    bytes = exr.size();
-    benchmark::DoNotOptimize(exr.data());
-  }
-  results()[name] = {(thread_cpu_s() - start) * 1e3 / static_cast<double>(state.iterations()), bytes};
-  state.counters["bytes"] = static_cast<double>(bytes);
-}
+using bench::encode_results;
+using bench::measure_encode;
 
 const char* kind(bool normals) { return normals ? "normal" : "depth"; }
 
 void imf_zip2(benchmark::State& state) {
   const bool normals = state.range(0) != 0;
   const Frame& f = frame(normals);  // read or made before the clock starts
-  measure(state, fmt::format("{} imf zip2", kind(normals)), [&] { return imf_encode(f, true); });
+  measure_encode(state, fmt::format("{} imf zip2", kind(normals)), [&] { return imf_encode(f, true); });
 }
 void imf_none(benchmark::State& state) {
   const bool normals = state.range(0) != 0;
   const Frame& f = frame(normals);
-  measure(state, fmt::format("{} imf none", kind(normals)), [&] { return imf_encode(f, false); });
+  measure_encode(state, fmt::format("{} imf none", kind(normals)), [&] { return imf_encode(f, false); });
 }
 void quatcam_exr(benchmark::State& state) {
   const bool normals = state.range(0) != 0;
   const auto compression = state.range(1) != 0 ? image::ExrCompression::zip : image::ExrCompression::none;
   const Frame& f = frame(normals);
-  measure(state, fmt::format("{} quatcam {}", kind(normals), state.range(1) != 0 ? "zip" : "none"), [&] {
+  measure_encode(state, fmt::format("{} quatcam {}", kind(normals), state.range(1) != 0 ? "zip" : "none"), [&] {
     return image::encode_exr(f.values, kWidth, kHeight, f.names, compression);
   });
 }
@@ -201,7 +176,7 @@ void libdeflate_level(benchmark::State& state) {
   const bool normals = state.range(0) != 0;
   const int level = static_cast<int>(state.range(1));
   const Frame& f = frame(normals);
-  measure(state, fmt::format("{} level {}", kind(normals), level), [&] {
+  measure_encode(state, fmt::format("{} level {}", kind(normals), level), [&] {
     return image::detail::encode_exr_file(f.values.data(), kWidth, kHeight, static_cast<int>(f.names.size()), f.names, level);
   });
 }
@@ -215,30 +190,22 @@ BENCHMARK(quatcam_exr)->Args({0, 0})->Args({1, 0})->Unit(benchmark::kMillisecond
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  fmt::print("\n| frame | encoder | CPU ms per frame | × Imf ZIP zlib 2 | bytes | × Imf ZIP zlib 2 |\n|---|---|---:|---:|---:|---:|\n");
+  if (!quatcam::bench::run_benchmarks(argc, argv, "Imf ZIP zlib 2")) return 1;
   for (const bool normals : {false, true}) {
-    const auto base = results().find(fmt::format("{} imf zip2", kind(normals)));
-    if (base == results().end()) continue;
+    const auto base = encode_results().find(fmt::format("{} imf zip2", kind(normals)));
+    if (base == encode_results().end()) continue;
     const std::string label = fmt::format("{} ({})", kind(normals), frame(normals).source);
     std::vector<std::string> names = {"imf zip2", "quatcam zip"};
     for (const std::int64_t level : kLevels) names.push_back(fmt::format("level {}", level));
     names.insert(names.end(), {"imf none", "quatcam none"});
     for (const std::string& name : names) {
-      const auto it = results().find(fmt::format("{} {}", kind(normals), name));
-      if (it == results().end()) continue;
       const std::string encoder =
-          name == "imf zip2"      ? "Imf::OutputFile, ZIP, zlib level 2 (before)"
-          : name == "quatcam zip" ? fmt::format("quatcam `zip`: OpenEXRCore, libdeflate level {}", image::detail::kExrZipLevel)
-          : name == "imf none"    ? "Imf::OutputFile, no compression"
+          name == "imf zip2"       ? "Imf::OutputFile, ZIP, zlib level 2 (before)"
+          : name == "quatcam zip"  ? fmt::format("quatcam `zip`: OpenEXRCore, libdeflate level {}", image::detail::kExrZipLevel)
+          : name == "imf none"     ? "Imf::OutputFile, no compression"
           : name == "quatcam none" ? "quatcam `none`: OpenEXRCore"
                                    : fmt::format("OpenEXRCore, libdeflate {}", name);
-      fmt::print("| {} | {} | {:.1f} | {:.2f} | {} | {:.3f} |\n", label, encoder, it->second.cpu_ms,
-                 it->second.cpu_ms / base->second.cpu_ms, it->second.bytes,
-                 static_cast<double>(it->second.bytes) / static_cast<double>(base->second.bytes));
+      quatcam::bench::print_row(label, encoder, fmt::format("{} {}", kind(normals), name), base->second);
     }
   }
   return 0;

@@ -10,11 +10,11 @@
 #include <fmt/format.h>
 
 #include <cstdlib>
-#include <ctime>
 #include <map>
 #include <string>
 #include <vector>
 
+#include "encode_measure.h"
 #include "image/png_io.h"
 #include "libpng_plain.h"
 #include "pipeline/scene_input.h"
@@ -47,43 +47,18 @@ const image::Image& frame(int width, int height) {
   return frames.emplace(std::pair{width, height}, renderer.render(list, prepared.out.size)).first->second;
 }
 
-double thread_cpu_s() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
-}
-
-struct Result {
-  double cpu_ms = 0.0;
-  std::size_t bytes = 0;
-};
-std::map<std::string, Result>& results() {
-  static std::map<std::string, Result> r;
-  return r;
-}
-
-template <class Encode>
-void measure(benchmark::State& state, const std::string& name, Encode encode) {
-  std::size_t bytes = 0;
-  const double start = thread_cpu_s();
-  for (auto _ : state) {
-    const std::string png = encode();
-    bytes = png.size();
-    benchmark::DoNotOptimize(png.data());
-  }
-  results()[name] = {(thread_cpu_s() - start) * 1e3 / static_cast<double>(state.iterations()), bytes};
-  state.counters["bytes"] = static_cast<double>(bytes);
-}
+using bench::encode_results;
+using bench::measure_encode;
 
 void libpng(benchmark::State& state) {
   const image::Image& f = frame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  measure(state, fmt::format("{}x{} libpng", f.width, f.height),
+  measure_encode(state, fmt::format("{}x{} libpng", f.width, f.height),
           [&] { return bench::libpng_zlib6(f.width, f.height, [&](int y) { return f.row(y); }); });
 }
 
 void quatcam_png(benchmark::State& state, image::PngCompression compression) {
   const image::Image& f = frame(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  measure(state, fmt::format("{}x{} {}", f.width, f.height, image::png_compression_name(compression)),
+  measure_encode(state, fmt::format("{}x{} {}", f.width, f.height, image::png_compression_name(compression)),
           [&] { return image::encode_png(f, {}, std::nullopt, compression); });
 }
 
@@ -99,21 +74,14 @@ BENCHMARK_CAPTURE(quatcam_png, small, image::PngCompression::small)->Apply(sizes
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  fmt::print("\n| frame | encoder | CPU ms per frame | × libpng zlib 6 | bytes | × libpng zlib 6 |\n|---|---|---:|---:|---:|---:|\n");
+  if (!quatcam::bench::run_benchmarks(argc, argv, "libpng zlib 6")) return 1;
   for (const char* size : {"640x480", "1920x1080"}) {
-    const auto base = results().find(fmt::format("{} libpng", size));
-    if (base == results().end()) continue;
+    const auto base = encode_results().find(fmt::format("{} libpng", size));
+    if (base == encode_results().end()) continue;
     for (const char* name : {"libpng", "fast", "default", "small"}) {
-      const auto it = results().find(fmt::format("{} {}", size, name));
-      if (it == results().end()) continue;
-      fmt::print("| {} | {} | {:.1f} | {:.2f} | {} | {:.3f} |\n", size,
-                 std::string(name) == "libpng" ? "libpng, zlib 6, adaptive filters" : fmt::format("quatcam `{}`", name),
-                 it->second.cpu_ms, it->second.cpu_ms / base->second.cpu_ms, it->second.bytes,
-                 static_cast<double>(it->second.bytes) / static_cast<double>(base->second.bytes));
+      quatcam::bench::print_row(size,
+                                std::string(name) == "libpng" ? "libpng, zlib 6, adaptive filters" : fmt::format("quatcam `{}`", name),
+                                fmt::format("{} {}", size, name), base->second);
     }
   }
   return 0;
