@@ -3,8 +3,9 @@
 // (Imf::OutputFile, ZIP at zlib level 2: quatcam's writer before libdeflate), on a 1920x1080
 // depth frame (1 float channel Z) and a normal frame (3 float channels R, G, B). CPU time of the
 // encoding thread. The ZIP row is swept over libdeflate levels, which is how the level of
-// encode_exr was chosen (docs/performance.md). Ends with a table: CPU ms per frame and bytes,
-// each as a ratio to the baseline.
+// encode_exr was chosen (docs/performance.md); the normals are also written from RGBA pixels
+// (a pixel stride of 4 floats, as a read-back of RGBA gives them). Ends with a table: CPU ms per
+// frame and bytes, each as a ratio to the baseline.
 //
 // The frames: EXR_DEPTH=file.depth.exr EXR_NORMAL=file.normal.exr (e.g. frame 5 of the scene of
 // bench/ground_truth.sh rendered with --outputs color,depth,normal), read back with Imf; without
@@ -172,6 +173,17 @@ void quatcam_exr(benchmark::State& state) {
     return image::encode_exr(f.values, kWidth, kHeight, f.names, compression);
   });
 }
+/// The normals as an RGBA read-back gives them (4 floats a pixel, A not written).
+void quatcam_rgba(benchmark::State& state) {
+  const Frame& f = frame(true);
+  std::vector<float> rgba(static_cast<std::size_t>(kWidth * kHeight) * 4, 1.0f);
+  for (std::size_t p = 0; p < static_cast<std::size_t>(kWidth * kHeight); ++p) {
+    for (std::size_t c = 0; c < 3; ++c) rgba[4 * p + c] = f.values[3 * p + c];
+  }
+  const auto compression = state.range(0) != 0 ? image::ExrCompression::zip : image::ExrCompression::none;
+  measure_encode(state, fmt::format("normal quatcam rgba {}", state.range(0) != 0 ? "zip" : "none"),
+                 [&] { return image::encode_exr(rgba, kWidth, kHeight, 4, f.names, compression); });
+}
 void libdeflate_level(benchmark::State& state) {
   const bool normals = state.range(0) != 0;
   const int level = static_cast<int>(state.range(1));
@@ -183,9 +195,11 @@ void libdeflate_level(benchmark::State& state) {
 
 BENCHMARK(imf_zip2)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(quatcam_exr)->Args({0, 1})->Args({1, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(quatcam_rgba)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(libdeflate_level)->ArgsProduct({{0, 1}, {std::begin(kLevels), std::end(kLevels)}})->Unit(benchmark::kMillisecond);
 BENCHMARK(imf_none)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(quatcam_exr)->Args({0, 0})->Args({1, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(quatcam_rgba)->Arg(0)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
@@ -195,15 +209,17 @@ int main(int argc, char** argv) {
     const auto base = encode_results().find(fmt::format("{} imf zip2", kind(normals)));
     if (base == encode_results().end()) continue;
     const std::string label = fmt::format("{} ({})", kind(normals), frame(normals).source);
-    std::vector<std::string> names = {"imf zip2", "quatcam zip"};
+    std::vector<std::string> names = {"imf zip2", "quatcam zip", "quatcam rgba zip"};
     for (const std::int64_t level : kLevels) names.push_back(fmt::format("level {}", level));
-    names.insert(names.end(), {"imf none", "quatcam none"});
+    names.insert(names.end(), {"imf none", "quatcam none", "quatcam rgba none"});
     for (const std::string& name : names) {
       const std::string encoder =
           name == "imf zip2"       ? "Imf::OutputFile, ZIP, zlib level 2 (before)"
           : name == "quatcam zip"  ? fmt::format("quatcam `zip`: OpenEXRCore, libdeflate level {}", image::detail::kExrZipLevel)
           : name == "imf none"     ? "Imf::OutputFile, no compression"
           : name == "quatcam none" ? "quatcam `none`: OpenEXRCore"
+          : name == "quatcam rgba zip" ? "quatcam `zip` from RGBA pixels (stride 4)"
+          : name == "quatcam rgba none" ? "quatcam `none` from RGBA pixels (stride 4)"
                                    : fmt::format("OpenEXRCore, libdeflate {}", name);
       quatcam::bench::print_row(label, encoder, fmt::format("{} {}", kind(normals), name), base->second);
     }
