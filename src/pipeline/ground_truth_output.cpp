@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "base/error.h"
@@ -24,17 +26,18 @@ constexpr double kMax16 = 65535.0;
 /// filter (render.png.compression's `fast`), whatever the frames' setting.
 constexpr image::PngCompression kPngCompression = image::PngCompression::fast;
 
-std::string png16(const std::vector<std::uint32_t>& ids, int width, int height) {
+std::string png16(const std::vector<std::uint16_t>& ids, int width, int height) {
   image::Image16 out(width, height, 1);
-  for (std::size_t p = 0; p < ids.size(); ++p) out.pixels[p] = static_cast<std::uint16_t>(std::min<std::uint32_t>(ids[p], 65535u));
+  std::copy(ids.begin(), ids.end(), out.pixels.begin());
   return image::encode_png(out, {}, std::nullopt, kPngCompression);
 }
 
 double tidy(double v) { return v + 0.0; }
 
 /// A depth's value in the 16-bit depth picture: round(depth × scale), 0 (none) beyond 65535.
+/// (floor(x + 0.5) is round(x) for x >= 0, the only values kept, without a libm call a pixel.)
 std::uint16_t depth_png_value(float depth, double scale) {
-  const double v = std::round(double(depth) * scale);
+  const double v = std::floor(double(depth) * scale + 0.5);
   return v >= 0.0 && v <= kMax16 ? static_cast<std::uint16_t>(v) : 0;
 }
 
@@ -67,50 +70,53 @@ std::vector<std::string> ground_truth_kinds(const scene::GroundTruthSettings& s)
   return kinds;
 }
 
-void depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image, std::vector<float>& out) {
-  out.resize(image.point_cv.size() / 3);
-  for (std::size_t p = 0; p < out.size(); ++p) {
-    const float* x = &image.point_cv[3 * p];
-    out[p] = settings.depth_ray ? std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) : x[2];
-  }
-}
-
-std::vector<float> depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image) {
-  std::vector<float> depth;
-  depth_of(settings, image, depth);
-  return depth;
+render::GroundTruthRequest ground_truth_request(const scene::GroundTruthSettings& s) {
+  render::GroundTruthRequest request;
+  request.ray_depth = s.depth_ray;
+  request.world_normals = s.world_normals;
+  request.normals = s.has(Output::normal);
+  request.classes = s.has(Output::klass);
+  request.flow = s.has(Output::flow) && s.flow_forward;
+  request.coverage = s.objects;
+  return request;
 }
 
 std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& settings,
                                             std::shared_ptr<const render::GroundTruthImage> image,
-                                            std::shared_ptr<const std::vector<float>> depth,
                                             const std::function<std::filesystem::path(std::string_view kind)>& path_of) {
   std::vector<EncodedFile> files;
   const int w = image->width;
   const int h = image->height;
   const scene::GroundTruthSettings s = settings;
   const image::ExrCompression exr = s.exr_uncompressed ? image::ExrCompression::none : image::ExrCompression::zip;
-  if (s.has(Output::depth) && (!depth || depth->size() != image->point_cv.size() / 3)) {
-    throw PreconditionError("ground_truth_files", "the depth output needs the image's depth_of values");
+  const auto pixels = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
+  if (image->depth.size() != pixels || image->instance.size() != pixels ||
+      (s.has(Output::normal) && image->normal.size() != 3 * pixels) ||
+      (s.has(Output::klass) && image->klass.size() != pixels)) {
+    throw PreconditionError("ground_truth_files", "the image lacks what the settings' outputs need (see ground_truth_request)");
   }
   for (const std::string& kind : ground_truth_kinds(settings)) {
     std::function<std::string()> encode;
     if (kind == "depth.png") {
-      encode = [depth, s, w, h] {
+      encode = [image, s, w, h] {
         image::Image16 out(w, h, 1);
-        for (std::size_t p = 0; p < depth->size(); ++p) out.pixels[p] = depth_png_value((*depth)[p], s.depth_scale);
+        const std::vector<float>& depth = image->depth;
+        for (std::size_t p = 0; p < depth.size(); ++p) out.pixels[p] = depth_png_value(depth[p], s.depth_scale);
         return image::encode_png(out, {}, std::nullopt, kPngCompression);
       };
     } else if (kind == "depth.exr") {
-      encode = [depth, w, h, exr] { return image::encode_exr(*depth, w, h, {"Z"}, exr); };
+      encode = [image, w, h, exr] { return image::encode_exr(image->depth, w, h, {"Z"}, exr); };
     } else if (kind == "depth.npy") {
-      encode = [depth, w, h] { return image::encode_npy(*depth, w, h, 1); };
+      encode = [image, w, h] { return image::encode_npy(image->depth, w, h, 1); };
     } else if (kind == "normal.png") {
       encode = [image, w, h] {
         image::Image out(w, h, 3);
-        for (std::size_t i = 0; i < image->normal.size(); ++i) {
-          const bool surface = image->instance[i / 3] != 0 || image->point_cv[i - i % 3 + 2] != 0.0f;
-          out.pixels[i] = surface ? static_cast<std::uint8_t>(std::lround(std::clamp(image->normal[i] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f)) : 0;
+        for (std::size_t p = 0; p < image->depth.size(); ++p) {
+          if (image->instance[p] == 0 && image->depth[p] == 0.0f) continue;  // background: 0, as made
+          for (std::size_t i = 3 * p; i < 3 * p + 3; ++i) {
+            // round(x) = floor(x + 0.5) for the x >= 0 of the clamp: no libm call a channel.
+            out.pixels[i] = static_cast<std::uint8_t>(std::clamp(image->normal[i] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f + 0.5f);
+          }
         }
         return image::encode_png(out, {}, std::nullopt, kPngCompression);
       };
@@ -187,23 +193,34 @@ std::string sequence_ground_truth_json(const scene::Scene& scene) {
 
 std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose& world_from_camera,
                                     const std::vector<math::Pose>& world_from_instance,
-                                    const render::GroundTruthImage& image, const std::vector<float>& depth) {
+                                    const render::GroundTruthImage& image) {
   // The OpenCV camera frame is quatcam's (OpenGL) camera frame turned 180 degrees about X.
   const Eigen::Isometry3d cv_from_gl(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix());
   const Eigen::Isometry3d cv_from_world = cv_from_gl * world_from_camera.isometry().inverse();
-  std::map<std::uint32_t, render::PixelBox> visible;
-  for (int v = 0; v < image.height; ++v)
-    for (int u = 0; u < image.width; ++u) {
-      const std::uint32_t id = image.instance[static_cast<std::size_t>(v) * static_cast<std::size_t>(image.width) + static_cast<std::size_t>(u)];
-      if (id != 0) visible[id].add(u, v);
+  // Ids are 16-bit: one box per possible id, indexed directly (no lookup a pixel).
+  std::vector<render::PixelBox> visible(65536);
+  for (int v = 0; v < image.height; ++v) {
+    const std::uint16_t* row = image.instance.data() + image.index(0, v);
+    for (int u = 0; u < image.width;) {  // by runs of one id: a row has few
+      const std::uint16_t id = row[u];
+      int end = u + 1;
+      while (end < image.width && row[end] == id) ++end;
+      if (id != 0) visible[id].add_run(u, end - 1, v);
+      u = end;
     }
+  }
   std::map<std::uint32_t, render::PixelBox> all;
   // BOP's px_count_valid: pixels of the whole silhouette where the depth picture is not 0.
   std::map<std::uint32_t, long long> valid;
   for (const render::InstanceCoverage& c : image.coverage) {
     all[c.id] = c.box;
     long long& n = valid[c.id];
-    for (std::size_t p = 0; p < c.mask.size(); ++p) n += c.mask[p] && depth_png_value(depth[p], scene.render.ground_truth.depth_scale) != 0;
+    if (c.box.pixels == 0) continue;
+    for (int v = c.box.v_min; v <= c.box.v_max; ++v)
+      for (int u = c.box.u_min; u <= c.box.u_max; ++u) {
+        const std::size_t p = image.index(u, v);
+        n += c.mask[p] && depth_png_value(image.depth[p], scene.render.ground_truth.depth_scale) != 0;
+      }
   }
   Json objects = Json::array();
   for (std::size_t k = 0; k < scene.instances.size(); ++k) {
@@ -215,7 +232,7 @@ std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose&
     if (q.w() < 0.0) q.coeffs() *= -1.0;  // w >= 0: one of the two equal quaternions, always the same
     const Eigen::Matrix3d r = m2c.rotation();
     const Eigen::Vector3d t = m2c.translation();
-    const render::PixelBox vis = visible.count(id) ? visible[id] : render::PixelBox{};
+    const render::PixelBox vis = id < visible.size() ? visible[id] : render::PixelBox{};
     const render::PixelBox whole = all.count(id) ? all[id] : render::PixelBox{};
     Json o = Json::object();
     o["id"] = inst.id;

@@ -22,19 +22,16 @@ namespace quatcam::pipeline {
 /// (exr and npy as `ground_truth.float_files` says).
 std::vector<std::string> ground_truth_kinds(const scene::GroundTruthSettings& settings);
 
+/// What the ground-truth pass must draw for these settings: the depth as they define it, the
+/// normals' frame, normals, class ids and forward flow only when an output needs them, and the
+/// per-object coverage with `objects`.
+render::GroundTruthRequest ground_truth_request(const scene::GroundTruthSettings& settings);
+
 /// The files of one frame: for each of ground_truth_kinds, the path `path_of(kind)` and an encoder
-/// of `image` and `depth` (depth_of's values of the image; needed with `depth` among the outputs,
-/// may be null without), which the encoders share and only read.
+/// of `image` (drawn with ground_truth_request(settings)), which the encoders share and only read.
 std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& settings,
                                             std::shared_ptr<const render::GroundTruthImage> image,
-                                            std::shared_ptr<const std::vector<float>> depth,
                                             const std::function<std::filesystem::path(std::string_view kind)>& path_of);
-
-/// The depth of every pixel in metres (z, or the ray distance with settings.depth_ray); 0 where
-/// no surface is.
-std::vector<float> depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image);
-/// The same into `out`, reusing its memory (a frame of the same size: no allocation).
-void depth_of(const scene::GroundTruthSettings& settings, const render::GroundTruthImage& image, std::vector<float>& out);
 
 /// An 8-bit grey PNG, 255 at the pixels p (rows top first, p = v * width + u) where on(p), else
 /// 0: BOP's masks and nerfstudio's mask_path pictures.
@@ -49,9 +46,9 @@ std::string sequence_ground_truth_json(const scene::Scene& scene);
 /// cam_t_m2c in millimetres), the boxes [u, v, width, height] of its visible pixels and of all
 /// pixels it covers drawn alone ([-1, -1, -1, -1] when none), those pixel counts and the
 /// visible fraction. `world_from_instance` from scene::instance_poses; `world_from_camera` in
-/// quatcam's OpenGL camera frame; image with coverage; `depth` its depth_of.
+/// quatcam's OpenGL camera frame; image with coverage.
 std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose& world_from_camera,
                                     const std::vector<math::Pose>& world_from_instance,
-                                    const render::GroundTruthImage& image, const std::vector<float>& depth);
+                                    const render::GroundTruthImage& image);
 
 }  // namespace quatcam::pipeline

@@ -146,30 +146,25 @@ class ProgressReport {
   std::string last_line_;
 };
 
-/// A frame's ground-truth pass and its depth, reused by later frames of the run.
-struct GroundTruthBuffers {
-  render::GroundTruthImage image;
-  std::vector<float> depth;
-};
-
-/// The ground-truth buffers of a run: a frame takes one that no encoder holds any more (or a
-/// new one), so at 1080p the 70 MB of each frame's pass are neither allocated (page faults) nor
-/// zero-filled again; at most FrameWriter::max_pending() + 1 are ever made.
+/// The ground-truth images of a run: a frame takes one that no encoder holds any more (or a new
+/// one), so at 1080p the 40 MB of each frame's pass (depth, normals, instance ids) are neither
+/// allocated (page faults) nor zero-filled again; at most FrameWriter::max_pending() + 1 are ever
+/// made.
 class GroundTruthPool {
  public:
-  std::shared_ptr<GroundTruthBuffers> take() {
-    for (const std::shared_ptr<GroundTruthBuffers>& buffers : pool_) {
+  std::shared_ptr<render::GroundTruthImage> take() {
+    for (const std::shared_ptr<render::GroundTruthImage>& buffers : pool_) {
       if (buffers.use_count() == 1) {
         // The encoders' last reads happen before their release of the count seen as 1.
         std::atomic_thread_fence(std::memory_order_acquire);
         return buffers;
       }
     }
-    return pool_.emplace_back(std::make_shared<GroundTruthBuffers>());
+    return pool_.emplace_back(std::make_shared<render::GroundTruthImage>());
   }
 
  private:
-  std::vector<std::shared_ptr<GroundTruthBuffers>> pool_;
+  std::vector<std::shared_ptr<render::GroundTruthImage>> pool_;
 };
 
 /// A frame's file name relative to the output folder, by its global number.
@@ -309,10 +304,12 @@ std::string timing_line(double load_s, double context_s, double draw_list_s, con
   const double n = std::max(1, render.frames);
   const auto ms = [n](double seconds) { return fmt::format("{:.2f}", 1e3 * seconds / n); };
   return fmt::format("timings: load {:.3f} s, GL context and shaders {:.3f} s; per frame ({} frames), ms: draw list {}, "
-                     "upload {}, draw {}, readback {}, sRGB {}, PNG encode {} (on the encoder threads), write {}, "
+                     "upload {}, draw {}, readback {}, sRGB {}, {}PNG encode {} (on the encoder threads), write {}, "
                      "waiting for the encoders {}",
                      load_s, context_s, render.frames, ms(draw_list_s), ms(render.upload_s), ms(render.draw_s),
-                     ms(render.readback_s), ms(render.encode_s), ms(png.encode_s), ms(png.write_s), ms(png.wait_s));
+                     ms(render.readback_s), ms(render.encode_s),
+                     render.ground_truth_s > 0.0 ? fmt::format("ground-truth passes {}, ", ms(render.ground_truth_s)) : "",
+                     ms(png.encode_s), ms(png.write_s), ms(png.wait_s));
 }
 
 }  // namespace
@@ -498,11 +495,7 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
       },
       wrote);
   GroundTruthPool ground_truth_pool;
-  render::GroundTruthRequest gt_request;
-  gt_request.world_normals = gt.world_normals;
-  gt_request.normals = gt.has(scene::Output::normal);
-  gt_request.flow = gt.has(scene::Output::flow) && gt.flow_forward;
-  gt_request.coverage = gt.objects;
+  const render::GroundTruthRequest gt_request = ground_truth_request(gt);
   try {
     // A stop asked (Ctrl-C) ends the loop before the next frame.
     for (int i = 0; i < total && base::interrupt_signal() == 0; ++i) {
@@ -553,8 +546,8 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
             const double t_next = timeline.start_s + (frame.frame + 1) / timeline.fps;
             next = scene::build_draw_list(scene, scene::poses_at(scene, t_next), size.width, size.height);
           }
-          const std::shared_ptr<GroundTruthBuffers> buffers = ground_truth_pool.take();
-          render::GroundTruthImage& pass = buffers->image;
+          const std::shared_ptr<render::GroundTruthImage> buffers = ground_truth_pool.take();
+          render::GroundTruthImage& pass = *buffers;
           renderer.render_ground_truth(list, size, gt_request, next ? &*next : nullptr, pass);
           if (gt.has(scene::Output::flow) && gt.flow_backward) {
             // The backward flow: a second pass whose "next" is frame - 1 at t - 1 / fps.
@@ -564,20 +557,18 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
             render::GroundTruthRequest flow_only;
             flow_only.flow = true;
             flow_only.normals = false;
+            flow_only.classes = false;
             pass.flow_backward = std::move(renderer.render_ground_truth(list, size, flow_only, &previous).flow);
           }
-          // The depth once, for poses.json's records and the depth files both.
-          if (gt.objects || gt.has(scene::Output::depth)) depth_of(gt, pass, buffers->depth);
-          // Pointers into the pooled buffers that share their ownership: the encoders' hold
-          // keeps them from the next frame until the files are encoded.
-          const std::shared_ptr<const render::GroundTruthImage> image(buffers, &buffers->image);
-          const std::shared_ptr<const std::vector<float>> depth(buffers, &buffers->depth);
+          // The encoders' hold on the pooled image keeps it from the next frame until the files
+          // are encoded.
+          const std::shared_ptr<const render::GroundTruthImage> image = buffers;
           if (gt.objects) {
             frame.ground_truth = frame_ground_truth_json(scene, frame_poses[k].world_from_camera,
-                                                         scene::instance_poses(scene, frame_poses[k]), *image, *depth);
+                                                         scene::instance_poses(scene, frame_poses[k]), *image);
           }
           if (png) {
-            png->extra = ground_truth_files(gt, image, depth, [&](std::string_view kind) { return gt_path(frame, kind); });
+            png->extra = ground_truth_files(gt, image, [&](std::string_view kind) { return gt_path(frame, kind); });
           }
           if (png && nerf_mask) {
             png->extra.push_back({nerf_mask_path(frame), [image] {

@@ -50,18 +50,7 @@ MeshVariant mesh_variant(const Material& material, const DrawList& list) {
   return v;
 }
 
-std::string mesh_fragment_source(const MeshVariant& variant) {
-  const std::string_view source = find_shader("mesh.frag").source;
-  const std::size_t end_of_version = source.find('\n');
-  if (!source.starts_with("#version") || end_of_version == std::string_view::npos) {
-    throw PreconditionError("mesh_fragment_source", "shaders/mesh.frag must begin with a #version line");
-  }
-  std::string out(source.substr(0, end_of_version + 1));
-  out += variant.defines();
-  out += "#line 2\n";  // driver messages keep mesh.frag's own line numbers
-  out += source.substr(end_of_version + 1);
-  return out;
-}
+std::string mesh_fragment_source(const MeshVariant& variant) { return shader_with_defines("mesh.frag", variant.defines()); }
 
 Program mesh_program(const MeshVariant& variant) {
   const std::string fragment = mesh_fragment_source(variant);

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <unordered_map>
@@ -24,6 +25,7 @@
 #include "render/ground_truth.h"
 #include "render/mesh_variant.h"
 #include "render/program.h"
+#include "render/shader_sources.h"
 #include "text/font.h"
 
 namespace quatcam::render {
@@ -272,12 +274,15 @@ Framebuffers make_framebuffers(const RenderSize& size) {
   return fb;
 }
 
-/// The single-sample framebuffer of the ground-truth pass (shaders/ground_truth.frag's four
-/// attachments) and a 32-bit float depth buffer.
+/// The single-sample framebuffer of the ground-truth pass: shaders/ground_truth.frag's five
+/// outputs, a sixth attachment for the instance ids of the coverage passes, and a 32-bit float
+/// depth buffer.
 struct GroundTruthBuffers {
+  static constexpr int kOutputs = 5;
+  static constexpr int kAttachments = 6;
   int width = 0, height = 0;
   GLuint fbo = 0, depth = 0;
-  GLuint color[4] = {0, 0, 0, 0};
+  GLuint color[kAttachments] = {0, 0, 0, 0, 0, 0};
 };
 
 void release(GroundTruthBuffers& fb) {
@@ -294,9 +299,10 @@ GroundTruthBuffers make_ground_truth_buffers(int width, int height) {
   fb.height = height;
   glGenFramebuffers(1, &fb.fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
-  const GLenum formats[4] = {GL_RGBA32F, GL_RGBA32F, GL_RG32UI, GL_RG32F};
-  glGenRenderbuffers(4, fb.color);
-  for (int i = 0; i < 4; ++i) {
+  // depth, normal, instance, class, flow; the instance ids hidden behind others
+  const GLenum formats[GroundTruthBuffers::kAttachments] = {GL_R32F, GL_RGBA32F, GL_R16UI, GL_R16UI, GL_RG32F, GL_R16UI};
+  glGenRenderbuffers(GroundTruthBuffers::kAttachments, fb.color);
+  for (int i = 0; i < GroundTruthBuffers::kAttachments; ++i) {
     glBindRenderbuffer(GL_RENDERBUFFER, fb.color[i]);
     glRenderbufferStorage(GL_RENDERBUFFER, formats[i], width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i), GL_RENDERBUFFER,
@@ -310,15 +316,41 @@ GroundTruthBuffers make_ground_truth_buffers(int width, int height) {
   return fb;
 }
 
-/// Rows bottom first (GL) to top first, `n` values per pixel.
-template <typename T>
-void flip_rows(std::vector<T>& values, int width, int height, int n) {
-  const auto row = static_cast<std::size_t>(width) * static_cast<std::size_t>(n);
-  for (int y = 0; y < height / 2; ++y) {
-    std::swap_ranges(values.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y)),
-                     values.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(y + 1)),
-                     values.begin() + static_cast<std::ptrdiff_t>(row * static_cast<std::size_t>(height - 1 - y)));
+/// A pixel rectangle of the ground-truth image: x, y from its top-left corner (the pass draws
+/// upside down, so these are also GL's window coordinates there).
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+/// The pixels that items may cover: the bounds of the projected corners of the cube around each
+/// one's bounding sphere (a convex hull of the mesh, whose projection holds the mesh's), one
+/// pixel wider each side; the whole image when a corner is near or behind the camera plane (a
+/// perspective projection of such a box is unbounded). `clip_from_object` per item.
+PixelRect covered_rect(const std::vector<std::pair<const GpuMesh*, Eigen::Matrix4d>>& items, int width, int height) {
+  const PixelRect whole{0, 0, width, height};
+  double u_min = std::numeric_limits<double>::infinity(), v_min = u_min;
+  double u_max = -u_min, v_max = -u_min;
+  for (const auto& [gpu, clip_from_object] : items) {
+    for (int corner = 0; corner < 8; ++corner) {
+      const Eigen::Vector3d offset((corner & 1) ? 1.0 : -1.0, (corner & 2) ? 1.0 : -1.0, (corner & 4) ? 1.0 : -1.0);
+      const Eigen::Vector4d clip = clip_from_object * (gpu->centre_object + gpu->radius_object * offset).homogeneous();
+      if (!(clip.w() > 1e-9)) return whole;
+      // OpenCV pixels (the top-left pixel's centre at (0, 0)), as ground_truth.frag's pixel().
+      const double u = (clip.x() / clip.w() + 1.0) * 0.5 * width - 0.5;
+      const double v = (1.0 - clip.y() / clip.w()) * 0.5 * height - 0.5;
+      if (!std::isfinite(u) || !std::isfinite(v)) return whole;
+      u_min = std::min(u_min, u);
+      u_max = std::max(u_max, u);
+      v_min = std::min(v_min, v);
+      v_max = std::max(v_max, v);
+    }
   }
+  if (items.empty()) return PixelRect{};
+  // A pixel is covered when its centre is inside: pixel k's centre is at k.
+  const auto clamp = [](double value, int hi) { return static_cast<int>(std::clamp(value, 0.0, static_cast<double>(hi))); };
+  const int x0 = clamp(std::floor(u_min) - 1.0, width), x1 = clamp(std::ceil(u_max) + 2.0, width);
+  const int y0 = clamp(std::floor(v_min) - 1.0, height), y1 = clamp(std::ceil(v_max) + 2.0, height);
+  return PixelRect{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
 }
 
 /// Preconditions of the draw list that GL would not catch: opacities, labels, pixel scale.
@@ -469,9 +501,10 @@ struct Renderer::Impl {
   std::map<unsigned, std::unique_ptr<MeshProgram>> mesh_programs;  // by MeshVariant::key()
   std::uint64_t frame_serial = 0;
   const DrawList* frame_list = nullptr;  // the list being drawn, for the per-frame uniforms
-  std::optional<Program> ground_truth_program;  // compiled with the first ground-truth pass
+  // ground_truth.vert/.frag by ground_truth_program_key, compiled when a pass first needs one
+  std::map<int, Program> ground_truth_programs;
   GroundTruthBuffers ground_truth_buffers;
-  std::vector<std::uint32_t> ground_truth_ids;  // the id attachment as read back, reused frame to frame
+  std::vector<std::uint16_t> ground_truth_ids;  // an instance's ids as read back, reused frame to frame
   std::unordered_map<const Mesh*, GpuMesh> meshes;
   /// By image and colour space (an image used as colour and as data is uploaded twice).
   std::map<std::pair<const image::Image*, bool>, GpuTexture> textures;
@@ -814,19 +847,49 @@ struct Renderer::Impl {
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
   }
 
+  /// The ground-truth program computing what is asked (shaders/ground_truth.vert's defines).
+  Program& ground_truth_program(bool normals, bool flow, bool ids_only) {
+    const int key = (normals ? 1 : 0) | (flow ? 2 : 0) | (ids_only ? 4 : 0);
+    auto found = ground_truth_programs.find(key);
+    if (found == ground_truth_programs.end()) {
+      const std::string defines = fmt::format("#define QC_GT_NORMALS {}\n#define QC_GT_FLOW {}\n#define QC_GT_IDS_ONLY {}\n",
+                                              int{normals}, int{flow}, int{ids_only});
+      const std::string vertex = shader_with_defines("ground_truth.vert", defines);
+      const std::string fragment = shader_with_defines("ground_truth.frag", defines);
+      found = ground_truth_programs
+                  .try_emplace(key, std::initializer_list<Program::Stage>{{GL_VERTEX_SHADER, "ground_truth.vert", vertex},
+                                                                           {GL_FRAGMENT_SHADER, "ground_truth.frag", fragment}})
+                  .first;
+    }
+    return found->second;
+  }
+
   /// The ground-truth pass (Renderer::render_ground_truth).
   void ground_truth(const DrawList& list, const RenderSize& size, const GroundTruthRequest& request,
                     const DrawList* next, GroundTruthImage& out) {
-    if (!ground_truth_program) ground_truth_program.emplace("ground_truth.vert", "ground_truth.frag");
-    Program& program = *ground_truth_program;
+    Program* program = nullptr;
+    const auto use = [&](Program& p) {
+      program = &p;
+      glUseProgram(p.id());
+      glUniform2f(p.uniform("u_size"), static_cast<float>(size.width), static_cast<float>(size.height));
+      glUniform1i(p.uniform("u_world_normals"), request.world_normals ? 1 : 0);
+      glUniform1i(p.uniform("u_ray_depth"), request.ray_depth ? 1 : 0);
+    };
+    use(ground_truth_program(request.normals, request.flow, false));
     GroundTruthBuffers& fb = ground_truth_buffers;
     if (fb.width != size.width || fb.height != size.height) {
       release(fb);
       fb = make_ground_truth_buffers(size.width, size.height);
     }
     glBindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
-    const GLenum buffers[4] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2, GL_COLOR_ATTACHMENT3};
-    glDrawBuffers(4, buffers);
+    // Only the attachments asked for are drawn to (and cleared and read): GL_NONE elsewhere.
+    // The shader's outputs, attachments 0 to 4; 5 holds the coverage passes' ids.
+    enum Attachment { kDepth = 0, kNormal = 1, kInstance = 2, kClass = 3, kFlow = 4, kHidden = 5 };
+    constexpr int kOutputs = GroundTruthBuffers::kOutputs;
+    GLenum buffers[kOutputs];
+    const bool wanted[kOutputs] = {true, request.normals, true, request.classes, request.flow};
+    for (int i = 0; i < kOutputs; ++i) buffers[i] = wanted[i] ? static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + i) : GL_NONE;
+    glDrawBuffers(kOutputs, buffers);
     glViewport(0, 0, size.width, size.height);
     glDisable(GL_BLEND);
     glDisable(GL_MULTISAMPLE);
@@ -835,7 +898,6 @@ struct Renderer::Impl {
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glUseProgram(program.id());
 
     const camera::Camera& camera = list.camera;
     const Eigen::Matrix4d clip_from_camera = camera::clip_from_camera(camera, size.width, size.height);
@@ -846,12 +908,11 @@ struct Renderer::Impl {
     const camera::Camera& next_camera = next ? next->camera : camera;
     const Eigen::Matrix4d next_clip_from_world =
         camera::clip_from_camera(next_camera, size.width, size.height) * next_camera.world_from_camera.inverse().matrix();
-    glUniform2f(program.uniform("u_size"), static_cast<float>(size.width), static_cast<float>(size.height));
-    glUniform1i(program.uniform("u_world_normals"), request.world_normals ? 1 : 0);
 
     struct Item {
       const DrawItem* item;
       const GpuMesh* gpu;
+      Eigen::Matrix4d clip_from_object;
       Eigen::Matrix4d next_world_from_object;
     };
     std::vector<Item> items;
@@ -860,36 +921,39 @@ struct Renderer::Impl {
       if (!item.ground_truth || !item.mesh || item.mesh->indices.empty() || item.material.opacity <= 0.0f) continue;
       Eigen::Matrix4d next_world = item.world_from_object.matrix();
       if (next) next_world = next->items[i].world_from_object.matrix();
-      items.push_back({&item, &gpu_mesh(item.mesh), next_world});
+      items.push_back({&item, &gpu_mesh(item.mesh), clip_from_camera * camera_from_world * item.world_from_object.matrix(),
+                       next_world});
     }
     const auto draw = [&](const Item& it) {
       const Eigen::Matrix4d world_from_object = it.item->world_from_object.matrix();
       const Eigen::Matrix4d cv_from_object = cv_from_gl * camera_from_world * world_from_object;
-      const Eigen::Matrix4f clip = (clip_from_camera * camera_from_world * world_from_object).cast<float>();
+      const Eigen::Matrix4f clip = it.clip_from_object.cast<float>();
       const Eigen::Matrix4f cv = cv_from_object.cast<float>();
       const Eigen::Matrix3f cv_normal = cv_from_object.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
       const Eigen::Matrix3f world_normal = world_from_object.topLeftCorner<3, 3>().inverse().transpose().cast<float>();
       const Eigen::Matrix4f next_clip = (next_clip_from_world * it.next_world_from_object).cast<float>();
-      glUniformMatrix4fv(program.uniform("u_clip_from_object"), 1, GL_FALSE, clip.data());
-      glUniformMatrix4fv(program.uniform("u_cv_from_object"), 1, GL_FALSE, cv.data());
-      glUniformMatrix3fv(program.uniform("u_cv_normal_from_object"), 1, GL_FALSE, cv_normal.data());
-      glUniformMatrix3fv(program.uniform("u_world_normal_from_object"), 1, GL_FALSE, world_normal.data());
-      glUniformMatrix4fv(program.uniform("u_next_clip_from_object"), 1, GL_FALSE, next_clip.data());
-      glUniform2ui(program.uniform("u_ids"), it.item->instance_id, it.item->class_id);
+      glUniformMatrix4fv(program->uniform("u_clip_from_object"), 1, GL_FALSE, clip.data());
+      glUniformMatrix4fv(program->uniform("u_cv_from_object"), 1, GL_FALSE, cv.data());
+      glUniformMatrix3fv(program->uniform("u_cv_normal_from_object"), 1, GL_FALSE, cv_normal.data());
+      glUniformMatrix3fv(program->uniform("u_world_normal_from_object"), 1, GL_FALSE, world_normal.data());
+      glUniformMatrix4fv(program->uniform("u_next_clip_from_object"), 1, GL_FALSE, next_clip.data());
+      glUniform2ui(program->uniform("u_ids"), std::min<std::uint32_t>(it.item->instance_id, 65535u),
+                   std::min<std::uint32_t>(it.item->class_id, 65535u));
+      // The image is drawn upside down (ground_truth.vert), which turns the winding round, as a
+      // mirroring transform does: gl_FrontFacing then needs the other front face.
+      glFrontFace(world_from_object.topLeftCorner<3, 3>().determinant() < 0.0 ? GL_CCW : GL_CW);
       glBindVertexArray(it.gpu->vao);
       glDrawElements(GL_TRIANGLES, it.gpu->index_count, GL_UNSIGNED_INT, nullptr);
     };
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     const GLuint zero_ids[4] = {0, 0, 0, 0};
     const float unknown[4] = {GroundTruthImage::kUnknownFlow, GroundTruthImage::kUnknownFlow, 0.0f, 0.0f};
-    const auto clear = [&] {
-      glClearBufferfv(GL_COLOR, 0, zero);
-      glClearBufferfv(GL_COLOR, 1, zero);
-      glClearBufferuiv(GL_COLOR, 2, zero_ids);
-      glClearBufferfv(GL_COLOR, 3, unknown);
-      glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
-    };
-    clear();
+    glClearBufferfv(GL_COLOR, kDepth, zero);
+    if (request.normals) glClearBufferfv(GL_COLOR, kNormal, zero);
+    glClearBufferuiv(GL_COLOR, kInstance, zero_ids);
+    if (request.classes) glClearBufferuiv(GL_COLOR, kClass, zero_ids);
+    if (request.flow) glClearBufferfv(GL_COLOR, kFlow, unknown);
+    glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
     for (const Item& it : items) draw(it);
     check_gl("drawing the ground truth");
 
@@ -898,32 +962,21 @@ struct Renderer::Impl {
     const auto pixels = static_cast<std::size_t>(size.width) * static_cast<std::size_t>(size.height);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.fbo);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    // x, y, z of an RGBA32F attachment, read as RGB (GL converts): no RGBA copy to go through.
-    const auto read_rgb = [&](int attachment, std::vector<float>& dst) {
+    // Rows come back top first (drawn upside down), each in the attachment's own format but for
+    // the normals (x, y, z of RGBA32F, read as RGB: GL converts, no RGBA copy to go through).
+    const auto read = [&](int attachment, GLenum format, GLenum type, auto& dst, std::size_t per_pixel) {
       glReadBuffer(static_cast<GLenum>(GL_COLOR_ATTACHMENT0 + attachment));
-      dst.resize(pixels * 3);
-      glReadPixels(0, 0, size.width, size.height, GL_RGB, GL_FLOAT, dst.data());
-      flip_rows(dst, size.width, size.height, 3);
+      dst.resize(pixels * per_pixel);
+      glReadPixels(0, 0, size.width, size.height, format, type, dst.data());
     };
-    read_rgb(0, out.point_cv);
-    if (request.normals) read_rgb(1, out.normal);
+    read(kDepth, GL_RED, GL_FLOAT, out.depth, 1);
+    if (request.normals) read(kNormal, GL_RGB, GL_FLOAT, out.normal, 3);
     else out.normal.clear();
-    std::vector<std::uint32_t>& ids = ground_truth_ids;
-    ids.resize(pixels * 2);
-    glReadBuffer(GL_COLOR_ATTACHMENT2);
-    glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
-    flip_rows(ids, size.width, size.height, 2);
-    out.instance.resize(pixels);
-    out.klass.resize(pixels);
-    for (std::size_t p = 0; p < pixels; ++p) {
-      out.instance[p] = ids[2 * p];
-      out.klass[p] = ids[2 * p + 1];
-    }
+    read(kInstance, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.instance, 1);
+    if (request.classes) read(kClass, GL_RED_INTEGER, GL_UNSIGNED_SHORT, out.klass, 1);
+    else out.klass.clear();
     if (request.flow) {
-      out.flow.resize(pixels * 2);
-      glReadBuffer(GL_COLOR_ATTACHMENT3);
-      glReadPixels(0, 0, size.width, size.height, GL_RG, GL_FLOAT, out.flow.data());
-      flip_rows(out.flow, size.width, size.height, 2);
+      read(kFlow, GL_RG, GL_FLOAT, out.flow, 2);
       // A point at or behind the next camera has no pixel there: unknown.
       for (float& f : out.flow) if (!std::isfinite(f)) f = GroundTruthImage::kUnknownFlow;
     } else {
@@ -934,37 +987,56 @@ struct Renderer::Impl {
       std::map<std::uint32_t, std::vector<const Item*>> by_id;
       for (const Item& it : items)
         if (it.item->instance_id != 0) by_id[it.item->instance_id].push_back(&it);
-      // Only the ids (and the depth test) matter here: the other attachments are neither
-      // cleared nor written, which saves llvmpipe three quarters of the pass.
-      const GLenum ids_only[4] = {GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT2, GL_NONE};
-      glDrawBuffers(4, ids_only);
+      // The pixels an instance covers drawn alone are those its triangles rasterise to, whatever
+      // their depth: each instance is drawn once more without the depth test, its id into the
+      // kHidden attachment, and the rectangle it can cover read back at once. That attachment is
+      // cleared once a frame, not per instance: each id is drawn once, so a pixel holding the
+      // id was written by its instance (a later one may overwrite it, after the read).
+      const GLenum hidden_only[kOutputs] = {GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 + kHidden, GL_NONE, GL_NONE};
+      glDrawBuffers(kOutputs, hidden_only);
+      use(ground_truth_program(false, false, true));
+      glClearBufferuiv(GL_COLOR, kInstance, zero_ids);  // draw buffer 2: the kHidden attachment
+      glDisable(GL_DEPTH_TEST);
+      glReadBuffer(GL_COLOR_ATTACHMENT0 + kHidden);
       // The records of the last frame are reused (their masks' memory), one per id.
       out.coverage.resize(by_id.size());
+      std::vector<std::uint16_t>& hidden = ground_truth_ids;
+      std::vector<std::pair<const GpuMesh*, Eigen::Matrix4d>> bounds;
       std::size_t k = 0;
       for (const auto& [id, members] : by_id) {
-        glClearBufferuiv(GL_COLOR, 2, zero_ids);
-        glClearBufferfi(GL_DEPTH_STENCIL, 0, 1.0f, 0);
-        for (const Item* it : members) draw(*it);
-        glReadBuffer(GL_COLOR_ATTACHMENT2);
-        glReadPixels(0, 0, size.width, size.height, GL_RG_INTEGER, GL_UNSIGNED_INT, ids.data());
         InstanceCoverage& c = out.coverage[k++];
         c.id = id;
         c.box = PixelBox{};
-        c.mask.resize(pixels);  // every pixel is written below
-        for (int y = 0; y < size.height; ++y) {
-          const int v = size.height - 1 - y;
-          std::uint8_t* mask_row = c.mask.data() + static_cast<std::size_t>(v) * static_cast<std::size_t>(size.width);
-          const std::uint32_t* id_row = ids.data() + 2 * static_cast<std::size_t>(y) * static_cast<std::size_t>(size.width);
-          for (int x = 0; x < size.width; ++x) {
-            const bool covered = id_row[2 * x] == id;
-            mask_row[x] = covered ? 1 : 0;
-            if (covered) c.box.add(x, v);
+        c.mask.assign(pixels, 0);
+        bounds.clear();
+        for (const Item* it : members) bounds.emplace_back(it->gpu, it->clip_from_object);
+        const PixelRect rect = covered_rect(bounds, size.width, size.height);
+        if (rect.width == 0 || rect.height == 0) continue;
+        for (const Item* it : members) draw(*it);
+        hidden.resize(static_cast<std::size_t>(rect.width) * static_cast<std::size_t>(rect.height));
+        glReadPixels(rect.x, rect.y, rect.width, rect.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, hidden.data());
+        const auto written = static_cast<std::uint16_t>(std::min<std::uint32_t>(id, 65535u));
+        for (int y = 0; y < rect.height; ++y) {
+          const int v = rect.y + y;
+          std::uint8_t* mask_row = c.mask.data() + out.index(rect.x, v);
+          const std::uint16_t* hidden_row = hidden.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(rect.width);
+          int count = 0;
+          for (int x = 0; x < rect.width; ++x) {  // branch-free: the compiler vectorises it
+            mask_row[x] = hidden_row[x] == written ? 1 : 0;
+            count += mask_row[x];
           }
+          if (count == 0) continue;
+          const auto first = static_cast<int>(std::find(mask_row, mask_row + rect.width, 1) - mask_row);
+          int last = rect.width - 1;
+          while (mask_row[last] == 0) --last;
+          c.box.add_run(rect.x + first, rect.x + last, v);
+          c.box.pixels += count - (last - first + 1);  // the gaps inside the run are not covered
         }
       }
-      glDrawBuffers(4, buffers);
+      glEnable(GL_DEPTH_TEST);
       check_gl("drawing instances alone");
     }
+    glFrontFace(GL_CCW);
     glBindVertexArray(0);
     glReadBuffer(GL_COLOR_ATTACHMENT0);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -85,8 +85,8 @@ TEST(EnvironmentBackground, StaysBehindTheSceneAndOutOfTheGroundTruth) {
   const GroundTruthImage truth = renderer.render_ground_truth(list, {kWidth, kHeight, 1}, GroundTruthRequest{});
   const std::size_t right = static_cast<std::size_t>((kHeight / 2) * kWidth + 48);
   const std::size_t left = static_cast<std::size_t>((kHeight / 2) * kWidth + 10);
-  EXPECT_EQ(truth.point_cv[3 * right + 2], 0.0f);  // no surface: depth 0
-  EXPECT_NEAR(truth.point_cv[3 * left + 2], 2.0f, 1e-4f);
+  EXPECT_EQ(truth.depth[right], 0.0f);  // no surface: depth 0
+  EXPECT_NEAR(truth.depth[left], 2.0f, 1e-4f);
 }
 
 TEST(EnvironmentBackground, BlurReadsARougherLevel) {

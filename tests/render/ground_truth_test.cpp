@@ -47,13 +47,16 @@ Eigen::Vector3d ray_cv(const camera::Intrinsics& k, int u, int v) {
 }
 
 Eigen::Vector3d at(const GroundTruthImage& gt, const std::vector<float>& values, int u, int v) {
-  const std::size_t p = 3 * (static_cast<std::size_t>(v) * static_cast<std::size_t>(gt.width) + static_cast<std::size_t>(u));
+  const std::size_t p = 3 * gt.index(u, v);
   return {values[p], values[p + 1], values[p + 2]};
 }
 
-std::uint32_t instance_at(const GroundTruthImage& gt, int u, int v) {
-  return gt.instance[static_cast<std::size_t>(v) * static_cast<std::size_t>(gt.width) + static_cast<std::size_t>(u)];
+/// Pixel (u, v) back-projected with its depth (z) and the intrinsics: its surface point.
+Eigen::Vector3d point_at(const GroundTruthImage& gt, const camera::Intrinsics& k, int u, int v) {
+  return gt.depth[gt.index(u, v)] * ray_cv(k, u, v);
 }
+
+std::uint32_t instance_at(const GroundTruthImage& gt, int u, int v) { return gt.instance[gt.index(u, v)]; }
 
 TEST(GroundTruth, DepthAndNormalOfATiltedPlaneAreTheRayPlaneIntersection) {
   Renderer renderer(context());
@@ -66,20 +69,24 @@ TEST(GroundTruth, DepthAndNormalOfATiltedPlaneAreTheRayPlaneIntersection) {
   pose.translation() = Eigen::Vector3d(0.2, -0.1, -3.0);
   list.items.push_back(item(square(50.0f), pose, 7, 3));
   const GroundTruthImage gt = renderer.render_ground_truth(list, {kW, kH, 4}, {});
+  GroundTruthRequest ray;
+  ray.ray_depth = true;
+  const GroundTruthImage gt_ray = renderer.render_ground_truth(list, {kW, kH, 1}, ray);
   ASSERT_EQ(gt.width, kW);
   // The plane in the OpenCV camera frame (the camera frame turned 180 degrees about X).
   const Eigen::Vector3d flip(1.0, -1.0, -1.0);
   const Eigen::Vector3d n_cv = (r * Eigen::Vector3d::UnitZ()).cwiseProduct(flip);
   const Eigen::Vector3d p0_cv = pose.translation().cwiseProduct(flip);
-  double worst_depth = 0.0, worst_point = 0.0, worst_normal_deg = 0.0;
+  double worst_depth = 0.0, worst_ray = 0.0, worst_point = 0.0, worst_normal_deg = 0.0;
   for (int v = 0; v < kH; ++v) {
     for (int u = 0; u < kW; ++u) {
       ASSERT_EQ(instance_at(gt, u, v), 7u) << u << "," << v;
       const Eigen::Vector3d d = ray_cv(list.camera.intrinsics, u, v);
       const double z = n_cv.dot(p0_cv) / n_cv.dot(d);  // the ray-plane intersection's depth
-      const Eigen::Vector3d point = at(gt, gt.point_cv, u, v);
-      worst_depth = std::max(worst_depth, std::abs(point.z() - z));
-      worst_point = std::max(worst_point, (point - z * d).norm());  // back-projected onto the surface
+      worst_depth = std::max(worst_depth, std::abs(gt.depth[gt.index(u, v)] - z));
+      worst_ray = std::max(worst_ray, std::abs(gt_ray.depth[gt.index(u, v)] - z * d.norm()));
+      // Back-projected with the intrinsics, the pixel lands on the plane.
+      worst_point = std::max(worst_point, std::abs(n_cv.dot(point_at(gt, list.camera.intrinsics, u, v) - p0_cv)));
       // The normal turned towards the camera: n_cv points away from it (the plane faces +Z).
       const Eigen::Vector3d expected = n_cv.dot(d) < 0.0 ? n_cv : Eigen::Vector3d(-n_cv);
       const Eigen::Vector3d normal = at(gt, gt.normal, u, v);
@@ -88,9 +95,30 @@ TEST(GroundTruth, DepthAndNormalOfATiltedPlaneAreTheRayPlaneIntersection) {
     }
   }
   EXPECT_LT(worst_depth, 1e-4);
+  EXPECT_LT(worst_ray, 1e-4);
   EXPECT_LT(worst_point, 1e-4);
   EXPECT_LT(worst_normal_deg, 0.01);
   EXPECT_EQ(gt.klass[0], 3u);
+}
+
+TEST(GroundTruth, NormalsFaceTheCameraUnderAMirroringTransformToo) {
+  // A square facing the camera, and the same mirrored in x (its winding turned round): both
+  // normals point back at the camera, -Z of the OpenCV frame. Only what is asked for is read.
+  Renderer renderer(context());
+  for (const double mirror : {1.0, -1.0}) {
+    DrawList list = perspective_list();
+    const Eigen::Affine3d pose = Eigen::Translation3d(0.0, 0.0, -3.0) * Eigen::Scaling(mirror, 1.0, 1.0);
+    list.items.push_back(item(square(5.0f), pose, 4, 2));
+    GroundTruthRequest request;
+    request.classes = false;
+    const GroundTruthImage gt = renderer.render_ground_truth(list, {kW, kH, 1}, request);
+    EXPECT_TRUE(gt.klass.empty());
+    ASSERT_EQ(gt.normal.size(), 3u * kW * kH);
+    for (int v = 0; v < kH; v += 7)
+      for (int u = 0; u < kW; u += 7) EXPECT_NEAR(at(gt, gt.normal, u, v).z(), -1.0, 1e-6) << mirror << " " << u << "," << v;
+    request.normals = false;
+    EXPECT_TRUE(renderer.render_ground_truth(list, {kW, kH, 1}, request).normal.empty());
+  }
 }
 
 TEST(GroundTruth, SphereDepthWithinTheTessellationAndNormalsWithinATenthOfADegree) {
@@ -113,11 +141,11 @@ TEST(GroundTruth, SphereDepthWithinTheTessellationAndNormalsWithinATenthOfADegre
       // Ray-sphere: |s d - c|^2 = r^2, the nearer root.
       const double a = d.squaredNorm(), b = -2.0 * d.dot(c), cc = c.squaredNorm() - radius * radius;
       const double disc = b * b - 4 * a * cc;
-      const Eigen::Vector3d point = at(gt, gt.point_cv, u, v);
+      const Eigen::Vector3d point = point_at(gt, list.camera.intrinsics, u, v);
       if (instance_at(gt, u, v) == 0) {
         // Off the sphere, or so near its silhouette that the polygon misses it.
         if (disc < 0.0) ++background_ok; else ++missed;
-        EXPECT_EQ(point.z(), 0.0f);
+        EXPECT_EQ(gt.depth[gt.index(u, v)], 0.0f);
         continue;
       }
       ++covered;
@@ -177,6 +205,35 @@ TEST(GroundTruth, IdsAreNeverBlendedAndVisibleFractionsMatchTheOverlap) {
   EXPECT_EQ(gt.coverage[1].box.v_max, 39);
   EXPECT_EQ(gt.coverage[0].box.u_min, 40);
   EXPECT_EQ(gt.coverage[0].box.u_max, 59);
+}
+
+TEST(GroundTruth, AnInstanceDrawnAloneCoversWhatItShowsUnoccludedWhereverItLies) {
+  // Drawn alone, an instance covers its visible pixels and those hidden behind others: with
+  // nothing in front of it, exactly its visible ones. A floor reaching behind the camera (its
+  // bounds cross the camera plane), a square at the image's right edge (partly outside) and one
+  // in the middle: each instance's silhouette is where the full pass shows its id.
+  Renderer renderer(context());
+  DrawList list = perspective_list();
+  Eigen::Affine3d floor = Eigen::Translation3d(0.0, -1.0, 0.0) * Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX());
+  list.items.push_back(item(square(30.0f), floor, 1, 1));
+  list.items.push_back(item(square(0.5f), Eigen::Affine3d(Eigen::Translation3d(3.0, 0.6, -4.0)), 2, 1));
+  list.items.push_back(item(square(0.4f), Eigen::Affine3d(Eigen::Translation3d(-0.5, 0.5, -4.0)), 3, 1));
+  GroundTruthRequest request;
+  request.coverage = true;
+  const GroundTruthImage gt = renderer.render_ground_truth(list, {kW, kH, 1}, request);
+  ASSERT_EQ(gt.coverage.size(), 3u);
+  for (const InstanceCoverage& c : gt.coverage) {
+    long long shown = 0, differ = 0;
+    for (std::size_t p = 0; p < gt.instance.size(); ++p) {
+      shown += gt.instance[p] == c.id;
+      differ += (gt.instance[p] == c.id) != (c.mask[p] == 1);
+    }
+    EXPECT_GT(shown, 20) << c.id;
+    EXPECT_EQ(differ, 0) << c.id;
+    EXPECT_EQ(c.box.pixels, shown) << c.id;
+  }
+  EXPECT_EQ(gt.coverage[1].box.u_max, kW - 1);  // cut by the image's edge
+  EXPECT_GT(gt.coverage[0].box.v_max - gt.coverage[0].box.v_min, kH / 3);  // the floor, under the horizon
 }
 
 TEST(GroundTruth, FlowOfAPureCameraRotationIsTheHomography) {
