@@ -3,8 +3,10 @@
 # same run: the glmark2-data bunny on a turntable-like camera path at WIDTHxHEIGHT, FRAMES
 # frames, colour only against color,depth,normal,instance (with the per-object pass), and the
 # same with ground_truth.exr_compression: none, RUNS times in turn; prints the median CPU seconds
-# (user + system, all threads: a loaded machine's wall clock says little) of each and their
-# ratios (the issue's target: <= 1.5).
+# (user + system, all threads: a loaded machine's wall clock says little) of each, and per frame:
+# the colour frame's cost (colour only, less a one-frame run's: start-up excluded), the ground
+# truth's own (a run with it less colour only) and their ratio (the issue's target: the
+# ground-truth passes cost at most 1.5x the colour frame), and the whole runs' ratio.
 #
 #   bench/ground_truth.sh BUILD_DIR
 #   RUNS=3 FRAMES=24 WIDTH=1920 HEIGHT=1080 bench/ground_truth.sh build
@@ -36,12 +38,20 @@ timed() {  # NAME SCENE ARGS...: appends the run's CPU seconds to $work/NAME
   awk '{print $1 + $2}' "$work/cpu" >>"$work/$name"
 }
 for _ in $(seq "$runs"); do
+  timed one "$work/scene.yaml" --frames 0
   timed color "$work/scene.yaml"
   timed gt "$work/scene.yaml" --outputs color,depth,normal,instance
   timed raw "$work/raw.yaml" --outputs color,depth,normal,instance
 done
 c=$(median <"$work/color")
+o=$(median <"$work/one")
 g=$(median <"$work/gt")
 r=$(median <"$work/raw")
-echo "${width}x${height}, $frames frames, median CPU s of $runs: colour only $c, colour+depth+normal+instance $g" \
-     "(ratio $(echo "scale=2; $g / $c" | bc)), the same with exr_compression none $r (ratio $(echo "scale=2; $r / $c" | bc))"
+calc() { echo "scale=4; $1" | bc; }
+frame=$(calc "($c - $o) / ($frames - 1)")  # one colour frame, start-up excluded
+own() { calc "($1 - $c) / $frames"; }        # the ground truth's own cost a frame
+echo "${width}x${height}, $frames frames, median CPU s of $runs: one frame $o, colour only $c, colour+depth+normal+instance $g," \
+     "the same with exr_compression none $r"
+echo "per frame: colour $frame s; ground truth (ZIP) $(own "$g") s = $(calc "$(own "$g") / $frame" | sed 's/^\./0./')x the colour frame" \
+     "(whole runs $(calc "$g / $c" | sed 's/^\./0./')x); with none $(own "$r") s = $(calc "$(own "$r") / $frame" | sed 's/^\./0./')x" \
+     "(whole runs $(calc "$r / $c" | sed 's/^\./0./')x)"

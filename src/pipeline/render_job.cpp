@@ -390,10 +390,10 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
   const std::vector<scene::ScenePoses> frame_poses = scene::frame_poses(scene, timeline, range);
   poses::PoseSequence poses = scene::pose_sequence(scene, timeline, range, frame_poses, size.width, size.height);
   check_layout(options, names, scene);
-  // Without colour among the outputs a frame names no colour file (poses.json lists only the
-  // files written; the ground-truth files follow from the frame number).
+  // Without colour among the outputs, or with --no-frames, a frame names no colour file
+  // (poses.json lists only the files written; the ground-truth files follow from the frame number).
   const FrameName frame_name = [&](int frame) {
-    if (!gt.has(scene::Output::color)) return std::string();
+    if (!gt.has(scene::Output::color) || options.no_frames) return std::string();
     if (options.layout) {
       return layout_file(*options.layout, "color", frame, anim::frame_time(timeline, frame), timeline.frame_count,
                          ".png", camera_index, options.bop_scene_id);

@@ -61,6 +61,9 @@ case_render_no_frames_leaves_no_pngs() {
   [ "$(ls -A out | tr '\n' ' ')" = "clip.mp4 poses.json " ] || fail "files: $(ls -A out)"
   [ "$(cat out.txt | tr '\n' ' ')" = "out/clip.mp4 out/poses.json " ] || fail "stdout: $(cat out.txt)"
   [ "$(probe out/clip.mp4)" = "h264,64,48,24/1,12" ] || fail "mp4: $(probe out/clip.mp4)"
+  # poses.json lists the frames' poses but names no file that is not there.
+  [ "$(grep -c '"frame": ' out/poses.json)" -eq 12 ] || fail "poses.json frames: $(head -c 400 out/poses.json)"
+  if grep -q '"file"' out/poses.json; then fail "poses.json names frame files: $(grep -m 3 '"file"' out/poses.json)"; fi
   run render scene.yaml -o out2 --no-frames
   expect_error 2 "" "--no-frames requires --video"
   expect_absent out2
