@@ -35,10 +35,11 @@ std::string png16(const std::vector<std::uint16_t>& ids, int width, int height) 
 double tidy(double v) { return v + 0.0; }
 
 /// A depth's value in the 16-bit depth picture: round(depth × scale), 0 (none) beyond 65535.
-/// (floor(x + 0.5) is round(x) for x >= 0, the only values kept, without a libm call a pixel.)
+/// round(y) = floor(y + 0.5) for the y >= 0 kept, and floor is the truncation of x = y + 0.5 in
+/// [0, 65536): no libm call, and loops over it vectorise (NaN fails both tests: 0).
 std::uint16_t depth_png_value(float depth, double scale) {
-  const double v = std::floor(double(depth) * scale + 0.5);
-  return v >= 0.0 && v <= kMax16 ? static_cast<std::uint16_t>(v) : 0;
+  const double x = double(depth) * scale + 0.5;
+  return x >= 0.0 && x < kMax16 + 1.0 ? static_cast<std::uint16_t>(static_cast<int>(x)) : 0;
 }
 
 Json box_json(const render::PixelBox& box) {
@@ -111,12 +112,12 @@ std::vector<EncodedFile> ground_truth_files(const scene::GroundTruthSettings& se
     } else if (kind == "normal.png") {
       encode = [image, w, h] {
         image::Image out(w, h, 3);
-        for (std::size_t p = 0; p < image->depth.size(); ++p) {
-          if (image->instance[p] == 0 && image->depth[p] == 0.0f) continue;  // background: 0, as made
-          for (std::size_t i = 3 * p; i < 3 * p + 3; ++i) {
-            // round(x) = floor(x + 0.5) for the x >= 0 of the clamp: no libm call a channel.
-            out.pixels[i] = static_cast<std::uint8_t>(std::clamp(image->normal[i] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f + 0.5f);
-          }
+        const std::vector<float>& n = image->normal;
+        // round(x) = floor(x + 0.5), the truncation, for the x >= 0 of the clamp: no libm call.
+        for (std::size_t i = 0; i < n.size(); ++i)
+          out.pixels[i] = static_cast<std::uint8_t>(static_cast<int>(std::clamp(n[i] * 0.5f + 0.5f, 0.0f, 1.0f) * 255.0f + 0.5f));
+        for (std::size_t p = 0; p < image->depth.size(); ++p) {  // the background is 0
+          if (image->instance[p] == 0 && image->depth[p] == 0.0f) out.pixels[3 * p] = out.pixels[3 * p + 1] = out.pixels[3 * p + 2] = 0;
         }
         return image::encode_png(out, {}, std::nullopt, kPngCompression);
       };
@@ -216,11 +217,14 @@ std::string frame_ground_truth_json(const scene::Scene& scene, const math::Pose&
     all[c.id] = c.box;
     long long& n = valid[c.id];
     if (c.box.pixels == 0) continue;
-    for (int v = c.box.v_min; v <= c.box.v_max; ++v)
-      for (int u = c.box.u_min; u <= c.box.u_max; ++u) {
-        const std::size_t p = image.index(u, v);
-        n += c.mask[p] && depth_png_value(image.depth[p], scene.render.ground_truth.depth_scale) != 0;
-      }
+    const double scale = scene.render.ground_truth.depth_scale;
+    for (int v = c.box.v_min; v <= c.box.v_max; ++v) {
+      const std::size_t row = image.index(0, v);
+      int row_count = 0;  // branch-free, vectorised
+      for (int u = c.box.u_min; u <= c.box.u_max; ++u)
+        row_count += (c.mask[row + u] != 0) & (depth_png_value(image.depth[row + u], scale) != 0);
+      n += row_count;
+    }
   }
   Json objects = Json::array();
   for (std::size_t k = 0; k < scene.instances.size(); ++k) {
