@@ -71,9 +71,10 @@ void FrameWriter::submit(int index, std::optional<FramePng> png) {
   Slot slot{index, {}, std::nullopt, {}};
   if (png) {
     for (EncodedFile& extra : png->extra) {
-      auto encode = [this, fn = std::move(extra.encode)]() {
+      auto encode = [this, fn = std::move(extra.encode)]() mutable {
         const auto start = Clock::now();
         std::string bytes = fn();
+        fn = nullptr;  // its inputs go before the result is ready (write_oldest)
         std::atomic_ref<double>(times_.encode_s).fetch_add(seconds_since(start));
         return bytes;
       };
@@ -114,6 +115,12 @@ void FrameWriter::submit(int index, std::optional<FramePng> png) {
 
 void FrameWriter::finish() {
   while (!slots_.empty()) write_front();
+}
+
+bool FrameWriter::write_oldest() {
+  if (slots_.empty()) return false;
+  write_front();
+  return true;
 }
 
 void FrameWriter::write_front() {

@@ -78,6 +78,10 @@ class FrameWriter {
   void submit(int index, std::optional<FramePng> png);
   /// Waits for and writes every frame queued. Rethrows as submit() does.
   void finish();
+  /// Waits for the oldest frame held and writes it; false when none is held. Its encoders have
+  /// let go of what they captured by then (each drops its inputs before its result is ready),
+  /// so a caller can reuse buffers that only that frame's encoders held. Rethrows as submit().
+  bool write_oldest();
 
   /// The most frames held at once: 2 x threads + 1 (1 without threads).
   std::size_t max_pending() const noexcept { return max_pending_; }

@@ -146,24 +146,29 @@ class ProgressReport {
   std::string last_line_;
 };
 
-/// The ground-truth images of a run: a frame takes one that no encoder holds any more (or a new
-/// one), so at 1080p the 40 MB of each frame's pass (depth, normals, instance ids) are neither
-/// allocated (page faults) nor zero-filled again; at most FrameWriter::max_pending() + 1 are ever
-/// made.
+/// The ground-truth images of a run: a frame takes one that no encoder holds any more, so at
+/// 1080p the 40 MB of each frame's pass (depth, normals, instance ids) are neither allocated
+/// (page faults) nor zero-filled again. At most `capacity` are made: past that, take() has the
+/// frame writer write its oldest frame (whose encoders then let go of theirs) until one is free.
 class GroundTruthPool {
  public:
-  std::shared_ptr<render::GroundTruthImage> take() {
-    for (const std::shared_ptr<render::GroundTruthImage>& buffers : pool_) {
-      if (buffers.use_count() == 1) {
-        // The encoders' last reads happen before their release of the count seen as 1.
-        std::atomic_thread_fence(std::memory_order_acquire);
-        return buffers;
+  explicit GroundTruthPool(std::size_t capacity) : capacity_(capacity) {}
+  std::shared_ptr<render::GroundTruthImage> take(FrameWriter& frames) {
+    for (;;) {
+      for (const std::shared_ptr<render::GroundTruthImage>& image : pool_) {
+        if (image.use_count() == 1) {
+          // The encoders' last reads happen before their release of the count seen as 1.
+          std::atomic_thread_fence(std::memory_order_acquire);
+          return image;
+        }
       }
+      if (pool_.size() < capacity_ || !frames.write_oldest()) break;
     }
     return pool_.emplace_back(std::make_shared<render::GroundTruthImage>());
   }
 
  private:
+  std::size_t capacity_;
   std::vector<std::shared_ptr<render::GroundTruthImage>> pool_;
 };
 
@@ -494,7 +499,8 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
         }
       },
       wrote);
-  GroundTruthPool ground_truth_pool;
+  // One image a frame being rendered and one a thread encoding: more in flight only queue.
+  GroundTruthPool ground_truth_pool(static_cast<std::size_t>(std::max(1, options.threads.value_or(default_encoder_threads()))) + 1);
   const render::GroundTruthRequest gt_request = ground_truth_request(gt);
   try {
     // A stop asked (Ctrl-C) ends the loop before the next frame.
@@ -546,7 +552,7 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
             const double t_next = timeline.start_s + (frame.frame + 1) / timeline.fps;
             next = scene::build_draw_list(scene, scene::poses_at(scene, t_next), size.width, size.height);
           }
-          const std::shared_ptr<render::GroundTruthImage> buffers = ground_truth_pool.take();
+          const std::shared_ptr<render::GroundTruthImage> buffers = ground_truth_pool.take(frames);
           render::GroundTruthImage& pass = *buffers;
           renderer.render_ground_truth(list, size, gt_request, next ? &*next : nullptr, pass);
           if (gt.has(scene::Output::flow) && gt.flow_backward) {
