@@ -8,7 +8,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iterator>
+#include <memory>
 #include <random>
 #include <string>
 #include <vector>
@@ -100,6 +102,45 @@ TEST(FrameWriter, HoldsAtMostMaxPendingFramesNotYetReported) {
     }
     writer.finish();
     EXPECT_EQ(reported, 40);
+  }
+}
+
+TEST(FrameWriter, WriteOldestWritesTheFirstFrameHeldAndItsEncodersLetGoOfTheirInputs) {
+  for (const int threads : {0, 2}) {
+    const TempDir dir;
+    std::vector<int> order;
+    FrameWriter writer(threads, [&](int index, const fs::path*) { order.push_back(index); });
+    std::vector<std::shared_ptr<int>> inputs;
+    // With threads, the encoders wait for `go`: the three frames are still held after submit().
+    std::promise<void> go;
+    const std::shared_future<void> started = go.get_future().share();
+    if (threads == 0) go.set_value();
+    for (int i = 0; i < 3; ++i) {
+      inputs.push_back(std::make_shared<int>(i));
+      FramePng png{dir.path / fmt::format("{}.png", i), noise_image(static_cast<unsigned>(i)), {}, {},
+                   image::PngCompression::fast};
+      png.extra.push_back({dir.path / fmt::format("{}.txt", i), [input = inputs.back(), started] {
+                             started.wait();
+                             return std::to_string(*input);
+                           }});
+      writer.submit(i, std::move(png));
+    }
+    const std::size_t before = order.size();
+    if (threads > 0) {
+      EXPECT_EQ(before, 0u);
+      go.set_value();
+    }
+    if (before < 3) {
+      ASSERT_TRUE(writer.write_oldest());
+      ASSERT_EQ(order.size(), before + 1);
+      EXPECT_EQ(order.back(), static_cast<int>(before));
+      // Written, its encoder's captures are gone: the caller holds the only reference.
+      EXPECT_EQ(inputs[before].use_count(), 1) << threads << " threads";
+      EXPECT_EQ(file_bytes(dir.path / fmt::format("{}.txt", before)), std::to_string(before));
+    }
+    writer.finish();
+    EXPECT_FALSE(writer.write_oldest());
+    EXPECT_EQ(order, (std::vector<int>{0, 1, 2}));
   }
 }
 
