@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <chrono>
+#include <cstdio>
+#include <system_error>
 
 #include "base/atomic_file.h"
 #include "base/error.h"
@@ -43,7 +46,7 @@ FrameWriter::~FrameWriter() {
 
 void FrameWriter::worker() {
   for (;;) {
-    std::packaged_task<std::string()> task;
+    Task task;
     {
       std::unique_lock lock(mutex_);
       work_ready_.wait(lock, [this] { return stopping_ || !work_.empty(); });
@@ -55,7 +58,25 @@ void FrameWriter::worker() {
   }
 }
 
-void FrameWriter::queue(std::packaged_task<std::string()> task) {
+FrameWriter::Task FrameWriter::encode_task(std::filesystem::path file, std::function<std::string()> encode) {
+  return Task([this, file = std::move(file), encode = std::move(encode)]() mutable {
+    const auto start = Clock::now();
+    std::string bytes = encode();
+    encode = nullptr;  // its inputs go before the result is ready (write_oldest)
+    const auto encoded = Clock::now();
+    std::atomic_ref<double>(times_.encode_s).fetch_add(std::chrono::duration<double>(encoded - start).count());
+    auto out = std::make_unique<base::AtomicFile>(file);
+    errno = 0;
+    if ((!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), out->file()) != bytes.size()) ||
+        std::fflush(out->file()) != 0) {
+      throw Error(fmt::format("cannot write '{}': {}", file.string(), std::generic_category().message(errno)));
+    }
+    std::atomic_ref<double>(times_.write_s).fetch_add(seconds_since(encoded));
+    return out;
+  });
+}
+
+void FrameWriter::queue(Task task) {
   if (threads_.empty()) {
     task();
     return;
@@ -71,14 +92,7 @@ void FrameWriter::submit(int index, std::optional<FramePng> png) {
   Slot slot{index, {}, std::nullopt, {}};
   if (png) {
     for (EncodedFile& extra : png->extra) {
-      auto encode = [this, fn = std::move(extra.encode)]() mutable {
-        const auto start = Clock::now();
-        std::string bytes = fn();
-        fn = nullptr;  // its inputs go before the result is ready (write_oldest)
-        std::atomic_ref<double>(times_.encode_s).fetch_add(seconds_since(start));
-        return bytes;
-      };
-      std::packaged_task<std::string()> task(std::move(encode));
+      Task task = encode_task(extra.file, std::move(extra.encode));
       slot.extra.emplace_back(std::move(extra.file), task.get_future());
       queue(std::move(task));
     }
@@ -87,17 +101,10 @@ void FrameWriter::submit(int index, std::optional<FramePng> png) {
   if (png && png->pixels.width == 0) png.reset();  // extras only
   if (png) {
     slot.file = png->file;
-    // The task measures itself and adds its time to times_.encode_s atomically (encoders run at
-    // once); times() is read after finish(), whose future.get() calls order those additions.
-    auto encode = [this, frame = std::move(*png)]() mutable {
-      const auto start = Clock::now();
-      std::string bytes = image::encode_png(frame.pixels, frame.text, frame.dpi, frame.compression);
-      frame.pixels = image::Image();  // the pixels go as soon as they are encoded
-      const double seconds = seconds_since(start);
-      std::atomic_ref<double>(times_.encode_s).fetch_add(seconds);
-      return bytes;
-    };
-    std::packaged_task<std::string()> task(std::move(encode));
+    // The pixels go as soon as they are encoded (with the task's function).
+    Task task = encode_task(slot.file, [frame = std::move(*png)] {
+      return image::encode_png(frame.pixels, frame.text, frame.dpi, frame.compression);
+    });
     slot.png = task.get_future();
     queue(std::move(task));
   }
@@ -127,20 +134,20 @@ void FrameWriter::write_front() {
   Slot slot = std::move(slots_.front());
   slots_.pop_front();
   // The extras first, the PNG last: a frame whose PNG is on disk has its other files there too.
-  const auto write = [this](std::future<std::string>& future, const std::filesystem::path& file) {
+  const auto write = [this](std::future<Written>& future) {
     const auto waited = Clock::now();
     future.wait();
     times_.wait_s += seconds_since(waited);
-    const std::string bytes = future.get();  // rethrows the encoder's exception
+    const Written file = future.get();  // rethrows the encoder's or the write's exception
     const auto start = Clock::now();
-    base::write_file_atomic(file, bytes);
-    times_.write_s += seconds_since(start);
+    file->commit();
+    std::atomic_ref<double>(times_.write_s).fetch_add(seconds_since(start));
   };
   for (auto& [file, future] : slot.extra) {
-    write(future, file);
+    write(future);
     if (extra_done_) extra_done_(file);
   }
-  if (slot.png) write(*slot.png, slot.file);
+  if (slot.png) write(*slot.png);
   done_(slot.index, slot.png ? &slot.file : nullptr);
 }
 

@@ -1,25 +1,28 @@
 #pragma once
-// PNG frames encoded on worker threads while the next frame renders, written in frame order.
+// PNG frames encoded and written on worker threads while the next frame renders, each file put
+// in place (renamed) in frame order.
 
 #include <condition_variable>
 #include <deque>
 #include <filesystem>
 #include <functional>
 #include <future>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "base/atomic_file.h"
 #include "image/image.h"
 #include "image/png_io.h"
 
 namespace quatcam::pipeline {
 
-/// A file of a frame besides its PNG (ground truth: depth, normals, ids, flow), encoded on a
-/// worker thread by `encode` and written whole before the frame's PNG (so a PNG on disk means
-/// its frame's other files are there too).
+/// A file of a frame besides its PNG (ground truth: depth, normals, ids, flow), encoded and
+/// written to a temporary file on a worker thread by `encode`, put in place before the frame's
+/// PNG (so a PNG on disk means its frame's other files are there too).
 struct EncodedFile {
   std::filesystem::path file;
   std::function<std::string()> encode;
@@ -38,8 +41,8 @@ struct FramePng {
 
 /// Seconds spent in each stage, summed over the frames (encoding over every worker thread).
 struct FrameWriterTimes {
-  double encode_s = 0.0;  ///< image::encode_png, in memory
-  double write_s = 0.0;   ///< base::write_file_atomic, on the submitting thread
+  double encode_s = 0.0;  ///< image::encode_png and the other encoders, in memory, on the worker threads
+  double write_s = 0.0;   ///< writing the temporary files (worker threads) and renaming them (submitting thread)
   double wait_s = 0.0;    ///< the submitting thread waiting for a frame still being encoded
 };
 
@@ -49,11 +52,13 @@ struct FrameWriterTimes {
 int default_encoder_threads();
 
 /// Encodes frames with image::encode_png on `threads` worker threads (0: on the submitting
-/// thread, in submit()) and writes each with base::write_file_atomic (whole or not at all),
-/// always on the submitting thread and in submission order, so a file on disk means every
-/// earlier frame is on disk too. At most max_pending() frames are held at once (waiting,
-/// encoding or encoded): submit() blocks while that many are, so memory does not grow with the
-/// frame count. The bytes of a frame do not depend on the thread count.
+/// thread, in submit()), each written there to a temporary file beside its target
+/// (base::AtomicFile), and puts the files in place (rename, whole or not at all) always on the
+/// submitting thread and in submission order, so a file on disk means every earlier frame is on
+/// disk too; the bytes never wait in memory for their frame's turn. At most max_pending()
+/// frames are held at once (waiting, encoding or written but not yet in place): submit()
+/// blocks while that many are, so memory does not grow with the frame count. The bytes of a
+/// frame do not depend on the thread count.
 class FrameWriter {
  public:
   /// Told of each frame in submission order, on the submitting thread: its index as given to
@@ -88,13 +93,18 @@ class FrameWriter {
   const FrameWriterTimes& times() const noexcept { return times_; }
 
  private:
+  /// A file encoded and written to its temporary name, to be put in place in turn.
+  using Written = std::unique_ptr<base::AtomicFile>;
+  using Task = std::packaged_task<Written()>;
   struct Slot {
     int index;
-    std::filesystem::path file;                    // empty: no PNG (extras only)
-    std::optional<std::future<std::string>> png;  // none: nothing to write
-    std::vector<std::pair<std::filesystem::path, std::future<std::string>>> extra;
+    std::filesystem::path file;                // empty: no PNG (extras only)
+    std::optional<std::future<Written>> png;  // none: nothing to write
+    std::vector<std::pair<std::filesystem::path, std::future<Written>>> extra;
   };
-  void queue(std::packaged_task<std::string()> task);
+  /// The task that encodes with `encode` and writes the bytes to `file`'s temporary file.
+  Task encode_task(std::filesystem::path file, std::function<std::string()> encode);
+  void queue(Task task);
   void write_front();
   void worker();
 
@@ -106,7 +116,7 @@ class FrameWriter {
 
   std::mutex mutex_;
   std::condition_variable work_ready_;
-  std::deque<std::packaged_task<std::string()>> work_;  // guarded by mutex_
+  std::deque<Task> work_;  // guarded by mutex_
   bool stopping_ = false;                              // guarded by mutex_
   std::vector<std::thread> threads_;
 };

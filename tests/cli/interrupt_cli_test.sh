@@ -13,12 +13,12 @@ begin_case "$1" "$2"
 # (as every program) leaves ignored.
 set -m
 
-# A long render: write_moving_scene's second at 480 fps, 480 frames of 64 x 48; interrupted long
+# A long render: write_moving_scene's second at 2400 fps, 2400 frames of 64 x 48; interrupted long
 # before its end.
 write_long_scene() {
   write_moving_scene
-  sed -i 's/fps: 4}/fps: 480}/' scene.yaml
-  grep -q 'fps: 480}' scene.yaml || fail "write_moving_scene changed: $(head -1 scene.yaml)"
+  sed -i 's/fps: 4}/fps: 2400}/' scene.yaml
+  grep -q 'fps: 2400}' scene.yaml || fail "write_moving_scene changed: $(head -1 scene.yaml)"
 }
 
 # start_render ARGS...: `quatcam render ARGS...` in the background; $pid is its process.
@@ -72,10 +72,10 @@ case_sigint_stops_after_a_frame_and_lists_the_frames_done() {
   expect_whole_frames out
   local count last
   count=$(ls out/*.png | wc -l)
-  [ "$count" -lt 480 ] || fail "all 480 frames were rendered"
+  [ "$count" -lt 2400 ] || fail "all 2400 frames were rendered"
   last=$(printf '%d' "$(ls out/*.png | tail -n 1 | sed 's/.*frame_0*\([0-9]\)/\1/; s/\.png$//')")
   # One line (--quiet: no progress lines).
-  grep -qx "quatcam: interrupted by SIGINT after frame $last: $count of 480 frames done, out/poses.json lists them; the same command with --no-overwrite renders the rest" err.txt ||
+  grep -qx "quatcam: interrupted by SIGINT after frame $last: $count of 2400 frames done, out/poses.json lists them; the same command with --no-overwrite renders the rest" err.txt ||
     fail "stderr: $(cat err.txt)"
   [ "$(tail -n 1 out.txt)" = "out/poses.json" ] || fail "stdout does not end with poses.json: $(tail -n 2 out.txt)"
   # The merge rule holds for the interrupted run too: a resumed run's poses.json is that of
@@ -92,7 +92,7 @@ case_sigterm_with_video_removes_the_video_and_its_temporary() {
   [ "$rc" -eq 143 ] || fail "exit status $rc, expected 143; stderr: $(cat err.txt)"
   expect_whole_frames out
   [ -z "$(ls -A clips)" ] || fail "the video's folder holds $(ls -A clips)"
-  grep -q "^quatcam: interrupted by SIGTERM after frame [0-9]*: [0-9]* of 480 frames done, out/poses.json lists them; clips/v.webm not written; " err.txt ||
+  grep -q "^quatcam: interrupted by SIGTERM after frame [0-9]*: [0-9]* of 2400 frames done, out/poses.json lists them; clips/v.webm not written; " err.txt ||
     fail "stderr: $(cat err.txt)"
   [ "$(wc -l <err.txt)" -eq 1 ] || fail "more than one line on stderr: $(cat err.txt)"
   # ffmpeg was killed and reaped, not left running on the removed file.
