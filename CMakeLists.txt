@@ -46,6 +46,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(OpenEXR 3 REQUIRED)  # ground-truth .exr files (libopenexr-dev)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)  # PNG image data (libdeflate-dev)
+# The ground truth's OpenEXR ZIP chunks: Intel ISA-L's igzip (libisal-dev, Debian has it on
+# amd64), about 3x faster than libdeflate; without it libdeflate deflates them.
+pkg_check_modules(ISAL IMPORTED_TARGET libisal)
 # Texture decoding: stb_image, header-only (Debian libstb-dev), compiled in src/image/texture_decode.cpp.
 find_path(QUATCAM_STB_INCLUDE_DIR stb/stb_image.h REQUIRED)
 
@@ -108,7 +111,8 @@ target_link_libraries(quatcam_lib
   PUBLIC Eigen3::Eigen quatcam_sanitize
   PRIVATE quatcam_warnings assimp::assimp PNG::PNG Freetype::Freetype yaml-cpp fmt::fmt
           nlohmann_json::nlohmann_json OpenEXR::OpenEXRCore PkgConfig::LIBDEFLATE
-          $<$<BOOL:${QUATCAM_WITH_EGL}>:PkgConfig::EGL> ${CMAKE_DL_LIBS})
+          $<$<BOOL:${QUATCAM_WITH_EGL}>:PkgConfig::EGL> $<$<BOOL:${ISAL_FOUND}>:PkgConfig::ISAL> ${CMAKE_DL_LIBS})
+set_source_files_properties(src/image/exr_encode.cpp PROPERTIES COMPILE_DEFINITIONS "QUATCAM_HAVE_ISAL=$<BOOL:${ISAL_FOUND}>")
 # OSMesa's headers only: context_osmesa.cpp opens libOSMesa with dlopen when a context is made,
 # so the processes that never render do not load LLVM (0.1-0.2 s of start-up each).
 if(QUATCAM_WITH_OSMESA)

@@ -1,9 +1,9 @@
 // Google Benchmark: quatcam's OpenEXR writer (image::encode_exr: OpenEXRCore, ZIP chunks deflated
-// by libdeflate) beside the baseline measured in the same run, libopenexr's C++ writer
-// (Imf::OutputFile, ZIP at zlib level 2: quatcam's writer before libdeflate), on a 1920x1080
-// depth frame (1 float channel Z) and a normal frame (3 float channels R, G, B). CPU time of the
-// encoding thread. The ZIP row is swept over libdeflate levels, which is how the level of
-// encode_exr was chosen (docs/performance.md); the normals are also written from RGBA pixels
+// by ISA-L's igzip where built with it, else libdeflate) beside the baseline measured in the same
+// run, libopenexr's C++ writer (Imf::OutputFile, ZIP at zlib level 2: quatcam's writer before
+// libdeflate), on a 1920x1080 depth frame (1 float channel Z) and a normal frame (3 float
+// channels R, G, B). CPU time of the encoding thread. A ZIP row is swept over libdeflate levels,
+// which is how its level was chosen (docs/performance.md); the normals are also written from RGBA pixels
 // (a pixel stride of 4 floats, as a read-back of RGBA gives them). Ends with a table: CPU ms per
 // frame and bytes, each as a ratio to the baseline.
 //
@@ -189,7 +189,8 @@ void libdeflate_level(benchmark::State& state) {
   const int level = static_cast<int>(state.range(1));
   const Frame& f = frame(normals);
   measure_encode(state, fmt::format("{} level {}", kind(normals), level), [&] {
-    return image::detail::encode_exr_file(f.values.data(), kWidth, kHeight, static_cast<int>(f.names.size()), f.names, level);
+    return image::detail::encode_exr_file(f.values.data(), kWidth, kHeight, static_cast<int>(f.names.size()), f.names, level,
+                                          image::detail::ZipDeflater::libdeflate);
   });
 }
 
@@ -215,7 +216,7 @@ int main(int argc, char** argv) {
     for (const std::string& name : names) {
       const std::string encoder =
           name == "imf zip2"       ? "Imf::OutputFile, ZIP, zlib level 2 (before)"
-          : name == "quatcam zip"  ? fmt::format("quatcam `zip`: OpenEXRCore, libdeflate level {}", image::detail::kExrZipLevel)
+          : name == "quatcam zip"  ? (image::detail::have_isal() ? std::string("quatcam `zip`: OpenEXRCore, ISA-L igzip level 1") : fmt::format("quatcam `zip`: OpenEXRCore, libdeflate level {}", image::detail::kExrZipLevel))
           : name == "imf none"     ? "Imf::OutputFile, no compression"
           : name == "quatcam none" ? "quatcam `none`: OpenEXRCore"
           : name == "quatcam rgba zip" ? "quatcam `zip` from RGBA pixels (stride 4)"

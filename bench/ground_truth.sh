@@ -34,8 +34,13 @@ sed 's/samples: 1,/samples: 1, ground_truth: {exr_compression: none},/' "$work/s
 timed() {  # NAME SCENE ARGS...: appends the run's CPU seconds to $work/NAME
   local name=$1 scene=$2; shift 2
   rm -rf "$work/out"
-  /usr/bin/time -f '%U %S' -o "$work/cpu" "$quatcam" render "$scene" -o "$work/out" --quiet "$@" >/dev/null
+  /usr/bin/time -f '%U %S' -o "$work/cpu" "$quatcam" render "$scene" -o "$work/out" --verbose "$@" >/dev/null 2>"$work/log"
   awk '{print $1 + $2}' "$work/cpu" >>"$work/$name"
+  # --verbose's per-frame clock times on the rendering thread: the colour frame (draw calls,
+  # read-back, which includes llvmpipe's drawing, and sRGB) and the ground-truth passes.
+  tail -n 1 "$work/log" | sed -n 's/.* draw \([0-9.]*\), readback \([0-9.]*\), sRGB \([0-9.]*\),.*/\1 \2 \3/p' |
+    awk '{print $1 + $2 + $3}' >>"$work/$name.colour_ms"
+  tail -n 1 "$work/log" | sed -n 's/.*ground-truth passes \([0-9.]*\),.*/\1/p' >>"$work/$name.passes_ms"
 }
 for _ in $(seq "$runs"); do
   timed one "$work/scene.yaml" --frames 0
@@ -52,6 +57,8 @@ frame=$(calc "($c - $o) / ($frames - 1)")  # one colour frame, start-up excluded
 own() { calc "($1 - $c) / $frames"; }        # the ground truth's own cost a frame
 echo "${width}x${height}, $frames frames, median CPU s of $runs: one frame $o, colour only $c, colour+depth+normal+instance $g," \
      "the same with exr_compression none $r"
+echo "rendering thread, clock ms a frame (medians): colour frame $(median <"$work/color.colour_ms") (draw, read-back, sRGB);" \
+     "ground-truth passes $(median <"$work/gt.passes_ms") (with ZIP), $(median <"$work/raw.passes_ms") (none)"
 echo "per frame: colour $frame s; ground truth (ZIP) $(own "$g") s = $(calc "$(own "$g") / $frame" | sed 's/^\./0./')x the colour frame" \
      "(whole runs $(calc "$g / $c" | sed 's/^\./0./')x); with none $(own "$r") s = $(calc "$(own "$r") / $frame" | sed 's/^\./0./')x" \
      "(whole runs $(calc "$r / $c" | sed 's/^\./0./')x)"

@@ -29,7 +29,7 @@ set(QUATCAM_USES_anim "base;math")
 set(QUATCAM_THIRD_PARTY_anim "Eigen/;fmt/")
 
 set(QUATCAM_USES_image "base")
-set(QUATCAM_THIRD_PARTY_image "Eigen/;png.h;libdeflate.h;stb/;openexr;fmt/;${_posix}")  # libdeflate.h: PNG image data and OpenEXR ZIP chunks (libdeflate-dev); stb/: texture decoding (libstb-dev); openexr: OpenEXRCore, the C API of libopenexr, for the ground truth (libopenexr-dev)
+set(QUATCAM_THIRD_PARTY_image "Eigen/;png.h;libdeflate.h;isa-l/;stb/;openexr;fmt/;${_posix}")  # libdeflate.h: PNG image data and OpenEXR ZIP chunks (libdeflate-dev); isa-l/: igzip, OpenEXR ZIP chunks (libisal-dev, amd64); stb/: texture decoding (libstb-dev); openexr: OpenEXRCore, the C API of libopenexr, for the ground truth (libopenexr-dev)
 
 set(QUATCAM_USES_text "base;image")
 set(QUATCAM_THIRD_PARTY_text "ft2build.h;freetype/;fmt/")

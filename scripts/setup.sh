@@ -35,6 +35,10 @@ packages=(
   clang-14 libclang-rt-14-dev
 )
 
+# The ground truth's OpenEXR ZIP chunks deflated about 3x faster than by libdeflate (Intel
+# ISA-L's igzip; Debian builds it for amd64 only: elsewhere libdeflate does it)
+if [ "$(dpkg --print-architecture)" = amd64 ]; then packages+=(libisal-dev); fi
+
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -3,7 +3,11 @@
 #include <fmt/format.h>
 #include <libdeflate.h>
 #include <openexr.h>
+#if QUATCAM_HAVE_ISAL
+#include <isa-l/igzip_lib.h>
+#endif
 
+#include <algorithm>
 #include <bit>
 #include <cstddef>
 #include <cstdint>
@@ -17,7 +21,7 @@
 // chunks, each chunk packed by the library (per scanline, per channel in the file's sorted
 // channel order, little-endian floats). OpenEXR 3.1 deflates ZIP chunks with zlib only, a third
 // of a ground-truth run's CPU; here the pipeline's compress step is replaced by the same ZIP
-// with libdeflate, whose zlib streams any OpenEXR reader decompresses.
+// with ISA-L's igzip (or libdeflate), whose zlib streams any OpenEXR reader decompresses.
 
 namespace quatcam::image::detail {
 namespace {
@@ -86,18 +90,43 @@ exr_result_t pack_floats(exr_encode_pipeline_t* pipe) {
 
 /// This thread's ZIP buffers, reused by every chunk and by its later files.
 struct ZipChunks {
-  libdeflate_compressor* compressor = nullptr;
+  libdeflate_compressor* compressor = nullptr;  // with ZipDeflater::libdeflate
+  bool isal = false;
   std::vector<std::uint8_t> predicted;
   std::vector<std::uint8_t> deflated;
+  std::vector<std::uint8_t> isal_level;  // igzip's level-1 hash tables
 };
 
+/// `n` bytes of `in` deflated into a zlib stream at `out` of at most `room` bytes: its size, or
+/// 0 when it does not fit (the chunk is then stored).
+std::size_t zlib_deflate(ZipChunks& zip, const std::uint8_t* in, std::size_t n, std::uint8_t* out, std::size_t room) {
+#if QUATCAM_HAVE_ISAL
+  if (zip.isal) {
+    isal_zstream stream{};  // zeroed: the init leaves some fields (hist_bits) as they were
+    isal_deflate_stateless_init(&stream);
+    stream.next_in = const_cast<std::uint8_t*>(in);  // igzip only reads it
+    stream.avail_in = static_cast<std::uint32_t>(n);
+    stream.next_out = out;
+    stream.avail_out = static_cast<std::uint32_t>(room);
+    stream.gzip_flag = IGZIP_ZLIB;
+    stream.end_of_stream = 1;
+    stream.flush = NO_FLUSH;
+    stream.level = 1;
+    stream.level_buf = zip.isal_level.data();
+    stream.level_buf_size = static_cast<std::uint32_t>(zip.isal_level.size());
+    return isal_deflate_stateless(&stream) == COMP_OK ? stream.total_out : 0;  // STATELESS_OVERFLOW: store it
+  }
+#endif
+  return libdeflate_zlib_compress(zip.compressor, in, n, out, room);
+}
+
 /// OpenEXR's ZIP compression of one packed chunk (Imf::Zip, OpenEXRCore's internal_zip.c) with
-/// libdeflate: the bytes split into those at even offsets, then those at odd offsets; each byte
+/// igzip or libdeflate: the bytes split into those at even offsets, then those at odd offsets; each byte
 /// after the first replaced by t[i] - t[i-1] + 128 (mod 256) of that sequence; deflated as a
 /// zlib stream. A chunk that does not get smaller is stored as it is (a reader takes a chunk of
 /// the unpacked size as uncompressed). The buffers stay ours: compressed_alloc_size 0 tells the
 /// pipeline it owns no compressed buffer (it frees only buffers with a size).
-exr_result_t zip_with_libdeflate(exr_encode_pipeline_t* pipe) {
+exr_result_t zip_chunk(exr_encode_pipeline_t* pipe) {
   auto& zip = *static_cast<ZipChunks*>(pipe->encoding_user_data);
   const std::size_t n = pipe->packed_bytes;
   const auto* packed = static_cast<const std::uint8_t*>(pipe->packed_buffer);
@@ -119,8 +148,8 @@ exr_result_t zip_with_libdeflate(exr_encode_pipeline_t* pipe) {
     t[half] = delta(packed[1], packed[2 * half - 2]);
     for (std::size_t j = 1; j < n / 2; ++j) t[half + j] = delta(packed[2 * j + 1], packed[2 * j - 1]);
   }
-  // Room for n - 1 bytes: libdeflate returns 0 when the stream would not be smaller than the chunk.
-  const std::size_t deflated = n > 1 ? libdeflate_zlib_compress(zip.compressor, t, n, out, n - 1) : 0;
+  // Room for n - 1 bytes: 0 when the stream would not be smaller than the chunk.
+  const std::size_t deflated = n > 1 ? zlib_deflate(zip, t, n, out, n - 1) : 0;
   if (deflated == 0) {
     pipe->compressed_buffer = pipe->packed_buffer;
     pipe->compressed_bytes = n;
@@ -176,15 +205,21 @@ class Writer {
 
 }  // namespace
 
+bool have_isal() noexcept { return QUATCAM_HAVE_ISAL != 0; }
+
 std::string encode_exr_file(const float* values, int width, int height, int pixel_stride_floats,
-                            const std::vector<std::string>& channel_names, int zip_level) {
+                            const std::vector<std::string>& channel_names, int zip_level, ZipDeflater deflater) {
   const std::int64_t pixel_stride_bytes = std::int64_t{4} * pixel_stride_floats;
   const std::int64_t line_stride_bytes = pixel_stride_bytes * width;
   if (line_stride_bytes > INT32_MAX) {  // OpenEXRCore's strides are int32
     throw PreconditionError("encode_exr", fmt::format("a row of {} bytes; at most 2^31 - 1", line_stride_bytes));
   }
   thread_local ZipChunks zip;
-  if (zip_level > 0) zip.compressor = thread_compressor(zip_level, "OpenEXR");
+  zip.isal = have_isal() && deflater == ZipDeflater::isal;
+#if QUATCAM_HAVE_ISAL
+  if (zip_level > 0 && zip.isal && zip.isal_level.empty()) zip.isal_level.resize(ISAL_DEF_LVL1_DEFAULT);
+#endif
+  if (zip_level > 0 && !zip.isal) zip.compressor = thread_compressor(zip_level, "OpenEXR");
 
   Sink sink;
   struct Current {
@@ -244,7 +279,7 @@ std::string encode_exr_file(const float* values, int width, int height, int pixe
       writer.check(exr_encoding_choose_default_routines(ctxt, part, &pipe));
       pipe.convert_and_pack_fn = &pack_floats;
       if (zip_level > 0) {
-        pipe.compress_fn = &zip_with_libdeflate;
+        pipe.compress_fn = &zip_chunk;
         pipe.encoding_user_data = &zip;
       }
     }

@@ -232,6 +232,19 @@ INSTANTIATE_TEST_SUITE_P(
       return fmt::format("{}x{}x{}_{}", c.width, c.height, c.names.size(), c.compression == ExrCompression::zip ? "zip" : "none");
     });
 
+TEST(GroundTruthFiles, ExrBytesDoNotDependOnWhatWasEncodedBefore) {
+  // The deflater's state is per call: a file encoded after others (other sizes, other data, on
+  // the same thread, as the frame writer's threads do) has the bytes it has alone.
+  const std::vector<float> a = awkward_values(37, 23, 3);
+  const std::vector<float> b = awkward_values(64, 16, 4);
+  const std::string alone = encode_exr(a, 37, 23, {"R", "G", "B"}, ExrCompression::zip);
+  for (int i = 0; i < 3; ++i) {
+    (void)encode_exr(std::span<const float>(b).first(64 * 16), 64, 16, 1, {"Z"}, ExrCompression::none);
+    (void)encode_exr(b, 64, 16, 4, {"R", "G", "B"}, ExrCompression::zip);
+    EXPECT_EQ(encode_exr(a, 37, 23, {"R", "G", "B"}, ExrCompression::zip), alone) << i;
+  }
+}
+
 TEST(GroundTruthFiles, ExrOfStridedPixelsWritesTheFirstChannelsAsPackedOnesDo) {
   const int w = 37, h = 23;
   const std::vector<float> packed = awkward_values(w, h, 3);
