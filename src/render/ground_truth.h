@@ -29,18 +29,7 @@ struct GroundTruthRequest {
 struct PixelBox {
   int u_min = 0, v_min = 0, u_max = -1, v_max = -1;
   long long pixels = 0;
-  void add(int u, int v) {
-    if (pixels == 0) {
-      u_min = u_max = u;
-      v_min = v_max = v;
-    } else {
-      u_min = u < u_min ? u : u_min;
-      u_max = u > u_max ? u : u_max;
-      v_min = v < v_min ? v : v_min;
-      v_max = v > v_max ? v : v_max;
-    }
-    ++pixels;
-  }
+  void add(int u, int v) { add_run(u, u, v); }
   /// Pixels u0 … u1 (u0 <= u1) of row v: the same as add of each, at once.
   void add_run(int u0, int u1, int v) {
     if (pixels == 0) {
