@@ -299,7 +299,7 @@ GroundTruthBuffers make_ground_truth_buffers(int width, int height) {
   fb.height = height;
   glGenFramebuffers(1, &fb.fbo);
   glBindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
-  // depth, normal, instance, class, flow; the instance ids hidden behind others
+  // depth, normal, instance, class, flow; the coverage passes' instance ids
   const GLenum formats[GroundTruthBuffers::kAttachments] = {GL_R32F, GL_RGBA32F, GL_R16UI, GL_R16UI, GL_RG32F, GL_R16UI};
   glGenRenderbuffers(GroundTruthBuffers::kAttachments, fb.color);
   for (int i = 0; i < GroundTruthBuffers::kAttachments; ++i) {
@@ -501,7 +501,7 @@ struct Renderer::Impl {
   std::map<unsigned, std::unique_ptr<MeshProgram>> mesh_programs;  // by MeshVariant::key()
   std::uint64_t frame_serial = 0;
   const DrawList* frame_list = nullptr;  // the list being drawn, for the per-frame uniforms
-  // ground_truth.vert/.frag by ground_truth_program_key, compiled when a pass first needs one
+  // ground_truth.vert/.frag by the key of their defines (ground_truth_program), compiled when a pass first needs one
   std::map<int, Program> ground_truth_programs;
   GroundTruthBuffers ground_truth_buffers;
   std::vector<std::uint16_t> ground_truth_ids;  // an instance's ids as read back, reused frame to frame
@@ -884,7 +884,7 @@ struct Renderer::Impl {
     glBindFramebuffer(GL_FRAMEBUFFER, fb.fbo);
     // Only the attachments asked for are drawn to (and cleared and read): GL_NONE elsewhere.
     // The shader's outputs, attachments 0 to 4; 5 holds the coverage passes' ids.
-    enum Attachment { kDepth = 0, kNormal = 1, kInstance = 2, kClass = 3, kFlow = 4, kHidden = 5 };
+    enum Attachment { kDepth = 0, kNormal = 1, kInstance = 2, kClass = 3, kFlow = 4, kCoverage = 5 };
     constexpr int kOutputs = GroundTruthBuffers::kOutputs;
     GLenum buffers[kOutputs];
     const bool wanted[kOutputs] = {true, request.normals, true, request.classes, request.flow};
@@ -989,18 +989,18 @@ struct Renderer::Impl {
         if (it.item->instance_id != 0) by_id[it.item->instance_id].push_back(&it);
       // The pixels an instance covers drawn alone are those its triangles rasterise to, whatever
       // their depth: each instance is drawn once more without the depth test, its id into the
-      // kHidden attachment, and the rectangle it can cover read back at once. That attachment is
+      // kCoverage attachment, and the rectangle it can cover read back at once. That attachment is
       // cleared once a frame, not per instance: each id is drawn once, so a pixel holding the
       // id was written by its instance (a later one may overwrite it, after the read).
-      const GLenum hidden_only[kOutputs] = {GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 + kHidden, GL_NONE, GL_NONE};
-      glDrawBuffers(kOutputs, hidden_only);
+      const GLenum coverage_only[kOutputs] = {GL_NONE, GL_NONE, GL_COLOR_ATTACHMENT0 + kCoverage, GL_NONE, GL_NONE};
+      glDrawBuffers(kOutputs, coverage_only);
       use(ground_truth_program(false, false, true));
-      glClearBufferuiv(GL_COLOR, kInstance, zero_ids);  // draw buffer 2: the kHidden attachment
+      glClearBufferuiv(GL_COLOR, kInstance, zero_ids);  // draw buffer 2: the kCoverage attachment
       glDisable(GL_DEPTH_TEST);
-      glReadBuffer(GL_COLOR_ATTACHMENT0 + kHidden);
+      glReadBuffer(GL_COLOR_ATTACHMENT0 + kCoverage);
       // The records of the last frame are reused (their masks' memory), one per id.
       out.coverage.resize(by_id.size());
-      std::vector<std::uint16_t>& hidden = ground_truth_ids;
+      std::vector<std::uint16_t>& covered = ground_truth_ids;
       std::vector<std::pair<const GpuMesh*, Eigen::Matrix4d>> bounds;
       std::size_t k = 0;
       for (const auto& [id, members] : by_id) {
@@ -1013,16 +1013,16 @@ struct Renderer::Impl {
         const PixelRect rect = covered_rect(bounds, size.width, size.height);
         if (rect.width == 0 || rect.height == 0) continue;
         for (const Item* it : members) draw(*it);
-        hidden.resize(static_cast<std::size_t>(rect.width) * static_cast<std::size_t>(rect.height));
-        glReadPixels(rect.x, rect.y, rect.width, rect.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, hidden.data());
+        covered.resize(static_cast<std::size_t>(rect.width) * static_cast<std::size_t>(rect.height));
+        glReadPixels(rect.x, rect.y, rect.width, rect.height, GL_RED_INTEGER, GL_UNSIGNED_SHORT, covered.data());
         const auto written = static_cast<std::uint16_t>(std::min<std::uint32_t>(id, 65535u));
         for (int y = 0; y < rect.height; ++y) {
           const int v = rect.y + y;
           std::uint8_t* mask_row = c.mask.data() + out.index(rect.x, v);
-          const std::uint16_t* hidden_row = hidden.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(rect.width);
+          const std::uint16_t* covered_row = covered.data() + static_cast<std::size_t>(y) * static_cast<std::size_t>(rect.width);
           int count = 0;
           for (int x = 0; x < rect.width; ++x) {  // branch-free: the compiler vectorises it
-            mask_row[x] = hidden_row[x] == written ? 1 : 0;
+            mask_row[x] = covered_row[x] == written ? 1 : 0;
             count += mask_row[x];
           }
           if (count == 0) continue;
