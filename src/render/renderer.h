@@ -56,14 +56,17 @@ class Renderer {
   /// request.flow, `next` is the draw list of the next time: item i moves to next->items[i]'s
   /// world_from_object and the camera to next->camera (PreconditionError when the item counts
   /// differ or next is null). With request.coverage, each instance id > 0 is drawn alone once
-  /// more. Throws as render does.
+  /// more (without the depth test: the pixels it would cover unoccluded). The image is drawn
+  /// upside down (rows come back top first), so ids and depths of pixels on a triangle edge
+  /// follow GL's fill rule for that orientation. Throws as render does.
   GroundTruthImage render_ground_truth(const DrawList& draw_list, const RenderSize& size,
                                        const GroundTruthRequest& request, const DrawList* next = nullptr);
   /// The same into `out`, whose vectors are reused: a frame of the size of the last one fills
-  /// them in place (no allocation, no zero-fill), so a caller that keeps a few images and hands
-  /// each back to the next frame once its files are encoded saves the page faults and memsets
-  /// of every frame's 70 MB (1080p). Vectors the request does not ask for are emptied (their
-  /// capacity kept); flow_backward is left as it is.
+  /// them in place (no allocation; only the coverage masks, a byte a pixel per instance, are
+  /// cleared), so a caller that keeps a few images and hands each back to the next frame once
+  /// its files are encoded saves the page faults and memsets of every frame's 40 MB (1080p).
+  /// Vectors the request does not ask for are emptied (their capacity kept); flow_backward is
+  /// left as it is.
   void render_ground_truth(const DrawList& draw_list, const RenderSize& size, const GroundTruthRequest& request,
                            const DrawList* next, GroundTruthImage& out);
 
