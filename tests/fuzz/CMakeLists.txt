@@ -24,7 +24,11 @@ if(QUATCAM_FUZZ)
   target_compile_options(quatcam_fuzz_lib PRIVATE ${fuzz_flags} -fsanitize=fuzzer-no-link)
   target_link_libraries(quatcam_fuzz_lib
     PUBLIC Eigen3::Eigen assimp::assimp PNG::PNG Freetype::Freetype yaml-cpp fmt::fmt
-           nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::LIBDEFLATE)
+           nlohmann_json::nlohmann_json OpenEXR::OpenEXR PkgConfig::LIBDEFLATE
+           $<$<BOOL:${ISAL_FOUND}>:PkgConfig::ISAL>)
+  # As the top-level build sets it on this one file (source properties are per directory).
+  set_source_files_properties("${PROJECT_SOURCE_DIR}/src/image/exr_encode.cpp" PROPERTIES
+    COMPILE_DEFINITIONS "QUATCAM_HAVE_ISAL=$<BOOL:${ISAL_FOUND}>")
   foreach(target IN LISTS QUATCAM_FUZZ_TARGETS)
     add_executable(${target}_fuzz ${target}_fuzz.cpp)
     target_compile_options(${target}_fuzz PRIVATE ${fuzz_flags} -fsanitize=fuzzer)
