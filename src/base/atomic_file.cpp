@@ -91,11 +91,18 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
+void AtomicFile::write(std::string_view bytes) {
+  if (!file_) {
+    throw PreconditionError("AtomicFile::write", fmt::format("'{}' was already committed", target_.string()));
+  }
+  errno = 0;
+  if ((!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), file_) != bytes.size()) || std::fflush(file_) != 0)
+    throw Error(fmt::format("cannot write '{}': {}", target_.string(), errno_text(errno)));
+}
+
 void write_file_atomic(const fs::path& path, std::string_view bytes) {
   AtomicFile out(path);
-  errno = 0;
-  if (!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), out.file()) != bytes.size())
-    throw Error(fmt::format("cannot write '{}': {}", path.string(), errno_text(errno)));
+  out.write(bytes);
   out.commit();
 }
 

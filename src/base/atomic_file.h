@@ -48,6 +48,11 @@ class AtomicFile {
   const std::filesystem::path& target() const noexcept { return target_; }
   const std::filesystem::path& temp_path() const noexcept { return temp_; }
 
+  /// Writes `bytes` (any, NUL included) to the temporary file and flushes them to it, so that
+  /// commit() only closes and renames. Throws quatcam::Error "cannot write 'TARGET': <errno
+  /// text>" when the write or the flush fails (a full disk).
+  void write(std::string_view bytes);
+
   /// Closes the temporary file (buffered data reaches the disk here, so a full disk shows up as
   /// an error) and renames it over the target. Throws quatcam::Error naming the target and the
   /// errno text; the destructor then removes the temporary file. Call at most once.

@@ -4,10 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cerrno>
 #include <chrono>
-#include <cstdio>
-#include <system_error>
 
 #include "base/atomic_file.h"
 #include "base/error.h"
@@ -66,11 +63,7 @@ FrameWriter::Task FrameWriter::encode_task(std::filesystem::path file, std::func
     const auto encoded = Clock::now();
     std::atomic_ref<double>(times_.encode_s).fetch_add(std::chrono::duration<double>(encoded - start).count());
     auto out = std::make_unique<base::AtomicFile>(file);
-    errno = 0;
-    if ((!bytes.empty() && std::fwrite(bytes.data(), 1, bytes.size(), out->file()) != bytes.size()) ||
-        std::fflush(out->file()) != 0) {
-      throw Error(fmt::format("cannot write '{}': {}", file.string(), std::generic_category().message(errno)));
-    }
+    out->write(bytes);
     std::atomic_ref<double>(times_.write_s).fetch_add(seconds_since(encoded));
     return out;
   });

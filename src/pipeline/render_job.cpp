@@ -487,10 +487,11 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
   int kept = 0;
   EmptyViewLog empty_views;
   const image::PngCompression compression = options.png_compression.value_or(scene.render.png_compression);
-  // Frames are encoded on worker threads while the next one renders and written here, in
-  // order: a frame on disk means every earlier one of this run is done too.
+  // Frames are encoded and written on worker threads while the next one renders, and put in
+  // place here, in order: a frame on disk means every earlier one of this run is done too.
+  const int encoder_threads = options.threads.value_or(default_encoder_threads());
   FrameWriter frames(
-      options.threads.value_or(default_encoder_threads()),
+      encoder_threads,
       [&](int i, const std::filesystem::path* file) {
         if (file) wrote(*file);
         if (!options.no_frames) {  // this frame is on disk, whole: an interrupted run lists it
@@ -500,7 +501,7 @@ std::vector<std::filesystem::path> run_prepared_render_job(const RenderJobOption
       },
       wrote);
   // One image a frame being rendered and one a thread encoding: more in flight only queue.
-  GroundTruthPool ground_truth_pool(static_cast<std::size_t>(std::max(1, options.threads.value_or(default_encoder_threads()))) + 1);
+  GroundTruthPool ground_truth_pool(static_cast<std::size_t>(std::max(1, encoder_threads)) + 1);
   const render::GroundTruthRequest gt_request = ground_truth_request(gt);
   try {
     // A stop asked (Ctrl-C) ends the loop before the next frame.
